@@ -1,0 +1,5 @@
+# skinlab-cli: the headless tool (never opens a window).
+file(GLOB SKINLAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(skinlab-cli ${SKINLAB_CLI_SOURCES})
+target_compile_options(skinlab-cli PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab-cli PRIVATE skinlab_core)

@@ -1,0 +1,87 @@
+// skinlab-cli info MODEL [--json]: what a model holds.
+#include <cstdio>
+
+#include "app/cli/command.hpp"
+#include "app/cli/json_writer.hpp"
+#include "core/model_loader.hpp"
+
+namespace skinlab::cli {
+
+namespace {
+
+struct WeightStats {
+  int max_influences = 0;
+  double mean_influences = 0.0;
+};
+
+WeightStats weight_stats(const SkinWeights& w) {
+  WeightStats s;
+  s.max_influences = max_influences(w);
+  std::size_t total = 0;
+  for (const float x : w.weights) total += x > 0.0f;
+  s.mean_influences = w.vertex_count() ? static_cast<double>(total) / static_cast<double>(w.vertex_count()) : 0.0;
+  return s;
+}
+
+int run(const Options& o) {
+  const Model model = load_model(o.model_request());
+  const WeightStats ws = weight_stats(model.weights);
+  const Clip* clip = model.clips.empty() ? nullptr : &model.clips[0];
+  if (o.has("--json")) {
+    JsonWriter j;
+    j.begin_object();
+    j.field("model", model.name);
+    j.field("vertices", model.mesh.vertex_count());
+    j.field("triangles", model.mesh.triangle_count());
+    j.field("joints", model.joint_count());
+    j.key("joint_names").begin_array();
+    for (const std::string& n : model.skeleton.names) j.value(n);
+    j.end_array();
+    j.key("parents").begin_array();
+    for (const int p : model.skeleton.parents) j.value(p);
+    j.end_array();
+    j.field("frames", clip ? clip->key_count() : 0);
+    j.field("fps", clip ? clip->fps : 0.0f);
+    j.field("duration", clip ? clip->duration() : 0.0f);
+    j.key("clips").begin_array();
+    for (const Clip& c : model.clips) {
+      j.begin_object().field("name", c.name).field("frames", c.key_count()).field("fps", c.fps);
+      j.field("duration", c.duration()).end_object();
+    }
+    j.end_array();
+    j.field("max_influences", ws.max_influences);
+    j.field("mean_influences", ws.mean_influences);
+    j.field("weight_sum_min", model.loaded_weight_sum_min);
+    j.field("weight_sum_max", model.loaded_weight_sum_max);
+    j.field("texture", model.texture_path);
+    j.end_object();
+    std::printf("%s\n", j.str().c_str());
+    return 0;
+  }
+  std::printf("model      %s\n", model.name.c_str());
+  std::printf("vertices   %zu\n", model.mesh.vertex_count());
+  std::printf("triangles  %zu\n", model.mesh.triangle_count());
+  std::printf("joints     %d\n", model.joint_count());
+  for (int j = 0; j < model.joint_count(); ++j)
+    std::printf("  %3d  %-24s parent %d\n", j, model.skeleton.names[static_cast<std::size_t>(j)].c_str(),
+                model.skeleton.parents[static_cast<std::size_t>(j)]);
+  std::printf("clips      %zu\n", model.clips.size());
+  for (const Clip& c : model.clips)
+    std::printf("  %-12s %d keys at %g fps (%.3f s)\n", c.name.c_str(), c.key_count(), c.fps, c.duration());
+  std::printf("weights    at most %d influences per vertex, %.2f on average; sums as loaded %.5f to %.5f\n",
+              ws.max_influences, ws.mean_influences, model.loaded_weight_sum_min, model.loaded_weight_sum_max);
+  if (!model.texture_path.empty()) std::printf("texture    %s\n", model.texture_path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+const Command& info_command() {
+  static const Command c{"info", "info [MODEL] [--json]",
+                         {"--json", "--mesh", "--skeleton", "--animation", "--texture", "--names", "--weights",
+                          "--band"},
+                         1, run};
+  return c;
+}
+
+}  // namespace skinlab::cli

@@ -1,0 +1,23 @@
+#pragma once
+// One subcommand of skinlab-cli: its name, usage line, accepted options and body.
+#include <string>
+#include <vector>
+
+#include "app/cli/options.hpp"
+
+namespace skinlab::cli {
+
+struct Command {
+  const char* name;
+  const char* usage;
+  std::vector<std::string> options;
+  std::size_t max_positional;
+  int (*run)(const Options&);
+};
+
+// Each defined in its own cmd_*.cpp.
+const Command& info_command();
+const Command& export_command();
+const Command& showcase_command();
+
+}  // namespace skinlab::cli

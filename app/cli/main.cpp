@@ -1,0 +1,55 @@
+// skinlab-cli: the headless face of Skinlab. Each subcommand lives in cmd_*.cpp.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/cli/command.hpp"
+#include "core/error.hpp"
+
+using namespace skinlab;
+using namespace skinlab::cli;
+
+namespace {
+
+const std::vector<const Command*>& commands() {
+  static const std::vector<const Command*> list = {&info_command(), &export_command(), &showcase_command()};
+  return list;
+}
+
+void print_usage(std::FILE* to) {
+  std::fprintf(to, "usage: skinlab-cli COMMAND [MODEL] [OPTIONS]\n\ncommands:\n");
+  for (const Command* c : commands()) std::fprintf(to, "  %s\n", c->usage);
+  std::fprintf(to, "\nMODEL: cylinder (default)\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(stdout);
+    return 0;
+  }
+  for (const Command* c : commands()) {
+    if (name != c->name) continue;
+    try {
+      const Options options = parse_options(name, std::vector<std::string>(argv + 2, argv + argc), c->options,
+                                            c->max_positional);
+      return c->run(options);
+    } catch (const UsageError& e) {
+      std::fprintf(stderr, "skinlab-cli: %s\n", e.what());
+    } catch (const Error& e) {
+      std::fprintf(stderr, "skinlab-cli: %s\n", e.what());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "skinlab-cli: %s: %s\n", name.c_str(), e.what());
+    }
+    return 2;
+  }
+  std::fprintf(stderr, "skinlab-cli: unknown command '%s' (try skinlab-cli --help)\n", name.c_str());
+  return 2;
+}

@@ -1,0 +1,39 @@
+#pragma once
+// A skinned model as loaded: mesh, weights, skeleton with its bind pose, clips.
+// The offline side produces it; the runtime side (pose.hpp, skinning.hpp) reads it.
+#include <string>
+#include <vector>
+
+#include "core/clip.hpp"
+#include "core/mesh.hpp"
+#include "core/skeleton.hpp"
+#include "core/skin_weights.hpp"
+
+namespace skinlab {
+
+struct Model {
+  std::string name;    // what the user called it: "cylinder", "cat", a path
+  Mesh mesh;           // rest (bind-pose) geometry
+  SkinWeights weights;  // one row per mesh vertex, normalized
+  Skeleton skeleton;
+  std::vector<RigidFrame> bind_global;   // B_j
+  std::vector<glm::mat4> inverse_bind;   // B_j^-1
+  std::vector<Clip> clips;               // the first is the default
+  std::string texture_path;              // empty when untextured
+  // Range of the per-vertex weight sums as the file gave them, before normalization.
+  float loaded_weight_sum_min = 1.0f;
+  float loaded_weight_sum_max = 1.0f;
+
+  int joint_count() const { return skeleton.joint_count(); }
+  // Index of the clip called `name`, or -1.
+  int find_clip(const std::string& name) const;
+};
+
+// Fills inverse_bind from bind_global.
+void compute_inverse_bind(Model& model);
+
+// Why the parts of `model` do not fit together (sizes, parents, joint indices,
+// clip joint counts), or nothing.
+std::optional<std::string> validate(const Model& model);
+
+}  // namespace skinlab

@@ -1,0 +1,53 @@
+"""Helpers for the CLI's end-to-end tests: run skinlab-cli, read OBJ files."""
+import os
+import subprocess
+import sys
+import tempfile
+
+BIN = sys.argv[1] if len(sys.argv) > 1 else "build/bin"
+CLI = os.path.join(BIN, "skinlab-cli")
+TP_CAT = os.environ.get("SKINLAB_TP_CAT", "")
+SOURCE_DIR = os.environ.get("SKINLAB_SOURCE_DIR", ".")
+
+
+def run(*args, expect=0, env=None):
+    """Runs skinlab-cli with args; checks its exit status; returns (stdout, stderr)."""
+    p = subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, timeout=600, env=env)
+    if p.returncode != expect:
+        raise AssertionError(f"skinlab-cli {' '.join(map(str, args))}: exit {p.returncode}, "
+                             f"expected {expect}\nstdout: {p.stdout}\nstderr: {p.stderr}")
+    return p.stdout, p.stderr
+
+
+def fails(*args):
+    """Runs a command that must fail with status 2 and one line on stderr; returns that line."""
+    _, err = run(*args, expect=2)
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, f"expected one line on stderr, got {lines!r}"
+    return lines[0]
+
+
+def read_obj(path):
+    """(positions, normals, faces) of an OBJ; faces as 0-based position index triples."""
+    vs, vns, fs = [], [], []
+    with open(path) as f:
+        for line in f:
+            parts = line.split()
+            if not parts:
+                continue
+            if parts[0] == "v":
+                vs.append(tuple(map(float, parts[1:4])))
+            elif parts[0] == "vn":
+                vns.append(tuple(map(float, parts[1:4])))
+            elif parts[0] == "f":
+                fs.append(tuple(int(p.split("/")[0]) - 1 for p in parts[1:4]))
+    return vs, vns, fs
+
+
+def tmpdir():
+    return tempfile.mkdtemp(prefix="skinlab-test-")
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
