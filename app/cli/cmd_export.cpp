@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/cli/command.hpp"
+#include "app/cli/deform.hpp"
 #include "app/cli/pose_options.hpp"
 #include "core/model_loader.hpp"
 #include "core/obj_writer.hpp"
@@ -13,8 +14,7 @@ namespace {
 
 int run(const Options& o) {
   const std::string out = o.required("--out");
-  if (o.has("--skinning") && o.get("--skinning") != "cpu")
-    throw UsageError("--skinning: '" + o.get("--skinning") + "' is not available here (expected cpu)");
+  const DeformChoice deform_choice = choose_deform(o, "cpu");
   const Model model = load_model(o.model_request());
   const PoseChoice choice = choose_pose(model, o);
   Pose pose;
@@ -24,7 +24,7 @@ int run(const Options& o) {
     positions = model.mesh.positions;
     normals = model.mesh.normals;
   } else {
-    skin_linear_blend(model, pose, positions, normals);
+    deform(model, pose, deform_choice, positions, normals);
   }
   ObjContent content;
   content.positions = &positions;
@@ -44,7 +44,7 @@ int run(const Options& o) {
 const Command& export_command() {
   static const Command c{
       "export", "export [MODEL] --frame F [--clip C] [--weights rigid|linear|smooth] [--bind] --out FILE.obj",
-      {"--frame", "--clip", "--weights", "--band", "--bind", "--out", "--skinning", "--mesh", "--skeleton",
+      {"--frame", "--clip", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--mesh", "--skeleton",
        "--animation", "--texture", "--names"},
       1, run};
   return c;

@@ -1,0 +1,24 @@
+#pragma once
+// The deformation step shared by export, render, measure and inspect: a posed
+// model's surface by the method and on the processor the options name.
+#include <vector>
+
+#include "app/cli/options.hpp"
+#include "core/pose.hpp"
+
+namespace skinlab::cli {
+
+struct DeformChoice {
+  std::string skinning = "cpu";  // --skinning cpu|gpu
+  std::string method = "lbs";    // --method lbs|dqs
+};
+
+// Reads --skinning (default `default_skinning`) and --method; UsageError for
+// values that are not offered.
+DeformChoice choose_deform(const Options& options, const std::string& default_skinning);
+
+// Skinned positions and normals, in the mesh's vertex order.
+void deform(const Model& model, const Pose& pose, const DeformChoice& choice, std::vector<glm::vec3>& positions,
+            std::vector<glm::vec3>& normals);
+
+}  // namespace skinlab::cli
