@@ -19,5 +19,6 @@ struct Command {
 const Command& info_command();
 const Command& export_command();
 const Command& showcase_command();
+const Command& inspect_command();
 
 }  // namespace skinlab::cli

@@ -13,7 +13,12 @@ using namespace skinlab::cli;
 namespace {
 
 const std::vector<const Command*>& commands() {
-  static const std::vector<const Command*> list = {&info_command(), &export_command(), &showcase_command()};
+  static const std::vector<const Command*> list = {
+      &info_command(),
+      &export_command(),
+      &showcase_command(),
+      &inspect_command(),
+  };
   return list;
 }
 
