@@ -1,5 +1,6 @@
 #include "core/clip.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -24,10 +25,40 @@ KeyPosition locate(int key_count, double frame, ClipEnd end) {
   return {k, k + 1, static_cast<float>(f - k)};
 }
 
+float track_time(const Clip& clip, double frame, ClipEnd end) {
+  const double d = clip.track_duration;
+  double t = std::isfinite(frame) ? frame / clip.fps : 0.0;
+  if (end == ClipEnd::loop && d > 0.0) {
+    t = std::fmod(t, d);
+    if (t < 0.0) t += d;
+  } else {
+    t = t < 0.0 ? 0.0 : (t > d ? d : t);
+  }
+  return static_cast<float>(t);
+}
+
 void sample(const Clip& clip, double frame, ClipEnd end, std::span<RigidFrame> out) {
   assert(out.size() == static_cast<std::size_t>(clip.joint_count));
+  if (clip.tracked()) {
+    sample_tracks(clip.tracks, track_time(clip, frame, end), out, {});
+    return;
+  }
   const KeyPosition at = locate(clip.key_count(), frame, end);
   interpolate(clip.key(at.key), clip.key(at.next), at.alpha, out);
+}
+
+}  // namespace skinlab
+
+namespace skinlab {
+
+void sample_scales(const Clip& clip, double frame, ClipEnd end, std::span<glm::vec3> out) {
+  assert(out.size() == static_cast<std::size_t>(clip.joint_count));
+  if (!clip.tracked()) {
+    std::fill(out.begin(), out.end(), glm::vec3(1.0f));
+    return;
+  }
+  const float t = track_time(clip, frame, end);
+  for (std::size_t j = 0; j < out.size(); ++j) out[j] = sample_scale(clip.tracks[j].scale, t);
 }
 
 }  // namespace skinlab

@@ -20,6 +20,9 @@ struct Model {
   std::vector<glm::mat4> inverse_bind;   // B_j^-1
   std::vector<Clip> clips;               // the first is the default
   std::string texture_path;              // empty when untextured
+  // Joint transforms carry scale (imported models): poses then go through
+  // matrices, and Pose::scale holds each joint's local scale.
+  bool has_scale = false;
   // Range of the per-vertex weight sums as the file gave them, before normalization.
   float loaded_weight_sum_min = 1.0f;
   float loaded_weight_sum_max = 1.0f;

@@ -9,8 +9,10 @@ namespace skinlab {
 
 struct Pose {
   std::vector<RigidFrame> local;
-  std::vector<RigidFrame> global;
-  std::vector<glm::mat4> skinning;
+  std::vector<RigidFrame> global;   // T_j (for a scaled model: its rotation and position)
+  std::vector<glm::mat4> skinning;  // S_j = T_j B_j^-1
+  std::vector<glm::vec3> scale;     // local scales, used when the model has_scale
+  std::vector<glm::mat4> global_matrix;  // T_j with scale, used when the model has_scale
 
   void resize(int joint_count);
 };
@@ -19,7 +21,7 @@ struct Pose {
 // model's joint count.
 void evaluate_pose(const Model& model, int clip, double frame, ClipEnd end, Pose& pose);
 
-// The bind pose: global = B_j, skinning = identity (up to rounding).
+// The bind pose: global = B_j, skinning = identity.
 void evaluate_bind_pose(const Model& model, Pose& pose);
 
 // Global frames from the local ones already in `pose`, then the skinning matrices.
