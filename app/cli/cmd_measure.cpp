@@ -1,0 +1,73 @@
+// skinlab-cli measure MODEL [--clip C] --frame F --method lbs|dqs [--json]: what
+// the skinning method costs in that pose, against the rest pose (see
+// core/deformation_measures.hpp for the definitions).
+#include <cstdio>
+
+#include "app/cli/command.hpp"
+#include "app/cli/deform.hpp"
+#include "app/cli/json_writer.hpp"
+#include "app/cli/pose_options.hpp"
+#include "core/deformation_measures.hpp"
+#include "core/model_loader.hpp"
+
+namespace skinlab::cli {
+
+namespace {
+
+int run(const Options& o) {
+  o.required("--frame");
+  o.required("--method");
+  const DeformChoice deform_choice = choose_deform(o, "cpu");
+  const ModelRequest request = o.model_request();
+  const Model model = load_model(request);
+  const PoseChoice choice = choose_pose(model, o);
+  if (choice.bind) throw UsageError(model.name + " has no clips to measure");
+  Pose pose;
+  evaluate(model, choice, pose);
+  // The cylinder's cross-section at its middle joint, z = L / 2.
+  const bool cylinder = request.model == "cylinder";
+  const std::optional<float> height =
+      cylinder ? std::optional<float>(0.5f * request.cylinder.length) : std::nullopt;
+  const SkinningMethod method =
+      deform_choice.method == "dqs" ? SkinningMethod::dual_quaternion : SkinningMethod::linear_blend;
+  const DeformationMeasures m = measure_deformation(model, pose, method, height);
+  const std::string& clip = model.clips[static_cast<std::size_t>(choice.clip)].name;
+
+  if (o.has("--json")) {
+    JsonWriter j;
+    j.begin_object();
+    j.field("model", model.name).field("clip", clip).field("frame", choice.frame);
+    j.field("method", deform_choice.method);
+    j.field("edge_change", m.edge_change);
+    j.field("volume_ratio", m.volume_ratio);
+    if (m.radius_ratio) {
+      j.field("radius_ratio", *m.radius_ratio);
+      j.field("section_z", *height).field("section_points", m.section_points);
+    }
+    j.end_object();
+    std::printf("%s\n", j.str().c_str());
+    return 0;
+  }
+  std::printf("model         %s, clip %s, frame %g, method %s\n", model.name.c_str(), clip.c_str(), choice.frame,
+              deform_choice.method.c_str());
+  std::printf("edge_change   %.6f   mean |l / l0 - 1| over the mesh's edges\n", m.edge_change);
+  std::printf("volume_ratio  %.6f   enclosed volume (open ends capped) over the rest volume\n", m.volume_ratio);
+  if (m.radius_ratio)
+    std::printf("radius_ratio  %.6f   cross-section z = %g (%zu points): mean distance from its centroid over "
+                "the rest value\n",
+                *m.radius_ratio, static_cast<double>(*height), m.section_points);
+  return 0;
+}
+
+}  // namespace
+
+const Command& measure_command() {
+  static const Command c{
+      "measure", "measure [MODEL] [--clip C] --frame F --method lbs|dqs [--weights rigid|linear|smooth] [--json]",
+      {"--frame", "--clip", "--method", "--json", "--weights", "--band", "--mesh", "--skeleton", "--animation",
+       "--texture", "--names"},
+      1, run};
+  return c;
+}
+
+}  // namespace skinlab::cli

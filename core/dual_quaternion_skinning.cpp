@@ -1,0 +1,118 @@
+#include "core/dual_quaternion_skinning.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "core/skin_weights.hpp"
+
+namespace skinlab {
+
+void skinning_dual_quaternions(std::span<const RigidFrame> global, std::span<const RigidFrame> bind_global,
+                               std::span<DualQuaternion> out) {
+  assert(global.size() == bind_global.size() && global.size() == out.size());
+  for (std::size_t j = 0; j < global.size(); ++j)
+    out[j] = to_dual_quaternion(global[j] * inverse(bind_global[j]));
+}
+
+void skinning_dual_quaternions(const Model& model, const Pose& pose, std::span<DualQuaternion> out) {
+  skinning_dual_quaternions(pose.global, model.bind_global, out);
+}
+
+DualQuaternion blend_dual_quaternions(const std::int32_t* joints, const float* weights,
+                                      std::span<const DualQuaternion> dual_quaternions) {
+  int pivot = 0;
+  for (int i = 1; i < kMaxInfluences; ++i)
+    if (weights[i] > weights[pivot]) pivot = i;
+  const glm::quat& pivot_real = dual_quaternions[static_cast<std::size_t>(joints[pivot])].real;
+  DualQuaternion b{glm::quat(0.0f, 0.0f, 0.0f, 0.0f), glm::quat(0.0f, 0.0f, 0.0f, 0.0f)};
+  for (int i = 0; i < kMaxInfluences; ++i) {
+    if (weights[i] == 0.0f) continue;
+    const DualQuaternion& d = dual_quaternions[static_cast<std::size_t>(joints[i])];
+    const float w = glm::dot(d.real, pivot_real) < 0.0f ? -weights[i] : weights[i];
+    b.real += w * d.real;
+    b.dual += w * d.dual;
+  }
+  return normalize(b);
+}
+
+bool DualQuaternionSkinningJob::validate() const {
+  const std::size_t n = rest_positions.size();
+  if (positions.size() != n) return false;
+  if (joints.size() != n * kMaxInfluences || weights.size() != n * kMaxInfluences) return false;
+  if (rest_normals.size() != normals.size()) return false;
+  if (!rest_normals.empty() && rest_normals.size() != n) return false;
+  const auto joint_count = static_cast<std::int64_t>(dual_quaternions.size());
+  for (const std::int32_t j : joints)
+    if (j < 0 || j >= joint_count) return false;
+  return true;
+}
+
+bool DualQuaternionSkinningJob::run() const {
+  if (!validate()) return false;
+  const std::size_t n = rest_positions.size();
+  const bool with_normals = !normals.empty();
+  for (std::size_t v = 0; v < n; ++v) {
+    const DualQuaternion b =
+        blend_dual_quaternions(&joints[v * kMaxInfluences], &weights[v * kMaxInfluences], dual_quaternions);
+    positions[v] = transform_point(b, rest_positions[v]);
+    if (with_normals) normals[v] = transform_vector(b, rest_normals[v]);
+  }
+  return true;
+}
+
+std::optional<std::string> why_not_rigid(const glm::mat4& m, float tolerance) {
+  const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
+  const float l0 = glm::length(c0), l1 = glm::length(c1), l2 = glm::length(c2);
+  const auto lengths = [&] {
+    char text[96];
+    std::snprintf(text, sizeof text, " (axis lengths %.4g, %.4g, %.4g)", l0, l1, l2);
+    return std::string(text);
+  };
+  if (!std::isfinite(l0 + l1 + l2)) return std::string("is not finite");
+  const float lo = std::fmin(l0, std::fmin(l1, l2)), hi = std::fmax(l0, std::fmax(l1, l2));
+  if (hi - lo > tolerance) return "has a non-uniform scale" + lengths();
+  if (std::fabs(hi - 1.0f) > tolerance || std::fabs(lo - 1.0f) > tolerance)
+    return "has a scale" + lengths();
+  const float shear = std::fmax(std::fabs(glm::dot(c0, c1)), std::fmax(std::fabs(glm::dot(c1, c2)),
+                                                                         std::fabs(glm::dot(c2, c0))));
+  if (shear > tolerance) return std::string("has a shear (axes not at right angles)");
+  if (glm::dot(glm::cross(c0, c1), c2) < 0.0f) return std::string("is a reflection");
+  if (std::fabs(m[0][3]) + std::fabs(m[1][3]) + std::fabs(m[2][3]) > tolerance || std::fabs(m[3][3] - 1.0f) > tolerance)
+    return std::string("is not affine");
+  return std::nullopt;
+}
+
+std::optional<std::string> dual_quaternion_refusal(const Model& model, const Pose& pose) {
+  const auto refuse = [&](std::size_t j, const char* what, const std::string& why) {
+    const std::string name = j < model.skeleton.names.size() ? model.skeleton.names[j] : std::to_string(j);
+    return model.name + ": joint '" + name + "' " + why + " " + what +
+           "; dual quaternion skinning needs rigid joint transforms (use --method lbs)";
+  };
+  for (std::size_t j = 0; j < model.inverse_bind.size(); ++j)
+    if (auto why = why_not_rigid(model.inverse_bind[j])) return refuse(j, "in the bind pose", *why);
+  for (std::size_t j = 0; j < pose.skinning.size(); ++j)
+    if (auto why = why_not_rigid(pose.skinning[j])) return refuse(j, "in this pose", *why);
+  return std::nullopt;
+}
+
+void skin_dual_quaternion(const Model& model, const Pose& pose, std::vector<DualQuaternion>& dual_quaternions,
+                          std::vector<glm::vec3>& positions, std::vector<glm::vec3>& normals) {
+  if (auto why = dual_quaternion_refusal(model, pose)) throw Error(*why);
+  dual_quaternions.resize(static_cast<std::size_t>(model.joint_count()));
+  skinning_dual_quaternions(model, pose, dual_quaternions);
+  positions.resize(model.mesh.vertex_count());
+  normals.resize(model.mesh.vertex_count());
+  DualQuaternionSkinningJob job;
+  job.rest_positions = model.mesh.positions;
+  job.rest_normals = model.mesh.normals;
+  job.joints = model.weights.joints;
+  job.weights = model.weights.weights;
+  job.dual_quaternions = dual_quaternions;
+  job.positions = positions;
+  job.normals = normals;
+  job.run();
+}
+
+}  // namespace skinlab
