@@ -1,0 +1,146 @@
+// skinlab-cli render MODEL --frame F [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe]
+//   [--heat JOINT] [--skinning gpu|cpu] --out FILE.png
+// skinlab-cli render MODEL --script FILE [--fps 30] [...] --out DIR/: one PNG per frame.
+// A headless picture through OSMesa: the model in a pose, framed from a
+// three-quarter view. Deterministic pixels for the same inputs on the same machine.
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/cli/command.hpp"
+#include "app/cli/deform.hpp"
+#include "app/cli/pose_options.hpp"
+#include "core/error.hpp"
+#include "core/model_loader.hpp"
+#include "gpu/headless.hpp"
+
+namespace skinlab::cli {
+
+namespace {
+
+glm::ivec2 parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  int w = 0, h = 0;
+  bool ok = x != std::string::npos;
+  if (ok) {
+    const auto [pw, ew] = std::from_chars(text.data(), text.data() + x, w);
+    const auto [ph, eh] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+    ok = ew == std::errc() && pw == text.data() + x && eh == std::errc() && ph == text.data() + text.size();
+  }
+  if (!ok || w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw UsageError("--size expects WIDTHxHEIGHT between 16x16 and 8192x8192, not '" + text + "'");
+  return {w, h};
+}
+
+// --show: a comma-separated subset of what can be drawn.
+gpu::DisplayOptions parse_show(const std::string& text) {
+  gpu::DisplayOptions d;
+  d.mesh = false;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (item == "mesh") d.mesh = true;
+    else if (item == "skeleton") d.skeleton = true;
+    else if (item == "weights") d.colouring = gpu::Colouring::weights;
+    else if (item == "ground") d.ground = true;
+    else if (item == "bind") d.bind_ghost = true;
+    else if (item == "wireframe") d.wireframe = true;
+    else if (item == "axes") d.joint_axes = true;
+    else
+      throw UsageError("--show: unknown item '" + item +
+                       "' (expected a comma-separated list of mesh, skeleton, weights, ground, bind, wireframe, axes)");
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return d;
+}
+
+// --heat JOINT: a joint name, or an index.
+int parse_heat_joint(const Model& model, const std::string& text) {
+  const int named = model.skeleton.find(text);
+  if (named >= 0) return named;
+  int index = -1;
+  const auto [p, e] = std::from_chars(text.data(), text.data() + text.size(), index);
+  if (e == std::errc() && p == text.data() + text.size() && index >= 0 && index < model.joint_count()) return index;
+  throw UsageError("--heat: " + model.name + " has no joint '" + text + "' (a name, or an index from 0 to " +
+                   std::to_string(model.joint_count() - 1) + ")");
+}
+
+// --script without --time renders one PNG per frame: the frame rate, checked.
+double script_fps(const Options& o) {
+  const double fps = o.number("--fps", 30.0);
+  if (!(fps > 0.0) || fps > 1000.0) throw UsageError("--fps " + o.get("--fps") + " is outside (0, 1000]");
+  return fps;
+}
+
+// The directory the frames go to: made if missing (its parent must exist).
+void make_frame_directory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) return;
+  if (fs::exists(dir, ec)) throw UsageError("--out " + dir + " is not a directory (a script renders one PNG per frame)");
+  if (!fs::create_directory(dir, ec) || ec)
+    throw Error(dir + ": cannot create the frame directory" + (ec ? " (" + ec.message() + ")" : std::string()));
+}
+
+int run(const Options& o) {
+  const std::string out = o.required("--out");
+  const DeformChoice deform_choice = choose_deform(o, "gpu");
+  const glm::ivec2 size = parse_size(o.get("--size", "800x600"));
+  gpu::DisplayOptions display = parse_show(o.get("--show", "mesh,ground"));
+  display.skinning = deform_choice.skinning == "gpu" ? gpu::Skinning::gpu : gpu::Skinning::cpu;
+  const Model model = load_model(o.model_request());
+  if (o.has("--heat")) {
+    display.colouring = gpu::Colouring::heatmap;
+    display.heat_joint = parse_heat_joint(model, o.get("--heat"));
+  }
+  const PoseChoice choice = choose_pose(model, o);
+  // --script without --time: frames at t = i / fps over the script's duration
+  // (timeline_script.hpp), written to DIR/frame_0000.png, frame_0001.png, ...
+  const std::unique_ptr<Timeline> timeline = o.has("--time") ? nullptr : make_timeline(model, choice);
+  if (!timeline && o.has("--fps")) throw UsageError("render: --fps needs --script (and no --time)");
+  const double fps = timeline ? script_fps(o) : 0.0;
+  const long frames = timeline ? timeline_frame_count(timeline->duration(), fps) : 1;
+  if (frames > 100000) throw UsageError("render: the script would make " + std::to_string(frames) + " frames (at most 100000)");
+  Pose pose;
+  if (!timeline) evaluate(model, choice, pose);
+
+  gpu::HeadlessRenderer headless;
+  gpu::Image image;
+  {
+    gpu::RenderModel gpu_model = headless.renderer().upload(model);
+    const gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, display, size);
+    if (timeline) make_frame_directory(out);
+    std::vector<glm::vec3> positions, normals;
+    for (long i = 0; i < frames; ++i) {
+      if (timeline) evaluate(model, choice, *timeline, static_cast<double>(i) / fps, pose);
+      if (deform_choice.method == "lbs") {
+        headless.render(gpu_model, pose, settings, image);
+      } else {
+        // Another method on the CPU (deform.cpp), drawn unskinned.
+        deform(model, pose, deform_choice, positions, normals);
+        headless.render_deformed(gpu_model, pose, positions, normals, settings, image);
+      }
+      if (timeline) gpu::write_png((std::filesystem::path(out) / timeline_frame_name(i, frames)).string(), image);
+    }
+  }
+  if (!timeline) gpu::write_png(out, image);
+  else std::printf("%ld frames, 0 to %g s at %g fps, in %s\n", frames, timeline->duration(), fps, out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+const Command& render_command() {
+  static const Command c{
+      "render",
+      "render [MODEL] --frame F|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
+      "[--heat JOINT] [--skinning gpu|cpu] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
+      {"--frame", "--clip", "--script", "--fps", "--time", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--size", "--show",
+       "--heat", "--mesh", "--skeleton", "--animation", "--texture", "--names"},
+      1, run};
+  return c;
+}
+
+}  // namespace skinlab::cli

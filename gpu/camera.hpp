@@ -1,0 +1,39 @@
+#pragma once
+// An orbit camera: it looks at `target` from `distance`, turned by yaw about the
+// world's +y axis and raised by pitch. Plain values and free functions; the viewer
+// changes the fields (orbit: yaw/pitch, pan: target, zoom: distance).
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "core/mesh.hpp"
+
+namespace skinlab::gpu {
+
+struct OrbitCamera {
+  glm::vec3 target{0.0f};
+  float distance = 10.0f;
+  float yaw_degrees = 45.0f;    // 0 looks from +z towards -z, 90 from +x
+  float pitch_degrees = 25.0f;  // positive: from above
+  float fov_y_degrees = 35.0f;
+};
+
+glm::vec3 eye_position(const OrbitCamera& camera);
+glm::mat4 view_matrix(const OrbitCamera& camera);
+// Near and far planes follow the distance, so any zoom keeps the depth precise.
+glm::mat4 projection_matrix(const OrbitCamera& camera, float aspect);
+
+// The three-quarter view (yaw 45, pitch 25) of `points` at `aspect`: the target
+// centres their projection, the distance is the nearest that keeps every point in
+// view, with a small margin.
+OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect);
+// The same for the eight corners of `bounds`.
+OrbitCamera frame_bounds(const Bounds& bounds, float aspect);
+
+// Orbit/pan/zoom helpers for mouse input: degrees, fractions of the view height
+// (pan moves the target in the camera plane), and a zoom factor (> 1 goes closer).
+void orbit(OrbitCamera& camera, float yaw_delta_degrees, float pitch_delta_degrees);
+void pan(OrbitCamera& camera, float right_fraction, float up_fraction);
+void zoom(OrbitCamera& camera, float factor);
+
+}  // namespace skinlab::gpu

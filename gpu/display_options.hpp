@@ -1,0 +1,34 @@
+#pragma once
+// What a frame shows and how the surface is deformed: the toggles of the viewer's
+// panel and of `skinlab-cli render --show ... --heat J --skinning gpu|cpu`.
+namespace skinlab::gpu {
+
+// Where vertices are deformed: in the vertex shader, or on the CPU (the lab
+// sheet's way: skin_linear_blend, update the vertex buffer, draw unskinned).
+enum class Skinning { gpu, cpu };
+
+// How vertices are deformed. Issue 9 adds dqs (a shader variant taking two vec4
+// per joint, switchable at run time); the renderer keeps one program per method.
+enum class SkinningMethod { lbs };
+
+enum class Colouring {
+  shaded,   // lit; textured when `texture` is on and the model has a texture
+  weights,  // each joint's colour (palette.hpp) blended by the vertex's weights
+  heatmap,  // the weight of joint `heat_joint` alone, on the heat ramp
+};
+
+struct DisplayOptions {
+  bool mesh = true;
+  bool skeleton = false;    // bones as lines, joints as points, over the mesh
+  bool joint_axes = false;  // each joint's x, y, z axes in red, green, blue
+  bool wireframe = false;   // triangle edges over the mesh (alone when mesh is off)
+  bool ground = false;      // a grid under the model's motion bounds
+  bool texture = true;
+  bool bind_ghost = false;  // the bind pose too: rest mesh as a translucent ghost, bind skeleton in grey
+  Colouring colouring = Colouring::shaded;
+  int heat_joint = 0;
+  Skinning skinning = Skinning::gpu;
+  SkinningMethod method = SkinningMethod::lbs;
+};
+
+}  // namespace skinlab::gpu

@@ -1,0 +1,162 @@
+#pragma once
+// The GPU renderer: everything the viewer and `skinlab-cli render` draw.
+//
+//   Renderer renderer;                          // needs a current 3.3 context
+//   RenderModel model = renderer.upload(m);     // per model: buffers, texture, skinning program
+//   renderer.begin_frame({camera, size, display, ground_under(model.motion_bounds())});
+//   renderer.draw_model(model, pose);           // any number of models/instances per frame
+//   renderer.end_frame();
+//
+// GPU skinning: the pose's skinning matrices S_j = T_j B_j^-1 go to one uniform
+// array sized for the model (`uniform mat4 u_skinning[MAX_JOINTS]`), uploaded
+// straight from Pose::skinning; the vertex shader blends six (joint, weight)
+// pairs. CPU skinning: skin_linear_blend into the RenderModel's preallocated
+// arrays, one buffer update, the static (unskinned) program. Neither path
+// allocates per frame.
+//
+// Transform feedback (skin_on_gpu) captures the skinned model-space position and
+// normal out of the same program draw_model() uses, so the GPU's deformation can
+// be compared number by number with the CPU reference.
+//
+// Room for what comes later:
+// - dual quaternion skinning (issue 9): a SKINNING_DQS variant of shaders/mesh.vert
+//   with `uniform vec4 u_dual_quaternions[2 * MAX_JOINTS]`, a second program per
+//   RenderModel next to skinned_ (same feedback varyings), chosen by
+//   DisplayOptions::method in draw_model and skin_on_gpu; the per-frame dual
+//   quaternions go into a buffer of the RenderModel sized at upload.
+// - many instances (issue 8): call draw_model once per instance with its own pose
+//   and placement between one begin_frame/end_frame; GPU skinning re-uploads only
+//   the matrices. (The CPU path shares the RenderModel's one deformed buffer, so it
+//   re-skins and re-uploads per call.)
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/model.hpp"
+#include "core/pose.hpp"
+#include "gpu/camera.hpp"
+#include "gpu/display_options.hpp"
+#include "gpu/gl.hpp"
+#include "gpu/mesh_buffers.hpp"
+#include "gpu/shader_program.hpp"
+#include "gpu/texture.hpp"
+
+namespace skinlab::gpu {
+
+// The largest joint count the skinning uniform array can hold on the current
+// context: (GL_MAX_VERTEX_UNIFORM_COMPONENTS - the shader's other uniforms) / 16.
+int max_skinning_joints();
+
+// A grid plane y = height under the model, centred on `center` (x, z).
+struct Ground {
+  float height = 0.0f;
+  glm::vec2 center{0.0f};
+  float half_size = 100.0f;
+  float cell = 10.0f;  // grid spacing
+};
+// Just under `bounds`, a few times its size, with a round grid spacing.
+Ground ground_under(const Bounds& bounds);
+
+struct FrameSettings {
+  OrbitCamera camera;
+  glm::ivec2 size{800, 600};  // viewport in pixels (framebuffer size)
+  DisplayOptions display;
+  Ground ground;
+  glm::vec3 background{0.17f, 0.18f, 0.21f};
+};
+
+// Per-frame costs of the last draw_model, for the viewer's "frame time of each
+// skinning path". CPU times are wall-clock; gpu_ms comes from a GL_TIME_ELAPSED
+// query of an earlier frame (-1 until one is available), so it never stalls.
+struct FrameTimings {
+  double cpu_skinning_ms = 0.0;  // skin_linear_blend (CPU path only)
+  double upload_ms = 0.0;        // uniform upload (GPU path) or buffer update (CPU path)
+  double submit_ms = 0.0;        // issuing the draw calls
+  double gpu_ms = -1.0;
+};
+
+// One model's GPU side. Move-only; made by Renderer::upload, used with the same
+// Renderer, destroyed while its context is current.
+class RenderModel {
+ public:
+  RenderModel() = default;
+  RenderModel(RenderModel&&) noexcept;
+  RenderModel& operator=(RenderModel&&) noexcept;
+  ~RenderModel();
+
+  const Model& model() const { return *model_; }
+  int joint_count() const { return joint_count_; }
+  bool has_texture() const { return texture_.valid(); }
+  // Rest-pose bounds, and bounds over (a sample of) every clip: the region the
+  // camera frames and the ground sits under, the same for every frame.
+  const Bounds& rest_bounds() const { return rest_bounds_; }
+  const Bounds& motion_bounds() const { return motion_bounds_; }
+  // A sample of the surface's vertices over those poses, for frame_points().
+  const std::vector<glm::vec3>& framing_points() const { return framing_points_; }
+
+ private:
+  friend class Renderer;
+  const Model* model_ = nullptr;
+  int joint_count_ = 0;
+  Bounds rest_bounds_, motion_bounds_;
+  std::vector<glm::vec3> framing_points_;
+  MeshBuffers buffers_;
+  Texture2D texture_;
+  ShaderProgram skinned_;  // LBS, u_skinning[joint_count], with transform feedback varyings
+  GLint skinned_matrices_ = -1;
+  GLint skinned_uniforms_[10] = {};  // the mesh uniforms' locations in skinned_ (renderer.cpp)
+  Pose bind_pose_;  // for the bind ghost
+  // CPU path scratch, sized once at upload.
+  std::vector<glm::vec3> cpu_positions_, cpu_normals_;
+  // Transform feedback targets (skin_on_gpu: positions, normals), created on first use.
+  GLuint feedback_buffers_[2] = {0, 0};
+  // Skeleton overlay vertices (position + colour), sized for the joint count.
+  std::vector<float> overlay_vertices_;
+  void release_feedback();
+};
+
+class Renderer {
+ public:
+  Renderer();  // compiles the model-independent programs; throws Error
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Uploads `model` (kept by reference: it must outlive the RenderModel) and
+  // builds its skinning program. Throws Error when the model has more joints than
+  // max_skinning_joints(), or when its texture cannot be read.
+  RenderModel upload(const Model& model);
+
+  // Clears, sets the viewport and camera, draws the ground. Draws into whatever
+  // framebuffer is bound (a window's, or a Framebuffer).
+  void begin_frame(const FrameSettings& settings);
+  // The model in `pose` (from evaluate_pose / evaluate_bind_pose) placed by
+  // `placement` (model to world; rigid, or uniformly scaled), with the frame's
+  // display options: mesh, wireframe, bind ghost, skeleton, joint axes.
+  void draw_model(RenderModel& model, const Pose& pose, const glm::mat4& placement = glm::mat4(1.0f));
+  // The CPU path with vertices deformed by the caller (another method, such as
+  // dual quaternions on the CPU): `positions` and `normals` in the mesh's order;
+  // `pose` still places the skeleton overlay. Ignores display.skinning.
+  void draw_model_deformed(RenderModel& model, const Pose& pose, std::span<const glm::vec3> positions,
+                           std::span<const glm::vec3> normals, const glm::mat4& placement = glm::mat4(1.0f));
+  void end_frame();  // restores GL state; check_gl("drawing a frame")
+
+  const FrameTimings& timings() const { return timings_; }
+
+  // GPU linear blend skinning read back by transform feedback: skinned positions
+  // and normals (model space, normals unit length) in the mesh's vertex order.
+  // `positions` and `normals` are resized to the vertex count.
+  void skin_on_gpu(RenderModel& model, const Pose& pose, std::vector<glm::vec3>& positions,
+                   std::vector<glm::vec3>& normals);
+
+ private:
+  void draw(RenderModel& model, const Pose& pose, const glm::vec3* positions, const glm::vec3* normals,
+            const glm::mat4& placement);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  FrameTimings timings_;
+};
+
+}  // namespace skinlab::gpu

@@ -1,0 +1,76 @@
+// The mesh vertex shader, in two variants chosen by a #define at link time:
+//   SKINNING_LBS: linear blend skinning, p = sum_i w_i S_{j_i} p0, with the
+//     skinning matrices S_j = T_j B_j^-1 in one uniform array sized for the model
+//     (MAX_JOINTS is defined to the model's joint count);
+//   neither: the static shader, for positions already skinned on the CPU.
+// Both compute the weight colours, so the CPU path draws the same picture.
+// The attribute locations match gpu/mesh_buffers.hpp.
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in ivec4 a_joints_a;  // influences 0-3
+layout(location = 4) in ivec2 a_joints_b;  // influences 4-5
+layout(location = 5) in vec4 a_weights_a;
+layout(location = 6) in vec2 a_weights_b;
+
+uniform mat4 u_placement;        // model to world (rigid or uniformly scaled)
+uniform mat4 u_view_projection;
+uniform int u_heat_joint;
+
+#ifdef SKINNING_LBS
+uniform mat4 u_skinning[MAX_JOINTS];
+#endif
+
+out vec3 v_world_position;
+out vec3 v_world_normal;
+out vec2 v_uv;
+out vec3 v_weight_colour;  // joints' colours blended by the weights
+out float v_heat;          // weight of u_heat_joint
+
+// Captured by transform feedback: the skinned position and unit normal in model
+// space, before the placement.
+out vec3 tf_position;
+out vec3 tf_normal;
+
+// Same formula as gpu/palette.cpp joint_colour().
+vec3 joint_colour(int joint) {
+  float h = fract(float(joint) * 0.61803398875);
+  vec3 k = clamp(abs(fract(h + vec3(0.0, 2.0 / 3.0, 1.0 / 3.0)) * 6.0 - 3.0) - 1.0, 0.0, 1.0);
+  return 0.95 * mix(vec3(1.0), k, 0.8);
+}
+
+void main() {
+  int joints[6] = int[6](a_joints_a.x, a_joints_a.y, a_joints_a.z, a_joints_a.w, a_joints_b.x, a_joints_b.y);
+  float weights[6] = float[6](a_weights_a.x, a_weights_a.y, a_weights_a.z, a_weights_a.w, a_weights_b.x,
+                              a_weights_b.y);
+
+#ifdef SKINNING_LBS
+  mat4 blended = weights[0] * u_skinning[joints[0]];
+  for (int i = 1; i < 6; ++i) blended += weights[i] * u_skinning[joints[i]];
+  vec3 position = (blended * vec4(a_position, 1.0)).xyz;
+  vec3 normal = mat3(blended) * a_normal;
+  float len = length(normal);
+  normal = len > 0.0 ? normal / len : a_normal;
+#else
+  vec3 position = a_position;
+  vec3 normal = a_normal;
+#endif
+  tf_position = position;
+  tf_normal = normal;
+
+  vec3 colour = vec3(0.0);
+  float heat = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    colour += weights[i] * joint_colour(joints[i]);
+    if (joints[i] == u_heat_joint) heat += weights[i];
+  }
+  v_weight_colour = colour;
+  v_heat = heat;
+  v_uv = a_uv;
+
+  vec4 world = u_placement * vec4(position, 1.0);
+  v_world_position = world.xyz;
+  v_world_normal = mat3(u_placement) * normal;
+  gl_Position = u_view_projection * world;
+}

@@ -1,0 +1,15 @@
+// Skeleton overlay vertices: a world position and a colour each, for bones and
+// axes (lines, widened by overlay_line.geom) and joints (points).
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec4 a_colour;
+
+uniform mat4 u_view_projection;
+uniform float u_point_size;
+
+out vec4 v_colour;
+
+void main() {
+  v_colour = a_colour;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+  gl_PointSize = u_point_size;
+}

@@ -1,0 +1,58 @@
+// The per-frame path (uniform upload, CPU skinning and buffer update, overlay,
+// draw calls) allocates nothing once the model is uploaded.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <vector>
+
+#include "core/cylinder.hpp"
+#include "core/pose.hpp"
+#include "gpu/framebuffer.hpp"
+#include "gpu_fixture.hpp"
+
+namespace skinlab::test {
+extern std::atomic<bool> g_count_allocations;
+extern std::atomic<long> g_allocations;
+}  // namespace skinlab::test
+
+using namespace skinlab;
+
+TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
+  gpu::Renderer& renderer = test::headless().renderer();
+  const Model model = make_cylinder(CylinderParams{});
+  gpu::RenderModel gpu_model = renderer.upload(model);
+  gpu::Framebuffer target(320, 240, 4);
+  Pose pose;
+  evaluate_pose(model, 0, 1.5, ClipEnd::clamp, pose);
+
+  // The control: the counter sees an allocation when there is one.
+  test::g_allocations = 0;
+  test::g_count_allocations = true;
+  delete new std::vector<int>(3);
+  test::g_count_allocations = false;
+  REQUIRE(test::g_allocations == 2);
+
+  for (const gpu::Skinning skinning : {gpu::Skinning::gpu, gpu::Skinning::cpu}) {
+    gpu::DisplayOptions d;
+    d.skeleton = d.joint_axes = d.wireframe = d.ground = d.bind_ghost = true;
+    d.colouring = gpu::Colouring::weights;
+    d.skinning = skinning;
+    gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, d, {320, 240});
+    auto frame = [&] {
+      target.bind();
+      renderer.begin_frame(settings);
+      renderer.draw_model(gpu_model, pose);
+      renderer.end_frame();
+    };
+    frame();  // the first frame may size the shared overlay buffer
+    test::g_allocations = 0;
+    test::g_count_allocations = true;
+    for (int i = 0; i < 5; ++i) {
+      settings.camera.yaw_degrees += 10.0f;
+      frame();
+    }
+    test::g_count_allocations = false;
+    INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning");
+    CHECK(test::g_allocations == 0);
+  }
+}

@@ -1,0 +1,203 @@
+// Headless pictures: GPU skinning and the CPU path draw the same pixels, renders
+// are deterministic, the bent cylinder is where the pose puts it, and GL errors
+// and shader errors are caught and reported.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/cylinder.hpp"
+#include "core/error.hpp"
+#include "core/pose.hpp"
+#include "gpu/framebuffer.hpp"
+#include "gpu/gl.hpp"
+#include "gpu/shader_program.hpp"
+#include "gpu_fixture.hpp"
+
+using namespace skinlab;
+
+namespace {
+
+gpu::Image render(gpu::RenderModel& model, const Pose& pose, gpu::DisplayOptions display,
+                  gpu::Skinning skinning, glm::ivec2 size = {400, 300}) {
+  display.skinning = skinning;
+  gpu::Image image;
+  test::headless().render(model, pose, gpu::default_frame_settings(model, display, size), image);
+  return image;
+}
+
+// Whether pixel p is the background colour (that of the top-left corner).
+bool is_background(const gpu::Image& image, glm::ivec2 p) {
+  const std::size_t i = (static_cast<std::size_t>(p.y) * image.width + p.x) * 4;
+  for (std::size_t c = 0; c < 3; ++c)
+    if (std::abs(int(image.rgba[i + c]) - int(image.rgba[c])) > 8) return false;
+  return true;
+}
+
+double covered_fraction(const gpu::Image& image) {
+  std::size_t covered = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) covered += !is_background(image, {x, y});
+  return static_cast<double>(covered) / (image.width * image.height);
+}
+
+// The bound (at most 0.5% of the pixels differ by more than 8/255), and,
+// so that a small model cannot pass by covering few pixels, at most a tenth of
+// the pixels the model covers.
+void require_same_picture(const gpu::Image& a, const gpu::Image& b) {
+  const std::size_t differing = gpu::count_differing_pixels(a, b, 8);
+  const double pixels = a.width * a.height;
+  const double fraction = static_cast<double>(differing) / pixels;
+  const double covered = covered_fraction(a);
+  INFO(differing << " of " << a.width * a.height << " pixels differ by more than 8/255 (" << 100.0 * fraction
+                 << "%); the model covers " << 100.0 * covered << "%");
+  CHECK(covered > 0.003);
+  CHECK(fraction <= 0.005);
+  CHECK(fraction <= 0.1 * covered);
+}
+
+}  // namespace
+
+TEST_CASE("GPU skinning and the CPU path draw the same picture", "[gpu][render]") {
+  for (const test::ModelCase& c : test::loadable_models()) {
+    INFO("model: " << c.label);
+    const Model model = load_model(c.request);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    Pose pose;
+    if (model.clips.empty()) evaluate_bind_pose(model, pose);
+    else evaluate_pose(model, 0, 0.6 * (model.clips[0].key_count() - 1), ClipEnd::clamp, pose);
+
+    gpu::DisplayOptions shaded;
+    shaded.ground = true;
+    gpu::DisplayOptions painted;
+    painted.colouring = gpu::Colouring::weights;
+    painted.skeleton = true;
+    painted.wireframe = true;
+    gpu::DisplayOptions heat;
+    heat.colouring = gpu::Colouring::heatmap;
+    heat.heat_joint = model.joint_count() > 1 ? 1 : 0;
+    for (const gpu::DisplayOptions& d : {shaded, painted, heat}) {
+      const gpu::Image on_gpu = render(gpu_model, pose, d, gpu::Skinning::gpu);
+      const gpu::Image on_cpu = render(gpu_model, pose, d, gpu::Skinning::cpu);
+      if (const char* dump = std::getenv("SKINLAB_TEST_PICTURES")) {  // a directory, to look at them
+        static int count = 0;
+        gpu::write_png(std::string(dump) + "/gpu_cpu_" + std::to_string(count++) + ".png", on_gpu);
+      }
+      require_same_picture(on_gpu, on_cpu);
+    }
+  }
+  gpu::check_gl("GPU/CPU pictures");
+}
+
+TEST_CASE("renders are deterministic", "[gpu][render]") {
+  const Model model = make_cylinder(CylinderParams{});
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  Pose pose;
+  evaluate_pose(model, 0, 2.0, ClipEnd::clamp, pose);
+  gpu::DisplayOptions d;
+  d.skeleton = d.ground = true;
+  d.colouring = gpu::Colouring::weights;
+  const gpu::Image a = render(gpu_model, pose, d, gpu::Skinning::gpu);
+  const gpu::Image b = render(gpu_model, pose, d, gpu::Skinning::gpu);
+  CHECK(a.rgba == b.rgba);
+}
+
+namespace {
+
+glm::ivec2 project(const gpu::FrameSettings& s, const glm::vec3& p) {
+  const glm::mat4 vp = gpu::projection_matrix(s.camera, float(s.size.x) / float(s.size.y)) * gpu::view_matrix(s.camera);
+  const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  // Image rows run top to bottom.
+  return {static_cast<int>((ndc.x * 0.5f + 0.5f) * s.size.x), static_cast<int>((0.5f - ndc.y * 0.5f) * s.size.y)};
+}
+
+}  // namespace
+
+TEST_CASE("the cylinder at frame 2 is drawn bent by 60 degrees", "[gpu][render]") {
+  const Model model = make_cylinder(CylinderParams{});
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  Pose pose;
+  evaluate_pose(model, 0, 2.0, ClipEnd::clamp, pose);
+  gpu::DisplayOptions d;  // the mesh alone, on the background
+  const gpu::FrameSettings s = gpu::default_frame_settings(gpu_model, d, {400, 300});
+  gpu::Image image;
+  test::headless().render(gpu_model, pose, s, image);
+  // Worked out by hand: joint 1 at (0, 0, 25) turns the upper half by 60 degrees
+  // about x, so the axis at z' = 12.5 along it lies at (0, -12.5 sin 60, 25 + 12.5 cos 60);
+  // where the straight tube's upper half was, at (0, 0, 44), there is nothing.
+  const float s60 = std::sin(glm::radians(60.0f)), c60 = std::cos(glm::radians(60.0f));
+  for (const float along : {6.0f, 12.5f, 18.0f}) {
+    const glm::ivec2 bent = project(s, {0.0f, -along * s60, 25.0f + along * c60});
+    INFO("bent axis point " << along << " along the upper half, pixel " << bent.x << ", " << bent.y);
+    CHECK_FALSE(is_background(image, bent));
+  }
+  const glm::ivec2 straight = project(s, {0.0f, 0.0f, 44.0f});
+  INFO("straight tube's upper half, pixel " << straight.x << ", " << straight.y);
+  CHECK(is_background(image, straight));
+  // And the lower half is still there, along z.
+  CHECK_FALSE(is_background(image, project(s, {0.0f, 0.0f, 10.0f})));
+}
+
+TEST_CASE("GL errors are caught after a stage, and KHR_debug reports them", "[gpu][errors]") {
+  test::headless();  // a current context
+  gpu::check_gl("a clean start");
+  CHECK(gpu::gl_debug_output_active());  // Mesa offers KHR_debug
+  // Binding a name that glGenBuffers never returned is an error in a core profile.
+  glBindBuffer(GL_ARRAY_BUFFER, 987654);
+  // glGetError gives the code; the KHR_debug message names the call at fault.
+  CHECK_THROWS_WITH(gpu::check_gl("a provoked error"), Catch::Contains("after a provoked error") &&
+                                                           Catch::Contains("GL_INVALID_OPERATION") &&
+                                                           Catch::Contains("glBindBuffer"));
+  gpu::check_gl("the error was reported once");
+}
+
+TEST_CASE("shader errors name the shader file and carry the driver's log", "[gpu][errors]") {
+  test::headless();
+  const gpu::ShaderSource broken{"broken.vert", "void main() { gl_Position = undeclared_thing; }\n"};
+  gpu::ProgramDesc desc;
+  desc.stages = {{GL_VERTEX_SHADER, &broken}};
+  CHECK_THROWS_WITH(gpu::ShaderProgram(desc), Catch::Contains("shaders/broken.vert") &&
+                                                  Catch::Contains("does not compile") &&
+                                                  Catch::Contains("undeclared_thing"));
+  gpu::check_gl("after a failed compile");
+}
+
+TEST_CASE("the shaders are embedded as they are in shaders/", "[gpu][shaders]") {
+  const auto sources = gpu::embedded_shader_sources();
+  REQUIRE(sources.size() >= 8);
+  for (const gpu::ShaderSource& s : sources) {
+    std::ifstream file(std::string(SKINLAB_SOURCE_DIR) + "/shaders/" + std::string(s.name), std::ios::binary);
+    REQUIRE(file);
+    std::stringstream text;
+    text << file.rdbuf();
+    INFO(s.name);
+    CHECK(text.str() == s.text);
+  }
+  CHECK_THROWS_AS(gpu::shader_source("missing.frag"), Error);
+}
+
+TEST_CASE("the off-screen framebuffer reads back top row first", "[gpu][framebuffer]") {
+  test::headless();
+  gpu::Framebuffer fb(8, 4, 1);
+  fb.bind();
+  glEnable(GL_SCISSOR_TEST);
+  glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glScissor(0, 3, 8, 1);  // GL's row 3 is the top row of the picture
+  glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  gpu::Image image;
+  fb.read_back(image);
+  REQUIRE(image.width == 8);
+  REQUIRE(image.height == 4);
+  CHECK(int(image.rgba[0]) == 255);
+  CHECK(int(image.rgba[2]) == 0);
+  const std::size_t last_row = 3 * 8 * 4;
+  CHECK(int(image.rgba[last_row]) == 0);
+  CHECK(int(image.rgba[last_row + 2]) == 255);
+  gpu::check_gl("framebuffer test");
+}
