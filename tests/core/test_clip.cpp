@@ -34,7 +34,7 @@ TEST_CASE("a real frame interpolates between its two keys", "[clip]") {
   REQUIRE(joint1_angle(clip, 2.5, ClipEnd::loop) == Approx(75.0f).epsilon(1e-5));
 }
 
-TEST_CASE("loop wraps from the last key to the first; clamp holds the ends", "[clip]") {
+TEST_CASE("loop wraps from the last key to the first, clamp holds the ends", "[clip]") {
   const Clip clip = cylinder_bend_clip(50);
   REQUIRE(joint1_angle(clip, 3.5, ClipEnd::loop) == Approx(45.0f).epsilon(1e-5));   // 90 -> 0
   REQUIRE(joint1_angle(clip, 4.25, ClipEnd::loop) == Approx(7.5f).epsilon(1e-5));   // 4.25 = 0.25
