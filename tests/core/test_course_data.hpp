@@ -1,0 +1,60 @@
+#pragma once
+// The course's cat for the tests: where it is, loaded once, and an independent
+// reading of its raw numbers (plain iostreams, none of the loader's code) to
+// check the loader against.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/model_loader.hpp"
+
+namespace course_test {
+
+// $SKINLAB_TP_CAT, else the path CMake found (SKINLAB_TP_CAT). A path that is not
+// there fails the test: the cat's tests never pass by being skipped.
+inline std::string tp_cat_dir() {
+  const char* env = std::getenv("SKINLAB_TP_CAT");
+  const std::string dir = env && *env ? std::string(env) : std::string(SKINLAB_TP_CAT);
+  if (dir.empty()) FAIL("the course's cat is not available: set SKINLAB_TP_CAT or put it at ../shared/tp-cat");
+  if (!std::filesystem::exists(dir + "/cat.obj")) FAIL("SKINLAB_TP_CAT=" << dir << " holds no cat.obj");
+  return dir;
+}
+
+inline const skinlab::Model& cat() {
+  static const skinlab::Model model = [] {
+    skinlab::ModelRequest request;
+    request.model = tp_cat_dir();
+    return skinlab::load_model(request);
+  }();
+  return model;
+}
+
+// The numbers after `tag` on every line that starts with it, one vector a line.
+inline std::vector<std::vector<double>> raw_lines(const std::string& path, const std::string& tag) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::string first;
+    if (!(s >> first)) continue;
+    std::vector<double> row;
+    if (tag.empty()) {
+      if (first[0] == '#') continue;
+      row.push_back(std::stod(first));
+    } else if (first != tag) {
+      continue;
+    }
+    for (double x; s >> x;) row.push_back(x);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace course_test
