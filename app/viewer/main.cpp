@@ -1,0 +1,140 @@
+// skinlab: the interactive viewer. Dear ImGui example style: backends set up at
+// the edge, then one short loop — events, ImGui frame, input, panel, update,
+// render, screenshot, present.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#define GLFW_INCLUDE_NONE  // GL comes from glad (gpu/gl.hpp)
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "app/viewer/allocation_counter.hpp"
+#include "app/viewer/input.hpp"
+#include "app/viewer/panel.hpp"
+#include "app/viewer/screenshot.hpp"
+#include "app/viewer/start.hpp"
+#include "app/viewer/viewer_app.hpp"
+#include "app/viewer/viewer_args.hpp"
+#include "gpu/glfw_context.hpp"
+
+using namespace skinlab;
+using namespace skinlab::viewer;
+
+namespace {
+
+// Dear ImGui with its GLFW and OpenGL 3 backends, for the lifetime of the window.
+struct ImGuiBackends {
+  explicit ImGuiBackends(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330");
+  }
+  ~ImGuiBackends() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  ImGuiBackends(const ImGuiBackends&) = delete;
+  ImGuiBackends& operator=(const ImGuiBackends&) = delete;
+};
+
+float aspect_of(glm::ivec2 size) { return size.x > 0 && size.y > 0 ? float(size.x) / float(size.y) : 1.0f; }
+
+int run(const ViewerArgs& args) {
+  std::unique_ptr<gpu::GlfwContext> window;
+  try {
+    window = gpu::create_window_context("Skinlab", args.width, args.height, /*vsync=*/args.frames < 0);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr,
+                 "skinlab: cannot open a window: %s\n"
+                 "skinlab: without a display, render headless with `skinlab-cli render MODEL --out FILE.png`\n",
+                 e.what());
+    return 2;
+  }
+
+  const ImGuiBackends imgui(window->window());
+  ViewerApp app(make_slots(args.models, args.cylinder), args.view);
+  apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
+  gpu::Image scratch;  // screenshot read-back, reused
+  double last_time = glfwGetTime();
+  std::uint64_t steady_allocations = 0;  // over the second half of a --frames run
+  for (int frame = 0; !glfwWindowShouldClose(window->window()); ++frame) {
+    const std::uint64_t allocations_before = allocation_count();
+    glfwPollEvents();
+    const glm::ivec2 size = window->framebuffer_size();  // 0 x 0 when minimized
+    const float aspect = aspect_of(size);
+    const double now = glfwGetTime();
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+
+    apply_mouse(app);
+    const KeyRequests keys = apply_keys(app, aspect);
+    if (keys.quit) glfwSetWindowShouldClose(window->window(), GLFW_TRUE);
+    if (app.settings.show_panel) draw_panel(app, aspect);
+    app.update(now - last_time);
+    last_time = now;
+    ImGui::Render();
+
+    const bool last = glfwWindowShouldClose(window->window()) || (args.frames > 0 && frame + 1 >= args.frames);
+    const bool drawable = size.x > 0 && size.y > 0;
+    if (drawable) {
+      app.render(size);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+    // The frame's own work, before any screenshot (which allocates its path and file).
+    app.allocations_last_frame = allocation_count() - allocations_before;
+    if (args.frames > 0 && 2 * frame >= args.frames) steady_allocations += app.allocations_last_frame;
+    if (drawable && keys.screenshot) {
+      const std::string path = next_screenshot_path();
+      save_screenshot(path, size, scratch);
+      std::printf("skinlab: saved %s\n", path.c_str());
+      std::fflush(stdout);
+    }
+    if (last && !args.screenshot.empty()) {
+      if (!drawable) {
+        std::fprintf(stderr, "skinlab: --screenshot %s: the window is minimized, there is no frame to save\n",
+                     args.screenshot.c_str());
+        return 2;
+      }
+      save_screenshot(args.screenshot, size, scratch);
+    }
+    window->swap_buffers();
+    if (!drawable) glfwWaitEventsTimeout(0.1);  // minimized: nothing to draw, do not spin
+    if (last) break;
+  }
+  if (args.frames > 0)
+    std::printf("skinlab: %d frames; C++ heap allocations: %llu since start, %llu in the last %d frames\n",
+                args.frames, static_cast<unsigned long long>(allocation_count()),
+                static_cast<unsigned long long>(steady_allocations), args.frames / 2);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ViewerArgs args;
+  try {
+    args = parse_viewer_args(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "skinlab: %s\n", e.what());
+    return 2;
+  }
+  if (args.help) {
+    std::fputs(viewer_usage(), stdout);
+    return 0;
+  }
+  try {
+    return run(args);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skinlab: %s\n", e.what());
+    return 2;
+  }
+}

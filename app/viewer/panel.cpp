@@ -1,0 +1,183 @@
+#include "app/viewer/panel.hpp"
+
+#include <imgui.h>
+
+#include "gpu/palette.hpp"
+
+namespace skinlab::viewer {
+
+namespace {
+
+// List getters for ImGui::Combo / ListBox: no strings are built per frame.
+bool slot_label(void* data, int i, const char** out) {
+  *out = static_cast<const std::vector<ModelSlot>*>(data)->at(static_cast<std::size_t>(i)).label.c_str();
+  return true;
+}
+bool clip_name(void* data, int i, const char** out) {
+  *out = static_cast<const Model*>(data)->clips[static_cast<std::size_t>(i)].name.c_str();
+  return true;
+}
+
+void model_section(ViewerApp& app, float aspect) {
+  int current = app.current();
+  if (ImGui::Combo("model", &current, slot_label, &app.slots, static_cast<int>(app.slots.size())))
+    app.select(current, aspect);
+  // Every model that failed, with the loader's message, whichever is selected.
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+  for (const ModelSlot& failed : app.slots)
+    if (!failed.error.empty()) ImGui::TextWrapped("%s: %s", failed.label.c_str(), failed.error.c_str());
+  ImGui::PopStyleColor();
+  if (current < 0 || !app.slots[static_cast<std::size_t>(current)].is_cylinder()) return;
+  CylinderParams& p = app.cylinder_params;
+  bool changed = false;
+  changed |= ImGui::SliderFloat("radius", &p.radius, 0.5f, 20.0f, "%.1f");
+  changed |= ImGui::SliderFloat("length", &p.length, 5.0f, 200.0f, "%.0f");
+  changed |= ImGui::SliderInt("samples around", &p.samples_around, 3, 128);
+  changed |= ImGui::SliderInt("samples along", &p.samples_along, 2, 128);
+  int mode = static_cast<int>(p.weights);
+  changed |= ImGui::RadioButton("rigid", &mode, static_cast<int>(CylinderWeights::rigid));
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("linear", &mode, static_cast<int>(CylinderWeights::linear));
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("smooth", &mode, static_cast<int>(CylinderWeights::smooth));
+  p.weights = static_cast<CylinderWeights>(mode);
+  if (p.weights == CylinderWeights::smooth) changed |= ImGui::SliderFloat("band", &p.band, 0.1f, p.length, "%.1f");
+  if (changed) app.rebuild_cylinder(aspect);
+  if (!app.cylinder_error.empty())
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", app.cylinder_error.c_str());
+}
+
+void display_section(ViewerApp& app) {
+  gpu::DisplayOptions& d = app.settings.display;
+  int bind = app.settings.bind_pose ? 1 : 0;
+  ImGui::RadioButton("animated", &bind, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("bind pose", &bind, 1);
+  app.settings.bind_pose = bind == 1;
+  ImGui::Checkbox("mesh", &d.mesh);
+  ImGui::SameLine();
+  ImGui::Checkbox("skeleton", &d.skeleton);
+  ImGui::SameLine();
+  ImGui::Checkbox("joint axes", &d.joint_axes);
+  ImGui::Checkbox("wireframe", &d.wireframe);
+  ImGui::SameLine();
+  ImGui::Checkbox("ground", &d.ground);
+  ImGui::SameLine();
+  const gpu::RenderModel* rm = app.render_model();
+  ImGui::BeginDisabled(!rm || !rm->has_texture());
+  ImGui::Checkbox("texture", &d.texture);
+  ImGui::EndDisabled();
+  ImGui::Checkbox("bind pose ghost", &d.bind_ghost);
+
+  int colouring = static_cast<int>(d.colouring);
+  ImGui::RadioButton("shaded", &colouring, static_cast<int>(gpu::Colouring::shaded));
+  ImGui::SameLine();
+  ImGui::RadioButton("weights", &colouring, static_cast<int>(gpu::Colouring::weights));
+  ImGui::SameLine();
+  ImGui::RadioButton("one joint", &colouring, static_cast<int>(gpu::Colouring::heatmap));
+  d.colouring = static_cast<gpu::Colouring>(colouring);
+  const Model* m = app.model();
+  if (m && d.colouring != gpu::Colouring::shaded) {
+    // The joints as a list: the heatmap's choice, each with its weight colour.
+    if (ImGui::BeginListBox("##joints", ImVec2(-1.0f, 6.0f * ImGui::GetTextLineHeightWithSpacing()))) {
+      for (int j = 0; j < m->joint_count(); ++j) {
+        const glm::vec3 c = gpu::joint_colour(j);
+        ImGui::ColorButton("##c", ImVec4(c.r, c.g, c.b, 1.0f), ImGuiColorEditFlags_NoTooltip,
+                           ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
+        ImGui::SameLine();
+        ImGui::PushID(j);
+        if (ImGui::Selectable(m->skeleton.names[static_cast<std::size_t>(j)].c_str(), d.heat_joint == j)) {
+          d.heat_joint = j;
+          d.colouring = gpu::Colouring::heatmap;
+        }
+        ImGui::PopID();
+      }
+      ImGui::EndListBox();
+    }
+  }
+}
+
+void skinning_section(ViewerApp& app) {
+  gpu::DisplayOptions& d = app.settings.display;
+  int path = static_cast<int>(d.skinning);
+  ImGui::RadioButton("GPU skinning", &path, static_cast<int>(gpu::Skinning::gpu));
+  ImGui::SameLine();
+  ImGui::RadioButton("CPU skinning", &path, static_cast<int>(gpu::Skinning::cpu));
+  d.skinning = static_cast<gpu::Skinning>(path);
+  int method = static_cast<int>(d.method);
+  ImGui::RadioButton("linear blend", &method, static_cast<int>(gpu::SkinningMethod::lbs));
+  ImGui::SameLine();
+  ImGui::RadioButton("dual quaternion", &method, static_cast<int>(gpu::SkinningMethod::dqs));
+  d.method = static_cast<gpu::SkinningMethod>(method);
+  auto row = [](const char* name, const PathTiming& t) {
+    if (t.cpu_ms < 0.0)
+      ImGui::Text("%s: not measured yet", name);
+    else if (t.gpu_ms < 0.0)
+      ImGui::Text("%s: %.3f ms CPU / frame", name, t.cpu_ms);
+    else
+      ImGui::Text("%s: %.3f ms CPU, %.3f ms GPU / frame", name, t.cpu_ms, t.gpu_ms);
+  };
+  row("GPU path", app.gpu_timing);
+  row("CPU path", app.cpu_timing);
+}
+
+void playback_section(ViewerApp& app) {
+  Player* p = app.player();
+  if (!p) return;
+  const Model& m = p->model();
+  if (m.clips.size() > 1) {
+    int clip = p->clip();
+    if (ImGui::Combo("clip", &clip, clip_name, const_cast<Model*>(&m), static_cast<int>(m.clips.size())))
+      p->play(clip);
+  }
+  if (ImGui::Button(p->playing() ? "pause" : "play")) toggle_play(*p);
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("##back", ImGuiDir_Left)) step_key(*p, -1);
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("##forward", ImGuiDir_Right)) step_key(*p, +1);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!app.can_blink());
+  if (ImGui::Button("blink")) app.blink();
+  ImGui::EndDisabled();
+  if (!app.can_blink() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("%s", app.blink_unavailable().c_str());
+  if (app.can_blink()) ImGui::SliderFloat("lids shut", &app.held_blink, 0.0f, 1.0f, "%.2f");
+  float speed = static_cast<float>(p->speed());
+  if (ImGui::SliderFloat("speed", &speed, -2.0f, 4.0f, "%.2f")) p->set_speed(speed);
+  int mode = static_cast<int>(p->loop_mode());
+  static const char* const kModes[] = {"loop", "ping-pong", "clamp"};
+  if (ImGui::Combo("at the end", &mode, kModes, 3)) p->set_loop_mode(static_cast<LoopMode>(mode));
+  float frame = static_cast<float>(p->frame());
+  if (ImGui::SliderFloat("frame", &frame, 0.0f, static_cast<float>(last_frame(*p)), "%.2f")) p->seek_frame(frame);
+}
+
+void statistics_section(ViewerApp& app) {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::Text("%.1f fps (%.2f ms)", io.Framerate, io.Framerate > 0.0f ? 1000.0f / io.Framerate : 0.0f);
+  if (const Model* m = app.model())
+    ImGui::Text("%zu vertices, %zu triangles, %d joints", m->mesh.vertex_count(), m->mesh.triangle_count(),
+                m->joint_count());
+  ImGui::Text("C++ heap allocations last frame: %llu", static_cast<unsigned long long>(app.allocations_last_frame));
+}
+
+}  // namespace
+
+void draw_panel(ViewerApp& app, float aspect) {
+  ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(380.0f, 0.0f), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Skinlab");
+  model_section(app, aspect);
+  if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(app);
+  if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app);
+  if (ImGui::CollapsingHeader("playback", ImGuiTreeNodeFlags_DefaultOpen)) playback_section(app);
+  if (ImGui::CollapsingHeader("statistics", ImGuiTreeNodeFlags_DefaultOpen)) statistics_section(app);
+  if (ImGui::CollapsingHeader("controls")) {
+    ImGui::TextUnformatted("left drag: orbit   right/middle drag: pan   wheel: zoom\n"
+                           "F: frame the model   R: reset the camera\n"
+                           "Space: play/pause   <- ->: step a key   B: blink\n"
+                           "S: screenshot   H: hide this panel   Esc: quit");
+  }
+  ImGui::End();
+}
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,46 @@
+#include "app/viewer/playback.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skinlab::viewer {
+
+int key_count(const Player& player) {
+  const int clip = player.clip();
+  const Model& m = player.model();
+  return clip >= 0 && clip < static_cast<int>(m.clips.size()) ? m.clips[clip].key_count() : 0;
+}
+
+double last_frame(const Player& player) {
+  const int n = key_count(player);
+  return n > 1 ? n - 1 : 0.0;
+}
+
+void step_key(Player& player, int direction) {
+  player.set_playing(false);
+  const int n = key_count(player);
+  if (n < 2 || direction == 0) return;
+  // A frame a hair below a key counts as that key, so one press always moves.
+  const double current = std::round(player.frame() * 1e6) / 1e6;
+  double target = direction > 0 ? std::floor(current) + 1.0 : std::ceil(current) - 1.0;
+  if (player.loop_mode() == LoopMode::clamp) {
+    target = std::clamp(target, 0.0, last_frame(player));
+  } else {
+    target = std::fmod(target, static_cast<double>(n));
+    if (target < 0.0) target += n;
+    if (player.loop_mode() == LoopMode::ping_pong && target > last_frame(player)) target = 0.0;
+  }
+  player.seek_frame(target);
+}
+
+void toggle_play(Player& player) {
+  const bool play = !player.playing();
+  if (play && player.loop_mode() == LoopMode::clamp && key_count(player) > 1) {
+    const double f = player.frame();
+    if (player.speed() > 0.0 && f >= last_frame(player)) player.seek(0.0);
+    if (player.speed() < 0.0 && f <= 0.0) player.seek_frame(last_frame(player));
+  }
+  player.set_playing(play);
+}
+
+}  // namespace skinlab::viewer

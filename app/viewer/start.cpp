@@ -1,0 +1,59 @@
+#include "app/viewer/start.hpp"
+
+#include <charconv>
+#include <cstdio>
+
+namespace skinlab::viewer {
+
+namespace {
+
+// A joint by name, or by index when the text is a number.
+int find_joint(const Model& m, const std::string& text) {
+  if (const int j = m.skeleton.find(text); j >= 0) return j;
+  int index = -1;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), index);
+  if (ec == std::errc() && ptr == text.data() + text.size() && index >= 0 && index < m.joint_count()) return index;
+  return -1;
+}
+
+}  // namespace
+
+void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
+  for (const ModelSlot& slot : app.slots)
+    if (!slot.error.empty()) std::fprintf(stderr, "skinlab: %s\n", slot.error.c_str());
+  int first = 0;
+  for (int i = 0; i < static_cast<int>(app.slots.size()); ++i)
+    if (app.slots[i].model) {
+      first = i;
+      break;
+    }
+  app.select(first, aspect);
+  Player* player = app.player();
+  const Model* m = app.model();
+  if (!m || !player) return;  // the panel shows why
+  if (!args.heat_joint.empty()) {
+    const int j = find_joint(*m, args.heat_joint);
+    if (j < 0) throw UsageError("--heat: " + m->name + " has no joint '" + args.heat_joint + "'");
+    app.settings.display.heat_joint = j;
+  }
+  if (args.blink > 0.0f) {
+    if (!app.can_blink()) throw UsageError("--blink: " + m->name + " cannot blink: " + app.blink_unavailable());
+    app.held_blink = args.blink;
+  }
+  if (!args.clip.empty()) {
+    const int c = m->find_clip(args.clip);
+    if (c < 0) throw UsageError("--clip: " + m->name + " has no clip '" + args.clip + "'");
+    player->play(c);
+  }
+  if (args.frame >= 0.0) {
+    const int keys = key_count(*player);
+    if (args.frame > last_frame(*player))
+      throw UsageError("--frame " + std::to_string(args.frame) + " is past the clip's last key (" +
+                       std::to_string(keys - 1) + ")");
+    player->seek_frame(args.frame);
+    player->set_playing(false);  // a still frame, as the CLI's --frame
+  }
+  app.update(0.0);
+}
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,31 @@
+#include "app/viewer/view_settings.hpp"
+
+#include <sstream>
+
+namespace skinlab::viewer {
+
+std::string apply_show_list(const std::string& list, ViewSettings& s) {
+  ViewSettings out = s;
+  gpu::DisplayOptions& d = out.display;
+  d.mesh = d.skeleton = d.joint_axes = d.wireframe = d.ground = d.texture = d.bind_ghost = false;
+  d.colouring = gpu::Colouring::shaded;
+  out.show_panel = false;
+  std::stringstream items(list);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    if (item == "mesh") d.mesh = true;
+    else if (item == "skeleton") d.skeleton = true;
+    else if (item == "weights") d.colouring = gpu::Colouring::weights;
+    else if (item == "ground") d.ground = true;
+    else if (item == "bind") d.bind_ghost = true;
+    else if (item == "wireframe") d.wireframe = true;
+    else if (item == "axes") d.joint_axes = true;
+    else if (item == "texture") d.texture = true;
+    else if (item == "panel") out.show_panel = true;
+    else if (!item.empty()) return item;
+  }
+  s = out;
+  return {};
+}
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,32 @@
+#pragma once
+// What the viewer draws and how: the renderer's display options (the panel's
+// toggles) plus the viewer's own choices, also settable from the command line
+// (--show, --heat, --skinning, --bind) so tests can take screenshots of each.
+#include <string>
+
+#include "gpu/display_options.hpp"
+
+namespace skinlab::viewer {
+
+struct ViewSettings {
+  gpu::DisplayOptions display = default_display();
+  bool bind_pose = false;  // the undeformed bind pose instead of the animation
+  bool show_panel = true;
+
+  static gpu::DisplayOptions default_display() {
+    gpu::DisplayOptions d;
+    d.mesh = true;
+    d.skeleton = true;
+    d.ground = true;
+    d.texture = true;
+    return d;
+  }
+};
+
+// Applies a --show list as skinlab-cli render takes it ("mesh,skeleton,weights,
+// ground,bind,wireframe": bind = the bind pose's ghost) plus the viewer's own
+// "axes", "texture" and "panel": the named items are on, every other one off.
+// Returns the first unknown item (leaving `s` unchanged), or an empty string.
+std::string apply_show_list(const std::string& list, ViewSettings& s);
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,150 @@
+#include "app/viewer/viewer_app.hpp"
+
+#include <algorithm>
+#include <exception>
+
+namespace skinlab::viewer {
+
+namespace {
+
+// Moves a smoothed figure towards a new sample (the first sample replaces it).
+void smooth(double& value, double sample) {
+  if (sample < 0.0) return;
+  value = value < 0.0 ? sample : 0.9 * value + 0.1 * sample;
+}
+
+}  // namespace
+
+ViewerApp::ViewerApp(std::vector<ModelSlot> s, const ViewSettings& v)
+    : slots(std::move(s)), settings(v), renderer_(std::make_unique<gpu::Renderer>()) {
+  for (const ModelSlot& slot : slots)
+    if (slot.is_cylinder()) cylinder_params = slot.request.cylinder;
+}
+
+ViewerApp::~ViewerApp() {
+  render_model_.reset();  // before the renderer, while the context is current
+}
+
+const Model* ViewerApp::model() const {
+  return render_model_ ? &render_model_->model() : nullptr;
+}
+
+void ViewerApp::select(int index, float aspect) {
+  if (index < 0 || index >= static_cast<int>(slots.size())) return;
+  // Keep the playback choices across models; the clip and time start over.
+  const bool playing = player_ ? player_->playing() : true;
+  const double speed = player_ ? player_->speed() : 1.0;
+  const LoopMode mode = player_ ? player_->loop_mode() : LoopMode::loop;
+  player_.reset();
+  render_model_.reset();  // both refer to the old slot's model
+  blink_rig_ = BlinkRig{};
+  blink_rig_.why_empty = "no model";
+  current_ = index;
+  ModelSlot& slot = slots[index];
+  if (!slot.model) return;
+  try {
+    render_model_ = renderer_->upload(*slot.model);
+  } catch (const std::exception& e) {
+    slot.error = e.what();
+    slot.model.reset();
+    return;
+  }
+  const Model& m = *slot.model;
+  pose_.resize(m.joint_count());
+  player_.emplace(m);
+  player_->set_playing(playing);
+  player_->set_speed(speed);
+  player_->set_loop_mode(mode);
+  blink_rig_ = make_blink_rig(m);
+  settings.display.heat_joint = std::clamp(settings.display.heat_joint, 0, std::max(0, m.joint_count() - 1));
+  ground_ = gpu::ground_under(render_model_->motion_bounds());
+  // The renderer's own framing (as skinlab-cli render frames it): a three-quarter view.
+  home_ = gpu::frame_points(render_model_->framing_points(), aspect);
+  camera = home_;
+  update(0.0);
+}
+
+void ViewerApp::rebuild_cylinder(float aspect) {
+  cylinder_error.clear();
+  if (const auto why = validate(cylinder_params)) {
+    cylinder_error = *why;
+    return;
+  }
+  for (int i = 0; i < static_cast<int>(slots.size()); ++i) {
+    ModelSlot& slot = slots[i];
+    if (!slot.is_cylinder()) continue;
+    slot.request.cylinder = cylinder_params;
+    if (i != current_) {
+      load(slot);
+      continue;
+    }
+    // A live edit keeps the user's view and place in the clip.
+    const gpu::OrbitCamera kept = camera;
+    const bool playing = player_ && player_->playing();
+    const double speed = player_ ? player_->speed() : 1.0;
+    const LoopMode mode = player_ ? player_->loop_mode() : LoopMode::loop;
+    const double frame = player_ ? player_->frame() : 0.0;
+    const int clip = player_ ? player_->clip() : 0;
+    player_.reset();
+    render_model_.reset();  // both refer to the model about to be replaced
+    load(slot);
+    select(i, aspect);
+    camera = kept;
+    if (player_) {
+      player_->set_speed(speed);
+      player_->set_loop_mode(mode);
+      if (clip >= 0 && clip < static_cast<int>(slot.model->clips.size())) player_->play(clip);
+      player_->seek_frame(frame);
+      player_->set_playing(playing);
+      update(0.0);
+    }
+  }
+}
+
+void ViewerApp::update(double seconds) {
+  if (!player_) return;
+  player_->advance(seconds);
+  if (settings.bind_pose) {
+    evaluate_bind_pose(player_->model(), pose_);
+  } else if (held_blink > 0.0f && can_blink()) {
+    player_->evaluate_local(pose_.local);
+    apply_blink(blink_rig_, held_blink, pose_.local);
+    finish_pose(player_->model(), pose_);
+  } else {
+    player_->evaluate(pose_);
+  }
+}
+
+void ViewerApp::render(glm::ivec2 size) {
+  gpu::FrameSettings frame;
+  frame.camera = camera;
+  frame.size = size;
+  frame.display = settings.display;
+  frame.ground = ground_;
+  if (!render_model_) frame.display.ground = false;
+  renderer_->begin_frame(frame);
+  if (render_model_) {
+    renderer_->draw_model(*render_model_, pose_);
+    const gpu::FrameTimings& t = renderer_->timings();
+    PathTiming& path = settings.display.skinning == gpu::Skinning::gpu ? gpu_timing : cpu_timing;
+    smooth(path.cpu_ms, t.cpu_skinning_ms + t.upload_ms + t.submit_ms);
+    smooth(path.gpu_ms, t.gpu_ms);
+  }
+  renderer_->end_frame();
+}
+
+void ViewerApp::frame_model(float aspect) {
+  if (!render_model_) return;
+  frame_sphere(camera, render_model_->motion_bounds(), aspect);
+}
+
+void ViewerApp::reset_camera() { camera = home_; }
+
+bool ViewerApp::blink() {
+  if (!can_blink()) return false;
+  // The layer copies the closed deltas into the player's own buffer: no allocation.
+  player_->add_delta_layer(blink_rig_.closed, kBlinkSeconds, blink_layer_curve, nullptr);
+  return true;
+}
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,41 @@
+#pragma once
+// The viewer's command line: `skinlab [MODEL ...] [OPTIONS]`. MODEL and the file
+// options mean what they mean to skinlab-cli; the rest set the first view and
+// make the viewer scriptable for tests (--frames, --screenshot).
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/viewer/view_settings.hpp"
+#include "core/model_loader.hpp"
+
+namespace skinlab::viewer {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct ViewerArgs {
+  // One per MODEL, in order; the file options (--mesh, --skeleton, --animation,
+  // --texture, --names) belong to the MODEL before them (or the first, when they
+  // come before any). --weights and --band set the cylinder's weights.
+  std::vector<ModelRequest> models;
+  CylinderParams cylinder;
+  ViewSettings view;
+  std::string heat_joint;  // --heat NAME|INDEX, resolved once the model is loaded
+  std::string clip;        // --clip NAME
+  double frame = -1.0;     // --frame F: start paused at F (< 0: play from 0)
+  float blink = 0.0f;      // --blink AMOUNT: eyelids held that far shut, 0 open to 1 closed
+  // --bind: start in the bind pose (in `view`).
+  int width = 1280, height = 800;  // --size WxH, in screen units
+  int frames = -1;          // --frames N: run N frames, then exit 0 (< 0: until closed)
+  std::string screenshot;   // --screenshot FILE: the last frame as PNG
+  bool help = false;
+};
+
+// Throws UsageError with a one-line message naming the option at fault.
+ViewerArgs parse_viewer_args(const std::vector<std::string>& args);
+
+const char* viewer_usage();
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,120 @@
+// The viewer's mouse mapping onto the renderer's orbit camera, checked against
+// hand-derived positions and an independent projection of points (glm::project
+// of the renderer's own matrices) for the "stays under the cursor" claims.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/viewer/camera_controls.hpp"
+
+using namespace skinlab;
+using namespace skinlab::viewer;
+
+namespace {
+
+bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-4f) { return glm::length(a - b) <= eps; }
+
+// Window coordinates (pixels, y up as GL has them) of a world point.
+glm::vec3 to_pixels(const gpu::OrbitCamera& c, const glm::vec3& p, float w, float h) {
+  return glm::project(p, gpu::view_matrix(c), gpu::projection_matrix(c, w / h), glm::vec4(0, 0, w, h));
+}
+
+gpu::OrbitCamera camera(float yaw, float pitch, float distance, glm::vec3 target = glm::vec3(0.0f)) {
+  gpu::OrbitCamera c;
+  c.target = target;
+  c.yaw_degrees = yaw;
+  c.pitch_degrees = pitch;
+  c.distance = distance;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("the conventions the mapping relies on: yaw 0 looks from +z, positive pitch from above", "[camera]") {
+  CHECK(near(gpu::eye_position(camera(0, 0, 10, {1, 2, 3})), {1, 2, 13}));
+  CHECK(near(gpu::eye_position(camera(90, 0, 10, {1, 2, 3})), {11, 2, 3}));
+  CHECK(near(gpu::eye_position(camera(0, 30, 10, {1, 2, 3})), {1, 7, 3 + 8.660254f}));  // 10 sin 30, 10 cos 30
+}
+
+TEST_CASE("a left drag turns yaw against the cursor, pitch with it, and clamps pitch", "[camera]") {
+  gpu::OrbitCamera c = camera(0, 0, 10);
+  CameraSensitivity s;
+  s.degrees_per_pixel = 0.5f;
+  orbit_drag(c, 20, 10, s);
+  CHECK(c.yaw_degrees == Approx(-10.0f));
+  CHECK(c.pitch_degrees == Approx(5.0f));
+  orbit_drag(c, 0, 1000, s);
+  CHECK(c.pitch_degrees == Approx(89.0f));
+  orbit_drag(c, 0, -5000, s);
+  CHECK(c.pitch_degrees == Approx(-89.0f));
+  CHECK(glm::length(gpu::eye_position(c) - c.target) == Approx(10.0f));  // orbiting keeps the distance
+}
+
+TEST_CASE("dragging right moves the surface facing the viewer to the right", "[camera]") {
+  gpu::OrbitCamera c = camera(0, 0, 10);
+  const glm::vec3 front = c.target + 2.0f * glm::normalize(gpu::eye_position(c) - c.target);
+  CHECK(to_pixels(c, front, 800, 600).x == Approx(400.0f));
+  orbit_drag(c, 10, 0);
+  CHECK(to_pixels(c, front, 800, 600).x > 400.5f);
+  orbit_drag(c, -10, 20);  // dragging down: the eye goes up, the front moves down on screen
+  CHECK(to_pixels(c, front, 800, 600).y < 299.5f);
+}
+
+TEST_CASE("a pan keeps the point at the target's depth under the cursor", "[camera]") {
+  gpu::OrbitCamera c = camera(30, 15, 12, {2, -1, 4});
+  const float w = 800, h = 600;
+  const glm::vec3 old_target = c.target;
+  const glm::vec3 before = to_pixels(c, old_target, w, h);
+  CHECK(before.x == Approx(400.0f));
+  CHECK(before.y == Approx(300.0f));
+  pan_drag(c, 50, 30, h);  // right 50, down 30 (GLFW's y grows downwards)
+  const glm::vec3 after = to_pixels(c, old_target, w, h);
+  CHECK(after.x == Approx(450.0f).margin(0.01));
+  CHECK(after.y == Approx(270.0f).margin(0.01));  // GL's window y grows upwards
+  CHECK(c.distance == Approx(12.0f));
+  const glm::vec3 panned = c.target;
+  pan_drag(c, 1, 1, 0);  // a zero-height viewport (minimized window) changes nothing
+  CHECK(near(c.target, panned, 0.0f));
+}
+
+TEST_CASE("the wheel scales the distance per notch", "[camera]") {
+  gpu::OrbitCamera c = camera(0, 0, 10);
+  CameraSensitivity s;
+  s.zoom_per_notch = 0.5f;
+  zoom_wheel(c, 1, s);
+  CHECK(c.distance == Approx(5.0f));
+  zoom_wheel(c, -3, s);
+  CHECK(c.distance == Approx(40.0f));
+  zoom_wheel(c, 0, s);
+  CHECK(c.distance == Approx(40.0f));
+}
+
+TEST_CASE("F centres the box and fits all its corners inside the viewport", "[camera]") {
+  const Bounds box{{-4, -4, 0}, {4, 4, 50}};  // the default cylinder
+  for (float aspect : {0.5f, 1.0f, 4.0f / 3.0f, 2.5f}) {
+    gpu::OrbitCamera c = camera(35, 20, 1000, {100, 100, 100});
+    frame_sphere(c, box, aspect);
+    CHECK(near(c.target, {0, 0, 25}));
+    CHECK(c.yaw_degrees == 35.0f);  // from the direction the user turned to
+    const float h = 600, w = h * aspect;
+    float max_extent = 0.0f;  // largest |ndc| over the corners
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 p{(i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
+                        (i & 4) ? box.max.z : box.min.z};
+      const glm::vec3 px = to_pixels(c, p, w, h);
+      const float nx = 2.0f * px.x / w - 1.0f, ny = 2.0f * px.y / h - 1.0f;
+      CHECK(std::abs(nx) < 1.0f);
+      CHECK(std::abs(ny) < 1.0f);
+      CHECK(px.z > 0.0f);  // between the near
+      CHECK(px.z < 1.0f);  // and far planes
+      max_extent = std::max({max_extent, std::abs(nx), std::abs(ny)});
+    }
+    CHECK(max_extent > 0.4f);  // framed, not a speck in the middle
+  }
+  // The sphere of radius sqrt(3) fits the half field of view, with the 5% margin.
+  gpu::OrbitCamera c = camera(0, 0, 1);
+  frame_sphere(c, Bounds{{-1, -1, -1}, {1, 1, 1}}, 2.0f);
+  CHECK(c.distance == Approx(1.05f * std::sqrt(3.0f) / std::sin(0.5f * glm::radians(c.fov_y_degrees))));
+}

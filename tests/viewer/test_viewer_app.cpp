@@ -1,0 +1,187 @@
+// The viewer's state without a window: an OSMesa context stands in for GLFW's,
+// so model slots, live cylinder rebuilds, the pose choice, the blink and the
+// start options are checked here; the window itself is tested under Xvfb.
+#include <catch2/catch.hpp>
+
+
+#include "app/viewer/start.hpp"
+#include "app/viewer/viewer_app.hpp"
+#include "gpu/context.hpp"
+
+using namespace skinlab;
+using namespace skinlab::viewer;
+
+namespace {
+
+gpu::GlContext& context() {
+  static std::unique_ptr<gpu::GlContext> c = gpu::create_headless_context(64, 64);
+  c->make_current();
+  return *c;
+}
+
+std::vector<ModelRequest> requests(std::initializer_list<const char*> names) {
+  std::vector<ModelRequest> r;
+  for (const char* n : names) {
+    ModelRequest q;
+    q.model = n;
+    r.push_back(q);
+  }
+  return r;
+}
+
+float max_difference(const glm::mat4& a, const glm::mat4& b) {
+  float d = 0.0f;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("slots: the command line's models, then the cylinder, failures keep their message", "[app]") {
+  const auto slots = make_slots(requests({"/nonexistent/model", "cylinder"}), {});
+  REQUIRE(slots.size() == 2);  // the cylinder was named: not added twice
+  CHECK_FALSE(slots[0].model);
+  CHECK(slots[0].error.find("/nonexistent/model") != std::string::npos);
+  CHECK(slots[1].model);
+  CHECK(slots[1].error.empty());
+  const auto defaults = make_slots({}, {});
+  REQUIRE(defaults.size() == 2);  // the project's cat, then the cylinder
+  CHECK(defaults[0].label == "cat");
+  CHECK(defaults[0].model);
+  CHECK(defaults[1].is_cylinder());
+}
+
+TEST_CASE("the cylinder's parameters rebuild it live, keeping the view and the frame", "[app]") {
+  context();
+  ViewerApp app(make_slots(requests({"cylinder"}), {}), ViewSettings{});
+  app.select(0, 1.0f);
+  REQUIRE(app.model());
+  CHECK(app.model()->mesh.vertex_count() == 41u * 40u);  // (40 + seam) around x 40 along
+  app.player()->set_playing(false);
+  app.player()->set_speed(0.5);
+  app.player()->set_loop_mode(LoopMode::clamp);
+  app.player()->seek_frame(2.0);
+  orbit_drag(app.camera, 30, 10);
+  const gpu::OrbitCamera moved = app.camera;
+
+  app.cylinder_params.samples_around = 12;
+  app.cylinder_params.length = 80.0f;
+  app.rebuild_cylinder(1.0f);
+  REQUIRE(app.model());
+  CHECK(app.model()->mesh.vertex_count() == 13u * 40u);
+  CHECK(app.cylinder_error.empty());
+  CHECK(app.camera.yaw_degrees == moved.yaw_degrees);
+  CHECK(app.camera.distance == moved.distance);
+  CHECK(app.player()->frame() == Approx(2.0));
+  CHECK_FALSE(app.player()->playing());
+  CHECK(app.player()->speed() == 0.5);
+  CHECK(app.player()->loop_mode() == LoopMode::clamp);
+  // Joint 2 sits at the tip: at 60 degrees about x from joint 1 (z = 40), 40 further on.
+  const glm::vec3 tip = glm::vec3(app.pose().global[2].translation);
+  CHECK(tip.x == Approx(0.0f).margin(1e-4));
+  CHECK(std::abs(tip.y) == Approx(40.0f * std::sin(glm::radians(60.0f))).epsilon(1e-4));
+  CHECK(tip.z == Approx(40.0f + 40.0f * std::cos(glm::radians(60.0f))).epsilon(1e-4));
+
+  app.cylinder_params.radius = -1.0f;  // refused: the old cylinder stays
+  app.rebuild_cylinder(1.0f);
+  CHECK_FALSE(app.cylinder_error.empty());
+  REQUIRE(app.model());
+  CHECK(app.model()->mesh.vertex_count() == 13u * 40u);
+}
+
+TEST_CASE("bind pose shows the rest mesh, a failed model draws nothing and keeps running", "[app]") {
+  context();
+  ViewerApp app(make_slots(requests({"/nonexistent/model"}), {}), ViewSettings{});
+  REQUIRE(app.slots.size() == 2);
+  app.select(0, 1.0f);
+  CHECK(app.model() == nullptr);
+  CHECK(app.player() == nullptr);
+  app.update(0.1);
+  app.render({64, 64});  // clears; check_gl inside would throw on a GL error
+  app.select(1, 1.0f);
+  REQUIRE(app.model());
+  app.player()->seek_frame(2.0);
+  app.update(0.0);
+  CHECK(max_difference(app.pose().skinning[2], glm::mat4(1.0f)) > 0.5f);  // bent
+  app.settings.bind_pose = true;
+  app.update(0.0);
+  for (const glm::mat4& s : app.pose().skinning) CHECK(max_difference(s, glm::mat4(1.0f)) < 1e-5f);
+  for (gpu::Skinning path : {gpu::Skinning::gpu, gpu::Skinning::cpu}) {
+    app.settings.display.skinning = path;
+    app.render({64, 64});
+  }
+  CHECK(app.gpu_timing.cpu_ms >= 0.0);
+  CHECK(app.cpu_timing.cpu_ms >= 0.0);
+}
+
+TEST_CASE("the cat blinks, the cylinder cannot", "[app]") {
+  context();
+  ViewerApp app(make_slots({}, {}), ViewSettings{});
+  app.select(1, 1.0f);  // the cylinder
+  CHECK_FALSE(app.can_blink());
+  CHECK_FALSE(app.blink());
+  CHECK_FALSE(app.blink_unavailable().empty());
+  app.select(0, 1.0f);  // the cat
+  REQUIRE(app.model());
+  REQUIRE(app.can_blink());
+  app.player()->set_playing(false);
+  app.update(0.0);
+  const std::vector<glm::mat4> open = app.pose().skinning;
+  app.held_blink = 1.0f;
+  app.update(0.0);
+  float moved = 0.0f;
+  for (std::size_t j = 0; j < open.size(); ++j) moved = std::max(moved, max_difference(open[j], app.pose().skinning[j]));
+  CHECK(moved > 1e-3f);
+  app.held_blink = 0.0f;
+  CHECK(app.blink());
+  CHECK(app.player()->active_layers() == 1);
+  app.update(kBlinkSeconds * kBlinkClosedAt);  // shut at 40% of the blink, even while paused
+  float blinking = 0.0f;
+  for (std::size_t j = 0; j < open.size(); ++j)
+    blinking = std::max(blinking, max_difference(open[j], app.pose().skinning[j]));
+  CHECK(blinking > 1e-3f);
+  app.update(kBlinkSeconds);  // over: back to the open pose
+  for (std::size_t j = 0; j < open.size(); ++j) CHECK(max_difference(open[j], app.pose().skinning[j]) < 1e-6f);
+}
+
+TEST_CASE("start options are checked against the first model", "[app]") {
+  context();
+  auto start = [](std::vector<std::string> args) {
+    ViewerApp app(make_slots(requests({"cylinder"}), {}), ViewSettings{});
+    apply_start(app, parse_viewer_args(args), 1.0f);
+    return std::make_pair(app.settings.display.heat_joint, app.player()->frame());
+  };
+  CHECK(start({"--heat", "joint1"}).first == 1);
+  CHECK(start({"--heat", "2"}).first == 2);
+  CHECK(start({"--frame", "2.5"}).second == Approx(2.5));
+  CHECK_THROWS_AS(start({"--heat", "elbow"}), UsageError);
+  CHECK_THROWS_AS(start({"--heat", "3"}), UsageError);
+  CHECK_THROWS_AS(start({"--clip", "wave"}), UsageError);
+  CHECK_THROWS_AS(start({"--frame", "3.5"}), UsageError);
+  CHECK_THROWS_AS(start({"--blink", "1"}), UsageError);
+  CHECK_NOTHROW(start({"--clip", "twist"}));
+}
+
+TEST_CASE("the home view is the renderer's framing, R goes back to it", "[app][camera]") {
+  context();
+  ViewerApp app(make_slots(requests({"cylinder"}), {}), ViewSettings{});
+  app.select(0, 1.5f);
+  REQUIRE(app.render_model());
+  const gpu::OrbitCamera framed = gpu::frame_points(app.render_model()->framing_points(), 1.5f);
+  CHECK(max_difference(gpu::view_matrix(app.camera), gpu::view_matrix(framed)) == 0.0f);
+  const gpu::OrbitCamera home = app.camera;
+  orbit_drag(app.camera, 100, 40);
+  pan_drag(app.camera, 20, -10, 600);
+  zoom_wheel(app.camera, 2);
+  app.reset_camera();
+  CHECK(max_difference(gpu::view_matrix(app.camera), gpu::view_matrix(home)) == 0.0f);
+  // F: the model's motion bounds fit, from the direction the user turned to.
+  orbit_drag(app.camera, 200, 0);
+  zoom_wheel(app.camera, -20);
+  const float yaw = app.camera.yaw_degrees;
+  app.frame_model(1.5f);
+  CHECK(app.camera.yaw_degrees == yaw);
+  CHECK(app.camera.target.z == Approx(app.render_model()->motion_bounds().center().z));
+  CHECK(app.camera.distance < home.distance * 2.0f);
+}
