@@ -7,9 +7,11 @@ namespace skinlab::gpu {
 // sheet's way: skin_linear_blend, update the vertex buffer, draw unskinned).
 enum class Skinning { gpu, cpu };
 
-// How vertices are deformed. Issue 9 adds dqs (a shader variant taking two vec4
-// per joint, switchable at run time); the renderer keeps one program per method.
-enum class SkinningMethod { lbs };
+// How vertices are deformed: linear blend of the skinning matrices (the lab
+// sheet's), or dual quaternion blend (core/dual_quaternion_skinning.hpp). On the
+// GPU each method has its own program per model (mesh.vert with SKINNING_LBS or
+// SKINNING_DQS), so switching is a field change, from one draw to the next.
+enum class SkinningMethod { lbs, dqs };
 
 enum class Colouring {
   shaded,   // lit; textured when `texture` is on and the model has a texture

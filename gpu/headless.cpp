@@ -15,10 +15,10 @@ FrameSettings default_frame_settings(const RenderModel& model, const DisplayOpti
 }
 
 void skin_on_gpu_headless(const Model& model, const Pose& pose, std::vector<glm::vec3>& positions,
-                          std::vector<glm::vec3>& normals) {
+                          std::vector<glm::vec3>& normals, SkinningMethod method) {
   HeadlessRenderer headless;
   RenderModel gpu_model = headless.renderer().upload(model);
-  headless.renderer().skin_on_gpu(gpu_model, pose, positions, normals);
+  headless.renderer().skin_on_gpu(gpu_model, pose, positions, normals, method);
 }
 
 struct HeadlessRenderer::Impl {

@@ -14,10 +14,10 @@ namespace skinlab::gpu {
 // all its clips (frame_points of framing_points()) and the ground under it.
 FrameSettings default_frame_settings(const RenderModel& model, const DisplayOptions& display, glm::ivec2 size);
 
-// GPU linear blend skinning of `model` in `pose`, read back by transform feedback
+// GPU skinning of `model` in `pose` by `method`, read back by transform feedback
 // (Renderer::skin_on_gpu) on a throw-away off-screen context: `export --skinning gpu`.
 void skin_on_gpu_headless(const Model& model, const Pose& pose, std::vector<glm::vec3>& positions,
-                          std::vector<glm::vec3>& normals);
+                          std::vector<glm::vec3>& normals, SkinningMethod method = SkinningMethod::lbs);
 
 // An OSMesa context with a Renderer: create once, render or read back many times.
 // RenderModels made by renderer() must be destroyed before it.

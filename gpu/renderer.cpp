@@ -7,6 +7,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/dual_quaternion_skinning.hpp"
 #include "core/error.hpp"
 #include "core/skinning.hpp"
 
@@ -17,6 +18,27 @@ namespace {
 // GL_MAX_VERTEX_UNIFORM_COMPONENTS minus what mesh.vert's other uniforms take
 // (two mat4 and an int, with room to spare for a driver's padding).
 constexpr int kReservedUniformComponents = 64;
+
+int components_per_joint(SkinningMethod method) { return method == SkinningMethod::dqs ? 8 : 16; }
+
+GLint max_vertex_uniform_components() {
+  GLint components = 0;
+  glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &components);
+  return components;
+}
+
+std::string too_many_joints(const Model& model, SkinningMethod method) {
+  const bool dqs = method == SkinningMethod::dqs;
+  std::string message = model.name + ": " + std::to_string(model.joint_count()) +
+                        " joints are too many for GPU skinning: the vertex shader's " +
+                        (dqs ? "dual quaternion" : "matrix") + " array holds at most " +
+                        std::to_string(max_skinning_joints(method)) + " here (GL_MAX_VERTEX_UNIFORM_COMPONENTS = " +
+                        std::to_string(max_vertex_uniform_components()) + ", " +
+                        std::to_string(components_per_joint(method)) + " per joint)";
+  if (!dqs && model.joint_count() <= max_skinning_joints(SkinningMethod::dqs))
+    message += "; --method dqs (8 per joint) or --skinning cpu can draw it";
+  return message;
+}
 
 // Indices into the tables of mesh uniform locations.
 enum MeshUniform { u_placement, u_view_projection, u_heat_joint, u_colouring, u_textured, u_texture, u_flat_colour,
@@ -65,10 +87,19 @@ float round_cell(float size) {
 
 }  // namespace
 
-int max_skinning_joints() {
-  GLint components = 0;
-  glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &components);
-  return std::max(0, (components - kReservedUniformComponents) / 16);
+int max_skinning_joints(SkinningMethod method) {
+  return std::max(0, (max_vertex_uniform_components() - kReservedUniformComponents) / components_per_joint(method));
+}
+
+std::array<FrameSettings, 2> split_view(const FrameSettings& whole) {
+  std::array<FrameSettings, 2> halves{whole, whole};
+  const int left = whole.size.x / 2;
+  halves[0].size.x = std::max(left, 1);
+  halves[0].display.method = SkinningMethod::lbs;
+  halves[1].origin.x = whole.origin.x + left;
+  halves[1].size.x = std::max(whole.size.x - left, 1);
+  halves[1].display.method = SkinningMethod::dqs;
+  return halves;
 }
 
 Ground ground_under(const Bounds& bounds) {
@@ -98,6 +129,12 @@ RenderModel& RenderModel::operator=(RenderModel&& o) noexcept {
     skinned_ = std::move(o.skinned_);
     skinned_matrices_ = o.skinned_matrices_;
     std::copy(std::begin(o.skinned_uniforms_), std::end(o.skinned_uniforms_), std::begin(skinned_uniforms_));
+    lbs_too_many_joints_ = std::move(o.lbs_too_many_joints_);
+    dual_quaternion_ = std::move(o.dual_quaternion_);
+    dual_quaternion_array_ = o.dual_quaternion_array_;
+    std::copy(std::begin(o.dual_quaternion_uniforms_), std::end(o.dual_quaternion_uniforms_),
+              std::begin(dual_quaternion_uniforms_));
+    dual_quaternions_ = std::move(o.dual_quaternions_);
     bind_pose_ = std::move(o.bind_pose_);
     cpu_positions_ = std::move(o.cpu_positions_);
     cpu_normals_ = std::move(o.cpu_normals_);
@@ -109,6 +146,10 @@ RenderModel& RenderModel::operator=(RenderModel&& o) noexcept {
 }
 
 RenderModel::~RenderModel() { release_feedback(); }
+
+bool RenderModel::has_gpu_program(SkinningMethod method) const {
+  return method == SkinningMethod::dqs ? dual_quaternion_.valid() : skinned_.valid();
+}
 
 void RenderModel::release_feedback() {
   if (feedback_buffers_[0] != 0) glDeleteBuffers(2, feedback_buffers_);
@@ -202,15 +243,8 @@ Renderer::~Renderer() {
 
 RenderModel Renderer::upload(const Model& model) {
   const int joints = model.joint_count();
-  const int limit = max_skinning_joints();
-  if (joints > limit) {
-    GLint components = 0;
-    glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &components);
-    throw Error(model.name + ": " + std::to_string(joints) +
-                " joints are too many for GPU skinning: the vertex shader's matrix array holds at most " +
-                std::to_string(limit) + " here (GL_MAX_VERTEX_UNIFORM_COMPONENTS = " + std::to_string(components) +
-                ", 16 per joint)");
-  }
+  // The dual quaternion array is the smaller: beyond its limit no GPU program fits.
+  if (joints > max_skinning_joints(SkinningMethod::dqs)) throw Error(too_many_joints(model, SkinningMethod::dqs));
   if (joints < 1) throw Error(model.name + ": a model needs at least one joint to be drawn");
 
   RenderModel r;
@@ -218,10 +252,19 @@ RenderModel Renderer::upload(const Model& model) {
   r.joint_count_ = joints;
   r.buffers_ = MeshBuffers(model.mesh, model.weights);
   if (!model.texture_path.empty()) r.texture_ = load_texture_png(model.texture_path);
-  r.skinned_ = ShaderProgram(mesh_program_desc("SKINNING_LBS", joints));
-  r.skinned_matrices_ = r.skinned_.uniform("u_skinning[0]");
-  locate_mesh_uniforms(r.skinned_, r.skinned_uniforms_);
-  if (r.skinned_matrices_ < 0) throw Error(r.skinned_.label() + ": no u_skinning uniform");
+  if (joints <= max_skinning_joints(SkinningMethod::lbs)) {
+    r.skinned_ = ShaderProgram(mesh_program_desc("SKINNING_LBS", joints));
+    r.skinned_matrices_ = r.skinned_.uniform("u_skinning[0]");
+    locate_mesh_uniforms(r.skinned_, r.skinned_uniforms_);
+    if (r.skinned_matrices_ < 0) throw Error(r.skinned_.label() + ": no u_skinning uniform");
+  } else {
+    r.lbs_too_many_joints_ = too_many_joints(model, SkinningMethod::lbs);
+  }
+  r.dual_quaternion_ = ShaderProgram(mesh_program_desc("SKINNING_DQS", joints));
+  r.dual_quaternion_array_ = r.dual_quaternion_.uniform("u_dual_quaternions[0]");
+  locate_mesh_uniforms(r.dual_quaternion_, r.dual_quaternion_uniforms_);
+  if (r.dual_quaternion_array_ < 0) throw Error(r.dual_quaternion_.label() + ": no u_dual_quaternions uniform");
+  r.dual_quaternions_.resize(static_cast<std::size_t>(joints));
 
   r.cpu_positions_.resize(model.mesh.vertex_count());
   r.cpu_normals_.resize(model.mesh.vertex_count());
@@ -257,6 +300,12 @@ RenderModel Renderer::upload(const Model& model) {
 
 void Renderer::begin_frame(const FrameSettings& settings) {
   Impl& m = *impl_;
+  if (m.in_frame) {
+    // The last frame never ended (a draw threw its refusal): close its time query.
+    glEndQuery(GL_TIME_ELAPSED);
+    m.query_issued[m.query_index] = true;
+    m.query_index = 1 - m.query_index;
+  }
   m.frame = settings;
   m.in_frame = true;
   const glm::ivec2 size = glm::max(settings.size, glm::ivec2(1));
@@ -279,7 +328,10 @@ void Renderer::begin_frame(const FrameSettings& settings) {
   }
   glBeginQuery(GL_TIME_ELAPSED, m.time_queries[m.query_index]);
 
-  glViewport(0, 0, size.x, size.y);
+  // The viewport alone: a split view's other half keeps what it has.
+  glViewport(settings.origin.x, settings.origin.y, size.x, size.y);
+  glScissor(settings.origin.x, settings.origin.y, size.x, size.y);
+  glEnable(GL_SCISSOR_TEST);
   glClearColor(settings.background.r, settings.background.g, settings.background.b, 1.0f);
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
@@ -330,6 +382,30 @@ float* put_vertex(float* out, const glm::vec3& p, const glm::vec4& c) {
 
 }  // namespace
 
+std::optional<std::string> Renderer::skinning_refusal(const RenderModel& rm, const Pose& pose, Skinning skinning,
+                                                      SkinningMethod method) {
+  if (method == SkinningMethod::dqs) return dual_quaternion_refusal(*rm.model_, pose);
+  if (skinning == Skinning::gpu && !rm.skinned_.valid()) return rm.lbs_too_many_joints_;
+  return std::nullopt;
+}
+
+// The model's GPU program for `method`, in use, with the pose's joints uploaded
+// (straight from the pose's matrices, or from the dual quaternions computed into
+// the RenderModel's own array: nothing allocated). The mesh uniforms' locations.
+const GLint* Renderer::use_gpu_skinning(RenderModel& rm, const Pose& pose, SkinningMethod method) {
+  if (auto why = skinning_refusal(rm, pose, Skinning::gpu, method)) throw Error(*why);
+  if (method == SkinningMethod::dqs) {
+    skinning_dual_quaternions(*rm.model_, pose, rm.dual_quaternions_);
+    rm.dual_quaternion_.use();
+    // Two vec4 per joint, real then dual, each x, y, z, w (core/dual_quaternion.hpp).
+    glUniform4fv(rm.dual_quaternion_array_, 2 * rm.joint_count_, &rm.dual_quaternions_[0].real.x);
+    return rm.dual_quaternion_uniforms_;
+  }
+  rm.skinned_.use();
+  glUniformMatrix4fv(rm.skinned_matrices_, rm.joint_count_, GL_FALSE, glm::value_ptr(pose.skinning[0]));
+  return rm.skinned_uniforms_;
+}
+
 void Renderer::draw_model(RenderModel& rm, const Pose& pose, const glm::mat4& placement) {
   draw(rm, pose, nullptr, nullptr, placement);
 }
@@ -368,14 +444,15 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
     rm.buffers_.bind_deformed();
     u = m.static_uniforms;
   } else if (d.skinning == Skinning::gpu) {
-    rm.skinned_.use();
-    // Straight from the pose's contiguous matrices: nothing to copy or allocate.
-    glUniformMatrix4fv(rm.skinned_matrices_, rm.joint_count_, GL_FALSE, glm::value_ptr(pose.skinning[0]));
+    u = use_gpu_skinning(rm, pose, d.method);
     rm.buffers_.bind_rest();
-    u = rm.skinned_uniforms_;
     timings_.upload_ms = ms_since(upload_start);
   } else {
-    skin_linear_blend(model, pose, rm.cpu_positions_, rm.cpu_normals_);  // sized at upload: no allocation
+    // Sized at upload: no allocation. skin_dual_quaternion throws its refusal.
+    if (d.method == SkinningMethod::dqs)
+      skin_dual_quaternion(model, pose, rm.dual_quaternions_, rm.cpu_positions_, rm.cpu_normals_);
+    else
+      skin_linear_blend(model, pose, rm.cpu_positions_, rm.cpu_normals_);
     timings_.cpu_skinning_ms = ms_since(upload_start);
     const auto buffer_start = Clock::now();
     rm.buffers_.update_deformed(rm.cpu_positions_, rm.cpu_normals_);
@@ -509,14 +586,16 @@ void Renderer::end_frame() {
   glUseProgram(0);
   glBindVertexArray(0);
   glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
   glDepthMask(GL_TRUE);
   check_gl("drawing a frame");
 }
 
 void Renderer::skin_on_gpu(RenderModel& rm, const Pose& pose, std::vector<glm::vec3>& positions,
-                           std::vector<glm::vec3>& normals) {
+                           std::vector<glm::vec3>& normals, SkinningMethod method) {
   const std::size_t n = rm.buffers_.vertex_count();
-  if (pose.skinning.size() != static_cast<std::size_t>(rm.joint_count_))
+  if (pose.skinning.size() != static_cast<std::size_t>(rm.joint_count_) ||
+      pose.global.size() != static_cast<std::size_t>(rm.joint_count_))
     throw Error(rm.model_->name + ": the pose has " + std::to_string(pose.skinning.size()) + " joints, the model " +
                 std::to_string(rm.joint_count_));
   const auto bytes = static_cast<GLsizeiptr>(n * sizeof(glm::vec3));
@@ -529,10 +608,8 @@ void Renderer::skin_on_gpu(RenderModel& rm, const Pose& pose, std::vector<glm::v
     glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
   }
   // The drawing program itself, each vertex once as a point, nothing rasterized.
-  rm.skinned_.use();
-  glUniformMatrix4fv(rm.skinned_matrices_, rm.joint_count_, GL_FALSE, glm::value_ptr(pose.skinning[0]));
-  set_mesh_uniforms(rm.skinned_uniforms_, glm::mat4(1.0f), glm::mat4(1.0f), glm::vec3(0.0f),
-                    glm::vec3(0.0f, 1.0f, 0.0f), 0, 0, false);
+  const GLint* u = use_gpu_skinning(rm, pose, method);
+  set_mesh_uniforms(u, glm::mat4(1.0f), glm::mat4(1.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 0, 0, false);
   rm.buffers_.bind_rest();
   glEnable(GL_RASTERIZER_DISCARD);
   // GL 3.3 has only the default transform feedback object: bind its targets each time.

@@ -7,33 +7,43 @@
 //   renderer.draw_model(model, pose);           // any number of models/instances per frame
 //   renderer.end_frame();
 //
-// GPU skinning: the pose's skinning matrices S_j = T_j B_j^-1 go to one uniform
-// array sized for the model (`uniform mat4 u_skinning[MAX_JOINTS]`), uploaded
-// straight from Pose::skinning; the vertex shader blends six (joint, weight)
-// pairs. CPU skinning: skin_linear_blend into the RenderModel's preallocated
-// arrays, one buffer update, the static (unskinned) program. Neither path
+// GPU skinning, one program per method and model, chosen per frame by
+// DisplayOptions::method:
+// - lbs: the pose's skinning matrices S_j = T_j B_j^-1 go to one uniform array
+//   sized for the model (`uniform mat4 u_skinning[MAX_JOINTS]`), uploaded straight
+//   from Pose::skinning; the vertex shader blends six (joint, weight) pairs.
+// - dqs: the same S_j as unit dual quaternions (skinning_dual_quaternions into the
+//   RenderModel's array sized at upload), `uniform vec4 u_dual_quaternions[2 *
+//   MAX_JOINTS]`: half the uniforms, so twice the joints fit. The shader blends
+//   them with the CPU's sign alignment (to the vertex's most-weighted joint).
+//   A model whose joints are not rigid (scale, shear) is refused with
+//   dual_quaternion_refusal's message (see skinning_refusal below).
+// CPU skinning: skin_linear_blend or skin_dual_quaternion into the RenderModel's
+// preallocated arrays, one buffer update, the static (unskinned) program. No path
 // allocates per frame.
 //
 // Transform feedback (skin_on_gpu) captures the skinned model-space position and
-// normal out of the same program draw_model() uses, so the GPU's deformation can
-// be compared number by number with the CPU reference.
+// normal out of the same program draw_model() uses, for either method, so the
+// GPU's deformation can be compared number by number with the CPU reference.
 //
-// Room for what comes later:
-// - dual quaternion skinning (issue 9): a SKINNING_DQS variant of shaders/mesh.vert
-//   with `uniform vec4 u_dual_quaternions[2 * MAX_JOINTS]`, a second program per
-//   RenderModel next to skinned_ (same feedback varyings), chosen by
-//   DisplayOptions::method in draw_model and skin_on_gpu; the per-frame dual
-//   quaternions go into a buffer of the RenderModel sized at upload.
-// - many instances (issue 8): call draw_model once per instance with its own pose
-//   and placement between one begin_frame/end_frame; GPU skinning re-uploads only
-//   the matrices. (The CPU path shares the RenderModel's one deformed buffer, so it
-//   re-skins and re-uploads per call.)
+// Split view (the viewer's LBS | DQS): FrameSettings::origin and size name the
+// part of the framebuffer a frame draws into (viewport and scissor), so two
+// begin_frame/draw_model/end_frame passes over one framebuffer, with a different
+// display.method each, draw the same pose side by side; split_view() makes the
+// two settings. Many instances (issue 8): call draw_model once per instance with
+// its own pose and placement between one begin_frame/end_frame; GPU skinning
+// re-uploads only the matrices. (The CPU path shares the RenderModel's one
+// deformed buffer, so it re-skins and re-uploads per call.)
+#include <array>
 #include <memory>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "core/dual_quaternion.hpp"
 #include "core/model.hpp"
 #include "core/pose.hpp"
 #include "gpu/camera.hpp"
@@ -46,8 +56,9 @@
 namespace skinlab::gpu {
 
 // The largest joint count the skinning uniform array can hold on the current
-// context: (GL_MAX_VERTEX_UNIFORM_COMPONENTS - the shader's other uniforms) / 16.
-int max_skinning_joints();
+// context: (GL_MAX_VERTEX_UNIFORM_COMPONENTS - the shader's other uniforms) / 16
+// for lbs (a mat4 per joint), / 8 for dqs (two vec4 per joint).
+int max_skinning_joints(SkinningMethod method = SkinningMethod::lbs);
 
 // A grid plane y = height under the model, centred on `center` (x, z).
 struct Ground {
@@ -61,18 +72,29 @@ Ground ground_under(const Bounds& bounds);
 
 struct FrameSettings {
   OrbitCamera camera;
-  glm::ivec2 size{800, 600};  // viewport in pixels (framebuffer size)
+  glm::ivec2 size{800, 600};  // viewport in pixels (the framebuffer's size for a whole-window frame)
   DisplayOptions display;
   Ground ground;
   glm::vec3 background{0.17f, 0.18f, 0.21f};
+  // The viewport's lower-left corner in the framebuffer, in pixels from its
+  // bottom-left (GL's convention). begin_frame clears only the viewport (scissor)
+  // and keeps drawing inside it until end_frame. Last, so {camera, size, display,
+  // ground} still reads as before.
+  glm::ivec2 origin{0, 0};
 };
+
+// The two halves of `whole` for a side-by-side comparison: [0] the left half
+// (width / 2) with display.method = lbs, [1] the right half (the rest of the
+// width) with dqs; camera, display and ground otherwise as in `whole`. Draw each
+// with its own begin_frame/draw_model/end_frame into the same framebuffer.
+std::array<FrameSettings, 2> split_view(const FrameSettings& whole);
 
 // Per-frame costs of the last draw_model, for the viewer's "frame time of each
 // skinning path". CPU times are wall-clock; gpu_ms comes from a GL_TIME_ELAPSED
 // query of an earlier frame (-1 until one is available), so it never stalls.
 struct FrameTimings {
-  double cpu_skinning_ms = 0.0;  // skin_linear_blend (CPU path only)
-  double upload_ms = 0.0;        // uniform upload (GPU path) or buffer update (CPU path)
+  double cpu_skinning_ms = 0.0;  // skin_linear_blend / skin_dual_quaternion (CPU path only)
+  double upload_ms = 0.0;        // uniform upload, dual quaternions included (GPU path), or buffer update (CPU path)
   double submit_ms = 0.0;        // issuing the draw calls
   double gpu_ms = -1.0;
 };
@@ -95,6 +117,10 @@ class RenderModel {
   const Bounds& motion_bounds() const { return motion_bounds_; }
   // A sample of the surface's vertices over those poses, for frame_points().
   const std::vector<glm::vec3>& framing_points() const { return framing_points_; }
+  // Whether this model has a GPU program for `method`: dqs always; lbs when the
+  // joints fit max_skinning_joints(lbs) (a model between the two limits is drawn
+  // by dqs on the GPU, and by lbs on the CPU only).
+  bool has_gpu_program(SkinningMethod method) const;
 
  private:
   friend class Renderer;
@@ -104,9 +130,14 @@ class RenderModel {
   std::vector<glm::vec3> framing_points_;
   MeshBuffers buffers_;
   Texture2D texture_;
-  ShaderProgram skinned_;  // LBS, u_skinning[joint_count], with transform feedback varyings
+  ShaderProgram skinned_;  // LBS, u_skinning[joint_count], with transform feedback varyings; may be absent
   GLint skinned_matrices_ = -1;
   GLint skinned_uniforms_[10] = {};  // the mesh uniforms' locations in skinned_ (renderer.cpp)
+  std::string lbs_too_many_joints_;  // why skinned_ is absent, or empty
+  ShaderProgram dual_quaternion_;    // DQS, u_dual_quaternions[2 * joint_count], same feedback varyings
+  GLint dual_quaternion_array_ = -1;
+  GLint dual_quaternion_uniforms_[10] = {};
+  std::vector<DualQuaternion> dual_quaternions_;  // the pose's, sized at upload
   Pose bind_pose_;  // for the bind ghost
   // CPU path scratch, sized once at upload.
   std::vector<glm::vec3> cpu_positions_, cpu_normals_;
@@ -125,16 +156,26 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Uploads `model` (kept by reference: it must outlive the RenderModel) and
-  // builds its skinning program. Throws Error when the model has more joints than
-  // max_skinning_joints(), or when its texture cannot be read.
+  // builds its skinning programs. Throws Error when the model has more joints
+  // than max_skinning_joints(dqs), or when its texture cannot be read.
   RenderModel upload(const Model& model);
 
+  // Why draw_model (and skin_on_gpu) would refuse `model` in `pose` with this
+  // skinning and method, or nothing: GPU lbs for a model with more joints than
+  // max_skinning_joints(lbs); dqs for joints that are not rigid (the message of
+  // dual_quaternion_refusal, naming the joint). Allocates only when it refuses:
+  // cheap enough to ask every frame before drawing.
+  static std::optional<std::string> skinning_refusal(const RenderModel& model, const Pose& pose, Skinning skinning,
+                                                     SkinningMethod method);
+
   // Clears, sets the viewport and camera, draws the ground. Draws into whatever
-  // framebuffer is bound (a window's, or a Framebuffer).
+  // framebuffer is bound (a window's, or a Framebuffer). A frame left open by a
+  // draw_model that threw is closed first.
   void begin_frame(const FrameSettings& settings);
   // The model in `pose` (from evaluate_pose / evaluate_bind_pose) placed by
   // `placement` (model to world; rigid, or uniformly scaled), with the frame's
-  // display options: mesh, wireframe, bind ghost, skeleton, joint axes.
+  // display options: mesh, wireframe, bind ghost, skeleton, joint axes. Throws
+  // Error with skinning_refusal's message when the method cannot draw it.
   void draw_model(RenderModel& model, const Pose& pose, const glm::mat4& placement = glm::mat4(1.0f));
   // The CPU path with vertices deformed by the caller (another method, such as
   // dual quaternions on the CPU): `positions` and `normals` in the mesh's order;
@@ -145,15 +186,17 @@ class Renderer {
 
   const FrameTimings& timings() const { return timings_; }
 
-  // GPU linear blend skinning read back by transform feedback: skinned positions
-  // and normals (model space, normals unit length) in the mesh's vertex order.
-  // `positions` and `normals` are resized to the vertex count.
+  // GPU skinning by `method` read back by transform feedback from the program
+  // draw_model uses: skinned positions and normals (model space, normals unit
+  // length) in the mesh's vertex order. `positions` and `normals` are resized to
+  // the vertex count. Throws Error with skinning_refusal's message.
   void skin_on_gpu(RenderModel& model, const Pose& pose, std::vector<glm::vec3>& positions,
-                   std::vector<glm::vec3>& normals);
+                   std::vector<glm::vec3>& normals, SkinningMethod method = SkinningMethod::lbs);
 
  private:
   void draw(RenderModel& model, const Pose& pose, const glm::vec3* positions, const glm::vec3* normals,
             const glm::mat4& placement);
+  const GLint* use_gpu_skinning(RenderModel& model, const Pose& pose, SkinningMethod method);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   FrameTimings timings_;

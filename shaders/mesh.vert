@@ -1,9 +1,12 @@
-// The mesh vertex shader, in two variants chosen by a #define at link time:
+// The mesh vertex shader, in three variants chosen by a #define at link time:
 //   SKINNING_LBS: linear blend skinning, p = sum_i w_i S_{j_i} p0, with the
 //     skinning matrices S_j = T_j B_j^-1 in one uniform array sized for the model
 //     (MAX_JOINTS is defined to the model's joint count);
+//   SKINNING_DQS: dual quaternion skinning, the same S_j as unit dual quaternions,
+//     two vec4 per joint (real, dual; .xyz vector part, .w scalar part: the memory
+//     of core's DualQuaternion), blended as core/dual_quaternion_skinning.cpp does;
 //   neither: the static shader, for positions already skinned on the CPU.
-// Both compute the weight colours, so the CPU path draws the same picture.
+// All compute the weight colours, so the CPU path draws the same picture.
 // The attribute locations match gpu/mesh_buffers.hpp.
 
 layout(location = 0) in vec3 a_position;
@@ -20,6 +23,12 @@ uniform int u_heat_joint;
 
 #ifdef SKINNING_LBS
 uniform mat4 u_skinning[MAX_JOINTS];
+#endif
+#ifdef SKINNING_DQS
+uniform vec4 u_dual_quaternions[2 * MAX_JOINTS];  // joint j: [2j] real, [2j + 1] dual
+
+// q v q* for a unit quaternion q.
+vec3 rotate(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
 #endif
 
 out vec3 v_world_position;
@@ -52,6 +61,29 @@ void main() {
   vec3 normal = mat3(blended) * a_normal;
   float len = length(normal);
   normal = len > 0.0 ? normal / len : a_normal;
+#elif defined(SKINNING_DQS)
+  // Each joint's rotation flipped into the hemisphere of the most-weighted one
+  // (the first of the largest weights, as on the CPU), so the blend goes the short way.
+  int pivot = 0;
+  for (int i = 1; i < 6; ++i)
+    if (weights[i] > weights[pivot]) pivot = i;
+  vec4 pivot_real = u_dual_quaternions[2 * joints[pivot]];
+  vec4 real = vec4(0.0), dual = vec4(0.0);
+  for (int i = 0; i < 6; ++i) {
+    vec4 r = u_dual_quaternions[2 * joints[i]];
+    float w = dot(r, pivot_real) < 0.0 ? -weights[i] : weights[i];
+    real += w * r;
+    dual += w * u_dual_quaternions[2 * joints[i] + 1];
+  }
+  // Normalized: real to unit length, then dual made orthogonal to it.
+  float inv = 1.0 / length(real);
+  real *= inv;
+  dual *= inv;
+  dual -= dot(real, dual) * real;
+  // t = 2 vec(dual real*).
+  vec3 translation = 2.0 * (real.w * dual.xyz - dual.w * real.xyz + cross(real.xyz, dual.xyz));
+  vec3 position = rotate(real, a_position) + translation;
+  vec3 normal = rotate(real, a_normal);
 #else
   vec3 position = a_position;
   vec3 normal = a_normal;

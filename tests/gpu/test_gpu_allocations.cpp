@@ -1,5 +1,6 @@
-// The per-frame path (uniform upload, CPU skinning and buffer update, overlay,
-// draw calls) allocates nothing once the model is uploaded.
+// The per-frame path (uniform upload, dual quaternions, CPU skinning and buffer
+// update, overlay, draw calls) allocates nothing once the model is uploaded, for
+// either method; a split view's two passes neither.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -32,8 +33,10 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
   test::g_count_allocations = false;
   REQUIRE(test::g_allocations == 2);
 
+  for (const gpu::SkinningMethod method : {gpu::SkinningMethod::lbs, gpu::SkinningMethod::dqs})
   for (const gpu::Skinning skinning : {gpu::Skinning::gpu, gpu::Skinning::cpu}) {
     gpu::DisplayOptions d;
+    d.method = method;
     d.skeleton = d.joint_axes = d.wireframe = d.ground = d.bind_ghost = true;
     d.colouring = gpu::Colouring::weights;
     d.skinning = skinning;
@@ -52,7 +55,26 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
       frame();
     }
     test::g_count_allocations = false;
-    INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning");
+    INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning, "
+                                                           << (method == gpu::SkinningMethod::dqs ? "DQS" : "LBS"));
     CHECK(test::g_allocations == 0);
   }
+
+  // The split view: two passes with a different method each.
+  gpu::FrameSettings whole = gpu::default_frame_settings(gpu_model, gpu::DisplayOptions{}, {320, 240});
+  auto split_frame = [&] {
+    target.bind();
+    for (const gpu::FrameSettings& half : gpu::split_view(whole)) {
+      renderer.begin_frame(half);
+      renderer.draw_model(gpu_model, pose);
+      renderer.end_frame();
+    }
+  };
+  split_frame();
+  test::g_allocations = 0;
+  test::g_count_allocations = true;
+  for (int i = 0; i < 5; ++i) split_frame();
+  test::g_count_allocations = false;
+  INFO("split view");
+  CHECK(test::g_allocations == 0);
 }

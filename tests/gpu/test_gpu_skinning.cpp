@@ -175,10 +175,14 @@ TEST_CASE("the skinning uniform array is sized for the model up to the GL limit"
     CHECK(a.max_displacement > 1.0f);
   }
   SECTION("one joint more is refused with a message that says why") {
+    // Uploaded (the dual quaternion array holds it), but GPU LBS refuses it.
     const Model model = many_joint_model(limit + 1);
+    gpu::RenderModel gpu_model = renderer.upload(model);
+    const Pose pose = scattered_pose(limit + 1);
+    std::vector<glm::vec3> positions, normals;
     try {
-      (void)renderer.upload(model);
-      FAIL("a model with " << limit + 1 << " joints was accepted");
+      renderer.skin_on_gpu(gpu_model, pose, positions, normals);
+      FAIL("a model with " << limit + 1 << " joints was skinned by the matrix array");
     } catch (const Error& e) {
       const std::string message = e.what();
       INFO(message);

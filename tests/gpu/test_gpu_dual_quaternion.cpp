@@ -1,0 +1,455 @@
+// GPU dual quaternion skinning (mesh.vert's SKINNING_DQS), read back by transform
+// feedback from the program that draws, held to the CPU's DualQuaternionSkinningJob
+// on every model; the twist it keeps round where LBS collapses; its refusals; its
+// pictures against the CPU path; and the split view that draws LBS | DQS.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
+#include "core/cylinder.hpp"
+#include "core/dual_quaternion_skinning.hpp"
+#include "core/error.hpp"
+#include "core/pose.hpp"
+#include "gpu/framebuffer.hpp"
+#include "gpu/gl.hpp"
+#include "gpu_fixture.hpp"
+
+using namespace skinlab;
+
+namespace {
+
+struct Agreement {
+  float max_position_error = 0.0f;
+  float max_normal_error = 0.0f;
+  float max_displacement = 0.0f;  // how far the pose moved any vertex from rest
+};
+
+Agreement compare_dqs(gpu::RenderModel& gpu_model, const Model& model, const Pose& pose) {
+  std::vector<glm::vec3> gpu_positions, gpu_normals, cpu_positions, cpu_normals;
+  std::vector<DualQuaternion> dual_quaternions;
+  test::headless().renderer().skin_on_gpu(gpu_model, pose, gpu_positions, gpu_normals, gpu::SkinningMethod::dqs);
+  skin_dual_quaternion(model, pose, dual_quaternions, cpu_positions, cpu_normals);
+  REQUIRE(gpu_positions.size() == model.mesh.vertex_count());
+  REQUIRE(gpu_normals.size() == model.mesh.vertex_count());
+  Agreement a;
+  for (std::size_t v = 0; v < cpu_positions.size(); ++v) {
+    a.max_position_error = std::max(a.max_position_error, glm::length(gpu_positions[v] - cpu_positions[v]));
+    a.max_normal_error = std::max(a.max_normal_error, glm::length(gpu_normals[v] - cpu_normals[v]));
+    a.max_displacement = std::max(a.max_displacement, glm::length(cpu_positions[v] - model.mesh.positions[v]));
+  }
+  return a;
+}
+
+// Worked out independently of dual_quaternion_refusal: whether any inverse bind
+// or skinning matrix has an axis whose length is not 1 (all the scales the
+// project's models carry; a unit dual quaternion cannot hold one).
+bool has_scaled_joint(const Model& model, const Pose& pose) {
+  auto scaled = [](const glm::mat4& m) {
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(glm::length(glm::vec3(m[c])) - 1.0f) > 1e-3f) return true;
+    return false;
+  };
+  return std::any_of(model.inverse_bind.begin(), model.inverse_bind.end(), scaled) ||
+         std::any_of(pose.skinning.begin(), pose.skinning.end(), scaled);
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("GPU dual quaternion skinning equals the CPU's on every model the project loads", "[gpu][dqs]") {
+  const auto cases = test::loadable_models();
+  REQUIRE(cases.size() >= 5);
+  int compared_models = 0, refused_models = 0;
+  for (const test::ModelCase& c : cases) {
+    INFO("model: " << c.label);
+    const Model model = load_model(c.request);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    const float tolerance = 1e-4f * compute_bounds(model.mesh.positions).diagonal();
+    bool refused = false, compared = false;
+    auto check_pose = [&](const Pose& pose, const std::string& where) {
+      INFO(where);
+      const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, gpu::SkinningMethod::dqs);
+      CHECK(why.has_value() == has_scaled_joint(model, pose));
+      if (why) {
+        // Refused on the GPU with the CPU's message: never skipped in silence.
+        refused = true;
+        const auto cpu_why = dual_quaternion_refusal(model, pose);
+        REQUIRE(cpu_why.has_value());
+        CHECK(*why == *cpu_why);
+        CHECK_THAT(*why, Catch::Contains(model.name) && Catch::Contains("dual quaternion skinning needs rigid joint transforms"));
+        std::vector<glm::vec3> p, n;
+        CHECK(error_of([&] {
+                test::headless().renderer().skin_on_gpu(gpu_model, pose, p, n, gpu::SkinningMethod::dqs);
+              }) == *cpu_why);
+        // And LBS still takes it.
+        CHECK_FALSE(gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, gpu::SkinningMethod::lbs));
+        return;
+      }
+      compared = true;
+      const Agreement a = compare_dqs(gpu_model, model, pose);
+      INFO("max position error " << a.max_position_error << " (tolerance " << tolerance << "), normal error "
+                                 << a.max_normal_error << ", max displacement " << a.max_displacement);
+      CHECK(a.max_position_error < tolerance);
+      CHECK(a.max_normal_error < 1e-4f);  // unit normals: 1e-4 of their length
+    };
+    Pose pose;
+    evaluate_bind_pose(model, pose);
+    check_pose(pose, "bind pose");
+    for (std::size_t clip = 0; clip < model.clips.size(); ++clip) {
+      const int keys = model.clips[clip].key_count();
+      for (int s = 0; s <= 6; ++s) {  // the cylinder's twist: 0 to 180 degrees by 30
+        const double frame = (keys - 1) * s / 6.0;
+        evaluate_pose(model, static_cast<int>(clip), frame, ClipEnd::clamp, pose);
+        check_pose(pose, "clip " + model.clips[clip].name + " frame " + std::to_string(frame));
+      }
+    }
+    compared_models += compared;
+    refused_models += refused;
+  }
+  // Three cylinders and the project's cat at least are compared, not refused.
+  INFO(compared_models << " models compared, " << refused_models << " refused");
+  CHECK(compared_models >= 4);
+  gpu::check_gl("dual quaternion comparisons");
+}
+
+TEST_CASE("GPU DQS matches the CPU on the cylinder's clips frame by frame, and moves the vertices", "[gpu][dqs]") {
+  for (const CylinderWeights w : {CylinderWeights::rigid, CylinderWeights::linear, CylinderWeights::smooth}) {
+    CylinderParams params;
+    params.weights = w;
+    const Model model = make_cylinder(params);
+    REQUIRE(model.clips.size() == 2);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    const float tolerance = 1e-4f * compute_bounds(model.mesh.positions).diagonal();
+    Pose pose;
+    for (std::size_t clip = 0; clip < model.clips.size(); ++clip)
+      for (const double frame : {0.0, 0.5, 1.0, 1.25, 1.5, 2.0, 2.75, 3.0}) {
+        evaluate_pose(model, static_cast<int>(clip), frame, ClipEnd::clamp, pose);
+        const Agreement a = compare_dqs(gpu_model, model, pose);
+        INFO(to_string(w) << " clip " << model.clips[clip].name << " frame " << frame << ": max position error "
+                          << a.max_position_error << " (tolerance " << tolerance << "), normal error "
+                          << a.max_normal_error);
+        CHECK(a.max_position_error < tolerance);
+        CHECK(a.max_normal_error < 1e-4f);
+        // From key 1 on, the 60 degree twist moves the upper rim by its 4-unit
+        // chord (2 r sin 30) at least: real deformations are compared.
+        if (frame >= 1.0) CHECK(a.max_displacement > 3.9f);
+      }
+  }
+}
+
+TEST_CASE("GPU DQS keeps the twisted tube round where GPU LBS collapses it", "[gpu][dqs]") {
+  // Worked out by hand: the twist turns joint 1 about the tube's own axis (z), so
+  // every joint's dual quaternion is a rotation about that axis, and so is any
+  // sign-aligned blend of them: each vertex keeps its distance r = 4 from the
+  // axis and its z. LBS averages the rotations' matrices instead: at 180 degrees
+  // a vertex weighted 1/2, 1/2 lands on the axis.
+  CylinderParams params;
+  params.weights = CylinderWeights::linear;
+  const Model model = make_cylinder(params);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  const int twist = model.find_clip("twist");
+  REQUIRE(twist >= 0);
+  Pose pose;
+  evaluate_pose(model, twist, 3.0, ClipEnd::clamp, pose);
+  std::vector<glm::vec3> dqs_p, dqs_n, lbs_p, lbs_n;
+  test::headless().renderer().skin_on_gpu(gpu_model, pose, dqs_p, dqs_n, gpu::SkinningMethod::dqs);
+  test::headless().renderer().skin_on_gpu(gpu_model, pose, lbs_p, lbs_n, gpu::SkinningMethod::lbs);
+  float dqs_radius_error = 0.0f, dqs_z_error = 0.0f, lbs_min_radius = 1e9f, dqs_normal_radial = 1.0f;
+  for (std::size_t v = 0; v < dqs_p.size(); ++v) {
+    const glm::vec3 rest = model.mesh.positions[v];
+    const float rest_radius = glm::length(glm::vec2(rest));
+    dqs_radius_error = std::max(dqs_radius_error, std::abs(glm::length(glm::vec2(dqs_p[v])) - rest_radius));
+    dqs_z_error = std::max(dqs_z_error, std::abs(dqs_p[v].z - rest.z));
+    lbs_min_radius = std::min(lbs_min_radius, glm::length(glm::vec2(lbs_p[v])));
+    // The normal stays radial: along the vertex's own direction from the axis.
+    dqs_normal_radial = std::min(dqs_normal_radial, glm::dot(glm::normalize(glm::vec2(dqs_p[v])), glm::vec2(dqs_n[v])));
+  }
+  INFO("DQS radius error " << dqs_radius_error << ", z error " << dqs_z_error << ", LBS smallest radius "
+                           << lbs_min_radius << ", DQS normal radial within " << dqs_normal_radial);
+  CHECK(dqs_radius_error < 1e-4f * 4.0f);
+  CHECK(dqs_z_error < 1e-4f * 50.0f);
+  CHECK(dqs_normal_radial > 0.9999f);
+  // LBS at 180 degrees puts a vertex of weight w at |1 - 2w| r from the axis; the
+  // rings nearest the joint, 0.64 from it, have w = 1/2 -+ 0.64/50: 2.6 % of r,
+  // 0.1 units of the 4.
+  CHECK(lbs_min_radius < 0.15f);
+}
+
+TEST_CASE("rigid weights: GPU DQS and GPU LBS move every vertex alike", "[gpu][dqs]") {
+  // One joint at weight 1 is that joint's rigid transform under either method.
+  CylinderParams params;
+  params.weights = CylinderWeights::rigid;
+  const Model model = make_cylinder(params);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  Pose pose;
+  for (int clip = 0; clip < 2; ++clip) {
+    evaluate_pose(model, clip, 2.5, ClipEnd::clamp, pose);
+    std::vector<glm::vec3> dqs_p, dqs_n, lbs_p, lbs_n;
+    test::headless().renderer().skin_on_gpu(gpu_model, pose, dqs_p, dqs_n, gpu::SkinningMethod::dqs);
+    test::headless().renderer().skin_on_gpu(gpu_model, pose, lbs_p, lbs_n, gpu::SkinningMethod::lbs);
+    float worst = 0.0f;
+    for (std::size_t v = 0; v < dqs_p.size(); ++v) worst = std::max(worst, glm::length(dqs_p[v] - lbs_p[v]));
+    INFO("clip " << clip << ": DQS vs LBS " << worst);
+    CHECK(worst < 1e-4f * compute_bounds(model.mesh.positions).diagonal());
+  }
+}
+
+namespace {
+
+// Whether pixel p is the background colour (that of the top-left corner).
+bool is_background(const gpu::Image& image, int x, int y) {
+  const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
+  for (std::size_t c = 0; c < 3; ++c)
+    if (std::abs(int(image.rgba[i + c]) - int(image.rgba[c])) > 8) return false;
+  return true;
+}
+
+double covered_fraction(const gpu::Image& image) {
+  std::size_t covered = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) covered += !is_background(image, x, y);
+  return static_cast<double>(covered) / (image.width * image.height);
+}
+
+gpu::Image render(gpu::RenderModel& model, const Pose& pose, gpu::DisplayOptions display, gpu::Skinning skinning,
+                  gpu::SkinningMethod method, glm::ivec2 size = {400, 300}) {
+  display.skinning = skinning;
+  display.method = method;
+  gpu::Image image;
+  test::headless().render(model, pose, gpu::default_frame_settings(model, display, size), image);
+  return image;
+}
+
+// The GPU issue's bound, as in test_gpu_render.cpp: at most 0.5 % of the pixels
+// differ by more than 8/255, and at most a tenth of those the model covers.
+void require_same_picture(const gpu::Image& a, const gpu::Image& b) {
+  const std::size_t differing = gpu::count_differing_pixels(a, b, 8);
+  const double fraction = static_cast<double>(differing) / (a.width * a.height);
+  const double covered = covered_fraction(a);
+  INFO(differing << " pixels differ by more than 8/255 (" << 100.0 * fraction << "%); the model covers "
+                 << 100.0 * covered << "%");
+  CHECK(covered > 0.003);
+  CHECK(fraction <= 0.005);
+  CHECK(fraction <= 0.1 * covered);
+}
+
+// The columns [x0, x0 + width) of `image`.
+gpu::Image crop_columns(const gpu::Image& image, int x0, int width) {
+  gpu::Image out;
+  out.width = width;
+  out.height = image.height;
+  out.rgba.resize(static_cast<std::size_t>(width) * image.height * 4);
+  for (int y = 0; y < image.height; ++y)
+    std::copy_n(&image.rgba[(static_cast<std::size_t>(y) * image.width + x0) * 4], width * 4,
+                &out.rgba[static_cast<std::size_t>(y) * width * 4]);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("GPU DQS and the CPU DQS path draw the same picture", "[gpu][dqs][render]") {
+  for (const test::ModelCase& c : test::loadable_models()) {
+    INFO("model: " << c.label);
+    const Model model = load_model(c.request);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    Pose pose;
+    if (model.clips.empty()) evaluate_bind_pose(model, pose);
+    else evaluate_pose(model, 0, 0.6 * (model.clips[0].key_count() - 1), ClipEnd::clamp, pose);
+    gpu::DisplayOptions shaded;
+    shaded.ground = true;
+    gpu::DisplayOptions painted;
+    painted.colouring = gpu::Colouring::weights;
+    painted.skeleton = true;
+    if (const auto why = dual_quaternion_refusal(model, pose)) {
+      // Both paths refuse to draw it, with the message, and draw nothing half-way.
+      for (const gpu::Skinning s : {gpu::Skinning::gpu, gpu::Skinning::cpu})
+        CHECK(error_of([&] { (void)render(gpu_model, pose, shaded, s, gpu::SkinningMethod::dqs); }) == *why);
+      gpu::check_gl("after a refused draw");
+      continue;
+    }
+    for (const gpu::DisplayOptions& d : {shaded, painted}) {
+      const gpu::Image on_gpu = render(gpu_model, pose, d, gpu::Skinning::gpu, gpu::SkinningMethod::dqs);
+      const gpu::Image on_cpu = render(gpu_model, pose, d, gpu::Skinning::cpu, gpu::SkinningMethod::dqs);
+      require_same_picture(on_gpu, on_cpu);
+    }
+  }
+  gpu::check_gl("DQS pictures");
+}
+
+TEST_CASE("the twisted cylinder looks different under DQS and LBS (the picture test's control)", "[gpu][dqs][render]") {
+  CylinderParams params;
+  params.weights = CylinderWeights::linear;
+  const Model model = make_cylinder(params);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  Pose pose;
+  evaluate_pose(model, model.find_clip("twist"), 3.0, ClipEnd::clamp, pose);
+  const gpu::DisplayOptions d;
+  const gpu::Image dqs = render(gpu_model, pose, d, gpu::Skinning::gpu, gpu::SkinningMethod::dqs);
+  const gpu::Image lbs = render(gpu_model, pose, d, gpu::Skinning::gpu, gpu::SkinningMethod::lbs);
+  const double differing = static_cast<double>(gpu::count_differing_pixels(dqs, lbs, 8)) / (dqs.width * dqs.height);
+  INFO(100.0 * differing << "% of the pixels differ");
+  CHECK(differing > 0.01);
+  // The collapsed waist uncovers background: LBS covers less of the picture.
+  CHECK(covered_fraction(lbs) < covered_fraction(dqs));
+}
+
+TEST_CASE("split view: LBS on the left half, DQS on the right, each as drawn alone", "[gpu][dqs][split]") {
+  CylinderParams params;
+  params.weights = CylinderWeights::linear;
+  const Model model = make_cylinder(params);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  Pose pose;
+  evaluate_pose(model, model.find_clip("twist"), 3.0, ClipEnd::clamp, pose);
+  gpu::DisplayOptions display;
+  display.ground = true;
+  display.skeleton = true;
+  const glm::ivec2 whole_size{480, 300};
+  gpu::FrameSettings whole = gpu::default_frame_settings(gpu_model, display, {240, 300});
+  whole.size = whole_size;
+  const auto halves = gpu::split_view(whole);
+  CHECK(halves[0].origin == glm::ivec2(0, 0));
+  CHECK(halves[0].size == glm::ivec2(240, 300));
+  CHECK(halves[0].display.method == gpu::SkinningMethod::lbs);
+  CHECK(halves[1].origin == glm::ivec2(240, 0));
+  CHECK(halves[1].size == glm::ivec2(240, 300));
+  CHECK(halves[1].display.method == gpu::SkinningMethod::dqs);
+  const auto odd = gpu::split_view([&] { gpu::FrameSettings s = whole; s.size.x = 481; return s; }());
+  CHECK(odd[0].size.x + odd[1].size.x == 481);
+  CHECK(odd[1].origin.x == odd[0].size.x);
+
+  gpu::Renderer& renderer = test::headless().renderer();
+  gpu::Framebuffer target(whole_size.x, whole_size.y, 4);
+  target.bind();
+  for (const gpu::FrameSettings& half : halves) {
+    renderer.begin_frame(half);
+    renderer.draw_model(gpu_model, pose);
+    renderer.end_frame();
+  }
+  gpu::Image split;
+  target.read_back(split);
+  if (const char* dump = std::getenv("SKINLAB_TEST_PICTURES"))  // a directory, to look at it
+    gpu::write_png(std::string(dump) + "/split_view.png", split);
+  CHECK_FALSE(glIsEnabled(GL_SCISSOR_TEST));  // end_frame leaves the scissor off
+
+  // Each half alone, with the same camera, at the half's size.
+  gpu::Image alone[2];
+  for (int i = 0; i < 2; ++i) {
+    gpu::FrameSettings s = halves[static_cast<std::size_t>(i)];
+    s.origin = {0, 0};
+    test::headless().render(gpu_model, pose, s, alone[i]);
+  }
+  const gpu::Image left = crop_columns(split, 0, 240), right = crop_columns(split, 240, 240);
+  INFO("left half vs LBS alone: " << gpu::count_differing_pixels(left, alone[0], 8) << ", right half vs DQS alone: "
+                                  << gpu::count_differing_pixels(right, alone[1], 8));
+  CHECK(gpu::count_differing_pixels(left, alone[0], 8) <= 0.001 * 240 * 300);
+  CHECK(gpu::count_differing_pixels(right, alone[1], 8) <= 0.001 * 240 * 300);
+  // The control: the halves are not the same picture.
+  CHECK(gpu::count_differing_pixels(left, right, 8) > 0.01 * 240 * 300);
+  gpu::check_gl("split view");
+}
+
+namespace {
+
+// A model whose joints are all roots, each vertex spread over six joints across
+// the whole array (as in test_gpu_skinning.cpp).
+Model many_joint_model(int joints) {
+  Model m = make_cylinder(CylinderParams{});
+  m.name = "test model of " + std::to_string(joints) + " joints";
+  m.skeleton.parents.assign(static_cast<std::size_t>(joints), -1);
+  m.skeleton.names.clear();
+  for (int j = 0; j < joints; ++j) {
+    std::string name = "j";  // not "j" + to_string: GCC 12's -Wrestrict false alarm
+    name += std::to_string(j);
+    m.skeleton.names.push_back(name);
+  }
+  m.bind_global.assign(static_cast<std::size_t>(joints), RigidFrame{});
+  compute_inverse_bind(m);
+  m.clips.clear();
+  for (std::size_t v = 0; v < m.mesh.vertex_count(); ++v)
+    for (int i = 0; i < kMaxInfluences; ++i) {
+      const int joint = i == 0 ? joints - 1
+                               : static_cast<int>((v * 7919 + static_cast<std::size_t>(i) * 131) %
+                                                  static_cast<std::size_t>(joints));
+      m.weights.set(v, i, joint, static_cast<float>(i + 1) / 21.0f);
+    }
+  return m;
+}
+
+// Rigid frames that differ joint by joint, within 90 degrees of each other's
+// hemisphere or not (7 degrees a joint about a varying axis).
+Pose scattered_pose(int joints) {
+  Pose pose;
+  pose.resize(joints);
+  for (int j = 0; j < joints; ++j) {
+    RigidFrame f{axis_angle(glm::vec3(1.0f, 0.3f * j, 0.1f), 7.0f * static_cast<float>(j % 50)),
+                 glm::vec3(0.01f * j, -0.02f * (j % 13), 0.5f * (j % 7))};
+    pose.global[static_cast<std::size_t>(j)] = f;
+    pose.skinning[static_cast<std::size_t>(j)] = to_mat4(f);
+  }
+  return pose;
+}
+
+}  // namespace
+
+TEST_CASE("the dual quaternion array holds twice the joints of the matrix array", "[gpu][dqs][limits]") {
+  gpu::Renderer& renderer = test::headless().renderer();
+  GLint components = 0;
+  glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &components);
+  const int lbs_limit = gpu::max_skinning_joints(gpu::SkinningMethod::lbs);
+  const int dqs_limit = gpu::max_skinning_joints(gpu::SkinningMethod::dqs);
+  INFO("GL_MAX_VERTEX_UNIFORM_COMPONENTS " << components << ", joint limits " << lbs_limit << " (lbs), " << dqs_limit
+                                           << " (dqs)");
+  REQUIRE(dqs_limit * 8 <= components - 32);  // 8 components a joint, room for the other uniforms
+  REQUIRE(dqs_limit >= 2 * lbs_limit);
+  REQUIRE(dqs_limit <= 2 * lbs_limit + 1);
+
+  SECTION("beyond the matrix limit: DQS on the GPU, LBS refused on the GPU with why, LBS on the CPU") {
+    const Model model = many_joint_model(lbs_limit + 1);
+    gpu::RenderModel gpu_model = renderer.upload(model);
+    CHECK(gpu_model.has_gpu_program(gpu::SkinningMethod::dqs));
+    CHECK_FALSE(gpu_model.has_gpu_program(gpu::SkinningMethod::lbs));
+    const Pose pose = scattered_pose(lbs_limit + 1);
+    const Agreement a = compare_dqs(gpu_model, model, pose);
+    INFO("max position error " << a.max_position_error);
+    CHECK(a.max_position_error < 1e-4f * compute_bounds(model.mesh.positions).diagonal());
+    CHECK(a.max_displacement > 1.0f);
+    const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, gpu::SkinningMethod::lbs);
+    REQUIRE(why.has_value());
+    CHECK_THAT(*why, Catch::Contains(std::to_string(lbs_limit + 1) + " joints are too many for GPU skinning") &&
+                         Catch::Contains("at most " + std::to_string(lbs_limit)) &&
+                         Catch::Contains("GL_MAX_VERTEX_UNIFORM_COMPONENTS") && Catch::Contains("--method dqs"));
+    std::vector<glm::vec3> p, n;
+    CHECK(error_of([&] { renderer.skin_on_gpu(gpu_model, pose, p, n, gpu::SkinningMethod::lbs); }) == *why);
+    CHECK_FALSE(gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::cpu, gpu::SkinningMethod::lbs));
+  }
+  SECTION("a model at the DQS limit is skinned right, to its last joint") {
+    const Model model = many_joint_model(dqs_limit);
+    gpu::RenderModel gpu_model = renderer.upload(model);
+    const Pose pose = scattered_pose(dqs_limit);
+    const Agreement a = compare_dqs(gpu_model, model, pose);
+    INFO("max position error " << a.max_position_error);
+    CHECK(a.max_position_error < 1e-4f * compute_bounds(model.mesh.positions).diagonal());
+    CHECK(a.max_displacement > 1.0f);
+  }
+  SECTION("one joint more than the DQS limit is refused at upload, saying why") {
+    const Model model = many_joint_model(dqs_limit + 1);
+    const std::string message = error_of([&] { (void)renderer.upload(model); });
+    INFO(message);
+    CHECK_THAT(message, Catch::Contains(std::to_string(dqs_limit + 1) + " joints are too many for GPU skinning") &&
+                            Catch::Contains("dual quaternion array holds at most " + std::to_string(dqs_limit)) &&
+                            Catch::Contains("8 per joint"));
+  }
+  gpu::check_gl("dual quaternion joint limits");
+}
