@@ -1,0 +1,419 @@
+// skinlab-cli bench skin|gpu|load [--model M] [--vertices N] [--out FRAME.png] [--json]:
+// how fast the inner loops run on this machine (--vertices: bench skin's size;
+// --out: bench gpu's last GPU-skinned frame of 64 cats, to look at). A benchmark,
+// never a test: figures are medians of several runs after a warm-up, and the ratios
+// inside one run are what to compare.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "app/cli/bench_gpu.hpp"
+#include "app/cli/command.hpp"
+#include "app/cli/json_writer.hpp"
+#include "core/error.hpp"
+#include "core/fast_skinning.hpp"
+#include "core/model_loader.hpp"
+#include "core/skin_weights.hpp"
+#include "core/thread_pool.hpp"
+
+namespace skinlab::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> x) {
+  std::sort(x.begin(), x.end());
+  const std::size_t n = x.size();
+  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown CPU";
+}
+
+// The course's cat: $SKINLAB_TP_CAT, else shared/tp-cat beside one of the
+// executable's ancestors (the checkout's ../shared from build-*/bin). Empty if none.
+std::string find_course_cat() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (const char* env = std::getenv("SKINLAB_TP_CAT"); env && *env && fs::exists(fs::path(env) / "cat.obj", ec))
+    return env;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  for (fs::path dir = exe.parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    const fs::path candidate = dir / "shared" / "tp-cat";
+    if (fs::exists(candidate / "cat.obj", ec)) return candidate.lexically_normal().string();
+    if (dir == dir.parent_path()) break;
+  }
+  return {};
+}
+
+// ---------------------------------------------------------------- bench skin
+
+// A model's skinning inputs repeated until there are at least `min_vertices`,
+// each copy moved one model size further along a grid.
+struct Workload {
+  std::string model;
+  std::size_t model_vertices = 0;
+  std::size_t copies = 0;
+  std::vector<glm::vec3> rest_positions, rest_normals;
+  std::vector<std::int32_t> joints;
+  std::vector<float> weights;
+  std::vector<glm::mat4> matrices;  // random rigid frames, fixed seed
+  std::size_t vertex_count() const { return rest_positions.size(); }
+};
+
+Workload make_workload(const Model& model, std::size_t min_vertices) {
+  Workload w;
+  w.model = model.name;
+  const Mesh& mesh = model.mesh;
+  w.model_vertices = mesh.vertex_count();
+  if (w.model_vertices == 0 || model.joint_count() == 0) throw Error(model.name + " has no vertices or no joints");
+  const std::vector<glm::vec3> normals =
+      mesh.normals.size() == w.model_vertices ? mesh.normals : compute_vertex_normals(mesh.positions, mesh.indices);
+  w.copies = (min_vertices + w.model_vertices - 1) / w.model_vertices;
+  const Bounds b = compute_bounds(mesh.positions);
+  const glm::vec3 size = b.max - b.min;
+  const std::size_t n = w.copies * w.model_vertices;
+  w.rest_positions.reserve(n);
+  w.rest_normals.reserve(n);
+  w.joints.reserve(n * kMaxInfluences);
+  w.weights.reserve(n * kMaxInfluences);
+  for (std::size_t c = 0; c < w.copies; ++c) {
+    const glm::vec3 offset(static_cast<float>(c % 16) * size.x, 0.0f, static_cast<float>(c / 16) * size.z);
+    for (const glm::vec3& p : mesh.positions) w.rest_positions.push_back(p + offset);
+    w.rest_normals.insert(w.rest_normals.end(), normals.begin(), normals.end());
+    w.joints.insert(w.joints.end(), model.weights.joints.begin(), model.weights.joints.end());
+    w.weights.insert(w.weights.end(), model.weights.weights.begin(), model.weights.weights.end());
+  }
+  std::mt19937 rng(20261212u);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  const float reach = 0.25f * b.diagonal();
+  for (int j = 0; j < model.joint_count(); ++j) {
+    const glm::quat q = glm::normalize(glm::quat(1.0f + unit(rng), unit(rng), unit(rng), unit(rng)));
+    glm::mat4 m = glm::mat4_cast(q);
+    m[3] = glm::vec4(reach * unit(rng), reach * unit(rng), reach * unit(rng), 1.0f);
+    w.matrices.push_back(m);
+  }
+  return w;
+}
+
+// The plain scalar loop the optimized path is measured against: per vertex, blend
+// the six 3x4 matrices (row-major, taken from the mat4s once per call), apply the
+// blend to the position and to the normal, renormalize the normal.
+struct Matrix3x4 {
+  float m[3][4];
+};
+
+void skin_scalar(const Workload& w, std::vector<Matrix3x4>& rows, std::span<glm::vec3> out_p,
+                 std::span<glm::vec3> out_n) {
+  for (std::size_t j = 0; j < w.matrices.size(); ++j)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) rows[j].m[r][c] = w.matrices[j][c][r];
+  for (std::size_t v = 0; v < w.vertex_count(); ++v) {
+    float b[3][4] = {};
+    for (std::size_t i = 0; i < kMaxInfluences; ++i) {
+      const float weight = w.weights[v * kMaxInfluences + i];
+      const Matrix3x4& m = rows[static_cast<std::size_t>(w.joints[v * kMaxInfluences + i])];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) b[r][c] += weight * m.m[r][c];
+    }
+    const glm::vec3 p = w.rest_positions[v], n = w.rest_normals[v];
+    out_p[v] = {b[0][0] * p.x + b[0][1] * p.y + b[0][2] * p.z + b[0][3],
+                b[1][0] * p.x + b[1][1] * p.y + b[1][2] * p.z + b[1][3],
+                b[2][0] * p.x + b[2][1] * p.y + b[2][2] * p.z + b[2][3]};
+    const glm::vec3 bn = {b[0][0] * n.x + b[0][1] * n.y + b[0][2] * n.z,
+                          b[1][0] * n.x + b[1][1] * n.y + b[1][2] * n.z,
+                          b[2][0] * n.x + b[2][1] * n.y + b[2][2] * n.z};
+    const float length = std::sqrt(bn.x * bn.x + bn.y * bn.y + bn.z * bn.z);
+    out_n[v] = length > 0.0f ? bn / length : n;
+  }
+}
+
+struct Outputs {
+  std::vector<glm::vec3> positions, normals;
+  explicit Outputs(std::size_t n) : positions(n), normals(n) {}
+};
+
+FastSkinningJob fast_job(const Workload& w, Outputs& out, ThreadPool& pool, int threads, bool portable) {
+  FastSkinningJob job;
+  job.rest_positions = w.rest_positions;
+  job.rest_normals = w.rest_normals;
+  job.joints = w.joints;
+  job.weights = w.weights;
+  job.skinning_matrices = w.matrices;
+  job.positions = out.positions;
+  job.normals = out.normals;
+  job.pool = &pool;
+  job.max_threads = threads;
+  job.portable_only = portable;
+  return job;
+}
+
+// Largest difference from the scalar loop: positions relative to (1 + |p|), normals absolute.
+struct Difference {
+  double position = 0.0, normal = 0.0;
+  std::size_t vertex = 0;
+};
+
+Difference compare(const Outputs& got, const Outputs& want) {
+  Difference d;
+  for (std::size_t v = 0; v < want.positions.size(); ++v) {
+    const double p = glm::length(got.positions[v] - want.positions[v]) / (1.0 + glm::length(want.positions[v]));
+    const double n = glm::length(got.normals[v] - want.normals[v]);
+    if (!(p <= d.position) || !(n <= d.normal)) d.vertex = v;  // NaN counts as worst
+    if (!(p <= d.position)) d.position = std::isnan(p) ? INFINITY : p;
+    if (!(n <= d.normal)) d.normal = std::isnan(n) ? INFINITY : n;
+  }
+  return d;
+}
+
+// Bytes the skinning loop moves per vertex: it reads the rest position and normal,
+// six joints and six weights, and writes the position and normal.
+constexpr std::size_t kBytesRead = 2 * sizeof(glm::vec3) + kMaxInfluences * (sizeof(std::int32_t) + sizeof(float));
+constexpr std::size_t kBytesWritten = 2 * sizeof(glm::vec3);
+
+// --model, or the course's cat.
+std::string chosen_model(const Options& o, const std::string& what) {
+  const std::string model = o.get("--model", find_course_cat());
+  if (model.empty())
+    throw Error("bench " + what + ": the course's cat is not in ../shared/tp-cat (set SKINLAB_TP_CAT or give --model)");
+  return model;
+}
+
+int bench_skin(const Options& o) {
+  ModelRequest request;
+  request.model = chosen_model(o, "skin");
+  const int min_vertices = o.integer("--vertices", 1000000);
+  if (min_vertices < 1) throw UsageError("--vertices expects a positive count");
+  const Model model = load_model(request);
+  const Workload w = make_workload(model, static_cast<std::size_t>(min_vertices));
+  const std::size_t n = w.vertex_count();
+  const int cores = ThreadPool::hardware_threads();
+  ThreadPool pool(cores);
+
+  Outputs scalar_out(n), fast1_out(n), fastmt_out(n), portable_out(n);
+  std::vector<Matrix3x4> rows(w.matrices.size());
+  const FastSkinningJob fast1 = fast_job(w, fast1_out, pool, 1, false);
+  const FastSkinningJob fastmt = fast_job(w, fastmt_out, pool, cores, false);
+  const FastSkinningJob portable1 = fast_job(w, portable_out, pool, 1, true);
+  if (!fast1.validate()) throw Error("bench skin: " + w.model + ": joint indices out of range");
+
+  // memcpy moving as many bytes as the skinning loop: reads and writes half of them each.
+  const std::size_t copy_bytes = n * (kBytesRead + kBytesWritten) / 2;
+  // Bytes that do not repeat: pages of one value could be merged or compressed by the
+  // system, and read faster than memory allows.
+  std::vector<unsigned char> copy_from(copy_bytes), copy_to(copy_bytes, 0);
+  std::uint64_t state = 0x9e3779b97f4a7c15u;
+  for (unsigned char& byte : copy_from) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;  // xorshift64
+    byte = static_cast<unsigned char>(state >> 56);
+  }
+  // Shared out in chunks as the skinning is (fast_skinning.cpp), 1 MiB each.
+  const auto copy_on = [&](int parts) {
+    constexpr std::size_t kChunk = std::size_t{1} << 20;
+    std::atomic<std::size_t> next{0};
+    pool.run(parts, [&](int) {
+      for (std::size_t begin; (begin = next.fetch_add(kChunk)) < copy_bytes;)
+        std::memcpy(copy_to.data() + begin, copy_from.data() + begin, std::min(kChunk, copy_bytes - begin));
+    });
+  };
+
+  // Interleaved rounds, so that a noisy moment costs every figure alike; the first is a warm-up.
+  enum { kScalar, kFast1, kFastMt, kPortable1, kCopy1, kCopyMt, kKinds };
+  constexpr int kRounds = 15;
+  std::vector<double> times[kKinds];
+  for (int round = 0; round <= kRounds; ++round) {
+    for (int kind = 0; kind < kKinds; ++kind) {
+      const Clock::time_point start = Clock::now();
+      switch (kind) {
+        case kScalar: skin_scalar(w, rows, scalar_out.positions, scalar_out.normals); break;
+        case kFast1: fast1.run(); break;
+        case kFastMt: fastmt.run(); break;
+        case kPortable1: portable1.run(); break;
+        case kCopy1: copy_on(1); break;
+        case kCopyMt: copy_on(cores); break;
+      }
+      if (round > 0) times[kind].push_back(seconds_since(start));
+    }
+  }
+  // The split's own cost: waking the workers for an empty task and waiting for them.
+  std::vector<double> split;
+  for (int i = 0; i < 2000; ++i) {
+    const Clock::time_point start = Clock::now();
+    pool.run(cores, [](int) {});
+    split.push_back(seconds_since(start));
+  }
+
+  // No figure before the optimized outputs are shown to match the scalar loop's.
+  const Outputs* checked[] = {&fast1_out, &fastmt_out, &portable_out};
+  Difference worst;
+  for (const Outputs* out : checked) {
+    const Difference d = compare(*out, scalar_out);
+    if (!(d.position < 1e-5) || !(d.normal < 1e-5))
+      throw Error("bench skin: the optimized path differs from the scalar loop at vertex " + std::to_string(d.vertex) +
+                  " (position " + std::to_string(d.position) + ", normal " + std::to_string(d.normal) + ")");
+    worst.position = std::max(worst.position, d.position);
+    worst.normal = std::max(worst.normal, d.normal);
+  }
+
+  double mvps[kKinds], ms[kKinds];
+  for (int kind = 0; kind < kKinds; ++kind) {
+    const double t = median(times[kind]);
+    ms[kind] = 1e3 * t;
+    mvps[kind] = static_cast<double>(n) / t / 1e6;
+  }
+  const double bound = std::max(mvps[kCopy1], mvps[kCopyMt]);
+
+  if (o.has("--json")) {
+    JsonWriter j;
+    j.begin_object();
+    j.field("vertices", n).field("influences", kMaxInfluences).field("threads", cores);
+    j.field("scalar_mvps", mvps[kScalar]).field("optimized_1t_mvps", mvps[kFast1]);
+    j.field("optimized_mt_mvps", mvps[kFastMt]).field("memory_bound_mvps", bound);
+    j.end_object();
+    std::printf("%s\n", j.str().c_str());
+    return 0;
+  }
+  std::printf("bench skin: %s (%zu vertices) tiled %zu times = %zu vertices, %d influences blended per vertex,\n"
+              "positions and normals, %zu random rigid joint matrices (fixed seed)\n",
+              w.model.c_str(), w.model_vertices, w.copies, n, kMaxInfluences, w.matrices.size());
+  std::printf("machine: %d cores, %s; optimized kernel %s; median of %d runs after a warm-up\n\n", cores,
+              cpu_model().c_str(), fast_skinning_isa(), kRounds);
+  std::printf("%-34s %12s %9s   %s\n", "", "Mvertices/s", "ms/run", "ratio");
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "scalar loop", mvps[kScalar], ms[kScalar], 1.0);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "optimized, 1 thread", mvps[kFast1], ms[kFast1],
+              mvps[kFast1] / mvps[kScalar]);
+  char label[64];
+  std::snprintf(label, sizeof label, "optimized, %d threads (all cores)", cores);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar, %.0f%% of the memory bound\n", label, mvps[kFastMt], ms[kFastMt],
+              mvps[kFastMt] / mvps[kScalar], 100.0 * mvps[kFastMt] / bound);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar (the portable build, no AVX2)\n", "optimized portable, 1 thread",
+              mvps[kPortable1], ms[kPortable1], mvps[kPortable1] / mvps[kScalar]);
+  std::printf("%-34s %12.1f %9.2f   memcpy, 1 thread: %.2f GB/s\n", "memory bound, 1 thread", mvps[kCopy1],
+              ms[kCopy1], 2.0 * static_cast<double>(copy_bytes) / (ms[kCopy1] * 1e6));
+  std::snprintf(label, sizeof label, "memory bound, %d threads", cores);
+  std::printf("%-34s %12.1f %9.2f   memcpy, %d threads: %.2f GB/s\n", label, mvps[kCopyMt], ms[kCopyMt], cores,
+              2.0 * static_cast<double>(copy_bytes) / (ms[kCopyMt] * 1e6));
+  std::printf("\nmemory bound: %zu bytes a vertex (%zu read, %zu written) against a memcpy of %zu bytes a vertex\n"
+              "(it reads and writes as many), the faster of 1 and %d threads: %.1f Mvertices/s\n",
+              kBytesRead + kBytesWritten, kBytesRead, kBytesWritten, (kBytesRead + kBytesWritten) / 2, cores, bound);
+  std::printf("thread split: %.1f us a run (the pool's %d other thread(s) woken for an empty task, median of "
+              "2000)\n",
+              1e6 * median(split), cores - 1);
+  std::printf("outputs match the scalar loop: largest position difference %.2g (relative to 1 + |p|), "
+              "normal %.2g\n",
+              worst.position, worst.normal);
+  std::printf("targets: 1 thread >= 2x scalar: %s (%.2fx); all cores >= 60%% of the memory bound: %s (%.0f%%)\n",
+              mvps[kFast1] >= 2.0 * mvps[kScalar] ? "met" : "NOT met", mvps[kFast1] / mvps[kScalar],
+              mvps[kFastMt] >= 0.6 * bound ? "met" : "NOT met", 100.0 * mvps[kFastMt] / bound);
+  return 0;
+}
+
+// ---------------------------------------------------------------- bench load
+
+int bench_load(const Options& o) {
+  struct Entry {
+    std::string name;
+    ModelRequest request;
+    double target_ms;  // 0: none
+  };
+  std::vector<Entry> entries;
+  entries.push_back({"cylinder", ModelRequest{}, 0.0});
+  if (const std::string course = find_course_cat(); !course.empty()) {
+    ModelRequest r;
+    r.model = course;
+    entries.push_back({"tp-cat", r, 150.0});
+  }
+  ModelRequest own;
+  own.model = "cat";
+  entries.push_back({"cat", own, 50.0});
+
+  constexpr int kRuns = 9;
+  struct Result {
+    std::string name;
+    double ms = 0.0, target_ms = 0.0;
+    std::string skipped;  // why it did not load
+  };
+  std::vector<Result> results;
+  for (const Entry& e : entries) {
+    Result r{e.name, 0.0, e.target_ms, {}};
+    try {
+      load_model(e.request);  // warm-up (and the check that it loads at all)
+      std::vector<double> t;
+      for (int i = 0; i < kRuns; ++i) {
+        const Clock::time_point start = Clock::now();
+        const Model m = load_model(e.request);
+        t.push_back(seconds_since(start));
+      }
+      r.ms = 1e3 * median(t);
+    } catch (const Error& error) {
+      r.skipped = error.what();
+    }
+    results.push_back(r);
+  }
+
+  if (o.has("--json")) {
+    JsonWriter j;
+    j.begin_object();
+    for (const Result& r : results)
+      if (r.skipped.empty()) j.field(r.name, r.ms);
+    j.end_object();
+    std::printf("%s\n", j.str().c_str());
+    return 0;
+  }
+  std::printf("bench load: median of %d loads after a warm-up; machine: %d cores, %s\n\n", kRuns,
+              ThreadPool::hardware_threads(), cpu_model().c_str());
+  for (const Result& r : results) {
+    if (!r.skipped.empty()) {
+      std::printf("%-10s %10s   not loaded: %s\n", r.name.c_str(), "-", r.skipped.c_str());
+      continue;
+    }
+    std::printf("%-10s %7.2f ms", r.name.c_str(), r.ms);
+    if (r.target_ms > 0.0)
+      std::printf("   target < %.0f ms: %s", r.target_ms, r.ms < r.target_ms ? "met" : "NOT met");
+    std::printf("\n");
+  }
+  return 0;
+}
+
+int run(const Options& o) {
+  if (o.positional.empty()) throw UsageError("bench: expected skin, gpu or load");
+  const std::string& what = o.positional[0];
+  if (what == "skin") return bench_skin(o);
+  if (what == "load") return bench_load(o);
+  if (what == "gpu") return bench_gpu(o, chosen_model(o, "gpu"));
+  throw UsageError("bench: expected skin, gpu or load, not '" + what + "'");
+}
+
+}  // namespace
+
+const Command& bench_command() {
+  static const Command c{"bench", "bench skin|gpu|load [--model M] [--vertices N] [--out FRAME.png] [--json]",
+                         {"--json", "--model", "--vertices", "--out"}, 1, run};
+  return c;
+}
+
+}  // namespace skinlab::cli

@@ -1,0 +1,52 @@
+#pragma once
+// Optimized CPU linear blend skinning: the inputs and results of
+// LinearBlendSkinningJob (skinning.hpp), within float rounding, several times faster.
+//  - Branch-free: all six influences are blended (a zero weight adds nothing), as
+//    8-wide vectors over the top three rows of the column-major mat4s, so each
+//    blended column comes out as a 4-vector ready to multiply a broadcast coordinate.
+//  - Four vertices at a time: outputs leave as three 16-byte stores per array, and
+//    the four normals are renormalized together (one square root, three divisions).
+//  - AVX2 + FMA chosen at run time on x86-64 CPUs that have them (the build stays
+//    generic x86-64); the same source compiled for the build's target otherwise.
+//  - The vertex range split over a ThreadPool, one thread per kMinVerticesPerPart
+//    vertices at most so the split overhead (a few microseconds) stays small next to
+//    the work; the threads share out chunks of the range as they finish.
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "core/thread_pool.hpp"
+
+namespace skinlab {
+
+struct FastSkinningJob {
+  std::span<const glm::vec3> rest_positions;
+  std::span<const glm::vec3> rest_normals;  // empty (with normals) for positions only
+  std::span<const std::int32_t> joints;     // kMaxInfluences per vertex
+  std::span<const float> weights;           // kMaxInfluences per vertex, summing to 1
+  std::span<const glm::mat4> skinning_matrices;  // affine: the bottom row is not read
+  std::span<glm::vec3> positions;
+  std::span<glm::vec3> normals;
+  ThreadPool* pool = nullptr;  // null: the calling thread only
+  int max_threads = 0;         // at most this many of the pool's threads; 0: all of them
+  bool portable_only = false;  // the portable kernel even where AVX2 runs (tests, benchmark)
+
+  static constexpr std::size_t kMinVerticesPerPart = 8192;
+
+  // Sizes agree and every joint index is inside skinning_matrices: O(vertices).
+  // Joints do not change from frame to frame, so call it once per mesh.
+  bool validate() const;
+  // Checks the sizes only (O(1)); returns false and writes nothing when they
+  // disagree. A joint index outside skinning_matrices (negative ones included)
+  // reads the last matrix instead, never out of bounds: validate() is what
+  // reports it. Allocates nothing.
+  bool run() const;
+  // The sizes part of validate().
+  bool validate_sizes() const;
+};
+
+// The kernel run() uses on this machine: "x86-64-v3 (AVX2+FMA)" or "portable (the build's target)".
+const char* fast_skinning_isa();
+
+}  // namespace skinlab

@@ -1,0 +1,35 @@
+"""bench skin --json prints exactly its keys with positive figures; bench load names
+the models it timed; bad targets fail on one line. Small sizes: this checks the
+command, it times nothing."""
+import json
+
+from clitest import TP_CAT, check, fails, run
+
+KEYS = {"vertices", "influences", "threads", "scalar_mvps", "optimized_1t_mvps", "optimized_mt_mvps",
+        "memory_bound_mvps"}
+
+out, _ = run("bench", "skin", "--model", "cylinder", "--vertices", "20000", "--json")
+skin = json.loads(out)
+check(set(skin) == KEYS, f"keys {sorted(skin)}")
+# The cylinder has 40 x 41 = 1640 vertices: 13 copies reach 20000.
+check(skin["vertices"] == 13 * 1640, f"vertices {skin['vertices']}")
+check(skin["influences"] == 6, f"influences {skin['influences']}")
+check(isinstance(skin["threads"], int) and skin["threads"] >= 1, f"threads {skin['threads']}")
+for key in KEYS - {"vertices", "influences", "threads"}:
+    check(skin[key] > 0, f"{key} = {skin[key]}")
+
+text, _ = run("bench", "skin", "--model", "cylinder", "--vertices", "5000")
+for line in ("scalar loop", "optimized, 1 thread", "all cores", "memory bound", "targets:"):
+    check(line in text, f"table lacks '{line}':\n{text}")
+
+out, _ = run("bench", "load", "--json")
+load = json.loads(out)
+check(load.get("cylinder", 0) > 0, f"load {load}")
+if TP_CAT:
+    check(load.get("tp-cat", 0) > 0, f"the course's cat was not timed: {load}")
+check(all(ms > 0 for ms in load.values()), f"load {load}")
+
+check("expected skin, gpu or load" in fails("bench", "spin"), "bad target")
+check("expected skin, gpu or load" in fails("bench"), "no target")
+check("--vertices" in fails("bench", "skin", "--model", "cylinder", "--vertices", "0"), "zero vertices")
+print("ok")
