@@ -28,6 +28,8 @@ endif()
 
 include(third_party/dependencies.cmake)
 add_subdirectory(core)
+add_subdirectory(gpu)
+add_subdirectory(tools/catgen)
 add_subdirectory(app)
 
 include(CTest)

@@ -16,7 +16,7 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
 run: build
-	$(BUILD)/bin/skinlab-cli showcase
+	$(BUILD)/bin/skinlab
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -11,6 +11,16 @@
 
 namespace skinlab {
 
+// The part of an imported model's mesh that came from one mesh of the file (one
+// per node instance, in file order), with its material for colour or texture.
+struct Submesh {
+  std::string name;
+  std::uint32_t first_vertex = 0, vertex_count = 0;  // into Mesh::positions
+  std::uint32_t first_index = 0, index_count = 0;    // into Mesh::indices
+  glm::vec4 base_color{1.0f};                        // the material's diffuse / base colour
+  std::string texture_path;                          // its diffuse texture, empty when none
+};
+
 struct Model {
   std::string name;    // what the user called it: "cylinder", "cat", a path
   Mesh mesh;           // rest (bind-pose) geometry
@@ -26,6 +36,11 @@ struct Model {
   // Range of the per-vertex weight sums as the file gave them, before normalization.
   float loaded_weight_sum_min = 1.0f;
   float loaded_weight_sum_max = 1.0f;
+  // Imported models only (empty otherwise): the file's meshes with their materials,
+  // and one line per thing the importer had to adapt (influences beyond six kept
+  // out, vertices without weights, bones without a node), for `info` to show.
+  std::vector<Submesh> submeshes;
+  std::vector<std::string> import_warnings;
 
   int joint_count() const { return skeleton.joint_count(); }
   // Index of the clip called `name`, or -1.

@@ -8,7 +8,8 @@ packages=(
   libglfw3-dev libglm-dev python3-glad libimgui-dev libtinyobjloader-dev
   catch2 libosmesa6-dev libstb-dev libassimp-dev
   # tests: the assimp sample files, and a virtual X server for the viewer test
-  assimp-testmodels xvfb xauth
+  # (libxtst6: synthetic key and mouse input for the viewer's input test)
+  assimp-testmodels xvfb xauth libxtst6
 )
 
 missing=()

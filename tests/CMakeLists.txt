@@ -1,13 +1,22 @@
 # Unit tests (Catch2 through ctest) and end-to-end tests of the binaries.
+# --warn NoTests: a discovered name that matches no test (a ";" splits names) fails, not passes.
 list(APPEND CMAKE_MODULE_PATH ${Catch2_DIR})
 include(Catch)
 file(GLOB SKINLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(skinlab_core_tests ${SKINLAB_CORE_TESTS})
 target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab_core_tests PRIVATE skinlab_core Catch2::Catch2WithMain)
+# assimp too: test_assimp_import.cpp computes its references from assimp's own scene.
+target_link_libraries(skinlab_core_tests PRIVATE skinlab_core assimp::assimp Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_core_tests PRIVATE
   SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
-catch_discover_tests(skinlab_core_tests)
+catch_discover_tests(skinlab_core_tests EXTRA_ARGS --warn NoTests)
+
+# Allocation counting replaces the global operator new: an executable of its own.
+file(GLOB SKINLAB_ALLOC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/*.cpp)
+add_executable(skinlab_alloc_tests ${SKINLAB_ALLOC_TESTS})
+target_compile_options(skinlab_alloc_tests PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab_alloc_tests PRIVATE skinlab_core Catch2::Catch2WithMain)
+catch_discover_tests(skinlab_alloc_tests TEST_PREFIX "alloc." EXTRA_ARGS --warn NoTests)
 
 # The CLI, end to end: a Python script per behaviour (python3 comes with glad).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -18,4 +27,40 @@ foreach(script ${SKINLAB_CLI_TESTS})
            COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab-cli>)
   set_tests_properties(cli.${test_name} PROPERTIES
     ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT};SKINLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()
+
+# The GPU renderer on an OSMesa context (no display): GPU vs CPU skinning and
+# pictures, GL and shader errors; and `skinlab-cli render` / `export --skinning gpu`.
+file(GLOB SKINLAB_GPU_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
+# The heap-allocation counter of the core tests serves this program too.
+add_executable(skinlab_gpu_tests ${SKINLAB_GPU_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/core/test_player_allocations.cpp)
+target_compile_options(skinlab_gpu_tests PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab_gpu_tests PRIVATE skinlab_gpu Catch2::Catch2WithMain)
+target_compile_definitions(skinlab_gpu_tests PRIVATE
+  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
+catch_discover_tests(skinlab_gpu_tests TEST_PREFIX "gpu." EXTRA_ARGS --warn NoTests)
+file(GLOB SKINLAB_GPU_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/test_*.py)
+foreach(script ${SKINLAB_GPU_CLI_TESTS})
+  get_filename_component(test_name ${script} NAME_WE)
+  add_test(NAME gpu.cli.${test_name}
+           COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab-cli>)
+  set_tests_properties(gpu.cli.${test_name} PROPERTIES
+    ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT};SKINLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/cli")
+endforeach()
+
+# The viewer's window-free logic (camera, playback controls, command line), and the
+# viewer itself end to end under Xvfb.
+file(GLOB SKINLAB_VIEWER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+# The viewer's state runs on an OSMesa context here (no window, no ImGui).
+set(SKINLAB_VIEWER_LOGIC camera_controls playback viewer_args view_settings model_slots viewer_app start animation_controls script_playback)
+list(TRANSFORM SKINLAB_VIEWER_LOGIC PREPEND ${PROJECT_SOURCE_DIR}/app/viewer/)
+list(TRANSFORM SKINLAB_VIEWER_LOGIC APPEND .cpp)
+add_executable(skinlab_viewer_tests ${SKINLAB_VIEWER_TESTS} ${SKINLAB_VIEWER_LOGIC})
+target_compile_options(skinlab_viewer_tests PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab_viewer_tests PRIVATE skinlab_core skinlab_gpu Catch2::Catch2WithMain)
+catch_discover_tests(skinlab_viewer_tests TEST_PREFIX "viewer." EXTRA_ARGS --warn NoTests)
+file(GLOB SKINLAB_VIEWER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_*.py)
+foreach(script ${SKINLAB_VIEWER_SCRIPTS})
+  get_filename_component(test_name ${script} NAME_WE)
+  add_test(NAME viewer.${test_name} COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab>)
 endforeach()

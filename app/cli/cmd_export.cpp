@@ -15,12 +15,13 @@ namespace {
 int run(const Options& o) {
   const std::string out = o.required("--out");
   const DeformChoice deform_choice = choose_deform(o, "cpu");
+  if (o.has("--script") && !o.has("--time")) throw UsageError("export: --script needs --time T, the moment to export");
   const Model model = load_model(o.model_request());
   const PoseChoice choice = choose_pose(model, o);
   Pose pose;
   evaluate(model, choice, pose);
   std::vector<glm::vec3> positions, normals;
-  if (choice.bind) {
+  if (choice.bind && choice.blink == 0.0f) {
     positions = model.mesh.positions;
     normals = model.mesh.normals;
   } else {
@@ -32,9 +33,11 @@ int run(const Options& o) {
   content.uvs = &model.mesh.uvs;
   content.indices = &model.mesh.indices;
   content.comment = "skinlab " + model.name +
-                    (choice.bind ? std::string(" bind pose")
-                                 : " clip " + model.clips[static_cast<std::size_t>(choice.clip)].name + " frame " +
-                                       o.get("--frame", "0"));
+                    (choice.script ? " script " + o.get("--script") + " time " + o.get("--time")
+                     : choice.bind ? std::string(" bind pose")
+                                 : " clip " + model.clips[static_cast<std::size_t>(choice.clip)].name +
+                                       (o.has("--time") ? " time " + o.get("--time") : " frame " + o.get("--frame", "0"))) +
+                    (choice.blink > 0.0f ? " blink " + o.get("--blink") : std::string());
   write_obj(out, content);
   return 0;
 }
@@ -43,9 +46,9 @@ int run(const Options& o) {
 
 const Command& export_command() {
   static const Command c{
-      "export", "export [MODEL] --frame F [--clip C] [--weights rigid|linear|smooth] [--bind] --out FILE.obj",
-      {"--frame", "--clip", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--mesh", "--skeleton",
-       "--animation", "--texture", "--names"},
+      "export", "export [MODEL] --frame F|--time T|--script FILE --time T [--clip C] [--weights rigid|linear|smooth] [--method lbs|dqs] [--bind] [--blink AMOUNT] --out FILE.obj",
+      {"--frame", "--time", "--clip", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--mesh", "--skeleton",
+       "--animation", "--texture", "--names", "--blink", "--script"},
       1, run};
   return c;
 }

@@ -54,6 +54,16 @@ int run(const Options& o) {
     j.field("weight_sum_min", model.loaded_weight_sum_min);
     j.field("weight_sum_max", model.loaded_weight_sum_max);
     j.field("texture", model.texture_path);
+    j.key("meshes").begin_array();
+    for (const Submesh& m : model.submeshes) {
+      j.begin_object().field("name", m.name).field("vertices", static_cast<std::size_t>(m.vertex_count));
+      j.field("triangles", static_cast<std::size_t>(m.index_count / 3)).field("texture", m.texture_path);
+      j.end_object();
+    }
+    j.end_array();
+    j.key("warnings").begin_array();
+    for (const std::string& w : model.import_warnings) j.value(w);
+    j.end_array();
     j.end_object();
     std::printf("%s\n", j.str().c_str());
     return 0;
@@ -71,6 +81,10 @@ int run(const Options& o) {
   std::printf("weights    at most %d influences per vertex, %.2f on average; sums as loaded %.5f to %.5f\n",
               ws.max_influences, ws.mean_influences, model.loaded_weight_sum_min, model.loaded_weight_sum_max);
   if (!model.texture_path.empty()) std::printf("texture    %s\n", model.texture_path.c_str());
+  for (const Submesh& m : model.submeshes)
+    std::printf("mesh       %-24s %u vertices, %u triangles%s%s\n", m.name.c_str(), m.vertex_count,
+                m.index_count / 3, m.texture_path.empty() ? "" : ", texture ", m.texture_path.c_str());
+  for (const std::string& w : model.import_warnings) std::printf("warning    %s\n", w.c_str());
   return 0;
 }
 

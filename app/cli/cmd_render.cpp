@@ -1,5 +1,5 @@
 // skinlab-cli render MODEL --frame F [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe]
-//   [--heat JOINT] [--skinning gpu|cpu] --out FILE.png
+//   [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] --out FILE.png
 // skinlab-cli render MODEL --script FILE [--fps 30] [...] --out DIR/: one PNG per frame.
 // A headless picture through OSMesa: the model in a pose, framed from a
 // three-quarter view. Deterministic pixels for the same inputs on the same machine.
@@ -90,6 +90,7 @@ int run(const Options& o) {
   const glm::ivec2 size = parse_size(o.get("--size", "800x600"));
   gpu::DisplayOptions display = parse_show(o.get("--show", "mesh,ground"));
   display.skinning = deform_choice.skinning == "gpu" ? gpu::Skinning::gpu : gpu::Skinning::cpu;
+  display.method = deform_choice.method == "dqs" ? gpu::SkinningMethod::dqs : gpu::SkinningMethod::lbs;
   const Model model = load_model(o.model_request());
   if (o.has("--heat")) {
     display.colouring = gpu::Colouring::heatmap;
@@ -112,16 +113,11 @@ int run(const Options& o) {
     gpu::RenderModel gpu_model = headless.renderer().upload(model);
     const gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, display, size);
     if (timeline) make_frame_directory(out);
-    std::vector<glm::vec3> positions, normals;
     for (long i = 0; i < frames; ++i) {
       if (timeline) evaluate(model, choice, *timeline, static_cast<double>(i) / fps, pose);
-      if (deform_choice.method == "lbs") {
-        headless.render(gpu_model, pose, settings, image);
-      } else {
-        // Another method on the CPU (deform.cpp), drawn unskinned.
-        deform(model, pose, deform_choice, positions, normals);
-        headless.render_deformed(gpu_model, pose, positions, normals, settings, image);
-      }
+      // Either method, on the GPU (its shader) or the CPU (its core job, drawn
+      // unskinned); a model dqs cannot represent throws dual_quaternion_refusal's message.
+      headless.render(gpu_model, pose, settings, image);
       if (timeline) gpu::write_png((std::filesystem::path(out) / timeline_frame_name(i, frames)).string(), image);
     }
   }
@@ -136,9 +132,9 @@ const Command& render_command() {
   static const Command c{
       "render",
       "render [MODEL] --frame F|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
-      "[--heat JOINT] [--skinning gpu|cpu] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
+      "[--heat JOINT] [--blink AMOUNT] [--skinning gpu|cpu] [--method lbs|dqs] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
       {"--frame", "--clip", "--script", "--fps", "--time", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--size", "--show",
-       "--heat", "--mesh", "--skeleton", "--animation", "--texture", "--names"},
+       "--heat", "--blink", "--mesh", "--skeleton", "--animation", "--texture", "--names"},
       1, run};
   return c;
 }

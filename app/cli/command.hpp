@@ -19,6 +19,9 @@ struct Command {
 const Command& info_command();
 const Command& export_command();
 const Command& showcase_command();
+const Command& render_command();
 const Command& inspect_command();
+const Command& measure_command();
+const Command& bench_command();
 
 }  // namespace skinlab::cli

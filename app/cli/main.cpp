@@ -17,7 +17,10 @@ const std::vector<const Command*>& commands() {
       &info_command(),
       &export_command(),
       &showcase_command(),
+      &render_command(),
       &inspect_command(),
+      &measure_command(),
+      &bench_command(),
   };
   return list;
 }
@@ -25,7 +28,7 @@ const std::vector<const Command*>& commands() {
 void print_usage(std::FILE* to) {
   std::fprintf(to, "usage: skinlab-cli COMMAND [MODEL] [OPTIONS]\n\ncommands:\n");
   for (const Command* c : commands()) std::fprintf(to, "  %s\n", c->usage);
-  std::fprintf(to, "\nMODEL: cylinder (default)\n");
+  std::fprintf(to, "\nMODEL: cat (default: the project's own, assets/cat), cylinder, or a directory or file in the course's formats\n");
 }
 
 }  // namespace

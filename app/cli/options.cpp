@@ -21,6 +21,7 @@ constexpr OptionSpec kOptions[] = {
     {"--script", true},   {"--fps", true},       {"--mesh", true},     {"--skeleton", true},
     {"--animation", true}, {"--texture", true},  {"--names", true},    {"--joint", true},
     {"--vertex", true},   {"--model", true},     {"--bind", false},    {"--json", false},
+    {"--vertices", true},
 };
 
 const OptionSpec* find_spec(const std::string& name) {
@@ -31,7 +32,8 @@ const OptionSpec* find_spec(const std::string& name) {
 
 }  // namespace
 
-const char* default_model_name() { return "cylinder"; }
+// The project's own cat (assets/cat), the model a newcomer meets.
+const char* default_model_name() { return "cat"; }
 
 std::string Options::get(const std::string& name, const std::string& fallback) const {
   const auto it = values.find(name);
@@ -80,6 +82,8 @@ ModelRequest Options::model_request() const {
   r.animation = get("--animation");
   r.texture = get("--texture");
   r.names = get("--names");
+  // Files named one by one, without MODEL: they are the model.
+  if (positional.empty() && (has("--mesh") || has("--skeleton"))) r.model.clear();
   if (has("--weights")) {
     try {
       r.cylinder.weights = parse_cylinder_weights(get("--weights"));

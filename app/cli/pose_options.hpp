@@ -1,9 +1,14 @@
 #pragma once
 // The options that choose a pose, shared by export, render, measure and inspect:
 // --clip NAME (default: the model's first clip), --frame F (inside the clip),
-// --bind (the undeformed bind pose).
+// --time SECONDS (instead of --frame: that time of the clip, wrapping around at
+// its end), --bind (the undeformed bind pose).
+#include <memory>
+
 #include "app/cli/options.hpp"
+#include "core/blink.hpp"
 #include "core/pose.hpp"
+#include "core/timeline_script.hpp"
 
 namespace skinlab::cli {
 
@@ -11,12 +16,27 @@ struct PoseChoice {
   bool bind = false;
   int clip = -1;
   double frame = 0.0;
+  // --time T (without --script): frame T * fps, wrapping around at the clip's end.
+  ClipEnd end = ClipEnd::clamp;
+  // --script FILE (with --time T for a single pose): the timeline's pose at T.
+  std::shared_ptr<const TimelineScript> script;
+  double time = 0.0;
+  // --blink AMOUNT: the eyelids closed that far on top of the pose (0 open, 1 shut).
+  float blink = 0.0f;
+  std::shared_ptr<const BlinkRig> blink_rig;  // set with --blink (and --script)
 };
+
+// The choice's script playing on `model` (nullptr when the choice has none),
+// for a command that evaluates many times (render's frames). `model` and
+// `choice` must outlive it.
+std::unique_ptr<Timeline> make_timeline(const Model& model, const PoseChoice& choice);
 
 // Throws UsageError for an unknown clip or a frame outside [0, keys - 1].
 PoseChoice choose_pose(const Model& model, const Options& options);
 
 // Fills `pose` for the choice.
 void evaluate(const Model& model, const PoseChoice& choice, Pose& pose);
+// The same for a script's pose at `seconds`, from make_timeline(model, choice).
+void evaluate(const Model& model, const PoseChoice& choice, Timeline& timeline, double seconds, Pose& pose);
 
 }  // namespace skinlab::cli
