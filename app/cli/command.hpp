@@ -18,7 +18,6 @@ struct Command {
 // Each defined in its own cmd_*.cpp.
 const Command& info_command();
 const Command& export_command();
-const Command& showcase_command();
 const Command& render_command();
 const Command& inspect_command();
 const Command& measure_command();

@@ -16,7 +16,6 @@ const std::vector<const Command*>& commands() {
   static const std::vector<const Command*> list = {
       &info_command(),
       &export_command(),
-      &showcase_command(),
       &render_command(),
       &inspect_command(),
       &measure_command(),
