@@ -1,0 +1,134 @@
+#include "app/viewer/inspector_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/dual_quaternion_skinning.hpp"
+
+namespace skinlab::viewer {
+
+namespace {
+
+void append(std::string& out, const char* format, auto... values) {
+  char line[256];
+  std::snprintf(line, sizeof line, format, values...);
+  out += line;
+}
+
+void append_vec3(std::string& out, const char* label, const glm::vec3& v) {
+  append(out, "%s (%.4f, %.4f, %.4f)\n", label, v.x, v.y, v.z);
+}
+
+}  // namespace
+
+FrameNumbers frame_numbers(const RigidFrame& f, const glm::mat4& matrix) {
+  FrameNumbers n;
+  n.rotation = f.rotation;
+  n.translation = f.translation;
+  n.matrix = matrix;
+  n.angle_degrees = rotation_angle_degrees(f.rotation);
+  // q and -q are one rotation: the axis of the one with w >= 0 (angle <= 180).
+  const glm::quat q = f.rotation.w < 0.0f ? -f.rotation : f.rotation;
+  const float s = std::sqrt(std::max(0.0f, 1.0f - q.w * q.w));
+  if (s > 1e-6f) n.axis = glm::vec3(q.x, q.y, q.z) / s;
+  return n;
+}
+
+JointReport inspect_joint(const Model& model, const Pose& pose, int joint) {
+  const auto k = static_cast<std::size_t>(joint);
+  JointReport r;
+  r.joint = joint;
+  r.name = model.skeleton.names[k];
+  r.parent = model.skeleton.parents[k];
+  if (r.parent >= 0) r.parent_name = model.skeleton.names[static_cast<std::size_t>(r.parent)];
+  const RigidFrame bind = model.bind_global[k];
+  const RigidFrame inverse_bind = inverse(bind);
+  const RigidFrame skinning = pose.global[k] * inverse_bind;
+  const bool scaled = model.has_scale && k < pose.global_matrix.size();
+  r.local = frame_numbers(pose.local[k]);
+  r.global = frame_numbers(pose.global[k], scaled ? pose.global_matrix[k] : to_mat4(pose.global[k]));
+  r.bind = frame_numbers(bind);
+  r.inverse_bind = frame_numbers(inverse_bind, model.inverse_bind[k]);
+  r.skinning = frame_numbers(skinning, pose.skinning[k]);
+  r.skinning_dual_quaternion = to_dual_quaternion(skinning);
+  return r;
+}
+
+VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v) {
+  VertexReport r;
+  r.vertex = v;
+  r.rest = model.mesh.positions[v];
+  const std::int32_t* joints = &model.weights.joints[v * kMaxInfluences];
+  const float* weights = &model.weights.weights[v * kMaxInfluences];
+  for (int i = 0; i < kMaxInfluences; ++i) {
+    if (weights[i] == 0.0f) continue;
+    InfluenceNumbers n;
+    n.joint = joints[i];
+    n.name = model.skeleton.names[static_cast<std::size_t>(n.joint)];
+    n.weight = weights[i];
+    n.transformed = glm::vec3(pose.skinning[static_cast<std::size_t>(n.joint)] * glm::vec4(r.rest, 1.0f));
+    r.linear_blend += n.weight * n.transformed;
+    r.influences.push_back(n);
+  }
+  if (!dual_quaternion_refusal(model, pose)) {
+    std::vector<DualQuaternion> dq(static_cast<std::size_t>(model.joint_count()));
+    skinning_dual_quaternions(model, pose, dq);
+    r.dual_quaternion = transform_point(blend_dual_quaternions(joints, weights, dq), r.rest);
+    r.dual_quaternion_valid = true;
+  }
+  return r;
+}
+
+std::string format_frame(const char* title, const FrameNumbers& f) {
+  std::string out;
+  const glm::quat& q = f.rotation;
+  append(out, "%s\n", title);
+  append(out, "  quaternion (x, y, z, w) (%.4f, %.4f, %.4f, %.4f)\n", q.x, q.y, q.z, q.w);
+  append(out, "  rotation %.3f deg about (%.4f, %.4f, %.4f)\n", f.angle_degrees, f.axis.x, f.axis.y, f.axis.z);
+  append_vec3(out, "  translation", f.translation);
+  for (int r = 0; r < 4; ++r)
+    append(out, "  | %9.4f %9.4f %9.4f %9.4f |\n", f.matrix[0][r], f.matrix[1][r], f.matrix[2][r], f.matrix[3][r]);
+  return out;
+}
+
+std::string format_joint(const JointReport& r) {
+  std::string out;
+  append(out, "joint %d %s, parent %d %s\n", r.joint, r.name.c_str(), r.parent,
+         r.parent >= 0 ? r.parent_name.c_str() : "(root)");
+  out += format_frame("local L_j (in the parent's frame)", r.local);
+  out += format_frame("global G_j = G_parent L_j", r.global);
+  out += format_frame("bind B_j", r.bind);
+  out += format_frame("inverse bind B_j^-1", r.inverse_bind);
+  out += format_frame("skinning S_j = G_j B_j^-1", r.skinning);
+  const DualQuaternion& d = r.skinning_dual_quaternion;
+  append(out, "  dual quaternion real (%.4f, %.4f, %.4f, %.4f) dual (%.4f, %.4f, %.4f, %.4f)\n", d.real.x, d.real.y,
+         d.real.z, d.real.w, d.dual.x, d.dual.y, d.dual.z, d.dual.w);
+  return out;
+}
+
+std::string format_vertex(const VertexReport& r) {
+  std::string out;
+  append(out, "vertex %zu\n", r.vertex);
+  append_vec3(out, "rest p0", r.rest);
+  for (const InfluenceNumbers& n : r.influences)
+    append(out, "  joint %d %s  w %.4f  S_j p0 (%.4f, %.4f, %.4f)\n", n.joint, n.name.c_str(), n.weight,
+           n.transformed.x, n.transformed.y, n.transformed.z);
+  append_vec3(out, "LBS  sum w_j S_j p0", r.linear_blend);
+  if (r.has_gpu) {
+    append_vec3(out, "LBS  GPU drew", r.gpu_linear_blend);
+    append(out, "LBS  |GPU - CPU| %.3g\n", glm::length(r.gpu_linear_blend - r.linear_blend));
+  }
+  if (r.dual_quaternion_valid) {
+    append_vec3(out, "DQS  CPU", r.dual_quaternion);
+    if (r.has_gpu) {
+      append_vec3(out, "DQS  GPU drew", r.gpu_dual_quaternion);
+      append(out, "DQS  |GPU - CPU| %.3g\n", glm::length(r.gpu_dual_quaternion - r.dual_quaternion));
+    }
+  } else {
+    out += "DQS  not available: the joints are not rigid\n";
+  }
+  return out;
+}
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,75 @@
+#pragma once
+// The numbers behind the deformation of one joint or one vertex, and their text
+// for the inspector window and the clipboard. Core types only (no GL, no ImGui),
+// so the report is unit-tested without a window.
+//
+// For joint j: L_j (local, in the parent's frame), G_j = G_parent L_j (global),
+// B_j (bind, global), B_j^-1, and the skinning frame S_j = G_j B_j^-1 with its
+// dual quaternion. For vertex v: p0, its (joint, weight) pairs, each S_j p0 and
+// the linear blend sum_j w_j S_j p0, plus the dual quaternion blend.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/dual_quaternion.hpp"
+#include "core/model.hpp"
+#include "core/pose.hpp"
+
+namespace skinlab::viewer {
+
+// One frame as the lab sheet writes it: a quaternion, its axis and angle, a
+// translation, and the 4x4 matrix (for a scaled model the matrix carries the
+// scale the rigid part leaves out).
+struct FrameNumbers {
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec3 axis{1.0f, 0.0f, 0.0f};  // of the shorter rotation; +x for none
+  float angle_degrees = 0.0f;        // in [0, 180]
+  glm::vec3 translation{0.0f};
+  glm::mat4 matrix{1.0f};
+};
+
+FrameNumbers frame_numbers(const RigidFrame& f, const glm::mat4& matrix);
+inline FrameNumbers frame_numbers(const RigidFrame& f) { return frame_numbers(f, to_mat4(f)); }
+
+struct JointReport {
+  int joint = -1;
+  std::string name;
+  int parent = -1;
+  std::string parent_name;  // empty for a root
+  FrameNumbers local, global, bind, inverse_bind, skinning;
+  DualQuaternion skinning_dual_quaternion;
+};
+
+// `pose` evaluated for `model`; 0 <= joint < joint_count.
+JointReport inspect_joint(const Model& model, const Pose& pose, int joint);
+
+struct InfluenceNumbers {
+  int joint = 0;
+  std::string name;
+  float weight = 0.0f;
+  glm::vec3 transformed{0.0f};  // S_j p0
+};
+
+struct VertexReport {
+  std::size_t vertex = 0;
+  glm::vec3 rest{0.0f};  // p0
+  std::vector<InfluenceNumbers> influences;  // the non-zero weights, in slot order
+  glm::vec3 linear_blend{0.0f};      // sum_j w_j S_j p0
+  glm::vec3 dual_quaternion{0.0f};   // the normalized dual quaternion blend applied to p0
+  bool dual_quaternion_valid = false;  // false when the model's joints are not rigid
+  // What the GPU drew (transform feedback), when read back.
+  bool has_gpu = false;
+  glm::vec3 gpu_linear_blend{0.0f}, gpu_dual_quaternion{0.0f};
+};
+
+// The CPU side of a vertex's report (gpu fields left empty); v < vertex_count.
+VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v);
+
+// Text blocks, one value per line, as the inspector shows them and copies them.
+std::string format_frame(const char* title, const FrameNumbers& f);
+std::string format_joint(const JointReport& r);
+std::string format_vertex(const VertexReport& r);
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,193 @@
+#include "app/viewer/inspector_window.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "app/viewer/inspector_report.hpp"
+#include "app/viewer/lesson.hpp"
+#include "app/viewer/picking.hpp"
+
+namespace skinlab::viewer {
+
+namespace {
+
+// Read-back buffers, sized once per model (skin_on_gpu resizes them to the mesh).
+struct GpuReadback {
+  std::vector<glm::vec3> positions, normals;
+};
+
+void frame_rows(const char* title, const FrameNumbers& f) {
+  if (!ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const glm::quat& q = f.rotation;
+  ImGui::Text("q (x y z w) %8.4f %8.4f %8.4f %8.4f", q.x, q.y, q.z, q.w);
+  ImGui::Text("%.3f deg about (%.4f, %.4f, %.4f)", f.angle_degrees, f.axis.x, f.axis.y, f.axis.z);
+  ImGui::Text("t %9.4f %9.4f %9.4f", f.translation.x, f.translation.y, f.translation.z);
+  for (int r = 0; r < 4; ++r)
+    ImGui::Text("| %9.4f %9.4f %9.4f %9.4f |", f.matrix[0][r], f.matrix[1][r], f.matrix[2][r], f.matrix[3][r]);
+  ImGui::TreePop();
+}
+
+glm::mat4 view_projection(const ViewerApp& app, glm::vec2 viewport) {
+  const float aspect = viewport.x > 0.0f && viewport.y > 0.0f ? viewport.x / viewport.y : 1.0f;
+  return gpu::projection_matrix(app.camera, aspect) * gpu::view_matrix(app.camera);
+}
+
+void mark_joint(const ViewerApp& app, const RigidFrame& g) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const glm::vec2 viewport(io.DisplaySize.x, io.DisplaySize.y);
+  const glm::mat4 vp = view_projection(app, viewport);
+  const gpu::RenderModel* rm = app.render_model();
+  const float length = rm ? 0.1f * rm->motion_bounds().diagonal() : 1.0f;
+  glm::vec2 o;
+  if (!project_to_screen(vp, g.translation, viewport, o)) return;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const ImU32 colours[3] = {IM_COL32(255, 60, 60, 255), IM_COL32(60, 230, 60, 255), IM_COL32(80, 120, 255, 255)};
+  for (int a = 0; a < 3; ++a) {
+    glm::vec3 axis(0.0f);
+    axis[a] = length;
+    glm::vec2 tip;
+    if (project_to_screen(vp, transform_point(g, axis), viewport, tip))
+      draw->AddLine(ImVec2(o.x, o.y), ImVec2(tip.x, tip.y), colours[a], 4.0f);
+  }
+  draw->AddCircle(ImVec2(o.x, o.y), 10.0f, IM_COL32(255, 255, 0, 255), 0, 2.0f);
+}
+
+void mark_point(const ViewerApp& app, const glm::vec3& p) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const glm::vec2 viewport(io.DisplaySize.x, io.DisplaySize.y);
+  glm::vec2 s;
+  if (project_to_screen(view_projection(app, viewport), p, viewport, s))
+    ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(s.x, s.y), 7.0f, IM_COL32(255, 255, 0, 255), 0, 2.0f);
+}
+
+void joint_body(ViewerApp& app, const Model& m) {
+  const JointReport r = inspect_joint(m, app.pose(), app.selection.index);
+  mark_joint(app, app.pose().global[static_cast<std::size_t>(r.joint)]);
+  ImGui::Text("joint %d  %s", r.joint, r.name.c_str());
+  if (r.parent >= 0)
+    ImGui::Text("parent %d  %s", r.parent, r.parent_name.c_str());
+  else
+    ImGui::TextUnformatted("root (no parent)");
+  if (ImGui::Button("copy to clipboard")) ImGui::SetClipboardText(format_joint(r).c_str());
+  frame_rows("local L_j (in the parent's frame)", r.local);
+  frame_rows("global G_j = G_parent L_j", r.global);
+  frame_rows("bind B_j", r.bind);
+  frame_rows("inverse bind B_j^-1", r.inverse_bind);
+  frame_rows("skinning S_j = G_j B_j^-1", r.skinning);
+  const DualQuaternion& d = r.skinning_dual_quaternion;
+  ImGui::Text("S_j as a dual quaternion:");
+  ImGui::Text("  real %8.4f %8.4f %8.4f %8.4f", d.real.x, d.real.y, d.real.z, d.real.w);
+  ImGui::Text("  dual %8.4f %8.4f %8.4f %8.4f", d.dual.x, d.dual.y, d.dual.z, d.dual.w);
+}
+
+void vertex_body(ViewerApp& app, const Model& m) {
+  static GpuReadback readback;
+  const auto v = static_cast<std::size_t>(app.selection.index);
+  VertexReport r = inspect_vertex(m, app.pose(), v);
+  std::string gpu_error;
+  if (gpu::RenderModel* rm = app.render_model()) {
+    try {
+      if (rm->has_gpu_program(gpu::SkinningMethod::lbs)) {
+        app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals, gpu::SkinningMethod::lbs);
+        r.gpu_linear_blend = readback.positions[v];
+      }
+      if (r.dual_quaternion_valid) {
+        app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals, gpu::SkinningMethod::dqs);
+        r.gpu_dual_quaternion = readback.positions[v];
+      }
+      r.has_gpu = true;
+    } catch (const std::exception& e) {
+      gpu_error = e.what();
+    }
+  }
+  mark_point(app, app.settings.display.method == gpu::SkinningMethod::dqs && r.dual_quaternion_valid
+                      ? r.dual_quaternion
+                      : r.linear_blend);
+  ImGui::Text("vertex %zu", v);
+  if (ImGui::Button("copy to clipboard")) ImGui::SetClipboardText(format_vertex(r).c_str());
+  ImGui::Text("rest p0 %9.4f %9.4f %9.4f", r.rest.x, r.rest.y, r.rest.z);
+  if (ImGui::BeginTable("influences", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("joint");
+    ImGui::TableSetupColumn("weight");
+    ImGui::TableSetupColumn("S_j p0");
+    ImGui::TableHeadersRow();
+    for (const InfluenceNumbers& n : r.influences) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%d %s", n.joint, n.name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.4f", n.weight);
+      ImGui::TableNextColumn();
+      ImGui::Text("%9.4f %9.4f %9.4f", n.transformed.x, n.transformed.y, n.transformed.z);
+    }
+    ImGui::EndTable();
+  }
+  auto row = [](const char* label, const glm::vec3& p) { ImGui::Text("%-22s %9.4f %9.4f %9.4f", label, p.x, p.y, p.z); };
+  row("LBS sum w_j S_j p0", r.linear_blend);
+  if (r.has_gpu && m.joint_count() > 0) {
+    row("LBS the GPU drew", r.gpu_linear_blend);
+    ImGui::Text("LBS |GPU - CPU| %.3g", glm::length(r.gpu_linear_blend - r.linear_blend));
+  }
+  if (r.dual_quaternion_valid) {
+    row("DQS blend on the CPU", r.dual_quaternion);
+    if (r.has_gpu) {
+      row("DQS the GPU drew", r.gpu_dual_quaternion);
+      ImGui::Text("DQS |GPU - CPU| %.3g", glm::length(r.gpu_dual_quaternion - r.dual_quaternion));
+    }
+  } else {
+    ImGui::TextUnformatted("DQS: not available, the joints are not rigid");
+  }
+  if (!gpu_error.empty()) ImGui::TextWrapped("GPU read-back: %s", gpu_error.c_str());
+}
+
+}  // namespace
+
+void draw_inspector(ViewerApp& app) {
+  Selection& s = app.selection;
+  const Model* m = app.model();
+  if (s.kind != Selection::Kind::none && (s.slot != app.current() || !m)) s = Selection{};
+  if (s.kind == Selection::Kind::joint && s.index >= m->joint_count()) s = Selection{};
+  if (s.kind == Selection::Kind::vertex && static_cast<std::size_t>(s.index) >= m->mesh.vertex_count()) s = Selection{};
+  if (s.kind == Selection::Kind::none) return;  // nothing to show: no window
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 430.0f, 10.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(420.0f, std::max(200.0f, io.DisplaySize.y - 220.0f)), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Inspector");
+  if (s.kind == Selection::Kind::joint)
+    joint_body(app, *m);
+  else
+    vertex_body(app, *m);
+  ImGui::End();
+}
+
+void draw_lesson_window(ViewerApp& app, float aspect) {
+  if (app.lesson_step < 0) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(400.0f, io.DisplaySize.y - 230.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::max(300.0f, io.DisplaySize.x - 850.0f), 220.0f), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Lesson");
+  const LessonStep& step = lesson_step(app.lesson_step);
+  ImGui::Text("Step %d of %d: %s   (lab sheet %s)", app.lesson_step + 1, lesson_step_count(), step.title,
+              step.questions);
+  ImGui::Separator();
+  ImGui::TextWrapped("%s", step.explanation);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.86f, 0.45f, 1.0f));
+  ImGui::TextWrapped("%s", step.formula);
+  ImGui::PopStyleColor();
+  ImGui::BeginDisabled(app.lesson_step == 0);
+  if (ImGui::Button("< previous (PageUp)")) move_lesson(app, -1, aspect);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(app.lesson_step + 1 >= lesson_step_count());
+  if (ImGui::Button("next (PageDown) >")) move_lesson(app, +1, aspect);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("leave the lesson")) app.lesson_step = -1;
+  ImGui::End();
+}
+
+}  // namespace skinlab::viewer

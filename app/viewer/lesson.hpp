@@ -1,0 +1,33 @@
+#pragma once
+// Lesson mode: the lab's steps in order, from the cylinder's mesh to LBS against
+// DQS on the cat. Each step picks the model, the pose and the display toggles,
+// and carries a short explanation with the formula it shows. PageDown / PageUp
+// (or the lesson window's buttons) move between steps.
+//
+// "The cat" of steps 9-14: the first MODEL of the command line that loaded and
+// is not the cylinder (so `skinlab ../shared/tp-cat` teaches on the course's
+// cat), else the project's own cat, added to the model list when missing.
+#include "app/viewer/viewer_app.hpp"
+
+namespace skinlab::viewer {
+
+struct LessonStep {
+  const char* title;
+  const char* questions;    // the lab sheet's questions it goes with
+  const char* explanation;  // in the project's own words
+  const char* formula;
+};
+
+int lesson_step_count();
+const LessonStep& lesson_step(int index);  // 0 <= index < lesson_step_count()
+
+// Sets up step `index` (clamped to the steps) and makes it app.lesson_step.
+// Prints "skinlab: lesson step N of M: TITLE" on stdout (for scripts).
+// Throws Error when the step's model cannot be loaded.
+void apply_lesson_step(ViewerApp& app, int index, float aspect);
+
+// PageDown (+1) / PageUp (-1): outside the lesson, PageDown starts it at step 0.
+// A step that cannot be set up is reported on stderr; the viewer goes on.
+void move_lesson(ViewerApp& app, int direction, float aspect);
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,134 @@
+#include "app/viewer/picking.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <vector>
+
+#include "app/viewer/inspector_report.hpp"
+#include "core/dual_quaternion_skinning.hpp"
+
+namespace skinlab::viewer {
+
+namespace {
+
+glm::mat4 view_projection_of(const gpu::OrbitCamera& camera, glm::vec2 viewport) {
+  const float aspect = viewport.x > 0.0f && viewport.y > 0.0f ? viewport.x / viewport.y : 1.0f;
+  return gpu::projection_matrix(camera, aspect) * gpu::view_matrix(camera);
+}
+
+// Moeller-Trumbore: the ray's parameter at triangle (a, b, c), with the hit's
+// barycentric (u, v) for b and c; false when it misses.
+bool intersect(const glm::vec3& origin, const glm::vec3& dir, const glm::vec3& a, const glm::vec3& b,
+               const glm::vec3& c, float& t, float& u, float& v) {
+  const glm::vec3 e1 = b - a, e2 = c - a;
+  const glm::vec3 p = glm::cross(dir, e2);
+  const float det = glm::dot(e1, p);
+  if (std::abs(det) < 1e-12f) return false;
+  const float inv = 1.0f / det;
+  const glm::vec3 s = origin - a;
+  u = glm::dot(s, p) * inv;
+  if (u < 0.0f || u > 1.0f) return false;
+  const glm::vec3 q = glm::cross(s, e1);
+  v = glm::dot(dir, q) * inv;
+  if (v < 0.0f || u + v > 1.0f) return false;
+  t = glm::dot(e2, q) * inv;
+  return t > 0.0f;
+}
+
+}  // namespace
+
+bool project_to_screen(const glm::mat4& view_projection, const glm::vec3& p, glm::vec2 viewport, glm::vec2& out) {
+  const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+  if (clip.w <= 0.0f) return false;
+  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  out = glm::vec2((ndc.x * 0.5f + 0.5f) * viewport.x, (0.5f - ndc.y * 0.5f) * viewport.y);
+  return true;
+}
+
+int pick_joint(std::span<const RigidFrame> global, const glm::mat4& view_projection, glm::vec2 viewport,
+               glm::vec2 cursor, float radius) {
+  int best = -1;
+  float best_distance = radius;
+  for (std::size_t j = 0; j < global.size(); ++j) {
+    glm::vec2 s;
+    if (!project_to_screen(view_projection, global[j].translation, viewport, s)) continue;
+    const float d = glm::length(s - cursor);
+    if (d <= best_distance) {
+      best_distance = d;
+      best = static_cast<int>(j);
+    }
+  }
+  return best;
+}
+
+std::int64_t pick_vertex(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                         const glm::mat4& view_projection, glm::vec2 viewport, glm::vec2 cursor) {
+  if (viewport.x <= 0.0f || viewport.y <= 0.0f) return -1;
+  // The cursor's ray: its points on the near and far planes, back in world space.
+  const glm::vec2 ndc(2.0f * cursor.x / viewport.x - 1.0f, 1.0f - 2.0f * cursor.y / viewport.y);
+  const glm::mat4 inv = glm::inverse(view_projection);
+  const glm::vec4 near4 = inv * glm::vec4(ndc, -1.0f, 1.0f), far4 = inv * glm::vec4(ndc, 1.0f, 1.0f);
+  const glm::vec3 origin = glm::vec3(near4) / near4.w;
+  const glm::vec3 dir = glm::normalize(glm::vec3(far4) / far4.w - origin);
+  std::int64_t best = -1;
+  float best_t = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
+    const std::uint32_t ia = indices[i], ib = indices[i + 1], ic = indices[i + 2];
+    float t, u, v;
+    if (!intersect(origin, dir, positions[ia], positions[ib], positions[ic], t, u, v) || t >= best_t) continue;
+    best_t = t;
+    const float w = 1.0f - u - v;
+    best = w >= u && w >= v ? ia : (u >= v ? ib : ic);
+  }
+  return best;
+}
+
+Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 viewport) {
+  app.selection = Selection{};
+  const Model* m = app.model();
+  if (!m) return app.selection;
+  const Pose& pose = app.pose();
+  const glm::mat4 vp = view_projection_of(app.camera, viewport);
+  const gpu::DisplayOptions& d = app.settings.display;
+  if (d.skeleton || d.joint_axes) {
+    const int j = pick_joint(pose.global, vp, viewport, cursor);
+    if (j >= 0) {
+      app.selection = {Selection::Kind::joint, j, app.current()};
+      return app.selection;
+    }
+  }
+  if (!d.mesh && !d.wireframe) return app.selection;
+  // The surface as the view shows it; only on a click, so the buffers are local.
+  std::vector<glm::vec3> positions, normals;
+  bool skinned = false;
+  if (d.method == gpu::SkinningMethod::dqs && !dual_quaternion_refusal(*m, pose)) {
+    std::vector<DualQuaternion> dq;
+    skin_dual_quaternion(*m, pose, dq, positions, normals);
+    skinned = true;
+  }
+  if (!skinned) skin_linear_blend(*m, pose, positions, normals);
+  const std::int64_t v = pick_vertex(positions, m->mesh.indices, vp, viewport, cursor);
+  if (v >= 0) app.selection = {Selection::Kind::vertex, static_cast<int>(v), app.current()};
+  return app.selection;
+}
+
+void print_selection(const ViewerApp& app) {
+  const Selection& s = app.selection;
+  const Model* m = app.model();
+  if (s.kind == Selection::Kind::joint && m)
+    std::printf("skinlab: selected joint %d %s\n", s.index, m->skeleton.names[static_cast<std::size_t>(s.index)].c_str());
+  else if (s.kind == Selection::Kind::vertex && m) {
+    // The position the vertex inspector shows for the view's method (CPU).
+    const VertexReport r = inspect_vertex(*m, app.pose(), static_cast<std::size_t>(s.index));
+    const bool dqs = app.settings.display.method == gpu::SkinningMethod::dqs && r.dual_quaternion_valid;
+    const glm::vec3 p = dqs ? r.dual_quaternion : r.linear_blend;
+    std::printf("skinlab: selected vertex %d at %.6f %.6f %.6f\n", s.index, p.x, p.y, p.z);
+  }
+  else
+    std::printf("skinlab: selected nothing\n");
+  std::fflush(stdout);
+}
+
+}  // namespace skinlab::viewer

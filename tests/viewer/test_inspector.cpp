@@ -1,0 +1,261 @@
+// The inspector's numbers, picking and the lesson's steps, on the viewer's state
+// over an OSMesa context (no window). Expected values are worked by hand from
+// the cylinder's definition: joints at z = 0, 25, 50; clip bend turns joint 1 by
+// 30 k degrees about x at key k.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "app/viewer/inspector_report.hpp"
+#include "app/viewer/lesson.hpp"
+#include "app/viewer/picking.hpp"
+#include "app/viewer/viewer_app.hpp"
+#include "gpu/context.hpp"
+
+using namespace skinlab;
+using namespace skinlab::viewer;
+
+namespace {
+
+void inspector_context() {
+  static std::unique_ptr<gpu::GlContext> c = gpu::create_headless_context(64, 64);
+  c->make_current();
+}
+
+std::vector<ModelSlot> cylinder_slots(CylinderWeights weights = CylinderWeights::linear) {
+  ModelRequest r;
+  r.model = "cylinder";
+  r.cylinder.weights = weights;
+  return make_slots({r}, r.cylinder);
+}
+
+// The cylinder paused at `frame` of bend.
+void at_frame(ViewerApp& app, double frame) {
+  app.select(0, 4.0f / 3.0f);
+  REQUIRE(app.model());
+  app.player()->seek_frame(frame);
+  app.player()->set_playing(false);
+  app.update(0.0);
+}
+
+void check_vec(const glm::vec3& v, float x, float y, float z, float eps = 1e-4f) {
+  CHECK(v.x == Approx(x).margin(eps));
+  CHECK(v.y == Approx(y).margin(eps));
+  CHECK(v.z == Approx(z).margin(eps));
+}
+
+const float kPi = 3.14159265358979f;
+const float kS60 = std::sin(kPi / 3.0f), kC60 = std::cos(kPi / 3.0f);
+
+}  // namespace
+
+TEST_CASE("inspector: the cylinder's joints at frame 2 of bend", "[inspector]") {
+  inspector_context();
+  ViewerApp app(cylinder_slots(), ViewSettings{});
+  at_frame(app, 2.0);
+  const Model& m = *app.model();
+
+  const JointReport j1 = inspect_joint(m, app.pose(), 1);
+  CHECK(j1.parent == 0);
+  CHECK(j1.parent_name == m.skeleton.names[0]);
+  check_vec(j1.global.translation, 0.0f, 0.0f, 25.0f);
+  CHECK(j1.global.angle_degrees == Approx(60.0f).margin(1e-3));
+  check_vec(j1.global.axis, 1.0f, 0.0f, 0.0f);
+  // The quaternion of 60 degrees about +x: (sin 30, 0, 0, cos 30), up to sign.
+  const float sign = j1.global.rotation.w < 0.0f ? -1.0f : 1.0f;
+  CHECK(sign * j1.global.rotation.x == Approx(0.5f).margin(1e-5));
+  CHECK(sign * j1.global.rotation.w == Approx(std::cos(kPi / 6.0f)).margin(1e-5));
+  // Joint 0 does not move, so the local frame of joint 1 is its global one.
+  check_vec(j1.local.translation, 0.0f, 0.0f, 25.0f);
+  CHECK(j1.local.angle_degrees == Approx(60.0f).margin(1e-3));
+  // Bind: unrotated at z = 25; its inverse moves z = 25 back to the origin.
+  check_vec(j1.bind.translation, 0.0f, 0.0f, 25.0f);
+  CHECK(j1.bind.angle_degrees == Approx(0.0f).margin(1e-3));
+  check_vec(j1.inverse_bind.translation, 0.0f, 0.0f, -25.0f);
+  check_vec(glm::vec3(j1.inverse_bind.matrix[3]), 0.0f, 0.0f, -25.0f);
+  // S_1 = G_1 B_1^-1 turns 60 degrees about the line x-axis through z = 25, so it
+  // keeps (0, 0, 25) and takes (0, 0, 50) to (0, -25 sin 60, 25 + 25 cos 60).
+  check_vec(glm::vec3(j1.skinning.matrix * glm::vec4(0, 0, 25, 1)), 0.0f, 0.0f, 25.0f);
+  check_vec(glm::vec3(j1.skinning.matrix * glm::vec4(0, 0, 50, 1)), 0.0f, -25.0f * kS60, 25.0f + 25.0f * kC60);
+  CHECK(j1.skinning.angle_degrees == Approx(60.0f).margin(1e-3));
+  // The dual quaternion does what the matrix does.
+  check_vec(transform_point(j1.skinning_dual_quaternion, glm::vec3(0, 0, 50)), 0.0f, -25.0f * kS60,
+            25.0f + 25.0f * kC60);
+  // Column-major matrix of G_1: rotation columns then translation.
+  check_vec(glm::vec3(j1.global.matrix[1]), 0.0f, kC60, kS60);
+  check_vec(glm::vec3(j1.global.matrix[3]), 0.0f, 0.0f, 25.0f);
+
+  const JointReport j2 = inspect_joint(m, app.pose(), 2);
+  CHECK(j2.parent == 1);
+  check_vec(j2.global.translation, 0.0f, -25.0f * kS60, 25.0f + 25.0f * kC60);
+  CHECK(j2.global.angle_degrees == Approx(60.0f).margin(1e-3));
+  check_vec(j2.local.translation, 0.0f, 0.0f, 25.0f);
+  CHECK(j2.local.angle_degrees == Approx(0.0f).margin(1e-3));
+
+  const std::string text = format_joint(j1);
+  CHECK(text.find("global G_j") != std::string::npos);
+  CHECK(text.find("60.000 deg about (1.0000, 0.0000, 0.0000)") != std::string::npos);
+  CHECK(text.find("translation (0.0000, 0.0000, 25.0000)") != std::string::npos);
+}
+
+TEST_CASE("inspector: a vertex's influences, blend, and what the GPU drew", "[inspector]") {
+  inspector_context();
+  ViewerApp app(cylinder_slots(), ViewSettings{});
+  at_frame(app, 2.0);
+  const Model& m = *app.model();
+  // A vertex on the top ring (z = 50): linear weights give it w_1 = 1, so it
+  // turns with joint 1 by 60 degrees about x around z = 25.
+  std::size_t top = m.mesh.vertex_count();
+  for (std::size_t v = 0; v < m.mesh.vertex_count(); ++v)
+    if (m.mesh.positions[v].z == 50.0f && m.mesh.positions[v].y > 1.0f) top = v;
+  REQUIRE(top < m.mesh.vertex_count());
+  const glm::vec3 p0 = m.mesh.positions[top];
+  const VertexReport r = inspect_vertex(m, app.pose(), top);
+  check_vec(r.rest, p0.x, p0.y, p0.z);
+  const glm::vec3 expected(p0.x, p0.y * kC60 - 25.0f * kS60, 25.0f + p0.y * kS60 + 25.0f * kC60);
+  check_vec(r.linear_blend, expected.x, expected.y, expected.z);
+  REQUIRE(r.dual_quaternion_valid);
+  check_vec(r.dual_quaternion, expected.x, expected.y, expected.z);
+  float total = 0.0f;
+  for (const InfluenceNumbers& n : r.influences) {
+    total += n.weight;
+    if (n.joint == 1) check_vec(n.transformed, expected.x, expected.y, expected.z);
+  }
+  CHECK(total == Approx(1.0f));
+
+  // A vertex at the middle of the tube: half of S_0 p0 (= p0) and half of S_1 p0.
+  std::size_t mid = m.mesh.vertex_count();
+  for (std::size_t v = 0; v < m.mesh.vertex_count(); ++v)
+    if (std::abs(m.mesh.positions[v].z - 25.0f) < 0.7f && m.mesh.positions[v].y > 3.9f) mid = v;
+  REQUIRE(mid < m.mesh.vertex_count());
+  const VertexReport h = inspect_vertex(m, app.pose(), mid);
+  glm::vec3 sum(0.0f);
+  for (const InfluenceNumbers& n : h.influences) {
+    const glm::vec3 q = h.rest;
+    const glm::vec3 moved = n.joint == 0 ? q
+                                         : glm::vec3(q.x, q.y * kC60 - (q.z - 25.0f) * kS60,
+                                                     25.0f + q.y * kS60 + (q.z - 25.0f) * kC60);
+    check_vec(n.transformed, moved.x, moved.y, moved.z);
+    sum += n.weight * moved;
+  }
+  check_vec(h.linear_blend, sum.x, sum.y, sum.z);
+
+  // The GPU's read-back (what the inspector shows beside it) agrees within float rounding.
+  std::vector<glm::vec3> positions, normals;
+  REQUIRE(app.render_model());
+  app.renderer().skin_on_gpu(*app.render_model(), app.pose(), positions, normals, gpu::SkinningMethod::lbs);
+  check_vec(positions[top], expected.x, expected.y, expected.z, 1e-3f);
+  app.renderer().skin_on_gpu(*app.render_model(), app.pose(), positions, normals, gpu::SkinningMethod::dqs);
+  check_vec(positions[mid], h.dual_quaternion.x, h.dual_quaternion.y, h.dual_quaternion.z, 1e-3f);
+}
+
+TEST_CASE("picking: projection, the nearest joint within a few pixels, the front triangle's vertex", "[inspector]") {
+  // Looking from +z at the origin (yaw 0, pitch 0) from distance 10.
+  gpu::OrbitCamera c;
+  c.target = glm::vec3(0.0f);
+  c.distance = 10.0f;
+  c.yaw_degrees = 0.0f;
+  c.pitch_degrees = 0.0f;
+  const glm::vec2 viewport(800.0f, 600.0f);
+  const glm::mat4 vp = gpu::projection_matrix(c, viewport.x / viewport.y) * gpu::view_matrix(c);
+  glm::vec2 s;
+  REQUIRE(project_to_screen(vp, glm::vec3(0.0f), viewport, s));
+  CHECK(s.x == Approx(400.0f));
+  CHECK(s.y == Approx(300.0f));
+  // A point at the top of the field of view, 10 tan(fov / 2) above the target.
+  const float top = 10.0f * std::tan(0.5f * c.fov_y_degrees * kPi / 180.0f);
+  REQUIRE(project_to_screen(vp, glm::vec3(0.0f, top, 0.0f), viewport, s));
+  CHECK(s.y == Approx(0.0f).margin(1e-2));
+  CHECK_FALSE(project_to_screen(vp, glm::vec3(0.0f, 0.0f, 20.0f), viewport, s));  // behind the eye
+
+  const std::vector<RigidFrame> joints = {{glm::quat(1, 0, 0, 0), glm::vec3(0.0f)},
+                                          {glm::quat(1, 0, 0, 0), glm::vec3(0.0f, top / 2.0f, 0.0f)}};
+  CHECK(pick_joint(joints, vp, viewport, glm::vec2(400.0f, 150.0f)) == 1);       // top / 2: a quarter down
+  CHECK(pick_joint(joints, vp, viewport, glm::vec2(405.0f, 303.0f)) == 0);
+  CHECK(pick_joint(joints, vp, viewport, glm::vec2(400.0f, 200.0f)) == -1);  // 50 pixels from both
+
+  // Two triangles under the centre, one at z = 1 (nearer the eye) in front of one at z = -1.
+  const std::vector<glm::vec3> positions = {{-1, -1, -1}, {1, -1, -1}, {0, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {0, 1.2f, 1}};
+  const std::vector<std::uint32_t> indices = {0, 1, 2, 3, 4, 5};
+  CHECK(pick_vertex(positions, indices, vp, viewport, glm::vec2(400.0f, 300.0f)) == 5);  // the front one; its apex is nearest
+  CHECK(pick_vertex(positions, std::span(indices).first(3), vp, viewport, glm::vec2(400.0f, 300.0f)) == 2);
+  CHECK(pick_vertex(positions, indices, vp, viewport, glm::vec2(10.0f, 10.0f)) == -1);
+}
+
+TEST_CASE("picking in the viewer: joint 1 of the bent cylinder, a surface vertex, nothing", "[inspector]") {
+  inspector_context();
+  ViewerApp app(cylinder_slots(), ViewSettings{});
+  at_frame(app, 2.0);
+  app.settings.display.skeleton = true;
+  const glm::vec2 viewport(800.0f, 600.0f);
+  const glm::mat4 vp = gpu::projection_matrix(app.camera, viewport.x / viewport.y) * gpu::view_matrix(app.camera);
+  glm::vec2 j1;
+  REQUIRE(project_to_screen(vp, glm::vec3(0.0f, 0.0f, 25.0f), viewport, j1));  // joint 1, by hand
+  Selection s = pick(app, j1 + glm::vec2(3.0f, -2.0f), viewport);
+  CHECK(s.kind == Selection::Kind::joint);
+  CHECK(s.index == 1);
+  CHECK(app.selection.index == 1);
+  // Without the skeleton drawn, the same click lands on the surface.
+  app.settings.display.skeleton = false;
+  s = pick(app, j1, viewport);
+  REQUIRE(s.kind == Selection::Kind::vertex);
+  // The vertex picked lies on the deformed surface near the joint (the tube's radius is 4).
+  std::vector<glm::vec3> positions, normals;
+  skin_linear_blend(*app.model(), app.pose(), positions, normals);
+  CHECK(glm::length(positions[static_cast<std::size_t>(s.index)] - glm::vec3(0, 0, 25)) < 4.0f + 1.5f);
+  s = pick(app, glm::vec2(2.0f, 2.0f), viewport);  // the corner: background
+  CHECK(s.kind == Selection::Kind::none);
+}
+
+TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
+  inspector_context();
+  ViewerApp app(cylinder_slots(), ViewSettings{});  // no cat on the command line
+  app.select(0, 1.0f);
+  REQUIRE(lesson_step_count() == 16);
+  for (int i = 0; i < lesson_step_count(); ++i) {
+    INFO("step " << i + 1 << ": " << lesson_step(i).title);
+    apply_lesson_step(app, i, 1.0f);
+    CHECK(app.lesson_step == i);
+    REQUIRE(app.model());
+    const bool cat_step = i >= 8 && i <= 14;
+    CHECK(app.slots[static_cast<std::size_t>(app.current())].is_cylinder() == !cat_step);
+    CHECK(std::string(lesson_step(i).formula).size() > 0);
+    app.update(0.1);
+    app.render({64, 64});
+  }
+  // The project's cat was added once, for the cat steps.
+  REQUIRE(app.slots.size() == 2);
+  CHECK(app.slots[1].label == "cat");
+  // Step 5: rigid weights; step 7 linear; step 16 the twist under DQS.
+  apply_lesson_step(app, 4, 1.0f);
+  CHECK(app.model()->weights.weights[0] == 1.0f);
+  CHECK(app.cylinder_params.weights == CylinderWeights::rigid);
+  CHECK(app.settings.display.colouring == gpu::Colouring::weights);
+  apply_lesson_step(app, 2, 1.0f);  // local vs global: frame 2, skeleton and axes
+  CHECK(app.player()->frame() == Approx(2.0));
+  CHECK(app.settings.display.joint_axes);
+  CHECK(app.cylinder_params.weights == CylinderWeights::linear);
+  apply_lesson_step(app, 15, 1.0f);
+  CHECK(app.model()->clips[static_cast<std::size_t>(app.player()->clip())].name == "twist");
+  CHECK(app.settings.display.method == gpu::SkinningMethod::dqs);
+  // PageUp / PageDown move by one and stop at the ends.
+  move_lesson(app, +1, 1.0f);
+  CHECK(app.lesson_step == 15);
+  move_lesson(app, -1, 1.0f);
+  CHECK(app.lesson_step == 14);
+  apply_lesson_step(app, 13, 1.0f);  // the blink: the cat's lids held shut
+  CHECK(app.held_blink == 1.0f);
+}
+
+TEST_CASE("lesson: a cat given on the command line is the lesson's cat", "[inspector]") {
+  inspector_context();
+  ModelRequest cat, cyl;
+  cat.model = "cat";
+  cyl.model = "cylinder";
+  ViewerApp app(make_slots({cat, cyl}, {}), ViewSettings{});
+  app.select(0, 1.0f);
+  apply_lesson_step(app, 8, 1.0f);
+  CHECK(app.current() == 0);
+  CHECK(app.slots.size() == 2);  // nothing added
+  CHECK(app.settings.bind_pose);
+}

@@ -1,0 +1,62 @@
+"""Every step of the lesson renders: `skinlab --lesson N --frames 3 --screenshot`
+for N = 1..16 exits 0, says which step it showed, and draws a picture with the
+model in it (not just background) that differs from the step before where the
+step changes what is drawn. --lesson outside 1..16 is refused (exit 2). With the
+course's cat on the command line (when present) the cat's steps use it."""
+import os
+
+from viewertest import Xvfb, check, count_differing, read_png, run, tmpdir
+
+W, H = 1000, 700
+# The view right of the panel (x >= 400) and above the lesson window (the bottom 240 rows).
+VIEW = (400, 0, W, H - 240)
+STEPS = 16
+work = tmpdir()
+BACKGROUND = (43, 46, 54)  # the renderer's clear colour (0.17, 0.18, 0.21)
+
+
+def view(image):
+    x0, y0, x1, y1 = VIEW
+    return (x1 - x0, y1 - y0, [row[x0:x1] for row in image[2][y0:y1]])
+
+
+def not_background(image):
+    return sum(max(abs(p[i] - BACKGROUND[i]) for i in range(3)) > 24 for row in image[2] for p in row)
+
+
+with Xvfb() as x:
+    previous = None
+    for n in range(1, STEPS + 1):
+        path = os.path.join(work, f"step{n:02d}.png")
+        out, err = run(["--lesson", n, "--frames", "3", "--size", f"{W}x{H}", "--screenshot", path], env=x.env())
+        check(f"skinlab: lesson step {n} of {STEPS}:" in out, f"step {n}: stdout {out!r}")
+        check(not err.strip(), f"step {n}: stderr {err!r}")
+        whole = read_png(path)
+        check(whole[0] == W and whole[1] == H, f"step {n}: {whole[0]}x{whole[1]}")
+        image = view(whole)
+        drawn = not_background(image)
+        check(drawn > 0.2 * image[0] * image[1], f"step {n}: only {drawn} pixels differ from the background")
+        if previous is not None:
+            changed = count_differing(previous, image)
+            check(changed > 0.005 * image[0] * image[1], f"step {n} looks like step {n - 1} ({changed} pixels differ)")
+        previous = image
+        print(f"step {n}: {drawn} pixels drawn")
+
+    for bad in ("0", "17"):
+        _, err = run(["--lesson", bad, "--frames", "1"], env=x.env(), expect=2)
+        check("--lesson" in err, f"--lesson {bad}: {err!r}")
+
+    tp_cat = os.environ.get("SKINLAB_TP_CAT") or os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared",
+                                                                 "tp-cat")
+    if os.path.isdir(tp_cat):
+        path = os.path.join(work, "tp_cat_step12.png")
+        out, _ = run([tp_cat, "--lesson", "12", "--frames", "3", "--size", f"{W}x{H}", "--screenshot", path],
+                     env=x.env())
+        check("lesson step 12 of 16" in out, out)
+        own = view(read_png(os.path.join(work, "step12.png")))
+        n = count_differing(own, view(read_png(path)))
+        check(n > 0.05 * own[0] * own[1], f"the course's cat drew like the project's cat ({n} pixels differ)")
+        print(f"course's cat at step 12: {n} pixels differ from the project's cat")
+    else:
+        print(f"(the course's cat is not at {tp_cat}: its lesson run is not part of this test)")
+print("ok", work)

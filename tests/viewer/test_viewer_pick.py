@@ -1,0 +1,140 @@
+"""Picking and the inspector, driven like a user under Xvfb (XTest clicks).
+
+The bent cylinder (bend, frame 2) is drawn with its skeleton only; the joints'
+points are found in that picture by their colour (the root orange, the others
+white), so where joint 1 lies on screen comes from the pixels, not from the
+viewer's own projection. Then, in a live viewer with the same camera:
+- a click on joint 1 selects joint 1 (the viewer prints its selection);
+- a click on the tube, away from the joints, selects a vertex, and the position
+  the inspector gives for it is the one `skinlab-cli export` writes;
+- a drag orbits and selects nothing; a click on the background selects nothing;
+- PageDown / PageUp move through the lesson's steps; Esc quits with status 0."""
+import os
+import queue
+import subprocess
+import threading
+import time
+
+from viewertest import BIN, VIEWER, Xvfb, check, read_png, run, tmpdir
+from xinput import Display
+
+W, H = 640, 480
+work = tmpdir()
+start = ["cylinder", "--frame", "2", "--size", f"{W}x{H}"]
+
+
+def clusters(image, match):
+    """Centroids of the groups of matching pixels (8-connected), largest first."""
+    _, _, rows = image
+    seen, found = set(), []
+    for y, row in enumerate(rows):
+        for x, p in enumerate(row):
+            if (x, y) in seen or not match(p):
+                continue
+            stack, points = [(x, y)], []
+            seen.add((x, y))
+            while stack:
+                cx, cy = stack.pop()
+                points.append((cx, cy))
+                for nx in range(cx - 1, cx + 2):
+                    for ny in range(cy - 1, cy + 2):
+                        if 0 <= nx < W and 0 <= ny < H and (nx, ny) not in seen and match(rows[ny][nx]):
+                            seen.add((nx, ny))
+                            stack.append((nx, ny))
+            found.append((len(points), sum(p[0] for p in points) / len(points), sum(p[1] for p in points) / len(points)))
+    return sorted(found, reverse=True)
+
+
+# 1. Where the joints are drawn: white points (0.97) for joints 1 and 2, orange (1, 0.45, 0.3) for the root.
+shot = os.path.join(work, "skeleton.png")
+with Xvfb() as x:
+    run([*start, "--show", "skeleton", "--frames", "3", "--screenshot", shot], env=x.env())
+image = read_png(shot)
+white = [c for c in clusters(image, lambda p: min(p) >= 235) if c[0] >= 12]
+orange = [c for c in clusters(image, lambda p: p[0] >= 235 and 95 <= p[1] <= 135 and 55 <= p[2] <= 100) if c[0] >= 12]
+check(len(orange) == 1, f"expected one root point, found {orange}")
+check(1 <= len(white) <= 2, f"expected the points of joints 1 and 2, found {white}")
+root = orange[0][1:]
+# Joint 1 is the root's child: of the white points, the one the root's bone reaches
+# (the nearer one; joint 2 lies 43 units from the root, joint 1 25).
+white.sort(key=lambda c: (c[1] - root[0]) ** 2 + (c[2] - root[1]) ** 2)
+joint1 = (round(white[0][1]), round(white[0][2]))
+print(f"root at {root}, joint 1 at {joint1}")
+
+# The export's vertex positions at the same pose.
+obj = os.path.join(work, "bent.obj")
+p = subprocess.run([os.path.join(BIN, "skinlab-cli"), "export", "cylinder", "--frame", "2", "--out", obj],
+                   capture_output=True, text=True, timeout=120)
+check(p.returncode == 0, f"export failed: {p.stderr}")
+exported = [tuple(map(float, l.split()[1:4])) for l in open(obj) if l.startswith("v ")]
+
+with Xvfb() as x:
+    errors = open(os.path.join(work, "stderr.txt"), "w+")
+    proc = subprocess.Popen([VIEWER, *start, "--show", "mesh,skeleton"], cwd=work, env=x.env(),
+                            stdout=subprocess.PIPE, stderr=errors, text=True)
+    lines = queue.Queue()
+    threading.Thread(target=lambda: [lines.put(l) for l in proc.stdout], daemon=True).start()
+    display = Display(x.display)
+
+    def next_line(prefix, timeout=60):
+        end = time.time() + timeout
+        while time.time() < end:
+            try:
+                line = lines.get(timeout=1)
+            except queue.Empty:
+                check(proc.poll() is None, f"viewer exited with status {proc.returncode}")
+                continue
+            print("viewer:", line.rstrip(), flush=True)
+            if line.startswith(prefix):
+                return line.strip()
+        raise AssertionError(f"no line starting {prefix!r} within {timeout} s")
+
+    try:
+        display.find_window("Skinlab")
+        time.sleep(1.5)
+        display.click(*joint1)
+        line = next_line("skinlab: selected")
+        check(line == "skinlab: selected joint 1 joint1", f"click on joint 1 at {joint1}: {line!r}")
+
+        # On the tube between the root and joint 1, 40% of the way: the surface, no joint near.
+        on_tube = (round(root[0] + 0.4 * (joint1[0] - root[0])), round(root[1] + 0.4 * (joint1[1] - root[1])))
+        display.click(*on_tube)
+        line = next_line("skinlab: selected")
+        words = line.split()
+        check(words[:3] == ["skinlab:", "selected", "vertex"] and words[4] == "at", f"click on the tube: {line!r}")
+        v = int(words[3])
+        shown = tuple(map(float, words[5:8]))
+        diff = max(abs(a - b) for a, b in zip(shown, exported[v]))
+        check(diff < 1e-4, f"vertex {v}: the inspector shows {shown}, export writes {exported[v]}")
+        print(f"vertex {v}: inspector {shown}, export {exported[v]}")
+
+        # Show the panel and the inspector, for a look (the test keeps the picture).
+        display.key("h")
+        display.key("s")
+        saved = next_line("skinlab: saved")
+        print(saved, "in", work)
+
+        display.key("h")
+        display.drag(1, (500, 400), (560, 420))  # an orbit: no selection
+        display.click(6, H - 6)  # the background corner
+        line = next_line("skinlab: selected")
+        check(line == "skinlab: selected nothing", f"after a drag, a click on the background: {line!r}")
+
+        display.move(W // 2, H // 2)  # the pointer well inside: keys go to the window
+        time.sleep(0.5)
+        display.key("Next")  # PageDown
+        check(next_line("skinlab: lesson step").startswith("skinlab: lesson step 1 of 16"), "PageDown: step 1")
+        time.sleep(0.5)
+        display.key("Next")
+        check(next_line("skinlab: lesson step").startswith("skinlab: lesson step 2 of 16"), "PageDown: step 2")
+        time.sleep(0.5)
+        display.key("Prior")  # PageUp
+        check(next_line("skinlab: lesson step").startswith("skinlab: lesson step 1 of 16"), "PageUp: step 1")
+
+        display.key("Escape")
+        check(proc.wait(timeout=60) == 0, f"Esc: exit {proc.returncode}")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        display.close()
+print("ok")
