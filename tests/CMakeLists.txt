@@ -52,7 +52,8 @@ endforeach()
 # viewer itself end to end under Xvfb.
 file(GLOB SKINLAB_VIEWER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
 # The viewer's state runs on an OSMesa context here (no window, no ImGui).
-set(SKINLAB_VIEWER_LOGIC camera_controls playback viewer_args view_settings model_slots viewer_app start animation_controls script_playback)
+set(SKINLAB_VIEWER_LOGIC camera_controls playback viewer_args view_settings model_slots viewer_app start animation_controls script_playback
+    inspector_report picking lesson)
 list(TRANSFORM SKINLAB_VIEWER_LOGIC PREPEND ${PROJECT_SOURCE_DIR}/app/viewer/)
 list(TRANSFORM SKINLAB_VIEWER_LOGIC APPEND .cpp)
 add_executable(skinlab_viewer_tests ${SKINLAB_VIEWER_TESTS} ${SKINLAB_VIEWER_LOGIC})

@@ -4,11 +4,23 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "app/viewer/lesson.hpp"
+#include "app/viewer/picking.hpp"
+
 namespace skinlab::viewer {
 
 void apply_mouse(ViewerApp& app) {
   const ImGuiIO& io = ImGui::GetIO();
+  static bool press_in_view = false;  // the left button went down over the view, not over a window
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) press_in_view = !io.WantCaptureMouse;
   if (io.WantCaptureMouse) return;
+  // A click (press and release without dragging past a few pixels) picks; a drag orbits.
+  constexpr float kClickPixels = 4.0f;
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && press_in_view &&
+      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] <= kClickPixels * kClickPixels) {
+    pick(app, glm::vec2(io.MousePos.x, io.MousePos.y), glm::vec2(io.DisplaySize.x, io.DisplaySize.y));
+    print_selection(app);
+  }
   const float dx = io.MouseDelta.x, dy = io.MouseDelta.y;
   const bool moved = dx != 0.0f || dy != 0.0f;  // ImGui reports 0 while the cursor is off the window
   if (moved && ImGui::IsMouseDown(ImGuiMouseButton_Left)) orbit_drag(app.camera, dx, dy);
@@ -31,6 +43,8 @@ KeyRequests apply_keys(ViewerApp& app, float aspect) {
   if (pressed(GLFW_KEY_F)) app.frame_model(aspect);
   if (pressed(GLFW_KEY_R)) app.reset_camera();
   if (pressed(GLFW_KEY_H)) app.settings.show_panel = !app.settings.show_panel;
+  if (pressed(GLFW_KEY_PAGE_DOWN)) move_lesson(app, +1, aspect);
+  if (pressed(GLFW_KEY_PAGE_UP)) move_lesson(app, -1, aspect);
   r.screenshot = pressed(GLFW_KEY_S);
   r.quit = pressed(GLFW_KEY_ESCAPE);
   return r;

@@ -79,7 +79,8 @@ int run(const ViewerArgs& args) {
     const KeyRequests keys = apply_keys(app, aspect);
     if (keys.quit) glfwSetWindowShouldClose(window->window(), GLFW_TRUE);
     if (app.settings.show_panel) draw_panel(app, aspect);
-    app.update(now - last_time);
+    // --fps N: a fixed step, so frame i shows time i / N whatever the machine's speed.
+    app.update(args.fps > 0.0 ? (frame == 0 ? 0.0 : 1.0 / args.fps) : now - last_time);
     last_time = now;
     ImGui::Render();
 

@@ -2,6 +2,9 @@
 
 #include <imgui.h>
 
+#include "app/viewer/animation_panel.hpp"
+#include "app/viewer/inspector_window.hpp"
+#include "app/viewer/lesson.hpp"
 #include "gpu/palette.hpp"
 
 namespace skinlab::viewer {
@@ -11,10 +14,6 @@ namespace {
 // List getters for ImGui::Combo / ListBox: no strings are built per frame.
 bool slot_label(void* data, int i, const char** out) {
   *out = static_cast<const std::vector<ModelSlot>*>(data)->at(static_cast<std::size_t>(i)).label.c_str();
-  return true;
-}
-bool clip_name(void* data, int i, const char** out) {
-  *out = static_cast<const Model*>(data)->clips[static_cast<std::size_t>(i)].name.c_str();
   return true;
 }
 
@@ -97,7 +96,7 @@ void display_section(ViewerApp& app) {
   }
 }
 
-void skinning_section(ViewerApp& app) {
+void skinning_section(ViewerApp& app, float aspect) {
   gpu::DisplayOptions& d = app.settings.display;
   int path = static_cast<int>(d.skinning);
   ImGui::RadioButton("GPU skinning", &path, static_cast<int>(gpu::Skinning::gpu));
@@ -105,10 +104,13 @@ void skinning_section(ViewerApp& app) {
   ImGui::RadioButton("CPU skinning", &path, static_cast<int>(gpu::Skinning::cpu));
   d.skinning = static_cast<gpu::Skinning>(path);
   int method = static_cast<int>(d.method);
+  ImGui::BeginDisabled(app.settings.split);  // the split view draws both
   ImGui::RadioButton("linear blend", &method, static_cast<int>(gpu::SkinningMethod::lbs));
   ImGui::SameLine();
   ImGui::RadioButton("dual quaternion", &method, static_cast<int>(gpu::SkinningMethod::dqs));
+  ImGui::EndDisabled();
   d.method = static_cast<gpu::SkinningMethod>(method);
+  split_controls(app, aspect);
   auto row = [](const char* name, const PathTiming& t) {
     if (t.cpu_ms < 0.0)
       ImGui::Text("%s: not measured yet", name);
@@ -124,12 +126,8 @@ void skinning_section(ViewerApp& app) {
 void playback_section(ViewerApp& app) {
   Player* p = app.player();
   if (!p) return;
-  const Model& m = p->model();
-  if (m.clips.size() > 1) {
-    int clip = p->clip();
-    if (ImGui::Combo("clip", &clip, clip_name, const_cast<Model*>(&m), static_cast<int>(m.clips.size())))
-      p->play(clip);
-  }
+  if (script_controls(app)) return;  // a script drives the pose
+  clip_controls(app);
   if (ImGui::Button(p->playing() ? "pause" : "play")) toggle_play(*p);
   ImGui::SameLine();
   if (ImGui::ArrowButton("##back", ImGuiDir_Left)) step_key(*p, -1);
@@ -142,6 +140,7 @@ void playback_section(ViewerApp& app) {
   if (!app.can_blink() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("%s", app.blink_unavailable().c_str());
   if (app.can_blink()) ImGui::SliderFloat("lids shut", &app.held_blink, 0.0f, 1.0f, "%.2f");
+  auto_blink_controls(app);
   float speed = static_cast<float>(p->speed());
   if (ImGui::SliderFloat("speed", &speed, -2.0f, 4.0f, "%.2f")) p->set_speed(speed);
   int mode = static_cast<int>(p->loop_mode());
@@ -168,16 +167,21 @@ void draw_panel(ViewerApp& app, float aspect) {
   ImGui::Begin("Skinlab");
   model_section(app, aspect);
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(app);
-  if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app);
+  if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app, aspect);
   if (ImGui::CollapsingHeader("playback", ImGuiTreeNodeFlags_DefaultOpen)) playback_section(app);
   if (ImGui::CollapsingHeader("statistics", ImGuiTreeNodeFlags_DefaultOpen)) statistics_section(app);
   if (ImGui::CollapsingHeader("controls")) {
     ImGui::TextUnformatted("left drag: orbit   right/middle drag: pan   wheel: zoom\n"
                            "F: frame the model   R: reset the camera\n"
                            "Space: play/pause   <- ->: step a key   B: blink\n"
-                           "S: screenshot   H: hide this panel   Esc: quit");
+                           "S: screenshot   H: hide this panel   Esc: quit\n"
+                           "click: inspect a joint or a vertex   PageDown / PageUp: lesson steps");
   }
+  if (app.lesson_step < 0 && ImGui::Button("start the lesson (PageDown)")) move_lesson(app, +1, aspect);
   ImGui::End();
+  split_labels(app);
+  draw_inspector(app);
+  draw_lesson_window(app, aspect);
 }
 
 }  // namespace skinlab::viewer

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstdio>
 
+#include "app/viewer/lesson.hpp"
+
 namespace skinlab::viewer {
 
 namespace {
@@ -53,7 +55,20 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
     player->seek_frame(args.frame);
     player->set_playing(false);  // a still frame, as the CLI's --frame
   }
+  if (args.auto_blink > 0.0) {
+    if (!app.can_blink()) throw UsageError("--auto-blink: " + m->name + " cannot blink: " + app.blink_unavailable());
+    app.auto_blink.enabled = true;
+    app.auto_blink.interval = args.auto_blink;
+  }
+  // Throws Error "FILE:LINE: message" for a bad line, as skinlab-cli does.
+  if (!args.script.empty()) app.play_script(parse_timeline_file(args.script));
   app.update(0.0);
+  if (args.lesson > 0) {  // the lesson's step sets model, pose and toggles over the options above
+    if (args.lesson > lesson_step_count())
+      throw UsageError("--lesson " + std::to_string(args.lesson) + ": the lesson has steps 1 to " +
+                       std::to_string(lesson_step_count()));
+    apply_lesson_step(app, args.lesson - 1, aspect);
+  }
 }
 
 }  // namespace skinlab::viewer

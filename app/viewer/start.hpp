@@ -1,13 +1,14 @@
 #pragma once
 // The first view the command line asks for: the first model that loaded, and
-// --clip, --frame and --heat checked against it.
+// --clip, --frame, --heat, --auto-blink and --script checked against it.
 #include "app/viewer/viewer_app.hpp"
 #include "app/viewer/viewer_args.hpp"
 
 namespace skinlab::viewer {
 
 // Selects the first slot (the first that loaded, if any did) and applies the
-// start options. Throws UsageError for a clip, frame or joint the model lacks.
+// start options. Throws UsageError for a clip, frame or joint the model lacks,
+// Error "FILE:LINE: message" for a script it cannot play.
 void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect);
 
 }  // namespace skinlab::viewer

@@ -10,6 +10,7 @@ std::string apply_show_list(const std::string& list, ViewSettings& s) {
   d.mesh = d.skeleton = d.joint_axes = d.wireframe = d.ground = d.texture = d.bind_ghost = false;
   d.colouring = gpu::Colouring::shaded;
   out.show_panel = false;
+  out.split = false;
   std::stringstream items(list);
   std::string item;
   while (std::getline(items, item, ',')) {
@@ -22,6 +23,7 @@ std::string apply_show_list(const std::string& list, ViewSettings& s) {
     else if (item == "axes") d.joint_axes = true;
     else if (item == "texture") d.texture = true;
     else if (item == "panel") out.show_panel = true;
+    else if (item == "split") out.split = true;
     else if (!item.empty()) return item;
   }
   s = out;

@@ -12,6 +12,9 @@ struct ViewSettings {
   gpu::DisplayOptions display = default_display();
   bool bind_pose = false;  // the undeformed bind pose instead of the animation
   bool show_panel = true;
+  // The split view: the same pose drawn by linear blend on the left half and by
+  // dual quaternions on the right (gpu::split_view), whatever display.method says.
+  bool split = false;
 
   static gpu::DisplayOptions default_display() {
     gpu::DisplayOptions d;
@@ -25,7 +28,7 @@ struct ViewSettings {
 
 // Applies a --show list as skinlab-cli render takes it ("mesh,skeleton,weights,
 // ground,bind,wireframe": bind = the bind pose's ghost) plus the viewer's own
-// "axes", "texture" and "panel": the named items are on, every other one off.
+// "axes", "texture", "panel" and "split": the named items are on, every other one off.
 // Returns the first unknown item (leaving `s` unchanged), or an empty string.
 std::string apply_show_list(const std::string& list, ViewSettings& s);
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <exception>
 
+#include "core/error.hpp"
+
 namespace skinlab::viewer {
 
 namespace {
@@ -35,6 +37,8 @@ void ViewerApp::select(int index, float aspect) {
   const bool playing = player_ ? player_->playing() : true;
   const double speed = player_ ? player_->speed() : 1.0;
   const LoopMode mode = player_ ? player_->loop_mode() : LoopMode::loop;
+  script_.reset();  // bound to the old slot's model, as the player is
+  auto_blink.next = -1.0;
   player_.reset();
   render_model_.reset();  // both refer to the old slot's model
   blink_rig_ = BlinkRig{};
@@ -59,7 +63,7 @@ void ViewerApp::select(int index, float aspect) {
   settings.display.heat_joint = std::clamp(settings.display.heat_joint, 0, std::max(0, m.joint_count() - 1));
   ground_ = gpu::ground_under(render_model_->motion_bounds());
   // The renderer's own framing (as skinlab-cli render frames it): a three-quarter view.
-  home_ = gpu::frame_points(render_model_->framing_points(), aspect);
+  home_ = gpu::frame_points(render_model_->framing_points(), view_aspect(aspect));
   camera = home_;
   update(0.0);
 }
@@ -103,9 +107,18 @@ void ViewerApp::rebuild_cylinder(float aspect) {
 
 void ViewerApp::update(double seconds) {
   if (!player_) return;
-  player_->advance(seconds);
+  if (script_)
+    script_->advance(seconds);
+  else
+    advance_with_auto_blink(*player_, auto_blink, blink_rig_, seconds);
   if (settings.bind_pose) {
     evaluate_bind_pose(player_->model(), pose_);
+  } else if (script_) {
+    script_->evaluate(pose_);
+    if (held_blink > 0.0f && can_blink()) {
+      apply_blink(blink_rig_, held_blink, pose_.local);
+      finish_pose(player_->model(), pose_);
+    }
   } else if (held_blink > 0.0f && can_blink()) {
     player_->evaluate_local(pose_.local);
     apply_blink(blink_rig_, held_blink, pose_.local);
@@ -122,20 +135,56 @@ void ViewerApp::render(glm::ivec2 size) {
   frame.display = settings.display;
   frame.ground = ground_;
   if (!render_model_) frame.display.ground = false;
+  draw_refusal_.clear();  // keeps its capacity
+  if (settings.split) {
+    for (const gpu::FrameSettings& half : gpu::split_view(frame)) draw_view(half);
+  } else {
+    draw_view(frame);
+  }
+}
+
+void ViewerApp::draw_view(const gpu::FrameSettings& frame) {
   renderer_->begin_frame(frame);
-  if (render_model_) {
+  // A method that cannot draw this model leaves its view empty and says why.
+  const auto refused = render_model_ ? gpu::Renderer::skinning_refusal(*render_model_, pose_, frame.display.skinning,
+                                                                       frame.display.method)
+                                     : std::nullopt;
+  if (refused && draw_refusal_.empty()) draw_refusal_ = *refused;
+  if (render_model_ && !refused) {
     renderer_->draw_model(*render_model_, pose_);
     const gpu::FrameTimings& t = renderer_->timings();
-    PathTiming& path = settings.display.skinning == gpu::Skinning::gpu ? gpu_timing : cpu_timing;
+    PathTiming& path = frame.display.skinning == gpu::Skinning::gpu ? gpu_timing : cpu_timing;
     smooth(path.cpu_ms, t.cpu_skinning_ms + t.upload_ms + t.submit_ms);
     smooth(path.gpu_ms, t.gpu_ms);
   }
   renderer_->end_frame();
 }
 
+void ViewerApp::set_split(bool on, float aspect) {
+  settings.split = on;
+  if (!render_model_) return;
+  home_ = gpu::frame_points(render_model_->framing_points(), view_aspect(aspect));
+  frame_model(aspect);  // from the direction the user looks, for the new width
+}
+
+void ViewerApp::play_script(TimelineScript script) {
+  const Model* m = model();
+  if (!m || !player_) throw Error(script.file + ": no model to play it on");
+  script_ = std::make_unique<ScriptPlayback>(*m, std::move(script), blink_rig_);
+  update(0.0);
+}
+
+void ViewerApp::stop_script() {
+  if (!script_ || !player_) return;
+  *player_ = script_->player();  // a copy: the same model, its buffers already sized
+  script_.reset();
+  auto_blink.next = -1.0;
+  update(0.0);
+}
+
 void ViewerApp::frame_model(float aspect) {
   if (!render_model_) return;
-  frame_sphere(camera, render_model_->motion_bounds(), aspect);
+  frame_sphere(camera, render_model_->motion_bounds(), view_aspect(aspect));
 }
 
 void ViewerApp::reset_camera() { camera = home_; }

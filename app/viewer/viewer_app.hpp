@@ -9,9 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "app/viewer/animation_controls.hpp"
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
 #include "app/viewer/playback.hpp"
+#include "app/viewer/script_playback.hpp"
+#include "app/viewer/selection.hpp"
 #include "app/viewer/view_settings.hpp"
 #include "core/blink.hpp"
 #include "core/pose.hpp"
@@ -38,8 +41,26 @@ class ViewerApp {
 
   // Advances the player by `seconds` of wall time and evaluates the pose.
   void update(double seconds);
-  // Draws the frame into the bound (window) framebuffer of `size` pixels.
+  // Draws the frame into the bound (window) framebuffer of `size` pixels: one
+  // view, or with settings.split LBS on the left half and DQS on the right.
   void render(glm::ivec2 size);
+
+  // Turns the split view on or off and frames the model for the view's new
+  // aspect (the home view too); `aspect` is the framebuffer's.
+  void set_split(bool on, float aspect);
+  // The aspect a view has in a framebuffer of `aspect`: half as wide when split.
+  float view_aspect(float aspect) const { return settings.split ? 0.5f * aspect : aspect; }
+  // Why the last frame could not draw the model by a method (dqs on joints that
+  // scale, lbs on the GPU past its joint limit), or empty.
+  const std::string& draw_refusal() const { return draw_refusal_; }
+
+  // A timeline script takes over the pose from the player (script_playback.hpp),
+  // on the current model until another is selected. Throws Error naming the line
+  // of a clip the model lacks or a blink it cannot do.
+  void play_script(TimelineScript script);
+  // Hands the script's player (clip, time, fade, speed, loop mode) to the panel's.
+  void stop_script();
+  ScriptPlayback* script() { return script_.get(); }
 
   void frame_model(float aspect);  // F
   void reset_camera();             // R
@@ -51,6 +72,10 @@ class ViewerApp {
   // Eyelids held shut by this much (0 open, 1 closed), under any running blink.
   float held_blink = 0.0f;
   const std::string& blink_unavailable() const { return blink_rig_.why_empty; }
+  const BlinkRig& blink_rig() const { return blink_rig_; }
+  // The panel's transition for a change of clip, and the automatic blink.
+  ClipTransition transition;
+  AutoBlink auto_blink;
 
   // The current model, or null when its slot failed to load or upload.
   const Model* model() const;
@@ -58,6 +83,9 @@ class ViewerApp {
   // The current model's player (null without a model).
   Player* player() { return player_ ? &*player_ : nullptr; }
   const gpu::RenderModel* render_model() const { return render_model_ ? &*render_model_ : nullptr; }
+  // For the inspector's read-back of what the GPU drew (Renderer::skin_on_gpu).
+  gpu::RenderModel* render_model() { return render_model_ ? &*render_model_ : nullptr; }
+  gpu::Renderer& renderer() { return *renderer_; }
   const Pose& pose() const { return pose_; }
 
   std::vector<ModelSlot> slots;
@@ -67,6 +95,8 @@ class ViewerApp {
   std::string cylinder_error;  // why the panel's parameters cannot build a cylinder
   PathTiming gpu_timing, cpu_timing;
   std::uint64_t allocations_last_frame = 0;  // C++ heap allocations (allocation_counter.hpp)
+  Selection selection;   // the clicked joint or vertex (picking.hpp), shown by the inspector
+  int lesson_step = -1;  // the lesson's current step (lesson.hpp), -1 outside the lesson
 
  private:
   std::unique_ptr<gpu::Renderer> renderer_;
@@ -74,6 +104,9 @@ class ViewerApp {
   gpu::Ground ground_;
   std::optional<Player> player_;
   BlinkRig blink_rig_;
+  std::unique_ptr<ScriptPlayback> script_;
+  std::string draw_refusal_;
+  void draw_view(const gpu::FrameSettings& frame);
   Pose pose_;
   gpu::OrbitCamera home_;
   int current_ = -1;

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "app/viewer/animation_controls.hpp"
+
 namespace skinlab::viewer {
 
 namespace {
@@ -41,9 +43,10 @@ std::string& file_field(ModelRequest& r, const std::string& name) {
 const char* viewer_usage() {
   return "usage: skinlab [MODEL ...] [--mesh F] [--skeleton F] [--animation F] [--texture F] [--names F]\n"
          "               [--weights rigid|linear|smooth] [--band W] [--clip C] [--frame F] [--bind] [--blink AMOUNT]\n"
-         "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,panel]\n"
+         "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,panel,split]\n"
          "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--size WxH] [--frames N]\n"
-         "               [--screenshot FILE]\n"
+         "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
+         "               [--lesson N]\n"
          "MODEL: cylinder, cat, a directory or a file (default: cat, or the cylinder when it cannot load)\n"
          "Without a display, use `skinlab-cli render` to draw headless.\n";
 }
@@ -54,6 +57,7 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
   ModelRequest early;
   bool have_early = false;
   std::vector<std::string> seen;  // options given so far, to refuse repeats
+  bool split = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg == "--help" || arg == "-h") {
@@ -62,6 +66,10 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
     }
     if (arg == "--bind") {  // no value, as in skinlab-cli
       a.view.bind_pose = true;
+      continue;
+    }
+    if (arg == "--split") {  // no value; applied after --show, which would reset it
+      split = true;
       continue;
     }
     if (arg.size() < 2 || arg.compare(0, 2, "--") != 0) {
@@ -110,7 +118,7 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
       const std::string bad = apply_show_list(value, a.view);
       if (!bad.empty())
         throw UsageError("--show: unknown item '" + bad +
-                         "' (expected mesh, skeleton, weights, ground, bind, wireframe, axes, texture, panel)");
+                         "' (expected mesh, skeleton, weights, ground, bind, wireframe, axes, texture, panel, split)");
     } else if (name == "--heat") {
       a.heat_joint = value;
     } else if (name == "--skinning") {
@@ -128,6 +136,17 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
       a.frames = parse_integer(name, value, 1);
     } else if (name == "--screenshot") {
       a.screenshot = value;
+    } else if (name == "--lesson") {
+      a.lesson = parse_integer(name, value, 1);
+    } else if (name == "--script") {
+      a.script = value;
+    } else if (name == "--fps") {
+      a.fps = parse_number(name, value);
+      if (!(a.fps > 0.0) || a.fps > 1000.0) throw UsageError("--fps " + value + " is outside (0, 1000]");
+    } else if (name == "--auto-blink") {
+      a.auto_blink = parse_number(name, value);
+      if (a.auto_blink < kMinAutoBlinkInterval)
+        throw UsageError("--auto-blink expects an interval of at least 0.25 seconds, not '" + value + "'");
     } else {
       throw UsageError("unknown option " + name + " (try skinlab --help)");
     }
@@ -143,6 +162,13 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
     }
   }
   for (ModelRequest& r : a.models) r.cylinder = a.cylinder;
+  if (split) a.view.split = true;
+  // As in skinlab-cli: the script chooses the pose.
+  if (!a.script.empty()) {
+    if (!a.clip.empty()) throw UsageError("--script and --clip both choose the pose: give one");
+    if (a.frame >= 0.0) throw UsageError("--script and --frame both choose the pose: give one");
+    if (a.view.bind_pose) throw UsageError("--script and --bind both choose the pose: give one");
+  }
   if (!a.heat_joint.empty()) a.view.display.colouring = gpu::Colouring::heatmap;
   return a;
 }

@@ -30,6 +30,14 @@ struct ViewerArgs {
   int width = 1280, height = 800;  // --size WxH, in screen units
   int frames = -1;          // --frames N: run N frames, then exit 0 (< 0: until closed)
   std::string screenshot;   // --screenshot FILE: the last frame as PNG
+  int lesson = 0;           // --lesson N: start at the lesson's step N (1-based; 0: no lesson)
+  // --script FILE: a timeline script (skinlab-cli's format) plays on the first model.
+  std::string script;
+  // --fps N: a fixed time step, each frame moves the animation on by 1 / N s
+  // (frame i shows time i / N, as skinlab-cli render --script --fps N); 0: wall time.
+  double fps = 0.0;
+  double auto_blink = 0.0;  // --auto-blink SECONDS: blink every SECONDS (0: off)
+  // --split (or `split` in --show): LBS on the left half, DQS on the right (in `view`).
   bool help = false;
 };
 

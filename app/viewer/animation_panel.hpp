@@ -1,0 +1,29 @@
+#pragma once
+// The panel's animation and comparison controls (Dear ImGui), called from
+// panel.cpp's sections: a running timeline script, the clip choice with its
+// transition (seconds, easing), the automatic blink, and the LBS | DQS split
+// view with its labels. Nothing here allocates per frame.
+#include "app/viewer/viewer_app.hpp"
+
+namespace skinlab::viewer {
+
+// While a script plays: its file, clock and player state, with "restart" and
+// "stop" (which hands the state to the player's controls). True when a script
+// plays, and the player's own controls are then left out.
+bool script_controls(ViewerApp& app);
+
+// The clip combo (changing it cuts or crossfades as the transition says), the
+// transition's seconds and easing, and the running fade's progress.
+void clip_controls(ViewerApp& app);
+
+// "blink every" checkbox and its interval.
+void auto_blink_controls(ViewerApp& app);
+
+// The split view's checkbox; `aspect`: the framebuffer's, for re-framing.
+void split_controls(ViewerApp& app, float aspect);
+
+// "linear blend" / "dual quaternion" over the split view's halves, and the line
+// between them (ImGui's background list, under the panel; drawn with it, hidden by H).
+void split_labels(const ViewerApp& app);
+
+}  // namespace skinlab::viewer
