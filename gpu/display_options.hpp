@@ -1,6 +1,8 @@
 #pragma once
 // What a frame shows and how the surface is deformed: the toggles of the viewer's
 // panel and of `skinlab-cli render --show ... --heat J --skinning gpu|cpu`.
+#include <string_view>
+
 namespace skinlab::gpu {
 
 // Where vertices are deformed: in the vertex shader, or on the CPU (the lab
@@ -32,5 +34,20 @@ struct DisplayOptions {
   Skinning skinning = Skinning::gpu;
   SkinningMethod method = SkinningMethod::lbs;
 };
+
+// One item of a `--show` list (mesh, skeleton, weights, ground, bind, wireframe,
+// axes) turned on in `d`; false for a name that is not one of them, so that a
+// caller can accept items of its own (the viewer's texture, panel, split).
+inline bool show_item(std::string_view item, DisplayOptions& d) {
+  if (item == "mesh") d.mesh = true;
+  else if (item == "skeleton") d.skeleton = true;
+  else if (item == "weights") d.colouring = Colouring::weights;
+  else if (item == "ground") d.ground = true;
+  else if (item == "bind") d.bind_ghost = true;
+  else if (item == "wireframe") d.wireframe = true;
+  else if (item == "axes") d.joint_axes = true;
+  else return false;
+  return true;
+}
 
 }  // namespace skinlab::gpu

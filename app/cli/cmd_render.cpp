@@ -40,14 +40,7 @@ gpu::DisplayOptions parse_show(const std::string& text) {
   while (start <= text.size()) {
     const auto comma = text.find(',', start);
     const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (item == "mesh") d.mesh = true;
-    else if (item == "skeleton") d.skeleton = true;
-    else if (item == "weights") d.colouring = gpu::Colouring::weights;
-    else if (item == "ground") d.ground = true;
-    else if (item == "bind") d.bind_ghost = true;
-    else if (item == "wireframe") d.wireframe = true;
-    else if (item == "axes") d.joint_axes = true;
-    else
+    if (!gpu::show_item(item, d))
       throw UsageError("--show: unknown item '" + item +
                        "' (expected a comma-separated list of mesh, skeleton, weights, ground, bind, wireframe, axes)");
     if (comma == std::string::npos) break;

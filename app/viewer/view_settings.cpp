@@ -14,14 +14,8 @@ std::string apply_show_list(const std::string& list, ViewSettings& s) {
   std::stringstream items(list);
   std::string item;
   while (std::getline(items, item, ',')) {
-    if (item == "mesh") d.mesh = true;
-    else if (item == "skeleton") d.skeleton = true;
-    else if (item == "weights") d.colouring = gpu::Colouring::weights;
-    else if (item == "ground") d.ground = true;
-    else if (item == "bind") d.bind_ghost = true;
-    else if (item == "wireframe") d.wireframe = true;
-    else if (item == "axes") d.joint_axes = true;
-    else if (item == "texture") d.texture = true;
+    if (gpu::show_item(item, d)) continue;
+    if (item == "texture") d.texture = true;
     else if (item == "panel") out.show_panel = true;
     else if (item == "split") out.split = true;
     else if (!item.empty()) return item;
