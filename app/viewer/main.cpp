@@ -1,6 +1,7 @@
 // skinlab: the interactive viewer. Dear ImGui example style: backends set up at
 // the edge, then one short loop — events, ImGui frame, input, panel, update,
 // render, screenshot, present.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -61,6 +62,12 @@ int run(const ViewerArgs& args) {
 
   const ImGuiBackends imgui(window->window());
   ViewerApp app(make_slots(args.models, args.cylinder), args.view);
+  {
+    // The panel opens 390 window units wide at the left (panel.cpp); at most half the window.
+    int width = 0, height = 0;
+    glfwGetWindowSize(window->window(), &width, &height);
+    app.panel_cover = width > 0 ? std::min(0.5f, 400.0f / static_cast<float>(width)) : 0.0f;
+  }
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
   gpu::Image scratch;  // screenshot read-back, reused
   double last_time = glfwGetTime();

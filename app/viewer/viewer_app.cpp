@@ -63,7 +63,7 @@ void ViewerApp::select(int index, float aspect) {
   settings.display.heat_joint = std::clamp(settings.display.heat_joint, 0, std::max(0, m.joint_count() - 1));
   ground_ = gpu::ground_under(render_model_->motion_bounds());
   // The renderer's own framing (as skinlab-cli render frames it): a three-quarter view.
-  home_ = gpu::frame_points(render_model_->framing_points(), view_aspect(aspect));
+  home_ = home_view(aspect);
   camera = home_;
   update(0.0);
 }
@@ -163,7 +163,7 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame) {
 void ViewerApp::set_split(bool on, float aspect) {
   settings.split = on;
   if (!render_model_) return;
-  home_ = gpu::frame_points(render_model_->framing_points(), view_aspect(aspect));
+  home_ = home_view(aspect);
   frame_model(aspect);  // from the direction the user looks, for the new width
 }
 
@@ -188,6 +188,15 @@ void ViewerApp::frame_model(float aspect) {
 }
 
 void ViewerApp::reset_camera() { camera = home_; }
+
+gpu::OrbitCamera ViewerApp::home_view(float aspect) const {
+  const float a = view_aspect(aspect);
+  const float cover = settings.split || !settings.show_panel ? 0.0f : panel_cover;
+  // Framed for the uncovered width, then moved right by half the covered part.
+  gpu::OrbitCamera c = gpu::frame_points(render_model_->framing_points(), a * (1.0f - cover));
+  gpu::pan(c, -0.5f * cover * a, 0.0f);
+  return c;
+}
 
 bool ViewerApp::blink() {
   if (!can_blink()) return false;

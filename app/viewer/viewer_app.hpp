@@ -50,6 +50,9 @@ class ViewerApp {
   void set_split(bool on, float aspect);
   // The aspect a view has in a framebuffer of `aspect`: half as wide when split.
   float view_aspect(float aspect) const { return settings.split ? 0.5f * aspect : aspect; }
+  // The part of the window's width the panel hides (main sets it from the window
+  // size): the home view frames the model in the rest, beside the panel.
+  float panel_cover = 0.0f;
   // Why the last frame could not draw the model by a method (dqs on joints that
   // scale, lbs on the GPU past its joint limit), or empty.
   const std::string& draw_refusal() const { return draw_refusal_; }
@@ -109,6 +112,7 @@ class ViewerApp {
   void draw_view(const gpu::FrameSettings& frame);
   Pose pose_;
   gpu::OrbitCamera home_;
+  gpu::OrbitCamera home_view(float aspect) const;
   int current_ = -1;
 };
 

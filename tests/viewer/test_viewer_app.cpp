@@ -185,3 +185,28 @@ TEST_CASE("the home view is the renderer's framing, R goes back to it", "[app][c
   CHECK(app.camera.target.z == Approx(app.render_model()->motion_bounds().center().z));
   CHECK(app.camera.distance < home.distance * 2.0f);
 }
+
+TEST_CASE("with the panel covering the left of the window, the home view frames the model beside it",
+          "[app][camera]") {
+  context();
+  ViewerApp app(make_slots(requests({"cylinder"}), {}), ViewSettings{});
+  app.panel_cover = 0.3f;  // the left 30% of the width
+  app.select(0, 1.6f);
+  REQUIRE(app.render_model());
+  const glm::mat4 clip = gpu::projection_matrix(app.camera, 1.6f) * gpu::view_matrix(app.camera);
+  float min_x = 1.0f, max_x = -1.0f;
+  for (const glm::vec3& p : app.render_model()->framing_points()) {
+    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    min_x = std::min(min_x, c.x / c.w);
+    max_x = std::max(max_x, c.x / c.w);
+  }
+  // Normalized x from -1 (left edge) to 1: the panel ends at -1 + 2 * 0.3 = -0.4.
+  CHECK(min_x > -0.4f);
+  CHECK(max_x < 1.0f);
+  CHECK((min_x + max_x) / 2 == Approx(0.3f).margin(0.05));  // centred in [-0.4, 1]
+  // Without the panel the framing is the renderer's own.
+  app.settings.show_panel = false;
+  app.select(0, 1.6f);
+  const gpu::OrbitCamera framed = gpu::frame_points(app.render_model()->framing_points(), 1.6f);
+  CHECK(max_difference(gpu::view_matrix(app.camera), gpu::view_matrix(framed)) == 0.0f);
+}
