@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cfloat>
+#include <cstdlib>
 #include <cstring>
 #if defined(__SSE__)
 #include <xmmintrin.h>
@@ -18,15 +20,17 @@ namespace {
 // target's vectors. Loads and stores go through memcpy (unaligned, no aliasing issue).
 typedef float v4 __attribute__((vector_size(16)));
 typedef float v8 __attribute__((vector_size(32)));
+typedef float v16 __attribute__((vector_size(64)));
 typedef std::uint32_t v4u __attribute__((vector_size(16)));
-// The helpers taking and returning v8 are always inlined: no call passes a v8, so
+// The helpers taking and returning v8 or v16 are always inlined: no call passes one, so
 // GCC's note that the AVX calling convention differs without AVX does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #define SKINLAB_ALWAYS_INLINE inline __attribute__((always_inline))
 
-// On x86-64 the kernels are compiled twice: for x86-64-v3 (AVX2, FMA), chosen at run
-// time on CPUs that have it, and for the build's own target (portable).
+// On x86-64 the kernels are compiled three times: for x86-64-v4 (AVX-512) and
+// x86-64-v3 (AVX2, FMA), chosen at run time on CPUs that have them, and for the
+// build's own target (portable).
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define SKINLAB_X86_64_V3 1
 #else
@@ -43,30 +47,58 @@ SKINLAB_ALWAYS_INLINE v8 load8(const float* p) {
   std::memcpy(&r, p, sizeof r);
   return r;
 }
+SKINLAB_ALWAYS_INLINE v16 load16(const float* p) {
+  v16 r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
 SKINLAB_ALWAYS_INLINE void store4(float* p, v4 x) { std::memcpy(p, &x, sizeof x); }
 
-// Eight floats, two columns of a matrix: the unit of the blend. Wide8 is one
-// 8-vector (one AVX register); Split8 is two 4-vectors, for targets without AVX,
-// where GCC would take an 8-vector apart through the stack.
-struct Wide8 {
-  v8 x;
-  static SKINLAB_ALWAYS_INLINE Wide8 load(const float* p) { return {load8(p)}; }
-  SKINLAB_ALWAYS_INLINE Wide8 operator*(float w) const { return {x * w}; }
-  SKINLAB_ALWAYS_INLINE void add_scaled(float w, const Wide8& m) { x += w * m.x; }
-  SKINLAB_ALWAYS_INLINE v4 low() const { return __builtin_shufflevector(x, x, 0, 1, 2, 3); }
-  SKINLAB_ALWAYS_INLINE v4 high() const { return __builtin_shufflevector(x, x, 4, 5, 6, 7); }
+// The blend accumulates the top three rows of a column-major mat4 (16 floats, the
+// fourth row unused) in whatever vectors the target has: Wide16 is one 16-vector (one
+// AVX-512 register: one FMA an influence), Wide8 two 8-vectors (AVX), Split4 four
+// 4-vectors (targets without AVX, where GCC would take an 8-vector apart through the
+// stack). kApproxRsqrt: renormalize the normals with rsqrt and a Newton step.
+struct Wide16 {
+  v16 x;
+  static constexpr bool kApproxRsqrt = true;
+  static SKINLAB_ALWAYS_INLINE Wide16 load(const float* p) { return {load16(p)}; }
+  SKINLAB_ALWAYS_INLINE Wide16 operator*(float w) const { return {x * w}; }
+  SKINLAB_ALWAYS_INLINE void add_scaled(float w, const Wide16& m) { x += w * m.x; }
+  template <int kC>
+  SKINLAB_ALWAYS_INLINE v4 col() const {
+    return __builtin_shufflevector(x, x, 4 * kC, 4 * kC + 1, 4 * kC + 2, 4 * kC + 3);
+  }
 };
 
-struct Split8 {
-  v4 lo, hi;
-  static SKINLAB_ALWAYS_INLINE Split8 load(const float* p) { return {load4(p), load4(p + 4)}; }
-  SKINLAB_ALWAYS_INLINE Split8 operator*(float w) const { return {lo * w, hi * w}; }
-  SKINLAB_ALWAYS_INLINE void add_scaled(float w, const Split8& m) {
-    lo += w * m.lo;
-    hi += w * m.hi;
+struct Wide8 {
+  v8 c01, c23;
+  static constexpr bool kApproxRsqrt = true;
+  static SKINLAB_ALWAYS_INLINE Wide8 load(const float* p) { return {load8(p), load8(p + 8)}; }
+  SKINLAB_ALWAYS_INLINE Wide8 operator*(float w) const { return {c01 * w, c23 * w}; }
+  SKINLAB_ALWAYS_INLINE void add_scaled(float w, const Wide8& m) {
+    c01 += w * m.c01;
+    c23 += w * m.c23;
   }
-  SKINLAB_ALWAYS_INLINE v4 low() const { return lo; }
-  SKINLAB_ALWAYS_INLINE v4 high() const { return hi; }
+  template <int kC>
+  SKINLAB_ALWAYS_INLINE v4 col() const {
+    const v8 h = kC < 2 ? c01 : c23;
+    return __builtin_shufflevector(h, h, 4 * (kC % 2), 4 * (kC % 2) + 1, 4 * (kC % 2) + 2, 4 * (kC % 2) + 3);
+  }
+};
+
+struct Split4 {
+  v4 c[4];
+  static constexpr bool kApproxRsqrt = false;
+  static SKINLAB_ALWAYS_INLINE Split4 load(const float* p) { return {{load4(p), load4(p + 4), load4(p + 8), load4(p + 12)}}; }
+  SKINLAB_ALWAYS_INLINE Split4 operator*(float w) const { return {{c[0] * w, c[1] * w, c[2] * w, c[3] * w}}; }
+  SKINLAB_ALWAYS_INLINE void add_scaled(float w, const Split4& m) {
+    for (int k = 0; k < 4; ++k) c[k] += w * m.c[k];
+  }
+  template <int kC>
+  SKINLAB_ALWAYS_INLINE v4 col() const {
+    return c[kC];
+  }
 };
 
 SKINLAB_ALWAYS_INLINE v4 sqrt4(v4 x) {
@@ -75,6 +107,19 @@ SKINLAB_ALWAYS_INLINE v4 sqrt4(v4 x) {
 #else
   for (int i = 0; i < 4; ++i) x[i] = std::sqrt(x[i]);
   return x;
+#endif
+}
+
+// 1 / sqrt(x) to a few ulp: the estimate (12 bits) and one Newton step, far cheaper
+// than a square root and a division. Only for normal floats 0 < x < inf.
+SKINLAB_ALWAYS_INLINE v4 rsqrt4(v4 x) {
+#if defined(__SSE__)
+  const v4 r = reinterpret_cast<v4>(_mm_rsqrt_ps(reinterpret_cast<__m128>(x)));
+  // r + r (1 - x r^2) / 2: the correction is small, so its own rounding hardly counts.
+  const v4 residual = 0.5f - (0.5f * x * r) * r;
+  return r + r * residual;
+#else
+  return 1.0f / sqrt4(x);
 #endif
 }
 
@@ -99,11 +144,6 @@ struct Arrays {
   float* normals;
 };
 
-// The blended matrix's four columns, top three rows (the fourth lane is not used).
-struct Columns {
-  v4 c0, c1, c2, c3;
-};
-
 // Whether the 24 joint indices of vertices v .. v+3 are all inside the matrices
 // (as unsigned numbers, so negative ones are not): one vector check for the four,
 // cheaper than clamping each index.
@@ -120,26 +160,32 @@ SKINLAB_ALWAYS_INLINE bool joints_in_range(const Arrays& a, std::size_t v) {
   return m <= a.last_joint;
 }
 
-// sum_i w_i S_{j_i}, all six influences: columns 0-1 and 2-3 as two Eight's.
+// sum_i w_i S_{j_i}, all six influences, in order (as the reference sums them:
+// summing in another order costs the normals of short blends a few more bits).
 // kClamp: an index outside the matrices reads the last one (the batch failed
 // joints_in_range); otherwise the indices are used as they are.
-template <class Eight, bool kClamp>
-SKINLAB_ALWAYS_INLINE Columns blend(const Arrays& a, std::size_t v) {
+template <class Matrix, bool kClamp>
+SKINLAB_ALWAYS_INLINE Matrix blend(const Arrays& a, std::size_t v) {
   const std::int32_t* j = a.joints + v * kMaxInfluences;
   const float* w = a.weights + v * kMaxInfluences;
+  // Returns a pointer, not a vector: a lambda is not always inlined, and a vector
+  // returned through a call would cross the generic calling convention.
   const auto matrix = [&](int i) {
     const auto joint = static_cast<std::uint32_t>(j[i]);
     return a.matrices + 16 * std::size_t{kClamp ? std::min(joint, a.last_joint) : joint};
   };
-  const float* m = matrix(0);
-  Eight c01 = Eight::load(m) * w[0];
-  Eight c23 = Eight::load(m + 8) * w[0];
-  for (int i = 1; i < kMaxInfluences; ++i) {
-    m = matrix(i);
-    c01.add_scaled(w[i], Eight::load(m));
-    c23.add_scaled(w[i], Eight::load(m + 8));
-  }
-  return {c01.low(), c01.high(), c23.low(), c23.high()};
+  Matrix sum = Matrix::load(matrix(0)) * w[0];
+  for (int i = 1; i < kMaxInfluences; ++i) sum.add_scaled(w[i], Matrix::load(matrix(i)));
+  return sum;
+}
+
+// The blended matrix applied to a rest position (w = 1) and normal (w = 0), column
+// by column: each column times a broadcast coordinate.
+template <class Matrix, bool kNormals>
+SKINLAB_ALWAYS_INLINE void apply(const Matrix& m, const float* rp, const float* rn, v4& p, v4& n) {
+  const v4 c0 = m.template col<0>(), c1 = m.template col<1>(), c2 = m.template col<2>(), c3 = m.template col<3>();
+  p = c0 * rp[0] + c1 * rp[1] + c2 * rp[2] + c3;
+  if constexpr (kNormals) n = c0 * rn[0] + c1 * rn[1] + c2 * rn[2];
 }
 
 // Four (x, y, z, -) vectors to twelve packed floats: three 16-byte stores.
@@ -150,7 +196,10 @@ SKINLAB_ALWAYS_INLINE void store_packed(float* out, v4 p0, v4 p1, v4 p2, v4 p3) 
 }
 
 // n / |n| for four normals at once (as x, y, z vectors), stored packed; a normal
-// of length 0 (or NaN) becomes the rest normal, as in the reference.
+// of length 0 (or NaN) becomes the rest normal, as in the reference. kApprox: by
+// rsqrt4 where the squared length is a normal float, exactly (as the reference)
+// for the rare others.
+template <bool kApprox>
 SKINLAB_ALWAYS_INLINE void store_normalized(const Arrays& a, std::size_t v, const v4 (&n)[4]) {
   const v4 xy01 = __builtin_shufflevector(n[0], n[1], 0, 4, 1, 5);  // x0 x1 y0 y1
   const v4 xy23 = __builtin_shufflevector(n[2], n[3], 0, 4, 1, 5);
@@ -159,12 +208,20 @@ SKINLAB_ALWAYS_INLINE void store_normalized(const Arrays& a, std::size_t v, cons
   v4 x = __builtin_shufflevector(xy01, xy23, 0, 1, 4, 5);
   v4 y = __builtin_shufflevector(xy01, xy23, 2, 3, 6, 7);
   v4 z = __builtin_shufflevector(z01, z23, 0, 1, 4, 5);
-  const v4 length = sqrt4(x * x + y * y + z * z);
-  x /= length;
-  y /= length;
-  z /= length;
-
+  const v4 squared = x * x + y * y + z * z;
   float* out = a.normals + 3 * v;
+  if constexpr (kApprox) {
+    const v4 inverse = rsqrt4(squared);
+    x *= inverse;
+    y *= inverse;
+    z *= inverse;
+  } else {
+    const v4 length = sqrt4(squared);
+    x /= length;
+    y /= length;
+    z /= length;
+  }
+
   const v4 xy = __builtin_shufflevector(x, y, 0, 4, 1, 5);  // x0 y0 x1 y1
   const v4 yz = __builtin_shufflevector(y, z, 1, 5, 2, 6);  // y1 z1 y2 z2
   const v4 xy3 = __builtin_shufflevector(x, y, 3, 7, 3, 7);  // x3 y3 - -
@@ -172,10 +229,16 @@ SKINLAB_ALWAYS_INLINE void store_normalized(const Arrays& a, std::size_t v, cons
   store4(out + 4, __builtin_shufflevector(yz, x, 0, 1, 6, 2));   // y1 z1 x2 y2
   store4(out + 8, __builtin_shufflevector(z, xy3, 2, 4, 5, 3));  // z2 x3 y3 z3
 
-  const auto ok = length > 0.0f;  // false for 0 and NaN
+  // false for 0 and NaN (and, approximated, for subnormal and infinite squares)
+  const auto ok = kApprox ? (squared >= FLT_MIN) & (squared <= FLT_MAX) : squared > 0.0f;
   if (all_true(ok)) return;
-  for (int k = 0; k < 4; ++k)
-    if (!ok[k]) std::memcpy(out + 3 * k, a.rest_normals + 3 * (v + static_cast<std::size_t>(k)), 3 * sizeof(float));
+  for (int k = 0; k < 4; ++k) {
+    if (ok[k]) continue;
+    const float* rest = a.rest_normals + 3 * (v + static_cast<std::size_t>(k));
+    const float length = std::sqrt(squared[k]);
+    const float exact[3] = {n[k][0] / length, n[k][1] / length, n[k][2] / length};
+    std::memcpy(out + 3 * k, length > 0.0f ? exact : rest, 3 * sizeof(float));
+  }
 }
 
 // Vertices v .. v+3.
@@ -183,16 +246,12 @@ template <class Eight, bool kNormals, bool kClamp>
 SKINLAB_ALWAYS_INLINE void skin4_with(const Arrays& a, std::size_t v) {
   v4 p[4], n[4];
   for (std::size_t k = 0; k < 4; ++k) {
-    const Columns c = blend<Eight, kClamp>(a, v + k);
-    const float* rp = a.rest_positions + 3 * (v + k);
-    p[k] = c.c0 * rp[0] + c.c1 * rp[1] + c.c2 * rp[2] + c.c3;
-    if constexpr (kNormals) {
-      const float* rn = a.rest_normals + 3 * (v + k);
-      n[k] = c.c0 * rn[0] + c.c1 * rn[1] + c.c2 * rn[2];
-    }
+    const Eight m = blend<Eight, kClamp>(a, v + k);
+    apply<Eight, kNormals>(m, a.rest_positions + 3 * (v + k), kNormals ? a.rest_normals + 3 * (v + k) : nullptr, p[k],
+                           n[k]);
   }
   store_packed(a.positions + 3 * v, p[0], p[1], p[2], p[3]);
-  if constexpr (kNormals) store_normalized(a, v, n);
+  if constexpr (kNormals) store_normalized<Eight::kApproxRsqrt>(a, v, n);
 }
 
 template <class Eight, bool kNormals>
@@ -232,9 +291,9 @@ SKINLAB_ALWAYS_INLINE void skin_range(const Arrays a, std::size_t begin, std::si
 
 using Kernel = void (*)(const Arrays& a, std::size_t begin, std::size_t end);
 
-void skin_portable(const Arrays& a, std::size_t begin, std::size_t end) { skin_range<Split8, true>(a, begin, end); }
+void skin_portable(const Arrays& a, std::size_t begin, std::size_t end) { skin_range<Split4, true>(a, begin, end); }
 void skin_portable_positions(const Arrays& a, std::size_t begin, std::size_t end) {
-  skin_range<Split8, false>(a, begin, end);
+  skin_range<Split4, false>(a, begin, end);
 }
 
 #if SKINLAB_X86_64_V3
@@ -250,10 +309,25 @@ bool cpu_has_x86_64_v3() {
   static const bool has = __builtin_cpu_supports("x86-64-v3");
   return has;
 }
+
+// AVX-512 (x86-64-v4): a whole mat4 in one register, one FMA an influence.
+__attribute__((target("arch=x86-64-v4"))) void skin_v4(const Arrays& a, std::size_t begin, std::size_t end) {
+  skin_range<Wide16, true>(a, begin, end);
+}
+__attribute__((target("arch=x86-64-v4"))) void skin_v4_positions(const Arrays& a, std::size_t begin,
+                                                                  std::size_t end) {
+  skin_range<Wide16, false>(a, begin, end);
+}
+
+bool cpu_has_x86_64_v4() {
+  static const bool has = __builtin_cpu_supports("x86-64-v4") && !std::getenv("SKINLAB_NO_V4");
+  return has;
+}
 #endif
 
 Kernel choose_kernel(bool with_normals, bool portable_only) {
 #if SKINLAB_X86_64_V3
+  if (!portable_only && cpu_has_x86_64_v4()) return with_normals ? skin_v4 : skin_v4_positions;
   if (!portable_only && cpu_has_x86_64_v3()) return with_normals ? skin_v3 : skin_v3_positions;
 #endif
   (void)portable_only;
@@ -264,6 +338,7 @@ Kernel choose_kernel(bool with_normals, bool portable_only) {
 
 const char* fast_skinning_isa() {
 #if SKINLAB_X86_64_V3
+  if (cpu_has_x86_64_v4()) return "x86-64-v4 (AVX-512)";
   if (cpu_has_x86_64_v3()) return "x86-64-v3 (AVX2+FMA)";
 #endif
   return "portable (the build's target)";

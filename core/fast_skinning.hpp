@@ -2,12 +2,15 @@
 // Optimized CPU linear blend skinning: the inputs and results of
 // LinearBlendSkinningJob (skinning.hpp), within float rounding, several times faster.
 //  - Branch-free: all six influences are blended (a zero weight adds nothing), as
-//    8-wide vectors over the top three rows of the column-major mat4s, so each
+//    whole mat4s (one 16-wide AVX-512 vector, or two 8-wide AVX ones), so each
 //    blended column comes out as a 4-vector ready to multiply a broadcast coordinate.
 //  - Four vertices at a time: outputs leave as three 16-byte stores per array, and
-//    the four normals are renormalized together (one square root, three divisions).
-//  - AVX2 + FMA chosen at run time on x86-64 CPUs that have them (the build stays
-//    generic x86-64); the same source compiled for the build's target otherwise.
+//    the four normals are renormalized together (with AVX: rsqrt and one Newton
+//    step; portable: one square root, three divisions).
+//  - Chosen at run time on x86-64 CPUs (the build stays generic x86-64): AVX-512
+//    (x86-64-v4), else AVX2 + FMA (x86-64-v3); the same source compiled for the
+//    build's target otherwise. The environment variable SKINLAB_NO_V4 (any value)
+//    skips the AVX-512 kernel, to measure the AVX2 one on the same machine.
 //  - The vertex range split over a ThreadPool, one thread per kMinVerticesPerPart
 //    vertices at most so the split overhead (a few microseconds) stays small next to
 //    the work; the threads share out chunks of the range as they finish.
@@ -46,7 +49,8 @@ struct FastSkinningJob {
   bool validate_sizes() const;
 };
 
-// The kernel run() uses on this machine: "x86-64-v3 (AVX2+FMA)" or "portable (the build's target)".
+// The kernel run() uses on this machine: "x86-64-v4 (AVX-512)", "x86-64-v3 (AVX2+FMA)"
+// or "portable (the build's target)".
 const char* fast_skinning_isa();
 
 }  // namespace skinlab
