@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/skin_weights.hpp"
+#include "core/skinning_spans.hpp"
 
 namespace skinlab {
 
@@ -38,15 +39,8 @@ DualQuaternion blend_dual_quaternions(const std::int32_t* joints, const float* w
 }
 
 bool DualQuaternionSkinningJob::validate() const {
-  const std::size_t n = rest_positions.size();
-  if (positions.size() != n) return false;
-  if (joints.size() != n * kMaxInfluences || weights.size() != n * kMaxInfluences) return false;
-  if (rest_normals.size() != normals.size()) return false;
-  if (!rest_normals.empty() && rest_normals.size() != n) return false;
-  const auto joint_count = static_cast<std::int64_t>(dual_quaternions.size());
-  for (const std::int32_t j : joints)
-    if (j < 0 || j >= joint_count) return false;
-  return true;
+  return skinning_spans_agree(rest_positions, rest_normals, joints, weights, positions, normals) &&
+         joints_in_range(joints, dual_quaternions.size());
 }
 
 bool DualQuaternionSkinningJob::run() const {

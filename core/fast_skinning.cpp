@@ -11,6 +11,7 @@
 #endif
 
 #include "core/skin_weights.hpp"
+#include "core/skinning_spans.hpp"
 
 namespace skinlab {
 
@@ -345,21 +346,12 @@ const char* fast_skinning_isa() {
 }
 
 bool FastSkinningJob::validate_sizes() const {
-  const std::size_t n = rest_positions.size();
-  if (positions.size() != n) return false;
-  if (joints.size() != n * kMaxInfluences || weights.size() != n * kMaxInfluences) return false;
-  if (rest_normals.size() != normals.size()) return false;
-  if (!rest_normals.empty() && rest_normals.size() != n) return false;
-  if (n > 0 && skinning_matrices.empty()) return false;
-  return true;
+  return skinning_spans_agree(rest_positions, rest_normals, joints, weights, positions, normals) &&
+         (rest_positions.empty() || !skinning_matrices.empty());
 }
 
 bool FastSkinningJob::validate() const {
-  if (!validate_sizes()) return false;
-  const auto joint_count = static_cast<std::int64_t>(skinning_matrices.size());
-  for (const std::int32_t j : joints)
-    if (j < 0 || j >= joint_count) return false;
-  return true;
+  return validate_sizes() && joints_in_range(joints, skinning_matrices.size());
 }
 
 bool FastSkinningJob::run() const {

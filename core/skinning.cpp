@@ -3,6 +3,7 @@
 #include <cassert>
 
 #include "core/skin_weights.hpp"
+#include "core/skinning_spans.hpp"
 
 namespace skinlab {
 
@@ -13,15 +14,8 @@ void skinning_matrices(std::span<const RigidFrame> global, std::span<const glm::
 }
 
 bool LinearBlendSkinningJob::validate() const {
-  const std::size_t n = rest_positions.size();
-  if (positions.size() != n) return false;
-  if (joints.size() != n * kMaxInfluences || weights.size() != n * kMaxInfluences) return false;
-  if (rest_normals.size() != normals.size()) return false;
-  if (!rest_normals.empty() && rest_normals.size() != n) return false;
-  const auto joint_count = static_cast<std::int64_t>(skinning_matrices.size());
-  for (const std::int32_t j : joints)
-    if (j < 0 || j >= joint_count) return false;
-  return true;
+  return skinning_spans_agree(rest_positions, rest_normals, joints, weights, positions, normals) &&
+         joints_in_range(joints, skinning_matrices.size());
 }
 
 bool LinearBlendSkinningJob::run() const {
