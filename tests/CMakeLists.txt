@@ -10,6 +10,9 @@ target_link_libraries(skinlab_core_tests PRIVATE skinlab_core assimp::assimp Cat
 target_compile_definitions(skinlab_core_tests PRIVATE
   SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
 catch_discover_tests(skinlab_core_tests EXTRA_ARGS --warn NoTests)
+# The optimized skinning's AVX2 kernel, which a CPU with AVX-512 never runs otherwise.
+add_test(NAME fast_skinning.without_avx512 COMMAND skinlab_core_tests "[fast_skinning]" --warn NoTests)
+set_tests_properties(fast_skinning.without_avx512 PROPERTIES ENVIRONMENT "SKINLAB_NO_V4=1")
 
 # Allocation counting replaces the global operator new: an executable of its own.
 file(GLOB SKINLAB_ALLOC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/*.cpp)

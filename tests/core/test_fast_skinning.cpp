@@ -173,6 +173,22 @@ TEST_CASE("fast skinning equals the reference on every vertex", "[fast_skinning]
   }
 }
 
+TEST_CASE("fast skinning: more joints than the aligned copy holds, and odd vertex counts", "[fast_skinning]") {
+  // 300 matrices: read where the caller keeps them (no 64-byte aligned copy); the
+  // counts leave tails after the blocks of 64 and of 16 and of 4.
+  const int joint_count = GENERATE(39, 300);
+  const std::size_t count = GENERATE(std::size_t{63}, std::size_t{64}, std::size_t{65}, std::size_t{80},
+                                     std::size_t{127}, std::size_t{130});
+  INFO(count << " vertices, " << joint_count << " joints");
+  const Data d = random_skin(count, joint_count, Matrices::rigid, 77u + static_cast<unsigned>(count));
+  Output got;
+  REQUIRE(fast_job(d, got, true, nullptr).run());
+  require_equal(got, reference(d, true));
+  Output positions_only;
+  REQUIRE(fast_job(d, positions_only, false, nullptr).run());
+  require_equal(positions_only, reference(d, false));
+}
+
 TEST_CASE("fast skinning: a vertex whose weights are all zero keeps its rest normal", "[fast_skinning]") {
   const Data d = random_skin(9, 5, Matrices::rigid, 99u);  // vertex 3 has six zero weights
   Output got;
@@ -235,6 +251,19 @@ TEST_CASE("fast skinning: validation", "[fast_skinning]") {
       clamped.joints[6 * 2 + 0] = 3;
       require_equal(o, reference(clamped, true));
     }
+  }
+  SECTION("joint indices out of range inside a block of 64 and in the tail after it") {
+    Data e = random_skin(150, 4, Matrices::rigid, 6u);
+    Data clamped = e;
+    for (const std::size_t v : {std::size_t{70}, std::size_t{148}}) {
+      e.joints[6 * v + 1] = v == 70 ? 9 : -3;
+      clamped.joints[6 * v + 1] = 3;
+      for (std::size_t i = 0; i < kMaxInfluences; ++i) e.weights[6 * v + i] = clamped.weights[6 * v + i] = i == 1;
+    }
+    FastSkinningJob job = fast_job(e, o, true, nullptr);
+    REQUIRE_FALSE(job.validate());
+    REQUIRE(job.run());
+    require_equal(o, reference(clamped, true));
   }
   SECTION("no vertices") {
     Data e;
