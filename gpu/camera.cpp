@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -43,41 +44,61 @@ CameraAxes axes_of(const OrbitCamera& c, float aspect) {
   return a;
 }
 
-// The nearest eye distance from c.target that keeps every point in view: a point
-// at (x, y, z) in camera axes needs distance >= z + |x| / tan_x (and so for y).
-float fit_distance(const OrbitCamera& c, const CameraAxes& a, std::span<const glm::vec3> points) {
-  float distance = 1e-3f;
-  for (const glm::vec3& p : points) {
-    const glm::vec3 d = p - c.target;
-    distance = std::max(distance, glm::dot(d, a.back) + std::max(std::abs(glm::dot(d, a.right)) / a.tan_x,
-                                                                 std::abs(glm::dot(d, a.up)) / a.tan_y));
+// For an eye at depth `eye_z` (camera axes about the points' centre, z forward),
+// the eye's x and y that keep every point inside the view's slopes: x / depth in
+// [slope_left, slope_right], |y| / depth <= slope_up. Empty intervals: none.
+struct EyeRange {
+  glm::vec2 lo{-1e30f}, hi{1e30f};
+  bool empty() const { return lo.x > hi.x || lo.y > hi.y; }
+};
+EyeRange eye_range(std::span<const glm::vec3> local, float eye_z, float slope_left, float slope_right,
+                   float slope_up) {
+  EyeRange r;
+  for (const glm::vec3& p : local) {
+    const float depth = p.z - eye_z;
+    r.lo = glm::max(r.lo, glm::vec2(p.x - slope_right * depth, p.y - slope_up * depth));
+    r.hi = glm::min(r.hi, glm::vec2(p.x - slope_left * depth, p.y + slope_up * depth));
   }
-  return distance * 1.08f;  // a margin round the model
+  return r;
 }
 
 }  // namespace
 
-OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect) {
+OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect, float left) {
   OrbitCamera c;
   if (points.empty()) return c;
   const CameraAxes a = axes_of(c, aspect);
-  c.target = compute_bounds({points.begin(), points.end()}).center();
-  c.distance = fit_distance(c, a, points);
-  // Then twice: centre the points' projection on the screen and move in as far as they allow.
-  for (int pass = 0; pass < 2; ++pass) {
-    glm::vec2 lo(1e30f), hi(-1e30f);
-    const glm::vec3 eye = c.target + c.distance * a.back;
-    for (const glm::vec3& p : points) {
-      const glm::vec3 d = p - eye;
-      const float depth = std::max(-glm::dot(d, a.back), 1e-4f);
-      const glm::vec2 ndc(glm::dot(d, a.right) / (depth * a.tan_x), glm::dot(d, a.up) / (depth * a.tan_y));
-      lo = glm::min(lo, ndc);
-      hi = glm::max(hi, ndc);
-    }
-    const glm::vec2 mid = 0.5f * (lo + hi);
-    c.target += c.distance * (a.right * mid.x * a.tan_x + a.up * mid.y * a.tan_y);
-    c.distance = fit_distance(c, a, points);
+  const glm::vec3 centre = compute_bounds({points.begin(), points.end()}).center();
+  std::vector<glm::vec3> local;
+  local.reserve(points.size());
+  float nearest = 1e30f, extent = 1e-3f;
+  for (const glm::vec3& p : points) {
+    const glm::vec3 d = p - centre;
+    local.push_back({glm::dot(d, a.right), glm::dot(d, a.up), -glm::dot(d, a.back)});
+    nearest = std::min(nearest, local.back().z);
+    extent = std::max(extent, glm::length(d));
   }
+  // The window [left, 1] x [-1, 1] shrunk about its centre by the margin, as slopes.
+  constexpr float kMargin = 1.08f;
+  left = std::clamp(left, -1.0f, 0.9f);
+  const float mid = 0.5f * (left + 1.0f), half = 0.5f * (1.0f - left) / kMargin;
+  const float slope_left = (mid - half) * a.tan_x, slope_right = (mid + half) * a.tan_x;
+  const float slope_up = a.tan_y / kMargin;
+  // The ranges only grow as the eye backs away: bisect for the nearest depth
+  // that has room, between one just in front of the nearest point and one far
+  // enough for any of them.
+  float far_z = nearest - extent * (2.0f + 2.0f / std::min(half * a.tan_x, slope_up));
+  for (int i = 0; i < 30 && eye_range(local, far_z, slope_left, slope_right, slope_up).empty(); ++i)
+    far_z = nearest - 2.0f * (nearest - far_z);
+  float near_z = nearest - 1e-4f * extent;
+  for (int i = 0; i < 60; ++i) {
+    const float z = 0.5f * (far_z + near_z);
+    (eye_range(local, z, slope_left, slope_right, slope_up).empty() ? near_z : far_z) = z;
+  }
+  const EyeRange r = eye_range(local, far_z, slope_left, slope_right, slope_up);
+  const glm::vec2 eye = 0.5f * (r.lo + r.hi);
+  c.target = centre + eye.x * a.right + eye.y * a.up;
+  c.distance = -far_z;
   return c;
 }
 

@@ -23,10 +23,14 @@ glm::mat4 view_matrix(const OrbitCamera& camera);
 // Near and far planes follow the distance, so any zoom keeps the depth precise.
 glm::mat4 projection_matrix(const OrbitCamera& camera, float aspect);
 
-// The three-quarter view (yaw 45, pitch 25) of `points` at `aspect`: the target
-// centres their projection, the distance is the nearest that keeps every point in
-// view, with a small margin.
-OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect);
+// The three-quarter view (yaw 45, pitch 25) of `points` at `aspect`: the nearest
+// eye that keeps every point's projection inside the horizontal part [left, 1] of
+// the view (normalized x; -1: all of it) and inside its height, with a small
+// margin, centred there. The target is on the view axis at the depth of the
+// points' centre. With left > -1 the points sit right of centre (beside a panel
+// over the left of the view): found for the perspective as it is, since moving a
+// centred framing sideways would push near points out of the view.
+OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect, float left = -1.0f);
 // The same for the eight corners of `bounds`.
 OrbitCamera frame_bounds(const Bounds& bounds, float aspect);
 

@@ -192,10 +192,8 @@ void ViewerApp::reset_camera() { camera = home_; }
 gpu::OrbitCamera ViewerApp::home_view(float aspect) const {
   const float a = view_aspect(aspect);
   const float cover = settings.split || !settings.show_panel ? 0.0f : panel_cover;
-  // Framed for the uncovered width, then moved right by half the covered part.
-  gpu::OrbitCamera c = gpu::frame_points(render_model_->framing_points(), a * (1.0f - cover));
-  gpu::pan(c, -0.5f * cover * a, 0.0f);
-  return c;
+  // Framed into the uncovered part of the width, [-1 + 2 cover, 1] in normalized x.
+  return gpu::frame_points(render_model_->framing_points(), a, -1.0f + 2.0f * cover);
 }
 
 bool ViewerApp::blink() {

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -117,4 +118,36 @@ TEST_CASE("F centres the box and fits all its corners inside the viewport", "[ca
   gpu::OrbitCamera c = camera(0, 0, 1);
   frame_sphere(c, Bounds{{-1, -1, -1}, {1, 1, 1}}, 2.0f);
   CHECK(c.distance == Approx(1.05f * std::sqrt(3.0f) / std::sin(0.5f * glm::radians(c.fov_y_degrees))));
+}
+
+TEST_CASE("framing points into part of the view keeps near and far points inside it", "[camera]") {
+  // A long row running towards the three-quarter camera (yaw 45: from +x +z), so
+  // its near end looms large: sliding a centred framing sideways would push it out.
+  std::vector<glm::vec3> row;
+  for (int i = 0; i <= 40; ++i) row.push_back(glm::vec3(1.0f, 0.0f, 1.0f) * (static_cast<float>(i) - 20.0f));
+  row.push_back({0, 3, 0});
+  for (const float aspect : {0.8f, 1.6f, 2.5f}) {
+    for (const float left : {-1.0f, -0.4f, 0.2f}) {
+      INFO("aspect " << aspect << ", left edge " << left);
+      const gpu::OrbitCamera c = gpu::frame_points(row, aspect, left);
+      const float h = 600, w = h * aspect;
+      glm::vec2 lo(1e9f), hi(-1e9f);
+      for (const glm::vec3& p : row) {
+        const glm::vec3 px = to_pixels(c, p, w, h);
+        const glm::vec2 ndc(2.0f * px.x / w - 1.0f, 2.0f * px.y / h - 1.0f);
+        lo = glm::min(lo, ndc);
+        hi = glm::max(hi, ndc);
+        CHECK(px.z > 0.0f);
+        CHECK(px.z < 1.0f);
+      }
+      CHECK(lo.x > left);
+      CHECK(hi.x < 1.0f);
+      CHECK(lo.y > -1.0f);
+      CHECK(hi.y < 1.0f);
+      // As near as it can be: the 8% margin on the tighter side, and centred in the part.
+      const float width_used = (hi.x - lo.x) / (1.0f - left), height_used = (hi.y - lo.y) / 2.0f;
+      CHECK(std::max(width_used, height_used) == Approx(1.0f / 1.08f).margin(0.01));
+      if (width_used > height_used) CHECK((lo.x + hi.x) / 2 == Approx((left + 1.0f) / 2).margin(0.01));
+    }
+  }
 }
