@@ -431,22 +431,37 @@ TEST_CASE("every clip follows assimp's own skinning of its node animation", "[as
   }
 }
 
-// The characters. simple_skin is not among them: its 1 x 2 strip bent by 90
-// degrees about its middle under linear blending really does shrink, as the
-// glTF tutorial's own numbers give (checked by hand below: the middle edge goes
-// from 1 to sqrt(0.5)), a mean edge change of about 24% at 1 s.
+// The mesh's edges (vertex pairs of its triangles, each once), degenerate ones left out.
+std::set<std::pair<std::uint32_t, std::uint32_t>> unique_edges(const Model& m) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (std::size_t i = 0; i + 2 < m.mesh.indices.size(); i += 3)
+    for (int e = 0; e < 3; ++e) {
+      std::uint32_t a = m.mesh.indices[i + static_cast<std::size_t>(e)];
+      std::uint32_t b = m.mesh.indices[i + static_cast<std::size_t>((e + 1) % 3)];
+      if (a > b) std::swap(a, b);
+      if (glm::length(m.mesh.positions[a] - m.mesh.positions[b]) > 1e-6f * size_of(m.mesh.positions))
+        edges.insert({a, b});
+    }
+  return edges;
+}
+
+// Mean over the edges of |length - rest length| / rest length.
+template <class Points>
+double mean_edge_change(const std::set<std::pair<std::uint32_t, std::uint32_t>>& edges, const Points& rest,
+                        const Points& deformed) {
+  double change = 0.0;
+  for (const auto& [a, b] : edges) {
+    const double l0 = glm::length(rest[a] - rest[b]);
+    change += std::fabs(glm::length(deformed[a] - deformed[b]) - l0) / l0;
+  }
+  return change / static_cast<double>(edges.size());
+}
+
+// The characters. simple_skin is not among them: see the test after the next.
 TEST_CASE("every clip keeps the mean relative edge-length change under 10%", "[assimp]") {
   for (const std::string& rel : {kModels[0], kModels[1], kModels[2], kModels[3]}) {
     const Model m = import_with_assimp(model_path(rel));
-    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
-    for (std::size_t i = 0; i + 2 < m.mesh.indices.size(); i += 3)
-      for (int e = 0; e < 3; ++e) {
-        std::uint32_t a = m.mesh.indices[i + static_cast<std::size_t>(e)];
-        std::uint32_t b = m.mesh.indices[i + static_cast<std::size_t>((e + 1) % 3)];
-        if (a > b) std::swap(a, b);
-        if (glm::length(m.mesh.positions[a] - m.mesh.positions[b]) > 1e-6f * size_of(m.mesh.positions))
-          edges.insert({a, b});
-      }
+    const auto edges = unique_edges(m);
     REQUIRE(edges.size() > 0);
     for (std::size_t c = 0; c < m.clips.size(); ++c) {
       for (int k = 0; k < 20; ++k) {
@@ -454,13 +469,7 @@ TEST_CASE("every clip keeps the mean relative edge-length change under 10%", "[a
         INFO(rel << " clip " << m.clips[c].name << " at " << t << " s");
         Pose pose;
         evaluate_pose(m, static_cast<int>(c), t * m.clips[c].fps, ClipEnd::clamp, pose);
-        const std::vector<glm::vec3> p = skin(m, pose);
-        double change = 0.0;
-        for (const auto& [a, b] : edges) {
-          const double rest = glm::length(m.mesh.positions[a] - m.mesh.positions[b]);
-          change += std::fabs(glm::length(p[a] - p[b]) - rest) / rest;
-        }
-        CHECK(change / static_cast<double>(edges.size()) < 0.10);
+        CHECK(mean_edge_change(edges, m.mesh.positions, skin(m, pose)) < 0.10);
       }
     }
   }
@@ -519,6 +528,55 @@ TEST_CASE("simple_skin bends its top vertices as the glTF tutorial describes", "
   evaluate_pose(m, 0, 6.5 * m.clips[0].fps, ClipEnd::loop, wrapped);
   const std::vector<glm::vec3> q = skin(m, wrapped);
   CHECK(max_distance(p, q) < 1e-5f);
+}
+
+// Why simple_skin is held to no 10% bound: its strip, bent by up to 90 degrees
+// about its middle with weights w1 = y / 2 on joint 1 (the rows y = 0, 0.5, ..., 2
+// carry 0, 0.25, 0.5, 0.75, 1), shrinks under linear blending by the file's own
+// numbers. Worked by hand (joint1() of the test above, each vertex
+// (1 - w1) (v - (0.5, 0)) + w1 joint1(v)) at the 20 times the characters are
+// sampled at: the mean change reaches 23.6% at 90 degrees (11.4% already at 45),
+// and 12 of the 20 times are at 10% or more. The import gives the same values.
+TEST_CASE("simple_skin's mean edge change is linear blending's, worked by hand: up to 24%", "[assimp]") {
+  const Model m = import_with_assimp(model_path("glTF2/simple_skin/simple_skin.gltf"));
+  const auto edges = unique_edges(m);
+  REQUIRE(m.mesh.vertex_count() == 10);
+  REQUIRE(edges.size() == 17);  // 5 across, 8 along, 4 diagonals
+  const double a45 = 2.0 * std::atan2(0.383, 0.924), a90 = 2.0 * std::atan2(0.707, 0.707);
+  const double keys[] = {0, a45, a90, a90, a45, 0, 0, -a45, -a90, -a90, -a45, 0};  // t = 0, 0.5, ..., 5.5 s
+  // The file's vertex i at (i % 2, 0.5 (i / 2)), as in the tutorial.
+  auto by_hand = [&](double angle) {
+    std::vector<glm::dvec2> p;
+    for (std::size_t i = 0; i < 10; ++i) {
+      const glm::dvec2 v(static_cast<double>(i % 2), 0.5 * static_cast<double>(i / 2));
+      const double w1 = v.y / 2.0, dx = v.x - 0.5, dy = v.y - 1.0;
+      const glm::dvec2 on0(v.x - 0.5, v.y);
+      const glm::dvec2 on1(std::cos(angle) * dx - std::sin(angle) * dy, std::sin(angle) * dx + std::cos(angle) * dy + 1.0);
+      p.push_back((1.0 - w1) * on0 + w1 * on1);
+    }
+    return p;
+  };
+  const std::vector<glm::dvec2> rest = by_hand(0.0);
+  CHECK(mean_edge_change(edges, rest, by_hand(a45)) == Approx(0.1141).margin(1e-4));
+  CHECK(mean_edge_change(edges, rest, by_hand(a90)) == Approx(0.2364).margin(1e-4));
+  int at_least_10_percent = 0;
+  double largest = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    const double t = m.clips[0].duration() * (k + 0.5) / 20.0;
+    const int key = std::min(static_cast<int>(t / 0.5), 10);
+    const double angle = keys[key] + (keys[key + 1] - keys[key]) * (t - 0.5 * key) / 0.5;  // slerp about z
+    Pose pose;
+    evaluate_pose(m, 0, t * m.clips[0].fps, ClipEnd::clamp, pose);
+    const double imported = mean_edge_change(edges, m.mesh.positions, skin(m, pose));
+    const double hand = mean_edge_change(edges, rest, by_hand(angle));
+    INFO("t = " << t << " s, " << angle * 180.0 / M_PI << " degrees");
+    CHECK(imported == Approx(hand).margin(1e-4));
+    at_least_10_percent += hand >= 0.0999;
+    largest = std::max(largest, hand);
+  }
+  CHECK(m.clips[0].duration() == Approx(5.5));
+  CHECK(at_least_10_percent == 12);
+  CHECK(largest == Approx(0.2364).margin(1e-4));
 }
 
 TEST_CASE("anim_test.x: the two bones without a node are reported, not guessed", "[assimp]") {
