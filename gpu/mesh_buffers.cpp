@@ -135,8 +135,11 @@ void MeshBuffers::update_deformed(std::span<const glm::vec3> positions, std::spa
 void MeshBuffers::bind_rest() const { glBindVertexArray(rest_vao_); }
 void MeshBuffers::bind_deformed() const { glBindVertexArray(deformed_vao_); }
 
-void MeshBuffers::draw_triangles() const {
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+void MeshBuffers::draw_triangles() const { draw_triangles(0, index_count_); }
+
+void MeshBuffers::draw_triangles(std::size_t first, std::size_t count) const {
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(first * sizeof(std::uint32_t)));
 }
 
 }  // namespace skinlab::gpu

@@ -42,6 +42,8 @@ class MeshBuffers {
   void bind_rest() const;
   void bind_deformed() const;
   void draw_triangles() const;  // glDrawElements of every triangle; a VAO bound by the caller
+  // The `count` indices from `first` (one material's range).
+  void draw_triangles(std::size_t first, std::size_t count) const;
   std::size_t vertex_count() const { return vertex_count_; }
   std::size_t index_count() const { return index_count_; }
 

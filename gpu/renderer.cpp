@@ -42,10 +42,11 @@ std::string too_many_joints(const Model& model, SkinningMethod method) {
 
 // Indices into the tables of mesh uniform locations.
 enum MeshUniform { u_placement, u_view_projection, u_heat_joint, u_colouring, u_textured, u_texture, u_flat_colour,
-                   u_eye, u_light_direction, kMeshUniformCount };
+                   u_eye, u_light_direction, u_base_colour, u_texture_tint, kMeshUniformCount };
 constexpr const char* kMeshUniformNames[kMeshUniformCount] = {
-    "u_placement", "u_view_projection", "u_heat_joint", "u_colouring", "u_textured",
-    "u_texture",   "u_flat_colour",     "u_eye",        "u_light_direction"};
+    "u_placement", "u_view_projection", "u_heat_joint",      "u_colouring",   "u_textured",    "u_texture",
+    "u_flat_colour", "u_eye",           "u_light_direction", "u_base_colour", "u_texture_tint"};
+static_assert(kMeshUniformCount <= RenderModel::kMeshUniformSlots);
 
 void locate_mesh_uniforms(const ShaderProgram& program, GLint* out) {
   for (int i = 0; i < kMeshUniformCount; ++i) out[i] = program.uniform(kMeshUniformNames[i]);
@@ -125,7 +126,9 @@ RenderModel& RenderModel::operator=(RenderModel&& o) noexcept {
     motion_bounds_ = o.motion_bounds_;
     framing_points_ = std::move(o.framing_points_);
     buffers_ = std::move(o.buffers_);
-    texture_ = std::move(o.texture_);
+    materials_ = std::move(o.materials_);
+    textures_ = std::move(o.textures_);
+    warnings_ = std::move(o.warnings_);
     skinned_ = std::move(o.skinned_);
     skinned_matrices_ = o.skinned_matrices_;
     std::copy(std::begin(o.skinned_uniforms_), std::end(o.skinned_uniforms_), std::begin(skinned_uniforms_));
@@ -251,7 +254,35 @@ RenderModel Renderer::upload(const Model& model) {
   r.model_ = &model;
   r.joint_count_ = joints;
   r.buffers_ = MeshBuffers(model.mesh, model.weights);
-  if (!model.texture_path.empty()) r.texture_ = load_texture_png(model.texture_path);
+  // Materials: the file's meshes in order (their textures read once each), else
+  // the whole mesh with the model's texture.
+  auto texture_index = [&, paths = std::vector<std::string>()](const std::string& path) mutable {
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      if (paths[i] == path) return static_cast<int>(i);
+    r.textures_.push_back(load_texture_png(path));
+    paths.push_back(path);
+    return static_cast<int>(paths.size() - 1);
+  };
+  if (model.submeshes.empty()) {
+    RenderModel::Material whole;
+    whole.index_count = model.mesh.indices.size();
+    if (!model.texture_path.empty()) whole.texture = texture_index(model.texture_path);
+    r.materials_.push_back(whole);
+  }
+  for (const Submesh& sub : model.submeshes) {
+    RenderModel::Material mat;
+    mat.first_index = sub.first_index;
+    mat.index_count = sub.index_count;
+    mat.colour = mat.tint = glm::vec3(sub.base_color);
+    if (!sub.texture_path.empty()) {
+      try {
+        mat.texture = texture_index(sub.texture_path);
+      } catch (const Error& e) {
+        r.warnings_.push_back(std::string(e.what()) + "; mesh '" + sub.name + "' drawn in its material colour");
+      }
+    }
+    r.materials_.push_back(mat);
+  }
   if (joints <= max_skinning_joints(SkinningMethod::lbs)) {
     r.skinned_ = ShaderProgram(mesh_program_desc("SKINNING_LBS", joints));
     r.skinned_matrices_ = r.skinned_.uniform("u_skinning[0]");
@@ -367,6 +398,9 @@ void set_mesh_uniforms(const GLint* u, const glm::mat4& placement, const glm::ma
   glUniform1i(u[u_heat_joint], heat_joint);
   glUniform1i(u[u_textured], textured ? 1 : 0);
   glUniform1i(u[u_texture], 0);
+  const RenderModel::Material clay;
+  glUniform3fv(u[u_base_colour], 1, glm::value_ptr(clay.colour));
+  glUniform3fv(u[u_texture_tint], 1, glm::value_ptr(clay.tint));
 }
 
 void flat(const GLint* u, const glm::vec4& colour) {
@@ -431,8 +465,7 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
   timings_.cpu_skinning_ms = 0.0;
 
   const int colouring = d.colouring == Colouring::weights ? 1 : d.colouring == Colouring::heatmap ? 2 : 0;
-  const bool textured = d.texture && rm.texture_.valid();
-  if (textured) rm.texture_.bind(0);
+  const bool textured = d.texture && rm.has_texture();
 
   const GLint* u = nullptr;
   const auto upload_start = Clock::now();
@@ -469,7 +502,15 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
       glEnable(GL_POLYGON_OFFSET_FILL);  // push the surface back so its edges show
       glPolygonOffset(1.0f, 1.0f);
     }
-    rm.buffers_.draw_triangles();
+    // One draw a material: its colour, tint and texture.
+    for (const RenderModel::Material& mat : rm.materials_) {
+      const bool textured_here = d.texture && mat.texture >= 0;
+      if (textured_here) rm.textures_[static_cast<std::size_t>(mat.texture)].bind(0);
+      glUniform1i(u[u_textured], textured_here ? 1 : 0);
+      glUniform3fv(u[u_base_colour], 1, glm::value_ptr(mat.colour));
+      glUniform3fv(u[u_texture_tint], 1, glm::value_ptr(mat.tint));
+      rm.buffers_.draw_triangles(mat.first_index, mat.index_count);
+    }
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
   if (d.wireframe) {

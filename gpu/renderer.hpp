@@ -110,7 +110,20 @@ class RenderModel {
 
   const Model& model() const { return *model_; }
   int joint_count() const { return joint_count_; }
-  bool has_texture() const { return texture_.valid(); }
+  bool has_texture() const { return !textures_.empty(); }
+  // What a material range draws: the mesh uniforms that change from one to the next.
+  struct Material {
+    std::size_t first_index = 0, index_count = 0;  // into the mesh's indices
+    glm::vec3 colour{0.78f, 0.74f, 0.68f};         // untextured (or with textures off)
+    glm::vec3 tint{1.0f};                          // what its texture is multiplied by
+    int texture = -1;                              // into the model's textures, or none
+  };
+  // One per mesh of an imported file, with its colour and texture; otherwise one
+  // for the whole mesh (the model's texture, else clay).
+  const std::vector<Material>& materials() const { return materials_; }
+  // Textures that could not be read (the material is then drawn in its colour),
+  // one line each naming the file.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   // Rest-pose bounds, and bounds over (a sample of) every clip: the region the
   // camera frames and the ground sits under, the same for every frame.
   const Bounds& rest_bounds() const { return rest_bounds_; }
@@ -121,6 +134,7 @@ class RenderModel {
   // joints fit max_skinning_joints(lbs) (a model between the two limits is drawn
   // by dqs on the GPU, and by lbs on the CPU only).
   bool has_gpu_program(SkinningMethod method) const;
+  static constexpr int kMeshUniformSlots = 12;  // room for renderer.cpp's mesh uniform locations
 
  private:
   friend class Renderer;
@@ -129,14 +143,16 @@ class RenderModel {
   Bounds rest_bounds_, motion_bounds_;
   std::vector<glm::vec3> framing_points_;
   MeshBuffers buffers_;
-  Texture2D texture_;
+  std::vector<Material> materials_;
+  std::vector<Texture2D> textures_;
+  std::vector<std::string> warnings_;
   ShaderProgram skinned_;  // LBS, u_skinning[joint_count], with transform feedback varyings; may be absent
   GLint skinned_matrices_ = -1;
-  GLint skinned_uniforms_[10] = {};  // the mesh uniforms' locations in skinned_ (renderer.cpp)
+  GLint skinned_uniforms_[kMeshUniformSlots] = {};  // the mesh uniforms' locations in skinned_ (renderer.cpp)
   std::string lbs_too_many_joints_;  // why skinned_ is absent, or empty
   ShaderProgram dual_quaternion_;    // DQS, u_dual_quaternions[2 * joint_count], same feedback varyings
   GLint dual_quaternion_array_ = -1;
-  GLint dual_quaternion_uniforms_[10] = {};
+  GLint dual_quaternion_uniforms_[kMeshUniformSlots] = {};
   std::vector<DualQuaternion> dual_quaternions_;  // the pose's, sized at upload
   Pose bind_pose_;  // for the bind ghost
   // CPU path scratch, sized once at upload.
@@ -157,7 +173,9 @@ class Renderer {
 
   // Uploads `model` (kept by reference: it must outlive the RenderModel) and
   // builds its skinning programs. Throws Error when the model has more joints
-  // than max_skinning_joints(dqs), or when its texture cannot be read.
+  // than max_skinning_joints(dqs), or when its texture (Model::texture_path)
+  // cannot be read; an imported mesh's texture that cannot be read leaves that
+  // mesh in its material colour, with a line in RenderModel::warnings().
   RenderModel upload(const Model& model);
 
   // Why draw_model (and skin_on_gpu) would refuse `model` in `pose` with this

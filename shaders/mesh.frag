@@ -11,6 +11,8 @@ uniform int u_colouring;  // 0 shaded, 1 weights, 2 heat map, 3 flat u_flat_colo
 uniform int u_textured;
 uniform sampler2D u_texture;
 uniform vec4 u_flat_colour;
+uniform vec3 u_base_colour;   // the material's colour, drawn where it has no texture (shown)
+uniform vec3 u_texture_tint;  // what its texture is multiplied by
 uniform vec3 u_eye;
 uniform vec3 u_light_direction;  // towards the light, unit length
 
@@ -43,8 +45,8 @@ void main() {
   vec3 base;
   if (u_colouring == 1) base = v_weight_colour;
   else if (u_colouring == 2) base = heat_colour(v_heat);
-  else if (u_textured == 1) base = texture(u_texture, v_uv).rgb;
-  else base = vec3(0.78, 0.74, 0.68);
+  else if (u_textured == 1) base = texture(u_texture, v_uv).rgb * u_texture_tint;
+  else base = u_base_colour;
 
   float key = max(dot(n, u_light_direction), 0.0);
   float fill = max(dot(n, normalize(vec3(-u_light_direction.x, 0.3, -u_light_direction.z))), 0.0);

@@ -58,6 +58,9 @@ int run(const Options& o) {
     for (const Submesh& m : model.submeshes) {
       j.begin_object().field("name", m.name).field("vertices", static_cast<std::size_t>(m.vertex_count));
       j.field("triangles", static_cast<std::size_t>(m.index_count / 3)).field("texture", m.texture_path);
+      j.key("base_color").begin_array();
+      for (int c = 0; c < 4; ++c) j.value(m.base_color[c]);
+      j.end_array();
       j.end_object();
     }
     j.end_array();
@@ -82,8 +85,9 @@ int run(const Options& o) {
               ws.max_influences, ws.mean_influences, model.loaded_weight_sum_min, model.loaded_weight_sum_max);
   if (!model.texture_path.empty()) std::printf("texture    %s\n", model.texture_path.c_str());
   for (const Submesh& m : model.submeshes)
-    std::printf("mesh       %-24s %u vertices, %u triangles%s%s\n", m.name.c_str(), m.vertex_count,
-                m.index_count / 3, m.texture_path.empty() ? "" : ", texture ", m.texture_path.c_str());
+    std::printf("mesh       %-24s %u vertices, %u triangles, colour (%.3g, %.3g, %.3g)%s%s\n", m.name.c_str(),
+                m.vertex_count, m.index_count / 3, m.base_color.r, m.base_color.g, m.base_color.b,
+                m.texture_path.empty() ? "" : ", texture ", m.texture_path.c_str());
   for (const std::string& w : model.import_warnings) std::printf("warning    %s\n", w.c_str());
   return 0;
 }

@@ -104,6 +104,7 @@ int run(const Options& o) {
   gpu::Image image;
   {
     gpu::RenderModel gpu_model = headless.renderer().upload(model);
+    for (const std::string& w : gpu_model.warnings()) std::fprintf(stderr, "skinlab-cli: render: warning: %s\n", w.c_str());
     const gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, display, size);
     if (timeline) make_frame_directory(out);
     for (long i = 0; i < frames; ++i) {

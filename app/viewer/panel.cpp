@@ -26,6 +26,22 @@ void model_section(ViewerApp& app, float aspect) {
   for (const ModelSlot& failed : app.slots)
     if (!failed.error.empty()) ImGui::TextWrapped("%s: %s", failed.label.c_str(), failed.error.c_str());
   ImGui::PopStyleColor();
+  // What the importer adapted and the textures that could not be read: one
+  // closed line unless asked for, so a model with many does not push the panel down.
+  const Model* model = app.model();
+  const gpu::RenderModel* rm = app.render_model();
+  const std::size_t warnings = (model ? model->import_warnings.size() : 0) + (rm ? rm->warnings().size() : 0);
+  if (warnings > 0 && ImGui::TreeNode("warnings", "%zu warning%s", warnings, warnings == 1 ? "" : "s")) {
+    auto show = [](const std::vector<std::string>& lines) {
+      for (const std::string& w : lines) {
+        ImGui::Bullet();
+        ImGui::TextWrapped("%s", w.c_str());
+      }
+    };
+    if (model) show(model->import_warnings);
+    if (rm) show(rm->warnings());
+    ImGui::TreePop();
+  }
   if (current < 0 || !app.slots[static_cast<std::size_t>(current)].is_cylinder()) return;
   CylinderParams& p = app.cylinder_params;
   bool changed = false;

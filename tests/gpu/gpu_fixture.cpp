@@ -1,5 +1,7 @@
 #include "gpu_fixture.hpp"
 
+#include "gpu/camera.hpp"
+
 namespace skinlab::test {
 
 gpu::HeadlessRenderer& headless() {
@@ -36,6 +38,14 @@ std::vector<ModelCase> loadable_models() {
   }
   // Add new models here as the project learns to load them.
   return cases;
+}
+
+glm::ivec2 project(const gpu::FrameSettings& s, const glm::vec3& p) {
+  const glm::mat4 vp = gpu::projection_matrix(s.camera, float(s.size.x) / float(s.size.y)) * gpu::view_matrix(s.camera);
+  const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  // Image rows run top to bottom.
+  return {static_cast<int>((ndc.x * 0.5f + 0.5f) * s.size.x), static_cast<int>((0.5f - ndc.y * 0.5f) * s.size.y)};
 }
 
 }  // namespace skinlab::test

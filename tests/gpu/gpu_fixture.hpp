@@ -20,4 +20,7 @@ struct ModelCase {
 // course's cat (when SKINLAB_TP_CAT names it), and the others as they arrive.
 std::vector<ModelCase> loadable_models();
 
+// The pixel (column, row from the top) where world point p lands in a frame drawn with `s`.
+glm::ivec2 project(const gpu::FrameSettings& s, const glm::vec3& p);
+
 }  // namespace skinlab::test

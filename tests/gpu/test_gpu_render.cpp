@@ -104,17 +104,7 @@ TEST_CASE("renders are deterministic", "[gpu][render]") {
   CHECK(a.rgba == b.rgba);
 }
 
-namespace {
-
-glm::ivec2 project(const gpu::FrameSettings& s, const glm::vec3& p) {
-  const glm::mat4 vp = gpu::projection_matrix(s.camera, float(s.size.x) / float(s.size.y)) * gpu::view_matrix(s.camera);
-  const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
-  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-  // Image rows run top to bottom.
-  return {static_cast<int>((ndc.x * 0.5f + 0.5f) * s.size.x), static_cast<int>((0.5f - ndc.y * 0.5f) * s.size.y)};
-}
-
-}  // namespace
+using test::project;
 
 TEST_CASE("the cylinder at frame 2 is drawn bent by 60 degrees", "[gpu][render]") {
   const Model model = make_cylinder(CylinderParams{});
