@@ -3,13 +3,13 @@ each, red (a colour), green (a texture beside the file) and blue (a colour whose
 texture cannot be read). `info` lists each mesh's colour and texture; `render`
 draws each quad in its own material, left to right, and warns on one line about
 the unreadable texture."""
-import base64
 import json
 import os
 import struct
 import zlib
 
 from clitest import check, run, tmpdir
+from gltf_file import FLOAT, IDENTITY, UNSIGNED_SHORT, GltfFile
 from png_image import png_rgba
 
 OUT = tmpdir()
@@ -30,55 +30,35 @@ def write_png(path, width, height, rgba):
 def write_quads(path):
     """Three 2 x 2 quads in z = 0 centred at x = -3, 0, 3, each its own mesh and
     material, all on one joint (identity inverse bind matrix)."""
-    buf = b""
-    views, accessors, meshes, nodes = [], [], [], [{"name": "root"}]
-
-    def add(data, component, count, kind, **extra):
-        nonlocal buf
-        buf += b"\0" * (-len(buf) % 4)
-        views.append({"buffer": 0, "byteOffset": len(buf), "byteLength": len(data)})
-        buf += data
-        accessors.append({"bufferView": len(views) - 1, "componentType": component, "count": count, "type": kind,
-                          **extra})
-        return len(accessors) - 1
-
+    g = GltfFile()
+    meshes, nodes = [], [{"name": "root"}]
     corners = [(-1, -1), (1, -1), (1, 1), (-1, 1)]
     for q in range(3):
         cx = 3.0 * (q - 1)
-        pos = [(cx + x, 1 + y, 0.0) for x, y in corners]
         attributes = {
-            "POSITION": add(struct.pack("<12f", *sum(pos, ())), 5126, 4, "VEC3",
-                            min=[cx - 1, 0, 0], max=[cx + 1, 2, 0]),
-            "NORMAL": add(struct.pack("<12f", *([0, 0, 1] * 4)), 5126, 4, "VEC3"),
-            "TEXCOORD_0": add(struct.pack("<8f", *sum([((x + 1) / 2, (1 - y) / 2) for x, y in corners], ())), 5126, 4,
-                              "VEC2"),
-            "JOINTS_0": add(struct.pack("<16H", *([0, 0, 0, 0] * 4)), 5123, 4, "VEC4"),
-            "WEIGHTS_0": add(struct.pack("<16f", *([1, 0, 0, 0] * 4)), 5126, 4, "VEC4"),
+            "POSITION": g.accessor("12f", sum([(cx + x, 1 + y, 0.0) for x, y in corners], ()), FLOAT, 4, "VEC3",
+                                   min=[cx - 1, 0, 0], max=[cx + 1, 2, 0]),
+            "NORMAL": g.accessor("12f", [0, 0, 1] * 4, FLOAT, 4, "VEC3"),
+            "TEXCOORD_0": g.accessor("8f", sum([((x + 1) / 2, (1 - y) / 2) for x, y in corners], ()), FLOAT, 4,
+                                     "VEC2"),
+            "JOINTS_0": g.accessor("16H", [0, 0, 0, 0] * 4, UNSIGNED_SHORT, 4, "VEC4"),
+            "WEIGHTS_0": g.accessor("16f", [1, 0, 0, 0] * 4, FLOAT, 4, "VEC4"),
         }
-        indices = add(struct.pack("<6H", 0, 1, 2, 0, 2, 3), 5123, 6, "SCALAR")
+        indices = g.accessor("6H", (0, 1, 2, 0, 2, 3), UNSIGNED_SHORT, 6, "SCALAR")
         meshes.append({"name": f"quad {q}", "primitives": [{"attributes": attributes, "indices": indices,
                                                              "material": q}]})
         nodes.append({"name": f"quad node {q}", "mesh": q, "skin": 0})
-    ibm = add(struct.pack("<16f", 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1), 5126, 1, "MAT4")
-    g = {
-        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1, 2, 3]}],
-        "nodes": nodes, "meshes": meshes,
-        "skins": [{"inverseBindMatrices": ibm, "joints": [0]}],
-        "materials": [
-            {"name": "red", "pbrMetallicRoughness": {"baseColorFactor": [0.9, 0.1, 0.1, 1]}},
-            {"name": "green texture", "pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1],
-                                                               "baseColorTexture": {"index": 0}}},
-            {"name": "blue, unreadable texture", "pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.2, 0.9, 1],
-                                                                          "baseColorTexture": {"index": 1}}},
-        ],
-        "textures": [{"source": 0}, {"source": 1}],
-        "images": [{"uri": "green.png"}, {"uri": "broken.png"}],
-        "buffers": [{"byteLength": len(buf),
-                     "uri": "data:application/octet-stream;base64," + base64.b64encode(buf).decode()}],
-        "bufferViews": views, "accessors": accessors,
-    }
-    with open(path, "w") as f:
-        json.dump(g, f)
+    ibm = g.accessor("16f", IDENTITY, FLOAT, 1, "MAT4")
+    g.write(path, scenes=[{"nodes": [0, 1, 2, 3]}], nodes=nodes, meshes=meshes,
+            skins=[{"inverseBindMatrices": ibm, "joints": [0]}],
+            materials=[
+                {"name": "red", "pbrMetallicRoughness": {"baseColorFactor": [0.9, 0.1, 0.1, 1]}},
+                {"name": "green texture", "pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1],
+                                                                   "baseColorTexture": {"index": 0}}},
+                {"name": "blue, unreadable texture",
+                 "pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.2, 0.9, 1], "baseColorTexture": {"index": 1}}},
+            ],
+            textures=[{"source": 0}, {"source": 1}], images=[{"uri": "green.png"}, {"uri": "broken.png"}])
 
 
 quads = os.path.join(OUT, "quads.gltf")
