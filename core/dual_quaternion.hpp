@@ -69,4 +69,19 @@ inline glm::vec3 transform_point(const DualQuaternion& d, const glm::vec3& p) {
 
 inline glm::vec3 transform_vector(const DualQuaternion& d, const glm::vec3& v) { return d.real * v; }
 
+// A similarity x -> s (q x q*) + t (a rotation with a uniform scale s > 0) in the
+// same eight numbers: the unit dual quaternion of (q, t) with (s - 1) real added
+// to its dual part, along the real, where a unit one has nothing (real . dual =
+// 0). A rigid one (s = 1) is unchanged, translation() still reads t, and the
+// GPU's array stays two vec4 a joint.
+inline DualQuaternion with_scale(const DualQuaternion& unit, float s) {
+  return {unit.real, unit.dual + (s - 1.0f) * unit.real};
+}
+// The s of with_scale (for a unit real part): 1 for a rigid one.
+inline float scale_of(const DualQuaternion& d) { return 1.0f + glm::dot(d.real, d.dual); }
+// The unit dual quaternion with_scale started from.
+inline DualQuaternion without_scale(const DualQuaternion& d) {
+  return {d.real, d.dual - glm::dot(d.real, d.dual) * d.real};
+}
+
 }  // namespace skinlab

@@ -2,9 +2,11 @@
 //   SKINNING_LBS: linear blend skinning, p = sum_i w_i S_{j_i} p0, with the
 //     skinning matrices S_j = T_j B_j^-1 in one uniform array sized for the model
 //     (MAX_JOINTS is defined to the model's joint count);
-//   SKINNING_DQS: dual quaternion skinning, the same S_j as unit dual quaternions,
-//     two vec4 per joint (real, dual; .xyz vector part, .w scalar part: the memory
-//     of core's DualQuaternion), blended as core/dual_quaternion_skinning.cpp does;
+//   SKINNING_DQS: dual quaternion skinning, the same S_j as unit dual quaternions
+//     (a joint's uniform scale, if any, carried in the dual part: core's
+//     with_scale), two vec4 per joint (real, dual; .xyz vector part, .w scalar
+//     part: the memory of core's DualQuaternion), blended as
+//     core/dual_quaternion_skinning.cpp does;
 //   neither: the static shader, for positions already skinned on the CPU.
 // All compute the weight colours, so the CPU path draws the same picture.
 // The attribute locations match gpu/mesh_buffers.hpp.
@@ -68,12 +70,18 @@ void main() {
   for (int i = 1; i < 6; ++i)
     if (weights[i] > weights[pivot]) pivot = i;
   vec4 pivot_real = u_dual_quaternions[2 * joints[pivot]];
+  // A joint's uniform scale s rides in its dual part along the real, (s - 1) real
+  // (core's with_scale; 0 for a rigid one): taken out, and blended on its own.
   vec4 real = vec4(0.0), dual = vec4(0.0);
+  float scale = 0.0;
   for (int i = 0; i < 6; ++i) {
     vec4 r = u_dual_quaternions[2 * joints[i]];
+    vec4 d = u_dual_quaternions[2 * joints[i] + 1];
+    float s_minus_1 = dot(r, d);
+    scale += weights[i] * (1.0 + s_minus_1);
     float w = dot(r, pivot_real) < 0.0 ? -weights[i] : weights[i];
     real += w * r;
-    dual += w * u_dual_quaternions[2 * joints[i] + 1];
+    dual += w * (d - s_minus_1 * r);
   }
   // Normalized: real to unit length, then dual made orthogonal to it.
   float inv = 1.0 / length(real);
@@ -82,7 +90,7 @@ void main() {
   dual -= dot(real, dual) * real;
   // t = 2 vec(dual real*).
   vec3 translation = 2.0 * (real.w * dual.xyz - dual.w * real.xyz + cross(real.xyz, dual.xyz));
-  vec3 position = rotate(real, a_position) + translation;
+  vec3 position = rotate(real, scale * a_position) + translation;
   vec3 normal = rotate(real, a_normal);
 #else
   vec3 position = a_position;

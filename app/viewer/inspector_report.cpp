@@ -51,7 +51,11 @@ JointReport inspect_joint(const Model& model, const Pose& pose, int joint) {
   r.bind = frame_numbers(bind);
   r.inverse_bind = frame_numbers(inverse_bind, model.inverse_bind[k]);
   r.skinning = frame_numbers(skinning, pose.skinning[k]);
-  r.skinning_dual_quaternion = to_dual_quaternion(skinning);
+  // A scaled model's S_j, scale and all (as skinning_dual_quaternions reads it).
+  r.skinning_dual_quaternion = scaled && why_not_similarity(pose.skinning[k]) == std::nullopt
+                                   ? similarity_dual_quaternion(pose.skinning[k])
+                                   : to_dual_quaternion(skinning);
+  r.skinning_scale = scale_of(r.skinning_dual_quaternion);
   return r;
 }
 
@@ -74,7 +78,9 @@ VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v)
   if (!dual_quaternion_refusal(model, pose)) {
     std::vector<DualQuaternion> dq(static_cast<std::size_t>(model.joint_count()));
     skinning_dual_quaternions(model, pose, dq);
-    r.dual_quaternion = transform_point(blend_dual_quaternions(joints, weights, dq), r.rest);
+    float scale = 1.0f;
+    const DualQuaternion blend = blend_dual_quaternions(joints, weights, dq, &scale);
+    r.dual_quaternion = transform_point(blend, scale * r.rest);
     r.dual_quaternion_valid = true;
   }
   return r;
@@ -104,6 +110,8 @@ std::string format_joint(const JointReport& r) {
   const DualQuaternion& d = r.skinning_dual_quaternion;
   append(out, "  dual quaternion real (%.4f, %.4f, %.4f, %.4f) dual (%.4f, %.4f, %.4f, %.4f)\n", d.real.x, d.real.y,
          d.real.z, d.real.w, d.dual.x, d.dual.y, d.dual.z, d.dual.w);
+  if (std::fabs(r.skinning_scale - 1.0f) > 1e-6f)
+    append(out, "  uniform scale %.6g (in the dual part, along the real)\n", r.skinning_scale);
   return out;
 }
 

@@ -39,7 +39,8 @@ struct JointReport {
   int parent = -1;
   std::string parent_name;  // empty for a root
   FrameNumbers local, global, bind, inverse_bind, skinning;
-  DualQuaternion skinning_dual_quaternion;
+  DualQuaternion skinning_dual_quaternion;  // with_scale for a joint with a uniform scale
+  float skinning_scale = 1.0f;
 };
 
 // `pose` evaluated for `model`; 0 <= joint < joint_count.

@@ -1,6 +1,7 @@
 #include "app/viewer/inspector_window.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <string>
 #include <vector>
@@ -82,6 +83,7 @@ void joint_body(ViewerApp& app, const Model& m) {
   ImGui::Text("S_j as a dual quaternion:");
   ImGui::Text("  real %8.4f %8.4f %8.4f %8.4f", d.real.x, d.real.y, d.real.z, d.real.w);
   ImGui::Text("  dual %8.4f %8.4f %8.4f %8.4f", d.dual.x, d.dual.y, d.dual.z, d.dual.w);
+  if (std::fabs(r.skinning_scale - 1.0f) > 1e-6f) ImGui::Text("  uniform scale %.6g", r.skinning_scale);
 }
 
 void vertex_body(ViewerApp& app, const Model& m) {

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "core/cylinder.hpp"
 #include "core/dual_quaternion_skinning.hpp"
 #include "core/error.hpp"
@@ -277,4 +279,83 @@ TEST_CASE("dual quaternion skinning allocates nothing per frame", "[dual_quatern
   skin_dual_quaternion(model, pose, fresh, p, n);
   test::g_count_allocations = false;
   REQUIRE(test::g_allocations > 0);
+}
+
+TEST_CASE("a joint's uniform scale rides in its dual quaternion and blends linearly", "[dual_quaternion][skinning]") {
+  // S = 2 Rz(90) + (1, 2, 3): (1, 0, 0) -> 2 (0, 1, 0) + (1, 2, 3) = (1, 4, 3).
+  glm::mat4 s = to_mat4(frame({0, 0, 1}, 90, {1, 2, 3}));
+  s[0] *= 2.0f, s[1] *= 2.0f, s[2] *= 2.0f;
+  REQUIRE_FALSE(why_not_similarity(s));
+  REQUIRE(why_not_rigid(s));
+  const DualQuaternion d = similarity_dual_quaternion(s);
+  REQUIRE(scale_of(d) == Approx(2.0f));
+  require_vec(translation(d), {1, 2, 3});  // the scale leaves the translation as it is
+  require_vec(transform_point(without_scale(d), {1, 0, 0}), {1, 3, 3});  // the rigid part alone
+  REQUIRE(scale_of(-1.0f * d) == Approx(2.0f));  // the other hemisphere carries it too
+
+  // A vertex on that joint alone: exactly S; its normal turned, still unit.
+  const std::vector<glm::vec3> rest = {{1, 0, 0}}, rest_normal = {{1, 0, 0}};
+  std::vector<glm::vec3> p(1), n(1);
+  const std::vector<std::int32_t> joints = {1, 0, 0, 0, 0, 0};
+  std::vector<float> weights = {1, 0, 0, 0, 0, 0};
+  // Joint 0: a pure scale by 3 about the origin; joint 1: S above.
+  glm::mat4 three(1.0f);
+  three[0][0] = three[1][1] = three[2][2] = 3.0f;
+  const std::vector<DualQuaternion> dqs = {similarity_dual_quaternion(three), d};
+  DualQuaternionSkinningJob job;
+  job.rest_positions = rest;
+  job.rest_normals = rest_normal;
+  job.joints = joints;
+  job.weights = weights;
+  job.dual_quaternions = dqs;
+  job.positions = p;
+  job.normals = n;
+  REQUIRE(job.run());
+  require_vec(p[0], {1, 4, 3});
+  require_vec(n[0], {0, 1, 0});
+  // Half on the pure scale by 3, half on the identity: scale 2, no motion, so
+  // (1, 0, 0) -> (2, 0, 0), as linear blending gives (1/2 + 3/2).
+  const std::vector<DualQuaternion> scale_and_identity = {similarity_dual_quaternion(three), DualQuaternion{}};
+  const std::vector<std::int32_t> both = {0, 1, 0, 0, 0, 0};
+  weights = {0.5f, 0.5f, 0, 0, 0, 0};
+  job.joints = both;
+  job.dual_quaternions = scale_and_identity;
+  REQUIRE(job.run());
+  require_vec(p[0], {2, 0, 0});
+  require_vec(n[0], {1, 0, 0});
+}
+
+TEST_CASE("a model whose joints carry one uniform scale skins as the unscaled one, scaled", "[dual_quaternion][skinning]") {
+  // Every S_j scaled by 2.5 about the origin, as an imported model's units would:
+  // R (s x) + s t is s (R x + t), and dual quaternion blending commutes with it
+  // (the translations scale, the rotations do not change), so each vertex lands
+  // at 2.5 times where the rigid model puts it, with the same normal.
+  CylinderParams params;
+  params.weights = CylinderWeights::linear;
+  const Model rigid = make_cylinder(params);
+  Pose pose;
+  evaluate_pose(rigid, rigid.find_clip("twist"), 1.5, ClipEnd::clamp, pose);  // 90 degrees
+  std::vector<DualQuaternion> dqs;
+  std::vector<glm::vec3> want_p, want_n, got_p, got_n;
+  skin_dual_quaternion(rigid, pose, dqs, want_p, want_n);
+
+  Model scaled = rigid;
+  scaled.has_scale = true;  // its dual quaternions then come from S_j
+  Pose scaled_pose = pose;
+  for (glm::mat4& s : scaled_pose.skinning) s = glm::scale(glm::mat4(1.0f), glm::vec3(2.5f)) * s;
+  REQUIRE_FALSE(dual_quaternion_refusal(scaled, scaled_pose));
+  skin_dual_quaternion(scaled, scaled_pose, dqs, got_p, got_n);
+  for (std::size_t v = 0; v < want_p.size(); v += 7) {
+    require_vec(got_p[v], 2.5f * want_p[v], 1e-4f);
+    require_vec(got_n[v], want_n[v], 1e-5f);
+  }
+  // A non-uniform scale on one joint is refused, by name, LBS still takes it.
+  scaled_pose.skinning[1][2] *= 1.5f;
+  const auto why = dual_quaternion_refusal(scaled, scaled_pose);
+  REQUIRE(why);
+  INFO(*why);
+  REQUIRE(why->find("joint 'joint1' has a non-uniform scale") != std::string::npos);
+  REQUIRE(why->find("at most a uniform scale") != std::string::npos);
+  REQUIRE_THROWS_AS(skin_dual_quaternion(scaled, scaled_pose, dqs, got_p, got_n), Error);
+  skin_linear_blend(scaled, scaled_pose, got_p, got_n);
 }

@@ -8,6 +8,7 @@ import math
 import os
 
 from clitest import check, fails, read_obj, run, tmpdir, TP_CAT
+from gltf_file import FLOAT, IDENTITY, GltfFile, one_triangle
 from png_image import png_rgba
 
 
@@ -90,6 +91,10 @@ for args in (["--clip", "twist", "--frame", "1.5", "--show", "mesh,skeleton,weig
 # export --skinning gpu --method dqs: the CPU's OBJ within 1e-4 of the model's size, same layout.
 models = [("cylinder", ["--clip", "twist", "--frame", "3"]), ("cylinder", ["--frame", "2.5", "--weights", "smooth"]),
           ("cat", ["--frame", "1"])] + ([(TP_CAT, ["--frame", "150"])] if TP_CAT else [])
+# huesitos.fbx: its joints carry the centimetre scale 0.01 in T_j and B_j alike (S_j rigid).
+HUESITOS = "/usr/share/assimp/models/FBX/huesitos.fbx"
+check(os.path.exists(HUESITOS), f"{HUESITOS} is missing (Debian's assimp-testmodels, scripts/bootstrap.sh installs it)")
+models.append((HUESITOS, ["--time", "0.5"]))
 for model, args in models:
     a, b = os.path.join(d, "cpu.obj"), os.path.join(d, "gpu.obj")
     run("export", model, *args, "--method", "dqs", "--out", a)
@@ -106,21 +111,38 @@ for model, args in models:
     check(worst_normal < 1e-3, f"{model} {args}: GPU DQS normals differ by {worst_normal}")
     print(f"{model} {' '.join(args)}: {len(va)} vertices, GPU vs CPU DQS max {worst:.2e} (diagonal {diagonal:.1f})")
 
-# A model with scaled joints: refused by dqs with the same one line on the GPU as on
-# the CPU, for export and render, leaving no file; lbs takes it.
-scaled = "/usr/share/assimp/models/FBX/huesitos.fbx"
-if os.path.exists(scaled):
-    lines = set()
-    for command, ext, extra in (("export", "obj", ["--skinning", "gpu"]), ("export", "obj", []),
-                                ("render", "png", []), ("render", "png", ["--skinning", "cpu"])):
-        out = os.path.join(d, f"refused.{ext}")
-        line = fails(command, scaled, "--frame", "1", "--method", "dqs", *extra, "--out", out)
-        check("dual quaternion skinning needs rigid joint transforms" in line and scaled in line,
-              f"{command} {extra}: {line!r}")
-        check(not os.path.exists(out), f"{command} {extra} left a file")
-        lines.add(line)
-    check(len(lines) == 1, f"the refusals differ: {lines}")
-    run("render", scaled, "--frame", "1", "--method", "lbs", "--out", os.path.join(d, "lbs_scaled.png"))
-else:
-    raise AssertionError(f"{scaled} is missing (Debian's assimp-testmodels, scripts/bootstrap.sh installs it)")
+# A joint with a non-uniform scale (1, 2, 1): refused by dqs with the same one line on
+# the GPU as on the CPU, for export and render, leaving no file; lbs takes it.
+def write_stretched(path):
+    """Two joints; the second scaled (1, 2, 1) by its clip, one triangle on it.
+    The inverse bind matrices are the identity: in the clip S is the node's scale."""
+    g = GltfFile()
+    attributes, indices = one_triangle(g, 1)
+    ibm = g.accessor("32f", IDENTITY * 2, FLOAT, 2, "MAT4")
+    times = g.accessor("2f", (0, 1), FLOAT, 2, "SCALAR", min=[0], max=[1])
+    scales = g.accessor("6f", (1, 2, 1, 1, 2, 1), FLOAT, 2, "VEC3")
+    g.write(path, scenes=[{"nodes": [0, 1]}],
+            nodes=[{"mesh": 0, "skin": 0}, {"name": "root", "children": [2]}, {"name": "stretched"}],
+            meshes=[{"primitives": [{"attributes": attributes, "indices": indices}]}],
+            skins=[{"inverseBindMatrices": ibm, "joints": [1, 2]}],
+            animations=[{"name": "stretch", "samplers": [{"input": times, "output": scales}],
+                         "channels": [{"sampler": 0, "target": {"node": 2, "path": "scale"}}]}])
+
+
+stretched = os.path.join(d, "stretched.gltf")
+write_stretched(stretched)
+lines = set()
+for command, ext, extra in (("export", "obj", ["--skinning", "gpu"]), ("export", "obj", []),
+                            ("render", "png", []), ("render", "png", ["--skinning", "cpu"])):
+    out = os.path.join(d, f"refused.{ext}")
+    line = fails(command, stretched, "--time", "0.5", "--method", "dqs", *extra, "--out", out)
+    check("joint 'stretched' has a non-uniform scale" in line and "dual quaternion skinning needs" in line and
+          stretched in line, f"{command} {extra}: {line!r}")
+    check(not os.path.exists(out), f"{command} {extra} left a file")
+    lines.add(line)
+check(len(lines) == 1, f"the refusals differ: {lines}")
+run("export", stretched, "--time", "0.5", "--method", "lbs", "--out", os.path.join(d, "lbs_stretched.obj"))
+vs, _, _ = read_obj(os.path.join(d, "lbs_stretched.obj"))
+check(all(abs(a - b) < 1e-5 for v, w in zip(vs, [(0, 0, 0), (1, 0, 0), (0, 2, 0)]) for a, b in zip(v, w)),
+      f"lbs places the stretched triangle at {vs}")
 print("ok")

@@ -10,6 +10,8 @@
 #include <functional>
 #include <string>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "core/cylinder.hpp"
 #include "core/dual_quaternion_skinning.hpp"
 #include "core/error.hpp"
@@ -44,17 +46,22 @@ Agreement compare_dqs(gpu::RenderModel& gpu_model, const Model& model, const Pos
   return a;
 }
 
-// Worked out independently of dual_quaternion_refusal: whether any inverse bind
-// or skinning matrix has an axis whose length is not 1 (all the scales the
-// project's models carry; a unit dual quaternion cannot hold one).
-bool has_scaled_joint(const Model& model, const Pose& pose) {
-  auto scaled = [](const glm::mat4& m) {
-    for (int c = 0; c < 3; ++c)
-      if (std::abs(glm::length(glm::vec3(m[c])) - 1.0f) > 1e-3f) return true;
-    return false;
+// Worked out independently of dual_quaternion_refusal, from the scales the
+// project's models carry: a model whose joints carry scale is refused when a
+// skinning matrix's axes differ in length (a uniform scale rides along); one
+// without, when any inverse bind or skinning matrix has an axis whose length is not 1.
+bool refused_by_hand(const Model& model, const Pose& pose) {
+  auto lengths = [](const glm::mat4& m) {
+    return glm::vec3(glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2])));
   };
-  return std::any_of(model.inverse_bind.begin(), model.inverse_bind.end(), scaled) ||
-         std::any_of(pose.skinning.begin(), pose.skinning.end(), scaled);
+  auto non_uniform = [&](const glm::mat4& m) {
+    const glm::vec3 l = lengths(m);
+    return std::max({l.x, l.y, l.z}) - std::min({l.x, l.y, l.z}) > 1e-3f * std::max({l.x, l.y, l.z});
+  };
+  auto not_unit = [&](const glm::mat4& m) { return glm::length(lengths(m) - glm::vec3(1.0f)) > 1e-3f; };
+  if (model.has_scale) return std::any_of(pose.skinning.begin(), pose.skinning.end(), non_uniform);
+  return std::any_of(model.inverse_bind.begin(), model.inverse_bind.end(), not_unit) ||
+         std::any_of(pose.skinning.begin(), pose.skinning.end(), not_unit);
 }
 
 std::string error_of(const std::function<void()>& f) {
@@ -81,14 +88,14 @@ TEST_CASE("GPU dual quaternion skinning equals the CPU's on every model the proj
     auto check_pose = [&](const Pose& pose, const std::string& where) {
       INFO(where);
       const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, gpu::SkinningMethod::dqs);
-      CHECK(why.has_value() == has_scaled_joint(model, pose));
+      CHECK(why.has_value() == refused_by_hand(model, pose));
       if (why) {
         // Refused on the GPU with the CPU's message: never skipped in silence.
         refused = true;
         const auto cpu_why = dual_quaternion_refusal(model, pose);
         REQUIRE(cpu_why.has_value());
         CHECK(*why == *cpu_why);
-        CHECK_THAT(*why, Catch::Contains(model.name) && Catch::Contains("dual quaternion skinning needs rigid joint transforms"));
+        CHECK_THAT(*why, Catch::Contains(model.name) && Catch::Contains("dual quaternion skinning needs"));
         std::vector<glm::vec3> p, n;
         CHECK(error_of([&] {
                 test::headless().renderer().skin_on_gpu(gpu_model, pose, p, n, gpu::SkinningMethod::dqs);
@@ -117,11 +124,37 @@ TEST_CASE("GPU dual quaternion skinning equals the CPU's on every model the proj
     }
     compared_models += compared;
     refused_models += refused;
+    // The FBX files' joints carry the centimetre scale 0.01 in T_j and B_j alike:
+    // their S_j are rigid, so they are compared, not refused.
+    if (model.has_scale) CHECK(compared);
   }
   // Three cylinders and the project's cat at least are compared, not refused.
   INFO(compared_models << " models compared, " << refused_models << " refused");
   CHECK(compared_models >= 4);
   gpu::check_gl("dual quaternion comparisons");
+}
+
+TEST_CASE("GPU DQS carries each joint's uniform scale as the CPU does", "[gpu][dqs]") {
+  // The cylinder as a model with scale: each S_j scaled about the origin by its
+  // own factor, so the scales differ across the blended joints.
+  CylinderParams params;
+  params.weights = CylinderWeights::smooth;
+  Model model = make_cylinder(params);
+  model.has_scale = true;
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  const float factors[3] = {2.5f, 1.5f, 0.75f};
+  for (const double frame : {0.0, 1.5, 3.0}) {
+    INFO("twist frame " << frame);
+    Pose pose;
+    evaluate_pose(model, model.find_clip("twist"), frame, ClipEnd::clamp, pose);
+    for (std::size_t j = 0; j < 3; ++j) pose.skinning[j] = glm::scale(glm::mat4(1.0f), glm::vec3(factors[j])) * pose.skinning[j];
+    REQUIRE_FALSE(dual_quaternion_refusal(model, pose));
+    const Agreement a = compare_dqs(gpu_model, model, pose);
+    INFO("max position error " << a.max_position_error << ", normal error " << a.max_normal_error);
+    CHECK(a.max_position_error < 1e-4f * compute_bounds(model.mesh.positions).diagonal());
+    CHECK(a.max_normal_error < 1e-4f);
+    CHECK(a.max_displacement > 1.0f);
+  }
 }
 
 TEST_CASE("GPU DQS matches the CPU on the cylinder's clips frame by frame, and moves the vertices", "[gpu][dqs]") {
