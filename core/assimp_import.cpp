@@ -1,6 +1,7 @@
 #include "core/assimp_import.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <unordered_map>
@@ -554,9 +555,32 @@ class Importer {
 
 }  // namespace
 
+namespace {
+
+// Formats that hold meshes (or heights) and never bones: refused before assimp
+// reads them, since a broken one can cost minutes and gigabytes to find nothing
+// (Debian's invalid/OutOfMemory.off: 62 s and 16 GB here).
+const char* format_without_skeleton(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const std::pair<const char*, const char*> kFormats[] = {
+      {".off", "OFF"},   {".ply", "PLY"},      {".stl", "STL"},   {".nff", "NFF"},   {".enff", "NFF"},
+      {".raw", "RAW"},   {".ac", "AC3D"},      {".acc", "AC3D"},  {".ac3d", "AC3D"}, {".dxf", "DXF"},
+      {".ifc", "IFC"},   {".ifczip", "IFC"},   {".3mf", "3MF"},   {".amf", "AMF"},   {".xgl", "XGL"},
+      {".zgl", "XGL"},   {".stp", "STEP"},     {".step", "STEP"}, {".ter", "Terragen"}, {".hmp", "HMP"}};
+  for (const auto& [e, name] : kFormats)
+    if (ext == e) return name;
+  return nullptr;
+}
+
+}  // namespace
+
 Model import_with_assimp(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
+  if (const char* format = format_without_skeleton(path))
+    throw Error(path + ": the " + format + " format holds no skeleton (a skinned model needs bones: glTF, FBX, " +
+                "Collada, DirectX .x, MD5, SMD, ...)");
   Assimp::Importer importer;
   // One node per FBX transform rather than a chain of pivot helpers.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);

@@ -6,6 +6,7 @@ import json
 import math
 import os
 import struct
+import time
 
 from clitest import check, fails, read_obj, run, tmpdir
 
@@ -87,5 +88,14 @@ with open(garbage, "w") as f:
     f.write("{ not json\n")
 line = fails("info", garbage)
 check(garbage in line, line)
+# A format that holds no skeleton is refused before assimp reads it: Debian's broken
+# OFF file claims billions of vertices (assimp spends a minute and 16 GB on it).
+oom = os.path.join(MODELS, "invalid/OutOfMemory.off")
+started = time.monotonic()
+line = fails("info", oom)
+check(oom in line and "the OFF format holds no skeleton" in line, line)
+check(time.monotonic() - started < 10, f"refusing {oom} took {time.monotonic() - started:.1f} s")
+line = fails("export", os.path.join(MODELS, "PLY/cube.ply"), "--out", os.path.join(OUT, "x.obj"))
+check("cube.ply" in line and "PLY format holds no skeleton" in line, line)
 check(not os.path.exists(os.path.join(OUT, "x.obj")), "a refused export left a file")
 print("ok")
