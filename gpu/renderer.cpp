@@ -313,6 +313,16 @@ RenderModel Renderer::upload(const Model& model) {
     for (std::size_t v = 0; v < points.size(); v += stride) r.framing_points_.push_back(points[v]);
   };
   keep_for_framing(model.mesh.positions);
+  // The skeleton is drawn too (and is all there is to see of a motion capture):
+  // its joints count, at rest and in each sampled pose.
+  auto keep_joints = [&](const std::vector<RigidFrame>& frames) {
+    for (const RigidFrame& f : frames) {
+      r.framing_points_.push_back(f.translation);
+      r.motion_bounds_.min = glm::min(r.motion_bounds_.min, f.translation);
+      r.motion_bounds_.max = glm::max(r.motion_bounds_.max, f.translation);
+    }
+  };
+  keep_joints(model.bind_global);
   // A sample of every clip, enough to keep the camera and ground still over all of them.
   Pose pose;
   for (std::size_t clip = 0; clip < model.clips.size(); ++clip) {
@@ -323,6 +333,7 @@ RenderModel Renderer::upload(const Model& model) {
       skin_linear_blend(model, pose, r.cpu_positions_, r.cpu_normals_);
       grow(r.motion_bounds_, r.cpu_positions_);
       keep_for_framing(r.cpu_positions_);
+      keep_joints(pose.global);
     }
   }
   check_gl("model upload");

@@ -191,3 +191,32 @@ TEST_CASE("the off-screen framebuffer reads back top row first", "[gpu][framebuf
   CHECK(int(image.rgba[last_row + 2]) == 255);
   gpu::check_gl("framebuffer test");
 }
+
+TEST_CASE("the skeleton counts in the framing: a joint beyond the mesh is in view", "[gpu][render]") {
+  // One small triangle at the origin on the root; a second joint 10 units above it
+  // drives nothing (as in a motion capture's stand-in mesh, or a rig's end joints).
+  Model m;
+  m.name = "triangle and a tall joint";
+  m.mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.mesh.normals.assign(3, {0, 0, 1});
+  m.mesh.uvs.assign(3, {0, 0});
+  m.mesh.indices = {0, 1, 2};
+  m.weights.resize(3);
+  for (std::size_t v = 0; v < 3; ++v) m.weights.weights[v * kMaxInfluences] = 1.0f;
+  m.skeleton.parents = {-1, 0};
+  m.skeleton.names = {"root", "tip"};
+  m.bind_global = {RigidFrame{}, RigidFrame{glm::quat(1, 0, 0, 0), {0, 10, 0}}};
+  compute_inverse_bind(m);
+  gpu::RenderModel rm = test::headless().renderer().upload(m);
+  CHECK(rm.motion_bounds().max.y == Approx(10.0f));
+  CHECK(rm.rest_bounds().max.y == Approx(1.0f));  // the mesh's own
+  gpu::DisplayOptions d;
+  d.skeleton = true;
+  const gpu::FrameSettings s = gpu::default_frame_settings(rm, d, {400, 300});
+  const glm::ivec2 tip = project(s, {0, 10, 0});
+  INFO("the tip joint at pixel " << tip.x << ", " << tip.y);
+  CHECK(tip.x > 0);
+  CHECK(tip.x < 400);
+  CHECK(tip.y > 0);
+  CHECK(tip.y < 300);
+}
