@@ -35,13 +35,13 @@ FrameNumbers frame_numbers(const RigidFrame& f, const glm::mat4& matrix) {
   return n;
 }
 
-JointReport inspect_joint(const Model& model, const Pose& pose, int joint) {
+void inspect_joint(const Model& model, const Pose& pose, int joint, JointReport& r) {
   const auto k = static_cast<std::size_t>(joint);
-  JointReport r;
   r.joint = joint;
-  r.name = model.skeleton.names[k];
+  r.name.assign(model.skeleton.names[k]);  // assign: the report's own storage, reused
   r.parent = model.skeleton.parents[k];
-  if (r.parent >= 0) r.parent_name = model.skeleton.names[static_cast<std::size_t>(r.parent)];
+  if (r.parent >= 0) r.parent_name.assign(model.skeleton.names[static_cast<std::size_t>(r.parent)]);
+  else r.parent_name.clear();
   const RigidFrame bind = model.bind_global[k];
   const RigidFrame inverse_bind = inverse(bind);
   const RigidFrame skinning = pose.global[k] * inverse_bind;
@@ -56,33 +56,53 @@ JointReport inspect_joint(const Model& model, const Pose& pose, int joint) {
                                    ? similarity_dual_quaternion(pose.skinning[k])
                                    : to_dual_quaternion(skinning);
   r.skinning_scale = scale_of(r.skinning_dual_quaternion);
+}
+
+JointReport inspect_joint(const Model& model, const Pose& pose, int joint) {
+  JointReport r;
+  inspect_joint(model, pose, joint, r);
   return r;
+}
+
+void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& r,
+                    std::vector<DualQuaternion>& dual_quaternions) {
+  r.vertex = v;
+  r.rest = model.mesh.positions[v];
+  r.linear_blend = glm::vec3(0.0f);
+  r.dual_quaternion = glm::vec3(0.0f);
+  r.dual_quaternion_valid = false;
+  r.has_gpu = false;
+  r.gpu_linear_blend = r.gpu_dual_quaternion = glm::vec3(0.0f);
+  const std::int32_t* joints = &model.weights.joints[v * kMaxInfluences];
+  const float* weights = &model.weights.weights[v * kMaxInfluences];
+  // Resized, not cleared and refilled: the same vertex keeps its influences' names' storage.
+  std::size_t count = 0;
+  for (int i = 0; i < kMaxInfluences; ++i) count += weights[i] != 0.0f;
+  r.influences.resize(count);
+  std::size_t k = 0;
+  for (int i = 0; i < kMaxInfluences; ++i) {
+    if (weights[i] == 0.0f) continue;
+    InfluenceNumbers& n = r.influences[k++];
+    n.joint = joints[i];
+    n.name.assign(model.skeleton.names[static_cast<std::size_t>(n.joint)]);
+    n.weight = weights[i];
+    n.transformed = glm::vec3(pose.skinning[static_cast<std::size_t>(n.joint)] * glm::vec4(r.rest, 1.0f));
+    r.linear_blend += n.weight * n.transformed;
+  }
+  if (!dual_quaternion_refusal(model, pose)) {
+    dual_quaternions.resize(static_cast<std::size_t>(model.joint_count()));
+    skinning_dual_quaternions(model, pose, dual_quaternions);
+    float scale = 1.0f;
+    const DualQuaternion blend = blend_dual_quaternions(joints, weights, dual_quaternions, &scale);
+    r.dual_quaternion = transform_point(blend, scale * r.rest);
+    r.dual_quaternion_valid = true;
+  }
 }
 
 VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v) {
   VertexReport r;
-  r.vertex = v;
-  r.rest = model.mesh.positions[v];
-  const std::int32_t* joints = &model.weights.joints[v * kMaxInfluences];
-  const float* weights = &model.weights.weights[v * kMaxInfluences];
-  for (int i = 0; i < kMaxInfluences; ++i) {
-    if (weights[i] == 0.0f) continue;
-    InfluenceNumbers n;
-    n.joint = joints[i];
-    n.name = model.skeleton.names[static_cast<std::size_t>(n.joint)];
-    n.weight = weights[i];
-    n.transformed = glm::vec3(pose.skinning[static_cast<std::size_t>(n.joint)] * glm::vec4(r.rest, 1.0f));
-    r.linear_blend += n.weight * n.transformed;
-    r.influences.push_back(n);
-  }
-  if (!dual_quaternion_refusal(model, pose)) {
-    std::vector<DualQuaternion> dq(static_cast<std::size_t>(model.joint_count()));
-    skinning_dual_quaternions(model, pose, dq);
-    float scale = 1.0f;
-    const DualQuaternion blend = blend_dual_quaternions(joints, weights, dq, &scale);
-    r.dual_quaternion = transform_point(blend, scale * r.rest);
-    r.dual_quaternion_valid = true;
-  }
+  std::vector<DualQuaternion> dual_quaternions;
+  inspect_vertex(model, pose, v, r, dual_quaternions);
   return r;
 }
 

@@ -45,6 +45,9 @@ struct JointReport {
 
 // `pose` evaluated for `model`; 0 <= joint < joint_count.
 JointReport inspect_joint(const Model& model, const Pose& pose, int joint);
+// The same into `out`, reusing its storage: no allocation once it has held this
+// joint (the inspector's every frame).
+void inspect_joint(const Model& model, const Pose& pose, int joint, JointReport& out);
 
 struct InfluenceNumbers {
   int joint = 0;
@@ -67,6 +70,10 @@ struct VertexReport {
 
 // The CPU side of a vertex's report (gpu fields left empty); v < vertex_count.
 VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v);
+// The same into `out`, with the pose's dual quaternions computed into `scratch`:
+// no allocation once both have held this vertex and model.
+void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& out,
+                    std::vector<DualQuaternion>& scratch);
 
 // Text blocks, one value per line, as the inspector shows them and copies them.
 std::string format_frame(const char* title, const FrameNumbers& f);

@@ -16,10 +16,19 @@ namespace skinlab::viewer {
 
 namespace {
 
-// Read-back buffers, sized once per model (skin_on_gpu resizes them to the mesh).
-struct GpuReadback {
+// The reports and the read-back buffers, kept from frame to frame so that an
+// inspector left open allocates nothing (skin_on_gpu sizes the buffers to the mesh).
+struct InspectorState {
+  JointReport joint;
+  VertexReport vertex;
+  std::vector<DualQuaternion> dual_quaternions;
   std::vector<glm::vec3> positions, normals;
 };
+
+InspectorState& state() {
+  static InspectorState s;
+  return s;
+}
 
 void frame_rows(const char* title, const FrameNumbers& f) {
   if (!ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
@@ -66,7 +75,8 @@ void mark_point(const ViewerApp& app, const glm::vec3& p) {
 }
 
 void joint_body(ViewerApp& app, const Model& m) {
-  const JointReport r = inspect_joint(m, app.pose(), app.selection.index);
+  JointReport& r = state().joint;
+  inspect_joint(m, app.pose(), app.selection.index, r);
   mark_joint(app, app.pose().global[static_cast<std::size_t>(r.joint)]);
   ImGui::Text("joint %d  %s", r.joint, r.name.c_str());
   if (r.parent >= 0)
@@ -87,9 +97,10 @@ void joint_body(ViewerApp& app, const Model& m) {
 }
 
 void vertex_body(ViewerApp& app, const Model& m) {
-  static GpuReadback readback;
+  InspectorState& readback = state();
   const auto v = static_cast<std::size_t>(app.selection.index);
-  VertexReport r = inspect_vertex(m, app.pose(), v);
+  VertexReport& r = readback.vertex;
+  inspect_vertex(m, app.pose(), v, r, readback.dual_quaternions);
   std::string gpu_error;
   if (gpu::RenderModel* rm = app.render_model()) {
     try {

@@ -69,6 +69,27 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
                        std::to_string(lesson_step_count()));
     apply_lesson_step(app, args.lesson - 1, aspect);
   }
+  if (!args.select.empty()) {  // after the lesson, whose steps clear the selection
+    const std::size_t colon = args.select.find(':');
+    const std::string what = args.select.substr(colon + 1);
+    Selection s;
+    s.slot = app.current();
+    if (args.select.compare(0, colon, "joint") == 0) {
+      s.kind = Selection::Kind::joint;
+      s.index = find_joint(*m, what);
+      if (s.index < 0) throw UsageError("--select: " + m->name + " has no joint '" + what + "'");
+    } else {
+      s.kind = Selection::Kind::vertex;
+      int index = -1;
+      const auto [ptr, ec] = std::from_chars(what.data(), what.data() + what.size(), index);
+      if (ec != std::errc() || ptr != what.data() + what.size() || index < 0 ||
+          static_cast<std::size_t>(index) >= m->mesh.vertex_count())
+        throw UsageError("--select: " + m->name + " has vertices 0 to " + std::to_string(m->mesh.vertex_count() - 1) +
+                         ", not '" + what + "'");
+      s.index = index;
+    }
+    app.selection = s;
+  }
 }
 
 }  // namespace skinlab::viewer

@@ -46,7 +46,7 @@ const char* viewer_usage() {
          "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,panel,split]\n"
          "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--size WxH] [--frames N]\n"
          "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
-         "               [--lesson N]\n"
+         "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX]\n"
          "MODEL: cylinder, cat, a directory or a file (default: cat, or the cylinder when it cannot load)\n"
          "Without a display, use `skinlab-cli render` to draw headless.\n";
 }
@@ -138,6 +138,10 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
       a.screenshot = value;
     } else if (name == "--lesson") {
       a.lesson = parse_integer(name, value, 1);
+    } else if (name == "--select") {
+      if (value.rfind("joint:", 0) != 0 && value.rfind("vertex:", 0) != 0)
+        throw UsageError("--select expects joint:NAME, joint:INDEX or vertex:INDEX, not '" + value + "'");
+      a.select = value;
     } else if (name == "--script") {
       a.script = value;
     } else if (name == "--fps") {

@@ -31,6 +31,8 @@ struct ViewerArgs {
   int frames = -1;          // --frames N: run N frames, then exit 0 (< 0: until closed)
   std::string screenshot;   // --screenshot FILE: the last frame as PNG
   int lesson = 0;           // --lesson N: start at the lesson's step N (1-based; 0: no lesson)
+  // --select joint:NAME|INDEX or vertex:INDEX: start with it in the inspector, as a click would.
+  std::string select;
   // --script FILE: a timeline script (skinlab-cli's format) plays on the first model.
   std::string script;
   // --fps N: a fixed time step, each frame moves the animation on by 1 / N s

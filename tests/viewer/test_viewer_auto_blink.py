@@ -5,17 +5,10 @@ open lids; nothing allocates in the steady frames, with the panel's animation
 controls (clip, fade, easing, blink every) too."""
 import os
 
-from viewertest import Xvfb, check, count_differing, read_png, run, tmpdir
+from viewertest import Xvfb, check, count_differing, read_png, run, steady_allocations, tmpdir
 
 W, H = 320, 240
 out_dir = tmpdir()
-
-
-def steady_allocations(out):
-    line = [l for l in out.splitlines() if "heap allocations" in l]
-    check(len(line) == 1, f"no allocation summary in {out!r}")
-    words = line[0].split()
-    return int(words[words.index("start,") + 1])
 
 
 def viewer(env, name, *args, size=(W, H)):

@@ -6,7 +6,7 @@ frames, with the panel's script controls too."""
 import os
 import subprocess
 
-from viewertest import BIN, Xvfb, check, count_differing, differ, read_png, run, tmpdir
+from viewertest import BIN, Xvfb, check, count_differing, differ, read_png, run, steady_allocations, tmpdir
 
 W, H = 320, 240
 out_dir = tmpdir()
@@ -23,13 +23,6 @@ with open(script, "w") as f:
 no_blink = os.path.join(out_dir, "no_blink.script")
 with open(no_blink, "w") as f:
     f.write(SCRIPT.replace("at 1.92 blink\n", ""))
-
-
-def steady_allocations(out):
-    line = [l for l in out.splitlines() if "heap allocations" in l]
-    check(len(line) == 1, f"no allocation summary in {out!r}")
-    words = line[0].split()
-    return int(words[words.index("start,") + 1])
 
 
 def viewer(env, name, *args):

@@ -50,6 +50,14 @@ def run(args, env, expect=0, cwd=None):
     return p.stdout, p.stderr
 
 
+def steady_allocations(out):
+    """The heap allocations of the last frames, from the viewer's --frames summary line."""
+    line = [l for l in out.splitlines() if "heap allocations" in l]
+    check(len(line) == 1, f"no allocation summary in {out!r}")
+    words = line[0].split()
+    return int(words[words.index("start,") + 1])
+
+
 def read_png(path):
     """(width, height, rows): rows of (r, g, b) tuples, top row first. 8-bit RGB/RGBA only."""
     with open(path, "rb") as f:
