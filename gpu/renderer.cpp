@@ -70,11 +70,13 @@ ProgramDesc mesh_program_desc(const char* skinning_define, int max_joints) {
   return d;
 }
 
+void grow(Bounds& b, const glm::vec3& p) {
+  b.min = glm::min(b.min, p);
+  b.max = glm::max(b.max, p);
+}
+
 void grow(Bounds& b, const std::vector<glm::vec3>& points) {
-  for (const glm::vec3& p : points) {
-    b.min = glm::min(b.min, p);
-    b.max = glm::max(b.max, p);
-  }
+  for (const glm::vec3& p : points) grow(b, p);
 }
 
 float round_cell(float size) {
@@ -318,8 +320,7 @@ RenderModel Renderer::upload(const Model& model) {
   auto keep_joints = [&](const std::vector<RigidFrame>& frames) {
     for (const RigidFrame& f : frames) {
       r.framing_points_.push_back(f.translation);
-      r.motion_bounds_.min = glm::min(r.motion_bounds_.min, f.translation);
-      r.motion_bounds_.max = glm::max(r.motion_bounds_.max, f.translation);
+      grow(r.motion_bounds_, f.translation);
     }
   };
   keep_joints(model.bind_global);
@@ -399,19 +400,25 @@ void Renderer::begin_frame(const FrameSettings& settings) {
 
 namespace {
 
+// What one material range draws with; `texture` (bound to unit 0) when it is shown, else null.
+void set_material_uniforms(const GLint* u, const RenderModel::Material& material, const Texture2D* texture) {
+  if (texture != nullptr) texture->bind(0);
+  glUniform1i(u[u_textured], texture != nullptr ? 1 : 0);
+  glUniform3fv(u[u_base_colour], 1, glm::value_ptr(material.colour));
+  glUniform3fv(u[u_texture_tint], 1, glm::value_ptr(material.tint));
+}
+
+// Everything but the material, which is left untextured clay (set_material_uniforms changes it).
 void set_mesh_uniforms(const GLint* u, const glm::mat4& placement, const glm::mat4& view_projection,
-                       const glm::vec3& eye, const glm::vec3& light, int colouring, int heat_joint, bool textured) {
+                       const glm::vec3& eye, const glm::vec3& light, int colouring, int heat_joint) {
   glUniformMatrix4fv(u[u_placement], 1, GL_FALSE, glm::value_ptr(placement));
   glUniformMatrix4fv(u[u_view_projection], 1, GL_FALSE, glm::value_ptr(view_projection));
   glUniform3fv(u[u_eye], 1, glm::value_ptr(eye));
   glUniform3fv(u[u_light_direction], 1, glm::value_ptr(light));
   glUniform1i(u[u_colouring], colouring);
   glUniform1i(u[u_heat_joint], heat_joint);
-  glUniform1i(u[u_textured], textured ? 1 : 0);
   glUniform1i(u[u_texture], 0);
-  const RenderModel::Material clay;
-  glUniform3fv(u[u_base_colour], 1, glm::value_ptr(clay.colour));
-  glUniform3fv(u[u_texture_tint], 1, glm::value_ptr(clay.tint));
+  set_material_uniforms(u, RenderModel::Material{}, nullptr);
 }
 
 void flat(const GLint* u, const glm::vec4& colour) {
@@ -476,7 +483,6 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
   timings_.cpu_skinning_ms = 0.0;
 
   const int colouring = d.colouring == Colouring::weights ? 1 : d.colouring == Colouring::heatmap ? 2 : 0;
-  const bool textured = d.texture && rm.has_texture();
 
   const GLint* u = nullptr;
   const auto upload_start = Clock::now();
@@ -506,7 +512,7 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
     u = m.static_uniforms;
   }
   const auto submit_start = Clock::now();
-  set_mesh_uniforms(u, placement, m.view_projection, m.eye, m.light_direction, colouring, d.heat_joint, textured);
+  set_mesh_uniforms(u, placement, m.view_projection, m.eye, m.light_direction, colouring, d.heat_joint);
 
   if (d.mesh) {
     if (d.wireframe) {
@@ -515,11 +521,8 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
     }
     // One draw a material: its colour, tint and texture.
     for (const RenderModel::Material& mat : rm.materials_) {
-      const bool textured_here = d.texture && mat.texture >= 0;
-      if (textured_here) rm.textures_[static_cast<std::size_t>(mat.texture)].bind(0);
-      glUniform1i(u[u_textured], textured_here ? 1 : 0);
-      glUniform3fv(u[u_base_colour], 1, glm::value_ptr(mat.colour));
-      glUniform3fv(u[u_texture_tint], 1, glm::value_ptr(mat.tint));
+      const bool shown = d.texture && mat.texture >= 0;
+      set_material_uniforms(u, mat, shown ? &rm.textures_[static_cast<std::size_t>(mat.texture)] : nullptr);
       rm.buffers_.draw_triangles(mat.first_index, mat.index_count);
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -537,7 +540,7 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
     // The rest mesh, unskinned, as a faint see-through shell over the scene.
     m.static_mesh.use();
     rm.buffers_.bind_rest();
-    set_mesh_uniforms(m.static_uniforms, placement, m.view_projection, m.eye, m.light_direction, 0, 0, false);
+    set_mesh_uniforms(m.static_uniforms, placement, m.view_projection, m.eye, m.light_direction, 0, 0);
     flat(m.static_uniforms, glm::vec4(0.75f, 0.85f, 1.0f, 0.16f));
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -661,7 +664,7 @@ void Renderer::skin_on_gpu(RenderModel& rm, const Pose& pose, std::vector<glm::v
   }
   // The drawing program itself, each vertex once as a point, nothing rasterized.
   const GLint* u = use_gpu_skinning(rm, pose, method);
-  set_mesh_uniforms(u, glm::mat4(1.0f), glm::mat4(1.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 0, 0, false);
+  set_mesh_uniforms(u, glm::mat4(1.0f), glm::mat4(1.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 0, 0);
   rm.buffers_.bind_rest();
   glEnable(GL_RASTERIZER_DISCARD);
   // GL 3.3 has only the default transform feedback object: bind its targets each time.
