@@ -9,13 +9,19 @@ namespace skinlab::viewer {
 
 namespace {
 
+// `text` as a whole number below `count`, or -1.
+int index_below(const std::string& text, std::size_t count) {
+  int index = -1;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), index);
+  if (ec == std::errc() && ptr == text.data() + text.size() && index >= 0 && static_cast<std::size_t>(index) < count)
+    return index;
+  return -1;
+}
+
 // A joint by name, or by index when the text is a number.
 int find_joint(const Model& m, const std::string& text) {
   if (const int j = m.skeleton.find(text); j >= 0) return j;
-  int index = -1;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), index);
-  if (ec == std::errc() && ptr == text.data() + text.size() && index >= 0 && index < m.joint_count()) return index;
-  return -1;
+  return index_below(text, static_cast<std::size_t>(m.joint_count()));
 }
 
 }  // namespace
@@ -80,13 +86,10 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
       if (s.index < 0) throw UsageError("--select: " + m->name + " has no joint '" + what + "'");
     } else {
       s.kind = Selection::Kind::vertex;
-      int index = -1;
-      const auto [ptr, ec] = std::from_chars(what.data(), what.data() + what.size(), index);
-      if (ec != std::errc() || ptr != what.data() + what.size() || index < 0 ||
-          static_cast<std::size_t>(index) >= m->mesh.vertex_count())
+      s.index = index_below(what, m->mesh.vertex_count());
+      if (s.index < 0)
         throw UsageError("--select: " + m->name + " has vertices 0 to " + std::to_string(m->mesh.vertex_count() - 1) +
                          ", not '" + what + "'");
-      s.index = index;
     }
     app.selection = s;
   }
