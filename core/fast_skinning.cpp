@@ -118,14 +118,18 @@ SKINLAB_ALWAYS_INLINE v4 rsqrt_estimate4(v4 x) {
 #endif
 }
 
+// One Newton step on an estimate r of 1 / sqrt(x): r + r (1 - x r^2) / 2, the
+// correction small enough that its own rounding hardly counts.
+template <class V>
+SKINLAB_ALWAYS_INLINE V refine_rsqrt(V x, V r) {
+  return r + r * (0.5f - (0.5f * x * r) * r);
+}
+
 // 1 / sqrt(x) to a few ulp: the estimate (12 bits) and one Newton step, far cheaper
 // than a square root and a division. Only for normal floats 0 < x < inf.
 SKINLAB_ALWAYS_INLINE v4 rsqrt4(v4 x) {
 #if defined(__SSE__)
-  const v4 r = reinterpret_cast<v4>(_mm_rsqrt_ps(reinterpret_cast<__m128>(x)));
-  // r + r (1 - x r^2) / 2: the correction is small, so its own rounding hardly counts.
-  const v4 residual = 0.5f - (0.5f * x * r) * r;
-  return r + r * residual;
+  return refine_rsqrt(x, rsqrt_estimate4(x));
 #else
   return 1.0f / sqrt4(x);
 #endif
@@ -401,7 +405,7 @@ SKINLAB_ALWAYS_INLINE void normalize16(const Arrays& a, std::size_t v) {
   const v8 r01 = __builtin_shufflevector(r0, r1, 0, 1, 2, 3, 4, 5, 6, 7);
   const v8 r23 = __builtin_shufflevector(r2, r3, 0, 1, 2, 3, 4, 5, 6, 7);
   const v16 r = __builtin_shufflevector(r01, r23, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const v16 inverse = r + r * (0.5f - (0.5f * squared * r) * r);
+  const v16 inverse = refine_rsqrt(squared, r);
   x *= inverse;
   y *= inverse;
   z *= inverse;
