@@ -90,10 +90,12 @@ void split_controls(ViewerApp& app, float aspect) {
 }
 
 void split_labels(const ViewerApp& app) {
-  if (!app.settings.split) return;
   const ImVec2 size = ImGui::GetIO().DisplaySize;
+  int count = 0;
+  const auto views = app.views(glm::ivec2(static_cast<int>(size.x), static_cast<int>(size.y)), count);
+  if (count < 2) return;
   ImDrawList* draw = ImGui::GetBackgroundDrawList();  // under the panel
-  const float middle = 0.5f * size.x;
+  const float middle = static_cast<float>(views[1].origin.x);
   draw->AddLine(ImVec2(middle, 0.0f), ImVec2(middle, size.y), IM_COL32(200, 200, 200, 120), 1.0f);
   // Either side of the line, at the bottom: the panel sits top left.
   const char* left = "linear blend (LBS)";

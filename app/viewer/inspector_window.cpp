@@ -46,32 +46,50 @@ glm::mat4 view_projection(const ViewerApp& app, glm::vec2 viewport) {
   return gpu::projection_matrix(app.camera, aspect) * gpu::view_matrix(app.camera);
 }
 
-void mark_joint(const ViewerApp& app, const RigidFrame& g) {
+// `draw(view, viewport, view_projection)` once for each view of the window (two in
+// split view); a point projected by view_projection into viewport is offset by
+// the view's origin to land in the window.
+template <class Draw>
+void for_each_view(const ViewerApp& app, Draw draw) {
   const ImGuiIO& io = ImGui::GetIO();
-  const glm::vec2 viewport(io.DisplaySize.x, io.DisplaySize.y);
-  const glm::mat4 vp = view_projection(app, viewport);
-  const gpu::RenderModel* rm = app.render_model();
-  const float length = rm ? 0.1f * rm->motion_bounds().diagonal() : 1.0f;
-  glm::vec2 o;
-  if (!project_to_screen(vp, g.translation, viewport, o)) return;
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();
-  const ImU32 colours[3] = {IM_COL32(255, 60, 60, 255), IM_COL32(60, 230, 60, 255), IM_COL32(80, 120, 255, 255)};
-  for (int a = 0; a < 3; ++a) {
-    glm::vec3 axis(0.0f);
-    axis[a] = length;
-    glm::vec2 tip;
-    if (project_to_screen(vp, transform_point(g, axis), viewport, tip))
-      draw->AddLine(ImVec2(o.x, o.y), ImVec2(tip.x, tip.y), colours[a], 4.0f);
+  int count = 0;
+  const auto views = app.views(glm::ivec2(static_cast<int>(io.DisplaySize.x), static_cast<int>(io.DisplaySize.y)), count);
+  for (int i = 0; i < count; ++i) {
+    const gpu::FrameSettings& view = views[static_cast<std::size_t>(i)];
+    const glm::vec2 viewport(view.size);
+    draw(view, viewport, view_projection(app, viewport));
   }
-  draw->AddCircle(ImVec2(o.x, o.y), 10.0f, IM_COL32(255, 255, 0, 255), 0, 2.0f);
 }
 
-void mark_point(const ViewerApp& app, const glm::vec3& p) {
-  const ImGuiIO& io = ImGui::GetIO();
-  const glm::vec2 viewport(io.DisplaySize.x, io.DisplaySize.y);
-  glm::vec2 s;
-  if (project_to_screen(view_projection(app, viewport), p, viewport, s))
-    ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(s.x, s.y), 7.0f, IM_COL32(255, 255, 0, 255), 0, 2.0f);
+void mark_joint(const ViewerApp& app, const RigidFrame& g) {
+  const gpu::RenderModel* rm = app.render_model();
+  const float length = rm ? 0.1f * rm->motion_bounds().diagonal() : 1.0f;
+  for_each_view(app, [&](const gpu::FrameSettings& view, glm::vec2 viewport, const glm::mat4& vp) {
+    const ImVec2 offset(static_cast<float>(view.origin.x), 0.0f);
+    glm::vec2 o;
+    if (!project_to_screen(vp, g.translation, viewport, o)) return;
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const ImU32 colours[3] = {IM_COL32(255, 60, 60, 255), IM_COL32(60, 230, 60, 255), IM_COL32(80, 120, 255, 255)};
+    for (int a = 0; a < 3; ++a) {
+      glm::vec3 axis(0.0f);
+      axis[a] = length;
+      glm::vec2 tip;
+      if (project_to_screen(vp, transform_point(g, axis), viewport, tip))
+        draw->AddLine(ImVec2(o.x + offset.x, o.y), ImVec2(tip.x + offset.x, tip.y), colours[a], 4.0f);
+    }
+    draw->AddCircle(ImVec2(o.x + offset.x, o.y), 10.0f, IM_COL32(255, 255, 0, 255), 0, 2.0f);
+  });
+}
+
+// The vertex where each view draws it: by its method (DQS when it can).
+void mark_vertex(const ViewerApp& app, const VertexReport& r) {
+  for_each_view(app, [&](const gpu::FrameSettings& view, glm::vec2 viewport, const glm::mat4& vp) {
+    const bool dqs = view.display.method == gpu::SkinningMethod::dqs && r.dual_quaternion_valid;
+    glm::vec2 s;
+    if (project_to_screen(vp, dqs ? r.dual_quaternion : r.linear_blend, viewport, s))
+      ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(s.x + static_cast<float>(view.origin.x), s.y), 7.0f,
+                                                IM_COL32(255, 255, 0, 255), 0, 2.0f);
+  });
 }
 
 void joint_body(ViewerApp& app, const Model& m) {
@@ -117,9 +135,7 @@ void vertex_body(ViewerApp& app, const Model& m) {
       gpu_error = e.what();
     }
   }
-  mark_point(app, app.settings.display.method == gpu::SkinningMethod::dqs && r.dual_quaternion_valid
-                      ? r.dual_quaternion
-                      : r.linear_blend);
+  mark_vertex(app, r);
   ImGui::Text("vertex %zu", v);
   if (ImGui::Button("copy to clipboard")) ImGui::SetClipboardText(format_vertex(r).c_str());
   ImGui::Text("rest p0 %9.4f %9.4f %9.4f", r.rest.x, r.rest.y, r.rest.z);

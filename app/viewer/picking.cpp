@@ -85,13 +85,21 @@ std::int64_t pick_vertex(std::span<const glm::vec3> positions, std::span<const s
   return best;
 }
 
-Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 viewport) {
+Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   app.selection = Selection{};
   const Model* m = app.model();
   if (!m) return app.selection;
+  // The view under the cursor (in split view, the LBS or the DQS half), in its own pixels.
+  int count = 0;
+  const auto views = app.views(glm::ivec2(window), count);
+  const gpu::FrameSettings* view = &views[0];
+  for (int i = 1; i < count; ++i)
+    if (cursor.x >= static_cast<float>(views[static_cast<std::size_t>(i)].origin.x)) view = &views[static_cast<std::size_t>(i)];
+  cursor.x -= static_cast<float>(view->origin.x);
+  const glm::vec2 viewport(view->size);
   const Pose& pose = app.pose();
   const glm::mat4 vp = view_projection_of(app.camera, viewport);
-  const gpu::DisplayOptions& d = app.settings.display;
+  const gpu::DisplayOptions& d = view->display;
   if (d.skeleton || d.joint_axes) {
     const int j = pick_joint(pose.global, vp, viewport, cursor);
     if (j >= 0) {

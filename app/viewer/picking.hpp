@@ -29,10 +29,12 @@ int pick_joint(std::span<const RigidFrame> global, const glm::mat4& view_project
 std::int64_t pick_vertex(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
                          const glm::mat4& view_projection, glm::vec2 viewport, glm::vec2 cursor);
 
-// A click at `cursor`: joints first when the skeleton or the axes are drawn, then
-// the surface as the view deforms it (CPU skinning of the current pose by the
-// current method). Sets app.selection (none on a miss) and returns it.
-Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 viewport);
+// A click at `cursor` in a window of size `window`: joints first when the
+// skeleton or the axes are drawn, then the surface as the view under the cursor
+// deforms it (CPU skinning of the current pose by that view's method: in split
+// view, LBS on the left half and DQS on the right). Sets app.selection (none on a
+// miss) and returns it.
+Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window);
 
 // One line for stdout, so scripts can see what a click selected:
 // "skinlab: selected joint 1 joint1", "skinlab: selected vertex 812 at X Y Z" (the

@@ -1,6 +1,7 @@
 #include "app/viewer/viewer_app.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include "core/error.hpp"
@@ -128,19 +129,38 @@ void ViewerApp::update(double seconds) {
   }
 }
 
-void ViewerApp::render(glm::ivec2 size) {
+std::array<gpu::FrameSettings, 2> ViewerApp::views(glm::ivec2 size, int& count) const {
   gpu::FrameSettings frame;
   frame.camera = camera;
   frame.size = size;
   frame.display = settings.display;
   frame.ground = ground_;
   if (!render_model_) frame.display.ground = false;
-  draw_refusal_.clear();  // keeps its capacity
-  if (settings.split) {
-    for (const gpu::FrameSettings& half : gpu::split_view(frame)) draw_view(half);
-  } else {
-    draw_view(frame);
+  if (!settings.split) {
+    count = 1;
+    return {frame, frame};
   }
+  const int left = std::clamp(static_cast<int>(std::lround(split_left() * static_cast<float>(size.x))), 0, size.x - 2);
+  frame.origin.x = left;
+  frame.size.x = size.x - left;
+  count = 2;
+  return gpu::split_view(frame);
+}
+
+void ViewerApp::render(glm::ivec2 size) {
+  draw_refusal_.clear();  // keeps its capacity
+  int count = 0;
+  const std::array<gpu::FrameSettings, 2> shown = views(size, count);
+  if (shown[0].origin.x > 0) {
+    // The strip under the panel, left of the split view: background only.
+    gpu::FrameSettings strip = shown[0];
+    strip.origin.x = 0;
+    strip.size.x = shown[0].origin.x;
+    strip.display.ground = false;
+    renderer_->begin_frame(strip);
+    renderer_->end_frame();
+  }
+  for (int i = 0; i < count; ++i) draw_view(shown[static_cast<std::size_t>(i)]);
 }
 
 void ViewerApp::draw_view(const gpu::FrameSettings& frame) {

@@ -3,6 +3,7 @@
 // the GPU, its pose, the playback, the camera and the display toggles. The
 // window, ImGui and input live at the edge (main.cpp, panel.cpp, input.cpp);
 // this is what they act on. Needs a current GL context.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -44,12 +45,20 @@ class ViewerApp {
   // Draws the frame into the bound (window) framebuffer of `size` pixels: one
   // view, or with settings.split LBS on the left half and DQS on the right.
   void render(glm::ivec2 size);
+  // The views a window of `size` shows (`count` of them): the whole window, or in
+  // split view the LBS and DQS halves (gpu::split_view) of the part right of the
+  // panel (all of it when the panel is hidden). Each with this frame's camera,
+  // display and ground; origin and size in the units of `size`.
+  std::array<gpu::FrameSettings, 2> views(glm::ivec2 size, int& count) const;
 
   // Turns the split view on or off and frames the model for the view's new
   // aspect (the home view too); `aspect` is the framebuffer's.
   void set_split(bool on, float aspect);
-  // The aspect a view has in a framebuffer of `aspect`: half as wide when split.
-  float view_aspect(float aspect) const { return settings.split ? 0.5f * aspect : aspect; }
+  // The aspect a view has in a framebuffer of `aspect`: when split, half as wide
+  // as the part right of the panel.
+  float view_aspect(float aspect) const { return settings.split ? 0.5f * aspect * (1.0f - split_left()) : aspect; }
+  // The fraction of the width left of the split view: the panel's, when it shows.
+  float split_left() const { return settings.show_panel ? panel_cover : 0.0f; }
   // The part of the window's width the panel hides (main sets it from the window
   // size): the home view frames the model in the rest, beside the panel.
   float panel_cover = 0.0f;

@@ -259,3 +259,45 @@ TEST_CASE("lesson: a cat given on the command line is the lesson's cat", "[inspe
   CHECK(app.slots.size() == 2);  // nothing added
   CHECK(app.settings.bind_pose);
 }
+
+TEST_CASE("split view beside the panel: the halves share the part the panel leaves, and a click reads its half",
+          "[inspector][split]") {
+  inspector_context();
+  ViewerApp app(cylinder_slots(), ViewSettings{});
+  at_frame(app, 2.0);
+  app.panel_cover = 0.3f;  // the left 30% of the width
+  app.settings.split = true;
+  app.settings.display.skeleton = true;
+  int count = 0;
+  auto views = app.views({1000, 500}, count);
+  REQUIRE(count == 2);
+  CHECK(views[0].origin.x == 300);  // right of the panel
+  CHECK(views[0].size.x == 350);
+  CHECK(views[1].origin.x == 650);
+  CHECK(views[1].size.x == 350);
+  CHECK(views[0].display.method == gpu::SkinningMethod::lbs);
+  CHECK(views[1].display.method == gpu::SkinningMethod::dqs);
+  CHECK(app.view_aspect(2.0f) == Approx(0.5f * 2.0f * 0.7f));
+  // A click on joint 1 as the DQS half draws it: the half's own pixels, offset by its origin.
+  const glm::vec2 half(350.0f, 500.0f);
+  const glm::mat4 vp = gpu::projection_matrix(app.camera, half.x / half.y) * gpu::view_matrix(app.camera);
+  glm::vec2 j1;
+  REQUIRE(project_to_screen(vp, glm::vec3(0.0f, 0.0f, 25.0f), half, j1));
+  Selection s = pick(app, j1 + glm::vec2(650.0f, 0.0f), glm::vec2(1000.0f, 500.0f));
+  CHECK(s.kind == Selection::Kind::joint);
+  CHECK(s.index == 1);
+  // And in the LBS half.
+  s = pick(app, j1 + glm::vec2(300.0f, 0.0f), glm::vec2(1000.0f, 500.0f));
+  CHECK(s.kind == Selection::Kind::joint);
+  CHECK(s.index == 1);
+  // With the panel hidden the halves take the whole width; without the split, one view.
+  app.settings.show_panel = false;
+  views = app.views({1000, 500}, count);
+  CHECK(views[0].origin.x == 0);
+  CHECK(views[0].size.x == 500);
+  CHECK(views[1].origin.x == 500);
+  app.settings.split = false;
+  views = app.views({1000, 500}, count);
+  CHECK(count == 1);
+  CHECK(views[0].size.x == 1000);
+}
