@@ -5,6 +5,7 @@
 // so t = 2 vec(dual real*). Memory: two glm::quat, each stored x, y, z, w, so an
 // array of DualQuaternion is the GPU's uniform vec4[2 * joints]: per joint
 // real then dual, .xyz the vector part and .w the scalar part.
+#include <cmath>
 #include <cstddef>
 
 #include <glm/glm.hpp>
@@ -70,18 +71,21 @@ inline glm::vec3 transform_point(const DualQuaternion& d, const glm::vec3& p) {
 inline glm::vec3 transform_vector(const DualQuaternion& d, const glm::vec3& v) { return d.real * v; }
 
 // A similarity x -> s (q x q*) + t (a rotation with a uniform scale s > 0) in the
-// same eight numbers: the unit dual quaternion of (q, t) with (s - 1) real added
-// to its dual part, along the real, where a unit one has nothing (real . dual =
-// 0). A rigid one (s = 1) is unchanged, translation() still reads t, and the
-// GPU's array stays two vec4 a joint.
+// same eight numbers: the unit dual quaternion of (q, t) times sqrt(s), so
+// |real|^2 = s. The scale reads back to float rounding whatever t is (a unit
+// one's real . dual is only zero to within |t| times the rounding), a sign flip
+// keeps it, and the GPU's array stays two vec4 a joint. translation() and
+// transform_point() want the unit one: without_scale() first.
 inline DualQuaternion with_scale(const DualQuaternion& unit, float s) {
-  return {unit.real, unit.dual + (s - 1.0f) * unit.real};
+  const float root = std::sqrt(s);
+  return {root * unit.real, root * unit.dual};
 }
-// The s of with_scale (for a unit real part): 1 for a rigid one.
-inline float scale_of(const DualQuaternion& d) { return 1.0f + glm::dot(d.real, d.dual); }
+// The s of with_scale: |real|^2, 1 for a rigid one.
+inline float scale_of(const DualQuaternion& d) { return glm::dot(d.real, d.real); }
 // The unit dual quaternion with_scale started from.
 inline DualQuaternion without_scale(const DualQuaternion& d) {
-  return {d.real, d.dual - glm::dot(d.real, d.dual) * d.real};
+  const float inv = 1.0f / glm::length(d.real);
+  return {inv * d.real, inv * d.dual};
 }
 
 }  // namespace skinlab

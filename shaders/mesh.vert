@@ -70,18 +70,18 @@ void main() {
   for (int i = 1; i < 6; ++i)
     if (weights[i] > weights[pivot]) pivot = i;
   vec4 pivot_real = u_dual_quaternions[2 * joints[pivot]];
-  // A joint's uniform scale s rides in its dual part along the real, (s - 1) real
-  // (core's with_scale; 0 for a rigid one): taken out, and blended on its own.
+  // A joint's uniform scale s rides as the dual quaternion's size, |real|^2 = s
+  // (core's with_scale; 1 for a rigid one): taken out, and blended on its own.
   vec4 real = vec4(0.0), dual = vec4(0.0);
   float scale = 0.0;
   for (int i = 0; i < 6; ++i) {
     vec4 r = u_dual_quaternions[2 * joints[i]];
-    vec4 d = u_dual_quaternions[2 * joints[i] + 1];
-    float s_minus_1 = dot(r, d);
-    scale += weights[i] * (1.0 + s_minus_1);
+    float s = dot(r, r);
+    float unit = inversesqrt(s);
+    scale += weights[i] * s;
     float w = dot(r, pivot_real) < 0.0 ? -weights[i] : weights[i];
-    real += w * r;
-    dual += w * (d - s_minus_1 * r);
+    real += (w * unit) * r;
+    dual += (w * unit) * u_dual_quaternions[2 * joints[i] + 1];
   }
   // Normalized: real to unit length, then dual made orthogonal to it.
   float inv = 1.0 / length(real);

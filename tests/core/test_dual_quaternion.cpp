@@ -289,8 +289,12 @@ TEST_CASE("a joint's uniform scale rides in its dual quaternion and blends linea
   REQUIRE(why_not_rigid(s));
   const DualQuaternion d = similarity_dual_quaternion(s);
   REQUIRE(scale_of(d) == Approx(2.0f));
-  require_vec(translation(d), {1, 2, 3});  // the scale leaves the translation as it is
+  require_vec(translation(without_scale(d)), {1, 2, 3});
   require_vec(transform_point(without_scale(d), {1, 0, 0}), {1, 3, 3});  // the rigid part alone
+  // A rigid frame far from the origin reads back scale 1 to float rounding, not
+  // to |t| times it: the scale is the size of the real part, not real . dual.
+  const DualQuaternion far = similarity_dual_quaternion(to_mat4(frame({1, 2, 3}, 70, {3000, -2000, 5000})));
+  REQUIRE(std::fabs(scale_of(far) - 1.0f) < 1e-6f);
   REQUIRE(scale_of(-1.0f * d) == Approx(2.0f));  // the other hemisphere carries it too
 
   // A vertex on that joint alone: exactly S; its normal turned, still unit.

@@ -143,6 +143,6 @@ for command, ext, extra in (("export", "obj", ["--skinning", "gpu"]), ("export",
 check(len(lines) == 1, f"the refusals differ: {lines}")
 run("export", stretched, "--time", "0.5", "--method", "lbs", "--out", os.path.join(d, "lbs_stretched.obj"))
 vs, _, _ = read_obj(os.path.join(d, "lbs_stretched.obj"))
-check(all(abs(a - b) < 1e-5 for v, w in zip(vs, [(0, 0, 0), (1, 0, 0), (0, 2, 0)]) for a, b in zip(v, w)),
+check(len(vs) == 3 and all(abs(a - b) < 1e-5 for v, w in zip(vs, [(0, 0, 0), (1, 0, 0), (0, 2, 0)]) for a, b in zip(v, w)),
       f"lbs places the stretched triangle at {vs}")
 print("ok")

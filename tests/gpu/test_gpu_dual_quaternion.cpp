@@ -155,6 +155,22 @@ TEST_CASE("GPU DQS carries each joint's uniform scale as the CPU does", "[gpu][d
     CHECK(a.max_normal_error < 1e-4f);
     CHECK(a.max_displacement > 1.0f);
   }
+  // One factor for every joint: R (s x) + s t = s (R x + t), so the GPU's result is
+  // 2.5 times the rigid model's CPU dual quaternion skinning (an independent path:
+  // no scale in it at all).
+  Model rigid = model;
+  rigid.has_scale = false;
+  Pose pose;
+  evaluate_pose(rigid, rigid.find_clip("twist"), 2.0, ClipEnd::clamp, pose);
+  std::vector<DualQuaternion> dqs;
+  std::vector<glm::vec3> want_p, want_n, got_p, got_n;
+  skin_dual_quaternion(rigid, pose, dqs, want_p, want_n);
+  for (glm::mat4& s : pose.skinning) s = glm::scale(glm::mat4(1.0f), glm::vec3(2.5f)) * s;
+  test::headless().renderer().skin_on_gpu(gpu_model, pose, got_p, got_n, gpu::SkinningMethod::dqs);
+  float worst = 0.0f;
+  for (std::size_t v = 0; v < want_p.size(); ++v) worst = std::max(worst, glm::length(got_p[v] - 2.5f * want_p[v]));
+  INFO("worst distance from 2.5 x the rigid DQS " << worst);
+  CHECK(worst < 1e-4f * 2.5f * compute_bounds(model.mesh.positions).diagonal());
 }
 
 TEST_CASE("GPU DQS matches the CPU on the cylinder's clips frame by frame, and moves the vertices", "[gpu][dqs]") {
