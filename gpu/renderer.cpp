@@ -256,14 +256,15 @@ RenderModel Renderer::upload(const Model& model) {
   r.model_ = &model;
   r.joint_count_ = joints;
   r.buffers_ = MeshBuffers(model.mesh, model.weights);
-  // Materials: the file's meshes in order (their textures read once each), else
-  // the whole mesh with the model's texture.
-  auto texture_index = [&, paths = std::vector<std::string>()](const std::string& path) mutable {
-    for (std::size_t i = 0; i < paths.size(); ++i)
-      if (paths[i] == path) return static_cast<int>(i);
+  // Materials: the file's meshes in order (their textures read once each, an
+  // unreadable one tried once), else the whole mesh with the model's texture.
+  std::vector<std::pair<std::string, int>> read;  // path, index into textures_ or -1
+  auto texture_index = [&](const std::string& path) {
+    for (const auto& [p, index] : read)
+      if (p == path) return index;
+    read.emplace_back(path, -1);
     r.textures_.push_back(load_texture_png(path));
-    paths.push_back(path);
-    return static_cast<int>(paths.size() - 1);
+    return read.back().second = static_cast<int>(r.textures_.size() - 1);
   };
   if (model.submeshes.empty()) {
     RenderModel::Material whole;
@@ -280,7 +281,7 @@ RenderModel Renderer::upload(const Model& model) {
       try {
         mat.texture = texture_index(sub.texture_path);
       } catch (const Error& e) {
-        r.warnings_.push_back(std::string(e.what()) + "; mesh '" + sub.name + "' drawn in its material colour");
+        r.warnings_.push_back(std::string(e.what()) + "; mesh '" + sub.name + "' (and any other using it) drawn in its material colour");
       }
     }
     r.materials_.push_back(mat);
@@ -339,6 +340,15 @@ RenderModel Renderer::upload(const Model& model) {
   }
   check_gl("model upload");
   return r;
+}
+
+void Renderer::clear(glm::ivec2 origin, glm::ivec2 size, const glm::vec3& colour) {
+  if (size.x <= 0 || size.y <= 0) return;
+  glScissor(origin.x, origin.y, size.x, size.y);
+  glEnable(GL_SCISSOR_TEST);
+  glClearColor(colour.r, colour.g, colour.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::begin_frame(const FrameSettings& settings) {

@@ -16,7 +16,8 @@
 //   RenderModel's array sized at upload), `uniform vec4 u_dual_quaternions[2 *
 //   MAX_JOINTS]`: half the uniforms, so twice the joints fit. The shader blends
 //   them with the CPU's sign alignment (to the vertex's most-weighted joint).
-//   A model whose joints are not rigid (scale, shear) is refused with
+//   A joint's uniform scale rides in its dual quaternion (core's with_scale); a
+//   model whose joints have non-uniform scale or shear is refused with
 //   dual_quaternion_refusal's message (see skinning_refusal below).
 // CPU skinning: skin_linear_blend or skin_dual_quaternion into the RenderModel's
 // preallocated arrays, one buffer update, the static (unskinned) program. No path
@@ -201,6 +202,9 @@ class Renderer {
   void draw_model_deformed(RenderModel& model, const Pose& pose, std::span<const glm::vec3> positions,
                            std::span<const glm::vec3> normals, const glm::mat4& placement = glm::mat4(1.0f));
   void end_frame();  // restores GL state; check_gl("drawing a frame")
+  // Fills a part of the bound framebuffer (GL's pixels from the bottom-left) with
+  // `colour`, outside any frame: no time query, nothing drawn.
+  void clear(glm::ivec2 origin, glm::ivec2 size, const glm::vec3& colour);
 
   const FrameTimings& timings() const { return timings_; }
 

@@ -118,7 +118,7 @@ Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   }
   if (!skinned) skin_linear_blend(*m, pose, positions, normals);
   const std::int64_t v = pick_vertex(positions, m->mesh.indices, vp, viewport, cursor);
-  if (v >= 0) app.selection = {Selection::Kind::vertex, static_cast<int>(v), app.current()};
+  if (v >= 0) app.selection = {Selection::Kind::vertex, static_cast<int>(v), app.current(), skinned};
   return app.selection;
 }
 
@@ -128,9 +128,9 @@ void print_selection(const ViewerApp& app) {
   if (s.kind == Selection::Kind::joint && m)
     std::printf("skinlab: selected joint %d %s\n", s.index, m->skeleton.names[static_cast<std::size_t>(s.index)].c_str());
   else if (s.kind == Selection::Kind::vertex && m) {
-    // The position the vertex inspector shows for the view's method (CPU).
+    // The position the vertex inspector shows for the method of the view it was picked in (CPU).
     const VertexReport r = inspect_vertex(*m, app.pose(), static_cast<std::size_t>(s.index));
-    const bool dqs = app.settings.display.method == gpu::SkinningMethod::dqs && r.dual_quaternion_valid;
+    const bool dqs = s.in_dqs_view && r.dual_quaternion_valid;
     const glm::vec3 p = dqs ? r.dual_quaternion : r.linear_blend;
     std::printf("skinlab: selected vertex %d at %.6f %.6f %.6f\n", s.index, p.x, p.y, p.z);
   }

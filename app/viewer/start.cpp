@@ -76,6 +76,8 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
     apply_lesson_step(app, args.lesson - 1, aspect);
   }
   if (!args.select.empty()) {  // after the lesson, whose steps clear the selection
+    m = app.model();  // the lesson's step may have chosen another
+    if (!m) return;
     const std::size_t colon = args.select.find(':');
     const std::string what = args.select.substr(colon + 1);
     Selection s;

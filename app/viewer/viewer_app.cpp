@@ -136,7 +136,7 @@ std::array<gpu::FrameSettings, 2> ViewerApp::views(glm::ivec2 size, int& count) 
   frame.display = settings.display;
   frame.ground = ground_;
   if (!render_model_) frame.display.ground = false;
-  if (!settings.split) {
+  if (!settings.split || size.x < 2) {
     count = 1;
     return {frame, frame};
   }
@@ -151,15 +151,8 @@ void ViewerApp::render(glm::ivec2 size) {
   draw_refusal_.clear();  // keeps its capacity
   int count = 0;
   const std::array<gpu::FrameSettings, 2> shown = views(size, count);
-  if (shown[0].origin.x > 0) {
-    // The strip under the panel, left of the split view: background only.
-    gpu::FrameSettings strip = shown[0];
-    strip.origin.x = 0;
-    strip.size.x = shown[0].origin.x;
-    strip.display.ground = false;
-    renderer_->begin_frame(strip);
-    renderer_->end_frame();
-  }
+  // The strip under the panel, left of the split view: background only.
+  if (shown[0].origin.x > 0) renderer_->clear({0, 0}, {shown[0].origin.x, size.y}, shown[0].background);
   for (int i = 0; i < count; ++i) draw_view(shown[static_cast<std::size_t>(i)]);
 }
 

@@ -266,7 +266,7 @@ TEST_CASE("split view beside the panel: the halves share the part the panel leav
   ViewerApp app(cylinder_slots(), ViewSettings{});
   at_frame(app, 2.0);
   app.panel_cover = 0.3f;  // the left 30% of the width
-  app.settings.split = true;
+  app.set_split(true, 2.0f);  // a 1000 x 500 window: framed for a half of its uncovered part
   app.settings.display.skeleton = true;
   int count = 0;
   auto views = app.views({1000, 500}, count);
@@ -290,6 +290,19 @@ TEST_CASE("split view beside the panel: the halves share the part the panel leav
   s = pick(app, j1 + glm::vec2(300.0f, 0.0f), glm::vec2(1000.0f, 500.0f));
   CHECK(s.kind == Selection::Kind::joint);
   CHECK(s.index == 1);
+  // The surface at the root, as each half draws it: a vertex, picked by that half's method.
+  app.settings.display.skeleton = false;
+  glm::vec2 root;
+  REQUIRE(project_to_screen(vp, glm::vec3(0.0f, 0.0f, 2.0f), half, root));  // on the axis, just inside the tube
+  INFO("the root in a half at " << root.x << ", " << root.y);
+  REQUIRE(root.x > 0.0f);
+  REQUIRE(root.x < half.x);
+  s = pick(app, root + glm::vec2(300.0f, 0.0f), glm::vec2(1000.0f, 500.0f));
+  CHECK(s.kind == Selection::Kind::vertex);
+  CHECK_FALSE(s.in_dqs_view);
+  s = pick(app, root + glm::vec2(650.0f, 0.0f), glm::vec2(1000.0f, 500.0f));
+  CHECK(s.kind == Selection::Kind::vertex);
+  CHECK(s.in_dqs_view);
   // With the panel hidden the halves take the whole width; without the split, one view.
   app.settings.show_panel = false;
   views = app.views({1000, 500}, count);

@@ -36,9 +36,14 @@ with Xvfb() as x:
             n = count_differing(right_part(image), right_part(plain))
             check(n > 5000, f"{name}: the inspector's part of the window barely changed ({n} pixels)")
             print(f"{name}: inspector drawn ({n} pixels differ from no selection), 0 allocations in steady frames")
-    for bad, says in (("joint:nope", "cylinder has no joint 'nope'"), ("vertex:1640", "cylinder has vertices 0 to 1639"),
-                      ("vertex:-1", "cylinder has vertices 0 to 1639"), ("bone:1", "--select expects joint:NAME")):
-        _, err = run(["cylinder", "--select", bad, "--frames", "1"], env, expect=2)
+    for start, bad, says in (
+            (["cylinder"], "joint:nope", "cylinder has no joint 'nope'"),
+            (["cylinder"], "vertex:1640", "cylinder has vertices 0 to 1639"),
+            (["cylinder"], "vertex:-1", "cylinder has vertices 0 to 1639"),
+            (["cylinder"], "bone:1", "--select expects joint:NAME"),
+            # The lesson's first step shows the cylinder: the vertex is read against it, not the cat.
+            (["cat", "--lesson", "1"], "vertex:5000", "cylinder has vertices 0 to 1639")):
+        _, err = run([*start, "--select", bad, "--frames", "1"], env, expect=2)
         lines = err.strip().splitlines()
         check(len(lines) == 1 and says in lines[0], f"--select {bad}: {err!r}")
 print("ok")
