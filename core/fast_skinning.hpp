@@ -4,11 +4,12 @@
 //  - Branch-free: all six influences are blended (a zero weight adds nothing), as
 //    whole mat4s (one 16-wide AVX-512 vector, or two 8-wide AVX ones), so each
 //    blended column comes out as a 4-vector ready to multiply a broadcast coordinate.
-//  - Four vertices at a time: outputs leave as three 16-byte stores per array, and
-//    the four normals are renormalized together (with AVX: rsqrt and one Newton
-//    step; portable: one square root, three divisions). With AVX-512 the four
-//    blended matrices are transposed so one FMA a column transforms all four, and
-//    the normals are renormalized sixteen at a time after each block of 64.
+//  - Four vertices at a time: outputs leave as three 16-byte stores per array (with
+//    AVX-512 a 32-byte and a 16-byte one), and the four normals are renormalized
+//    together (with AVX: rsqrt and one Newton step; portable: one square root,
+//    three divisions). With AVX-512 the four blended matrices are transposed so
+//    one FMA a column transforms all four, and the normals are renormalized
+//    sixteen at a time after each block of 64.
 //  - The matrices are read from a 64-byte aligned copy (up to 256 of them), so no
 //    matrix load straddles two cache lines.
 //  - Chosen at run time on x86-64 CPUs (the build stays generic x86-64): AVX-512

@@ -3,6 +3,7 @@
 // cannot be read leaving its mesh in its colour with a warning.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 // Three 2 x 2 quads side by side in the plane z = 0, centred at x = -3, 0, 3, one
 // submesh each, all on one joint at the origin (bind pose = rest mesh).
-Model three_quads(const std::string& green_png, const std::string& unreadable_png) {
+Model three_quads(const std::string& texture_png, const std::string& unreadable_png) {
   Model m;
   m.name = "three quads";
   for (int q = 0; q < 3; ++q) {
@@ -40,8 +41,10 @@ Model three_quads(const std::string& green_png, const std::string& unreadable_pn
     m.submeshes.push_back(sub);
   }
   m.submeshes[0].base_color = {0.9f, 0.1f, 0.1f, 1.0f};  // red, no texture
-  m.submeshes[1].base_color = {1.0f, 1.0f, 1.0f, 1.0f};  // white, tinting a green texture
-  m.submeshes[1].texture_path = green_png;
+  // Yellow, tinting a magenta texture: red where both are drawn (255 0 255 x 1 1 0.1),
+  // which neither gives alone.
+  m.submeshes[1].base_color = {1.0f, 1.0f, 0.1f, 1.0f};
+  m.submeshes[1].texture_path = texture_png;
   m.submeshes[2].base_color = {0.1f, 0.2f, 0.9f, 1.0f};  // blue, its texture unreadable
   m.submeshes[2].texture_path = unreadable_png;
   m.weights.resize(m.mesh.vertex_count());
@@ -71,14 +74,14 @@ bool dominated_by(glm::ivec3 rgb, int c) {
 TEST_CASE("each mesh is drawn with its own material colour or texture", "[gpu][materials]") {
   const fs::path dir = fs::temp_directory_path() / "skinlab_test_materials";
   fs::create_directories(dir);
-  const std::string green = (dir / "green.png").string(), unreadable = (dir / "not_a.png").string();
+  const std::string magenta = (dir / "magenta.png").string(), unreadable = (dir / "not_a.png").string();
   gpu::Image texture;
   texture.width = texture.height = 4;
-  for (int i = 0; i < 16; ++i) texture.rgba.insert(texture.rgba.end(), {0, 255, 0, 255});
-  gpu::write_png(green, texture);
+  for (int i = 0; i < 16; ++i) texture.rgba.insert(texture.rgba.end(), {255, 0, 255, 255});
+  gpu::write_png(magenta, texture);
   std::ofstream(unreadable) << "this is no image\n";
 
-  const Model model = three_quads(green, unreadable);
+  const Model model = three_quads(magenta, unreadable);
   gpu::RenderModel rm = test::headless().renderer().upload(model);
 
   // One material a mesh, over its own index range; only the readable texture kept.
@@ -91,6 +94,7 @@ TEST_CASE("each mesh is drawn with its own material colour or texture", "[gpu][m
   CHECK(mats[0].texture == -1);
   CHECK(mats[1].texture == 0);
   CHECK(mats[2].texture == -1);
+  CHECK(mats[1].tint == glm::vec3(1.0f, 1.0f, 0.1f));
   CHECK(mats[2].colour == glm::vec3(0.1f, 0.2f, 0.9f));
   CHECK(rm.has_texture());
   REQUIRE(rm.warnings().size() == 1);
@@ -113,16 +117,16 @@ TEST_CASE("each mesh is drawn with its own material colour or texture", "[gpu][m
                      << ", " << left.b << ") (" << middle.r << ", " << middle.g << ", " << middle.b << ") ("
                      << right.r << ", " << right.g << ", " << right.b << ")");
     CHECK(dominated_by(left, 0));    // its colour, red
-    CHECK(dominated_by(middle, 1));  // its texture, green
+    CHECK(dominated_by(middle, 0));  // its magenta texture tinted yellow: red
     CHECK(dominated_by(right, 2));   // its colour, blue (the texture could not be read)
 
-    // Textures off: the textured quad in its own colour, white (grey once lit).
+    // Textures off: the textured quad in its own colour, yellow (red = green, no blue).
     display.texture = false;
     test::headless().render(rm, pose, gpu::default_frame_settings(rm, display, {400, 300}), image);
     const glm::ivec3 untextured = pixel(image, test::project(s, {0.0f, 1.0f, 0.0f}));
     INFO("middle quad untextured: (" << untextured.r << ", " << untextured.g << ", " << untextured.b << ")");
-    CHECK(untextured.r == untextured.g);
-    CHECK(untextured.g == untextured.b);
+    CHECK(std::abs(untextured.r - untextured.g) <= 4);
+    CHECK(untextured.r > 2 * untextured.b);
     CHECK(untextured.r > 60);
     CHECK(dominated_by(pixel(image, test::project(s, {-3.0f, 1.0f, 0.0f})), 0));
   }
