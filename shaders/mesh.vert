@@ -3,7 +3,7 @@
 //     skinning matrices S_j = T_j B_j^-1 in one uniform array sized for the model
 //     (MAX_JOINTS is defined to the model's joint count);
 //   SKINNING_DQS: dual quaternion skinning, the same S_j as unit dual quaternions
-//     (a joint's uniform scale, if any, carried in the dual part: core's
+//     (a joint's uniform scale, if any, carried as its size, |real|^2: core's
 //     with_scale), two vec4 per joint (real, dual; .xyz vector part, .w scalar
 //     part: the memory of core's DualQuaternion), blended as
 //     core/dual_quaternion_skinning.cpp does;

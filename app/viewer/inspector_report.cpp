@@ -131,7 +131,7 @@ std::string format_joint(const JointReport& r) {
   append(out, "  dual quaternion real (%.4f, %.4f, %.4f, %.4f) dual (%.4f, %.4f, %.4f, %.4f)\n", d.real.x, d.real.y,
          d.real.z, d.real.w, d.dual.x, d.dual.y, d.dual.z, d.dual.w);
   if (std::fabs(r.skinning_scale - 1.0f) > 1e-6f)
-    append(out, "  uniform scale %.6g (in the dual part, along the real)\n", r.skinning_scale);
+    append(out, "  uniform scale %.6g (the dual quaternion's size: |real|^2)\n", r.skinning_scale);
   return out;
 }
 
