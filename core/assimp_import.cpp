@@ -239,6 +239,26 @@ class Importer {
     return 0;
   }
 
+  // The model's copy of an embedded texture, once per name.
+  int embedded_texture(const std::string& name, const aiTexture& t) {
+    for (std::size_t i = 0; i < model_.embedded_textures.size(); ++i)
+      if (model_.embedded_textures[i].name == name) return static_cast<int>(i);
+    EmbeddedTexture e;
+    e.name = name;
+    if (t.mHeight == 0) {  // an encoded image of mWidth bytes
+      const auto* bytes = reinterpret_cast<const unsigned char*>(t.pcData);
+      e.data.assign(bytes, bytes + t.mWidth);
+    } else {  // raw texels, b g r a each
+      e.width = static_cast<int>(t.mWidth);
+      e.height = static_cast<int>(t.mHeight);
+      e.data.reserve(static_cast<std::size_t>(t.mWidth) * t.mHeight * 4);
+      for (std::size_t i = 0; i < static_cast<std::size_t>(t.mWidth) * t.mHeight; ++i)
+        e.data.insert(e.data.end(), {t.pcData[i].r, t.pcData[i].g, t.pcData[i].b, t.pcData[i].a});
+    }
+    model_.embedded_textures.push_back(std::move(e));
+    return static_cast<int>(model_.embedded_textures.size() - 1);
+  }
+
   void material(unsigned index, Submesh& sub) {
     if (index >= scene_.mNumMaterials) return;
     const aiMaterial& mat = *scene_.mMaterials[index];
@@ -251,8 +271,13 @@ class Importer {
       return;
     std::string name = tex.C_Str();
     if (name.empty()) return;
+    // Inside the file ("*N", or an FBX's embedded media by its file name): kept as it is.
+    if (const aiTexture* embedded = scene_.GetEmbeddedTexture(name.c_str())) {
+      sub.embedded_texture = embedded_texture(name, *embedded);
+      return;
+    }
     if (name[0] == '*') {
-      warn("mesh '" + sub.name + "': embedded texture " + name + " not used");
+      warn("mesh '" + sub.name + "': embedded texture " + name + " is not in the file");
       return;
     }
     std::replace(name.begin(), name.end(), '\\', '/');

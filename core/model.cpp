@@ -37,6 +37,14 @@ std::optional<std::string> validate(const Model& model) {
              std::to_string(joints);
     if (clip.key_count() < 1) return "clip '" + clip.name + "' has no keys";
   }
+  for (const Submesh& sub : model.submeshes) {
+    if (std::size_t{sub.first_index} + sub.index_count > model.mesh.indices.size() ||
+        std::size_t{sub.first_vertex} + sub.vertex_count > n)
+      return "mesh '" + sub.name + "' reaches past the model's triangles or vertices";
+    if (sub.embedded_texture >= static_cast<int>(model.embedded_textures.size()))
+      return "mesh '" + sub.name + "' names embedded texture " + std::to_string(sub.embedded_texture) + " of " +
+             std::to_string(model.embedded_textures.size());
+  }
   return std::nullopt;
 }
 

@@ -18,7 +18,17 @@ struct Submesh {
   std::uint32_t first_vertex = 0, vertex_count = 0;  // into Mesh::positions
   std::uint32_t first_index = 0, index_count = 0;    // into Mesh::indices
   glm::vec4 base_color{1.0f};                        // the material's diffuse / base colour
-  std::string texture_path;                          // its diffuse texture, empty when none
+  std::string texture_path;                          // its diffuse texture file, empty when none
+  int embedded_texture = -1;  // or its texture inside the file: into Model::embedded_textures
+};
+
+// A texture stored inside a model file (a glTF buffer or data URI, an FBX's
+// embedded media), as assimp hands it over: an encoded image file's bytes (PNG,
+// JPEG, ...) when width is 0, else width x height RGBA texels, rows top first.
+struct EmbeddedTexture {
+  std::string name;  // as the file names it ("*0", or the embedded file's name)
+  std::vector<unsigned char> data;
+  int width = 0, height = 0;
 };
 
 struct Model {
@@ -40,6 +50,7 @@ struct Model {
   // and one line per thing the importer had to adapt (influences beyond six kept
   // out, vertices without weights, bones without a node), for `info` to show.
   std::vector<Submesh> submeshes;
+  std::vector<EmbeddedTexture> embedded_textures;  // those the submeshes use
   std::vector<std::string> import_warnings;
 
   int joint_count() const { return skeleton.joint_count(); }

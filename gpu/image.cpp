@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -10,12 +11,13 @@
 
 namespace skinlab::gpu {
 
-Image read_png(const std::string& path) {
-  int w = 0, h = 0, channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+namespace {
+
+// stb's decoded pixels (or null, for its failure reason) into an Image.
+Image take_stb_pixels(unsigned char* data, int w, int h, const std::string& label) {
   if (data == nullptr) {
     const char* why = stbi_failure_reason();
-    throw Error(path + ": cannot read the image (" + (why ? why : "unknown reason") + ")");
+    throw Error(label + ": cannot read the image (" + (why ? why : "unknown reason") + ")");
   }
   Image image;
   image.width = w;
@@ -23,6 +25,21 @@ Image read_png(const std::string& path) {
   image.rgba.assign(data, data + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
   stbi_image_free(data);
   return image;
+}
+
+}  // namespace
+
+Image read_png(const std::string& path) {
+  int w = 0, h = 0, channels = 0;
+  unsigned char* pixels = stbi_load(path.c_str(), &w, &h, &channels, 4);  // before w and h are read
+  return take_stb_pixels(pixels, w, h, path);
+}
+
+Image decode_image(const unsigned char* data, std::size_t size, const std::string& label) {
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw Error(label + ": image too large");
+  int w = 0, h = 0, channels = 0;
+  unsigned char* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &channels, 4);
+  return take_stb_pixels(pixels, w, h, label);
 }
 
 void write_png(const std::string& path, const Image& image) {

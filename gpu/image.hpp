@@ -12,8 +12,12 @@ struct Image {
   std::vector<std::uint8_t> rgba;  // width * height * 4, first row = top of the picture
 };
 
-// Throws Error naming the file when it cannot be read or decoded.
+// Throws Error naming the file when it cannot be read or decoded (any format
+// stb_image reads: PNG, JPEG, TGA, BMP, ...).
 Image read_png(const std::string& path);
+// An image file's bytes held in memory (an embedded texture); throws Error
+// naming `label` when they cannot be decoded.
+Image decode_image(const unsigned char* data, std::size_t size, const std::string& label);
 // Writes atomically enough for the CLI: on failure throws Error and removes the file.
 void write_png(const std::string& path, const Image& image);
 

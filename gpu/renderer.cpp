@@ -266,6 +266,28 @@ RenderModel Renderer::upload(const Model& model) {
     r.textures_.push_back(load_texture_png(path));
     return read.back().second = static_cast<int>(r.textures_.size() - 1);
   };
+  // Each embedded texture's index into textures_, -1 once it failed, -2 before it is tried.
+  std::vector<int> embedded_read(model.embedded_textures.size(), -2);
+  auto embedded_index = [&](int embedded) {
+    int& index = embedded_read[static_cast<std::size_t>(embedded)];
+    if (index != -2) return index;
+    index = -1;
+    const EmbeddedTexture& e = model.embedded_textures[static_cast<std::size_t>(embedded)];
+    const std::string label = model.name + ": embedded texture " + e.name;
+    Image image;
+    if (e.width > 0) {
+      if (e.data.size() != static_cast<std::size_t>(e.width) * static_cast<std::size_t>(e.height) * 4)
+        throw Error(label + ": " + std::to_string(e.data.size()) + " bytes for " + std::to_string(e.width) + " x " +
+                    std::to_string(e.height) + " texels");
+      image.width = e.width;
+      image.height = e.height;
+      image.rgba = e.data;
+    } else {
+      image = decode_image(e.data.data(), e.data.size(), label);
+    }
+    r.textures_.emplace_back(image);
+    return index = static_cast<int>(r.textures_.size() - 1);
+  };
   if (model.submeshes.empty()) {
     RenderModel::Material whole;
     whole.index_count = model.mesh.indices.size();
@@ -277,9 +299,9 @@ RenderModel Renderer::upload(const Model& model) {
     mat.first_index = sub.first_index;
     mat.index_count = sub.index_count;
     mat.colour = mat.tint = glm::vec3(sub.base_color);
-    if (!sub.texture_path.empty()) {
+    if (!sub.texture_path.empty() || sub.embedded_texture >= 0) {
       try {
-        mat.texture = texture_index(sub.texture_path);
+        mat.texture = sub.embedded_texture >= 0 ? embedded_index(sub.embedded_texture) : texture_index(sub.texture_path);
       } catch (const Error& e) {
         r.warnings_.push_back(std::string(e.what()) + "; mesh '" + sub.name + "' (and any other using it) drawn in its material colour");
       }

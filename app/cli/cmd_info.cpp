@@ -58,6 +58,8 @@ int run(const Options& o) {
     for (const Submesh& m : model.submeshes) {
       j.begin_object().field("name", m.name).field("vertices", static_cast<std::size_t>(m.vertex_count));
       j.field("triangles", static_cast<std::size_t>(m.index_count / 3)).field("texture", m.texture_path);
+      j.field("embedded_texture",
+              m.embedded_texture >= 0 ? model.embedded_textures[static_cast<std::size_t>(m.embedded_texture)].name : "");
       j.key("base_color").begin_array();
       for (int c = 0; c < 4; ++c) j.value(m.base_color[c]);
       j.end_array();
@@ -84,10 +86,17 @@ int run(const Options& o) {
   std::printf("weights    at most %d influences per vertex, %.2f on average; sums as loaded %.5f to %.5f\n",
               ws.max_influences, ws.mean_influences, model.loaded_weight_sum_min, model.loaded_weight_sum_max);
   if (!model.texture_path.empty()) std::printf("texture    %s\n", model.texture_path.c_str());
-  for (const Submesh& m : model.submeshes)
-    std::printf("mesh       %-24s %u vertices, %u triangles, colour (%.3g, %.3g, %.3g)%s%s\n", m.name.c_str(),
+  for (const Submesh& m : model.submeshes) {
+    std::printf("mesh       %-24s %u vertices, %u triangles, colour (%.3g, %.3g, %.3g)%s%s", m.name.c_str(),
                 m.vertex_count, m.index_count / 3, m.base_color.r, m.base_color.g, m.base_color.b,
                 m.texture_path.empty() ? "" : ", texture ", m.texture_path.c_str());
+    if (m.embedded_texture >= 0) {
+      const EmbeddedTexture& e = model.embedded_textures[static_cast<std::size_t>(m.embedded_texture)];
+      if (e.width > 0) std::printf(", embedded texture %s (%d x %d texels)", e.name.c_str(), e.width, e.height);
+      else std::printf(", embedded texture %s (%zu bytes)", e.name.c_str(), e.data.size());
+    }
+    std::printf("\n");
+  }
   for (const std::string& w : model.import_warnings) std::printf("warning    %s\n", w.c_str());
   return 0;
 }

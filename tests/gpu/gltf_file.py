@@ -24,14 +24,36 @@ class GltfFile:
                                "type": kind, **extra})
         return len(self.accessors) - 1
 
-    def write(self, path, **document):
+    def view(self, data):
+        """`data` (an image file's bytes, say) as a new buffer view; returns its index."""
+        self.buffer += b"\0" * (-len(self.buffer) % 4)
+        self.views.append({"buffer": 0, "byteOffset": len(self.buffer), "byteLength": len(data)})
+        self.buffer += data
+        return len(self.views) - 1
+
+    def document(self, **parts):
+        return {"asset": {"version": "2.0"}, "scene": 0, **parts, "bufferViews": self.views,
+                "accessors": self.accessors}
+
+    def write(self, path, **parts):
         """The document (nodes, meshes, skins, ...) with this file's buffer, views and accessors."""
-        g = {"asset": {"version": "2.0"}, "scene": 0, **document,
-             "buffers": [{"byteLength": len(self.buffer),
-                          "uri": "data:application/octet-stream;base64," + base64.b64encode(self.buffer).decode()}],
-             "bufferViews": self.views, "accessors": self.accessors}
+        g = self.document(**parts)
+        g["buffers"] = [{"byteLength": len(self.buffer),
+                         "uri": "data:application/octet-stream;base64," + base64.b64encode(self.buffer).decode()}]
         with open(path, "w") as f:
             json.dump(g, f)
+
+    def write_glb(self, path, **parts):
+        """The same as one binary glTF: a JSON chunk, then the buffer as the BIN chunk."""
+        g = self.document(**parts)
+        self.buffer += b"\0" * (-len(self.buffer) % 4)
+        g["buffers"] = [{"byteLength": len(self.buffer)}]
+        text = json.dumps(g).encode()
+        text += b" " * (-len(text) % 4)
+        chunks = struct.pack("<I4s", len(text), b"JSON") + text + struct.pack("<I4s", len(self.buffer), b"BIN\0") + \
+            self.buffer
+        with open(path, "wb") as f:
+            f.write(struct.pack("<4sII", b"glTF", 2, 12 + len(chunks)) + chunks)
 
 
 def one_triangle(g, joint):

@@ -3,6 +3,7 @@ each, red (a colour), green (a texture beside the file) and blue (a colour whose
 texture cannot be read). `info` lists each mesh's colour and texture; `render`
 draws each quad in its own material, left to right, and warns on one line about
 the unreadable texture."""
+import base64
 import json
 import os
 import struct
@@ -27,9 +28,11 @@ def write_png(path, width, height, rgba):
                 chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
 
 
-def write_quads(path):
+def write_quads(path, green_image="file"):
     """Three 2 x 2 quads in z = 0 centred at x = -3, 0, 3, each its own mesh and
-    material, all on one joint (identity inverse bind matrix)."""
+    material, all on one joint (identity inverse bind matrix). The green texture
+    is green.png beside the file, or inside it: "data-uri" (a .gltf) or "buffer"
+    (a buffer view of a .glb)."""
     g = GltfFile()
     meshes, nodes = [], [{"name": "root"}]
     corners = [(-1, -1), (1, -1), (1, 1), (-1, 1)]
@@ -49,7 +52,13 @@ def write_quads(path):
                                                              "material": q}]})
         nodes.append({"name": f"quad node {q}", "mesh": q, "skin": 0})
     ibm = g.accessor("16f", IDENTITY, FLOAT, 1, "MAT4")
-    g.write(path, scenes=[{"nodes": [0, 1, 2, 3]}], nodes=nodes, meshes=meshes,
+    with open(os.path.join(OUT, "green.png"), "rb") as f:
+        png = f.read()
+    green = {"file": {"uri": "green.png"},
+             "data-uri": {"uri": "data:image/png;base64," + base64.b64encode(png).decode()},
+             "buffer": {"bufferView": g.view(png) if green_image == "buffer" else None, "mimeType": "image/png"}}
+    write = g.write_glb if green_image == "buffer" else g.write
+    write(path, scenes=[{"nodes": [0, 1, 2, 3]}], nodes=nodes, meshes=meshes,
             skins=[{"inverseBindMatrices": ibm, "joints": [0]}],
             materials=[
                 {"name": "red", "pbrMetallicRoughness": {"baseColorFactor": [0.9, 0.1, 0.1, 1]}},
@@ -58,12 +67,12 @@ def write_quads(path):
                 {"name": "blue, unreadable texture",
                  "pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.2, 0.9, 1], "baseColorTexture": {"index": 1}}},
             ],
-            textures=[{"source": 0}, {"source": 1}], images=[{"uri": "green.png"}, {"uri": "broken.png"}])
+            textures=[{"source": 0}, {"source": 1}], images=[green[green_image], {"uri": "broken.png"}])
 
 
+write_png(os.path.join(OUT, "green.png"), 4, 4, (0, 255, 0, 255))
 quads = os.path.join(OUT, "quads.gltf")
 write_quads(quads)
-write_png(os.path.join(OUT, "green.png"), 4, 4, (0, 255, 0, 255))
 with open(os.path.join(OUT, "broken.png"), "w") as f:
     f.write("this is no image\n")
 
@@ -95,4 +104,16 @@ counts = {c: len(xs) for c, xs in found.items()}
 check(all(n > 0.01 * width * height for n in counts.values()), f"pixels of each hue (red, green, blue): {counts}")
 mean_x = [sum(found[c]) / len(found[c]) for c in range(3)]
 check(mean_x[0] < mean_x[1] < mean_x[2], f"mean columns of red, green, blue: {mean_x}")
+
+# The same green texture inside the file, as a data URI and as a .glb's buffer view:
+# listed as embedded, and drawn exactly as the file beside it draws.
+for mode, name in (("data-uri", "embedded.gltf"), ("buffer", "embedded.glb")):
+    path = os.path.join(OUT, name)
+    write_quads(path, mode)
+    mesh = json.loads(run("info", path, "--json")[0])["meshes"][1]
+    check(mesh["texture"] == "" and mesh["embedded_texture"] != "", f"{name}: quad 1 {mesh}")
+    out = os.path.join(OUT, name + ".png")
+    run("render", path, "--bind", "--size", "400x300", "--out", out)
+    check(png_rgba(out)[2] == rows, f"{name}: the embedded texture draws differently from green.png")
+    print(f"{name}: embedded texture {mesh['embedded_texture']} drawn as the file beside it")
 print("ok")
