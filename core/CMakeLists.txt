@@ -1,8 +1,20 @@
-# skinlab_core: the skinning mathematics, models and loaders. No OpenGL, no windowing.
-file(GLOB SKINLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(skinlab_core STATIC ${SKINLAB_CORE_SOURCES})
-target_include_directories(skinlab_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(skinlab_core PRIVATE ${SKINLAB_WARNINGS})
+# Two libraries in the order of the data flow, in the spirit of ozz-animation's
+# runtime/offline split (README, "Code map"):
+#   skinlab_runtime  math/ model/ anim/ skin/ analysis/  glm and threads only, no file formats
+#   skinlab_io       io/  every reader and writer: the course's formats, assimp, images, OBJ
+# Neither uses OpenGL or a window.
+file(GLOB SKINLAB_RUNTIME_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/math/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/anim/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/skin/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+add_library(skinlab_runtime STATIC ${SKINLAB_RUNTIME_SOURCES})
+target_include_directories(skinlab_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(skinlab_runtime PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab_runtime PUBLIC glm::glm Threads::Threads)
+
+file(GLOB SKINLAB_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(skinlab_io STATIC ${SKINLAB_IO_SOURCES})
+target_compile_options(skinlab_io PRIVATE ${SKINLAB_WARNINGS})
 # The project's own cat (model "cat"), found here unless the executable has one beside it.
-target_compile_definitions(skinlab_core PRIVATE SKINLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(skinlab_core PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader assimp::assimp Threads::Threads)
+target_compile_definitions(skinlab_io PRIVATE SKINLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(skinlab_io PUBLIC skinlab_runtime PRIVATE tinyobjloader::tinyobjloader assimp::assimp)

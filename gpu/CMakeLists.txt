@@ -21,5 +21,5 @@ add_library(skinlab_gpu STATIC ${SKINLAB_GPU_SOURCES} ${SKINLAB_EMBEDDED_SHADERS
 target_include_directories(skinlab_gpu PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(skinlab_gpu PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab_gpu
-  PUBLIC skinlab_core skinlab::glad glm::glm
+  PUBLIC skinlab_runtime skinlab::glad glm::glm
   PRIVATE glfw skinlab::osmesa skinlab::stb ${SKINLAB_STB_LIBRARY})

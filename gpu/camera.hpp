@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/mesh.hpp"
+#include "core/model/mesh.hpp"
 
 namespace skinlab::gpu {
 

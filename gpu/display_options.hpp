@@ -10,7 +10,7 @@ namespace skinlab::gpu {
 enum class Skinning { gpu, cpu };
 
 // How vertices are deformed: linear blend of the skinning matrices (the lab
-// sheet's), or dual quaternion blend (core/dual_quaternion_skinning.hpp). On the
+// sheet's), or dual quaternion blend (core/skin/dual_quaternion_skinning.hpp). On the
 // GPU each method has its own program per model (mesh.vert with SKINNING_LBS or
 // SKINNING_DQS), so switching is a field change, from one draw to the next.
 enum class SkinningMethod { lbs, dqs };

@@ -3,8 +3,8 @@
 #include <span>
 #include <vector>
 
-#include "core/model.hpp"
-#include "core/pose.hpp"
+#include "core/model/model.hpp"
+#include "core/anim/pose.hpp"
 #include "gpu/image.hpp"
 #include "gpu/renderer.hpp"
 

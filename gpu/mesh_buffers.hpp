@@ -12,7 +12,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "gpu/gl.hpp"
 
 namespace skinlab::gpu {

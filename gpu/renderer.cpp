@@ -7,9 +7,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/dual_quaternion_skinning.hpp"
+#include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/error.hpp"
-#include "core/skinning.hpp"
+#include "core/skin/linear_blend_skinning.hpp"
 
 namespace skinlab::gpu {
 
@@ -481,7 +481,7 @@ const GLint* Renderer::use_gpu_skinning(RenderModel& rm, const Pose& pose, Skinn
   if (method == SkinningMethod::dqs) {
     skinning_dual_quaternions(*rm.model_, pose, rm.dual_quaternions_);
     rm.dual_quaternion_.use();
-    // Two vec4 per joint, real then dual, each x, y, z, w (core/dual_quaternion.hpp).
+    // Two vec4 per joint, real then dual, each x, y, z, w (core/math/dual_quaternion.hpp).
     glUniform4fv(rm.dual_quaternion_array_, 2 * rm.joint_count_, &rm.dual_quaternions_[0].real.x);
     return rm.dual_quaternion_uniforms_;
   }

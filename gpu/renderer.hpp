@@ -44,9 +44,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/dual_quaternion.hpp"
-#include "core/model.hpp"
-#include "core/pose.hpp"
+#include "core/math/dual_quaternion.hpp"
+#include "core/model/model.hpp"
+#include "core/anim/pose.hpp"
 #include "gpu/camera.hpp"
 #include "gpu/display_options.hpp"
 #include "gpu/gl.hpp"

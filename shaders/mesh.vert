@@ -6,7 +6,7 @@
 //     (a joint's uniform scale, if any, carried as its size, |real|^2: core's
 //     with_scale), two vec4 per joint (real, dual; .xyz vector part, .w scalar
 //     part: the memory of core's DualQuaternion), blended as
-//     core/dual_quaternion_skinning.cpp does;
+//     core/skin/dual_quaternion_skinning.cpp does;
 //   neither: the static shader, for positions already skinned on the CPU.
 // All compute the weight colours, so the CPU path draws the same picture.
 // The attribute locations match gpu/mesh_buffers.hpp.

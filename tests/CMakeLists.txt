@@ -2,11 +2,11 @@
 # --warn NoTests: a discovered name that matches no test (a ";" splits names) fails, not passes.
 list(APPEND CMAKE_MODULE_PATH ${Catch2_DIR})
 include(Catch)
-file(GLOB SKINLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+file(GLOB SKINLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*/*.cpp)  # mirrors core/
 add_executable(skinlab_core_tests ${SKINLAB_CORE_TESTS})
 target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
 # assimp too: test_assimp_import.cpp computes its references from assimp's own scene.
-target_link_libraries(skinlab_core_tests PRIVATE skinlab_core assimp::assimp Catch2::Catch2WithMain)
+target_link_libraries(skinlab_core_tests PRIVATE skinlab_io assimp::assimp Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_core_tests PRIVATE
   SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
 catch_discover_tests(skinlab_core_tests EXTRA_ARGS --warn NoTests)
@@ -18,7 +18,7 @@ set_tests_properties(fast_skinning.without_avx512 PROPERTIES ENVIRONMENT "SKINLA
 file(GLOB SKINLAB_ALLOC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/*.cpp)
 add_executable(skinlab_alloc_tests ${SKINLAB_ALLOC_TESTS})
 target_compile_options(skinlab_alloc_tests PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab_alloc_tests PRIVATE skinlab_core Catch2::Catch2WithMain)
+target_link_libraries(skinlab_alloc_tests PRIVATE skinlab_runtime Catch2::Catch2WithMain)
 catch_discover_tests(skinlab_alloc_tests TEST_PREFIX "alloc." EXTRA_ARGS --warn NoTests)
 
 # The CLI, end to end: a Python script per behaviour (python3 comes with glad).
@@ -36,9 +36,9 @@ endforeach()
 # pictures, GL and shader errors; and `skinlab-cli render` / `export --skinning gpu`.
 file(GLOB SKINLAB_GPU_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 # The heap-allocation counter of the core tests serves this program too.
-add_executable(skinlab_gpu_tests ${SKINLAB_GPU_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/core/test_player_allocations.cpp)
+add_executable(skinlab_gpu_tests ${SKINLAB_GPU_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/core/anim/test_player_allocations.cpp)
 target_compile_options(skinlab_gpu_tests PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab_gpu_tests PRIVATE skinlab_gpu Catch2::Catch2WithMain)
+target_link_libraries(skinlab_gpu_tests PRIVATE skinlab_gpu skinlab_io Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_gpu_tests PRIVATE
   SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
 catch_discover_tests(skinlab_gpu_tests TEST_PREFIX "gpu." EXTRA_ARGS --warn NoTests)
@@ -61,7 +61,7 @@ list(TRANSFORM SKINLAB_VIEWER_LOGIC PREPEND ${PROJECT_SOURCE_DIR}/app/viewer/)
 list(TRANSFORM SKINLAB_VIEWER_LOGIC APPEND .cpp)
 add_executable(skinlab_viewer_tests ${SKINLAB_VIEWER_TESTS} ${SKINLAB_VIEWER_LOGIC})
 target_compile_options(skinlab_viewer_tests PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab_viewer_tests PRIVATE skinlab_core skinlab_gpu Catch2::Catch2WithMain)
+target_link_libraries(skinlab_viewer_tests PRIVATE skinlab_io skinlab_gpu Catch2::Catch2WithMain)
 catch_discover_tests(skinlab_viewer_tests TEST_PREFIX "viewer." EXTRA_ARGS --warn NoTests)
 file(GLOB SKINLAB_VIEWER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_*.py)
 foreach(script ${SKINLAB_VIEWER_SCRIPTS})

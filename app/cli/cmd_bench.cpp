@@ -21,10 +21,10 @@
 #include "app/cli/command.hpp"
 #include "app/cli/json_writer.hpp"
 #include "core/error.hpp"
-#include "core/fast_skinning.hpp"
-#include "core/model_loader.hpp"
-#include "core/skin_weights.hpp"
-#include "core/thread_pool.hpp"
+#include "core/skin/fast_skinning.hpp"
+#include "core/io/model_loader.hpp"
+#include "core/model/skin_weights.hpp"
+#include "core/skin/thread_pool.hpp"
 
 namespace skinlab::cli {
 

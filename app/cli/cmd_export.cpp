@@ -5,8 +5,8 @@
 #include "app/cli/command.hpp"
 #include "app/cli/deform.hpp"
 #include "app/cli/pose_options.hpp"
-#include "core/model_loader.hpp"
-#include "core/obj_writer.hpp"
+#include "core/io/model_loader.hpp"
+#include "core/io/obj_writer.hpp"
 
 namespace skinlab::cli {
 

@@ -3,7 +3,7 @@
 
 #include "app/cli/command.hpp"
 #include "app/cli/json_writer.hpp"
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 
 namespace skinlab::cli {
 

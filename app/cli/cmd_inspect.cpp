@@ -9,7 +9,7 @@
 #include "app/cli/deform.hpp"
 #include "app/cli/json_writer.hpp"
 #include "app/cli/pose_options.hpp"
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 
 namespace skinlab::cli {
 

@@ -1,14 +1,14 @@
 // skinlab-cli measure MODEL [--clip C] --frame F --method lbs|dqs [--json]: what
 // the skinning method costs in that pose, against the rest pose (see
-// core/deformation_measures.hpp for the definitions).
+// core/analysis/deformation_measures.hpp for the definitions).
 #include <cstdio>
 
 #include "app/cli/command.hpp"
 #include "app/cli/deform.hpp"
 #include "app/cli/json_writer.hpp"
 #include "app/cli/pose_options.hpp"
-#include "core/deformation_measures.hpp"
-#include "core/model_loader.hpp"
+#include "core/analysis/deformation_measures.hpp"
+#include "core/io/model_loader.hpp"
 
 namespace skinlab::cli {
 

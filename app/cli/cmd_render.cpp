@@ -11,7 +11,7 @@
 #include "app/cli/deform.hpp"
 #include "app/cli/pose_options.hpp"
 #include "core/error.hpp"
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 #include "gpu/headless.hpp"
 
 namespace skinlab::cli {

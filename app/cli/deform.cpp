@@ -1,6 +1,6 @@
 #include "app/cli/deform.hpp"
 
-#include "core/dual_quaternion_skinning.hpp"
+#include "core/skin/dual_quaternion_skinning.hpp"
 #include "gpu/headless.hpp"
 
 namespace skinlab::cli {

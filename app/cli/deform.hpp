@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "app/cli/options.hpp"
-#include "core/pose.hpp"
+#include "core/anim/pose.hpp"
 
 namespace skinlab::cli {
 

@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 
 namespace skinlab::cli {
 

@@ -1,5 +1,7 @@
 #include "app/cli/pose_options.hpp"
 
+#include "core/io/timeline_script_reader.hpp"
+
 namespace skinlab::cli {
 
 // --blink AMOUNT in [0, 1]; UsageError when outside or when the model cannot blink.

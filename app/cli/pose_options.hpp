@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "app/cli/options.hpp"
-#include "core/blink.hpp"
-#include "core/pose.hpp"
-#include "core/timeline_script.hpp"
+#include "core/anim/blink.hpp"
+#include "core/anim/pose.hpp"
+#include "core/anim/timeline_script.hpp"
 
 namespace skinlab::cli {
 

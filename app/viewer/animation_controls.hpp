@@ -2,9 +2,9 @@
 // The viewer's animation choices on top of core's Player: how a change of clip
 // happens (a cut, or an eased crossfade of some seconds) and the automatic
 // blink. Pure logic over Player, unit-tested without a window.
-#include "core/blink.hpp"
-#include "core/easing.hpp"
-#include "core/player.hpp"
+#include "core/anim/blink.hpp"
+#include "core/math/easing.hpp"
+#include "core/anim/player.hpp"
 
 namespace skinlab::viewer {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/dual_quaternion_skinning.hpp"
+#include "core/skin/dual_quaternion_skinning.hpp"
 
 namespace skinlab::viewer {
 

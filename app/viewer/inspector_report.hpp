@@ -13,9 +13,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/dual_quaternion.hpp"
-#include "core/model.hpp"
-#include "core/pose.hpp"
+#include "core/math/dual_quaternion.hpp"
+#include "core/model/model.hpp"
+#include "core/anim/pose.hpp"
 
 namespace skinlab::viewer {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 
 namespace skinlab::viewer {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/viewer/inspector_report.hpp"
-#include "core/dual_quaternion_skinning.hpp"
+#include "core/skin/dual_quaternion_skinning.hpp"
 
 namespace skinlab::viewer {
 

@@ -11,7 +11,7 @@
 
 #include "app/viewer/selection.hpp"
 #include "app/viewer/viewer_app.hpp"
-#include "core/rigid_frame.hpp"
+#include "core/math/rigid_frame.hpp"
 
 namespace skinlab::viewer {
 

@@ -2,7 +2,7 @@
 // The viewer's playback controls on top of core's Player: stepping a whole key
 // back or forward (<- / ->), play/pause (Space) and the frame slider's range.
 // Pure logic over Player, unit-tested without a window.
-#include "core/player.hpp"
+#include "core/anim/player.hpp"
 
 namespace skinlab::viewer {
 

@@ -1,12 +1,12 @@
 #pragma once
-// A timeline script (core/timeline_script.hpp, the format of skinlab-cli's
+// A timeline script (core/anim/timeline_script.hpp, the format of skinlab-cli's
 // --script) playing in the viewer: its own clock, moved by the frames' time,
 // and the pose of core's Timeline at that clock, so the viewer at time T shows
 // the pose `skinlab-cli render MODEL --script FILE --time T` draws. At the
 // script's end the clock starts over: the sequence repeats.
 #include <memory>
 
-#include "core/timeline_script.hpp"
+#include "core/anim/timeline_script.hpp"
 
 namespace skinlab::viewer {
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/viewer/lesson.hpp"
+#include "core/io/timeline_script_reader.hpp"
 
 namespace skinlab::viewer {
 

@@ -17,8 +17,8 @@
 #include "app/viewer/script_playback.hpp"
 #include "app/viewer/selection.hpp"
 #include "app/viewer/view_settings.hpp"
-#include "core/blink.hpp"
-#include "core/pose.hpp"
+#include "core/anim/blink.hpp"
+#include "core/anim/pose.hpp"
 #include "gpu/renderer.hpp"
 
 namespace skinlab::viewer {

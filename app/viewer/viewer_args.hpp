@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/viewer/view_settings.hpp"
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 
 namespace skinlab::viewer {
 

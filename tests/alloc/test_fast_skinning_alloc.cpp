@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "core/fast_skinning.hpp"
-#include "core/skin_weights.hpp"
-#include "core/thread_pool.hpp"
+#include "core/skin/fast_skinning.hpp"
+#include "core/model/skin_weights.hpp"
+#include "core/skin/thread_pool.hpp"
 #include "counting_new.hpp"
 
 using namespace skinlab;

@@ -55,7 +55,7 @@ check(max(math.dist(a, b) for a, b in zip(pv, src_v)) > 1.0, "frame 150 does not
 
 
 # The eyes of the bind pose, from the skeleton file: B x = q (x + t), so the
-# joint sits at q t (see core/course_format.hpp).
+# joint sits at q t (see core/io/course_format.hpp).
 def rotate(q, p):
     x, y, z, w = q
     n = math.sqrt(x * x + y * y + z * z + w * w)

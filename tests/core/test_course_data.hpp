@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 
 namespace course_test {
 

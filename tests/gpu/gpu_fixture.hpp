@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 #include "gpu/headless.hpp"
 
 namespace skinlab::test {

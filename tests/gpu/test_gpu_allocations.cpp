@@ -6,8 +6,8 @@
 #include <atomic>
 #include <vector>
 
-#include "core/cylinder.hpp"
-#include "core/pose.hpp"
+#include "core/io/cylinder.hpp"
+#include "core/anim/pose.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu_fixture.hpp"
 

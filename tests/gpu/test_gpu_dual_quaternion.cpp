@@ -12,10 +12,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/cylinder.hpp"
-#include "core/dual_quaternion_skinning.hpp"
+#include "core/io/cylinder.hpp"
+#include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/error.hpp"
-#include "core/pose.hpp"
+#include "core/anim/pose.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu/gl.hpp"
 #include "gpu_fixture.hpp"

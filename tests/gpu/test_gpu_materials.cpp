@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/model.hpp"
-#include "core/pose.hpp"
+#include "core/model/model.hpp"
+#include "core/anim/pose.hpp"
 #include "gpu/image.hpp"
 #include "gpu_fixture.hpp"
 

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "core/cylinder.hpp"
+#include "core/io/cylinder.hpp"
 #include "core/error.hpp"
-#include "core/pose.hpp"
+#include "core/anim/pose.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu/gl.hpp"
 #include "gpu/shader_program.hpp"

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "core/cylinder.hpp"
+#include "core/io/cylinder.hpp"
 #include "core/error.hpp"
-#include "core/pose.hpp"
+#include "core/anim/pose.hpp"
 #include "gpu/gl.hpp"
 #include "gpu_fixture.hpp"
 

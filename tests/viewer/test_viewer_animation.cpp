@@ -6,12 +6,13 @@
 
 #include <cmath>
 
+#include "core/io/timeline_script_reader.hpp"
 #include "app/viewer/animation_controls.hpp"
 #include "app/viewer/script_playback.hpp"
 #include "app/viewer/viewer_args.hpp"
-#include "core/cylinder.hpp"
+#include "core/io/cylinder.hpp"
 #include "core/error.hpp"
-#include "core/model_loader.hpp"
+#include "core/io/model_loader.hpp"
 
 using namespace skinlab;
 using namespace skinlab::viewer;

@@ -4,6 +4,7 @@
 // stopped, and then the player goes on from the script's state.
 #include <catch2/catch.hpp>
 
+#include "core/io/timeline_script_reader.hpp"
 #include "app/viewer/viewer_app.hpp"
 #include "core/error.hpp"
 #include "gpu/context.hpp"

@@ -1,0 +1,35 @@
+#pragma once
+// The runtime pipeline from a clip to skinning matrices, in buffers sized once:
+//   sample (local frames) -> local_to_global (T_j) -> S_j = T_j B_j^-1.
+#include <vector>
+
+#include "core/model/model.hpp"
+
+namespace skinlab {
+
+struct Pose {
+  std::vector<RigidFrame> local;
+  std::vector<RigidFrame> global;   // T_j (for a scaled model: its rotation and position)
+  std::vector<glm::mat4> skinning;  // S_j = T_j B_j^-1
+  std::vector<glm::vec3> scale;     // local scales, used when the model has_scale
+  std::vector<glm::mat4> global_matrix;  // T_j with scale, used when the model has_scale
+
+  void resize(int joint_count);
+};
+
+// The model's clip `clip` at `frame`. Allocates nothing once `pose` has the
+// model's joint count.
+void evaluate_pose(const Model& model, int clip, double frame, ClipEnd end, Pose& pose);
+
+// The bind pose: global = B_j, skinning = identity.
+void evaluate_bind_pose(const Model& model, Pose& pose);
+
+// Global frames from the local ones already in `pose`, then the skinning matrices.
+void finish_pose(const Model& model, Pose& pose);
+
+// CPU linear blend skinning of the whole model into positions and normals
+// (resized to the vertex count).
+void skin_linear_blend(const Model& model, const Pose& pose, std::vector<glm::vec3>& positions,
+                       std::vector<glm::vec3>& normals);
+
+}  // namespace skinlab

@@ -1,0 +1,45 @@
+#pragma once
+// Skinned characters from the files assimp reads (glTF, FBX, Collada, DirectX .x,
+// md5mesh, ...), mapped onto a Model:
+//   - mesh: every mesh of the file, once per node that places it (a mesh no node
+//     places: once, at the scene root), meshes in file order, each mesh's vertices
+//     in the file's order (only triangulation, which keeps vertices, is applied),
+//     in scene world space, with one Submesh each for its material. Point and line
+//     primitives are left out. A mesh is placed by its node's world transform W,
+//     except a skinned mesh whose bones all agree, in the scene's rest pose, on
+//     another placement P = world(bone) * offset: its skin leaves W out (glTF by its
+//     specification, DirectX .x files as Direct3D did), and P is where the file
+//     shows it (BCN_Epileptic.X: W would lay the body down and lift its head off).
+//   - skeleton: every node named by a bone, plus their ancestors up to their
+//     lowest common ancestor, in depth-first (parent before child) order with the
+//     nodes' names. Ancestors above it join the skeleton when an animation moves
+//     them or when their transform cannot be folded into the root (a scale that is
+//     not uniform); otherwise their world transform is folded into the root joint.
+//   - inverse bind matrices: the bone's offset matrix times the inverse of the
+//     mesh's placement (the mesh is already in world space), so that the
+//     animated position is  world(bone, t) * offset * v  as assimp defines it, and
+//     the bind pose (B_j = inverse_bind_j^-1) gives the mesh as placed in the scene.
+//     Joints that are no bone: the inverse of their rest world transform.
+//   - weights: from the bones; more than six influences keep the six largest,
+//     renormalized. A vertex with no weight is bound rigidly to its mesh node's
+//     joint (or that node's nearest ancestor in the skeleton, else the root). A bone
+//     whose name matches no node cannot be animated: its weights are left out.
+//     Each adaptation is counted in Model::import_warnings.
+//   - clips: every animation, by name ("animation N" when unnamed, counting from
+//     0), as tracked clips: each channel keeps its own key times in seconds
+//     (ticks / ticksPerSecond, 25 ticks per second when the file gives 0); joints
+//     without a channel hold their node's rest transform. Clip::fps (the rate of
+//     --frame) is the file's ticks per second when that is a frame rate (a whole
+//     number from 1 to 120), else 30.
+//   - no unit or axis conversion beyond what assimp's importer itself applies.
+#include <string>
+
+#include "core/model/model.hpp"
+
+namespace skinlab {
+
+// Throws Error naming the file when assimp cannot read it, when it holds no bone,
+// or when what it holds does not make a valid model.
+Model import_with_assimp(const std::string& path);
+
+}  // namespace skinlab

@@ -1,0 +1,82 @@
+#include "core/io/model_loader.hpp"
+
+#include <cctype>
+#include <filesystem>
+
+#include "core/io/assimp_import.hpp"
+#include "core/io/course_model.hpp"
+#include "core/error.hpp"
+
+namespace skinlab {
+
+// A file whose extension is none of the course's formats goes to assimp (glTF, FBX, .x, ...).
+static bool is_assimp_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext != ".obj" && ext != ".skeleton" && ext != ".animations" && ext != ".names";
+}
+
+// MODEL a directory in the course's formats (or one of its files, the others found
+// beside it), or no MODEL with the files named one by one.
+static Model load_course_request(const ModelRequest& request) {
+  CourseFiles given{request.mesh, request.skeleton, request.texture, request.names, {}};
+  if (!request.animation.empty()) given.animations.push_back(request.animation);
+  std::string directory;
+  std::error_code ec;
+  if (std::filesystem::is_directory(request.model, ec)) directory = request.model;
+  else if (std::filesystem::is_regular_file(request.model, ec)) {
+    // A file stands for the kind its extension names; the rest is found beside it.
+    const std::string ext = std::filesystem::path(request.model).extension().string();
+    std::string& slot = ext == ".skeleton" ? given.skeleton : ext == ".names" ? given.names : given.mesh;
+    if (ext == ".animations") {
+      if (given.animations.empty()) given.animations.push_back(request.model);
+    } else if (slot.empty()) {
+      slot = request.model;
+    }
+  }
+  const CourseFiles files = find_course_files(directory, given);
+  return load_course_model(files, request.model.empty() ? files.mesh : request.model);
+}
+
+// The project's own cat (tools/catgen writes it): assets/cat beside the executable's
+// tree (build/bin/.. /../assets, or an installed bin/../share/skinlab/assets), else
+// the source tree's, so that any working directory finds it.
+static std::string own_cat_directory() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path bin = exe.parent_path();
+    for (const fs::path& dir : {bin / ".." / ".." / "assets" / "cat", bin / ".." / "share" / "skinlab" / "assets" / "cat"})
+      if (fs::is_regular_file(dir / "cat.obj", ec)) return dir.lexically_normal().string();
+  }
+  return std::string(SKINLAB_ASSET_DIR) + "/cat";
+}
+
+Model load_model(const ModelRequest& request) {
+  if (request.model == "cat") {
+    ModelRequest own = request;
+    own.model = own_cat_directory();
+    Model model = load_model(own);
+    model.name = "cat";
+    return model;
+  }
+  const bool files_given = !request.mesh.empty() || !request.skeleton.empty() || !request.animation.empty() ||
+                           !request.texture.empty() || !request.names.empty();
+  if (request.model == "cylinder") {
+    if (files_given) throw Error("--mesh, --skeleton, --animation, --texture and --names do not apply to the cylinder");
+    return make_cylinder(request.cylinder);
+  }
+  std::error_code ec;
+  if (is_assimp_file(request.model)) {
+    if (files_given)
+      throw Error("--mesh, --skeleton, --animation, --texture and --names do not apply to " + request.model);
+    return import_with_assimp(request.model);
+  }
+  if (request.model.empty() || std::filesystem::exists(request.model, ec)) return load_course_request(request);
+  throw Error("unknown model '" + request.model + "' (expected cylinder, cat, or a directory or file in the course's formats)");
+}
+
+}  // namespace skinlab

@@ -1,0 +1,41 @@
+#include "core/skin/linear_blend_skinning.hpp"
+
+#include <cassert>
+
+#include "core/model/skin_weights.hpp"
+#include "core/skin/skinning_spans.hpp"
+
+namespace skinlab {
+
+void skinning_matrices(std::span<const RigidFrame> global, std::span<const glm::mat4> inverse_bind,
+                       std::span<glm::mat4> out) {
+  assert(global.size() == inverse_bind.size() && global.size() == out.size());
+  for (std::size_t j = 0; j < global.size(); ++j) out[j] = to_mat4(global[j]) * inverse_bind[j];
+}
+
+bool LinearBlendSkinningJob::validate() const {
+  return skinning_spans_agree(rest_positions, rest_normals, joints, weights, positions, normals) &&
+         joints_in_range(joints, skinning_matrices.size());
+}
+
+bool LinearBlendSkinningJob::run() const {
+  if (!validate()) return false;
+  const std::size_t n = rest_positions.size();
+  const bool with_normals = !normals.empty();
+  for (std::size_t v = 0; v < n; ++v) {
+    const std::int32_t* jv = &joints[v * kMaxInfluences];
+    const float* wv = &weights[v * kMaxInfluences];
+    glm::mat4 blended = wv[0] * skinning_matrices[static_cast<std::size_t>(jv[0])];
+    for (int i = 1; i < kMaxInfluences; ++i)
+      if (wv[i] != 0.0f) blended += wv[i] * skinning_matrices[static_cast<std::size_t>(jv[i])];
+    positions[v] = glm::vec3(blended * glm::vec4(rest_positions[v], 1.0f));
+    if (with_normals) {
+      const glm::vec3 n3 = glm::mat3(blended) * rest_normals[v];
+      const float len = glm::length(n3);
+      normals[v] = len > 0.0f ? n3 / len : rest_normals[v];
+    }
+  }
+  return true;
+}
+
+}  // namespace skinlab

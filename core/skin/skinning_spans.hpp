@@ -1,0 +1,33 @@
+#pragma once
+// The checks every skinning job (linear blend, dual quaternion, the optimized
+// path) makes of its spans before it runs.
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "core/model/skin_weights.hpp"
+
+namespace skinlab {
+
+// Outputs sized like the rest data, kMaxInfluences (joint, weight) pairs per
+// vertex, and normals either given on both sides or on neither.
+inline bool skinning_spans_agree(std::span<const glm::vec3> rest_positions, std::span<const glm::vec3> rest_normals,
+                                 std::span<const std::int32_t> joints, std::span<const float> weights,
+                                 std::span<const glm::vec3> positions, std::span<const glm::vec3> normals) {
+  const std::size_t n = rest_positions.size();
+  if (positions.size() != n) return false;
+  if (joints.size() != n * kMaxInfluences || weights.size() != n * kMaxInfluences) return false;
+  if (rest_normals.size() != normals.size()) return false;
+  return rest_normals.empty() || rest_normals.size() == n;
+}
+
+// Every joint index names one of `joint_count` per-joint transforms.
+inline bool joints_in_range(std::span<const std::int32_t> joints, std::size_t joint_count) {
+  const auto count = static_cast<std::int64_t>(joint_count);
+  for (const std::int32_t j : joints)
+    if (j < 0 || j >= count) return false;
+  return true;
+}
+
+}  // namespace skinlab
