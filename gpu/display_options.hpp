@@ -3,17 +3,14 @@
 // panel and of `skinlab-cli render --show ... --heat J --skinning gpu|cpu`.
 #include <string_view>
 
+#include "core/skin/skinning_method.hpp"
+
 namespace skinlab::gpu {
 
 // Where vertices are deformed: in the vertex shader, or on the CPU (the lab
 // sheet's way: skin_linear_blend, update the vertex buffer, draw unskinned).
 enum class Skinning { gpu, cpu };
 
-// How vertices are deformed: linear blend of the skinning matrices (the lab
-// sheet's), or dual quaternion blend (core/skin/dual_quaternion_skinning.hpp). On the
-// GPU each method has its own program per model (mesh.vert with SKINNING_LBS or
-// SKINNING_DQS), so switching is a field change, from one draw to the next.
-enum class SkinningMethod { lbs, dqs };
 
 enum class Colouring {
   shaded,   // lit; textured when `texture` is on and the model has a texture
@@ -32,7 +29,10 @@ struct DisplayOptions {
   Colouring colouring = Colouring::shaded;
   int heat_joint = 0;
   Skinning skinning = Skinning::gpu;
-  SkinningMethod method = SkinningMethod::lbs;
+  // How (core/skin/skinning_method.hpp). On the GPU each method has its own program
+  // per model (mesh.vert with SKINNING_LBS or SKINNING_DQS), so switching is a field
+  // change, from one draw to the next.
+  SkinningMethod method = SkinningMethod::linear_blend;
 };
 
 // One item of a `--show` list (mesh, skeleton, weights, ground, bind, wireframe,

@@ -17,7 +17,7 @@ FrameSettings default_frame_settings(const RenderModel& model, const DisplayOpti
 // GPU skinning of `model` in `pose` by `method`, read back by transform feedback
 // (Renderer::skin_on_gpu) on a throw-away off-screen context: `export --skinning gpu`.
 void skin_on_gpu_headless(const Model& model, const Pose& pose, std::vector<glm::vec3>& positions,
-                          std::vector<glm::vec3>& normals, SkinningMethod method = SkinningMethod::lbs);
+                          std::vector<glm::vec3>& normals, SkinningMethod method = SkinningMethod::linear_blend);
 
 // An OSMesa context with a Renderer: create once, render or read back many times.
 // RenderModels made by renderer() must be destroyed before it.

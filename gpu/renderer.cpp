@@ -19,7 +19,7 @@ namespace {
 // (two mat4 and an int, with room to spare for a driver's padding).
 constexpr int kReservedUniformComponents = 64;
 
-int components_per_joint(SkinningMethod method) { return method == SkinningMethod::dqs ? 8 : 16; }
+int components_per_joint(SkinningMethod method) { return method == SkinningMethod::dual_quaternion ? 8 : 16; }
 
 GLint max_vertex_uniform_components() {
   GLint components = 0;
@@ -28,14 +28,14 @@ GLint max_vertex_uniform_components() {
 }
 
 std::string too_many_joints(const Model& model, SkinningMethod method) {
-  const bool dqs = method == SkinningMethod::dqs;
+  const bool dqs = method == SkinningMethod::dual_quaternion;
   std::string message = model.name + ": " + std::to_string(model.joint_count()) +
                         " joints are too many for GPU skinning: the vertex shader's " +
                         (dqs ? "dual quaternion" : "matrix") + " array holds at most " +
                         std::to_string(max_skinning_joints(method)) + " here (GL_MAX_VERTEX_UNIFORM_COMPONENTS = " +
                         std::to_string(max_vertex_uniform_components()) + ", " +
                         std::to_string(components_per_joint(method)) + " per joint)";
-  if (!dqs && model.joint_count() <= max_skinning_joints(SkinningMethod::dqs))
+  if (!dqs && model.joint_count() <= max_skinning_joints(SkinningMethod::dual_quaternion))
     message += "; --method dqs (8 per joint) or --skinning cpu can draw it";
   return message;
 }
@@ -98,10 +98,10 @@ std::array<FrameSettings, 2> split_view(const FrameSettings& whole) {
   std::array<FrameSettings, 2> halves{whole, whole};
   const int left = whole.size.x / 2;
   halves[0].size.x = std::max(left, 1);
-  halves[0].display.method = SkinningMethod::lbs;
+  halves[0].display.method = SkinningMethod::linear_blend;
   halves[1].origin.x = whole.origin.x + left;
   halves[1].size.x = std::max(whole.size.x - left, 1);
-  halves[1].display.method = SkinningMethod::dqs;
+  halves[1].display.method = SkinningMethod::dual_quaternion;
   return halves;
 }
 
@@ -153,7 +153,7 @@ RenderModel& RenderModel::operator=(RenderModel&& o) noexcept {
 RenderModel::~RenderModel() { release_feedback(); }
 
 bool RenderModel::has_gpu_program(SkinningMethod method) const {
-  return method == SkinningMethod::dqs ? dual_quaternion_.valid() : skinned_.valid();
+  return method == SkinningMethod::dual_quaternion ? dual_quaternion_.valid() : skinned_.valid();
 }
 
 void RenderModel::release_feedback() {
@@ -249,7 +249,7 @@ Renderer::~Renderer() {
 RenderModel Renderer::upload(const Model& model) {
   const int joints = model.joint_count();
   // The dual quaternion array is the smaller: beyond its limit no GPU program fits.
-  if (joints > max_skinning_joints(SkinningMethod::dqs)) throw Error(too_many_joints(model, SkinningMethod::dqs));
+  if (joints > max_skinning_joints(SkinningMethod::dual_quaternion)) throw Error(too_many_joints(model, SkinningMethod::dual_quaternion));
   if (joints < 1) throw Error(model.name + ": a model needs at least one joint to be drawn");
 
   RenderModel r;
@@ -308,13 +308,13 @@ RenderModel Renderer::upload(const Model& model) {
     }
     r.materials_.push_back(mat);
   }
-  if (joints <= max_skinning_joints(SkinningMethod::lbs)) {
+  if (joints <= max_skinning_joints(SkinningMethod::linear_blend)) {
     r.skinned_ = ShaderProgram(mesh_program_desc("SKINNING_LBS", joints));
     r.skinned_matrices_ = r.skinned_.uniform("u_skinning[0]");
     locate_mesh_uniforms(r.skinned_, r.skinned_uniforms_);
     if (r.skinned_matrices_ < 0) throw Error(r.skinned_.label() + ": no u_skinning uniform");
   } else {
-    r.lbs_too_many_joints_ = too_many_joints(model, SkinningMethod::lbs);
+    r.lbs_too_many_joints_ = too_many_joints(model, SkinningMethod::linear_blend);
   }
   r.dual_quaternion_ = ShaderProgram(mesh_program_desc("SKINNING_DQS", joints));
   r.dual_quaternion_array_ = r.dual_quaternion_.uniform("u_dual_quaternions[0]");
@@ -468,7 +468,7 @@ float* put_vertex(float* out, const glm::vec3& p, const glm::vec4& c) {
 
 std::optional<std::string> Renderer::skinning_refusal(const RenderModel& rm, const Pose& pose, Skinning skinning,
                                                       SkinningMethod method) {
-  if (method == SkinningMethod::dqs) return dual_quaternion_refusal(*rm.model_, pose);
+  if (method == SkinningMethod::dual_quaternion) return dual_quaternion_refusal(*rm.model_, pose);
   if (skinning == Skinning::gpu && !rm.skinned_.valid()) return rm.lbs_too_many_joints_;
   return std::nullopt;
 }
@@ -478,7 +478,7 @@ std::optional<std::string> Renderer::skinning_refusal(const RenderModel& rm, con
 // the RenderModel's own array: nothing allocated). The mesh uniforms' locations.
 const GLint* Renderer::use_gpu_skinning(RenderModel& rm, const Pose& pose, SkinningMethod method) {
   if (auto why = skinning_refusal(rm, pose, Skinning::gpu, method)) throw Error(*why);
-  if (method == SkinningMethod::dqs) {
+  if (method == SkinningMethod::dual_quaternion) {
     skinning_dual_quaternions(*rm.model_, pose, rm.dual_quaternions_);
     rm.dual_quaternion_.use();
     // Two vec4 per joint, real then dual, each x, y, z, w (core/math/dual_quaternion.hpp).
@@ -531,7 +531,7 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
     timings_.upload_ms = ms_since(upload_start);
   } else {
     // Sized at upload: no allocation. skin_dual_quaternion throws its refusal.
-    if (d.method == SkinningMethod::dqs)
+    if (d.method == SkinningMethod::dual_quaternion)
       skin_dual_quaternion(model, pose, rm.dual_quaternions_, rm.cpu_positions_, rm.cpu_normals_);
     else
       skin_linear_blend(model, pose, rm.cpu_positions_, rm.cpu_normals_);

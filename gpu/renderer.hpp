@@ -59,7 +59,7 @@ namespace skinlab::gpu {
 // The largest joint count the skinning uniform array can hold on the current
 // context: (GL_MAX_VERTEX_UNIFORM_COMPONENTS - the shader's other uniforms) / 16
 // for lbs (a mat4 per joint), / 8 for dqs (two vec4 per joint).
-int max_skinning_joints(SkinningMethod method = SkinningMethod::lbs);
+int max_skinning_joints(SkinningMethod method = SkinningMethod::linear_blend);
 
 // A grid plane y = height under the model, centred on `center` (x, z).
 struct Ground {
@@ -213,7 +213,7 @@ class Renderer {
   // length) in the mesh's vertex order. `positions` and `normals` are resized to
   // the vertex count. Throws Error with skinning_refusal's message.
   void skin_on_gpu(RenderModel& model, const Pose& pose, std::vector<glm::vec3>& positions,
-                   std::vector<glm::vec3>& normals, SkinningMethod method = SkinningMethod::lbs);
+                   std::vector<glm::vec3>& normals, SkinningMethod method = SkinningMethod::linear_blend);
 
  private:
   void draw(RenderModel& model, const Pose& pose, const glm::vec3* positions, const glm::vec3* normals,

@@ -77,7 +77,7 @@ void inspect_vertex(JsonWriter& j, const Model& model, const Pose& pose, const D
                     std::size_t v) {
   const glm::vec3 rest = model.mesh.positions[v];
   j.field("vertex", v);
-  j.field("method", deform_choice.method);
+  j.field("method", skinning_method_name(deform_choice.method));
   j.key("rest");
   write_vec3(j, rest);
   j.key("influences").begin_array();

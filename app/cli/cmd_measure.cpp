@@ -28,16 +28,14 @@ int run(const Options& o) {
   const bool cylinder = request.model == "cylinder";
   const std::optional<float> height =
       cylinder ? std::optional<float>(0.5f * request.cylinder.length) : std::nullopt;
-  const SkinningMethod method =
-      deform_choice.method == "dqs" ? SkinningMethod::dual_quaternion : SkinningMethod::linear_blend;
-  const DeformationMeasures m = measure_deformation(model, pose, method, height);
+  const DeformationMeasures m = measure_deformation(model, pose, deform_choice.method, height);
   const std::string& clip = model.clips[static_cast<std::size_t>(choice.clip)].name;
 
   if (o.has("--json")) {
     JsonWriter j;
     j.begin_object();
     j.field("model", model.name).field("clip", clip).field("frame", choice.frame);
-    j.field("method", deform_choice.method);
+    j.field("method", skinning_method_name(deform_choice.method));
     j.field("edge_change", m.edge_change);
     j.field("volume_ratio", m.volume_ratio);
     if (m.radius_ratio) {
@@ -49,7 +47,7 @@ int run(const Options& o) {
     return 0;
   }
   std::printf("model         %s, clip %s, frame %g, method %s\n", model.name.c_str(), clip.c_str(), choice.frame,
-              deform_choice.method.c_str());
+              skinning_method_name(deform_choice.method));
   std::printf("edge_change   %.6f   mean |l / l0 - 1| over the mesh's edges\n", m.edge_change);
   std::printf("volume_ratio  %.6f   enclosed volume (open ends capped) over the rest volume\n", m.volume_ratio);
   if (m.radius_ratio)

@@ -83,7 +83,7 @@ int run(const Options& o) {
   const glm::ivec2 size = parse_size(o.get("--size", "800x600"));
   gpu::DisplayOptions display = parse_show(o.get("--show", "mesh,ground"));
   display.skinning = deform_choice.skinning == "gpu" ? gpu::Skinning::gpu : gpu::Skinning::cpu;
-  display.method = deform_choice.method == "dqs" ? gpu::SkinningMethod::dqs : gpu::SkinningMethod::lbs;
+  display.method = deform_choice.method;
   const Model model = load_model(o.model_request());
   if (o.has("--heat")) {
     display.colouring = gpu::Colouring::heatmap;

@@ -8,22 +8,23 @@ namespace skinlab::cli {
 DeformChoice choose_deform(const Options& options, const std::string& default_skinning) {
   DeformChoice c;
   c.skinning = options.get("--skinning", default_skinning);
-  c.method = options.get("--method", "lbs");
   if (c.skinning != "cpu" && c.skinning != "gpu")
     throw UsageError("--skinning: '" + c.skinning + "' is not offered (expected cpu or gpu)");
-  if (c.method != "lbs" && c.method != "dqs")
-    throw UsageError("--method: '" + c.method + "' is not offered (expected lbs or dqs)");
+  const std::string method = options.get("--method", skinning_method_name(SkinningMethod::linear_blend));
+  const auto parsed = parse_skinning_method(method);
+  if (!parsed) throw UsageError("--method: '" + method + "' is not offered (expected " + skinning_method_names() + ")");
+  c.method = *parsed;
   return c;
 }
 
 void deform(const Model& model, const Pose& pose, const DeformChoice& choice, std::vector<glm::vec3>& positions,
             std::vector<glm::vec3>& normals) {
-  const bool dqs = choice.method == "dqs";
+  const bool dqs = choice.method == SkinningMethod::dual_quaternion;
   // Both throw Error (one line, exit 2) for a model with scaled joints under dqs:
   // dual_quaternion_refusal's message, on the GPU as on the CPU.
   if (choice.skinning == "gpu") {
     // The renderer's own skinning program, read back by transform feedback (OSMesa).
-    gpu::skin_on_gpu_headless(model, pose, positions, normals, dqs ? gpu::SkinningMethod::dqs : gpu::SkinningMethod::lbs);
+    gpu::skin_on_gpu_headless(model, pose, positions, normals, choice.method);
     return;
   }
   if (dqs) {

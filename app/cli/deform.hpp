@@ -5,12 +5,13 @@
 
 #include "app/cli/options.hpp"
 #include "core/anim/pose.hpp"
+#include "core/skin/skinning_method.hpp"
 
 namespace skinlab::cli {
 
 struct DeformChoice {
   std::string skinning = "cpu";  // --skinning cpu|gpu
-  std::string method = "lbs";    // --method lbs|dqs
+  SkinningMethod method = SkinningMethod::linear_blend;  // --method
 };
 
 // Reads --skinning (default `default_skinning`) and --method; UsageError for

@@ -84,7 +84,7 @@ void mark_joint(const ViewerApp& app, const RigidFrame& g) {
 // The vertex where each view draws it: by its method (DQS when it can).
 void mark_vertex(const ViewerApp& app, const VertexReport& r) {
   for_each_view(app, [&](const gpu::FrameSettings& view, glm::vec2 viewport, const glm::mat4& vp) {
-    const bool dqs = view.display.method == gpu::SkinningMethod::dqs && r.dual_quaternion_valid;
+    const bool dqs = view.display.method == SkinningMethod::dual_quaternion && r.dual_quaternion_valid;
     glm::vec2 s;
     if (project_to_screen(vp, dqs ? r.dual_quaternion : r.linear_blend, viewport, s))
       ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(s.x + static_cast<float>(view.origin.x), s.y), 7.0f,
@@ -122,12 +122,12 @@ void vertex_body(ViewerApp& app, const Model& m) {
   std::string gpu_error;
   if (gpu::RenderModel* rm = app.render_model()) {
     try {
-      if (rm->has_gpu_program(gpu::SkinningMethod::lbs)) {
-        app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals, gpu::SkinningMethod::lbs);
+      if (rm->has_gpu_program(SkinningMethod::linear_blend)) {
+        app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals, SkinningMethod::linear_blend);
         r.gpu_linear_blend = readback.positions[v];
       }
       if (r.dual_quaternion_valid) {
-        app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals, gpu::SkinningMethod::dqs);
+        app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals, SkinningMethod::dual_quaternion);
         r.gpu_dual_quaternion = readback.positions[v];
       }
       r.has_gpu = true;

@@ -23,7 +23,7 @@ struct StepSetup {
   bool mesh = true, skeleton = false, axes = false, wireframe = false, ghost = false, texture = true;
   gpu::Colouring colouring = gpu::Colouring::shaded;
   gpu::Skinning skinning = gpu::Skinning::gpu;
-  gpu::SkinningMethod method = gpu::SkinningMethod::lbs;
+  SkinningMethod method = SkinningMethod::linear_blend;
   float blink = 0.0f;
 };
 
@@ -124,7 +124,7 @@ const std::vector<Step>& steps() {
         "twist clip at 120 degrees). Dual quaternion skinning blends the frames as unit dual quaternions and stays "
         "rigid, so the tube keeps its thickness. Switch 'linear blend' / 'dual quaternion' in the panel.",
         "LBS: p = (sum w_j S_j) p0     DQS: p = normalize(sum s_j w_j D_j) p0"},
-       with([](StepSetup& s) { s.clip = "twist"; s.frame = 2.0; s.method = gpu::SkinningMethod::dqs; s.skeleton = true; })},
+       with([](StepSetup& s) { s.clip = "twist"; s.frame = 2.0; s.method = SkinningMethod::dual_quaternion; s.skeleton = true; })},
   };
   return s;
 }

@@ -121,11 +121,12 @@ void skinning_section(ViewerApp& app, float aspect) {
   d.skinning = static_cast<gpu::Skinning>(path);
   int method = static_cast<int>(d.method);
   ImGui::BeginDisabled(app.settings.split);  // the split view draws both
-  ImGui::RadioButton("linear blend", &method, static_cast<int>(gpu::SkinningMethod::lbs));
-  ImGui::SameLine();
-  ImGui::RadioButton("dual quaternion", &method, static_cast<int>(gpu::SkinningMethod::dqs));
+  for (const SkinningMethod m : kSkinningMethods) {
+    if (m != kSkinningMethods[0]) ImGui::SameLine();
+    ImGui::RadioButton(skinning_method_title(m), &method, static_cast<int>(m));
+  }
   ImGui::EndDisabled();
-  d.method = static_cast<gpu::SkinningMethod>(method);
+  d.method = static_cast<SkinningMethod>(method);
   split_controls(app, aspect);
   auto row = [](const char* name, const PathTiming& t) {
     if (t.cpu_ms < 0.0)

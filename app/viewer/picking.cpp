@@ -111,7 +111,7 @@ Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   // The surface as the view shows it; only on a click, so the buffers are local.
   std::vector<glm::vec3> positions, normals;
   bool skinned = false;
-  if (d.method == gpu::SkinningMethod::dqs && !dual_quaternion_refusal(*m, pose)) {
+  if (d.method == SkinningMethod::dual_quaternion && !dual_quaternion_refusal(*m, pose)) {
     std::vector<DualQuaternion> dq;
     skin_dual_quaternion(*m, pose, dq, positions, normals);
     skinned = true;

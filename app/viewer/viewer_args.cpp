@@ -125,8 +125,9 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
       if (value != "gpu" && value != "cpu") throw UsageError("--skinning expects gpu or cpu, not '" + value + "'");
       a.view.display.skinning = value == "gpu" ? gpu::Skinning::gpu : gpu::Skinning::cpu;
     } else if (name == "--method") {
-      if (value != "lbs" && value != "dqs") throw UsageError("--method expects lbs or dqs, not '" + value + "'");
-      a.view.display.method = value == "lbs" ? gpu::SkinningMethod::lbs : gpu::SkinningMethod::dqs;
+      const auto method = parse_skinning_method(value);
+      if (!method) throw UsageError("--method expects " + skinning_method_names() + ", not '" + value + "'");
+      a.view.display.method = *method;
     } else if (name == "--size") {
       const auto x = value.find('x');
       if (x == std::string::npos) throw UsageError("--size expects WIDTHxHEIGHT, not '" + value + "'");

@@ -14,10 +14,9 @@
 #include "core/model/mesh.hpp"
 #include "core/anim/pose.hpp"
 #include "core/model/skin_weights.hpp"
+#include "core/skin/skinning_method.hpp"
 
 namespace skinlab {
-
-enum class SkinningMethod { linear_blend, dual_quaternion };
 
 // For each vertex, the smallest index of a vertex with exactly the same position.
 std::vector<std::uint32_t> weld_by_position(std::span<const glm::vec3> positions);

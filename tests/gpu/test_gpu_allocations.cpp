@@ -33,7 +33,7 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
   test::g_count_allocations = false;
   REQUIRE(test::g_allocations == 2);
 
-  for (const gpu::SkinningMethod method : {gpu::SkinningMethod::lbs, gpu::SkinningMethod::dqs})
+  for (const SkinningMethod method : {SkinningMethod::linear_blend, SkinningMethod::dual_quaternion})
   for (const gpu::Skinning skinning : {gpu::Skinning::gpu, gpu::Skinning::cpu}) {
     gpu::DisplayOptions d;
     d.method = method;
@@ -56,7 +56,7 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
     }
     test::g_count_allocations = false;
     INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning, "
-                                                           << (method == gpu::SkinningMethod::dqs ? "DQS" : "LBS"));
+                                                           << (method == SkinningMethod::dual_quaternion ? "DQS" : "LBS"));
     CHECK(test::g_allocations == 0);
   }
 

@@ -33,7 +33,7 @@ struct Agreement {
 Agreement compare_dqs(gpu::RenderModel& gpu_model, const Model& model, const Pose& pose) {
   std::vector<glm::vec3> gpu_positions, gpu_normals, cpu_positions, cpu_normals;
   std::vector<DualQuaternion> dual_quaternions;
-  test::headless().renderer().skin_on_gpu(gpu_model, pose, gpu_positions, gpu_normals, gpu::SkinningMethod::dqs);
+  test::headless().renderer().skin_on_gpu(gpu_model, pose, gpu_positions, gpu_normals, SkinningMethod::dual_quaternion);
   skin_dual_quaternion(model, pose, dual_quaternions, cpu_positions, cpu_normals);
   REQUIRE(gpu_positions.size() == model.mesh.vertex_count());
   REQUIRE(gpu_normals.size() == model.mesh.vertex_count());
@@ -87,7 +87,7 @@ TEST_CASE("GPU dual quaternion skinning equals the CPU's on every model the proj
     bool refused = false, compared = false;
     auto check_pose = [&](const Pose& pose, const std::string& where) {
       INFO(where);
-      const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, gpu::SkinningMethod::dqs);
+      const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, SkinningMethod::dual_quaternion);
       CHECK(why.has_value() == refused_by_hand(model, pose));
       if (why) {
         // Refused on the GPU with the CPU's message: never skipped in silence.
@@ -98,10 +98,10 @@ TEST_CASE("GPU dual quaternion skinning equals the CPU's on every model the proj
         CHECK_THAT(*why, Catch::Contains(model.name) && Catch::Contains("dual quaternion skinning needs"));
         std::vector<glm::vec3> p, n;
         CHECK(error_of([&] {
-                test::headless().renderer().skin_on_gpu(gpu_model, pose, p, n, gpu::SkinningMethod::dqs);
+                test::headless().renderer().skin_on_gpu(gpu_model, pose, p, n, SkinningMethod::dual_quaternion);
               }) == *cpu_why);
         // And LBS still takes it.
-        CHECK_FALSE(gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, gpu::SkinningMethod::lbs));
+        CHECK_FALSE(gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, SkinningMethod::linear_blend));
         return;
       }
       compared = true;
@@ -166,7 +166,7 @@ TEST_CASE("GPU DQS carries each joint's uniform scale as the CPU does", "[gpu][d
   std::vector<glm::vec3> want_p, want_n, got_p, got_n;
   skin_dual_quaternion(rigid, pose, dqs, want_p, want_n);
   for (glm::mat4& s : pose.skinning) s = glm::scale(glm::mat4(1.0f), glm::vec3(2.5f)) * s;
-  test::headless().renderer().skin_on_gpu(gpu_model, pose, got_p, got_n, gpu::SkinningMethod::dqs);
+  test::headless().renderer().skin_on_gpu(gpu_model, pose, got_p, got_n, SkinningMethod::dual_quaternion);
   float worst = 0.0f;
   for (std::size_t v = 0; v < want_p.size(); ++v) worst = std::max(worst, glm::length(got_p[v] - 2.5f * want_p[v]));
   INFO("worst distance from 2.5 x the rigid DQS " << worst);
@@ -213,8 +213,8 @@ TEST_CASE("GPU DQS keeps the twisted tube round where GPU LBS collapses it", "[g
   Pose pose;
   evaluate_pose(model, twist, 3.0, ClipEnd::clamp, pose);
   std::vector<glm::vec3> dqs_p, dqs_n, lbs_p, lbs_n;
-  test::headless().renderer().skin_on_gpu(gpu_model, pose, dqs_p, dqs_n, gpu::SkinningMethod::dqs);
-  test::headless().renderer().skin_on_gpu(gpu_model, pose, lbs_p, lbs_n, gpu::SkinningMethod::lbs);
+  test::headless().renderer().skin_on_gpu(gpu_model, pose, dqs_p, dqs_n, SkinningMethod::dual_quaternion);
+  test::headless().renderer().skin_on_gpu(gpu_model, pose, lbs_p, lbs_n, SkinningMethod::linear_blend);
   float dqs_radius_error = 0.0f, dqs_z_error = 0.0f, lbs_min_radius = 1e9f, dqs_normal_radial = 1.0f;
   for (std::size_t v = 0; v < dqs_p.size(); ++v) {
     const glm::vec3 rest = model.mesh.positions[v];
@@ -246,8 +246,8 @@ TEST_CASE("rigid weights: GPU DQS and GPU LBS move every vertex alike", "[gpu][d
   for (int clip = 0; clip < 2; ++clip) {
     evaluate_pose(model, clip, 2.5, ClipEnd::clamp, pose);
     std::vector<glm::vec3> dqs_p, dqs_n, lbs_p, lbs_n;
-    test::headless().renderer().skin_on_gpu(gpu_model, pose, dqs_p, dqs_n, gpu::SkinningMethod::dqs);
-    test::headless().renderer().skin_on_gpu(gpu_model, pose, lbs_p, lbs_n, gpu::SkinningMethod::lbs);
+    test::headless().renderer().skin_on_gpu(gpu_model, pose, dqs_p, dqs_n, SkinningMethod::dual_quaternion);
+    test::headless().renderer().skin_on_gpu(gpu_model, pose, lbs_p, lbs_n, SkinningMethod::linear_blend);
     float worst = 0.0f;
     for (std::size_t v = 0; v < dqs_p.size(); ++v) worst = std::max(worst, glm::length(dqs_p[v] - lbs_p[v]));
     INFO("clip " << clip << ": DQS vs LBS " << worst);
@@ -273,7 +273,7 @@ double covered_fraction(const gpu::Image& image) {
 }
 
 gpu::Image render(gpu::RenderModel& model, const Pose& pose, gpu::DisplayOptions display, gpu::Skinning skinning,
-                  gpu::SkinningMethod method, glm::ivec2 size = {400, 300}) {
+                  SkinningMethod method, glm::ivec2 size = {400, 300}) {
   display.skinning = skinning;
   display.method = method;
   gpu::Image image;
@@ -324,13 +324,13 @@ TEST_CASE("GPU DQS and the CPU DQS path draw the same picture", "[gpu][dqs][rend
     if (const auto why = dual_quaternion_refusal(model, pose)) {
       // Both paths refuse to draw it, with the message, and draw nothing half-way.
       for (const gpu::Skinning s : {gpu::Skinning::gpu, gpu::Skinning::cpu})
-        CHECK(error_of([&] { (void)render(gpu_model, pose, shaded, s, gpu::SkinningMethod::dqs); }) == *why);
+        CHECK(error_of([&] { (void)render(gpu_model, pose, shaded, s, SkinningMethod::dual_quaternion); }) == *why);
       gpu::check_gl("after a refused draw");
       continue;
     }
     for (const gpu::DisplayOptions& d : {shaded, painted}) {
-      const gpu::Image on_gpu = render(gpu_model, pose, d, gpu::Skinning::gpu, gpu::SkinningMethod::dqs);
-      const gpu::Image on_cpu = render(gpu_model, pose, d, gpu::Skinning::cpu, gpu::SkinningMethod::dqs);
+      const gpu::Image on_gpu = render(gpu_model, pose, d, gpu::Skinning::gpu, SkinningMethod::dual_quaternion);
+      const gpu::Image on_cpu = render(gpu_model, pose, d, gpu::Skinning::cpu, SkinningMethod::dual_quaternion);
       require_same_picture(on_gpu, on_cpu);
     }
   }
@@ -345,8 +345,8 @@ TEST_CASE("the twisted cylinder looks different under DQS and LBS (the picture t
   Pose pose;
   evaluate_pose(model, model.find_clip("twist"), 3.0, ClipEnd::clamp, pose);
   const gpu::DisplayOptions d;
-  const gpu::Image dqs = render(gpu_model, pose, d, gpu::Skinning::gpu, gpu::SkinningMethod::dqs);
-  const gpu::Image lbs = render(gpu_model, pose, d, gpu::Skinning::gpu, gpu::SkinningMethod::lbs);
+  const gpu::Image dqs = render(gpu_model, pose, d, gpu::Skinning::gpu, SkinningMethod::dual_quaternion);
+  const gpu::Image lbs = render(gpu_model, pose, d, gpu::Skinning::gpu, SkinningMethod::linear_blend);
   const double differing = static_cast<double>(gpu::count_differing_pixels(dqs, lbs, 8)) / (dqs.width * dqs.height);
   INFO(100.0 * differing << "% of the pixels differ");
   CHECK(differing > 0.01);
@@ -370,10 +370,10 @@ TEST_CASE("split view: LBS on the left half, DQS on the right, each as drawn alo
   const auto halves = gpu::split_view(whole);
   CHECK(halves[0].origin == glm::ivec2(0, 0));
   CHECK(halves[0].size == glm::ivec2(240, 300));
-  CHECK(halves[0].display.method == gpu::SkinningMethod::lbs);
+  CHECK(halves[0].display.method == SkinningMethod::linear_blend);
   CHECK(halves[1].origin == glm::ivec2(240, 0));
   CHECK(halves[1].size == glm::ivec2(240, 300));
-  CHECK(halves[1].display.method == gpu::SkinningMethod::dqs);
+  CHECK(halves[1].display.method == SkinningMethod::dual_quaternion);
   const auto odd = gpu::split_view([&] { gpu::FrameSettings s = whole; s.size.x = 481; return s; }());
   CHECK(odd[0].size.x + odd[1].size.x == 481);
   CHECK(odd[1].origin.x == odd[0].size.x);
@@ -456,8 +456,8 @@ TEST_CASE("the dual quaternion array holds twice the joints of the matrix array"
   gpu::Renderer& renderer = test::headless().renderer();
   GLint components = 0;
   glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &components);
-  const int lbs_limit = gpu::max_skinning_joints(gpu::SkinningMethod::lbs);
-  const int dqs_limit = gpu::max_skinning_joints(gpu::SkinningMethod::dqs);
+  const int lbs_limit = gpu::max_skinning_joints(SkinningMethod::linear_blend);
+  const int dqs_limit = gpu::max_skinning_joints(SkinningMethod::dual_quaternion);
   INFO("GL_MAX_VERTEX_UNIFORM_COMPONENTS " << components << ", joint limits " << lbs_limit << " (lbs), " << dqs_limit
                                            << " (dqs)");
   REQUIRE(dqs_limit * 8 <= components - 32);  // 8 components a joint, room for the other uniforms
@@ -467,21 +467,21 @@ TEST_CASE("the dual quaternion array holds twice the joints of the matrix array"
   SECTION("beyond the matrix limit: DQS on the GPU, LBS refused on the GPU with why, LBS on the CPU") {
     const Model model = many_joint_model(lbs_limit + 1);
     gpu::RenderModel gpu_model = renderer.upload(model);
-    CHECK(gpu_model.has_gpu_program(gpu::SkinningMethod::dqs));
-    CHECK_FALSE(gpu_model.has_gpu_program(gpu::SkinningMethod::lbs));
+    CHECK(gpu_model.has_gpu_program(SkinningMethod::dual_quaternion));
+    CHECK_FALSE(gpu_model.has_gpu_program(SkinningMethod::linear_blend));
     const Pose pose = scattered_pose(lbs_limit + 1);
     const Agreement a = compare_dqs(gpu_model, model, pose);
     INFO("max position error " << a.max_position_error);
     CHECK(a.max_position_error < 1e-4f * compute_bounds(model.mesh.positions).diagonal());
     CHECK(a.max_displacement > 1.0f);
-    const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, gpu::SkinningMethod::lbs);
+    const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, SkinningMethod::linear_blend);
     REQUIRE(why.has_value());
     CHECK_THAT(*why, Catch::Contains(std::to_string(lbs_limit + 1) + " joints are too many for GPU skinning") &&
                          Catch::Contains("at most " + std::to_string(lbs_limit)) &&
                          Catch::Contains("GL_MAX_VERTEX_UNIFORM_COMPONENTS") && Catch::Contains("--method dqs"));
     std::vector<glm::vec3> p, n;
-    CHECK(error_of([&] { renderer.skin_on_gpu(gpu_model, pose, p, n, gpu::SkinningMethod::lbs); }) == *why);
-    CHECK_FALSE(gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::cpu, gpu::SkinningMethod::lbs));
+    CHECK(error_of([&] { renderer.skin_on_gpu(gpu_model, pose, p, n, SkinningMethod::linear_blend); }) == *why);
+    CHECK_FALSE(gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::cpu, SkinningMethod::linear_blend));
   }
   SECTION("a model at the DQS limit is skinned right, to its last joint") {
     const Model model = many_joint_model(dqs_limit);

@@ -143,9 +143,9 @@ TEST_CASE("inspector: a vertex's influences, blend, and what the GPU drew", "[in
   // The GPU's read-back (what the inspector shows beside it) agrees within float rounding.
   std::vector<glm::vec3> positions, normals;
   REQUIRE(app.render_model());
-  app.renderer().skin_on_gpu(*app.render_model(), app.pose(), positions, normals, gpu::SkinningMethod::lbs);
+  app.renderer().skin_on_gpu(*app.render_model(), app.pose(), positions, normals, SkinningMethod::linear_blend);
   check_vec(positions[top], expected.x, expected.y, expected.z, 1e-3f);
-  app.renderer().skin_on_gpu(*app.render_model(), app.pose(), positions, normals, gpu::SkinningMethod::dqs);
+  app.renderer().skin_on_gpu(*app.render_model(), app.pose(), positions, normals, SkinningMethod::dual_quaternion);
   check_vec(positions[mid], h.dual_quaternion.x, h.dual_quaternion.y, h.dual_quaternion.z, 1e-3f);
 }
 
@@ -237,7 +237,7 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   CHECK(app.cylinder_params.weights == CylinderWeights::linear);
   apply_lesson_step(app, 15, 1.0f);
   CHECK(app.model()->clips[static_cast<std::size_t>(app.player()->clip())].name == "twist");
-  CHECK(app.settings.display.method == gpu::SkinningMethod::dqs);
+  CHECK(app.settings.display.method == SkinningMethod::dual_quaternion);
   // PageUp / PageDown move by one and stop at the ends.
   move_lesson(app, +1, 1.0f);
   CHECK(app.lesson_step == 15);
@@ -275,8 +275,8 @@ TEST_CASE("split view beside the panel: the halves share the part the panel leav
   CHECK(views[0].size.x == 350);
   CHECK(views[1].origin.x == 650);
   CHECK(views[1].size.x == 350);
-  CHECK(views[0].display.method == gpu::SkinningMethod::lbs);
-  CHECK(views[1].display.method == gpu::SkinningMethod::dqs);
+  CHECK(views[0].display.method == SkinningMethod::linear_blend);
+  CHECK(views[1].display.method == SkinningMethod::dual_quaternion);
   CHECK(app.view_aspect(2.0f) == Approx(0.5f * 2.0f * 0.7f));
   // A click on joint 1 as the DQS half draws it: the half's own pixels, offset by its origin.
   const glm::vec2 half(350.0f, 500.0f);

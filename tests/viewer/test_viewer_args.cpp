@@ -42,8 +42,8 @@ TEST_CASE("view options", "[args]") {
   CHECK_FALSE(a.view.display.ground);
   CHECK_FALSE(a.view.show_panel);
   CHECK(a.view.display.skinning == gpu::Skinning::cpu);
-  CHECK(a.view.display.method == gpu::SkinningMethod::lbs);
-  CHECK(parse_viewer_args({"--method", "dqs"}).view.display.method == gpu::SkinningMethod::dqs);
+  CHECK(a.view.display.method == SkinningMethod::linear_blend);
+  CHECK(parse_viewer_args({"--method", "dqs"}).view.display.method == SkinningMethod::dual_quaternion);
   CHECK(a.view.bind_pose);
   CHECK(a.frames == 5);
   CHECK(a.screenshot == "out.png");

@@ -78,9 +78,9 @@ TEST_CASE("split view: LBS on the left half, DQS on the right, each as a half-wi
   view.split = true;
   const gpu::Image split = twisted_frame(view, {160, 80});
   view.split = false;
-  view.display.method = gpu::SkinningMethod::lbs;
+  view.display.method = SkinningMethod::linear_blend;
   const gpu::Image lbs = twisted_frame(view, {80, 80});
-  view.display.method = gpu::SkinningMethod::dqs;
+  view.display.method = SkinningMethod::dual_quaternion;
   const gpu::Image dqs = twisted_frame(view, {80, 80});
   const gpu::Image left = columns(split, 0, 80), right = columns(split, 80, 80);
   CHECK(gpu::count_differing_pixels(left, lbs, 8) <= 8);
