@@ -10,6 +10,7 @@
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/error.hpp"
 #include "core/skin/linear_blend_skinning.hpp"
+#include "core/skin/skin.hpp"
 
 namespace skinlab::gpu {
 
@@ -479,10 +480,10 @@ std::optional<std::string> Renderer::skinning_refusal(const RenderModel& rm, con
 const GLint* Renderer::use_gpu_skinning(RenderModel& rm, const Pose& pose, SkinningMethod method) {
   if (auto why = skinning_refusal(rm, pose, Skinning::gpu, method)) throw Error(*why);
   if (method == SkinningMethod::dual_quaternion) {
-    skinning_dual_quaternions(*rm.model_, pose, rm.dual_quaternions_);
+    const std::span<const DualQuaternion> palette = dual_quaternion_palette(*rm.model_, pose);  // the pose's own
     rm.dual_quaternion_.use();
     // Two vec4 per joint, real then dual, each x, y, z, w (core/math/dual_quaternion.hpp).
-    glUniform4fv(rm.dual_quaternion_array_, 2 * rm.joint_count_, &rm.dual_quaternions_[0].real.x);
+    glUniform4fv(rm.dual_quaternion_array_, 2 * rm.joint_count_, &palette[0].real.x);
     return rm.dual_quaternion_uniforms_;
   }
   rm.skinned_.use();
@@ -530,11 +531,8 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
     rm.buffers_.bind_rest();
     timings_.upload_ms = ms_since(upload_start);
   } else {
-    // Sized at upload: no allocation. skin_dual_quaternion throws its refusal.
-    if (d.method == SkinningMethod::dual_quaternion)
-      skin_dual_quaternion(model, pose, rm.dual_quaternions_, rm.cpu_positions_, rm.cpu_normals_);
-    else
-      skin_linear_blend(model, pose, rm.cpu_positions_, rm.cpu_normals_);
+    // Sized at upload: no allocation. skin() throws the dual quaternion refusal.
+    skin(model, pose, d.method, rm.cpu_positions_, rm.cpu_normals_);
     timings_.cpu_skinning_ms = ms_since(upload_start);
     const auto buffer_start = Clock::now();
     rm.buffers_.update_deformed(rm.cpu_positions_, rm.cpu_normals_);

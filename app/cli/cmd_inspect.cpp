@@ -2,13 +2,14 @@
 // skinlab-cli inspect MODEL [--clip C] --frame F --vertex INDEX --json
 // The numbers behind the deformation: a joint's frames, or a vertex's influences.
 #include <charconv>
-#include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "app/cli/command.hpp"
 #include "app/cli/deform.hpp"
 #include "app/cli/json_writer.hpp"
 #include "app/cli/pose_options.hpp"
+#include "core/analysis/inspection.hpp"
 #include "core/io/model_loader.hpp"
 
 namespace skinlab::cli {
@@ -19,22 +20,22 @@ void write_vec3(JsonWriter& j, const glm::vec3& v) {
   j.begin_array().value(v.x).value(v.y).value(v.z).end_array();
 }
 
-void write_frame(JsonWriter& j, const RigidFrame& f, const glm::mat4& m) {
+void write_quat(JsonWriter& j, const glm::quat& q) {
+  j.begin_array().value(q.x).value(q.y).value(q.z).value(q.w).end_array();
+}
+
+void write_frame(JsonWriter& j, const FrameNumbers& f) {
   j.begin_object();
-  const glm::quat q = f.rotation;
-  j.key("rotation").begin_array().value(q.x).value(q.y).value(q.z).value(q.w).end_array();
+  j.key("rotation");
+  write_quat(j, f.rotation);
   j.key("translation");
   write_vec3(j, f.translation);
-  // Axis and angle of the shorter rotation (q and -q are the same one).
-  const glm::quat qs = q.w < 0.0f ? -q : q;
-  const float s = std::sqrt(std::max(0.0f, 1.0f - qs.w * qs.w));
-  const glm::vec3 axis = s > 1e-6f ? glm::vec3(qs.x, qs.y, qs.z) / s : glm::vec3(1, 0, 0);
-  j.key("axis");
-  write_vec3(j, axis);
-  j.field("angle_degrees", rotation_angle_degrees(q));
+  j.key("axis");  // of the shorter rotation (q and -q are the same one)
+  write_vec3(j, f.axis);
+  j.field("angle_degrees", f.angle_degrees);
   j.key("matrix").begin_array();
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) j.value(m[c][r]);
+    for (int r = 0; r < 4; ++r) j.value(f.matrix[c][r]);
   j.end_array();
   j.end_object();
 }
@@ -53,50 +54,44 @@ int find_joint(const Model& model, const std::string& text) {
   return index;
 }
 
-void inspect_joint(JsonWriter& j, const Model& model, const Pose& pose, int joint) {
-  const auto k = static_cast<std::size_t>(joint);
-  const RigidFrame bind = model.bind_global[k];
-  const RigidFrame inverse_bind = inverse(bind);
-  const RigidFrame skinning = pose.global[k] * inverse_bind;
-  j.field("joint", joint);
-  j.field("name", model.skeleton.names[k]);
-  j.field("parent", model.skeleton.parents[k]);
-  j.key("local");
-  write_frame(j, pose.local[k], to_mat4(pose.local[k]));
-  j.key("global");
-  write_frame(j, pose.global[k], to_mat4(pose.global[k]));
-  j.key("bind");
-  write_frame(j, bind, to_mat4(bind));
-  j.key("inverse_bind");
-  write_frame(j, inverse_bind, model.inverse_bind[k]);
-  j.key("skinning");
-  write_frame(j, skinning, pose.skinning[k]);
+// The joint's part of the inspection report (core/analysis/inspection.hpp), as JSON.
+void write_joint(JsonWriter& j, const JointReport& r) {
+  j.field("joint", r.joint);
+  j.field("name", r.name);
+  j.field("parent", r.parent);
+  const std::pair<const char*, const FrameNumbers*> frames[] = {
+      {"local", &r.local}, {"global", &r.global}, {"bind", &r.bind}, {"inverse_bind", &r.inverse_bind},
+      {"skinning", &r.skinning}};
+  for (const auto& [key, frame] : frames) {
+    j.key(key);
+    write_frame(j, *frame);
+  }
+  j.key("dual_quaternion").begin_object();  // S_j's, with its uniform scale as its size
+  j.key("real");
+  write_quat(j, r.skinning_dual_quaternion.real);
+  j.key("dual");
+  write_quat(j, r.skinning_dual_quaternion.dual);
+  j.end_object();
 }
 
-void inspect_vertex(JsonWriter& j, const Model& model, const Pose& pose, const DeformChoice& deform_choice,
-                    std::size_t v) {
-  const glm::vec3 rest = model.mesh.positions[v];
+// The vertex's part of the report, and what export writes for it by the chosen method.
+void write_vertex(JsonWriter& j, const Model& model, const Pose& pose, const DeformChoice& deform_choice,
+                  std::size_t v) {
+  const VertexReport r = inspect_vertex(model, pose, v);
   j.field("vertex", v);
   j.field("method", skinning_method_name(deform_choice.method));
   j.key("rest");
-  write_vec3(j, rest);
+  write_vec3(j, r.rest);
   j.key("influences").begin_array();
-  glm::vec3 sum(0.0f);
-  for (int i = 0; i < kMaxInfluences; ++i) {
-    const std::size_t slot = v * kMaxInfluences + static_cast<std::size_t>(i);
-    const float w = model.weights.weights[slot];
-    if (w == 0.0f) continue;
-    const int joint = model.weights.joints[slot];
-    const glm::vec3 moved = glm::vec3(pose.skinning[static_cast<std::size_t>(joint)] * glm::vec4(rest, 1.0f));
-    sum += w * moved;
-    j.begin_object().field("joint", joint).field("name", model.skeleton.names[static_cast<std::size_t>(joint)]);
-    j.field("weight", w).key("transformed");
-    write_vec3(j, moved);
+  for (const InfluenceNumbers& n : r.influences) {
+    j.begin_object().field("joint", n.joint).field("name", n.name);
+    j.field("weight", n.weight).key("transformed");
+    write_vec3(j, n.transformed);
     j.end_object();
   }
   j.end_array();
   j.key("weighted_sum");  // sum of w_j S_j p0: the linear blend
-  write_vec3(j, sum);
+  write_vec3(j, r.linear_blend);
   std::vector<glm::vec3> positions, normals;
   deform(model, pose, deform_choice, positions, normals);
   j.key("position");  // what export writes for this vertex, by the chosen method
@@ -122,13 +117,13 @@ int run(const Options& o) {
     j.field("bind", true);
   }
   if (o.has("--joint")) {
-    inspect_joint(j, model, pose, find_joint(model, o.get("--joint")));
+    write_joint(j, inspect_joint(model, pose, find_joint(model, o.get("--joint"))));
   } else {
     const int v = o.integer("--vertex", -1);
     if (v < 0 || static_cast<std::size_t>(v) >= model.mesh.vertex_count())
       throw UsageError("--vertex " + o.get("--vertex") + ": " + model.name + " has vertices 0 to " +
                        std::to_string(model.mesh.vertex_count() - 1));
-    inspect_vertex(j, model, pose, deform_choice, static_cast<std::size_t>(v));
+    write_vertex(j, model, pose, deform_choice, static_cast<std::size_t>(v));
   }
   j.end_object();
   std::printf("%s\n", j.str().c_str());

@@ -1,6 +1,6 @@
 #include "app/cli/deform.hpp"
 
-#include "core/skin/dual_quaternion_skinning.hpp"
+#include "core/skin/skin.hpp"
 #include "gpu/headless.hpp"
 
 namespace skinlab::cli {
@@ -19,7 +19,6 @@ DeformChoice choose_deform(const Options& options, const std::string& default_sk
 
 void deform(const Model& model, const Pose& pose, const DeformChoice& choice, std::vector<glm::vec3>& positions,
             std::vector<glm::vec3>& normals) {
-  const bool dqs = choice.method == SkinningMethod::dual_quaternion;
   // Both throw Error (one line, exit 2) for a model with scaled joints under dqs:
   // dual_quaternion_refusal's message, on the GPU as on the CPU.
   if (choice.skinning == "gpu") {
@@ -27,12 +26,7 @@ void deform(const Model& model, const Pose& pose, const DeformChoice& choice, st
     gpu::skin_on_gpu_headless(model, pose, positions, normals, choice.method);
     return;
   }
-  if (dqs) {
-    std::vector<DualQuaternion> dual_quaternions;
-    skin_dual_quaternion(model, pose, dual_quaternions, positions, normals);
-    return;
-  }
-  skin_linear_blend(model, pose, positions, normals);
+  skin(model, pose, choice.method, positions, normals);
 }
 
 }  // namespace skinlab::cli

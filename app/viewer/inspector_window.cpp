@@ -8,7 +8,7 @@
 
 #include <imgui.h>
 
-#include "app/viewer/inspector_report.hpp"
+#include "core/analysis/inspection.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/picking.hpp"
 
@@ -21,7 +21,6 @@ namespace {
 struct InspectorState {
   JointReport joint;
   VertexReport vertex;
-  std::vector<DualQuaternion> dual_quaternions;
   std::vector<glm::vec3> positions, normals;
 };
 
@@ -118,7 +117,7 @@ void vertex_body(ViewerApp& app, const Model& m) {
   InspectorState& readback = state();
   const auto v = static_cast<std::size_t>(app.selection.index);
   VertexReport& r = readback.vertex;
-  inspect_vertex(m, app.pose(), v, r, readback.dual_quaternions);
+  inspect_vertex(m, app.pose(), v, r);
   std::string gpu_error;
   if (gpu::RenderModel* rm = app.render_model()) {
     try {

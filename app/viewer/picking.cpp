@@ -6,8 +6,9 @@
 #include <limits>
 #include <vector>
 
-#include "app/viewer/inspector_report.hpp"
+#include "core/analysis/inspection.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
+#include "core/skin/skin.hpp"
 
 namespace skinlab::viewer {
 
@@ -110,13 +111,9 @@ Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   if (!d.mesh && !d.wireframe) return app.selection;
   // The surface as the view shows it; only on a click, so the buffers are local.
   std::vector<glm::vec3> positions, normals;
-  bool skinned = false;
-  if (d.method == SkinningMethod::dual_quaternion && !dual_quaternion_refusal(*m, pose)) {
-    std::vector<DualQuaternion> dq;
-    skin_dual_quaternion(*m, pose, dq, positions, normals);
-    skinned = true;
-  }
-  if (!skinned) skin_linear_blend(*m, pose, positions, normals);
+  // A pose that dual quaternions cannot skin is drawn (and so picked) by linear blend.
+  const bool skinned = d.method == SkinningMethod::dual_quaternion && pose.dual_quaternions_valid;
+  skin(*m, pose, skinned ? SkinningMethod::dual_quaternion : SkinningMethod::linear_blend, positions, normals);
   const std::int64_t v = pick_vertex(positions, m->mesh.indices, vp, viewport, cursor);
   if (v >= 0) app.selection = {Selection::Kind::vertex, static_cast<int>(v), app.current(), skinned};
   return app.selection;

@@ -5,9 +5,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/error.hpp"
-#include "core/skin/linear_blend_skinning.hpp"
+#include "core/skin/skin.hpp"
 
 namespace skinlab {
 
@@ -191,31 +190,6 @@ double mean_distance_from_centroid(std::span<const glm::vec3> points) {
   double sum = 0.0;
   for (const glm::vec3& p : points) sum += glm::length(glm::dvec3(p) - c);
   return sum / static_cast<double>(points.size());
-}
-
-void skin_points(const Model& model, const Pose& pose, SkinningMethod method, std::span<const glm::vec3> rest,
-                 const SkinWeights& weights, std::vector<glm::vec3>& positions) {
-  positions.resize(rest.size());
-  if (method == SkinningMethod::linear_blend) {
-    LinearBlendSkinningJob job;
-    job.rest_positions = rest;
-    job.joints = weights.joints;
-    job.weights = weights.weights;
-    job.skinning_matrices = pose.skinning;
-    job.positions = positions;
-    if (!job.run()) throw Error(model.name + ": the points do not fit the skinning job");
-    return;
-  }
-  if (auto why = dual_quaternion_refusal(model, pose)) throw Error(*why);
-  std::vector<DualQuaternion> dqs(static_cast<std::size_t>(model.joint_count()));
-  skinning_dual_quaternions(model, pose, dqs);
-  DualQuaternionSkinningJob job;
-  job.rest_positions = rest;
-  job.joints = weights.joints;
-  job.weights = weights.weights;
-  job.dual_quaternions = dqs;
-  job.positions = positions;
-  if (!job.run()) throw Error(model.name + ": the points do not fit the skinning job");
 }
 
 DeformationMeasures measure_deformation(const Model& model, const Pose& pose, SkinningMethod method,

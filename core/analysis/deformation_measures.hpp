@@ -14,6 +14,7 @@
 #include "core/model/mesh.hpp"
 #include "core/anim/pose.hpp"
 #include "core/model/skin_weights.hpp"
+#include "core/skin/skin.hpp"  // skin_points
 #include "core/skin/skinning_method.hpp"
 
 namespace skinlab {
@@ -60,9 +61,5 @@ struct DeformationMeasures {
 // the rest section. Throws Error where dual quaternion skinning is refused.
 DeformationMeasures measure_deformation(const Model& model, const Pose& pose, SkinningMethod method,
                                         std::optional<float> section_height);
-
-// Skins arbitrary rest points with their weights by `method`: positions resized.
-void skin_points(const Model& model, const Pose& pose, SkinningMethod method, std::span<const glm::vec3> rest,
-                 const SkinWeights& weights, std::vector<glm::vec3>& positions);
 
 }  // namespace skinlab

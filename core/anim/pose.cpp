@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/linear_blend_skinning.hpp"
+#include "core/skin/skinning_spans.hpp"
 
 namespace skinlab {
 
@@ -13,6 +15,7 @@ void Pose::resize(int joint_count) {
   skinning.resize(n);
   scale.resize(n, glm::vec3(1.0f));
   global_matrix.resize(n);
+  dual_quaternions.resize(n);
 }
 
 // With scale, a child's translation is scaled by its ancestors: compose 4x4
@@ -40,10 +43,11 @@ static void finish_scaled_pose(const Model& model, Pose& pose) {
 void finish_pose(const Model& model, Pose& pose) {
   if (model.has_scale) {
     finish_scaled_pose(model, pose);
-    return;
+  } else {
+    local_to_global(model.skeleton.parents, pose.local, pose.global);
+    skinning_matrices(pose.global, model.inverse_bind, pose.skinning);
   }
-  local_to_global(model.skeleton.parents, pose.local, pose.global);
-  skinning_matrices(pose.global, model.inverse_bind, pose.skinning);
+  update_dual_quaternions(model, pose);
 }
 
 void evaluate_pose(const Model& model, int clip, double frame, ClipEnd end, Pose& pose) {
@@ -65,6 +69,7 @@ void evaluate_bind_pose(const Model& model, Pose& pose) {
   pose.global = model.bind_global;
   std::fill(pose.skinning.begin(), pose.skinning.end(), glm::mat4(1.0f));  // S_j = B_j B_j^-1
   for (std::size_t j = 0; j < pose.global.size(); ++j) pose.global_matrix[j] = glm::inverse(model.inverse_bind[j]);
+  update_dual_quaternions(model, pose);
 }
 
 void skin_linear_blend(const Model& model, const Pose& pose, std::vector<glm::vec3>& positions,
@@ -72,13 +77,8 @@ void skin_linear_blend(const Model& model, const Pose& pose, std::vector<glm::ve
   positions.resize(model.mesh.vertex_count());
   normals.resize(model.mesh.vertex_count());
   LinearBlendSkinningJob job;
-  job.rest_positions = model.mesh.positions;
-  job.rest_normals = model.mesh.normals;
-  job.joints = model.weights.joints;
-  job.weights = model.weights.weights;
+  set_mesh_spans(job, model, positions, normals);
   job.skinning_matrices = pose.skinning;
-  job.positions = positions;
-  job.normals = normals;
   job.run();
 }
 

@@ -3,6 +3,7 @@
 //   sample (local frames) -> local_to_global (T_j) -> S_j = T_j B_j^-1.
 #include <vector>
 
+#include "core/math/dual_quaternion.hpp"
 #include "core/model/model.hpp"
 
 namespace skinlab {
@@ -13,6 +14,11 @@ struct Pose {
   std::vector<glm::mat4> skinning;  // S_j = T_j B_j^-1
   std::vector<glm::vec3> scale;     // local scales, used when the model has_scale
   std::vector<glm::mat4> global_matrix;  // T_j with scale, used when the model has_scale
+  // S_j as dual quaternions (with their uniform scale), computed once per pose by
+  // finish_pose / evaluate_bind_pose; valid only where the model in this pose can
+  // be dual-quaternion skinned (dual_quaternion_skinnable).
+  std::vector<DualQuaternion> dual_quaternions;
+  bool dual_quaternions_valid = false;
 
   void resize(int joint_count);
 };
@@ -24,11 +30,13 @@ void evaluate_pose(const Model& model, int clip, double frame, ClipEnd end, Pose
 // The bind pose: global = B_j, skinning = identity.
 void evaluate_bind_pose(const Model& model, Pose& pose);
 
-// Global frames from the local ones already in `pose`, then the skinning matrices.
+// Global frames from the local ones already in `pose`, then the skinning matrices
+// and their dual quaternions.
 void finish_pose(const Model& model, Pose& pose);
 
-// CPU linear blend skinning of the whole model into positions and normals
-// (resized to the vertex count).
+// The reference CPU linear blend skinning of the whole model (the scalar
+// LinearBlendSkinningJob) into positions and normals (resized to the vertex count).
+// What draws and exports is skin() (core/skin/skin.hpp), held to it by the tests.
 void skin_linear_blend(const Model& model, const Pose& pose, std::vector<glm::vec3>& positions,
                        std::vector<glm::vec3>& normals);
 

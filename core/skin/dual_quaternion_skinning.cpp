@@ -56,8 +56,7 @@ DualQuaternion blend_dual_quaternions(const std::int32_t* joints, const float* w
 }
 
 bool DualQuaternionSkinningJob::validate() const {
-  return skinning_spans_agree(rest_positions, rest_normals, joints, weights, positions, normals) &&
-         joints_in_range(joints, dual_quaternions.size());
+  return skinning_job_valid(*this, dual_quaternions.size());
 }
 
 bool DualQuaternionSkinningJob::run() const {
@@ -77,28 +76,45 @@ bool DualQuaternionSkinningJob::run() const {
 namespace {
 
 // What why_not_rigid and why_not_similarity share: the shape of the linear part
-// (tolerance relative to the axes' length) and the bottom row.
-std::optional<std::string> why_not_scaled_rotation(const glm::mat4& m, float tolerance, bool unit_axes) {
+// (tolerance relative to the axes' length) and the bottom row. The defect alone
+// (no text, nothing allocated), and its text.
+enum class Defect { none, not_finite, zero_scale, non_uniform_scale, scale, shear, reflection, not_affine };
+
+Defect scaled_rotation_defect(const glm::mat4& m, float tolerance, bool unit_axes) {
   const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
   const float l0 = glm::length(c0), l1 = glm::length(c1), l2 = glm::length(c2);
-  const auto lengths = [&] {
-    char text[96];
-    std::snprintf(text, sizeof text, " (axis lengths %.4g, %.4g, %.4g)", l0, l1, l2);
-    return std::string(text);
-  };
-  if (!std::isfinite(l0 + l1 + l2)) return std::string("is not finite");
+  if (!std::isfinite(l0 + l1 + l2)) return Defect::not_finite;
   const float lo = std::fmin(l0, std::fmin(l1, l2)), hi = std::fmax(l0, std::fmax(l1, l2));
-  if (!(lo > 0.0f)) return "has a zero scale" + lengths();
+  if (!(lo > 0.0f)) return Defect::zero_scale;
   const float unit = unit_axes ? 1.0f : hi;  // what the tolerance is relative to
-  if (hi - lo > tolerance * unit) return "has a non-uniform scale" + lengths();
-  if (unit_axes && (std::fabs(hi - 1.0f) > tolerance || std::fabs(lo - 1.0f) > tolerance))
-    return "has a scale" + lengths();
+  if (hi - lo > tolerance * unit) return Defect::non_uniform_scale;
+  if (unit_axes && (std::fabs(hi - 1.0f) > tolerance || std::fabs(lo - 1.0f) > tolerance)) return Defect::scale;
   const float shear = std::fmax(std::fabs(glm::dot(c0, c1)), std::fmax(std::fabs(glm::dot(c1, c2)),
                                                                          std::fabs(glm::dot(c2, c0))));
-  if (shear > tolerance * unit * unit) return std::string("has a shear (axes not at right angles)");
-  if (glm::dot(glm::cross(c0, c1), c2) < 0.0f) return std::string("is a reflection");
+  if (shear > tolerance * unit * unit) return Defect::shear;
+  if (glm::dot(glm::cross(c0, c1), c2) < 0.0f) return Defect::reflection;
   if (std::fabs(m[0][3]) + std::fabs(m[1][3]) + std::fabs(m[2][3]) > tolerance || std::fabs(m[3][3] - 1.0f) > tolerance)
-    return std::string("is not affine");
+    return Defect::not_affine;
+  return Defect::none;
+}
+
+std::optional<std::string> why_not_scaled_rotation(const glm::mat4& m, float tolerance, bool unit_axes) {
+  const auto lengths = [&] {
+    char text[96];
+    std::snprintf(text, sizeof text, " (axis lengths %.4g, %.4g, %.4g)", glm::length(glm::vec3(m[0])),
+                  glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2])));
+    return std::string(text);
+  };
+  switch (scaled_rotation_defect(m, tolerance, unit_axes)) {
+    case Defect::none: return std::nullopt;
+    case Defect::not_finite: return std::string("is not finite");
+    case Defect::zero_scale: return "has a zero scale" + lengths();
+    case Defect::non_uniform_scale: return "has a non-uniform scale" + lengths();
+    case Defect::scale: return "has a scale" + lengths();
+    case Defect::shear: return std::string("has a shear (axes not at right angles)");
+    case Defect::reflection: return std::string("is a reflection");
+    case Defect::not_affine: return std::string("is not affine");
+  }
   return std::nullopt;
 }
 
@@ -110,6 +126,26 @@ std::optional<std::string> why_not_rigid(const glm::mat4& m, float tolerance) {
 
 std::optional<std::string> why_not_similarity(const glm::mat4& m, float tolerance) {
   return why_not_scaled_rotation(m, tolerance, false);
+}
+
+bool dual_quaternion_skinnable(const Model& model, const Pose& pose) {
+  const float tolerance = 1e-4f;  // why_not_rigid's and why_not_similarity's default
+  if (model.has_scale) {
+    for (const glm::mat4& s : pose.skinning)
+      if (scaled_rotation_defect(s, tolerance, false) != Defect::none) return false;
+    return true;
+  }
+  for (const glm::mat4& b : model.inverse_bind)
+    if (scaled_rotation_defect(b, tolerance, true) != Defect::none) return false;
+  for (const glm::mat4& s : pose.skinning)
+    if (scaled_rotation_defect(s, tolerance, true) != Defect::none) return false;
+  return true;
+}
+
+void update_dual_quaternions(const Model& model, Pose& pose) {
+  pose.dual_quaternions.resize(pose.skinning.size());
+  pose.dual_quaternions_valid = dual_quaternion_skinnable(model, pose);
+  if (pose.dual_quaternions_valid) skinning_dual_quaternions(model, pose, pose.dual_quaternions);
 }
 
 std::optional<std::string> dual_quaternion_refusal(const Model& model, const Pose& pose) {
@@ -141,13 +177,8 @@ void skin_dual_quaternion(const Model& model, const Pose& pose, std::vector<Dual
   positions.resize(model.mesh.vertex_count());
   normals.resize(model.mesh.vertex_count());
   DualQuaternionSkinningJob job;
-  job.rest_positions = model.mesh.positions;
-  job.rest_normals = model.mesh.normals;
-  job.joints = model.weights.joints;
-  job.weights = model.weights.weights;
+  set_mesh_spans(job, model, positions, normals);
   job.dual_quaternions = dual_quaternions;
-  job.positions = positions;
-  job.normals = normals;
   job.run();
 }
 

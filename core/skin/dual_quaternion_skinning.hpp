@@ -81,7 +81,18 @@ std::optional<std::string> why_not_similarity(const glm::mat4& m, float toleranc
 // skinning takes such models unchanged.
 std::optional<std::string> dual_quaternion_refusal(const Model& model, const Pose& pose);
 
-// CPU dual quaternion skinning of the whole model: dual_quaternions resized to
+// dual_quaternion_refusal(model, pose) == nothing, without its message: nothing
+// allocated, for every frame.
+bool dual_quaternion_skinnable(const Model& model, const Pose& pose);
+
+// The pose's dual quaternion palette, next to its matrices: pose.dual_quaternions
+// sized like pose.skinning and, where dual_quaternion_skinnable, filled by
+// skinning_dual_quaternions (pose.dual_quaternions_valid says which). finish_pose
+// and evaluate_bind_pose call it. Allocates nothing once sized.
+void update_dual_quaternions(const Model& model, Pose& pose);
+
+// The reference whole-model dual quaternion skinning, computing its own palette
+// from the pose's matrices (tests edit them): dual_quaternions resized to
 // the joint count, positions and normals to the vertex count. Throws Error with
 // dual_quaternion_refusal's message for a model it cannot represent.
 void skin_dual_quaternion(const Model& model, const Pose& pose, std::vector<DualQuaternion>& dual_quaternions,

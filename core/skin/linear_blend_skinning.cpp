@@ -2,7 +2,6 @@
 
 #include <cassert>
 
-#include "core/model/skin_weights.hpp"
 #include "core/skin/skinning_spans.hpp"
 
 namespace skinlab {
@@ -14,8 +13,7 @@ void skinning_matrices(std::span<const RigidFrame> global, std::span<const glm::
 }
 
 bool LinearBlendSkinningJob::validate() const {
-  return skinning_spans_agree(rest_positions, rest_normals, joints, weights, positions, normals) &&
-         joints_in_range(joints, skinning_matrices.size());
+  return skinning_job_valid(*this, skinning_matrices.size());
 }
 
 bool LinearBlendSkinningJob::run() const {
@@ -23,11 +21,8 @@ bool LinearBlendSkinningJob::run() const {
   const std::size_t n = rest_positions.size();
   const bool with_normals = !normals.empty();
   for (std::size_t v = 0; v < n; ++v) {
-    const std::int32_t* jv = &joints[v * kMaxInfluences];
-    const float* wv = &weights[v * kMaxInfluences];
-    glm::mat4 blended = wv[0] * skinning_matrices[static_cast<std::size_t>(jv[0])];
-    for (int i = 1; i < kMaxInfluences; ++i)
-      if (wv[i] != 0.0f) blended += wv[i] * skinning_matrices[static_cast<std::size_t>(jv[i])];
+    const glm::mat4 blended =
+        blend_skinning_matrix(&joints[v * kMaxInfluences], &weights[v * kMaxInfluences], skinning_matrices);
     positions[v] = glm::vec3(blended * glm::vec4(rest_positions[v], 1.0f));
     if (with_normals) {
       const glm::vec3 n3 = glm::mat3(blended) * rest_normals[v];

@@ -9,12 +9,30 @@
 #include <glm/glm.hpp>
 
 #include "core/math/rigid_frame.hpp"
+#include "core/model/skin_weights.hpp"
 
 namespace skinlab {
 
 // out[j] = to_mat4(global[j]) * inverse_bind[j]. Allocates nothing.
 void skinning_matrices(std::span<const RigidFrame> global, std::span<const glm::mat4> inverse_bind,
                        std::span<glm::mat4> out);
+
+// One vertex's blended skinning matrix sum_i w_i S_{j_i}: kMaxInfluences (joint,
+// weight) pairs, joints inside `matrices`; zero weights after the first add nothing.
+// The per-vertex step of LinearBlendSkinningJob, the inspector and `inspect`.
+inline glm::mat4 blend_skinning_matrix(const std::int32_t* joints, const float* weights,
+                                       std::span<const glm::mat4> matrices) {
+  glm::mat4 blended = weights[0] * matrices[static_cast<std::size_t>(joints[0])];
+  for (int i = 1; i < kMaxInfluences; ++i)
+    if (weights[i] != 0.0f) blended += weights[i] * matrices[static_cast<std::size_t>(joints[i])];
+  return blended;
+}
+
+// The same blend applied to the rest point p0: the linear blend sum_i w_i S_{j_i} p0.
+inline glm::vec3 skin_vertex(const std::int32_t* joints, const float* weights, std::span<const glm::mat4> matrices,
+                             const glm::vec3& rest) {
+  return glm::vec3(blend_skinning_matrix(joints, weights, matrices) * glm::vec4(rest, 1.0f));
+}
 
 // A skinning job in the manner of ozz-animation: plain input spans, validate(), run().
 // Each vertex has kMaxInfluences (joint, weight) pairs. Normals are optional

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/model/model.hpp"
 #include "core/model/skin_weights.hpp"
 
 namespace skinlab {
@@ -28,6 +29,27 @@ inline bool joints_in_range(std::span<const std::int32_t> joints, std::size_t jo
   for (const std::int32_t j : joints)
     if (j < 0 || j >= count) return false;
   return true;
+}
+
+// What every job checks in validate(): the spans agree and every joint index
+// names one of its `palette_size` per-joint transforms.
+template <class Job>
+bool skinning_job_valid(const Job& job, std::size_t palette_size) {
+  return skinning_spans_agree(job.rest_positions, job.rest_normals, job.joints, job.weights, job.positions,
+                              job.normals) &&
+         joints_in_range(job.joints, palette_size);
+}
+
+// A job's mesh spans for the whole of `model`: its rest positions, normals and
+// weights in, `positions` and `normals` (sized like the mesh) out.
+template <class Job>
+void set_mesh_spans(Job& job, const Model& model, std::span<glm::vec3> positions, std::span<glm::vec3> normals) {
+  job.rest_positions = model.mesh.positions;
+  job.rest_normals = model.mesh.normals;
+  job.joints = model.weights.joints;
+  job.weights = model.weights.weights;
+  job.positions = positions;
+  job.normals = normals;
 }
 
 }  // namespace skinlab

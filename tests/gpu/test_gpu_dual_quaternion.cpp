@@ -30,9 +30,12 @@ struct Agreement {
   float max_displacement = 0.0f;  // how far the pose moved any vertex from rest
 };
 
-Agreement compare_dqs(gpu::RenderModel& gpu_model, const Model& model, const Pose& pose) {
+Agreement compare_dqs(gpu::RenderModel& gpu_model, const Model& model, const Pose& edited) {
   std::vector<glm::vec3> gpu_positions, gpu_normals, cpu_positions, cpu_normals;
   std::vector<DualQuaternion> dual_quaternions;
+  // The poses here are edited by hand: their dual quaternion palette follows the matrices.
+  Pose pose = edited;
+  update_dual_quaternions(model, pose);
   test::headless().renderer().skin_on_gpu(gpu_model, pose, gpu_positions, gpu_normals, SkinningMethod::dual_quaternion);
   skin_dual_quaternion(model, pose, dual_quaternions, cpu_positions, cpu_normals);
   REQUIRE(gpu_positions.size() == model.mesh.vertex_count());
@@ -166,6 +169,7 @@ TEST_CASE("GPU DQS carries each joint's uniform scale as the CPU does", "[gpu][d
   std::vector<glm::vec3> want_p, want_n, got_p, got_n;
   skin_dual_quaternion(rigid, pose, dqs, want_p, want_n);
   for (glm::mat4& s : pose.skinning) s = glm::scale(glm::mat4(1.0f), glm::vec3(2.5f)) * s;
+  update_dual_quaternions(model, pose);  // the palette follows the edited matrices
   test::headless().renderer().skin_on_gpu(gpu_model, pose, got_p, got_n, SkinningMethod::dual_quaternion);
   float worst = 0.0f;
   for (std::size_t v = 0; v < want_p.size(); ++v) worst = std::max(worst, glm::length(got_p[v] - 2.5f * want_p[v]));

@@ -5,8 +5,14 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include "app/viewer/inspector_report.hpp"
+#include "core/analysis/inspection.hpp"
+#include "core/io/model_loader.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/picking.hpp"
 #include "app/viewer/viewer_app.hpp"
@@ -313,4 +319,94 @@ TEST_CASE("split view beside the panel: the halves share the part the panel leav
   views = app.views({1000, 500}, count);
   CHECK(count == 1);
   CHECK(views[0].size.x == 1000);
+}
+
+namespace {
+
+// `skinlab-cli ARGS`'s standard output.
+std::string cli_output(const std::string& args) {
+  const std::string command = std::string(SKINLAB_CLI) + " " + args;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  REQUIRE(pclose(pipe) == 0);
+  return out;
+}
+
+// The numbers of the JSON array after `"key":[` at or after `from` (the CLI's
+// output: no spaces, numbers only inside these arrays).
+std::vector<float> json_numbers(const std::string& json, const std::string& key, std::size_t from = 0) {
+  const std::size_t at = json.find("\"" + key + "\":[", from);
+  REQUIRE(at != std::string::npos);
+  std::vector<float> numbers;
+  const char* p = json.c_str() + at + key.size() + 4;
+  while (*p != ']') {
+    char* end = nullptr;
+    numbers.push_back(std::strtof(p, &end));
+    REQUIRE(end != p);
+    p = *end == ',' ? end + 1 : end;
+  }
+  return numbers;
+}
+
+float json_number(const std::string& json, const std::string& key, std::size_t from) {
+  const std::size_t at = json.find("\"" + key + "\":", from);
+  REQUIRE(at != std::string::npos);
+  return std::strtof(json.c_str() + at + key.size() + 3, nullptr);
+}
+
+// The frame `key` of the CLI's joint report, as FrameNumbers.
+FrameNumbers cli_frame(const std::string& json, const std::string& key) {
+  const std::size_t from = json.find("\"" + key + "\":{");
+  REQUIRE(from != std::string::npos);
+  FrameNumbers f;
+  const std::vector<float> q = json_numbers(json, "rotation", from), t = json_numbers(json, "translation", from),
+                           axis = json_numbers(json, "axis", from), m = json_numbers(json, "matrix", from);
+  REQUIRE((q.size() == 4 && t.size() == 3 && axis.size() == 3 && m.size() == 16));
+  f.rotation = glm::quat(q[3], q[0], q[1], q[2]);
+  f.translation = {t[0], t[1], t[2]};
+  f.axis = {axis[0], axis[1], axis[2]};
+  f.angle_degrees = json_number(json, "angle_degrees", from);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) f.matrix[c][r] = m[static_cast<std::size_t>(4 * c + r)];
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("inspector: the report's text shows skinlab-cli inspect's numbers, huesitos.fbx at frame 5",
+          "[inspector][assimp]") {
+  const char* env = std::getenv("SKINLAB_ASSIMP_MODELS");
+  const std::string path = std::string(env && *env ? env : "/usr/share/assimp/models") + "/FBX/huesitos.fbx";
+  ModelRequest request;
+  request.model = path;
+  const Model model = load_model(request);
+  Pose pose;
+  evaluate_pose(model, 0, 5.0, ClipEnd::clamp, pose);  // what --frame 5 evaluates
+  for (int j = 0; j < model.joint_count(); ++j) {
+    INFO("joint " << j);
+    const std::string json = cli_output("inspect " + path + " --frame 5 --joint " + std::to_string(j) + " --json");
+    const std::string text = format_joint(inspect_joint(model, pose, j));
+    // The CLI's numbers, printed as the inspector prints them, are the inspector's text.
+    const std::pair<const char*, const char*> frames[] = {
+        {"local", "local L_j (in the parent's frame)"}, {"global", "global G_j = G_parent L_j"},
+        {"bind", "bind B_j"}, {"inverse_bind", "inverse bind B_j^-1"}, {"skinning", "skinning S_j = G_j B_j^-1"}};
+    for (const auto& [key, title] : frames) {
+      const std::string block = format_frame(title, cli_frame(json, key));
+      INFO(key << ":\n" << block << "in\n" << text);
+      CHECK(text.find(block) != std::string::npos);
+    }
+    JointReport from_cli;
+    const std::size_t dq = json.find("\"dual_quaternion\":{");
+    REQUIRE(dq != std::string::npos);
+    const std::vector<float> real = json_numbers(json, "real", dq), dual = json_numbers(json, "dual", dq);
+    REQUIRE((real.size() == 4 && dual.size() == 4));
+    from_cli.skinning_dual_quaternion = {glm::quat(real[3], real[0], real[1], real[2]),
+                                         glm::quat(dual[3], dual[0], dual[1], dual[2])};
+    const std::string dq_line = format_joint(from_cli).substr(format_joint(from_cli).find("  dual quaternion real"));
+    const std::string dq_text = dq_line.substr(0, dq_line.find('\n') + 1);
+    CHECK(text.find(dq_text) != std::string::npos);
+  }
 }

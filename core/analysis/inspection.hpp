@@ -1,11 +1,14 @@
 #pragma once
-// The numbers behind the deformation of one joint or one vertex, and their text
-// for the inspector window and the clipboard. Core types only (no GL, no ImGui),
-// so the report is unit-tested without a window.
+// The numbers behind the deformation of one joint or one vertex: the one report
+// that `skinlab-cli inspect` writes as JSON and the viewer's inspector shows with
+// ImGui, and their text for the inspector window and the clipboard. Core types
+// only (no GL, no ImGui), so the report is unit-tested without a window.
 //
 // For joint j: L_j (local, in the parent's frame), G_j = G_parent L_j (global),
 // B_j (bind, global), B_j^-1, and the skinning frame S_j = G_j B_j^-1 with its
-// dual quaternion. For vertex v: p0, its (joint, weight) pairs, each S_j p0 and
+// dual quaternion. For a model whose joints carry scale the matrices carry it too
+// (L_j with its local scale, G_j = Pose::global_matrix, B_j = (B_j^-1)^-1), so
+// G_j = G_parent L_j and S_j = G_j B_j^-1 hold of the matrices. For vertex v: p0, its (joint, weight) pairs, each S_j p0 and
 // the linear blend sum_j w_j S_j p0, plus the dual quaternion blend.
 #include <cstddef>
 #include <string>
@@ -17,7 +20,7 @@
 #include "core/model/model.hpp"
 #include "core/anim/pose.hpp"
 
-namespace skinlab::viewer {
+namespace skinlab {
 
 // One frame as the lab sheet writes it: a quaternion, its axis and angle, a
 // translation, and the 4x4 matrix (for a scaled model the matrix carries the
@@ -60,9 +63,9 @@ struct VertexReport {
   std::size_t vertex = 0;
   glm::vec3 rest{0.0f};  // p0
   std::vector<InfluenceNumbers> influences;  // the non-zero weights, in slot order
-  glm::vec3 linear_blend{0.0f};      // sum_j w_j S_j p0
+  glm::vec3 linear_blend{0.0f};      // sum_j w_j S_j p0 (skin_vertex)
   glm::vec3 dual_quaternion{0.0f};   // the normalized dual quaternion blend applied to p0
-  bool dual_quaternion_valid = false;  // false when the model's joints are not rigid
+  bool dual_quaternion_valid = false;  // the pose's dual quaternion palette is (Pose::dual_quaternions_valid)
   // What the GPU drew (transform feedback), when read back.
   bool has_gpu = false;
   glm::vec3 gpu_linear_blend{0.0f}, gpu_dual_quaternion{0.0f};
@@ -70,14 +73,13 @@ struct VertexReport {
 
 // The CPU side of a vertex's report (gpu fields left empty); v < vertex_count.
 VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v);
-// The same into `out`, with the pose's dual quaternions computed into `scratch`:
-// no allocation once both have held this vertex and model.
-void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& out,
-                    std::vector<DualQuaternion>& scratch);
+// The same into `out` (the dual quaternion blend from the pose's palette): no
+// allocation once it has held this vertex.
+void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& out);
 
 // Text blocks, one value per line, as the inspector shows them and copies them.
 std::string format_frame(const char* title, const FrameNumbers& f);
 std::string format_joint(const JointReport& r);
 std::string format_vertex(const VertexReport& r);
 
-}  // namespace skinlab::viewer
+}  // namespace skinlab

@@ -1,12 +1,13 @@
-#include "app/viewer/inspector_report.hpp"
+#include "core/analysis/inspection.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "core/skin/dual_quaternion_skinning.hpp"
+#include "core/skin/linear_blend_skinning.hpp"
 
-namespace skinlab::viewer {
+namespace skinlab {
 
 namespace {
 
@@ -45,16 +46,28 @@ void inspect_joint(const Model& model, const Pose& pose, int joint, JointReport&
   const RigidFrame bind = model.bind_global[k];
   const RigidFrame inverse_bind = inverse(bind);
   const RigidFrame skinning = pose.global[k] * inverse_bind;
-  const bool scaled = model.has_scale && k < pose.global_matrix.size();
-  r.local = frame_numbers(pose.local[k]);
+  // A scaled model's matrices carry its scales, as finish_pose composes them:
+  // L_j = T R S (its local scale), G_j = G_parent L_j, B_j = (B_j^-1)^-1.
+  const bool scaled = model.has_scale && k < pose.global_matrix.size() && k < pose.scale.size();
+  glm::mat4 local = to_mat4(pose.local[k]);
+  if (scaled) {
+    local[0] *= pose.scale[k].x;
+    local[1] *= pose.scale[k].y;
+    local[2] *= pose.scale[k].z;
+  }
+  r.local = frame_numbers(pose.local[k], local);
   r.global = frame_numbers(pose.global[k], scaled ? pose.global_matrix[k] : to_mat4(pose.global[k]));
-  r.bind = frame_numbers(bind);
+  r.bind = frame_numbers(bind, scaled ? glm::inverse(model.inverse_bind[k]) : to_mat4(bind));
   r.inverse_bind = frame_numbers(inverse_bind, model.inverse_bind[k]);
   r.skinning = frame_numbers(skinning, pose.skinning[k]);
-  // A scaled model's S_j, scale and all (as skinning_dual_quaternions reads it).
-  r.skinning_dual_quaternion = scaled && why_not_similarity(pose.skinning[k]) == std::nullopt
-                                   ? similarity_dual_quaternion(pose.skinning[k])
-                                   : to_dual_quaternion(skinning);
+  // The pose's own palette; for a pose dual quaternions cannot skin, this joint's
+  // S_j (scale and all where it has a uniform one) on its own.
+  if (pose.dual_quaternions_valid && k < pose.dual_quaternions.size())
+    r.skinning_dual_quaternion = pose.dual_quaternions[k];
+  else
+    r.skinning_dual_quaternion = scaled && why_not_similarity(pose.skinning[k]) == std::nullopt
+                                     ? similarity_dual_quaternion(pose.skinning[k])
+                                     : to_dual_quaternion(skinning);
   r.skinning_scale = scale_of(r.skinning_dual_quaternion);
 }
 
@@ -64,8 +77,7 @@ JointReport inspect_joint(const Model& model, const Pose& pose, int joint) {
   return r;
 }
 
-void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& r,
-                    std::vector<DualQuaternion>& dual_quaternions) {
+void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& r) {
   r.vertex = v;
   r.rest = model.mesh.positions[v];
   r.linear_blend = glm::vec3(0.0f);
@@ -87,13 +99,11 @@ void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexR
     n.name.assign(model.skeleton.names[static_cast<std::size_t>(n.joint)]);
     n.weight = weights[i];
     n.transformed = glm::vec3(pose.skinning[static_cast<std::size_t>(n.joint)] * glm::vec4(r.rest, 1.0f));
-    r.linear_blend += n.weight * n.transformed;
   }
-  if (!dual_quaternion_refusal(model, pose)) {
-    dual_quaternions.resize(static_cast<std::size_t>(model.joint_count()));
-    skinning_dual_quaternions(model, pose, dual_quaternions);
+  r.linear_blend = skin_vertex(joints, weights, pose.skinning, r.rest);
+  if (pose.dual_quaternions_valid) {
     float scale = 1.0f;
-    const DualQuaternion blend = blend_dual_quaternions(joints, weights, dual_quaternions, &scale);
+    const DualQuaternion blend = blend_dual_quaternions(joints, weights, pose.dual_quaternions, &scale);
     r.dual_quaternion = transform_point(blend, scale * r.rest);
     r.dual_quaternion_valid = true;
   }
@@ -101,8 +111,7 @@ void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexR
 
 VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v) {
   VertexReport r;
-  std::vector<DualQuaternion> dual_quaternions;
-  inspect_vertex(model, pose, v, r, dual_quaternions);
+  inspect_vertex(model, pose, v, r);
   return r;
 }
 
@@ -159,4 +168,4 @@ std::string format_vertex(const VertexReport& r) {
   return out;
 }
 
-}  // namespace skinlab::viewer
+}  // namespace skinlab

@@ -1,0 +1,71 @@
+#include "core/skin/skin.hpp"
+
+#include "core/error.hpp"
+#include "core/skin/dual_quaternion_skinning.hpp"
+#include "core/skin/fast_skinning.hpp"
+
+namespace skinlab {
+
+namespace {
+
+// One skinning run over plain spans, by the method: the single switch.
+void run_skinning(const Model& model, const Pose& pose, SkinningMethod method, std::span<const glm::vec3> rest,
+                  std::span<const glm::vec3> rest_normals, const SkinWeights& weights, std::span<glm::vec3> positions,
+                  std::span<glm::vec3> normals, ThreadPool* pool) {
+  bool ran = false;
+  switch (method) {
+    case SkinningMethod::linear_blend: {
+      FastSkinningJob job;
+      job.rest_positions = rest;
+      job.rest_normals = rest_normals;
+      job.joints = weights.joints;
+      job.weights = weights.weights;
+      job.skinning_matrices = pose.skinning;
+      job.positions = positions;
+      job.normals = normals;
+      job.pool = pool;
+      ran = job.run();
+      break;
+    }
+    case SkinningMethod::dual_quaternion: {
+      DualQuaternionSkinningJob job;
+      job.rest_positions = rest;
+      job.rest_normals = rest_normals;
+      job.joints = weights.joints;
+      job.weights = weights.weights;
+      job.dual_quaternions = dual_quaternion_palette(model, pose);
+      job.positions = positions;
+      job.normals = normals;
+      ran = job.run();
+      break;
+    }
+  }
+  if (!ran) throw Error(model.name + ": the skinning inputs do not fit together");
+}
+
+}  // namespace
+
+std::span<const DualQuaternion> dual_quaternion_palette(const Model& model, const Pose& pose) {
+  if (pose.dual_quaternions_valid && pose.dual_quaternions.size() == pose.skinning.size()) return pose.dual_quaternions;
+  if (auto why = dual_quaternion_refusal(model, pose)) throw Error(*why);
+  throw Error(model.name + ": the pose has no dual quaternions (not made by finish_pose)");
+}
+
+void skin(const Model& model, const Pose& pose, SkinningMethod method, std::vector<glm::vec3>& positions,
+          std::vector<glm::vec3>& normals, ThreadPool* pool) {
+  positions.resize(model.mesh.vertex_count());
+  normals.resize(model.mesh.vertex_count());
+  // A mesh without normals (none in the loaders' output) gets positions only.
+  const std::span<glm::vec3> normals_out =
+      model.mesh.normals.empty() ? std::span<glm::vec3>() : std::span<glm::vec3>(normals);
+  run_skinning(model, pose, method, model.mesh.positions, model.mesh.normals, model.weights, positions, normals_out,
+               pool);
+}
+
+void skin_points(const Model& model, const Pose& pose, SkinningMethod method, std::span<const glm::vec3> rest,
+                 const SkinWeights& weights, std::vector<glm::vec3>& positions, ThreadPool* pool) {
+  positions.resize(rest.size());
+  run_skinning(model, pose, method, rest, {}, weights, positions, {}, pool);
+}
+
+}  // namespace skinlab

@@ -1,0 +1,41 @@
+#pragma once
+// The one CPU entry point for skinning a posed model, whatever the method: what
+// export, measure, picking, the renderer's CPU path and the benchmarks call.
+// It dispatches once on the method:
+//  - linear_blend:    FastSkinningJob (fast_skinning.hpp) on the pose's matrices
+//                     S_j; the scalar LinearBlendSkinningJob stays the reference
+//                     the tests hold it to (within float rounding);
+//  - dual_quaternion: DualQuaternionSkinningJob on the pose's dual quaternion
+//                     palette (Pose::dual_quaternions, built once per pose).
+// Nothing is allocated once the outputs have the right sizes.
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/anim/pose.hpp"
+#include "core/model/model.hpp"
+#include "core/model/skin_weights.hpp"
+#include "core/skin/skinning_method.hpp"
+#include "core/skin/thread_pool.hpp"
+
+namespace skinlab {
+
+// The model's mesh skinned in `pose` by `method`: positions and normals resized
+// to the vertex count (no allocation once they have it). `pool` spreads the
+// linear blend over its threads (null: the calling thread). Throws Error with
+// dual_quaternion_refusal's message where dual quaternion skinning is refused.
+void skin(const Model& model, const Pose& pose, SkinningMethod method, std::vector<glm::vec3>& positions,
+          std::vector<glm::vec3>& normals, ThreadPool* pool = nullptr);
+
+// Arbitrary rest points with their own weights (a cross-section, say), skinned
+// by the model's pose: positions only, resized to rest.size(). Throws Error where
+// dual quaternion skinning is refused or the weights do not fit the points.
+void skin_points(const Model& model, const Pose& pose, SkinningMethod method, std::span<const glm::vec3> rest,
+                 const SkinWeights& weights, std::vector<glm::vec3>& positions, ThreadPool* pool = nullptr);
+
+// The pose's dual quaternion palette, or Error with dual_quaternion_refusal's
+// message (for a pose whose palette is not valid).
+std::span<const DualQuaternion> dual_quaternion_palette(const Model& model, const Pose& pose);
+
+}  // namespace skinlab
