@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/cli/bench_gpu.hpp"
+#include "app/cli/bench_stats.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/json_writer.hpp"
 #include "core/error.hpp"
@@ -34,12 +35,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-double median(std::vector<double> x) {
-  std::sort(x.begin(), x.end());
-  const std::size_t n = x.size();
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
 }
 
 std::string cpu_model() {
@@ -203,47 +198,82 @@ std::string chosen_model(const Options& o, const std::string& what) {
   return model;
 }
 
-int bench_skin(const Options& o) {
-  ModelRequest request;
-  request.model = chosen_model(o, "skin");
-  const int min_vertices = o.integer("--vertices", 1000000);
-  if (min_vertices < 1) throw UsageError("--vertices expects a positive count");
-  const Model model = load_model(request);
-  const Workload w = make_workload(model, static_cast<std::size_t>(min_vertices));
-  const std::size_t n = w.vertex_count();
-  const int cores = ThreadPool::hardware_threads();
-  ThreadPool pool(cores);
+// A memcpy moving as many bytes as the skinning loop (it reads and writes half of
+// them each), shared out in chunks over the pool as the skinning is
+// (fast_skinning.cpp), 1 MiB each.
+struct MemoryCopy {
+  std::size_t bytes;
+  std::vector<unsigned char> from, to;
 
+  explicit MemoryCopy(std::size_t vertices)
+      : bytes(vertices * (kBytesRead + kBytesWritten) / 2), from(bytes), to(bytes, 0) {
+    // Bytes that do not repeat: pages of one value could be merged or compressed by
+    // the system, and read faster than memory allows.
+    std::uint64_t state = 0x9e3779b97f4a7c15u;
+    for (unsigned char& byte : from) {
+      state ^= state << 13, state ^= state >> 7, state ^= state << 17;  // xorshift64
+      byte = static_cast<unsigned char>(state >> 56);
+    }
+  }
+  void run(ThreadPool& pool, int parts) {
+    constexpr std::size_t kChunk = std::size_t{1} << 20;
+    std::atomic<std::size_t> next{0};
+    pool.run(parts, [&](int) {
+      for (std::size_t begin; (begin = next.fetch_add(kChunk)) < bytes;)
+        std::memcpy(to.data() + begin, from.data() + begin, std::min(kChunk, bytes - begin));
+    });
+  }
+};
+
+enum SkinKind { kScalar, kFast1, kFastMt, kPortable1, kCopy1, kCopyMt, kKinds };
+constexpr int kRounds = 15;
+
+// What bench skin measures and prints.
+struct SkinFigures {
+  std::size_t vertices = 0, copy_bytes = 0;
+  int cores = 1;
+  double mvps[kKinds] = {}, ms[kKinds] = {};
+  double bound = 0.0;     // the faster memcpy, in Mvertices/s
+  double split_s = 0.0;   // the pool's wake-up and wait for an empty task
+  Difference worst;       // of the optimized outputs from the scalar loop's
+};
+
+// The pool's own cost: waking the workers for an empty task and waiting for them.
+double split_seconds(ThreadPool& pool, int cores) {
+  std::vector<double> split;
+  for (int i = 0; i < 2000; ++i) {
+    const Clock::time_point start = Clock::now();
+    pool.run(cores, [](int) {});
+    split.push_back(seconds_since(start));
+  }
+  return median(split);
+}
+
+// No figure before the optimized outputs are shown to match the scalar loop's.
+Difference check_against_scalar(std::span<const Outputs* const> outputs, const Outputs& scalar) {
+  Difference worst;
+  for (const Outputs* out : outputs) {
+    const Difference d = compare(*out, scalar);
+    if (!(d.position < 1e-5) || !(d.normal < 1e-5))
+      throw Error("bench skin: the optimized path differs from the scalar loop at vertex " + std::to_string(d.vertex) +
+                  " (position " + std::to_string(d.position) + ", normal " + std::to_string(d.normal) + ")");
+    worst.position = std::max(worst.position, d.position);
+    worst.normal = std::max(worst.normal, d.normal);
+  }
+  return worst;
+}
+
+// Interleaved rounds of every kind, so that a noisy moment costs every figure
+// alike; the first is a warm-up. Then the checks and the medians.
+SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
+  const std::size_t n = w.vertex_count();
   Outputs scalar_out(n), fast1_out(n), fastmt_out(n), portable_out(n);
   std::vector<Matrix3x4> rows(w.matrices.size());
   const FastSkinningJob fast1 = fast_job(w, fast1_out, pool, 1, false);
   const FastSkinningJob fastmt = fast_job(w, fastmt_out, pool, cores, false);
   const FastSkinningJob portable1 = fast_job(w, portable_out, pool, 1, true);
   if (!fast1.validate()) throw Error("bench skin: " + w.model + ": joint indices out of range");
-
-  // memcpy moving as many bytes as the skinning loop: reads and writes half of them each.
-  const std::size_t copy_bytes = n * (kBytesRead + kBytesWritten) / 2;
-  // Bytes that do not repeat: pages of one value could be merged or compressed by the
-  // system, and read faster than memory allows.
-  std::vector<unsigned char> copy_from(copy_bytes), copy_to(copy_bytes, 0);
-  std::uint64_t state = 0x9e3779b97f4a7c15u;
-  for (unsigned char& byte : copy_from) {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;  // xorshift64
-    byte = static_cast<unsigned char>(state >> 56);
-  }
-  // Shared out in chunks as the skinning is (fast_skinning.cpp), 1 MiB each.
-  const auto copy_on = [&](int parts) {
-    constexpr std::size_t kChunk = std::size_t{1} << 20;
-    std::atomic<std::size_t> next{0};
-    pool.run(parts, [&](int) {
-      for (std::size_t begin; (begin = next.fetch_add(kChunk)) < copy_bytes;)
-        std::memcpy(copy_to.data() + begin, copy_from.data() + begin, std::min(kChunk, copy_bytes - begin));
-    });
-  };
-
-  // Interleaved rounds, so that a noisy moment costs every figure alike; the first is a warm-up.
-  enum { kScalar, kFast1, kFastMt, kPortable1, kCopy1, kCopyMt, kKinds };
-  constexpr int kRounds = 15;
+  MemoryCopy copy(n);
   std::vector<double> times[kKinds];
   for (int round = 0; round <= kRounds; ++round) {
     for (int kind = 0; kind < kKinds; ++kind) {
@@ -253,82 +283,85 @@ int bench_skin(const Options& o) {
         case kFast1: fast1.run(); break;
         case kFastMt: fastmt.run(); break;
         case kPortable1: portable1.run(); break;
-        case kCopy1: copy_on(1); break;
-        case kCopyMt: copy_on(cores); break;
+        case kCopy1: copy.run(pool, 1); break;
+        case kCopyMt: copy.run(pool, cores); break;
       }
       if (round > 0) times[kind].push_back(seconds_since(start));
     }
   }
-  // The split's own cost: waking the workers for an empty task and waiting for them.
-  std::vector<double> split;
-  for (int i = 0; i < 2000; ++i) {
-    const Clock::time_point start = Clock::now();
-    pool.run(cores, [](int) {});
-    split.push_back(seconds_since(start));
-  }
-
-  // No figure before the optimized outputs are shown to match the scalar loop's.
+  SkinFigures f;
+  f.vertices = n;
+  f.copy_bytes = copy.bytes;
+  f.cores = cores;
+  f.split_s = split_seconds(pool, cores);
   const Outputs* checked[] = {&fast1_out, &fastmt_out, &portable_out};
-  Difference worst;
-  for (const Outputs* out : checked) {
-    const Difference d = compare(*out, scalar_out);
-    if (!(d.position < 1e-5) || !(d.normal < 1e-5))
-      throw Error("bench skin: the optimized path differs from the scalar loop at vertex " + std::to_string(d.vertex) +
-                  " (position " + std::to_string(d.position) + ", normal " + std::to_string(d.normal) + ")");
-    worst.position = std::max(worst.position, d.position);
-    worst.normal = std::max(worst.normal, d.normal);
-  }
-
-  double mvps[kKinds], ms[kKinds];
+  f.worst = check_against_scalar(checked, scalar_out);
   for (int kind = 0; kind < kKinds; ++kind) {
     const double t = median(times[kind]);
-    ms[kind] = 1e3 * t;
-    mvps[kind] = static_cast<double>(n) / t / 1e6;
+    f.ms[kind] = 1e3 * t;
+    f.mvps[kind] = static_cast<double>(n) / t / 1e6;
   }
-  const double bound = std::max(mvps[kCopy1], mvps[kCopyMt]);
+  f.bound = std::max(f.mvps[kCopy1], f.mvps[kCopyMt]);
+  return f;
+}
 
-  if (o.has("--json")) {
-    JsonWriter j;
-    j.begin_object();
-    j.field("vertices", n).field("influences", kMaxInfluences).field("threads", cores);
-    j.field("scalar_mvps", mvps[kScalar]).field("optimized_1t_mvps", mvps[kFast1]);
-    j.field("optimized_mt_mvps", mvps[kFastMt]).field("memory_bound_mvps", bound);
-    j.end_object();
-    std::printf("%s\n", j.str().c_str());
-    return 0;
-  }
+void print_skin_json(const SkinFigures& f) {
+  JsonWriter j;
+  j.begin_object();
+  j.field("vertices", f.vertices).field("influences", kMaxInfluences).field("threads", f.cores);
+  j.field("scalar_mvps", f.mvps[kScalar]).field("optimized_1t_mvps", f.mvps[kFast1]);
+  j.field("optimized_mt_mvps", f.mvps[kFastMt]).field("memory_bound_mvps", f.bound);
+  j.end_object();
+  std::printf("%s\n", j.str().c_str());
+}
+
+void print_skin_table(const Workload& w, const SkinFigures& f) {
   std::printf("bench skin: %s (%zu vertices) tiled %zu times = %zu vertices, %d influences blended per vertex,\n"
               "positions and normals, %zu random rigid joint matrices (fixed seed)\n",
-              w.model.c_str(), w.model_vertices, w.copies, n, kMaxInfluences, w.matrices.size());
-  std::printf("machine: %d cores, %s; optimized kernel %s; median of %d runs after a warm-up\n\n", cores,
+              w.model.c_str(), w.model_vertices, w.copies, f.vertices, kMaxInfluences, w.matrices.size());
+  std::printf("machine: %d cores, %s; optimized kernel %s; median of %d runs after a warm-up\n\n", f.cores,
               cpu_model().c_str(), fast_skinning_isa(), kRounds);
   std::printf("%-34s %12s %9s   %s\n", "", "Mvertices/s", "ms/run", "ratio");
-  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "scalar loop", mvps[kScalar], ms[kScalar], 1.0);
-  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "optimized, 1 thread", mvps[kFast1], ms[kFast1],
-              mvps[kFast1] / mvps[kScalar]);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "scalar loop", f.mvps[kScalar], f.ms[kScalar], 1.0);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "optimized, 1 thread", f.mvps[kFast1], f.ms[kFast1],
+              f.mvps[kFast1] / f.mvps[kScalar]);
   char label[64];
-  std::snprintf(label, sizeof label, "optimized, %d threads (all cores)", cores);
-  std::printf("%-34s %12.1f %9.2f   %.2fx scalar, %.0f%% of the memory bound\n", label, mvps[kFastMt], ms[kFastMt],
-              mvps[kFastMt] / mvps[kScalar], 100.0 * mvps[kFastMt] / bound);
+  std::snprintf(label, sizeof label, "optimized, %d threads (all cores)", f.cores);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar, %.0f%% of the memory bound\n", label, f.mvps[kFastMt], f.ms[kFastMt],
+              f.mvps[kFastMt] / f.mvps[kScalar], 100.0 * f.mvps[kFastMt] / f.bound);
   std::printf("%-34s %12.1f %9.2f   %.2fx scalar (the portable build, no AVX2)\n", "optimized portable, 1 thread",
-              mvps[kPortable1], ms[kPortable1], mvps[kPortable1] / mvps[kScalar]);
-  std::printf("%-34s %12.1f %9.2f   memcpy, 1 thread: %.2f GB/s\n", "memory bound, 1 thread", mvps[kCopy1],
-              ms[kCopy1], 2.0 * static_cast<double>(copy_bytes) / (ms[kCopy1] * 1e6));
-  std::snprintf(label, sizeof label, "memory bound, %d threads", cores);
-  std::printf("%-34s %12.1f %9.2f   memcpy, %d threads: %.2f GB/s\n", label, mvps[kCopyMt], ms[kCopyMt], cores,
-              2.0 * static_cast<double>(copy_bytes) / (ms[kCopyMt] * 1e6));
+              f.mvps[kPortable1], f.ms[kPortable1], f.mvps[kPortable1] / f.mvps[kScalar]);
+  std::printf("%-34s %12.1f %9.2f   memcpy, 1 thread: %.2f GB/s\n", "memory bound, 1 thread", f.mvps[kCopy1],
+              f.ms[kCopy1], 2.0 * static_cast<double>(f.copy_bytes) / (f.ms[kCopy1] * 1e6));
+  std::snprintf(label, sizeof label, "memory bound, %d threads", f.cores);
+  std::printf("%-34s %12.1f %9.2f   memcpy, %d threads: %.2f GB/s\n", label, f.mvps[kCopyMt], f.ms[kCopyMt], f.cores,
+              2.0 * static_cast<double>(f.copy_bytes) / (f.ms[kCopyMt] * 1e6));
   std::printf("\nmemory bound: %zu bytes a vertex (%zu read, %zu written) against a memcpy of %zu bytes a vertex\n"
               "(it reads and writes as many), the faster of 1 and %d threads: %.1f Mvertices/s\n",
-              kBytesRead + kBytesWritten, kBytesRead, kBytesWritten, (kBytesRead + kBytesWritten) / 2, cores, bound);
+              kBytesRead + kBytesWritten, kBytesRead, kBytesWritten, (kBytesRead + kBytesWritten) / 2, f.cores, f.bound);
   std::printf("thread split: %.1f us a run (the pool's %d other thread(s) woken for an empty task, median of "
               "2000)\n",
-              1e6 * median(split), cores - 1);
+              1e6 * f.split_s, f.cores - 1);
   std::printf("outputs match the scalar loop: largest position difference %.2g (relative to 1 + |p|), "
               "normal %.2g\n",
-              worst.position, worst.normal);
+              f.worst.position, f.worst.normal);
   std::printf("targets: 1 thread >= 2x scalar: %s (%.2fx); all cores >= 60%% of the memory bound: %s (%.0f%%)\n",
-              mvps[kFast1] >= 2.0 * mvps[kScalar] ? "met" : "NOT met", mvps[kFast1] / mvps[kScalar],
-              mvps[kFastMt] >= 0.6 * bound ? "met" : "NOT met", 100.0 * mvps[kFastMt] / bound);
+              f.mvps[kFast1] >= 2.0 * f.mvps[kScalar] ? "met" : "NOT met", f.mvps[kFast1] / f.mvps[kScalar],
+              f.mvps[kFastMt] >= 0.6 * f.bound ? "met" : "NOT met", 100.0 * f.mvps[kFastMt] / f.bound);
+}
+
+int bench_skin(const Options& o) {
+  ModelRequest request;
+  request.model = chosen_model(o, "skin");
+  const int min_vertices = o.integer("--vertices", 1000000);
+  if (min_vertices < 1) throw UsageError("--vertices expects a positive count");
+  const Model model = load_model(request);
+  const Workload w = make_workload(model, static_cast<std::size_t>(min_vertices));
+  const int cores = ThreadPool::hardware_threads();
+  ThreadPool pool(cores);
+  const SkinFigures f = measure_skinning(w, pool, cores);
+  if (o.has("--json")) print_skin_json(f);
+  else print_skin_table(w, f);
   return 0;
 }
 
