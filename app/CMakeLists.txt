@@ -1,11 +1,30 @@
+# skinlab_app_common: the command-line vocabulary both programs share (app/common).
+file(GLOB SKINLAB_APP_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+add_library(skinlab_app_common STATIC ${SKINLAB_APP_COMMON_SOURCES})
+target_compile_options(skinlab_app_common PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab_app_common PUBLIC skinlab_io skinlab_gpu)
+
 # skinlab-cli: the headless tool (never opens a window).
 file(GLOB SKINLAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(skinlab-cli ${SKINLAB_CLI_SOURCES})
 target_compile_options(skinlab-cli PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab-cli PRIVATE skinlab_io skinlab_gpu)
+target_link_libraries(skinlab-cli PRIVATE skinlab_app_common skinlab_io skinlab_gpu)
 
-# skinlab: the interactive viewer (GLFW window, Dear ImGui panel), drawn by skinlab_gpu.
-file(GLOB SKINLAB_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
-add_executable(skinlab ${SKINLAB_VIEWER_SOURCES})
+# skinlab_viewer_logic: the viewer's window-free state and logic (models, playback,
+# camera, picking, selection, lesson steps, command line), linked by the viewer and
+# its tests; it runs on any current GL context (OSMesa in the tests).
+# skinlab: the interactive viewer, that logic at the edge of a GLFW window and a
+# Dear ImGui panel: the files below, the rest of app/viewer being the library.
+set(SKINLAB_VIEWER_EDGE main input panel animation_panel inspector_window lesson_window
+    allocation_counter)  # allocation_counter replaces the global operator new: the executable's alone
+list(TRANSFORM SKINLAB_VIEWER_EDGE PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/)
+list(TRANSFORM SKINLAB_VIEWER_EDGE APPEND .cpp)
+file(GLOB SKINLAB_VIEWER_LOGIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+list(REMOVE_ITEM SKINLAB_VIEWER_LOGIC_SOURCES ${SKINLAB_VIEWER_EDGE})
+add_library(skinlab_viewer_logic STATIC ${SKINLAB_VIEWER_LOGIC_SOURCES})
+target_compile_options(skinlab_viewer_logic PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab_viewer_logic PUBLIC skinlab_app_common skinlab_io skinlab_gpu)
+
+add_executable(skinlab ${SKINLAB_VIEWER_EDGE})
 target_compile_options(skinlab PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab PRIVATE skinlab_io skinlab_gpu skinlab::imgui glfw skinlab::stb)
+target_link_libraries(skinlab PRIVATE skinlab_viewer_logic skinlab::imgui glfw skinlab::stb)

@@ -55,13 +55,9 @@ endforeach()
 # viewer itself end to end under Xvfb.
 file(GLOB SKINLAB_VIEWER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
 # The viewer's state runs on an OSMesa context here (no window, no ImGui).
-set(SKINLAB_VIEWER_LOGIC camera_controls playback viewer_args view_settings model_slots viewer_app start animation_controls script_playback
-    inspector_report picking lesson)
-list(TRANSFORM SKINLAB_VIEWER_LOGIC PREPEND ${PROJECT_SOURCE_DIR}/app/viewer/)
-list(TRANSFORM SKINLAB_VIEWER_LOGIC APPEND .cpp)
-add_executable(skinlab_viewer_tests ${SKINLAB_VIEWER_TESTS} ${SKINLAB_VIEWER_LOGIC})
+add_executable(skinlab_viewer_tests ${SKINLAB_VIEWER_TESTS})
 target_compile_options(skinlab_viewer_tests PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab_viewer_tests PRIVATE skinlab_io skinlab_gpu Catch2::Catch2WithMain)
+target_link_libraries(skinlab_viewer_tests PRIVATE skinlab_viewer_logic Catch2::Catch2WithMain)
 catch_discover_tests(skinlab_viewer_tests TEST_PREFIX "viewer." EXTRA_ARGS --warn NoTests)
 file(GLOB SKINLAB_VIEWER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_*.py)
 foreach(script ${SKINLAB_VIEWER_SCRIPTS})

@@ -3,7 +3,7 @@
 // by GPU skinning, by the CPU path and pre-skinned with the static shader.
 #include <string>
 
-#include "app/cli/options.hpp"
+#include "app/common/options.hpp"
 
 namespace skinlab::cli {
 

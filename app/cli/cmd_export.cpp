@@ -47,8 +47,7 @@ int run(const Options& o) {
 const Command& export_command() {
   static const Command c{
       "export", "export [MODEL] --frame F|--time T|--script FILE --time T [--clip C] [--weights rigid|linear|smooth] [--method lbs|dqs] [--bind] [--blink AMOUNT] --out FILE.obj",
-      {"--frame", "--time", "--clip", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--mesh", "--skeleton",
-       "--animation", "--texture", "--names", "--blink", "--script"},
+      with_model_options({"--frame", "--time", "--clip", "--bind", "--out", "--skinning", "--method", "--blink", "--script"}),
       1, run};
   return c;
 }

@@ -105,8 +105,7 @@ int run(const Options& o) {
 
 const Command& info_command() {
   static const Command c{"info", "info [MODEL] [--json]",
-                         {"--json", "--mesh", "--skeleton", "--animation", "--texture", "--names", "--weights",
-                          "--band"},
+                         with_model_options({"--json"}),
                          1, run};
   return c;
 }

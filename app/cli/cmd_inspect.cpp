@@ -39,20 +39,6 @@ void write_frame(JsonWriter& j, const RigidFrame& f, const glm::mat4& m) {
   j.end_object();
 }
 
-int find_joint(const Model& model, const std::string& text) {
-  int index = -1;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), index);
-  if (ec == std::errc() && ptr == text.data() + text.size()) {
-    if (index < 0 || index >= model.joint_count())
-      throw UsageError("--joint " + text + ": " + model.name + " has joints 0 to " +
-                       std::to_string(model.joint_count() - 1));
-    return index;
-  }
-  index = model.skeleton.find(text);
-  if (index < 0) throw UsageError("--joint: " + model.name + " has no joint named '" + text + "'");
-  return index;
-}
-
 void inspect_joint(JsonWriter& j, const Model& model, const Pose& pose, int joint) {
   const auto k = static_cast<std::size_t>(joint);
   const RigidFrame bind = model.bind_global[k];
@@ -122,7 +108,7 @@ int run(const Options& o) {
     j.field("bind", true);
   }
   if (o.has("--joint")) {
-    inspect_joint(j, model, pose, find_joint(model, o.get("--joint")));
+    inspect_joint(j, model, pose, require_joint(model, "--joint", o.get("--joint")));
   } else {
     const int v = o.integer("--vertex", -1);
     if (v < 0 || static_cast<std::size_t>(v) >= model.mesh.vertex_count())
@@ -140,8 +126,7 @@ int run(const Options& o) {
 const Command& inspect_command() {
   static const Command c{
       "inspect", "inspect [MODEL] [--clip C] --frame F (--joint NAME|INDEX | --vertex INDEX) --json",
-      {"--frame", "--clip", "--bind", "--joint", "--vertex", "--json", "--weights", "--band", "--method",
-       "--skinning", "--mesh", "--skeleton", "--animation", "--texture", "--names"},
+      with_model_options({"--frame", "--clip", "--bind", "--joint", "--vertex", "--json", "--method", "--skinning"}),
       1, run};
   return c;
 }

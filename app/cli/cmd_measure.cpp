@@ -62,8 +62,7 @@ int run(const Options& o) {
 const Command& measure_command() {
   static const Command c{
       "measure", "measure [MODEL] [--clip C] --frame F --method lbs|dqs [--weights rigid|linear|smooth] [--json]",
-      {"--frame", "--clip", "--method", "--json", "--weights", "--band", "--mesh", "--skeleton", "--animation",
-       "--texture", "--names"},
+      with_model_options({"--frame", "--clip", "--method", "--json"}),
       1, run};
   return c;
 }

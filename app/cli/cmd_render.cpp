@@ -3,7 +3,6 @@
 // skinlab-cli render MODEL --script FILE [--fps 30] [...] --out DIR/: one PNG per frame.
 // A headless picture through OSMesa: the model in a pose, framed from a
 // three-quarter view. Deterministic pixels for the same inputs on the same machine.
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 
@@ -18,53 +17,13 @@ namespace skinlab::cli {
 
 namespace {
 
-glm::ivec2 parse_size(const std::string& text) {
-  const auto x = text.find('x');
-  int w = 0, h = 0;
-  bool ok = x != std::string::npos;
-  if (ok) {
-    const auto [pw, ew] = std::from_chars(text.data(), text.data() + x, w);
-    const auto [ph, eh] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
-    ok = ew == std::errc() && pw == text.data() + x && eh == std::errc() && ph == text.data() + text.size();
-  }
-  if (!ok || w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw UsageError("--size expects WIDTHxHEIGHT between 16x16 and 8192x8192, not '" + text + "'");
-  return {w, h};
-}
-
 // --show: a comma-separated subset of what can be drawn.
 gpu::DisplayOptions parse_show(const std::string& text) {
   gpu::DisplayOptions d;
   d.mesh = false;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const auto comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!gpu::show_item(item, d))
-      throw UsageError("--show: unknown item '" + item +
-                       "' (expected a comma-separated list of mesh, skeleton, weights, ground, bind, wireframe, axes)");
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  for_each_show_item(text, "mesh, skeleton, weights, ground, bind, wireframe, axes",
+                     [&](std::string_view item) { return gpu::show_item(item, d); });
   return d;
-}
-
-// --heat JOINT: a joint name, or an index.
-int parse_heat_joint(const Model& model, const std::string& text) {
-  const int named = model.skeleton.find(text);
-  if (named >= 0) return named;
-  int index = -1;
-  const auto [p, e] = std::from_chars(text.data(), text.data() + text.size(), index);
-  if (e == std::errc() && p == text.data() + text.size() && index >= 0 && index < model.joint_count()) return index;
-  throw UsageError("--heat: " + model.name + " has no joint '" + text + "' (a name, or an index from 0 to " +
-                   std::to_string(model.joint_count() - 1) + ")");
-}
-
-// --script without --time renders one PNG per frame: the frame rate, checked.
-double script_fps(const Options& o) {
-  const double fps = o.number("--fps", 30.0);
-  if (!(fps > 0.0) || fps > 1000.0) throw UsageError("--fps " + o.get("--fps") + " is outside (0, 1000]");
-  return fps;
 }
 
 // The directory the frames go to: made if missing (its parent must exist).
@@ -87,14 +46,14 @@ int run(const Options& o) {
   const Model model = load_model(o.model_request());
   if (o.has("--heat")) {
     display.colouring = gpu::Colouring::heatmap;
-    display.heat_joint = parse_heat_joint(model, o.get("--heat"));
+    display.heat_joint = require_joint(model, "--heat", o.get("--heat"));
   }
   const PoseChoice choice = choose_pose(model, o);
   // --script without --time: frames at t = i / fps over the script's duration
   // (timeline_script.hpp), written to DIR/frame_0000.png, frame_0001.png, ...
   const std::unique_ptr<Timeline> timeline = o.has("--time") ? nullptr : make_timeline(model, choice);
   if (!timeline && o.has("--fps")) throw UsageError("render: --fps needs --script (and no --time)");
-  const double fps = timeline ? script_fps(o) : 0.0;
+  const double fps = timeline ? parse_fps(o.get("--fps", "30")) : 0.0;
   const long frames = timeline ? timeline_frame_count(timeline->duration(), fps) : 1;
   if (frames > 100000) throw UsageError("render: the script would make " + std::to_string(frames) + " frames (at most 100000)");
   Pose pose;
@@ -127,8 +86,8 @@ const Command& render_command() {
       "render",
       "render [MODEL] --frame F|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
       "[--heat JOINT] [--blink AMOUNT] [--skinning gpu|cpu] [--method lbs|dqs] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
-      {"--frame", "--clip", "--script", "--fps", "--time", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--size", "--show",
-       "--heat", "--blink", "--mesh", "--skeleton", "--animation", "--texture", "--names"},
+      with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--bind", "--out", "--skinning", "--method",
+                          "--size", "--show", "--heat", "--blink"}),
       1, run};
   return c;
 }

@@ -3,7 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/options.hpp"
+#include "app/common/option_values.hpp"
+#include "app/common/options.hpp"
 
 namespace skinlab::cli {
 

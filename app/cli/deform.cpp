@@ -8,12 +8,8 @@ namespace skinlab::cli {
 DeformChoice choose_deform(const Options& options, const std::string& default_skinning) {
   DeformChoice c;
   c.skinning = options.get("--skinning", default_skinning);
-  if (c.skinning != "cpu" && c.skinning != "gpu")
-    throw UsageError("--skinning: '" + c.skinning + "' is not offered (expected cpu or gpu)");
-  const std::string method = options.get("--method", skinning_method_name(SkinningMethod::linear_blend));
-  const auto parsed = parse_skinning_method(method);
-  if (!parsed) throw UsageError("--method: '" + method + "' is not offered (expected " + skinning_method_names() + ")");
-  c.method = *parsed;
+  parse_skinning(c.skinning);  // gpu or cpu
+  c.method = parse_method(options.get("--method", skinning_method_name(SkinningMethod::linear_blend)));
   return c;
 }
 

@@ -3,7 +3,7 @@
 // model's surface by the method and on the processor the options name.
 #include <vector>
 
-#include "app/cli/options.hpp"
+#include "app/common/option_values.hpp"
 #include "core/anim/pose.hpp"
 #include "core/skin/skinning_method.hpp"
 

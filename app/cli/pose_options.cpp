@@ -7,10 +7,7 @@ namespace skinlab::cli {
 // --blink AMOUNT in [0, 1]; UsageError when outside or when the model cannot blink.
 static void choose_blink(const Model& model, const Options& options, PoseChoice& c) {
   if (!options.has("--blink")) return;
-  const double amount = options.number("--blink", 0.0);
-  if (amount < 0.0 || amount > 1.0)
-    throw UsageError("--blink " + options.get("--blink") + " is outside 0 (open) to 1 (closed)");
-  c.blink = static_cast<float>(amount);
+  c.blink = parse_blink(options.get("--blink"));
   auto rig = std::make_shared<BlinkRig>(make_blink_rig(model));
   if (rig->empty()) throw UsageError("--blink: " + model.name + " cannot blink: " + rig->why_empty);
   c.blink_rig = std::move(rig);
@@ -19,8 +16,7 @@ static void choose_blink(const Model& model, const Options& options, PoseChoice&
 // --script FILE [--time T]: the timeline's pose at T (default 0). The script is
 // read and its clip names checked here, so a bad line fails before any output.
 static void choose_script(const Model& model, const Options& options, PoseChoice& c) {
-  for (const char* other : {"--frame", "--clip", "--bind"})
-    if (options.has(other)) throw UsageError(std::string("--script and ") + other + " both choose the pose: give one");
+  refuse_with_script(options);
   c.time = options.number("--time", 0.0);
   if (c.time < 0.0) throw UsageError("--time " + options.get("--time") + " is negative");
   // The rig a script's `blink` lines play (kept with --blink's, which is the same).

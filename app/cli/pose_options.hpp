@@ -5,7 +5,7 @@
 // its end), --bind (the undeformed bind pose).
 #include <memory>
 
-#include "app/cli/options.hpp"
+#include "app/common/option_values.hpp"
 #include "core/anim/blink.hpp"
 #include "core/anim/pose.hpp"
 #include "core/anim/timeline_script.hpp"

@@ -2,14 +2,13 @@
 // The inspector window (Dear ImGui): the selected joint's frames or the selected
 // vertex's influences (inspector_report.hpp), with a copy-to-clipboard button,
 // and the selection marked in the view: the joint's x, y, z axes drawn thick, or
-// a ring around the vertex. Also the lesson's window (lesson.hpp).
+// a ring around the vertex.
 #include "app/viewer/viewer_app.hpp"
 
 namespace skinlab::viewer {
 
 // Between ImGui::NewFrame and ImGui::Render. The inspector shows nothing while
-// nothing is selected; the lesson's window shows while app.lesson_step >= 0.
+// nothing is selected.
 void draw_inspector(ViewerApp& app);
-void draw_lesson_window(ViewerApp& app, float aspect);
 
 }  // namespace skinlab::viewer

@@ -20,10 +20,9 @@ struct StepSetup {
   bool bind = false;
   double frame = 0.0;
   bool playing = false;
-  bool mesh = true, skeleton = false, axes = false, wireframe = false, ghost = false, texture = true;
-  gpu::Colouring colouring = gpu::Colouring::shaded;
-  gpu::Skinning skinning = gpu::Skinning::gpu;
-  SkinningMethod method = SkinningMethod::linear_blend;
+  // What is drawn, and how: the renderer's defaults (the mesh, shaded and
+  // textured, skinned on the GPU by linear blend) over the ground.
+  gpu::DisplayOptions show{.ground = true};
   float blink = 0.0f;
 };
 
@@ -45,46 +44,46 @@ const std::vector<Step>& steps() {
         "A tube along z, built ring by ring: 40 rings of 40 vertices, joined by two triangles per quad. The rings "
         "along the axis are what will let the tube bend later; a tube with only its two end rings could not.",
         "p(i, k) = (r cos(2 pi k / n), r sin(2 pi k / n), L i / (m - 1)),  r = 4, L = 50"},
-       with([](StepSetup& s) { s.bind = true; s.wireframe = true; })},
+       with([](StepSetup& s) { s.bind = true; s.show.wireframe = true; })},
       {{"The bind skeleton", "Q7-Q8, Q11-Q12",
         "Three joints on the axis, at z = 0, 25 and 50, none rotated. Each joint's frame is stored relative to its "
         "parent: joint 1 sits 25 along z from joint 0, joint 2 another 25 from joint 1. Bones join each joint to "
         "its parent.",
         "L_1 = (q = 1, t = (0, 0, 25)),  L_2 = (q = 1, t = (0, 0, 25))"},
-       with([](StepSetup& s) { s.bind = true; s.mesh = false; s.wireframe = true; s.skeleton = true; s.axes = true; })},
+       with([](StepSetup& s) { s.bind = true; s.show.mesh = false; s.show.wireframe = true; s.show.skeleton = true; s.show.joint_axes = true; })},
       {{"Local and global frames", "Q9-Q10",
         "A local frame says where a joint is seen from its parent; the global frame says where it is in the world. "
         "Walking from the root down, each global frame is the parent's global frame composed with the local one. "
         "Click joint 1 or 2 to read L_j and G_j side by side: at key 2 joint 1 turns 60 degrees, and joint 2, "
         "unrotated locally, is carried along.",
         "G_j = G_p(j) L_j:   q_j = q_p q_l,   t_j = t_p + q_p t_l q_p*"},
-       with([](StepSetup& s) { s.frame = 2.0; s.mesh = false; s.skeleton = true; s.axes = true; s.ghost = true; })},
+       with([](StepSetup& s) { s.frame = 2.0; s.show.mesh = false; s.show.skeleton = true; s.show.joint_axes = true; s.show.bind_ghost = true; })},
       {{"The animated skeleton", "Q13-Q15",
         "The bend clip: four key poses, joint 1 turned by 0, 30, 60 and 90 degrees about x. The arrow keys step "
         "from key to key, Space plays them in a loop.",
         "L_1(k) = (rotation of 30 k degrees about x, (0, 0, 25)),  k = 0, 1, 2, 3"},
-       with([](StepSetup& s) { s.frame = 1.0; s.mesh = false; s.skeleton = true; s.axes = true; })},
+       with([](StepSetup& s) { s.frame = 1.0; s.show.mesh = false; s.show.skeleton = true; s.show.joint_axes = true; })},
       {{"Rigid weights", "Q16",
         "Each vertex follows one joint: weight 1 for joint 0 below z = 25, 1 for joint 1 above. The colours show "
         "which joint owns each vertex.",
         "w_0(p) = 1 if z < L/2, else 0;   w_1 = 1 - w_0"},
-       with([](StepSetup& s) { s.weights = CylinderWeights::rigid; s.bind = true; s.colouring = C::weights; s.skeleton = true; })},
+       with([](StepSetup& s) { s.weights = CylinderWeights::rigid; s.bind = true; s.show.colouring = C::weights; s.show.skeleton = true; })},
       {{"Skinning", "Q17-Q19",
         "To move a vertex with its joint, first undo the joint's bind frame (bring the vertex into the joint's own "
         "frame), then apply the joint's current frame. With rigid weights the two halves turn apart and the tube "
         "tears open at the joint. Click a vertex to see S_j p0.",
         "S_j = G_j B_j^-1,   p = S_j p0"},
-       with([](StepSetup& s) { s.weights = CylinderWeights::rigid; s.frame = 2.0; s.skeleton = true; s.ghost = true; })},
+       with([](StepSetup& s) { s.weights = CylinderWeights::rigid; s.frame = 2.0; s.show.skeleton = true; s.show.bind_ghost = true; })},
       {{"Linear weights", "Q20",
         "Let joint 0's weight fall from 1 to 0 along the tube while joint 1's rises from 0 to 1: each vertex moves "
         "to the weighted average of where its joints would take it, and the tube bends smoothly.",
         "p = sum_j w_j S_j p0,   w_1 = z / L,  w_0 = 1 - w_1"},
-       with([](StepSetup& s) { s.frame = 2.0; s.colouring = C::weights; s.skeleton = true; })},
+       with([](StepSetup& s) { s.frame = 2.0; s.show.colouring = C::weights; s.show.skeleton = true; })},
       {{"Interpolating between keys", "Q21-Q23",
         "Between two keys the pose is interpolated: translations linearly, rotations by slerp along the shorter "
         "arc, so the animation runs continuously instead of jumping from key to key.",
         "t = (1 - a) t_k + a t_k+1,   q = slerp(q_k, q_k+1, a),  a = frame - k"},
-       with([](StepSetup& s) { s.frame = 1.5; s.playing = true; s.skeleton = true; })},
+       with([](StepSetup& s) { s.frame = 1.5; s.playing = true; s.show.skeleton = true; })},
       {{"The cat at rest", "Q24",
         "The cat's mesh as modelled, undeformed: the rest (bind) geometry that every pose starts from.",
         "p = p0   (S_j = identity in the bind pose)"},
@@ -93,12 +92,12 @@ const std::vector<Step>& steps() {
         "The bind skeleton inside the rest mesh: each joint's bind frame B_j, read from the .skeleton file. Click "
         "a joint to see its frames.",
         "B_j = G_j in the bind pose"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.bind = true; s.mesh = false; s.wireframe = true; s.skeleton = true; })},
+       with([](StepSetup& s) { s.subject = Subject::cat; s.bind = true; s.show.mesh = false; s.show.wireframe = true; s.show.skeleton = true; })},
       {{"The cat's animation", "Q24",
         "The skeleton alone, played from the clip's local frames: every joint's global frame is rebuilt from the "
         "root each frame.",
         "G_j(t) = G_p(j)(t) L_j(t)"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.playing = true; s.mesh = false; s.skeleton = true; s.ghost = true; })},
+       with([](StepSetup& s) { s.subject = Subject::cat; s.playing = true; s.show.mesh = false; s.show.skeleton = true; s.show.bind_ghost = true; })},
       {{"The cat's deformed surface", "Q24",
         "Now the surface follows the skeleton: each vertex blends the skinning frames of up to six joints.",
         "p = sum_j w_j G_j B_j^-1 p0"},
@@ -107,7 +106,7 @@ const std::vector<Step>& steps() {
         "Each joint has its colour; a vertex shows its joints' colours mixed by its weights. Pick one joint in the "
         "panel's list to see its weight alone as a heat map.",
         "colour(p) = sum_j w_j colour_j"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.frame = 8.0; s.colouring = C::weights; s.skeleton = true; })},
+       with([](StepSetup& s) { s.subject = Subject::cat; s.frame = 8.0; s.show.colouring = C::weights; s.show.skeleton = true; })},
       {{"The blink", "Q27",
         "The eyelids turn shut on top of whatever the cat plays: an additive layer on the eyelid joints, added to "
         "the clip's local frames before the global ones are built. B blinks; the panel's slider holds them shut.",
@@ -118,13 +117,13 @@ const std::vector<Step>& steps() {
         "and weights ride with each vertex. The CPU path computes the same sum and uploads the vertices. Click a "
         "vertex: the inspector reads back what the GPU drew and shows its difference from the CPU's.",
         "uniform mat4 S[J];  p = sum_i w_i S[j_i] p0  (per vertex, in the shader)"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.frame = 8.0; s.skeleton = true; })},
+       with([](StepSetup& s) { s.subject = Subject::cat; s.frame = 8.0; s.show.skeleton = true; })},
       {{"LBS against DQS", "beyond the sheet",
         "Averaging matrices is not a rotation: where joints twist apart, the linear blend pinches the surface (the "
         "twist clip at 120 degrees). Dual quaternion skinning blends the frames as unit dual quaternions and stays "
         "rigid, so the tube keeps its thickness. Switch 'linear blend' / 'dual quaternion' in the panel.",
         "LBS: p = (sum w_j S_j) p0     DQS: p = normalize(sum s_j w_j D_j) p0"},
-       with([](StepSetup& s) { s.clip = "twist"; s.frame = 2.0; s.method = SkinningMethod::dual_quaternion; s.skeleton = true; })},
+       with([](StepSetup& s) { s.clip = "twist"; s.frame = 2.0; s.show.method = SkinningMethod::dual_quaternion; s.show.skeleton = true; })},
   };
   return s;
 }
@@ -135,30 +134,17 @@ bool same(const CylinderParams& a, const CylinderParams& b) {
 }
 
 // The slot of the step's subject; adds the project's cat when no cat is listed.
-int subject_slot(ViewerApp& app, Subject subject, float aspect) {
-  if (subject == Subject::cylinder) {
-    for (int i = 0; i < static_cast<int>(app.slots.size()); ++i)
-      if (app.slots[i].is_cylinder()) return i;
-    ModelSlot slot;
-    slot.label = "cylinder";
-    slot.request.model = "cylinder";
-    slot.request.cylinder = app.cylinder_params;
-    load(slot);
-    app.slots.push_back(std::move(slot));
-  } else {
-    for (int i = 0; i < static_cast<int>(app.slots.size()); ++i)
-      if (!app.slots[i].is_cylinder() && app.slots[i].model) return i;
-    ModelSlot slot;
-    slot.label = "cat";
-    slot.request.model = "cat";
-    load(slot);
-    if (!slot.model) throw Error("lesson: the project's cat cannot be loaded: " + slot.error);
-    app.slots.push_back(std::move(slot));
-  }
-  // The vector may have moved every model: re-upload the current one from its new place.
-  const int added = static_cast<int>(app.slots.size()) - 1;
-  if (app.current() >= 0 && app.current() != added) app.select(app.current(), aspect);
-  return added;
+int subject_slot(ViewerApp& app, Subject subject) {
+  const bool cylinder = subject == Subject::cylinder;
+  for (int i = 0; i < app.slot_count(); ++i)
+    if (app.slot(i).is_cylinder() == cylinder && (cylinder || app.slot(i).model)) return i;
+  ModelSlot slot;
+  slot.label = cylinder ? "cylinder" : "cat";
+  slot.request.model = slot.label;
+  slot.request.cylinder = app.cylinder_params;
+  load(slot);
+  if (!cylinder && !slot.model) throw Error("lesson: the project's cat cannot be loaded: " + slot.error);
+  return app.add_slot(std::move(slot));
 }
 
 }  // namespace
@@ -170,17 +156,13 @@ const LessonStep& lesson_step(int index) { return steps()[static_cast<std::size_
 void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   index = std::clamp(index, 0, lesson_step_count() - 1);
   const StepSetup& s = steps()[static_cast<std::size_t>(index)].setup;
-  const int slot = subject_slot(app, s.subject, aspect);
+  const int slot = subject_slot(app, s.subject);
   if (s.subject == Subject::cylinder) {
     CylinderParams wanted;
     wanted.weights = s.weights;
-    if (!same(app.cylinder_params, wanted) || !app.slots[static_cast<std::size_t>(slot)].model) {
+    if (!same(app.cylinder_params, wanted) || !app.slot(slot).model) {
       app.cylinder_params = wanted;
-      if (app.current() == slot) app.rebuild_cylinder(aspect);
-      else {
-        app.slots[static_cast<std::size_t>(slot)].request.cylinder = wanted;
-        load(app.slots[static_cast<std::size_t>(slot)]);
-      }
+      app.rebuild_cylinder(aspect);  // reloads the slot, and re-uploads it when current
     }
   }
   if (app.current() != slot || !app.model()) {
@@ -189,21 +171,13 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   app.reset_camera();
   // The home view shows the cat from behind, its head under the panel: turn to its right side.
   if (s.subject == Subject::cat) app.camera.yaw_degrees -= 90.0f;
-  if (!app.model()) throw Error("lesson step " + std::to_string(index + 1) + ": " + app.slots[slot].error);
+  if (!app.model()) throw Error("lesson step " + std::to_string(index + 1) + ": " + app.slot(slot).error);
   app.lesson_step = index;
   app.selection = Selection{};
 
-  gpu::DisplayOptions& d = app.settings.display;
-  d.mesh = s.mesh;
-  d.skeleton = s.skeleton;
-  d.joint_axes = s.axes;
-  d.wireframe = s.wireframe;
-  d.bind_ghost = s.ghost;
-  d.texture = s.texture;
-  d.ground = true;
-  d.colouring = s.colouring;
-  d.skinning = s.skinning;
-  d.method = s.method;
+  const int heat_joint = app.settings.display.heat_joint;  // the panel's choice, kept
+  app.settings.display = s.show;
+  app.settings.display.heat_joint = heat_joint;
   app.settings.bind_pose = s.bind;
   app.held_blink = app.can_blink() ? s.blink : 0.0f;
   if (Player* p = app.player()) {

@@ -5,6 +5,7 @@
 #include "app/viewer/animation_panel.hpp"
 #include "app/viewer/inspector_window.hpp"
 #include "app/viewer/lesson.hpp"
+#include "app/viewer/lesson_window.hpp"
 #include "gpu/palette.hpp"
 
 namespace skinlab::viewer {
@@ -13,18 +14,19 @@ namespace {
 
 // List getters for ImGui::Combo / ListBox: no strings are built per frame.
 bool slot_label(void* data, int i, const char** out) {
-  *out = static_cast<const std::vector<ModelSlot>*>(data)->at(static_cast<std::size_t>(i)).label.c_str();
+  *out = static_cast<const ViewerApp*>(data)->slot(i).label.c_str();
   return true;
 }
 
 void model_section(ViewerApp& app, float aspect) {
   int current = app.current();
-  if (ImGui::Combo("model", &current, slot_label, &app.slots, static_cast<int>(app.slots.size())))
+  if (ImGui::Combo("model", &current, slot_label, &app, app.slot_count()))
     app.select(current, aspect);
   // Every model that failed, with the loader's message, whichever is selected.
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-  for (const ModelSlot& failed : app.slots)
-    if (!failed.error.empty()) ImGui::TextWrapped("%s: %s", failed.label.c_str(), failed.error.c_str());
+  for (int i = 0; i < app.slot_count(); ++i)
+    if (const ModelSlot& failed = app.slot(i); !failed.error.empty())
+      ImGui::TextWrapped("%s: %s", failed.label.c_str(), failed.error.c_str());
   ImGui::PopStyleColor();
   // What the importer adapted and the textures that could not be read: one
   // closed line unless asked for, so a model with many does not push the panel down.
@@ -42,7 +44,7 @@ void model_section(ViewerApp& app, float aspect) {
     if (rm) show(rm->warnings());
     ImGui::TreePop();
   }
-  if (current < 0 || !app.slots[static_cast<std::size_t>(current)].is_cylinder()) return;
+  if (current < 0 || !app.slot(current).is_cylinder()) return;
   CylinderParams& p = app.cylinder_params;
   bool changed = false;
   changed |= ImGui::SliderFloat("radius", &p.radius, 0.5f, 20.0f, "%.1f");

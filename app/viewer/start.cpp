@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdio>
 
+#include "app/common/option_values.hpp"
 #include "app/viewer/lesson.hpp"
 #include "core/io/timeline_script_reader.hpp"
 
@@ -19,31 +20,21 @@ int index_below(const std::string& text, std::size_t count) {
   return -1;
 }
 
-// A joint by name, or by index when the text is a number.
-int find_joint(const Model& m, const std::string& text) {
-  if (const int j = m.skeleton.find(text); j >= 0) return j;
-  return index_below(text, static_cast<std::size_t>(m.joint_count()));
-}
-
 }  // namespace
 
 void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
-  for (const ModelSlot& slot : app.slots)
-    if (!slot.error.empty()) std::fprintf(stderr, "skinlab: %s\n", slot.error.c_str());
+  for (int i = 0; i < app.slot_count(); ++i)
+    if (const ModelSlot& slot = app.slot(i); !slot.error.empty())
+      std::fprintf(stderr, "skinlab: %s\n", slot.error.c_str());
   int first = 0;
-  for (int i = 0; i < static_cast<int>(app.slots.size()); ++i)
-    if (app.slots[i].model) {
-      first = i;
-      break;
-    }
+  for (int i = app.slot_count() - 1; i >= 0; --i)
+    if (app.slot(i).model) first = i;
   app.select(first, aspect);
   Player* player = app.player();
   const Model* m = app.model();
   if (!m || !player) return;  // the panel shows why
   if (!args.heat_joint.empty()) {
-    const int j = find_joint(*m, args.heat_joint);
-    if (j < 0) throw UsageError("--heat: " + m->name + " has no joint '" + args.heat_joint + "'");
-    app.settings.display.heat_joint = j;
+    app.settings.display.heat_joint = require_joint(*m, "--heat", args.heat_joint);
   }
   if (args.blink > 0.0f) {
     if (!app.can_blink()) throw UsageError("--blink: " + m->name + " cannot blink: " + app.blink_unavailable());
@@ -85,8 +76,7 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
     s.slot = app.current();
     if (args.select.compare(0, colon, "joint") == 0) {
       s.kind = Selection::Kind::joint;
-      s.index = find_joint(*m, what);
-      if (s.index < 0) throw UsageError("--select: " + m->name + " has no joint '" + what + "'");
+      s.index = require_joint(*m, "--select", what);
     } else {
       s.kind = Selection::Kind::vertex;
       s.index = index_below(what, m->mesh.vertex_count());

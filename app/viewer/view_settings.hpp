@@ -17,19 +17,14 @@ struct ViewSettings {
   bool split = false;
 
   static gpu::DisplayOptions default_display() {
-    gpu::DisplayOptions d;
-    d.mesh = true;
-    d.skeleton = true;
-    d.ground = true;
-    d.texture = true;
-    return d;
+    return {.mesh = true, .skeleton = true, .ground = true, .texture = true};
   }
 };
 
 // Applies a --show list as skinlab-cli render takes it ("mesh,skeleton,weights,
 // ground,bind,wireframe": bind = the bind pose's ghost) plus the viewer's own
 // "axes", "texture", "panel" and "split": the named items are on, every other one off.
-// Returns the first unknown item (leaving `s` unchanged), or an empty string.
-std::string apply_show_list(const std::string& list, ViewSettings& s);
+// An unknown item is refused (UsageError naming it), leaving `s` unchanged.
+void apply_show_list(const std::string& list, ViewSettings& s);
 
 }  // namespace skinlab::viewer

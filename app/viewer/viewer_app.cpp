@@ -18,10 +18,27 @@ void smooth(double& value, double sample) {
 
 }  // namespace
 
-ViewerApp::ViewerApp(std::vector<ModelSlot> s, const ViewSettings& v)
-    : slots(std::move(s)), settings(v), renderer_(std::make_unique<gpu::Renderer>()) {
-  for (const ModelSlot& slot : slots)
+ViewerApp::ViewerApp(std::vector<ModelSlot> slots, const ViewSettings& v)
+    : settings(v), renderer_(std::make_unique<gpu::Renderer>()) {
+  for (ModelSlot& slot : slots) {
     if (slot.is_cylinder()) cylinder_params = slot.request.cylinder;
+    add_slot(std::move(slot));
+  }
+}
+
+int ViewerApp::add_slot(ModelSlot slot) {
+  slots_.push_back(std::make_unique<ModelSlot>(std::move(slot)));
+  return slot_count() - 1;
+}
+
+void ViewerApp::remove_slot(int index) {
+  if (index < 0 || index >= slot_count()) return;
+  if (index == current_) {
+    select(-1, 1.0f);  // lets go of the model before its slot goes
+  } else if (index < current_) {
+    --current_;
+  }
+  slots_.erase(slots_.begin() + index);
 }
 
 ViewerApp::~ViewerApp() {
@@ -33,7 +50,7 @@ const Model* ViewerApp::model() const {
 }
 
 void ViewerApp::select(int index, float aspect) {
-  if (index < 0 || index >= static_cast<int>(slots.size())) return;
+  if (index < -1 || index >= slot_count()) return;
   // Keep the playback choices across models; the clip and time start over.
   const bool playing = player_ ? player_->playing() : true;
   const double speed = player_ ? player_->speed() : 1.0;
@@ -45,7 +62,8 @@ void ViewerApp::select(int index, float aspect) {
   blink_rig_ = BlinkRig{};
   blink_rig_.why_empty = "no model";
   current_ = index;
-  ModelSlot& slot = slots[index];
+  if (index < 0) return;
+  ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
   if (!slot.model) return;
   try {
     render_model_ = renderer_->upload(*slot.model);
@@ -75,8 +93,8 @@ void ViewerApp::rebuild_cylinder(float aspect) {
     cylinder_error = *why;
     return;
   }
-  for (int i = 0; i < static_cast<int>(slots.size()); ++i) {
-    ModelSlot& slot = slots[i];
+  for (int i = 0; i < slot_count(); ++i) {
+    ModelSlot& slot = *slots_[static_cast<std::size_t>(i)];
     if (!slot.is_cylinder()) continue;
     slot.request.cylinder = cylinder_params;
     if (i != current_) {

@@ -34,7 +34,16 @@ class ViewerApp {
   ViewerApp(std::vector<ModelSlot> slots, const ViewSettings& settings);
   ~ViewerApp();
 
-  // Makes slot `index` current: uploads it, sizes the pose, puts the camera on it.
+  // The models to switch between (model_slots.hpp), each at a fixed address for
+  // the app's lifetime (the current one's GPU copy and player refer to it).
+  int slot_count() const { return static_cast<int>(slots_.size()); }
+  const ModelSlot& slot(int index) const { return *slots_[static_cast<std::size_t>(index)]; }
+  // Adds a slot at the end (loaded or not) and returns its index; the others stay where they are.
+  int add_slot(ModelSlot slot);
+  // Removes slot `index`; the one after takes its index. Removing the current
+  // slot leaves no model current (current() == -1) until select().
+  void remove_slot(int index);
+  // Makes slot `index` current (-1: none): uploads it, sizes the pose, puts the camera on it.
   // A model that cannot be uploaded keeps its error in the slot.
   void select(int index, float aspect);
   // Rebuilds the cylinder slot from `cylinder_params` and re-uploads it when current.
@@ -100,7 +109,6 @@ class ViewerApp {
   gpu::Renderer& renderer() { return *renderer_; }
   const Pose& pose() const { return pose_; }
 
-  std::vector<ModelSlot> slots;
   ViewSettings settings;
   gpu::OrbitCamera camera;
   CylinderParams cylinder_params;
@@ -111,6 +119,7 @@ class ViewerApp {
   int lesson_step = -1;  // the lesson's current step (lesson.hpp), -1 outside the lesson
 
  private:
+  std::vector<std::unique_ptr<ModelSlot>> slots_;  // owned one by one: addresses never move
   std::unique_ptr<gpu::Renderer> renderer_;
   std::optional<gpu::RenderModel> render_model_;
   gpu::Ground ground_;

@@ -1,41 +1,102 @@
 #include "app/viewer/viewer_args.hpp"
 
-#include <charconv>
-#include <cmath>
-
+#include "app/common/option_values.hpp"
+#include "app/common/options.hpp"
 #include "app/viewer/animation_controls.hpp"
 
 namespace skinlab::viewer {
 
 namespace {
 
-double parse_number(const std::string& option, const std::string& text) {
-  double x = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-  if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(x))
-    throw UsageError(option + " expects a finite number, not '" + text + "'");
-  return x;
+// An option that sets the first view (or the run): what its value does.
+struct ViewerOption {
+  const char* name;
+  void (*apply)(const std::string& value, ViewerArgs& a);
+};
+
+// The viewer's options beside MODEL, the file options, --weights and --band,
+// applied in this order (so --split and --heat win over --show's reset).
+constexpr ViewerOption kViewerOptions[] = {
+    {"--help", [](const std::string&, ViewerArgs& a) { a.help = true; }},
+    {"--clip", [](const std::string& v, ViewerArgs& a) { a.clip = v; }},
+    {"--frame",
+     [](const std::string& v, ViewerArgs& a) {
+       a.frame = parse_number("--frame", v);
+       if (a.frame < 0.0) throw UsageError("--frame expects a frame >= 0, not '" + v + "'");
+     }},
+    {"--bind", [](const std::string&, ViewerArgs& a) { a.view.bind_pose = true; }},
+    {"--blink", [](const std::string& v, ViewerArgs& a) { a.blink = parse_blink(v); }},
+    {"--show", [](const std::string& v, ViewerArgs& a) { apply_show_list(v, a.view); }},
+    {"--split", [](const std::string&, ViewerArgs& a) { a.view.split = true; }},
+    {"--heat",
+     [](const std::string& v, ViewerArgs& a) {
+       a.heat_joint = v;  // resolved once the model is loaded
+       a.view.display.colouring = gpu::Colouring::heatmap;
+     }},
+    {"--skinning", [](const std::string& v, ViewerArgs& a) { a.view.display.skinning = parse_skinning(v); }},
+    {"--method", [](const std::string& v, ViewerArgs& a) { a.view.display.method = parse_method(v); }},
+    {"--size",
+     [](const std::string& v, ViewerArgs& a) {
+       const glm::ivec2 size = parse_size(v);
+       a.width = size.x;
+       a.height = size.y;
+     }},
+    {"--frames", [](const std::string& v, ViewerArgs& a) { a.frames = parse_integer("--frames", v, 1); }},
+    {"--screenshot", [](const std::string& v, ViewerArgs& a) { a.screenshot = v; }},
+    {"--lesson", [](const std::string& v, ViewerArgs& a) { a.lesson = parse_integer("--lesson", v, 1); }},
+    {"--select",
+     [](const std::string& v, ViewerArgs& a) {
+       if (v.rfind("joint:", 0) != 0 && v.rfind("vertex:", 0) != 0)
+         throw UsageError("--select expects joint:NAME, joint:INDEX or vertex:INDEX, not '" + v + "'");
+       a.select = v;
+     }},
+    {"--script", [](const std::string& v, ViewerArgs& a) { a.script = v; }},
+    {"--fps", [](const std::string& v, ViewerArgs& a) { a.fps = parse_fps(v); }},
+    {"--auto-blink",
+     [](const std::string& v, ViewerArgs& a) {
+       a.auto_blink = parse_number("--auto-blink", v);
+       if (a.auto_blink < kMinAutoBlinkInterval)
+         throw UsageError("--auto-blink expects an interval of at least 0.25 seconds, not '" + v + "'");
+     }},
+};
+
+std::vector<std::string> viewer_option_names() {
+  std::vector<std::string> names = with_model_options({});
+  for (const ViewerOption& o : kViewerOptions) names.push_back(o.name);
+  return names;
 }
 
-int parse_integer(const std::string& option, const std::string& text, int min_value) {
-  int x = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-  if (ec != std::errc() || ptr != text.data() + text.size() || x < min_value)
-    throw UsageError(option + " expects an integer >= " + std::to_string(min_value) + ", not '" + text + "'");
-  return x;
+// A file option for `target`, once per MODEL.
+void set_file(ModelRequest& target, const std::string& option, const std::string& value) {
+  std::string& field = file_field(target, option);
+  if (!field.empty()) throw UsageError(option + " given twice for one MODEL");
+  field = value;
 }
 
-bool is_file_option(const std::string& name) {
-  return name == "--mesh" || name == "--skeleton" || name == "--animation" || name == "--texture" ||
-         name == "--names";
-}
-
-std::string& file_field(ModelRequest& r, const std::string& name) {
-  if (name == "--mesh") return r.mesh;
-  if (name == "--skeleton") return r.skeleton;
-  if (name == "--animation") return r.animation;
-  if (name == "--texture") return r.texture;
-  return r.names;
+// The command line's MODELs, each with the file options after it (those before
+// any MODEL go to the first); every other option into `options`, once each.
+std::vector<ModelRequest> split_models(const std::vector<std::string>& args, Options& options) {
+  std::vector<std::string> words = args;
+  for (std::string& w : words)
+    if (w == "-h") w = "--help";
+  std::vector<ModelRequest> models;
+  ModelRequest early;
+  bool have_early = false;
+  for (const Argument& arg : split_arguments("", words, viewer_option_names(), " (try skinlab --help)")) {
+    if (arg.positional()) {
+      models.emplace_back().model = arg.value;
+    } else if (is_file_option(arg.name)) {
+      have_early = have_early || models.empty();
+      set_file(models.empty() ? early : models.back(), arg.name, arg.value);
+    } else {
+      options.set(arg.name, arg.value);
+    }
+  }
+  if (!have_early) return models;
+  if (models.empty()) throw UsageError("--mesh, --skeleton, --animation, --texture and --names need a MODEL");
+  for (const char* n : kFileOptions)
+    if (const std::string& v = file_field(early, n); !v.empty()) set_file(models.front(), n, v);
+  return models;
 }
 
 }  // namespace
@@ -53,128 +114,13 @@ const char* viewer_usage() {
 
 ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
   ViewerArgs a;
-  // File options seen before any MODEL, handed to the first one.
-  ModelRequest early;
-  bool have_early = false;
-  std::vector<std::string> seen;  // options given so far, to refuse repeats
-  bool split = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "--help" || arg == "-h") {
-      a.help = true;
-      continue;
-    }
-    if (arg == "--bind") {  // no value, as in skinlab-cli
-      a.view.bind_pose = true;
-      continue;
-    }
-    if (arg == "--split") {  // no value; applied after --show, which would reset it
-      split = true;
-      continue;
-    }
-    if (arg.size() < 2 || arg.compare(0, 2, "--") != 0) {
-      ModelRequest r;
-      r.model = arg;
-      a.models.push_back(r);
-      continue;
-    }
-    std::string name = arg, value;
-    const auto eq = arg.find('=');
-    if (eq != std::string::npos) {
-      name = arg.substr(0, eq);
-      value = arg.substr(eq + 1);
-    } else {
-      if (i + 1 >= args.size()) throw UsageError(name + " needs a value");
-      value = args[++i];
-    }
-    if (is_file_option(name)) {
-      ModelRequest& target = a.models.empty() ? early : a.models.back();
-      if (!file_field(target, name).empty()) throw UsageError(name + " given twice for one MODEL");
-      file_field(target, name) = value;
-      have_early = have_early || a.models.empty();
-      continue;
-    }
-    for (const std::string& s : seen)
-      if (s == name) throw UsageError(name + " given twice");
-    seen.push_back(name);
-    if (name == "--weights") {
-      try {
-        a.cylinder.weights = parse_cylinder_weights(value);
-      } catch (const std::exception& e) {
-        throw UsageError(std::string("--weights: ") + e.what());
-      }
-    } else if (name == "--band") {
-      a.cylinder.band = static_cast<float>(parse_number(name, value));
-    } else if (name == "--clip") {
-      a.clip = value;
-    } else if (name == "--frame") {
-      a.frame = parse_number(name, value);
-      if (a.frame < 0.0) throw UsageError("--frame expects a frame >= 0, not '" + value + "'");
-    } else if (name == "--blink") {
-      const double amount = parse_number(name, value);
-      if (amount < 0.0 || amount > 1.0) throw UsageError("--blink " + value + " is outside 0 (open) to 1 (closed)");
-      a.blink = static_cast<float>(amount);
-    } else if (name == "--show") {
-      const std::string bad = apply_show_list(value, a.view);
-      if (!bad.empty())
-        throw UsageError("--show: unknown item '" + bad +
-                         "' (expected mesh, skeleton, weights, ground, bind, wireframe, axes, texture, panel, split)");
-    } else if (name == "--heat") {
-      a.heat_joint = value;
-    } else if (name == "--skinning") {
-      if (value != "gpu" && value != "cpu") throw UsageError("--skinning expects gpu or cpu, not '" + value + "'");
-      a.view.display.skinning = value == "gpu" ? gpu::Skinning::gpu : gpu::Skinning::cpu;
-    } else if (name == "--method") {
-      const auto method = parse_skinning_method(value);
-      if (!method) throw UsageError("--method expects " + skinning_method_names() + ", not '" + value + "'");
-      a.view.display.method = *method;
-    } else if (name == "--size") {
-      const auto x = value.find('x');
-      if (x == std::string::npos) throw UsageError("--size expects WIDTHxHEIGHT, not '" + value + "'");
-      a.width = parse_integer(name, value.substr(0, x), 1);
-      a.height = parse_integer(name, value.substr(x + 1), 1);
-    } else if (name == "--frames") {
-      a.frames = parse_integer(name, value, 1);
-    } else if (name == "--screenshot") {
-      a.screenshot = value;
-    } else if (name == "--lesson") {
-      a.lesson = parse_integer(name, value, 1);
-    } else if (name == "--select") {
-      if (value.rfind("joint:", 0) != 0 && value.rfind("vertex:", 0) != 0)
-        throw UsageError("--select expects joint:NAME, joint:INDEX or vertex:INDEX, not '" + value + "'");
-      a.select = value;
-    } else if (name == "--script") {
-      a.script = value;
-    } else if (name == "--fps") {
-      a.fps = parse_number(name, value);
-      if (!(a.fps > 0.0) || a.fps > 1000.0) throw UsageError("--fps " + value + " is outside (0, 1000]");
-    } else if (name == "--auto-blink") {
-      a.auto_blink = parse_number(name, value);
-      if (a.auto_blink < kMinAutoBlinkInterval)
-        throw UsageError("--auto-blink expects an interval of at least 0.25 seconds, not '" + value + "'");
-    } else {
-      throw UsageError("unknown option " + name + " (try skinlab --help)");
-    }
-  }
-  if (have_early) {
-    if (a.models.empty()) throw UsageError("--mesh, --skeleton, --animation, --texture and --names need a MODEL");
-    for (const char* n : {"--mesh", "--skeleton", "--animation", "--texture", "--names"}) {
-      std::string& early_value = file_field(early, n);
-      if (early_value.empty()) continue;
-      std::string& field = file_field(a.models.front(), n);
-      if (!field.empty()) throw UsageError(std::string(n) + " given twice for one MODEL");
-      field = early_value;
-    }
-  }
+  Options options;
+  a.models = split_models(args, options);
+  a.cylinder = cylinder_params(options);
   for (ModelRequest& r : a.models) r.cylinder = a.cylinder;
-  if (split) a.view.split = true;
-  // As in skinlab-cli: the script chooses the pose.
-  if (!a.script.empty()) {
-    if (!a.clip.empty()) throw UsageError("--script and --clip both choose the pose: give one");
-    if (a.frame >= 0.0) throw UsageError("--script and --frame both choose the pose: give one");
-    if (a.view.bind_pose) throw UsageError("--script and --bind both choose the pose: give one");
-  }
-  if (!a.heat_joint.empty()) a.view.display.colouring = gpu::Colouring::heatmap;
+  refuse_with_script(options);  // as in skinlab-cli: the script chooses the pose
+  for (const ViewerOption& o : kViewerOptions)
+    if (options.has(o.name)) o.apply(options.get(o.name), a);
   return a;
 }
 

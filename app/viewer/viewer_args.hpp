@@ -2,18 +2,14 @@
 // The viewer's command line: `skinlab [MODEL ...] [OPTIONS]`. MODEL and the file
 // options mean what they mean to skinlab-cli; the rest set the first view and
 // make the viewer scriptable for tests (--frames, --screenshot).
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/common/usage_error.hpp"
 #include "app/viewer/view_settings.hpp"
 #include "core/io/model_loader.hpp"
 
 namespace skinlab::viewer {
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct ViewerArgs {
   // One per MODEL, in order; the file options (--mesh, --skeleton, --animation,
@@ -43,7 +39,9 @@ struct ViewerArgs {
   bool help = false;
 };
 
-// Throws UsageError with a one-line message naming the option at fault.
+// Throws UsageError with a one-line message naming the option at fault. The
+// options are those of skinlab-cli's table (app/common/options.hpp), read by the
+// same rules (app/common/option_values.hpp).
 ViewerArgs parse_viewer_args(const std::vector<std::string>& args);
 
 const char* viewer_usage();

@@ -218,14 +218,14 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
     CHECK(app.lesson_step == i);
     REQUIRE(app.model());
     const bool cat_step = i >= 8 && i <= 14;
-    CHECK(app.slots[static_cast<std::size_t>(app.current())].is_cylinder() == !cat_step);
+    CHECK(app.slot(app.current()).is_cylinder() == !cat_step);
     CHECK(std::string(lesson_step(i).formula).size() > 0);
     app.update(0.1);
     app.render({64, 64});
   }
   // The project's cat was added once, for the cat steps.
-  REQUIRE(app.slots.size() == 2);
-  CHECK(app.slots[1].label == "cat");
+  REQUIRE(app.slot_count() == 2);
+  CHECK(app.slot(1).label == "cat");
   // Step 5: rigid weights; step 7 linear; step 16 the twist under DQS.
   apply_lesson_step(app, 4, 1.0f);
   CHECK(app.model()->weights.weights[0] == 1.0f);
@@ -256,7 +256,7 @@ TEST_CASE("lesson: a cat given on the command line is the lesson's cat", "[inspe
   app.select(0, 1.0f);
   apply_lesson_step(app, 8, 1.0f);
   CHECK(app.current() == 0);
-  CHECK(app.slots.size() == 2);  // nothing added
+  CHECK(app.slot_count() == 2);  // nothing added
   CHECK(app.settings.bind_pose);
 }
 

@@ -93,7 +93,7 @@ TEST_CASE("the cylinder's parameters rebuild it live, keeping the view and the f
 TEST_CASE("bind pose shows the rest mesh, a failed model draws nothing and keeps running", "[app]") {
   context();
   ViewerApp app(make_slots(requests({"/nonexistent/model"}), {}), ViewSettings{});
-  REQUIRE(app.slots.size() == 2);
+  REQUIRE(app.slot_count() == 2);
   app.select(0, 1.0f);
   CHECK(app.model() == nullptr);
   CHECK(app.player() == nullptr);
@@ -113,6 +113,34 @@ TEST_CASE("bind pose shows the rest mesh, a failed model draws nothing and keeps
   }
   CHECK(app.gpu_timing.cpu_ms >= 0.0);
   CHECK(app.cpu_timing.cpu_ms >= 0.0);
+}
+
+TEST_CASE("slots stay where they are: adding keeps the current model, removing shifts the rest", "[app]") {
+  context();
+  ViewerApp app(make_slots(requests({"cylinder"}), {}), ViewSettings{});
+  app.select(0, 1.0f);
+  REQUIRE(app.model());
+  const Model* current = app.model();
+  const ModelSlot* first = &app.slot(0);
+  for (int i = 0; i < 20; ++i) {  // enough to have moved a vector's elements
+    ModelSlot extra;
+    extra.label = "extra " + std::to_string(i);
+    CHECK(app.add_slot(std::move(extra)) == i + 1);
+  }
+  CHECK(&app.slot(0) == first);
+  CHECK(app.model() == current);
+  CHECK(&*app.slot(0).model == current);  // the GPU copy still draws the slot's own model
+  app.render({64, 64});
+  app.remove_slot(1);
+  CHECK(app.slot_count() == 20);
+  CHECK(app.slot(1).label == "extra 1");
+  CHECK(app.current() == 0);
+  app.select(2, 1.0f);
+  app.remove_slot(0);
+  CHECK(app.current() == 1);
+  app.remove_slot(1);  // the current one: none is current
+  CHECK(app.current() == -1);
+  CHECK(app.model() == nullptr);
 }
 
 TEST_CASE("the cat blinks, the cylinder cannot", "[app]") {

@@ -1,0 +1,65 @@
+#pragma once
+// What the options shared by skinlab-cli and the viewer mean, read one way for
+// both: numbers, --size WxH, a --show list, a joint by name or index, --skinning,
+// --method, --fps, --blink, --script against the options it excludes, and the
+// model options (MODEL's files one by one, the cylinder's weights). Each throws
+// UsageError with a one-line message naming the option.
+#include <climits>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/common/options.hpp"
+#include "core/io/model_loader.hpp"
+#include "gpu/display_options.hpp"
+
+namespace skinlab {
+
+// The model when the command line names none: the project's own cat (assets/cat).
+const char* default_model_name();
+
+// `text` as a finite number (std::from_chars, the whole of it).
+double parse_number(const std::string& option, const std::string& text);
+// `text` as a whole number, at least `min_value`.
+int parse_integer(const std::string& option, const std::string& text, int min_value = INT_MIN);
+
+// --size WIDTHxHEIGHT, each from 16 to 8192.
+glm::ivec2 parse_size(const std::string& text);
+
+// A --show list: comma-separated items, each handed to `item`, which turns it on
+// and returns false for one it does not know; that one is refused, the message
+// listing `known` ("mesh, skeleton, ..."). Empty items are skipped.
+void for_each_show_item(const std::string& list, const char* known, const std::function<bool(std::string_view)>& item);
+
+// A joint of `model` by name or index: an exact name first, else an index below
+// the joint count; -1 when neither.
+int find_joint(const Model& model, const std::string& text);
+// The same, refused as "OPTION: MODEL has no joint 'TEXT' (a name, or an index from 0 to N-1)".
+int require_joint(const Model& model, const std::string& option, const std::string& text);
+
+// --skinning gpu|cpu.
+gpu::Skinning parse_skinning(const std::string& text);
+// --method lbs|dqs (core/skin/skinning_method.hpp's names).
+SkinningMethod parse_method(const std::string& text);
+// --fps N: a frame rate in (0, 1000].
+double parse_fps(const std::string& text);
+// --blink AMOUNT: how far the eyelids are shut, 0 (open) to 1 (closed).
+float parse_blink(const std::string& text);
+// --script chooses the pose: refused with --frame, --clip or --bind.
+void refuse_with_script(const Options& options);
+
+// MODEL's files one by one, in the order the README names them.
+inline constexpr const char* kFileOptions[] = {"--mesh", "--skeleton", "--animation", "--texture", "--names"};
+bool is_file_option(std::string_view name);
+// The request's field for one of kFileOptions.
+std::string& file_field(ModelRequest& request, std::string_view option);
+// `options` followed by every option that says what the model is (the file
+// options, --weights and --band), for a command's table.
+std::vector<std::string> with_model_options(std::vector<std::string> options);
+// The cylinder's parameters from --weights and --band (defaults otherwise).
+CylinderParams cylinder_params(const Options& options);
+
+}  // namespace skinlab

@@ -1,0 +1,121 @@
+#include "app/common/options.hpp"
+
+#include "app/common/option_values.hpp"
+
+namespace skinlab {
+
+namespace {
+
+struct OptionSpec {
+  const char* name;
+  bool takes_value;
+};
+
+// Every option of skinlab-cli and of the viewer, with one meaning each.
+constexpr OptionSpec kOptions[] = {
+    // The model: MODEL's files one by one, the cylinder's weights.
+    {"--mesh", true}, {"--skeleton", true}, {"--animation", true}, {"--texture", true}, {"--names", true},
+    {"--weights", true}, {"--band", true},
+    // The pose.
+    {"--frame", true}, {"--clip", true}, {"--time", true}, {"--bind", false}, {"--blink", true},
+    {"--script", true}, {"--fps", true},
+    // How it is drawn.
+    {"--skinning", true}, {"--method", true}, {"--size", true}, {"--show", true}, {"--heat", true},
+    // skinlab-cli's outputs and subjects.
+    {"--out", true}, {"--json", false}, {"--joint", true}, {"--vertex", true}, {"--model", true},
+    {"--vertices", true},
+    // The viewer's own.
+    {"--frames", true}, {"--screenshot", true}, {"--lesson", true}, {"--select", true},
+    {"--auto-blink", true}, {"--split", false}, {"--help", false},
+};
+
+const OptionSpec* find_spec(const std::string& name) {
+  for (const OptionSpec& s : kOptions)
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+bool allows(const std::vector<std::string>& allowed, const std::string& name) {
+  for (const std::string& n : allowed)
+    if (n == name) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<Argument> split_arguments(const std::string& context, const std::vector<std::string>& args,
+                                      const std::vector<std::string>& allowed, const std::string& help) {
+  std::vector<Argument> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.size() <= 2 || a.compare(0, 2, "--") != 0) {
+      out.push_back({"", a});
+      continue;
+    }
+    const auto eq = a.find('=');
+    const bool inline_value = eq != std::string::npos;
+    Argument arg{inline_value ? a.substr(0, eq) : a, inline_value ? a.substr(eq + 1) : ""};
+    const OptionSpec* spec = find_spec(arg.name);
+    if (!spec || !allows(allowed, arg.name)) throw UsageError(context + "unknown option " + arg.name + help);
+    if (spec->takes_value && !inline_value) {
+      if (i + 1 >= args.size()) throw UsageError(context + arg.name + " needs a value");
+      arg.value = args[++i];
+    } else if (!spec->takes_value && inline_value) {
+      throw UsageError(context + arg.name + " takes no value");
+    }
+    out.push_back(std::move(arg));
+  }
+  return out;
+}
+
+std::string Options::get(const std::string& name, const std::string& fallback) const {
+  const auto it = values.find(name);
+  return it == values.end() ? fallback : it->second;
+}
+
+void Options::set(const std::string& name, const std::string& value) {
+  if (!values.emplace(name, value).second) throw UsageError(context + name + " given twice");
+}
+
+std::string Options::required(const std::string& name) const {
+  const auto it = values.find(name);
+  if (it == values.end()) throw UsageError(context + name + " is required");
+  return it->second;
+}
+
+double Options::number(const std::string& name, double fallback) const {
+  return has(name) ? parse_number(name, get(name)) : fallback;
+}
+
+double Options::required_number(const std::string& name) const { return parse_number(name, required(name)); }
+
+int Options::integer(const std::string& name, int fallback) const {
+  return has(name) ? parse_integer(name, get(name)) : fallback;
+}
+
+ModelRequest Options::model_request() const {
+  ModelRequest r;
+  r.model = positional.empty() ? default_model_name() : positional[0];
+  for (const char* n : kFileOptions) file_field(r, n) = get(n);
+  // Files named one by one, without MODEL: they are the model.
+  if (positional.empty() && (has("--mesh") || has("--skeleton"))) r.model.clear();
+  r.cylinder = cylinder_params(*this);
+  return r;
+}
+
+Options parse_options(const std::string& command, const std::vector<std::string>& args,
+                      const std::vector<std::string>& allowed, std::size_t max_positional) {
+  Options o;
+  o.context = command + ": ";
+  for (Argument& a : split_arguments(o.context, args, allowed)) {
+    if (!a.positional()) {
+      o.set(a.name, a.value);
+    } else {
+      if (o.positional.size() >= max_positional) throw UsageError(o.context + "unexpected argument '" + a.value + "'");
+      o.positional.push_back(std::move(a.value));
+    }
+  }
+  return o;
+}
+
+}  // namespace skinlab
