@@ -15,11 +15,11 @@ add_custom_command(
   DEPENDS ${SKINLAB_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
   COMMENT "Embedding shaders/ into the binary" VERBATIM)
 
-find_library(SKINLAB_STB_LIBRARY stb REQUIRED)  # libstb-dev: stb_image, stb_image_write
-
 add_library(skinlab_gpu STATIC ${SKINLAB_GPU_SOURCES} ${SKINLAB_EMBEDDED_SHADERS})
 target_include_directories(skinlab_gpu PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(skinlab_gpu PRIVATE ${SKINLAB_WARNINGS})
+# The runtime only: images come decoded (core/io's load_model_textures), and files
+# are written by the caller (core/io's write_png).
 target_link_libraries(skinlab_gpu
   PUBLIC skinlab_runtime skinlab::glad glm::glm
-  PRIVATE glfw skinlab::osmesa skinlab::stb ${SKINLAB_STB_LIBRARY})
+  PRIVATE glfw skinlab::osmesa)

@@ -27,6 +27,10 @@ glm::mat4 projection_matrix(const OrbitCamera& c, float aspect) {
   return glm::perspective(glm::radians(c.fov_y_degrees), aspect > 0.0f ? aspect : 1.0f, near_plane, far_plane);
 }
 
+glm::mat4 view_projection_matrix(const OrbitCamera& c, float aspect) {
+  return projection_matrix(c, aspect) * view_matrix(c);
+}
+
 namespace {
 
 struct CameraAxes {

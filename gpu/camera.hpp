@@ -22,6 +22,8 @@ glm::vec3 eye_position(const OrbitCamera& camera);
 glm::mat4 view_matrix(const OrbitCamera& camera);
 // Near and far planes follow the distance, so any zoom keeps the depth precise.
 glm::mat4 projection_matrix(const OrbitCamera& camera, float aspect);
+// projection_matrix * view_matrix: world to clip space, for drawing and picking.
+glm::mat4 view_projection_matrix(const OrbitCamera& camera, float aspect);
 
 // The three-quarter view (yaw 45, pitch 25) of `points` at `aspect`: the nearest
 // eye that keeps every point's projection inside the horizontal part [left, 1] of

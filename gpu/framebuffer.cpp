@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
-#include <utility>
+#include <cstdio>
 
 #include "core/error.hpp"
 
@@ -10,10 +10,9 @@ namespace skinlab::gpu {
 
 namespace {
 
-GLuint make_renderbuffer(GLenum format, int width, int height, int samples) {
-  GLuint rb = 0;
-  glGenRenderbuffers(1, &rb);
-  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+Renderbuffer make_renderbuffer(GLenum format, int width, int height, int samples) {
+  Renderbuffer rb = generate<Renderbuffer>(glGenRenderbuffers);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb.get());
   if (samples > 1) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
   else glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
   return rb;
@@ -44,16 +43,16 @@ Framebuffer::Framebuffer(int width, int height, int samples) : width_(width), he
 
   colour_ = make_renderbuffer(GL_RGBA8, width, height, samples_);
   depth_ = make_renderbuffer(GL_DEPTH_COMPONENT24, width, height, samples_);
-  glGenFramebuffers(1, &fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  fbo_ = generate<FramebufferObject>(glGenFramebuffers);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
   require_complete("render");
   if (samples_ > 0) {
     resolve_colour_ = make_renderbuffer(GL_RGBA8, width, height, 0);
-    glGenFramebuffers(1, &resolve_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour_);
+    resolve_fbo_ = generate<FramebufferObject>(glGenFramebuffers);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour_.get());
     require_complete("resolve");
   }
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
@@ -61,45 +60,19 @@ Framebuffer::Framebuffer(int width, int height, int samples) : width_(width), he
   check_gl("framebuffer creation");
 }
 
-Framebuffer::~Framebuffer() { release(); }
-
-void Framebuffer::release() {
-  if (fbo_ != 0) glDeleteFramebuffers(1, &fbo_);
-  if (resolve_fbo_ != 0) glDeleteFramebuffers(1, &resolve_fbo_);
-  const GLuint rbs[3] = {colour_, depth_, resolve_colour_};
-  for (GLuint rb : rbs)
-    if (rb != 0) glDeleteRenderbuffers(1, &rb);
-  fbo_ = resolve_fbo_ = colour_ = depth_ = resolve_colour_ = 0;
-}
-
-Framebuffer::Framebuffer(Framebuffer&& o) noexcept { *this = std::move(o); }
-
-Framebuffer& Framebuffer::operator=(Framebuffer&& o) noexcept {
-  if (this != &o) {
-    release();
-    width_ = o.width_, height_ = o.height_, samples_ = o.samples_;
-    fbo_ = std::exchange(o.fbo_, 0);
-    colour_ = std::exchange(o.colour_, 0);
-    depth_ = std::exchange(o.depth_, 0);
-    resolve_fbo_ = std::exchange(o.resolve_fbo_, 0);
-    resolve_colour_ = std::exchange(o.resolve_colour_, 0);
-  }
-  return *this;
-}
-
 void Framebuffer::bind() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
   glViewport(0, 0, width_, height_);
 }
 
 void Framebuffer::read_back(Image& out) const {
   if (samples_ > 0) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
   } else {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
   }
   read_pixels(width_, height_, out);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

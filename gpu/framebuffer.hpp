@@ -1,7 +1,8 @@
 #pragma once
-// An off-screen render target: colour RGBA8 + depth 24, optionally multisampled
-// (resolved on read-back), for headless renders and screenshots.
+// An off-screen render target (RAII, move-only): colour RGBA8 + depth 24,
+// optionally multisampled (resolved on read-back), for headless renders and screenshots.
 #include "gpu/gl.hpp"
+#include "gpu/gl_handle.hpp"
 #include "gpu/image.hpp"
 
 namespace skinlab::gpu {
@@ -12,11 +13,8 @@ class Framebuffer {
   // `samples` <= 1: single-sampled; otherwise clamped to GL_MAX_SAMPLES. Throws
   // Error when the framebuffer is incomplete.
   Framebuffer(int width, int height, int samples = 4);
-  ~Framebuffer();
-  Framebuffer(Framebuffer&& other) noexcept;
-  Framebuffer& operator=(Framebuffer&& other) noexcept;
-  Framebuffer(const Framebuffer&) = delete;
-  Framebuffer& operator=(const Framebuffer&) = delete;
+  Framebuffer(Framebuffer&&) noexcept = default;
+  Framebuffer& operator=(Framebuffer&&) noexcept = default;
 
   void bind() const;  // as GL_FRAMEBUFFER, with the viewport set to its size
   int width() const { return width_; }
@@ -28,10 +26,9 @@ class Framebuffer {
   void read_back(Image& out) const;
 
  private:
-  void release();
   int width_ = 0, height_ = 0, samples_ = 0;
-  GLuint fbo_ = 0, colour_ = 0, depth_ = 0;
-  GLuint resolve_fbo_ = 0, resolve_colour_ = 0;
+  Renderbuffer colour_, depth_, resolve_colour_;
+  FramebufferObject fbo_, resolve_fbo_;
 };
 
 // Reads the currently bound read framebuffer's colour (e.g. a window's back

@@ -17,7 +17,8 @@ FrameSettings default_frame_settings(const RenderModel& model, const DisplayOpti
 void skin_on_gpu_headless(const Model& model, const Pose& pose, std::vector<glm::vec3>& positions,
                           std::vector<glm::vec3>& normals, SkinningMethod method) {
   HeadlessRenderer headless;
-  RenderModel gpu_model = headless.renderer().upload(model);
+  // Positions and normals only: no texture is needed.
+  RenderModel gpu_model = headless.renderer().upload(model, ModelTextures{});
   headless.renderer().skin_on_gpu(gpu_model, pose, positions, normals, method);
 }
 

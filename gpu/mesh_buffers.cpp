@@ -1,7 +1,5 @@
 #include "gpu/mesh_buffers.hpp"
 
-#include <utility>
-
 #include "core/error.hpp"
 
 namespace skinlab::gpu {
@@ -20,6 +18,35 @@ void point_position_normal(GLuint vbo, std::size_t vertex_count) {
                         reinterpret_cast<const void*>(vertex_count * sizeof(glm::vec3)));
 }
 
+// The rest mesh's positions then normals into `vbo`.
+void fill_position_normal(const Buffer& vbo, GLenum usage, const Mesh& mesh) {
+  const GLsizeiptr half = bytes(mesh.vertex_count(), sizeof(glm::vec3));
+  glBindBuffer(GL_ARRAY_BUFFER, vbo.get());
+  glBufferData(GL_ARRAY_BUFFER, 2 * half, nullptr, usage);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, half, mesh.positions.data());
+  glBufferSubData(GL_ARRAY_BUFFER, half, half, mesh.normals.data());
+}
+
+// Attributes 2 to 6 of the bound VAO: uv, then six (joint, weight) pairs a vertex.
+void point_uv_joints_weights(GLuint uv_vbo, GLuint joint_vbo, GLuint weight_vbo) {
+  const GLsizei stride6i = kMaxInfluences * sizeof(std::int32_t);
+  const GLsizei stride6f = kMaxInfluences * sizeof(float);
+  glBindBuffer(GL_ARRAY_BUFFER, uv_vbo);
+  glEnableVertexAttribArray(attribute::uv);
+  glVertexAttribPointer(attribute::uv, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+  // Joint indices stay integers: glVertexAttribIPointer, read as ivec4 + ivec2.
+  glBindBuffer(GL_ARRAY_BUFFER, joint_vbo);
+  glEnableVertexAttribArray(attribute::joints_a);
+  glVertexAttribIPointer(attribute::joints_a, 4, GL_INT, stride6i, nullptr);
+  glEnableVertexAttribArray(attribute::joints_b);
+  glVertexAttribIPointer(attribute::joints_b, 2, GL_INT, stride6i, reinterpret_cast<const void*>(4 * sizeof(std::int32_t)));
+  glBindBuffer(GL_ARRAY_BUFFER, weight_vbo);
+  glEnableVertexAttribArray(attribute::weights_a);
+  glVertexAttribPointer(attribute::weights_a, 4, GL_FLOAT, GL_FALSE, stride6f, nullptr);
+  glEnableVertexAttribArray(attribute::weights_b);
+  glVertexAttribPointer(attribute::weights_b, 2, GL_FLOAT, GL_FALSE, stride6f, reinterpret_cast<const void*>(4 * sizeof(float)));
+}
+
 }  // namespace
 
 MeshBuffers::MeshBuffers(const Mesh& mesh, const SkinWeights& weights) {
@@ -28,61 +55,35 @@ MeshBuffers::MeshBuffers(const Mesh& mesh, const SkinWeights& weights) {
     throw Error("mesh buffers: normals or weights do not match the " + std::to_string(n) + " vertices");
   vertex_count_ = n;
   index_count_ = mesh.indices.size();
-  const GLsizeiptr half = bytes(n, sizeof(glm::vec3));
 
-  glGenVertexArrays(1, &rest_vao_);
-  glGenVertexArrays(1, &deformed_vao_);
-  GLuint vbos[6];
-  glGenBuffers(6, vbos);
-  rest_vbo_ = vbos[0], deformed_vbo_ = vbos[1], uv_vbo_ = vbos[2], joint_vbo_ = vbos[3], weight_vbo_ = vbos[4],
-  ebo_ = vbos[5];
+  rest_vao_ = generate<VertexArray>(glGenVertexArrays);
+  deformed_vao_ = generate<VertexArray>(glGenVertexArrays);
+  for (Buffer* b : {&rest_vbo_, &deformed_vbo_, &uv_vbo_, &joint_vbo_, &weight_vbo_, &ebo_})
+    *b = generate<Buffer>(glGenBuffers);
 
-  glBindBuffer(GL_ARRAY_BUFFER, rest_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, 2 * half, nullptr, GL_STATIC_DRAW);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, half, mesh.positions.data());
-  glBufferSubData(GL_ARRAY_BUFFER, half, half, mesh.normals.data());
-  glBindBuffer(GL_ARRAY_BUFFER, deformed_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, 2 * half, nullptr, GL_DYNAMIC_DRAW);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, half, mesh.positions.data());
-  glBufferSubData(GL_ARRAY_BUFFER, half, half, mesh.normals.data());
+  fill_position_normal(rest_vbo_, GL_STATIC_DRAW, mesh);
+  fill_position_normal(deformed_vbo_, GL_DYNAMIC_DRAW, mesh);
 
-  glBindBuffer(GL_ARRAY_BUFFER, uv_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, uv_vbo_.get());
   if (mesh.uvs.size() == n) {
     glBufferData(GL_ARRAY_BUFFER, bytes(n, sizeof(glm::vec2)), mesh.uvs.data(), GL_STATIC_DRAW);
   } else {
     const std::vector<glm::vec2> zeros(n, glm::vec2(0.0f));
     glBufferData(GL_ARRAY_BUFFER, bytes(n, sizeof(glm::vec2)), zeros.data(), GL_STATIC_DRAW);
   }
-  glBindBuffer(GL_ARRAY_BUFFER, joint_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, joint_vbo_.get());
   glBufferData(GL_ARRAY_BUFFER, bytes(weights.joints.size(), sizeof(std::int32_t)), weights.joints.data(),
                GL_STATIC_DRAW);
-  glBindBuffer(GL_ARRAY_BUFFER, weight_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, weight_vbo_.get());
   glBufferData(GL_ARRAY_BUFFER, bytes(weights.weights.size(), sizeof(float)), weights.weights.data(),
                GL_STATIC_DRAW);
 
-  const GLsizei stride6i = kMaxInfluences * sizeof(std::int32_t);
-  const GLsizei stride6f = kMaxInfluences * sizeof(float);
-  for (const GLuint vao : {rest_vao_, deformed_vao_}) {
+  for (const GLuint vao : {rest_vao_.get(), deformed_vao_.get()}) {
     glBindVertexArray(vao);
-    point_position_normal(vao == rest_vao_ ? rest_vbo_ : deformed_vbo_, n);
-    glBindBuffer(GL_ARRAY_BUFFER, uv_vbo_);
-    glEnableVertexAttribArray(attribute::uv);
-    glVertexAttribPointer(attribute::uv, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
-    // Joint indices stay integers: glVertexAttribIPointer, read as ivec4 + ivec2.
-    glBindBuffer(GL_ARRAY_BUFFER, joint_vbo_);
-    glEnableVertexAttribArray(attribute::joints_a);
-    glVertexAttribIPointer(attribute::joints_a, 4, GL_INT, stride6i, nullptr);
-    glEnableVertexAttribArray(attribute::joints_b);
-    glVertexAttribIPointer(attribute::joints_b, 2, GL_INT, stride6i,
-                           reinterpret_cast<const void*>(4 * sizeof(std::int32_t)));
-    glBindBuffer(GL_ARRAY_BUFFER, weight_vbo_);
-    glEnableVertexAttribArray(attribute::weights_a);
-    glVertexAttribPointer(attribute::weights_a, 4, GL_FLOAT, GL_FALSE, stride6f, nullptr);
-    glEnableVertexAttribArray(attribute::weights_b);
-    glVertexAttribPointer(attribute::weights_b, 2, GL_FLOAT, GL_FALSE, stride6f,
-                          reinterpret_cast<const void*>(4 * sizeof(float)));
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
-    if (vao == rest_vao_)
+    point_position_normal(vao == rest_vao_.get() ? rest_vbo_.get() : deformed_vbo_.get(), n);
+    point_uv_joints_weights(uv_vbo_.get(), joint_vbo_.get(), weight_vbo_.get());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_.get());
+    if (vao == rest_vao_.get())
       glBufferData(GL_ELEMENT_ARRAY_BUFFER, bytes(index_count_, sizeof(std::uint32_t)), mesh.indices.data(),
                    GL_STATIC_DRAW);
   }
@@ -91,49 +92,19 @@ MeshBuffers::MeshBuffers(const Mesh& mesh, const SkinWeights& weights) {
   check_gl("mesh upload");
 }
 
-MeshBuffers::~MeshBuffers() { release(); }
-
-void MeshBuffers::release() {
-  if (rest_vao_ == 0) return;
-  glDeleteVertexArrays(1, &rest_vao_);
-  glDeleteVertexArrays(1, &deformed_vao_);
-  const GLuint vbos[6] = {rest_vbo_, deformed_vbo_, uv_vbo_, joint_vbo_, weight_vbo_, ebo_};
-  glDeleteBuffers(6, vbos);
-  rest_vao_ = deformed_vao_ = rest_vbo_ = deformed_vbo_ = uv_vbo_ = joint_vbo_ = weight_vbo_ = ebo_ = 0;
-}
-
-MeshBuffers::MeshBuffers(MeshBuffers&& o) noexcept { *this = std::move(o); }
-
-MeshBuffers& MeshBuffers::operator=(MeshBuffers&& o) noexcept {
-  if (this != &o) {
-    release();
-    rest_vao_ = std::exchange(o.rest_vao_, 0);
-    deformed_vao_ = std::exchange(o.deformed_vao_, 0);
-    rest_vbo_ = std::exchange(o.rest_vbo_, 0);
-    deformed_vbo_ = std::exchange(o.deformed_vbo_, 0);
-    uv_vbo_ = std::exchange(o.uv_vbo_, 0);
-    joint_vbo_ = std::exchange(o.joint_vbo_, 0);
-    weight_vbo_ = std::exchange(o.weight_vbo_, 0);
-    ebo_ = std::exchange(o.ebo_, 0);
-    vertex_count_ = std::exchange(o.vertex_count_, 0);
-    index_count_ = std::exchange(o.index_count_, 0);
-  }
-  return *this;
-}
-
 void MeshBuffers::update_deformed(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals) {
   if (positions.size() != vertex_count_ || normals.size() != vertex_count_)
     throw Error("mesh buffers: update with " + std::to_string(positions.size()) + " vertices, expected " +
                 std::to_string(vertex_count_));
   const GLsizeiptr half = bytes(vertex_count_, sizeof(glm::vec3));
-  glBindBuffer(GL_ARRAY_BUFFER, deformed_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, deformed_vbo_.get());
   glBufferSubData(GL_ARRAY_BUFFER, 0, half, positions.data());
   glBufferSubData(GL_ARRAY_BUFFER, half, half, normals.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void MeshBuffers::bind_rest() const { glBindVertexArray(rest_vao_); }
-void MeshBuffers::bind_deformed() const { glBindVertexArray(deformed_vao_); }
+void MeshBuffers::bind_rest() const { glBindVertexArray(rest_vao_.get()); }
+void MeshBuffers::bind_deformed() const { glBindVertexArray(deformed_vao_.get()); }
 
 void MeshBuffers::draw_triangles() const { draw_triangles(0, index_count_); }
 

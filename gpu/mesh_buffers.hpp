@@ -1,6 +1,6 @@
 #pragma once
-// A model's vertex arrays on the GPU (VAOs, VBOs, EBO), in the attribute layout
-// every mesh shader shares (see shaders/mesh.vert):
+// A model's vertex arrays on the GPU (VAOs, VBOs, EBO; RAII, move-only), in the
+// attribute layout every mesh shader shares (gpu/shader_interface.hpp, shaders/mesh.vert):
 //   0 position vec3, 1 normal vec3  : the rest mesh (static), or the CPU-skinned
 //                                     copy (dynamic, rewritten per frame)
 //   2 uv vec2                       : static
@@ -14,24 +14,18 @@
 
 #include "core/model/model.hpp"
 #include "gpu/gl.hpp"
+#include "gpu/gl_handle.hpp"
+#include "gpu/shader_interface.hpp"
 
 namespace skinlab::gpu {
-
-namespace attribute {
-inline constexpr GLuint position = 0, normal = 1, uv = 2, joints_a = 3, joints_b = 4, weights_a = 5,
-                        weights_b = 6;
-}
 
 class MeshBuffers {
  public:
   MeshBuffers() = default;
   // Uploads the rest mesh and the weights (uvs default to 0 when the mesh has none).
   MeshBuffers(const Mesh& mesh, const SkinWeights& weights);
-  ~MeshBuffers();
-  MeshBuffers(MeshBuffers&& other) noexcept;
-  MeshBuffers& operator=(MeshBuffers&& other) noexcept;
-  MeshBuffers(const MeshBuffers&) = delete;
-  MeshBuffers& operator=(const MeshBuffers&) = delete;
+  MeshBuffers(MeshBuffers&&) noexcept = default;
+  MeshBuffers& operator=(MeshBuffers&&) noexcept = default;
 
   // Replaces the deformed copy's positions and normals (the CPU skinning path).
   // Sizes must be vertex_count(); no allocation, one glBufferSubData each.
@@ -48,10 +42,9 @@ class MeshBuffers {
   std::size_t index_count() const { return index_count_; }
 
  private:
-  void release();
-  GLuint rest_vao_ = 0, deformed_vao_ = 0;
-  GLuint rest_vbo_ = 0, deformed_vbo_ = 0;  // positions then normals, in one buffer each
-  GLuint uv_vbo_ = 0, joint_vbo_ = 0, weight_vbo_ = 0, ebo_ = 0;
+  VertexArray rest_vao_, deformed_vao_;
+  Buffer rest_vbo_, deformed_vbo_;  // positions then normals, in one buffer each
+  Buffer uv_vbo_, joint_vbo_, weight_vbo_, ebo_;
   std::size_t vertex_count_ = 0, index_count_ = 0;
 };
 

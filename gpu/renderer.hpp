@@ -2,10 +2,16 @@
 // The GPU renderer: everything the viewer and `skinlab-cli render` draw.
 //
 //   Renderer renderer;                          // needs a current 3.3 context
-//   RenderModel model = renderer.upload(m);     // per model: buffers, texture, skinning program
+//   RenderModel model = renderer.upload(m, load_model_textures(m));  // per model (core/io decodes the textures)
 //   renderer.begin_frame({camera, size, display, ground_under(model.motion_bounds())});
 //   renderer.draw_model(model, pose);           // any number of models/instances per frame
 //   renderer.end_frame();
+//
+// The parts, one file each: skinning_programs (the GPU skinning programs and
+// their joint limits), mesh_uniforms and shader_interface (what the mesh shaders
+// take), model_upload (RenderModel: buffers, materials, textures), ground,
+// skeleton_overlay, gpu_timer, transform_feedback; this file begins, draws and
+// ends frames.
 //
 // GPU skinning, one program per method and model, chosen per frame by
 // DisplayOptions::method:
@@ -44,32 +50,19 @@
 
 #include <glm/glm.hpp>
 
-#include "core/math/dual_quaternion.hpp"
-#include "core/model/model.hpp"
 #include "core/anim/pose.hpp"
+#include "core/model/model.hpp"
+#include "core/model/model_textures.hpp"
 #include "gpu/camera.hpp"
 #include "gpu/display_options.hpp"
 #include "gpu/gl.hpp"
+#include "gpu/ground.hpp"
 #include "gpu/mesh_buffers.hpp"
-#include "gpu/shader_program.hpp"
-#include "gpu/texture.hpp"
+#include "gpu/mesh_uniforms.hpp"
+#include "gpu/model_upload.hpp"
+#include "gpu/skinning_programs.hpp"
 
 namespace skinlab::gpu {
-
-// The largest joint count the skinning uniform array can hold on the current
-// context: (GL_MAX_VERTEX_UNIFORM_COMPONENTS - the shader's other uniforms) / 16
-// for lbs (a mat4 per joint), / 8 for dqs (two vec4 per joint).
-int max_skinning_joints(SkinningMethod method = SkinningMethod::linear_blend);
-
-// A grid plane y = height under the model, centred on `center` (x, z).
-struct Ground {
-  float height = 0.0f;
-  glm::vec2 center{0.0f};
-  float half_size = 100.0f;
-  float cell = 10.0f;  // grid spacing
-};
-// Just under `bounds`, a few times its size, with a round grid spacing.
-Ground ground_under(const Bounds& bounds);
 
 struct FrameSettings {
   OrbitCamera camera;
@@ -100,71 +93,6 @@ struct FrameTimings {
   double gpu_ms = -1.0;
 };
 
-// One model's GPU side. Move-only; made by Renderer::upload, used with the same
-// Renderer, destroyed while its context is current.
-class RenderModel {
- public:
-  RenderModel() = default;
-  RenderModel(RenderModel&&) noexcept;
-  RenderModel& operator=(RenderModel&&) noexcept;
-  ~RenderModel();
-
-  const Model& model() const { return *model_; }
-  int joint_count() const { return joint_count_; }
-  bool has_texture() const { return !textures_.empty(); }
-  // What a material range draws: the mesh uniforms that change from one to the next.
-  struct Material {
-    std::size_t first_index = 0, index_count = 0;  // into the mesh's indices
-    glm::vec3 colour{0.78f, 0.74f, 0.68f};         // untextured (or with textures off)
-    glm::vec3 tint{1.0f};                          // what its texture is multiplied by
-    int texture = -1;                              // into the model's textures, or none
-  };
-  // One per mesh of an imported file, with its colour and texture; otherwise one
-  // for the whole mesh (the model's texture, else clay).
-  const std::vector<Material>& materials() const { return materials_; }
-  // Textures that could not be read (the material is then drawn in its colour),
-  // one line each naming the file.
-  const std::vector<std::string>& warnings() const { return warnings_; }
-  // Rest-pose bounds, and bounds over (a sample of) every clip: the region the
-  // camera frames and the ground sits under, the same for every frame.
-  const Bounds& rest_bounds() const { return rest_bounds_; }
-  const Bounds& motion_bounds() const { return motion_bounds_; }
-  // A sample of the surface's vertices over those poses, for frame_points().
-  const std::vector<glm::vec3>& framing_points() const { return framing_points_; }
-  // Whether this model has a GPU program for `method`: dqs always; lbs when the
-  // joints fit max_skinning_joints(lbs) (a model between the two limits is drawn
-  // by dqs on the GPU, and by lbs on the CPU only).
-  bool has_gpu_program(SkinningMethod method) const;
-  static constexpr int kMeshUniformSlots = 12;  // room for renderer.cpp's mesh uniform locations
-
- private:
-  friend class Renderer;
-  const Model* model_ = nullptr;
-  int joint_count_ = 0;
-  Bounds rest_bounds_, motion_bounds_;
-  std::vector<glm::vec3> framing_points_;
-  MeshBuffers buffers_;
-  std::vector<Material> materials_;
-  std::vector<Texture2D> textures_;
-  std::vector<std::string> warnings_;
-  ShaderProgram skinned_;  // LBS, u_skinning[joint_count], with transform feedback varyings; may be absent
-  GLint skinned_matrices_ = -1;
-  GLint skinned_uniforms_[kMeshUniformSlots] = {};  // the mesh uniforms' locations in skinned_ (renderer.cpp)
-  std::string lbs_too_many_joints_;  // why skinned_ is absent, or empty
-  ShaderProgram dual_quaternion_;    // DQS, u_dual_quaternions[2 * joint_count], same feedback varyings
-  GLint dual_quaternion_array_ = -1;
-  GLint dual_quaternion_uniforms_[kMeshUniformSlots] = {};
-  std::vector<DualQuaternion> dual_quaternions_;  // the pose's, sized at upload
-  Pose bind_pose_;  // for the bind ghost
-  // CPU path scratch, sized once at upload.
-  std::vector<glm::vec3> cpu_positions_, cpu_normals_;
-  // Transform feedback targets (skin_on_gpu: positions, normals), created on first use.
-  GLuint feedback_buffers_[2] = {0, 0};
-  // Skeleton overlay vertices (position + colour), sized for the joint count.
-  std::vector<float> overlay_vertices_;
-  void release_feedback();
-};
-
 class Renderer {
  public:
   Renderer();  // compiles the model-independent programs; throws Error
@@ -172,12 +100,13 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Uploads `model` (kept by reference: it must outlive the RenderModel) and
-  // builds its skinning programs. Throws Error when the model has more joints
-  // than max_skinning_joints(dqs), or when its texture (Model::texture_path)
-  // cannot be read; an imported mesh's texture that cannot be read leaves that
-  // mesh in its material colour, with a line in RenderModel::warnings().
-  RenderModel upload(const Model& model);
+  // RenderModel(model, textures): uploads `model` (kept by reference: it must
+  // outlive the RenderModel) with its decoded textures and builds its skinning
+  // programs. Throws Error when the model has more joints than
+  // max_skinning_joints(dqs). Textures come decoded from the caller (core/io's
+  // load_model_textures, which throws when Model::texture_path cannot be read
+  // and lists an imported mesh's unreadable texture in RenderModel::warnings()).
+  RenderModel upload(const Model& model, const ModelTextures& textures);
 
   // Why draw_model (and skin_on_gpu) would refuse `model` in `pose` with this
   // skinning and method, or nothing: GPU lbs for a model with more joints than
@@ -201,6 +130,10 @@ class Renderer {
   // `pose` still places the skeleton overlay. Ignores display.skinning.
   void draw_model_deformed(RenderModel& model, const Pose& pose, std::span<const glm::vec3> positions,
                            std::span<const glm::vec3> normals, const glm::mat4& placement = glm::mat4(1.0f));
+  // `mesh` as its buffers hold it (the rest vertices, no skinning: meshes skinned
+  // once beforehand), lit untextured clay, with the static program: the bound
+  // for GPU skinning in `skinlab-cli bench gpu`.
+  void draw_mesh(const MeshBuffers& mesh, const glm::mat4& placement = glm::mat4(1.0f));
   void end_frame();  // restores GL state; check_gl("drawing a frame")
   // Fills a part of the bound framebuffer (GL's pixels from the bottom-left) with
   // `colour`, outside any frame: no time query, nothing drawn.
@@ -218,7 +151,11 @@ class Renderer {
  private:
   void draw(RenderModel& model, const Pose& pose, const glm::vec3* positions, const glm::vec3* normals,
             const glm::mat4& placement);
-  const GLint* use_gpu_skinning(RenderModel& model, const Pose& pose, SkinningMethod method);
+  const MeshUniformLocations& deform(RenderModel& model, const Pose& pose, const glm::vec3* positions,
+                                     const glm::vec3* normals);
+  void draw_surface(const RenderModel& model, const MeshUniformLocations& u);
+  void draw_wireframe(const RenderModel& model, const MeshUniformLocations& u);
+  void draw_bind_ghost(const RenderModel& model, const glm::mat4& placement);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   FrameTimings timings_;

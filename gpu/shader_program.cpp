@@ -1,8 +1,9 @@
 #include "gpu/shader_program.hpp"
 
-#include <utility>
+#include <optional>
 
 #include "core/error.hpp"
+#include "gpu/shader_interface.hpp"
 
 namespace skinlab::gpu {
 
@@ -25,20 +26,29 @@ std::string trimmed(std::string log) {
   return log;
 }
 
-std::string shader_log(GLuint shader) {
+// A shader's or a program's info log (glGetShaderiv + glGetShaderInfoLog, or the program pair).
+template <class GetIv, class GetLog>
+std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
   GLint length = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  get_iv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-  glGetShaderInfoLog(shader, length, nullptr, log.data());
+  get_log(object, length, nullptr, log.data());
   return trimmed(log);
 }
 
-std::string program_log(GLuint program) {
-  GLint length = 0;
-  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-  std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-  glGetProgramInfoLog(program, length, nullptr, log.data());
-  return trimmed(log);
+std::string shader_log(GLuint shader) { return info_log(shader, glGetShaderiv, glGetShaderInfoLog); }
+std::string program_log(GLuint program) { return info_log(program, glGetProgramiv, glGetProgramInfoLog); }
+
+// Compiles `prefix` then the file into `shader`: the driver's log when it fails, else nothing.
+std::optional<std::string> compile(GLuint shader, const std::string& prefix, const ShaderSource& source) {
+  const GLchar* texts[2] = {prefix.c_str(), source.text.data()};
+  const GLint lengths[2] = {static_cast<GLint>(prefix.size()), static_cast<GLint>(source.text.size())};
+  glShaderSource(shader, 2, texts, lengths);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return std::nullopt;
+  return shader_log(shader);
 }
 
 }  // namespace
@@ -51,6 +61,7 @@ ShaderProgram::ShaderProgram(const ProgramDesc& desc) {
     if (!defines.empty()) defines += ' ';
     defines += d;
   }
+  prefix += shader_interface_defines();
   prefix += "#line 1\n";
   for (const ShaderStage& s : desc.stages) {
     if (!label_.empty()) label_ += '+';
@@ -61,67 +72,43 @@ ShaderProgram::ShaderProgram(const ProgramDesc& desc) {
   std::vector<GLuint> shaders;
   auto cleanup = [&] {
     for (GLuint s : shaders) glDeleteShader(s);
-    if (id_ != 0) glDeleteProgram(id_);
-    id_ = 0;
+    id_.reset();
     discard_gl_errors();
   };
   for (const ShaderStage& s : desc.stages) {
-    const GLuint shader = glCreateShader(s.type);
-    shaders.push_back(shader);
-    const GLchar* texts[2] = {prefix.c_str(), s.source->text.data()};
-    const GLint lengths[2] = {static_cast<GLint>(prefix.size()), static_cast<GLint>(s.source->text.size())};
-    glShaderSource(shader, 2, texts, lengths);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-      const std::string log = shader_log(shader);
+    shaders.push_back(glCreateShader(s.type));
+    if (const std::optional<std::string> log = compile(shaders.back(), prefix, *s.source)) {
       cleanup();
       throw Error("shaders/" + std::string(s.source->name) + ": " + stage_name(s.type) +
-                  " shader does not compile" + (defines.empty() ? "" : " (with " + defines + ")") + ": " + log);
+                  " shader does not compile" + (defines.empty() ? "" : " (with " + defines + ")") + ": " + *log);
     }
   }
-  id_ = glCreateProgram();
-  for (GLuint s : shaders) glAttachShader(id_, s);
+  id_.reset(glCreateProgram());
+  const GLuint id = id_.get();
+  for (GLuint s : shaders) glAttachShader(id, s);
   if (!desc.feedback_varyings.empty()) {
     std::vector<const GLchar*> names;
     for (const std::string& v : desc.feedback_varyings) names.push_back(v.c_str());
-    glTransformFeedbackVaryings(id_, static_cast<GLsizei>(names.size()), names.data(), GL_SEPARATE_ATTRIBS);
+    glTransformFeedbackVaryings(id, static_cast<GLsizei>(names.size()), names.data(), GL_SEPARATE_ATTRIBS);
   }
-  glLinkProgram(id_);
+  glLinkProgram(id);
   GLint ok = GL_FALSE;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+  glGetProgramiv(id, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
-    const std::string log = program_log(id_);
+    const std::string log = program_log(id);
     const std::string label = label_;
     cleanup();
     throw Error("shaders/" + label + ": program does not link: " + log);
   }
   for (GLuint s : shaders) {
-    glDetachShader(id_, s);
+    glDetachShader(id, s);
     glDeleteShader(s);
   }
   check_gl(("building " + label_).c_str());
 }
 
-ShaderProgram::~ShaderProgram() {
-  if (id_ != 0) glDeleteProgram(id_);
-}
+void ShaderProgram::use() const { glUseProgram(id_.get()); }
 
-ShaderProgram::ShaderProgram(ShaderProgram&& other) noexcept
-    : id_(std::exchange(other.id_, 0)), label_(std::move(other.label_)) {}
-
-ShaderProgram& ShaderProgram::operator=(ShaderProgram&& other) noexcept {
-  if (this != &other) {
-    if (id_ != 0) glDeleteProgram(id_);
-    id_ = std::exchange(other.id_, 0);
-    label_ = std::move(other.label_);
-  }
-  return *this;
-}
-
-void ShaderProgram::use() const { glUseProgram(id_); }
-
-GLint ShaderProgram::uniform(const char* name) const { return glGetUniformLocation(id_, name); }
+GLint ShaderProgram::uniform(const char* name) const { return glGetUniformLocation(id_.get(), name); }
 
 }  // namespace skinlab::gpu

@@ -1,6 +1,7 @@
 #pragma once
-// A linked GLSL program (RAII). Sources get "#version 330 core", the given
-// #defines and "#line 1" prepended, so the driver's line numbers are the file's.
+// A linked GLSL program (RAII, move-only). Sources get "#version 330 core", the
+// given #defines, shader_interface_defines() and "#line 1" prepended, so the
+// driver's line numbers are the file's.
 // Compile and link failures throw Error naming the shader file(s) and carrying
 // the driver's info log.
 #include <span>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "gpu/gl.hpp"
+#include "gpu/gl_handle.hpp"
 #include "gpu/shader_sources.hpp"
 
 namespace skinlab::gpu {
@@ -30,14 +32,11 @@ class ShaderProgram {
  public:
   ShaderProgram() = default;
   explicit ShaderProgram(const ProgramDesc& desc);  // compiles and links; throws Error
-  ~ShaderProgram();
-  ShaderProgram(ShaderProgram&& other) noexcept;
-  ShaderProgram& operator=(ShaderProgram&& other) noexcept;
-  ShaderProgram(const ShaderProgram&) = delete;
-  ShaderProgram& operator=(const ShaderProgram&) = delete;
+  ShaderProgram(ShaderProgram&&) noexcept = default;
+  ShaderProgram& operator=(ShaderProgram&&) noexcept = default;
 
-  GLuint id() const { return id_; }
-  bool valid() const { return id_ != 0; }
+  GLuint id() const { return id_.get(); }
+  bool valid() const { return static_cast<bool>(id_); }
   void use() const;
   // -1 when the program has no active uniform of that name (look up once, keep it).
   GLint uniform(const char* name) const;
@@ -45,7 +44,7 @@ class ShaderProgram {
   const std::string& label() const { return label_; }
 
  private:
-  GLuint id_ = 0;
+  Program id_;
   std::string label_;
 };
 

@@ -1,19 +1,18 @@
 #include "gpu/texture.hpp"
 
 #include <cstring>
-#include <utility>
+#include <vector>
 
 namespace skinlab::gpu {
 
-Texture2D::Texture2D(const Image& image) {
+Texture2D::Texture2D(const Image& image) : id_(generate<Texture>(glGenTextures)) {
   // GL's first row is the bottom one: flip, so uv (0, 0) is the picture's bottom-left.
   const std::size_t row = static_cast<std::size_t>(image.width) * 4;
   std::vector<std::uint8_t> flipped(image.rgba.size());
   for (int y = 0; y < image.height; ++y)
     std::memcpy(&flipped[static_cast<std::size_t>(image.height - 1 - y) * row],
                 &image.rgba[static_cast<std::size_t>(y) * row], row);
-  glGenTextures(1, &id_);
-  glBindTexture(GL_TEXTURE_2D, id_);
+  glBindTexture(GL_TEXTURE_2D, id_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
   glGenerateMipmap(GL_TEXTURE_2D);
@@ -25,25 +24,9 @@ Texture2D::Texture2D(const Image& image) {
   check_gl("texture upload");
 }
 
-Texture2D::~Texture2D() {
-  if (id_ != 0) glDeleteTextures(1, &id_);
-}
-
-Texture2D::Texture2D(Texture2D&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
-
-Texture2D& Texture2D::operator=(Texture2D&& other) noexcept {
-  if (this != &other) {
-    if (id_ != 0) glDeleteTextures(1, &id_);
-    id_ = std::exchange(other.id_, 0);
-  }
-  return *this;
-}
-
 void Texture2D::bind(GLuint unit) const {
   glActiveTexture(GL_TEXTURE0 + unit);
-  glBindTexture(GL_TEXTURE_2D, id_);
+  glBindTexture(GL_TEXTURE_2D, id_.get());
 }
-
-Texture2D load_texture_png(const std::string& path) { return Texture2D(read_png(path)); }
 
 }  // namespace skinlab::gpu

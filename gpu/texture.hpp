@@ -1,9 +1,8 @@
 #pragma once
-// A 2D RGBA8 texture (RAII) with mipmaps, linear filtering and repeat wrapping.
-#include <string>
-
+// A 2D RGBA8 texture (RAII, move-only) with mipmaps, linear filtering and repeat wrapping.
+#include "core/model/image.hpp"
 #include "gpu/gl.hpp"
-#include "gpu/image.hpp"
+#include "gpu/gl_handle.hpp"
 
 namespace skinlab::gpu {
 
@@ -13,21 +12,15 @@ class Texture2D {
   // `image` rows top to bottom; uploaded so that uv (0, 0) is the picture's
   // bottom-left corner, as in OBJ files.
   explicit Texture2D(const Image& image);
-  ~Texture2D();
-  Texture2D(Texture2D&& other) noexcept;
-  Texture2D& operator=(Texture2D&& other) noexcept;
-  Texture2D(const Texture2D&) = delete;
-  Texture2D& operator=(const Texture2D&) = delete;
+  Texture2D(Texture2D&&) noexcept = default;
+  Texture2D& operator=(Texture2D&&) noexcept = default;
 
   void bind(GLuint unit) const;
-  GLuint id() const { return id_; }
-  bool valid() const { return id_ != 0; }
+  GLuint id() const { return id_.get(); }
+  bool valid() const { return static_cast<bool>(id_); }
 
  private:
-  GLuint id_ = 0;
+  Texture id_;
 };
-
-// A PNG file through stb_image; throws Error naming the file.
-Texture2D load_texture_png(const std::string& path);
 
 }  // namespace skinlab::gpu

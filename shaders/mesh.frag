@@ -7,7 +7,7 @@ in vec2 v_uv;
 in vec3 v_weight_colour;
 in float v_heat;
 
-uniform int u_colouring;  // 0 shaded, 1 weights, 2 heat map, 3 flat u_flat_colour
+uniform int u_colouring;  // COLOURING_SHADED, _WEIGHTS, _HEATMAP, or _FLAT (u_flat_colour)
 uniform int u_textured;
 uniform sampler2D u_texture;
 uniform vec4 u_flat_colour;
@@ -33,7 +33,7 @@ vec3 heat_colour(float w) {
 }
 
 void main() {
-  if (u_colouring == 3) {
+  if (u_colouring == COLOURING_FLAT) {
     frag_colour = u_flat_colour;
     return;
   }
@@ -43,8 +43,8 @@ void main() {
   if (dot(n, view) < 0.0) n = -n;
 
   vec3 base;
-  if (u_colouring == 1) base = v_weight_colour;
-  else if (u_colouring == 2) base = heat_colour(v_heat);
+  if (u_colouring == COLOURING_WEIGHTS) base = v_weight_colour;
+  else if (u_colouring == COLOURING_HEATMAP) base = heat_colour(v_heat);
   else if (u_textured == 1) base = texture(u_texture, v_uv).rgb * u_texture_tint;
   else base = u_base_colour;
 

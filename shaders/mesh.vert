@@ -9,15 +9,16 @@
 //     core/skin/dual_quaternion_skinning.cpp does;
 //   neither: the static shader, for positions already skinned on the CPU.
 // All compute the weight colours, so the CPU path draws the same picture.
-// The attribute locations match gpu/mesh_buffers.hpp.
+// Attribute locations and other shared constants are #defines from
+// gpu/shader_interface.hpp, inserted before this file at compile time.
 
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec2 a_uv;
-layout(location = 3) in ivec4 a_joints_a;  // influences 0-3
-layout(location = 4) in ivec2 a_joints_b;  // influences 4-5
-layout(location = 5) in vec4 a_weights_a;
-layout(location = 6) in vec2 a_weights_b;
+layout(location = A_POSITION) in vec3 a_position;
+layout(location = A_NORMAL) in vec3 a_normal;
+layout(location = A_UV) in vec2 a_uv;
+layout(location = A_JOINTS_A) in ivec4 a_joints_a;  // influences 0-3
+layout(location = A_JOINTS_B) in ivec2 a_joints_b;  // influences 4-5
+layout(location = A_WEIGHTS_A) in vec4 a_weights_a;
+layout(location = A_WEIGHTS_B) in vec2 a_weights_b;
 
 uniform mat4 u_placement;        // model to world (rigid or uniformly scaled)
 uniform mat4 u_view_projection;
@@ -44,7 +45,7 @@ out float v_heat;          // weight of u_heat_joint
 out vec3 tf_position;
 out vec3 tf_normal;
 
-// Same formula as gpu/palette.cpp joint_colour().
+// Same formula as gpu/palette.cpp joint_colour() (tests/gpu checks them equal).
 vec3 joint_colour(int joint) {
   float h = fract(float(joint) * 0.61803398875);
   vec3 k = clamp(abs(fract(h + vec3(0.0, 2.0 / 3.0, 1.0 / 3.0)) * 6.0 - 3.0) - 1.0, 0.0, 1.0);

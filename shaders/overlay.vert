@@ -1,7 +1,7 @@
 // Skeleton overlay vertices: a world position and a colour each, for bones and
 // axes (lines, widened by overlay_line.geom) and joints (points).
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec4 a_colour;
+layout(location = A_OVERLAY_POSITION) in vec3 a_position;
+layout(location = A_OVERLAY_COLOUR) in vec4 a_colour;
 
 uniform mat4 u_view_projection;
 uniform float u_point_size;

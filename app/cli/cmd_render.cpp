@@ -11,6 +11,7 @@
 #include "app/cli/deform.hpp"
 #include "app/cli/pose_options.hpp"
 #include "core/error.hpp"
+#include "core/io/image_file.hpp"
 #include "core/io/model_loader.hpp"
 #include "gpu/headless.hpp"
 
@@ -103,7 +104,7 @@ int run(const Options& o) {
   gpu::HeadlessRenderer headless;
   gpu::Image image;
   {
-    gpu::RenderModel gpu_model = headless.renderer().upload(model);
+    gpu::RenderModel gpu_model = headless.renderer().upload(model, load_model_textures(model));
     for (const std::string& w : gpu_model.warnings()) std::fprintf(stderr, "skinlab-cli: render: warning: %s\n", w.c_str());
     const gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, display, size);
     if (timeline) make_frame_directory(out);
@@ -112,10 +113,10 @@ int run(const Options& o) {
       // Either method, on the GPU (its shader) or the CPU (its core job, drawn
       // unskinned); a model dqs cannot represent throws dual_quaternion_refusal's message.
       headless.render(gpu_model, pose, settings, image);
-      if (timeline) gpu::write_png((std::filesystem::path(out) / timeline_frame_name(i, frames)).string(), image);
+      if (timeline) write_png((std::filesystem::path(out) / timeline_frame_name(i, frames)).string(), image);
     }
   }
-  if (!timeline) gpu::write_png(out, image);
+  if (!timeline) write_png(out, image);
   else std::printf("%ld frames, 0 to %g s at %g fps, in %s\n", frames, timeline->duration(), fps, out.c_str());
   return 0;
 }

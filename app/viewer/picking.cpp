@@ -15,7 +15,7 @@ namespace {
 
 glm::mat4 view_projection_of(const gpu::OrbitCamera& camera, glm::vec2 viewport) {
   const float aspect = viewport.x > 0.0f && viewport.y > 0.0f ? viewport.x / viewport.y : 1.0f;
-  return gpu::projection_matrix(camera, aspect) * gpu::view_matrix(camera);
+  return gpu::view_projection_matrix(camera, aspect);
 }
 
 // Moeller-Trumbore: the ray's parameter at triangle (a, b, c), with the hit's

@@ -3,13 +3,14 @@
 #include <ctime>
 #include <filesystem>
 
+#include "core/io/image_file.hpp"
 #include "gpu/framebuffer.hpp"
 
 namespace skinlab::viewer {
 
 void save_screenshot(const std::string& path, glm::ivec2 size, gpu::Image& scratch) {
   gpu::read_pixels(size.x, size.y, scratch);
-  gpu::write_png(path, scratch);
+  write_png(path, scratch);
 }
 
 std::string next_screenshot_path() {

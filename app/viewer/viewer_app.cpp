@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "core/error.hpp"
+#include "core/io/image_file.hpp"
 
 namespace skinlab::viewer {
 
@@ -48,7 +49,7 @@ void ViewerApp::select(int index, float aspect) {
   ModelSlot& slot = slots[index];
   if (!slot.model) return;
   try {
-    render_model_ = renderer_->upload(*slot.model);
+    render_model_ = renderer_->upload(*slot.model, load_model_textures(*slot.model));
   } catch (const std::exception& e) {
     slot.error = e.what();
     slot.model.reset();

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <vector>
 
+#include "core/io/image_file.hpp"
 #include "core/io/cylinder.hpp"
 #include "core/anim/pose.hpp"
 #include "gpu/framebuffer.hpp"
@@ -21,7 +22,7 @@ using namespace skinlab;
 TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
   gpu::Renderer& renderer = test::headless().renderer();
   const Model model = make_cylinder(CylinderParams{});
-  gpu::RenderModel gpu_model = renderer.upload(model);
+  gpu::RenderModel gpu_model = renderer.upload(model, load_model_textures(model));
   gpu::Framebuffer target(320, 240, 4);
   Pose pose;
   evaluate_pose(model, 0, 1.5, ClipEnd::clamp, pose);

@@ -12,6 +12,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/io/image_file.hpp"
 #include "core/io/cylinder.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/error.hpp"
@@ -82,7 +83,7 @@ TEST_CASE("GPU dual quaternion skinning equals the CPU's on every model the proj
   for (const test::ModelCase& c : cases) {
     INFO("model: " << c.label);
     const Model model = load_model(c.request);
-    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
     const float tolerance = 1e-4f * compute_bounds(model.mesh.positions).diagonal();
     bool refused = false, compared = false;
     auto check_pose = [&](const Pose& pose, const std::string& where) {
@@ -141,7 +142,7 @@ TEST_CASE("GPU DQS carries each joint's uniform scale as the CPU does", "[gpu][d
   params.weights = CylinderWeights::smooth;
   Model model = make_cylinder(params);
   model.has_scale = true;
-  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
   const float factors[3] = {2.5f, 1.5f, 0.75f};
   for (const double frame : {0.0, 1.5, 3.0}) {
     INFO("twist frame " << frame);
@@ -179,7 +180,7 @@ TEST_CASE("GPU DQS matches the CPU on the cylinder's clips frame by frame, and m
     params.weights = w;
     const Model model = make_cylinder(params);
     REQUIRE(model.clips.size() == 2);
-    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
     const float tolerance = 1e-4f * compute_bounds(model.mesh.positions).diagonal();
     Pose pose;
     for (std::size_t clip = 0; clip < model.clips.size(); ++clip)
@@ -207,7 +208,7 @@ TEST_CASE("GPU DQS keeps the twisted tube round where GPU LBS collapses it", "[g
   CylinderParams params;
   params.weights = CylinderWeights::linear;
   const Model model = make_cylinder(params);
-  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
   const int twist = model.find_clip("twist");
   REQUIRE(twist >= 0);
   Pose pose;
@@ -241,7 +242,7 @@ TEST_CASE("rigid weights: GPU DQS and GPU LBS move every vertex alike", "[gpu][d
   CylinderParams params;
   params.weights = CylinderWeights::rigid;
   const Model model = make_cylinder(params);
-  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
   Pose pose;
   for (int clip = 0; clip < 2; ++clip) {
     evaluate_pose(model, clip, 2.5, ClipEnd::clamp, pose);
@@ -312,7 +313,7 @@ TEST_CASE("GPU DQS and the CPU DQS path draw the same picture", "[gpu][dqs][rend
   for (const test::ModelCase& c : test::loadable_models()) {
     INFO("model: " << c.label);
     const Model model = load_model(c.request);
-    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
     Pose pose;
     if (model.clips.empty()) evaluate_bind_pose(model, pose);
     else evaluate_pose(model, 0, 0.6 * (model.clips[0].key_count() - 1), ClipEnd::clamp, pose);
@@ -341,7 +342,7 @@ TEST_CASE("the twisted cylinder looks different under DQS and LBS (the picture t
   CylinderParams params;
   params.weights = CylinderWeights::linear;
   const Model model = make_cylinder(params);
-  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
   Pose pose;
   evaluate_pose(model, model.find_clip("twist"), 3.0, ClipEnd::clamp, pose);
   const gpu::DisplayOptions d;
@@ -358,7 +359,7 @@ TEST_CASE("split view: LBS on the left half, DQS on the right, each as drawn alo
   CylinderParams params;
   params.weights = CylinderWeights::linear;
   const Model model = make_cylinder(params);
-  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
   Pose pose;
   evaluate_pose(model, model.find_clip("twist"), 3.0, ClipEnd::clamp, pose);
   gpu::DisplayOptions display;
@@ -389,7 +390,7 @@ TEST_CASE("split view: LBS on the left half, DQS on the right, each as drawn alo
   gpu::Image split;
   target.read_back(split);
   if (const char* dump = std::getenv("SKINLAB_TEST_PICTURES"))  // a directory, to look at it
-    gpu::write_png(std::string(dump) + "/split_view.png", split);
+    write_png(std::string(dump) + "/split_view.png", split);
   CHECK_FALSE(glIsEnabled(GL_SCISSOR_TEST));  // end_frame leaves the scissor off
 
   // Each half alone, with the same camera, at the half's size.
@@ -466,7 +467,7 @@ TEST_CASE("the dual quaternion array holds twice the joints of the matrix array"
 
   SECTION("beyond the matrix limit: DQS on the GPU, LBS refused on the GPU with why, LBS on the CPU") {
     const Model model = many_joint_model(lbs_limit + 1);
-    gpu::RenderModel gpu_model = renderer.upload(model);
+    gpu::RenderModel gpu_model = renderer.upload(model, load_model_textures(model));
     CHECK(gpu_model.has_gpu_program(SkinningMethod::dual_quaternion));
     CHECK_FALSE(gpu_model.has_gpu_program(SkinningMethod::linear_blend));
     const Pose pose = scattered_pose(lbs_limit + 1);
@@ -485,7 +486,7 @@ TEST_CASE("the dual quaternion array holds twice the joints of the matrix array"
   }
   SECTION("a model at the DQS limit is skinned right, to its last joint") {
     const Model model = many_joint_model(dqs_limit);
-    gpu::RenderModel gpu_model = renderer.upload(model);
+    gpu::RenderModel gpu_model = renderer.upload(model, load_model_textures(model));
     const Pose pose = scattered_pose(dqs_limit);
     const Agreement a = compare_dqs(gpu_model, model, pose);
     INFO("max position error " << a.max_position_error);
@@ -494,7 +495,7 @@ TEST_CASE("the dual quaternion array holds twice the joints of the matrix array"
   }
   SECTION("one joint more than the DQS limit is refused at upload, saying why") {
     const Model model = many_joint_model(dqs_limit + 1);
-    const std::string message = error_of([&] { (void)renderer.upload(model); });
+    const std::string message = error_of([&] { (void)renderer.upload(model, load_model_textures(model)); });
     INFO(message);
     CHECK_THAT(message, Catch::Contains(std::to_string(dqs_limit + 1) + " joints are too many for GPU skinning") &&
                             Catch::Contains("dual quaternion array holds at most " + std::to_string(dqs_limit)) &&

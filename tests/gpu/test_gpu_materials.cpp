@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/io/image_file.hpp"
 #include "core/model/model.hpp"
 #include "core/anim/pose.hpp"
 #include "gpu/image.hpp"
@@ -78,11 +79,11 @@ TEST_CASE("each mesh is drawn with its own material colour or texture", "[gpu][m
   gpu::Image texture;
   texture.width = texture.height = 4;
   for (int i = 0; i < 16; ++i) texture.rgba.insert(texture.rgba.end(), {255, 0, 255, 255});
-  gpu::write_png(magenta, texture);
+  write_png(magenta, texture);
   std::ofstream(unreadable) << "this is no image\n";
 
   const Model model = three_quads(magenta, unreadable);
-  gpu::RenderModel rm = test::headless().renderer().upload(model);
+  gpu::RenderModel rm = test::headless().renderer().upload(model, load_model_textures(model));
 
   // One material a mesh, over its own index range; only the readable texture kept.
   const auto& mats = rm.materials();
@@ -138,7 +139,7 @@ TEST_CASE("a model in the course's formats is one material: its texture, else cl
     const Model model = load_model(c.request);
     if (!model.submeshes.empty()) continue;  // imported: one material a mesh (above)
     INFO(c.label);
-    gpu::RenderModel rm = test::headless().renderer().upload(model);
+    gpu::RenderModel rm = test::headless().renderer().upload(model, load_model_textures(model));
     REQUIRE(rm.materials().size() == 1);
     const gpu::RenderModel::Material& m = rm.materials()[0];
     CHECK(m.first_index == 0);
@@ -157,7 +158,7 @@ TEST_CASE("an imported file's meshes keep their own materials", "[gpu][materials
     request.model = std::string("/usr/share/assimp/models/") + file;
     const Model model = load_model(request);
     INFO(file);
-    gpu::RenderModel rm = test::headless().renderer().upload(model);
+    gpu::RenderModel rm = test::headless().renderer().upload(model, load_model_textures(model));
     REQUIRE(rm.materials().size() == model.submeshes.size());
     std::size_t next = 0;
     for (std::size_t i = 0; i < model.submeshes.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/io/image_file.hpp"
 #include "core/io/cylinder.hpp"
 #include "core/error.hpp"
 #include "core/anim/pose.hpp"
@@ -64,7 +65,7 @@ TEST_CASE("GPU skinning and the CPU path draw the same picture", "[gpu][render]"
   for (const test::ModelCase& c : test::loadable_models()) {
     INFO("model: " << c.label);
     const Model model = load_model(c.request);
-    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
     Pose pose;
     if (model.clips.empty()) evaluate_bind_pose(model, pose);
     else evaluate_pose(model, 0, 0.6 * (model.clips[0].key_count() - 1), ClipEnd::clamp, pose);
@@ -83,7 +84,7 @@ TEST_CASE("GPU skinning and the CPU path draw the same picture", "[gpu][render]"
       const gpu::Image on_cpu = render(gpu_model, pose, d, gpu::Skinning::cpu);
       if (const char* dump = std::getenv("SKINLAB_TEST_PICTURES")) {  // a directory, to look at them
         static int count = 0;
-        gpu::write_png(std::string(dump) + "/gpu_cpu_" + std::to_string(count++) + ".png", on_gpu);
+        write_png(std::string(dump) + "/gpu_cpu_" + std::to_string(count++) + ".png", on_gpu);
       }
       require_same_picture(on_gpu, on_cpu);
     }
@@ -93,7 +94,7 @@ TEST_CASE("GPU skinning and the CPU path draw the same picture", "[gpu][render]"
 
 TEST_CASE("renders are deterministic", "[gpu][render]") {
   const Model model = make_cylinder(CylinderParams{});
-  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
   Pose pose;
   evaluate_pose(model, 0, 2.0, ClipEnd::clamp, pose);
   gpu::DisplayOptions d;
@@ -108,7 +109,7 @@ using test::project;
 
 TEST_CASE("the cylinder at frame 2 is drawn bent by 60 degrees", "[gpu][render]") {
   const Model model = make_cylinder(CylinderParams{});
-  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
   Pose pose;
   evaluate_pose(model, 0, 2.0, ClipEnd::clamp, pose);
   gpu::DisplayOptions d;  // the mesh alone, on the background
@@ -207,7 +208,7 @@ TEST_CASE("the skeleton counts in the framing: a joint beyond the mesh is in vie
   m.skeleton.names = {"root", "tip"};
   m.bind_global = {RigidFrame{}, RigidFrame{glm::quat(1, 0, 0, 0), {0, 10, 0}}};
   compute_inverse_bind(m);
-  gpu::RenderModel rm = test::headless().renderer().upload(m);
+  gpu::RenderModel rm = test::headless().renderer().upload(m, load_model_textures(m));
   CHECK(rm.motion_bounds().max.y == Approx(10.0f));
   CHECK(rm.rest_bounds().max.y == Approx(1.0f));  // the mesh's own
   gpu::DisplayOptions d;

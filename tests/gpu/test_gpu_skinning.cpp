@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/io/image_file.hpp"
 #include "core/io/cylinder.hpp"
 #include "core/error.hpp"
 #include "core/anim/pose.hpp"
@@ -44,7 +45,7 @@ TEST_CASE("GPU skinning equals the CPU reference on the cylinder, every weight m
     CylinderParams params;
     params.weights = w;
     const Model model = make_cylinder(params);
-    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
     const float tolerance = 1e-4f * compute_bounds(model.mesh.positions).diagonal();
     Pose pose;
     for (std::size_t clip = 0; clip < model.clips.size(); ++clip)
@@ -69,7 +70,7 @@ TEST_CASE("the GPU/CPU comparison tells different poses apart", "[gpu][skinning]
   // The control for the tests around it: GPU at frame 2 against CPU at frame 1.9
   // of the bend must disagree by far more than the tolerance.
   const Model model = make_cylinder(CylinderParams{});
-  gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+  gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
   Pose gpu_pose, cpu_pose;
   evaluate_pose(model, 0, 2.0, ClipEnd::clamp, gpu_pose);
   evaluate_pose(model, 0, 1.9, ClipEnd::clamp, cpu_pose);
@@ -90,7 +91,7 @@ TEST_CASE("GPU skinning equals the CPU reference on every model the project load
   for (const test::ModelCase& c : cases) {
     INFO("model: " << c.label);
     const Model model = load_model(c.request);
-    gpu::RenderModel gpu_model = test::headless().renderer().upload(model);
+    gpu::RenderModel gpu_model = test::headless().renderer().upload(model, load_model_textures(model));
     const float tolerance = 1e-4f * compute_bounds(model.mesh.positions).diagonal();
     Pose pose;
     evaluate_bind_pose(model, pose);
@@ -167,7 +168,7 @@ TEST_CASE("the skinning uniform array is sized for the model up to the GL limit"
   SECTION("a model at the limit is skinned right, to its last joint") {
     const Model model = many_joint_model(limit);
     REQUIRE_FALSE(validate(model).has_value());
-    gpu::RenderModel gpu_model = renderer.upload(model);
+    gpu::RenderModel gpu_model = renderer.upload(model, load_model_textures(model));
     const Pose pose = scattered_pose(limit);
     const Agreement a = compare_gpu_cpu(gpu_model, model, pose);
     INFO("max position error " << a.max_position_error);
@@ -177,7 +178,7 @@ TEST_CASE("the skinning uniform array is sized for the model up to the GL limit"
   SECTION("one joint more is refused with a message that says why") {
     // Uploaded (the dual quaternion array holds it), but GPU LBS refuses it.
     const Model model = many_joint_model(limit + 1);
-    gpu::RenderModel gpu_model = renderer.upload(model);
+    gpu::RenderModel gpu_model = renderer.upload(model, load_model_textures(model));
     const Pose pose = scattered_pose(limit + 1);
     std::vector<glm::vec3> positions, normals;
     try {

@@ -1,0 +1,116 @@
+#include "core/io/image_file.hpp"
+
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include "core/error.hpp"
+
+namespace skinlab {
+
+namespace {
+
+// stb's decoded pixels (or null, for its failure reason) into an Image.
+Image take_stb_pixels(unsigned char* data, int w, int h, const std::string& label) {
+  if (data == nullptr) {
+    const char* why = stbi_failure_reason();
+    throw Error(label + ": cannot read the image (" + (why ? why : "unknown reason") + ")");
+  }
+  Image image;
+  image.width = w;
+  image.height = h;
+  image.rgba.assign(data, data + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  stbi_image_free(data);
+  return image;
+}
+
+Image embedded_image(const Model& model, const EmbeddedTexture& e) {
+  const std::string label = model.name + ": embedded texture " + e.name;
+  if (e.width <= 0) return decode_image(e.data.data(), e.data.size(), label);
+  if (e.data.size() != static_cast<std::size_t>(e.width) * static_cast<std::size_t>(e.height) * 4)
+    throw Error(label + ": " + std::to_string(e.data.size()) + " bytes for " + std::to_string(e.width) + " x " +
+                std::to_string(e.height) + " texels");
+  Image image;
+  image.width = e.width;
+  image.height = e.height;
+  image.rgba = e.data;
+  return image;
+}
+
+// Decodes each texture once, on first use; one that failed stays -1 (tried once).
+class TextureReader {
+ public:
+  TextureReader(const Model& model, ModelTextures& out)
+      : model_(model), out_(out), embedded_(model.embedded_textures.size(), -2) {}
+
+  int file(const std::string& path) {
+    for (const auto& [p, index] : files_)
+      if (p == path) return index;
+    files_.emplace_back(path, -1);
+    out_.images.push_back(read_image_file(path));
+    return files_.back().second = static_cast<int>(out_.images.size() - 1);
+  }
+
+  int embedded(int which) {
+    int& index = embedded_[static_cast<std::size_t>(which)];
+    if (index != -2) return index;
+    index = -1;
+    out_.images.push_back(embedded_image(model_, model_.embedded_textures[static_cast<std::size_t>(which)]));
+    return index = static_cast<int>(out_.images.size() - 1);
+  }
+
+ private:
+  const Model& model_;
+  ModelTextures& out_;
+  std::vector<std::pair<std::string, int>> files_;  // path, index into images or -1
+  std::vector<int> embedded_;                       // index into images, -1 once it failed, -2 before it is tried
+};
+
+}  // namespace
+
+Image read_image_file(const std::string& path) {
+  int w = 0, h = 0, channels = 0;
+  unsigned char* pixels = stbi_load(path.c_str(), &w, &h, &channels, 4);  // before w and h are read
+  return take_stb_pixels(pixels, w, h, path);
+}
+
+Image decode_image(const unsigned char* data, std::size_t size, const std::string& label) {
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw Error(label + ": image too large");
+  int w = 0, h = 0, channels = 0;
+  unsigned char* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &channels, 4);
+  return take_stb_pixels(pixels, w, h, label);
+}
+
+void write_png(const std::string& path, const Image& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
+    throw Error(path + ": no image to write");
+  if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
+    std::remove(path.c_str());
+    throw Error(path + ": cannot write the PNG file");
+  }
+}
+
+ModelTextures load_model_textures(const Model& model) {
+  ModelTextures t;
+  TextureReader reader(model, t);
+  if (model.submeshes.empty() && !model.texture_path.empty()) t.model_image = reader.file(model.texture_path);
+  for (const Submesh& sub : model.submeshes) {
+    int index = -1;
+    if (!sub.texture_path.empty() || sub.embedded_texture >= 0) {
+      try {
+        index = sub.embedded_texture >= 0 ? reader.embedded(sub.embedded_texture) : reader.file(sub.texture_path);
+      } catch (const Error& e) {
+        t.warnings.push_back(std::string(e.what()) + "; mesh '" + sub.name +
+                             "' (and any other using it) drawn in its material colour");
+      }
+    }
+    t.submesh_images.push_back(index);
+  }
+  return t;
+}
+
+}  // namespace skinlab

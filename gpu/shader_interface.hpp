@@ -1,0 +1,58 @@
+#pragma once
+// The interface between the C++ side and shaders/, declared once here: vertex
+// attribute locations, the colouring modes of mesh.frag, and the mesh programs'
+// uniform names. Every program is compiled with shader_interface_defines()
+// after its #version line (ShaderProgram does it), so the GLSL names these
+// numbers by macro (A_POSITION, COLOURING_WEIGHTS, ...) and cannot drift from them.
+#include <string>
+
+#include "gpu/gl.hpp"
+
+namespace skinlab::gpu {
+
+// Mesh vertex attributes (mesh.vert; MeshBuffers' layout).
+namespace attribute {
+inline constexpr GLuint position = 0, normal = 1, uv = 2, joints_a = 3, joints_b = 4, weights_a = 5,
+                        weights_b = 6;
+}
+
+// Skeleton overlay vertex attributes (overlay.vert): position xyz, colour rgba.
+namespace overlay_attribute {
+inline constexpr GLuint position = 0, colour = 1;
+}
+
+// mesh.frag's u_colouring.
+namespace colouring_mode {
+inline constexpr int shaded = 0, weights = 1, heatmap = 2, flat = 3;
+}
+
+// The mesh programs' uniforms other than the skinning arrays, by index into
+// tables of locations (MeshUniformLocations).
+enum MeshUniform {
+  u_placement,
+  u_view_projection,
+  u_heat_joint,
+  u_colouring,
+  u_textured,
+  u_texture,
+  u_flat_colour,
+  u_eye,
+  u_light_direction,
+  u_base_colour,
+  u_texture_tint,
+  kMeshUniformCount
+};
+inline constexpr const char* kMeshUniformNames[kMeshUniformCount] = {
+    "u_placement", "u_view_projection", "u_heat_joint",      "u_colouring",   "u_textured",    "u_texture",
+    "u_flat_colour", "u_eye",           "u_light_direction", "u_base_colour", "u_texture_tint"};
+
+// The skinning arrays of mesh.vert (SKINNING_LBS, SKINNING_DQS).
+inline constexpr const char* kSkinningMatricesUniform = "u_skinning[0]";
+inline constexpr const char* kDualQuaternionsUniform = "u_dual_quaternions[0]";
+// What transform feedback captures (model-space skinned position and normal).
+inline constexpr const char* kFeedbackVaryings[2] = {"tf_position", "tf_normal"};
+
+// "#define A_POSITION 0\n..." for every constant above that the GLSL uses.
+const std::string& shader_interface_defines();
+
+}  // namespace skinlab::gpu

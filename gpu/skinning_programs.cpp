@@ -1,0 +1,92 @@
+#include "gpu/skinning_programs.hpp"
+
+#include <algorithm>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.hpp"
+#include "core/skin/dual_quaternion_skinning.hpp"
+
+namespace skinlab::gpu {
+
+namespace {
+
+// GL_MAX_VERTEX_UNIFORM_COMPONENTS minus what mesh.vert's other uniforms take
+// (two mat4 and an int, with room to spare for a driver's padding).
+constexpr int kReservedUniformComponents = 64;
+
+int components_per_joint(SkinningMethod method) { return method == SkinningMethod::dual_quaternion ? 8 : 16; }
+
+GLint max_vertex_uniform_components() {
+  GLint components = 0;
+  glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &components);
+  return components;
+}
+
+// A skinning program and the location of its joint array; throws when it has none.
+ShaderProgram skinning_program(const char* define, int joints, const char* array, GLint& array_location,
+                               MeshUniformLocations& uniforms) {
+  ShaderProgram program = mesh_program(define, joints);
+  array_location = program.uniform(array);
+  uniforms = locate_mesh_uniforms(program);
+  if (array_location < 0) throw Error(program.label() + ": no " + std::string(array, std::string(array).find('[')) + " uniform");
+  return program;
+}
+
+}  // namespace
+
+int max_skinning_joints(SkinningMethod method) {
+  return std::max(0, (max_vertex_uniform_components() - kReservedUniformComponents) / components_per_joint(method));
+}
+
+std::string too_many_joints(const Model& model, SkinningMethod method) {
+  const bool dqs = method == SkinningMethod::dual_quaternion;
+  std::string message = model.name + ": " + std::to_string(model.joint_count()) +
+                        " joints are too many for GPU skinning: the vertex shader's " +
+                        (dqs ? "dual quaternion" : "matrix") + " array holds at most " +
+                        std::to_string(max_skinning_joints(method)) + " here (GL_MAX_VERTEX_UNIFORM_COMPONENTS = " +
+                        std::to_string(max_vertex_uniform_components()) + ", " +
+                        std::to_string(components_per_joint(method)) + " per joint)";
+  if (!dqs && model.joint_count() <= max_skinning_joints(SkinningMethod::dual_quaternion))
+    message += "; --method dqs (8 per joint) or --skinning cpu can draw it";
+  return message;
+}
+
+SkinningPrograms::SkinningPrograms(const Model& model) : joint_count_(model.joint_count()) {
+  // The dual quaternion array is the smaller: beyond its limit no GPU program fits.
+  if (joint_count_ > max_skinning_joints(SkinningMethod::dual_quaternion))
+    throw Error(too_many_joints(model, SkinningMethod::dual_quaternion));
+  if (joint_count_ <= max_skinning_joints(SkinningMethod::linear_blend))
+    lbs_ = skinning_program("SKINNING_LBS", joint_count_, kSkinningMatricesUniform, lbs_matrices_, lbs_uniforms_);
+  else
+    lbs_too_many_joints_ = too_many_joints(model, SkinningMethod::linear_blend);
+  dqs_ = skinning_program("SKINNING_DQS", joint_count_, kDualQuaternionsUniform, dqs_array_, dqs_uniforms_);
+  dual_quaternions_.resize(static_cast<std::size_t>(joint_count_));
+}
+
+bool SkinningPrograms::has(SkinningMethod method) const {
+  return method == SkinningMethod::dual_quaternion ? dqs_.valid() : lbs_.valid();
+}
+
+std::optional<std::string> SkinningPrograms::refusal(const Model& model, const Pose& pose,
+                                                     SkinningMethod method) const {
+  if (method == SkinningMethod::dual_quaternion) return dual_quaternion_refusal(model, pose);
+  if (!lbs_.valid()) return lbs_too_many_joints_;
+  return std::nullopt;
+}
+
+const MeshUniformLocations& SkinningPrograms::use(const Model& model, const Pose& pose, SkinningMethod method) {
+  if (auto why = refusal(model, pose, method)) throw Error(*why);
+  if (method == SkinningMethod::dual_quaternion) {
+    skinning_dual_quaternions(model, pose, dual_quaternions_);
+    dqs_.use();
+    // Two vec4 per joint, real then dual, each x, y, z, w (core/math/dual_quaternion.hpp).
+    glUniform4fv(dqs_array_, 2 * joint_count_, &dual_quaternions_[0].real.x);
+    return dqs_uniforms_;
+  }
+  lbs_.use();
+  glUniformMatrix4fv(lbs_matrices_, joint_count_, GL_FALSE, glm::value_ptr(pose.skinning[0]));
+  return lbs_uniforms_;
+}
+
+}  // namespace skinlab::gpu

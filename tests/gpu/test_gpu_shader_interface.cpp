@@ -1,0 +1,137 @@
+// The shader interface declared once in C++ (gpu/shader_interface.hpp) is what
+// the linked programs see: attribute locations, uniform names, and mesh.vert's
+// joint colours equal to gpu::joint_colour (palette.cpp), read back by
+// transform feedback of its weight colour.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "core/model/mesh.hpp"
+#include "core/model/skin_weights.hpp"
+#include "gpu/gl_handle.hpp"
+#include "gpu/mesh_buffers.hpp"
+#include "gpu/mesh_uniforms.hpp"
+#include "gpu/palette.hpp"
+#include "gpu/shader_interface.hpp"
+#include "gpu/shader_program.hpp"
+#include "gpu_fixture.hpp"
+
+using namespace skinlab;
+
+namespace {
+
+struct NamedAttribute {
+  const char* name;
+  GLuint location;
+};
+
+void check_attributes(const gpu::ShaderProgram& program, std::initializer_list<NamedAttribute> attributes) {
+  for (const NamedAttribute& a : attributes) {
+    INFO(program.label() << ": " << a.name);
+    CHECK(glGetAttribLocation(program.id(), a.name) == static_cast<GLint>(a.location));
+  }
+}
+
+void check_mesh_program(const gpu::ShaderProgram& program) {
+  check_attributes(program, {{"a_position", gpu::attribute::position},
+                             {"a_normal", gpu::attribute::normal},
+                             {"a_uv", gpu::attribute::uv},
+                             {"a_joints_a", gpu::attribute::joints_a},
+                             {"a_joints_b", gpu::attribute::joints_b},
+                             {"a_weights_a", gpu::attribute::weights_a},
+                             {"a_weights_b", gpu::attribute::weights_b}});
+  const gpu::MeshUniformLocations u = gpu::locate_mesh_uniforms(program);
+  for (int i = 0; i < gpu::kMeshUniformCount; ++i) {
+    INFO(program.label() << ": " << gpu::kMeshUniformNames[i]);
+    CHECK(u[static_cast<std::size_t>(i)] >= 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the mesh programs' attribute locations and uniforms are shader_interface's", "[gpu][shader_interface]") {
+  (void)test::headless();  // a current context
+  check_mesh_program(gpu::mesh_program());
+  const gpu::ShaderProgram lbs = gpu::mesh_program("SKINNING_LBS", 3);
+  check_mesh_program(lbs);
+  CHECK(lbs.uniform(gpu::kSkinningMatricesUniform) >= 0);
+  const gpu::ShaderProgram dqs = gpu::mesh_program("SKINNING_DQS", 3);
+  check_mesh_program(dqs);
+  CHECK(dqs.uniform(gpu::kDualQuaternionsUniform) >= 0);
+}
+
+TEST_CASE("the overlay program's attribute locations are shader_interface's", "[gpu][shader_interface]") {
+  (void)test::headless();
+  gpu::ProgramDesc d;
+  d.stages = {{GL_VERTEX_SHADER, &gpu::shader_source("overlay.vert")},
+              {GL_FRAGMENT_SHADER, &gpu::shader_source("overlay_point.frag")}};
+  const gpu::ShaderProgram points(d);
+  check_attributes(points, {{"a_position", gpu::overlay_attribute::position},
+                            {"a_colour", gpu::overlay_attribute::colour}});
+}
+
+TEST_CASE("the defines carry the C++ constants", "[gpu][shader_interface]") {
+  const std::string& defines = gpu::shader_interface_defines();
+  CHECK(defines.find("#define A_JOINTS_A " + std::to_string(gpu::attribute::joints_a) + "\n") != std::string::npos);
+  CHECK(defines.find("#define COLOURING_WEIGHTS " + std::to_string(gpu::colouring_mode::weights) + "\n") !=
+        std::string::npos);
+  CHECK(defines.find("#define COLOURING_FLAT " + std::to_string(gpu::colouring_mode::flat) + "\n") != std::string::npos);
+}
+
+TEST_CASE("mesh.vert's joint colours are gpu::joint_colour", "[gpu][shader_interface]") {
+  (void)test::headless();
+  // One vertex per joint 0..39 wholly on that joint, then blends of two.
+  constexpr int kJoints = 40;
+  const int blends = 8;
+  const std::size_t n = kJoints + blends;
+  Mesh mesh;
+  mesh.positions.assign(n, glm::vec3(0.0f));
+  mesh.normals.assign(n, glm::vec3(0.0f, 1.0f, 0.0f));
+  SkinWeights weights;
+  weights.resize(n);
+  for (int j = 0; j < kJoints; ++j) weights.set(static_cast<std::size_t>(j), 0, j, 1.0f);
+  for (int b = 0; b < blends; ++b) {
+    const auto v = static_cast<std::size_t>(kJoints + b);
+    weights.set(v, 0, 3 * b + 1, 0.25f);
+    weights.set(v, 5, 5 * b + 2, 0.75f);  // the last slot, a_joints_b.y
+  }
+  const gpu::MeshBuffers buffers(mesh, weights);
+
+  // mesh.vert alone (static), capturing its weight colour; nothing rasterized.
+  gpu::ProgramDesc d;
+  d.stages = {{GL_VERTEX_SHADER, &gpu::shader_source("mesh.vert")}};
+  d.feedback_varyings = {"v_weight_colour"};
+  const gpu::ShaderProgram program(d);
+  const gpu::Buffer captured = gpu::generate<gpu::Buffer>(glGenBuffers);
+  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, captured.get());
+  glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(n * sizeof(glm::vec3)), nullptr, GL_STREAM_READ);
+  program.use();
+  buffers.bind_rest();
+  glEnable(GL_RASTERIZER_DISCARD);
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, captured.get());
+  glBeginTransformFeedback(GL_POINTS);
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+  glEndTransformFeedback();
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+  glDisable(GL_RASTERIZER_DISCARD);
+  std::vector<glm::vec3> colours(n);
+  glBindBuffer(GL_COPY_READ_BUFFER, captured.get());  // glBindBufferBase(..., 0) unbound the generic target
+  glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(n * sizeof(glm::vec3)), colours.data());
+  glBindBuffer(GL_COPY_READ_BUFFER, 0);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  gpu::check_gl("joint colour read-back");
+
+  for (int j = 0; j < kJoints; ++j) {
+    INFO("joint " << j);
+    const glm::vec3 expected = gpu::joint_colour(j), got = colours[static_cast<std::size_t>(j)];
+    for (int c = 0; c < 3; ++c) CHECK(got[c] == Approx(expected[c]).margin(1e-5));
+  }
+  for (int b = 0; b < blends; ++b) {
+    INFO("blend " << b);
+    const glm::vec3 expected = 0.25f * gpu::joint_colour(3 * b + 1) + 0.75f * gpu::joint_colour(5 * b + 2);
+    const glm::vec3 got = colours[static_cast<std::size_t>(kJoints + b)];
+    for (int c = 0; c < 3; ++c) CHECK(got[c] == Approx(expected[c]).margin(1e-5));
+  }
+}
