@@ -41,7 +41,7 @@ void frame_rows(const char* title, const FrameNumbers& f) {
 
 glm::mat4 view_projection(const ViewerApp& app, glm::vec2 viewport) {
   const float aspect = viewport.x > 0.0f && viewport.y > 0.0f ? viewport.x / viewport.y : 1.0f;
-  return gpu::projection_matrix(app.camera, aspect) * gpu::view_matrix(app.camera);
+  return gpu::view_projection_matrix(app.camera, aspect);
 }
 
 // `draw(view, viewport, view_projection)` once for each view of the window (two in
