@@ -46,8 +46,8 @@ int run(const Options& o) {
 
 const Command& export_command() {
   static const Command c{
-      "export", "export [MODEL] --frame F|--time T|--script FILE --time T [--clip C] [--weights rigid|linear|smooth] [--method lbs|dqs] [--bind] [--blink AMOUNT] --out FILE.obj",
-      {"--frame", "--time", "--clip", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--mesh", "--skeleton",
+      "export", "export [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE --time T [--clip C] [--weights rigid|linear|smooth] [--method lbs|dqs] [--bind] [--blink AMOUNT] --out FILE.obj",
+      {"--frame", "--time", "--clip-end", "--clip", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--mesh", "--skeleton",
        "--animation", "--texture", "--names", "--blink", "--script"},
       1, run};
   return c;

@@ -125,9 +125,9 @@ int run(const Options& o) {
 const Command& render_command() {
   static const Command c{
       "render",
-      "render [MODEL] --frame F|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
+      "render [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
       "[--heat JOINT] [--blink AMOUNT] [--skinning gpu|cpu] [--method lbs|dqs] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
-      {"--frame", "--clip", "--script", "--fps", "--time", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--size", "--show",
+      {"--frame", "--clip", "--script", "--fps", "--time", "--clip-end", "--weights", "--band", "--bind", "--out", "--skinning", "--method", "--size", "--show",
        "--heat", "--blink", "--mesh", "--skeleton", "--animation", "--texture", "--names"},
       1, run};
   return c;

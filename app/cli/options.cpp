@@ -21,7 +21,7 @@ constexpr OptionSpec kOptions[] = {
     {"--script", true},   {"--fps", true},       {"--mesh", true},     {"--skeleton", true},
     {"--animation", true}, {"--texture", true},  {"--names", true},    {"--joint", true},
     {"--vertex", true},   {"--model", true},     {"--bind", false},    {"--json", false},
-    {"--vertices", true},
+    {"--vertices", true}, {"--clip-end", true},
 };
 
 const OptionSpec* find_spec(const std::string& name) {

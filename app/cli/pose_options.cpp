@@ -1,8 +1,32 @@
 #include "app/cli/pose_options.hpp"
 
+#include <algorithm>
+
 #include "core/io/timeline_script_reader.hpp"
 
 namespace skinlab::cli {
+
+// --clip-end loop|clamp: what a --time past the clip's end shows (default loop).
+static ClipEnd past_end(const Options& options) {
+  const std::string end = options.get("--clip-end", "loop");
+  if (end == "loop") return ClipEnd::loop;
+  if (end == "clamp") return ClipEnd::clamp;
+  throw UsageError("--clip-end: '" + end + "' is not offered (expected loop or clamp)");
+}
+
+// The clip's own reading of time T, as glTF players and Blender read it: [0, duration]
+// samples the clip directly, so T = duration is the last key (a hair of rounding in
+// the T given is forgiven); only later times wrap around or are held.
+static void choose_time(const Clip& clip, double t, ClipEnd past, PoseChoice& c) {
+  const double duration = clip.duration();
+  if (t <= duration + 1e-6 * std::max(1.0, duration)) {
+    c.frame = std::min(t, duration) * clip.fps;
+    c.end = ClipEnd::clamp;
+    return;
+  }
+  c.frame = (past == ClipEnd::clamp ? duration : t) * clip.fps;
+  c.end = past;
+}
 
 // --blink AMOUNT in [0, 1]; UsageError when outside or when the model cannot blink.
 static void choose_blink(const Model& model, const Options& options, PoseChoice& c) {
@@ -63,10 +87,10 @@ PoseChoice choose_pose(const Model& model, const Options& options) {
     if (options.has("--frame")) throw UsageError("--time and --frame both choose the pose: give one");
     const double t = options.number("--time", 0.0);
     if (t < 0.0) throw UsageError("--time " + options.get("--time") + " is negative");
-    c.frame = t * clip.fps;
-    c.end = ClipEnd::loop;
+    choose_time(clip, t, past_end(options), c);
     return c;
   }
+  if (options.has("--clip-end")) throw UsageError("--clip-end goes with --time (a --frame is always inside the clip)");
   c.frame = options.number("--frame", 0.0);
   const int last = clip.key_count() - 1;
   if (c.frame < 0.0 || c.frame > last)

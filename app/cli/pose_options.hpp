@@ -16,7 +16,9 @@ struct PoseChoice {
   bool bind = false;
   int clip = -1;
   double frame = 0.0;
-  // --time T (without --script): frame T * fps, wrapping around at the clip's end.
+  // --time T (without --script): frame T * fps. Times up to the clip's duration sample
+  // it directly (T = duration is the last key); later ones wrap around (or are held
+  // at the last key with --clip-end clamp).
   ClipEnd end = ClipEnd::clamp;
   // --script FILE (with --time T for a single pose): the timeline's pose at T.
   std::shared_ptr<const TimelineScript> script;

@@ -4,7 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include <assimp/Importer.hpp>
@@ -80,7 +82,8 @@ struct Nodes {
   std::vector<const aiNode*> node;
   std::vector<int> parent;
   std::vector<glm::mat4> world;
-  std::unordered_map<std::string, int> by_name;  // the first node of each name
+  std::unordered_map<std::string, std::vector<int>> by_name;  // every node of each name, depth-first
+  std::unordered_map<const aiNode*, int> index;                // by identity
 };
 
 Nodes flatten(const aiNode* root) {
@@ -94,7 +97,8 @@ Nodes flatten(const aiNode* root) {
     n.parent.push_back(parent);
     const glm::mat4 local = to_glm(node->mTransformation);
     n.world.push_back(parent < 0 ? local : n.world[static_cast<std::size_t>(parent)] * local);
-    n.by_name.emplace(node->mName.C_Str(), i);
+    n.by_name[node->mName.C_Str()].push_back(i);
+    n.index.emplace(node, i);
     for (unsigned c = node->mNumChildren; c-- > 0;) stack.push_back({node->mChildren[c], i});
   }
   return n;
@@ -118,6 +122,7 @@ class Importer {
 
   Model run() {
     model_.name = path_;
+    bind_bones();
     choose_skeleton();
     rest_pose();
     import_meshes();
@@ -132,9 +137,93 @@ class Importer {
   [[noreturn]] void fail(const std::string& message) const { throw Error(path_ + ": " + message); }
   void warn(const std::string& message) { model_.import_warnings.push_back(message); }
 
-  int node_of(const aiString& name) const {
+  const std::vector<int>& nodes_named(const aiString& name) const {
+    static const std::vector<int> none;
     const auto it = nodes_.by_name.find(name.C_Str());
-    return it == nodes_.by_name.end() ? -1 : it->second;
+    return it == nodes_.by_name.end() ? none : it->second;
+  }
+  // The node a bone moves with (bind_bones chose it), -1 when none.
+  int node_of(const aiBone& bone) const {
+    const auto it = bone_node_.find(&bone);
+    return it == bone_node_.end() ? -1 : it->second;
+  }
+  // The node an animation channel drives: channels name nodes, so among nodes of one
+  // name the one a bone moves with (a mesh and a bone may share a name).
+  int channel_node(const aiString& name) const {
+    const std::vector<int>& candidates = nodes_named(name);
+    for (const int i : candidates)
+      if (bone_nodes_.count(i)) return i;
+    return candidates.empty() ? -1 : candidates.front();
+  }
+  std::string node_path(int i) const {
+    std::string path = nodes_.node[static_cast<std::size_t>(i)]->mName.C_Str();
+    for (int k = nodes_.parent[static_cast<std::size_t>(i)]; k >= 0; k = nodes_.parent[static_cast<std::size_t>(k)])
+      path = std::string(nodes_.node[static_cast<std::size_t>(k)]->mName.C_Str()) + "/" + path;
+    return path;
+  }
+
+  // Each bone's node by identity: assimp's armature data (aiBone::mNode) where the
+  // format gives it, else the node of the bone's name. Where several nodes share that
+  // name (Blender lets a mesh and a bone both be "Head"), the one whose world transform
+  // times the bone's offset agrees best with where the mesh's other bones (or its own
+  // node) put it in the bind pose; a collision is always reported.
+  void bind_bones() {
+    for (unsigned m = 0; m < scene_.mNumMeshes; ++m) {
+      const aiMesh& am = *scene_.mMeshes[m];
+      std::vector<const aiBone*> ambiguous;
+      std::optional<glm::mat4> agreed;  // world(bone) * offset of the mesh's unambiguous bones
+      for (unsigned b = 0; b < am.mNumBones; ++b) {
+        const aiBone& bone = *am.mBones[b];
+        int node = -1;
+        if (bone.mNode) {
+          const auto it = nodes_.index.find(bone.mNode);
+          if (it != nodes_.index.end()) node = it->second;
+        }
+        const std::vector<int>& named = nodes_named(bone.mName);
+        if (node < 0 && named.size() > 1) {
+          ambiguous.push_back(&bone);
+          continue;
+        }
+        if (node < 0 && named.size() == 1) node = named.front();
+        if (node < 0) continue;
+        bind(bone, node, named, "by assimp's armature data");
+        if (!agreed) agreed = nodes_.world[static_cast<std::size_t>(node)] * to_glm(bone.mOffsetMatrix);
+      }
+      for (const aiBone* bone : ambiguous) {
+        const glm::mat4 target = agreed ? *agreed : mesh_node_world(m);
+        const std::vector<int>& named = nodes_named(bone->mName);
+        int best = named.front();
+        float best_err = INFINITY;
+        for (const int c : named) {
+          const float err = matrix_distance(nodes_.world[static_cast<std::size_t>(c)] * to_glm(bone->mOffsetMatrix), target);
+          if (err < best_err) best_err = err, best = c;
+        }
+        bind(*bone, best, named, "by its bind pose");
+      }
+    }
+  }
+  void bind(const aiBone& bone, int node, const std::vector<int>& named, const char* how) {
+    bone_node_[&bone] = node;
+    bone_nodes_.insert(node);
+    if (named.size() < 2 || !collisions_.insert(bone.mName.C_Str()).second) return;
+    std::vector<std::string> candidates;
+    for (const int c : named)
+      candidates.push_back(node_path(c) + (nodes_.node[static_cast<std::size_t>(c)]->mNumMeshes ? " (a mesh)" : ""));
+    warn("bone '" + std::string(bone.mName.C_Str()) + "' shares its name with " + std::to_string(named.size() - 1) +
+         " other node" + (named.size() > 2 ? "s" : "") + " (" + join(candidates) + "): bound to " + node_path(node) +
+         " " + how);
+  }
+  glm::mat4 mesh_node_world(unsigned mesh) const {
+    for (std::size_t i = 0; i < nodes_.node.size(); ++i)
+      for (unsigned k = 0; k < nodes_.node[i]->mNumMeshes; ++k)
+        if (nodes_.node[i]->mMeshes[k] == mesh) return nodes_.world[i];
+    return glm::mat4(1.0f);
+  }
+  static float matrix_distance(const glm::mat4& a, const glm::mat4& b) {
+    float err = 0.0f;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) err = std::max(err, std::fabs(a[c][r] - b[c][r]));
+    return err;
   }
   int depth(int i) const {
     int d = 0;
@@ -164,7 +253,7 @@ class Importer {
     int lca = -1;
     for (unsigned m = 0; m < scene_.mNumMeshes; ++m)
       for (unsigned b = 0; b < scene_.mMeshes[m]->mNumBones; ++b) {
-        const int i = node_of(scene_.mMeshes[m]->mBones[b]->mName);
+        const int i = node_of(*scene_.mMeshes[m]->mBones[b]);
         if (i < 0) continue;  // reported with its weights
         lca = lca < 0 ? i : common_ancestor(lca, i);
         for (int k = i; k >= 0 && !included[static_cast<std::size_t>(k)]; k = nodes_.parent[static_cast<std::size_t>(k)])
@@ -176,7 +265,7 @@ class Importer {
       included[static_cast<std::size_t>(k)] = 0;
     for (unsigned a = 0; a < scene_.mNumAnimations; ++a)
       for (unsigned c = 0; c < scene_.mAnimations[a]->mNumChannels; ++c) {
-        const int i = node_of(scene_.mAnimations[a]->mChannels[c]->mNodeName);
+        const int i = channel_node(scene_.mAnimations[a]->mChannels[c]->mNodeName);
         if (i >= 0) animated[static_cast<std::size_t>(i)] = 1;
       }
     auto animated_above = [&](int r) {
@@ -309,7 +398,7 @@ class Importer {
     bool agree = true, have = false;
     glm::mat4 first(1.0f);
     for (unsigned b = 0; b < am.mNumBones && agree; ++b) {
-      const int i = node_of(am.mBones[b]->mName);
+      const int i = node_of(*am.mBones[b]);
       if (i < 0) continue;
       const glm::mat4 skin = nodes_.world[static_cast<std::size_t>(i)] * to_glm(am.mBones[b]->mOffsetMatrix);
       if (!have) first = skin;
@@ -402,7 +491,7 @@ class Importer {
     const glm::mat4 to_mesh = glm::inverse(world);
     for (unsigned b = 0; b < am.mNumBones; ++b) {
       const aiBone& bone = *am.mBones[b];
-      const int i = node_of(bone.mName);
+      const int i = node_of(bone);
       if (i < 0) {
         if (std::find(missing.begin(), missing.end(), bone.mName.C_Str()) == missing.end())
           missing.push_back(bone.mName.C_Str());
@@ -529,7 +618,7 @@ class Importer {
       clip.tracks.resize(joints);
       std::vector<const aiNodeAnim*> channel(joints, nullptr);
       for (unsigned c = 0; c < anim.mNumChannels; ++c) {
-        const int i = node_of(anim.mChannels[c]->mNodeName);
+        const int i = channel_node(anim.mChannels[c]->mNodeName);
         if (i < 0) continue;
         const int j = joint_of_node_[static_cast<std::size_t>(i)];
         if (j >= 0 && !channel[static_cast<std::size_t>(j)]) channel[static_cast<std::size_t>(j)] = anim.mChannels[c];
@@ -575,6 +664,9 @@ class Importer {
   std::vector<std::vector<std::pair<int, float>>> influences_;  // per vertex, before the cut to six
   std::vector<int> rigid_joint_;                                // per vertex, for vertices without weight
   std::vector<std::string> placed_by_skin_;                     // meshes placed by placement()'s second rule
+  std::unordered_map<const aiBone*, int> bone_node_;            // bind_bones' choice for each bone
+  std::unordered_set<int> bone_nodes_;                          // the nodes some bone moves with
+  std::unordered_set<std::string> collisions_;                  // bone names already reported
   bool has_scale_ = false;
 };
 
@@ -609,8 +701,10 @@ Model import_with_assimp(const std::string& path) {
   Assimp::Importer importer;
   // One node per FBX transform rather than a chain of pivot helpers.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-  // Triangulation only splits faces; no step that joins or reorders vertices.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  // Triangulation only splits faces; no step that joins or reorders vertices. The armature
+  // data gives each bone its node by identity (aiBone::mNode).
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure |
+                                                     aiProcess_PopulateArmatureData);
   if (!scene) throw Error(path + ": assimp cannot read it: " + one_line(importer.GetErrorString()));
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
     throw Error(path + ": assimp read it only in part (no complete scene)");
