@@ -17,4 +17,4 @@ add_library(skinlab_io STATIC ${SKINLAB_IO_SOURCES})
 target_compile_options(skinlab_io PRIVATE ${SKINLAB_WARNINGS})
 # The project's own cat (model "cat"), found here unless the executable has one beside it.
 target_compile_definitions(skinlab_io PRIVATE SKINLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(skinlab_io PUBLIC skinlab_runtime PRIVATE tinyobjloader::tinyobjloader assimp::assimp)
+target_link_libraries(skinlab_io PUBLIC skinlab_runtime PRIVATE tinyobjloader::tinyobjloader assimp::assimp TinyGLTF::TinyGLTF)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev python3-glad libimgui-dev libtinyobjloader-dev
-  catch2 libosmesa6-dev libstb-dev libassimp-dev
+  catch2 libosmesa6-dev libstb-dev libassimp-dev libtinygltf-dev
   # tests: the assimp sample files, and a virtual X server for the viewer test
   # (libxtst6: synthetic key and mouse input for the viewer's input test)
   assimp-testmodels xvfb xauth libxtst6

@@ -5,8 +5,8 @@ include(Catch)
 file(GLOB SKINLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*/*.cpp)  # mirrors core/
 add_executable(skinlab_core_tests ${SKINLAB_CORE_TESTS})
 target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
-# assimp too: test_assimp_import.cpp computes its references from assimp's own scene.
-target_link_libraries(skinlab_core_tests PRIVATE skinlab_io assimp::assimp Catch2::Catch2WithMain)
+# assimp and tinygltf too: tests compute references from their own reading of the files.
+target_link_libraries(skinlab_core_tests PRIVATE skinlab_io assimp::assimp TinyGLTF::TinyGLTF Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_core_tests PRIVATE
   SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
 catch_discover_tests(skinlab_core_tests EXTRA_ARGS --warn NoTests)

@@ -22,5 +22,6 @@ const Command& render_command();
 const Command& inspect_command();
 const Command& measure_command();
 const Command& bench_command();
+const Command& convert_command();
 
 }  // namespace skinlab::cli

@@ -20,6 +20,7 @@ const std::vector<const Command*>& commands() {
       &inspect_command(),
       &measure_command(),
       &bench_command(),
+      &convert_command(),
   };
   return list;
 }

@@ -110,13 +110,16 @@ Options parse_options(const std::string& command, const std::vector<std::string>
         value = a.substr(eq + 1);
       }
       const OptionSpec* spec = find_spec(name);
-      bool ok = spec != nullptr;
+      bool ok = spec != nullptr, repeatable = false;
       if (ok) {
         ok = false;
-        for (const std::string& n : allowed) ok = ok || n == name;
+        for (const std::string& n : allowed) {
+          ok = ok || n == name || n == name + "...";
+          repeatable = repeatable || n == name + "...";
+        }
       }
       if (!ok) throw UsageError(command + ": unknown option " + name);
-      if (o.values.count(name)) throw UsageError(command + ": " + name + " given twice");
+      if (o.values.count(name) && !repeatable) throw UsageError(command + ": " + name + " given twice");
       if (spec->takes_value) {
         if (!inline_value) {
           if (i + 1 >= args.size()) throw UsageError(command + ": " + name + " needs a value");
@@ -125,7 +128,8 @@ Options parse_options(const std::string& command, const std::vector<std::string>
       } else if (inline_value) {
         throw UsageError(command + ": " + name + " takes no value");
       }
-      o.values[name] = value;
+      o.values.emplace(name, value);
+      if (repeatable) o.repeated[name].push_back(value);
     } else {
       if (o.positional.size() >= max_positional) throw UsageError(command + ": unexpected argument '" + a + "'");
       o.positional.push_back(a);

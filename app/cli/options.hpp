@@ -19,7 +19,9 @@ struct UsageError : std::runtime_error {
 struct Options {
   std::string command;
   std::vector<std::string> positional;  // MODEL (and bench's target)
-  std::unordered_map<std::string, std::string> values;  // "--frame" -> "2"
+  std::unordered_map<std::string, std::string> values;  // "--frame" -> "2" (the first, if repeated)
+  // Every value of an option the command takes more than once ("--clip..." in its list).
+  std::unordered_map<std::string, std::vector<std::string>> repeated;
 
   bool has(const std::string& name) const { return values.count(name) != 0; }
   std::string get(const std::string& name, const std::string& fallback = "") const;
@@ -34,7 +36,8 @@ struct Options {
 };
 
 // Parses argv[2..] for `command`, accepting only the options in `allowed`
-// (names with their leading "--"). Throws UsageError.
+// (names with their leading "--"; "--clip..." for one that may be given more than
+// once). Throws UsageError.
 Options parse_options(const std::string& command, const std::vector<std::string>& args,
                       const std::vector<std::string>& allowed, std::size_t max_positional);
 

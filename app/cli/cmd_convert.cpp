@@ -1,0 +1,44 @@
+// skinlab-cli convert [MODEL] [--clip C ...] --out FILE.glb|FILE.gltf: the model as
+// glTF 2.0 (core/io/gltf_writer.hpp), for Blender, three.js or any glTF player.
+#include <algorithm>
+
+#include "app/cli/command.hpp"
+#include "core/io/gltf_writer.hpp"
+#include "core/io/model_loader.hpp"
+
+namespace skinlab::cli {
+
+namespace {
+
+int run(const Options& o) {
+  const std::string out = o.required("--out");
+  const Model model = load_model(o.model_request());
+  std::vector<int> clips;
+  const auto named = o.repeated.find("--clip");
+  if (named != o.repeated.end()) {
+    for (const std::string& name : named->second) {
+      const int c = model.find_clip(name);
+      if (c < 0) {
+        std::string names;
+        for (const Clip& clip : model.clips) names += (names.empty() ? "" : ", ") + clip.name;
+        throw UsageError("--clip: " + model.name + " has no clip '" + name + "' (it has " +
+                         (names.empty() ? std::string("none") : names) + ")");
+      }
+      if (std::find(clips.begin(), clips.end(), c) == clips.end()) clips.push_back(c);
+    }
+  }
+  write_gltf(out, model, clips);
+  return 0;
+}
+
+}  // namespace
+
+const Command& convert_command() {
+  static const Command c{
+      "convert", "convert [MODEL] [--clip C ...] [--weights rigid|linear|smooth] --out FILE.glb|FILE.gltf",
+      {"--clip...", "--out", "--weights", "--band", "--mesh", "--skeleton", "--animation", "--texture", "--names"},
+      1, run};
+  return c;
+}
+
+}  // namespace skinlab::cli
