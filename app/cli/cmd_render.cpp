@@ -96,7 +96,12 @@ int run(const Options& o) {
   if (!timeline && o.has("--fps")) throw UsageError("render: --fps needs --script (and no --time)");
   const double fps = timeline ? script_fps(o) : 0.0;
   const long frames = timeline ? timeline_frame_count(timeline->duration(), fps) : 1;
-  if (frames > 100000) throw UsageError("render: the script would make " + std::to_string(frames) + " frames (at most 100000)");
+  if (frames > kMaxTimelineFrames) {
+    char why[160];
+    std::snprintf(why, sizeof why, "render: the script lasts %g s: at %g fps that is more than %ld frames", timeline->duration(),
+                  fps, kMaxTimelineFrames);
+    throw UsageError(why);
+  }
   Pose pose;
   if (!timeline) evaluate(model, choice, pose);
 

@@ -64,7 +64,8 @@ double timeline_duration(const TimelineScript& script, const Model& model) {
 
 long timeline_frame_count(double duration, double fps) {
   if (!(fps > 0.0) || !(duration >= 0.0)) return 1;
-  return static_cast<long>(std::floor(duration * fps + 1e-6)) + 1;
+  const double frames = std::floor(duration * fps + 1e-6) + 1.0;
+  return frames <= static_cast<double>(kMaxTimelineFrames) ? static_cast<long>(frames) : kMaxTimelineFrames + 1;
 }
 
 std::string timeline_frame_name(long index, long count) {

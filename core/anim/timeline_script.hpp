@@ -55,6 +55,9 @@ double timeline_duration(const TimelineScript& script, const Model& model);
 // The frames of a script rendered at `fps` (> 0): t_i = i / fps for
 // i = 0 .. floor(duration * fps), both ends included (a hair of rounding is
 // forgiven, so 3 s at 30 fps is 91 frames, the last at exactly 3 s).
+// Computed in double: a count above kMaxTimelineFrames comes back as
+// kMaxTimelineFrames + 1 (too many to render), never as an overflowed cast.
+inline constexpr long kMaxTimelineFrames = 10000;  // 5.5 min at 30 fps; each is a PNG
 long timeline_frame_count(double duration, double fps);
 // "frame_0000.png" for index 0: zero-padded to 4 digits, or to as many as the
 // last index of `count` frames needs, so the names sort in time order.

@@ -1,5 +1,7 @@
 #include "core/io/course_animation.hpp"
 
+#include <cstdio>
+
 #include "core/io/course_frame_fields.hpp"
 #include "core/io/line_reader.hpp"
 
@@ -21,6 +23,12 @@ Comment read_comment(const LineReader& r, std::string_view rest, float& fps) {
   if (word == "fps") {
     fps = f.real("fps");
     if (!(fps > 0.0f)) throw r.error("fps must be more than 0");
+    // A clip's keys must stay at times a player can reach and a frame count can hold.
+    if (fps < 0.01f || fps > 10000.0f) {
+      char why[64];
+      std::snprintf(why, sizeof why, "fps %g is outside 0.01 to 10000", double(fps));
+      throw r.error(why);
+    }
     f.expect_end("# fps N");
     return Comment::fps;
   }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -12,7 +11,8 @@
 #include <tiny_gltf.h>
 
 #include "core/error.hpp"
-#include "core/io/obj_writer.hpp"
+#include "core/io/atomic_write.hpp"
+#include "core/io/read_file.hpp"
 
 extern "C" {
 // libstb's PNG writer, for an embedded texture that arrives as raw texels.
@@ -85,10 +85,8 @@ class Document {
 };
 
 std::vector<unsigned char> read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in && !in.eof()) throw Error(path + ": cannot read the texture");
-  return bytes;
+  const std::string bytes = read_file(path, "texture");
+  return {bytes.begin(), bytes.end()};
 }
 
 const char* image_mime_type(const std::vector<unsigned char>& b) {

@@ -1,31 +1,16 @@
 #include "core/io/line_reader.hpp"
 
-#include <cerrno>
+#include "core/io/read_file.hpp"
+
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 
 namespace skinlab {
 
 std::string read_text_file(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw Error(path + ": cannot open: " + std::strerror(errno));
-  std::string text;
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    const long size = std::ftell(f);
-    if (size > 0) text.resize(static_cast<std::size_t>(size));
-    std::fseek(f, 0, SEEK_SET);
-  }
-  // One read for a regular file; the loop also serves files whose size is unknown.
-  std::size_t used = std::fread(text.data(), 1, text.size(), f);
-  text.resize(used);
-  char buffer[65536];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
-  const bool failed = std::ferror(f) != 0;
-  std::fclose(f);
-  if (failed) throw Error(path + ": cannot read");
+  std::string text = read_file(path, "text file");
+  if (without_bom(text).size() != text.size()) text.erase(0, 3);
   if (text.empty()) throw file_error(path, 1, "the file is empty");
   if (text.back() != '\n') {
     long lines = 1;

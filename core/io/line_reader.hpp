@@ -10,7 +10,8 @@
 
 namespace skinlab {
 
-// The whole file. Throws Error naming the path when it cannot be read, and a
+// The whole file (read_file.hpp's checks: a regular file, within the size cap), a
+// leading UTF-8 byte-order mark left out. Throws Error naming the path when it cannot be read, and a
 // file_error at line 1 when it is empty. A non-empty file whose last line has no
 // end-of-line is reported as truncated at that line: every file of the course
 // ends with one, and a copy cut short almost always stops inside a line.

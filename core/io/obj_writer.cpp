@@ -1,25 +1,11 @@
 #include "core/io/obj_writer.hpp"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 
 #include "core/error.hpp"
+#include "core/io/atomic_write.hpp"
 
 namespace skinlab {
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw Error(path + ": cannot write: " + std::strerror(errno));
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write: " + std::strerror(err));
-  }
-}
 
 void write_obj(const std::string& path, const ObjContent& c) {
   std::string out;

@@ -1,6 +1,7 @@
 #pragma once
 // Writes a mesh as Wavefront OBJ: v lines in the mesh's vertex order, vt (when
-// there are uvs), vn, then f lines. The file appears whole or not at all.
+// there are uvs), vn, then f lines, through write_file_atomically (atomic_write.hpp):
+// the file appears whole or not at all.
 #include <string>
 #include <vector>
 
@@ -18,8 +19,5 @@ struct ObjContent {
 
 // Throws Error naming the path when it cannot be written; leaves no partial file.
 void write_obj(const std::string& path, const ObjContent& content);
-
-// Writes `text` to `path` through a temporary file renamed into place.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace skinlab

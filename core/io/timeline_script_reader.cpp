@@ -2,17 +2,17 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "core/error.hpp"
 #include "core/io/line_reader.hpp"
+#include "core/io/read_file.hpp"
 
 namespace skinlab {
 
 namespace {
 
+constexpr double kMaxScriptSeconds = 1e6;  // about 11.6 days
 constexpr const char* kCommands = "play, crossfade, blink, layer, speed, loop, seek, pause, resume, end";
 
 // The words of one line, comments ('#' to the end) left out; a control character
@@ -41,9 +41,30 @@ struct Numbers {
     return x;
   }
 
+  // A time or a duration: from 0 up to what a script may last, so that the frame
+  // count and the clock stay far inside double's and long's range.
   double non_negative(std::string_view word, const char* what) const {
     const double x = number(word, what);
     if (x < 0.0) throw reader.error(std::string(what) + " " + std::string(word) + " is negative");
+    if (x > kMaxScriptSeconds)
+      throw reader.error(std::string(what) + " " + std::string(word) + " is beyond the " +
+                         std::to_string(static_cast<long>(kMaxScriptSeconds)) + " s a script may last");
+    return x;
+  }
+
+  // A speed factor: 0 (stopped) or between 1/1000 and 1000 in size, either sign.
+  double speed(std::string_view word) const {
+    const double x = number(word, "speed");
+    if (x != 0.0 && !(std::fabs(x) >= 1e-3 && std::fabs(x) <= 1e3))
+      throw reader.error("speed " + std::string(word) + " is outside 0.001 to 1000 in size (or 0 to stop)");
+    return x;
+  }
+
+  // A seek target (seconds or a frame), bounded like the times.
+  double seek_target(std::string_view word, const char* what) const {
+    const double x = number(word, what);
+    if (std::fabs(x) > kMaxScriptSeconds * 1000.0)
+      throw reader.error(std::string(what) + " " + std::string(word) + " is out of range");
     return x;
   }
 
@@ -89,10 +110,10 @@ void read_seek(const Numbers& n, const std::vector<std::string_view>& args, Time
   if (args.size() == 2) {
     if (args[0] != "frame") throw n.reader.error("expected 'seek SECONDS' or 'seek frame FRAME'");
     e.command = TimelineCommand::seek_frame;
-    e.value = n.number(args[1], "frame");
+    e.value = n.seek_target(args[1], "frame");
   } else {
     e.command = TimelineCommand::seek;
-    e.value = n.number(args[0], "seek time");
+    e.value = n.seek_target(args[0], "seek time");
   }
 }
 
@@ -113,7 +134,7 @@ void read_command(const Numbers& n, std::string_view command, const std::vector<
   } else if (command == "speed") {
     n.arity(args, 1, 1, "speed FACTOR");
     e.command = TimelineCommand::speed;
-    e.value = n.number(args[0], "speed");
+    e.value = n.speed(args[0]);
   } else if (command == "loop") {
     read_loop(n, args, e);
   } else if (command == "seek") {
@@ -158,7 +179,7 @@ TimelineEvent read_event(const Numbers& n, const std::vector<std::string_view>& 
 TimelineScript parse_timeline_text(std::string_view text, const std::string& file) {
   TimelineScript script;
   script.file = file;
-  LineReader reader(file, text);
+  LineReader reader(file, without_bom(text));
   const Numbers numbers{reader};
   while (reader.next()) {
     const std::vector<std::string_view> words = words_of(reader);
@@ -179,12 +200,7 @@ TimelineScript parse_timeline_text(std::string_view text, const std::string& fil
 }
 
 TimelineScript parse_timeline_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open the script");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path + ": cannot read the script");
-  return parse_timeline_text(text.str(), path);
+  return parse_timeline_text(read_file(path, "script"), path);
 }
 
 }  // namespace skinlab

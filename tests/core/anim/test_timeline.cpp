@@ -129,7 +129,7 @@ TEST_CASE("a script file that cannot be opened names the file", "[timeline]") {
     parse_timeline_file("/nonexistent/dir/walk.txt");
     FAIL("no error");
   } catch (const Error& e) {
-    REQUIRE(std::string(e.what()) == "/nonexistent/dir/walk.txt: cannot open the script");
+    REQUIRE(std::string(e.what()) == "/nonexistent/dir/walk.txt: cannot open the script: No such file or directory");
   }
 }
 
@@ -247,6 +247,9 @@ TEST_CASE("rendered frames cover the script's duration, named in time order", "[
   REQUIRE(timeline_frame_count(0.0, 30.0) == 1);
   REQUIRE(timeline_frame_count(1.0 / 3.0, 30.0) == 11);  // 10/30 despite rounding
   REQUIRE(timeline_frame_count(0.99, 10.0) == 10);
+  // Past the cap, in double, never an overflowed cast (1e300 s at 30 fps).
+  REQUIRE(timeline_frame_count(1e300, 30.0) == kMaxTimelineFrames + 1);
+  REQUIRE(timeline_frame_count(kMaxTimelineFrames - 1, 1.0) == kMaxTimelineFrames);
   REQUIRE(timeline_frame_name(0, 91) == "frame_0000.png");
   REQUIRE(timeline_frame_name(90, 91) == "frame_0090.png");
   REQUIRE(timeline_frame_name(7, 12345) == "frame_00007.png");
