@@ -19,4 +19,4 @@ target_compile_options(skinlab_io PRIVATE ${SKINLAB_WARNINGS})
 target_compile_definitions(skinlab_io PRIVATE SKINLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 find_library(SKINLAB_STB_LIBRARY stb REQUIRED)  # libstb-dev: stb_image, stb_image_write (io/image_file.cpp)
 target_link_libraries(skinlab_io PUBLIC skinlab_runtime
-  PRIVATE tinyobjloader::tinyobjloader assimp::assimp skinlab::stb ${SKINLAB_STB_LIBRARY})
+  PRIVATE tinyobjloader::tinyobjloader assimp::assimp TinyGLTF::TinyGLTF skinlab::stb ${SKINLAB_STB_LIBRARY})

@@ -56,7 +56,12 @@ int run(const Options& o) {
   if (!timeline && o.has("--fps")) throw UsageError("render: --fps needs --script (and no --time)");
   const double fps = timeline ? parse_fps(o.get("--fps", "30")) : 0.0;
   const long frames = timeline ? timeline_frame_count(timeline->duration(), fps) : 1;
-  if (frames > 100000) throw UsageError("render: the script would make " + std::to_string(frames) + " frames (at most 100000)");
+  if (frames > kMaxTimelineFrames) {
+    char why[160];
+    std::snprintf(why, sizeof why, "render: the script lasts %g s: at %g fps that is more than %ld frames", timeline->duration(),
+                  fps, kMaxTimelineFrames);
+    throw UsageError(why);
+  }
   Pose pose;
   if (!timeline) evaluate(model, choice, pose);
 
@@ -85,9 +90,9 @@ int run(const Options& o) {
 const Command& render_command() {
   static const Command c{
       "render",
-      "render [MODEL] --frame F|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
+      "render [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
       "[--heat JOINT] [--blink AMOUNT] [--skinning gpu|cpu] [--method lbs|dqs] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
-      with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--bind", "--out", "--skinning", "--method",
+      with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--clip-end", "--bind", "--out", "--skinning", "--method",
                           "--size", "--show", "--heat", "--blink"}),
       1, run};
   return c;

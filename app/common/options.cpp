@@ -17,7 +17,7 @@ constexpr OptionSpec kOptions[] = {
     {"--mesh", true}, {"--skeleton", true}, {"--animation", true}, {"--texture", true}, {"--names", true},
     {"--weights", true}, {"--band", true},
     // The pose.
-    {"--frame", true}, {"--clip", true}, {"--time", true}, {"--bind", false}, {"--blink", true},
+    {"--frame", true}, {"--clip", true}, {"--time", true}, {"--clip-end", true}, {"--bind", false}, {"--blink", true},
     {"--script", true}, {"--fps", true},
     // How it is drawn.
     {"--skinning", true}, {"--method", true}, {"--size", true}, {"--show", true}, {"--heat", true},
@@ -35,9 +35,16 @@ const OptionSpec* find_spec(const std::string& name) {
   return nullptr;
 }
 
+// `name` is in `allowed`, plainly or as "NAME..." (an option that may be repeated).
 bool allows(const std::vector<std::string>& allowed, const std::string& name) {
   for (const std::string& n : allowed)
-    if (n == name) return true;
+    if (n == name || n == name + "...") return true;
+  return false;
+}
+
+bool repeatable(const std::vector<std::string>& allowed, const std::string& name) {
+  for (const std::string& n : allowed)
+    if (n == name + "...") return true;
   return false;
 }
 
@@ -108,7 +115,10 @@ Options parse_options(const std::string& command, const std::vector<std::string>
   Options o;
   o.context = command + ": ";
   for (Argument& a : split_arguments(o.context, args, allowed)) {
-    if (!a.positional()) {
+    if (!a.positional() && repeatable(allowed, a.name)) {
+      o.values.emplace(a.name, a.value);  // the first, for has() and get()
+      o.repeated[a.name].push_back(a.value);
+    } else if (!a.positional()) {
       o.set(a.name, a.value);
     } else {
       if (o.positional.size() >= max_positional) throw UsageError(o.context + "unexpected argument '" + a.value + "'");

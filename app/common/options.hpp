@@ -33,7 +33,9 @@ std::vector<Argument> split_arguments(const std::string& context, const std::vec
 struct Options {
   std::string context;                  // the start of every message, "render: " or ""
   std::vector<std::string> positional;  // MODEL (and bench's target)
-  std::unordered_map<std::string, std::string> values;  // "--frame" -> "2"
+  std::unordered_map<std::string, std::string> values;  // "--frame" -> "2" (the first, if repeated)
+  // Every value of an option the command takes more than once ("--clip..." in its list).
+  std::unordered_map<std::string, std::vector<std::string>> repeated;
 
   bool has(const std::string& name) const { return values.count(name) != 0; }
   std::string get(const std::string& name, const std::string& fallback = "") const;
@@ -50,8 +52,9 @@ struct Options {
   ModelRequest model_request() const;
 };
 
-// The command line of a skinlab-cli subcommand (argv[2..]): options once each,
-// at most `max_positional` positionals. Throws UsageError.
+// The command line of a skinlab-cli subcommand (argv[2..]): options once each (or,
+// listed as "--clip..." in `allowed`, any number of times), at most `max_positional`
+// positionals. Throws UsageError.
 Options parse_options(const std::string& command, const std::vector<std::string>& args,
                       const std::vector<std::string>& allowed, std::size_t max_positional);
 
