@@ -2,7 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
 #include <filesystem>
 #include <optional>
 #include <unordered_map>
@@ -13,7 +20,15 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <fcntl.h>
+#include <poll.h>
+#include <pthread.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "core/error.hpp"
+#include "core/io/model_wire.hpp"
 
 namespace skinlab {
 
@@ -107,12 +122,6 @@ Nodes flatten(const aiNode* root) {
 std::string join(const std::vector<std::string>& names) {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
-std::string one_line(std::string s) {
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\r')) s.pop_back();
   return s;
 }
 
@@ -674,12 +683,14 @@ class Importer {
 
 namespace {
 
-// Formats that hold meshes (or heights) and never bones: refused before assimp
-// reads them, since a broken one can cost minutes and gigabytes to find nothing
-// (Debian's invalid/OutOfMemory.off: 62 s and 16 GB here).
-const char* format_without_skeleton(const std::string& path) {
+std::string lowercase_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// Formats that hold meshes (or heights) and never bones: named in their refusal.
+const char* format_without_skeleton(const std::string& ext) {
   static const std::pair<const char*, const char*> kFormats[] = {
       {".off", "OFF"},   {".ply", "PLY"},      {".stl", "STL"},   {".nff", "NFF"},   {".enff", "NFF"},
       {".raw", "RAW"},   {".ac", "AC3D"},      {".acc", "AC3D"},  {".ac3d", "AC3D"}, {".dxf", "DXF"},
@@ -690,14 +701,33 @@ const char* format_without_skeleton(const std::string& path) {
   return nullptr;
 }
 
-}  // namespace
+// The formats handed to assimp: those that carry skinned meshes (each has a sample
+// in Debian's assimp models). Anything else is refused before assimp reads it.
+bool skinned_format(const std::string& ext) {
+  static const char* const kFormats[] = {".gltf", ".glb", ".fbx", ".dae", ".x",    ".md5mesh",
+                                         ".smd",  ".ms3d", ".b3d", ".iqm"};
+  for (const char* e : kFormats)
+    if (ext == e) return true;
+  return false;
+}
+constexpr const char* kFormatList = "glTF (.gltf, .glb), FBX, Collada (.dae), DirectX .x, .md5mesh, .smd, .ms3d, .b3d, .iqm";
 
-Model import_with_assimp(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
-  if (const char* format = format_without_skeleton(path))
-    throw Error(path + ": the " + format + " format holds no skeleton (a skinned model needs bones: glTF, FBX, " +
-                "Collada, DirectX .x, MD5, SMD, ...)");
+// assimp's message as one printable line of at most 200 characters.
+std::string one_line(const std::string& message) {
+  std::string s;
+  for (const char c : message) {
+    if (s.size() >= 200) {
+      s += "...";
+      break;
+    }
+    const auto u = static_cast<unsigned char>(c);
+    s += u >= 0x20 && u < 0x7f ? c : ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+Model import_in_process(const std::string& path) {
   Assimp::Importer importer;
   // One node per FBX transform rather than a chain of pivot helpers.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
@@ -705,10 +735,208 @@ Model import_with_assimp(const std::string& path) {
   // data gives each bone its node by identity (aiBone::mNode).
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure |
                                                      aiProcess_PopulateArmatureData);
-  if (!scene) throw Error(path + ": assimp cannot read it: " + one_line(importer.GetErrorString()));
+  if (!scene) {
+    const std::string why = importer.GetErrorString();
+    if (why.find("bad_alloc") != std::string::npos) throw std::bad_alloc();  // the memory limit, in the child
+    throw Error(path + ": assimp cannot read it: " + one_line(why));
+  }
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
     throw Error(path + ": assimp read it only in part (no complete scene)");
   return Importer(path, *scene).run();
+}
+
+// The child's limits: environment overrides are for the tests.
+long limit_from_env(const char* name, long fallback) {
+  const char* v = std::getenv(name);
+  if (!v || !*v) return fallback;
+  char* end = nullptr;
+  const long n = std::strtol(v, &end, 10);
+  return *end == '\0' && n > 0 ? n : fallback;
+}
+long memory_limit_mb() { return limit_from_env("SKINLAB_IMPORT_MEMORY_MB", 2048); }
+long cpu_limit_s() { return limit_from_env("SKINLAB_IMPORT_CPU_SECONDS", 30); }
+std::string memory_limit_text() {
+  const long mb = memory_limit_mb();
+  return mb % 1024 == 0 ? std::to_string(mb / 1024) + " GB" : std::to_string(mb) + " MB";
+}
+
+constexpr std::size_t kChildStack = std::size_t{512} << 20;  // assimp recurses once per node level
+constexpr int kExitMemory = 3;                               // the child ran out of its address space
+constexpr int kExitOther = 4;                                // anything else that stopped it
+
+struct ChildJob {
+  std::string path;
+  int fd = -1;
+  int status = kExitOther;
+};
+
+bool write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// Test only: SKINLAB_TEST_IMPORTER makes the child fail on purpose, to exercise the
+// parent's handling of each way a child can die (never set it otherwise).
+void test_misbehaviour() {
+  const char* mode = std::getenv("SKINLAB_TEST_IMPORTER");
+  if (!mode) return;
+  const std::string m = mode;
+  if (m == "segv") {
+    std::signal(SIGSEGV, SIG_DFL);
+    std::raise(SIGSEGV);
+  } else if (m == "abort") {
+    std::abort();
+  } else if (m == "allocate") {
+    static std::vector<void*> hoard;
+    for (;;) {
+      void* p = std::malloc(std::size_t{64} << 20);
+      if (!p) throw std::bad_alloc();
+      hoard.push_back(p);
+    }
+  } else if (m == "spin") {
+    volatile unsigned long spins = 0;
+    for (;;) spins = spins + 1u;
+  } else if (m == "garbage") {
+    throw std::string("SKLW garbage");
+  }
+}
+
+// Reads /proc/self/statm's first field: the address space already mapped, in bytes.
+std::size_t mapped_bytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  unsigned long pages = 0;
+  if (f) {
+    if (std::fscanf(f, "%lu", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+void* child_thread(void* arg) {
+  auto& job = *static_cast<ChildJob*>(arg);
+  // The limits count from what the fork inherited (libraries, the parent's heap).
+  const rlim_t as = static_cast<rlim_t>(mapped_bytes()) + (static_cast<rlim_t>(memory_limit_mb()) << 20);
+  const rlimit mem{as, as};
+  const rlimit cpu{static_cast<rlim_t>(cpu_limit_s()), static_cast<rlim_t>(cpu_limit_s()) + 5};
+  const rlimit no_core{0, 0};  // a crash leaves no core file behind
+  setrlimit(RLIMIT_AS, &mem);
+  setrlimit(RLIMIT_CPU, &cpu);
+  setrlimit(RLIMIT_CORE, &no_core);
+  try {
+    std::string reply;
+    try {
+      test_misbehaviour();
+      reply = "M" + serialize_model(import_in_process(job.path));
+    } catch (const Error& e) {
+      reply = std::string("E") + e.what();
+    } catch (const std::string& garbage) {
+      reply = garbage;
+    }
+    job.status = write_all(job.fd, reply) ? 0 : kExitOther;
+  } catch (const std::bad_alloc&) {
+    job.status = kExitMemory;
+  } catch (...) {
+    job.status = kExitOther;
+  }
+  return nullptr;
+}
+
+[[noreturn]] void run_child(const std::string& path, int fd) {
+  // The parent's handlers (a test framework's, say) are not the child's: a crash is
+  // reported by the parent from the signal that ended the child.
+  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGXCPU, SIGPIPE}) std::signal(sig, SIG_DFL);
+  ChildJob job{path, fd};
+  pthread_attr_t attr;
+  pthread_t thread;
+  if (pthread_attr_init(&attr) != 0 || pthread_attr_setstacksize(&attr, kChildStack) != 0 ||
+      pthread_create(&thread, &attr, child_thread, &job) != 0)
+    _exit(kExitOther);
+  pthread_join(thread, nullptr);
+  _exit(job.status);  // no atexit handlers, no stdio flush: the parent's buffers stay the parent's
+}
+
+}  // namespace
+
+Model import_with_assimp_in_process(const std::string& path) { return import_in_process(path); }
+
+Model import_with_assimp(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
+  const std::string ext = lowercase_extension(path);
+  if (const char* format = format_without_skeleton(ext))
+    throw Error(path + ": the " + format + " format holds no skeleton (a skinned model needs bones: " + kFormatList + ")");
+  if (!skinned_format(ext))
+    throw Error(path + ": not a format Skinlab imports (" + kFormatList + ")");
+
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw Error(path + ": cannot start the importer: " + std::strerror(errno));
+  const pid_t pid = fork();
+  if (pid < 0) {
+    const int err = errno;
+    close(fds[0]);
+    close(fds[1]);
+    throw Error(path + ": cannot start the importer: " + std::strerror(err));
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    run_child(path, fds[1]);
+  }
+  close(fds[1]);
+  // Read to EOF (the child exiting or dying closes its end), with a wall-clock bound
+  // for a child that stops without using CPU; then reap it.
+  std::string reply;
+  bool timed_out = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2 * cpu_limit_s() + 5);
+  char buffer[1 << 16];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timed_out = true;
+      kill(pid, SIGKILL);
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) continue;
+    const ssize_t n = read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    reply.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const std::string gave_up = path + ": the importer gave up after " + std::to_string(cpu_limit_s()) + " s";
+  if (timed_out) throw Error(gave_up);
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGXCPU || sig == SIGKILL) throw Error(gave_up);
+    throw Error(path + ": the importer crashed (signal " + std::to_string(sig) + "); the file is probably malformed");
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kExitMemory)
+    throw Error(path + ": the importer went past its " + memory_limit_text() + " memory limit");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty())
+    throw Error(path + ": the importer stopped without an answer (exit status " +
+                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  if (reply[0] == 'E') {  // the child's own Error, already naming the file: kept to one line
+    std::string message = reply.substr(1);
+    for (char& c : message)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+    throw Error(message);
+  }
+  Model model;
+  if (reply[0] != 'M') throw Error(path + ": the importer's reply is malformed (not a model)");
+  if (auto error = deserialize_model(std::string_view(reply).substr(1), model))
+    throw Error(path + ": the importer's reply is malformed (" + *error + ")");
+  return model;
 }
 
 }  // namespace skinlab

@@ -38,8 +38,20 @@
 
 namespace skinlab {
 
+// Isolation: assimp reads the file in a forked child process, on a thread with a
+// 512 MB stack, under limits of 2 GB of address space (beyond what the fork
+// inherited) and 30 s of CPU time; the child sends the Model back over a pipe
+// (model_wire.hpp) and the parent checks it before use. A crash, an abort, a limit
+// hit or a malformed reply is one Error line. Only the formats listed in
+// skinned_format (assimp_import.cpp) are handed to assimp.
+// Test only: SKINLAB_IMPORT_MEMORY_MB and SKINLAB_IMPORT_CPU_SECONDS override the
+// limits; SKINLAB_TEST_IMPORTER=segv|abort|allocate|spin|garbage makes the child
+// misbehave on purpose.
+//
 // Throws Error naming the file when assimp cannot read it, when it holds no bone,
-// or when what it holds does not make a valid model.
+// when what it holds does not make a valid model, or when the importer fails.
 Model import_with_assimp(const std::string& path);
+// The same import without the child process (for tests comparing the two).
+Model import_with_assimp_in_process(const std::string& path);
 
 }  // namespace skinlab
