@@ -1,11 +1,21 @@
 #include "gpu/texture.hpp"
 
 #include <cstring>
+#include <string>
 #include <vector>
+
+#include "core/error.hpp"
 
 namespace skinlab::gpu {
 
 Texture2D::Texture2D(const Image& image) : id_(generate<Texture>(glGenTextures)) {
+  // The core's pixel budget (image_file.hpp) is below any GL 3.3 driver's usual limit;
+  // a driver with a smaller one gets a refusal rather than a GL error.
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (max_size > 0 && (image.width > max_size || image.height > max_size))
+    throw Error("a texture of " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                " pixels is over this GPU's limit of " + std::to_string(max_size) + " x " + std::to_string(max_size));
   // GL's first row is the bottom one: flip, so uv (0, 0) is the picture's bottom-left.
   const std::size_t row = static_cast<std::size_t>(image.width) * 4;
   std::vector<std::uint8_t> flipped(image.rgba.size());

@@ -2,13 +2,19 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+
+#include <stb_image.h>
 
 #include "core/io/course_animation.hpp"
 #include "core/io/course_names.hpp"
 #include "core/io/course_obj.hpp"
 #include "core/io/course_skeleton.hpp"
+#include "core/io/image_file.hpp"
 #include "core/error.hpp"
 
 namespace skinlab {
@@ -53,14 +59,26 @@ std::string one_of(const fs::path& dir, const std::string& extension, const char
   throw Error(dir.string() + ": several *" + extension + " files (" + join(found) + "): name one with " + option);
 }
 
+// The texture's header only (decoded later, by load_model_textures): a PNG within
+// the pixel budget.
 void check_png(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw Error(path + ": the texture is not a regular file");
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw Error(path + ": cannot open the texture");
-  unsigned char head[8] = {};
+  if (!f) throw Error(path + ": cannot open the texture: " + std::strerror(errno));
+  unsigned char head[64] = {};
   const std::size_t n = std::fread(head, 1, sizeof head, f);
   std::fclose(f);
-  const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (n != 8 || !std::equal(head, head + 8, png)) throw Error(path + ": the texture is not a PNG image");
+  const char* kind = image_kind(head, n);
+  if (!kind || std::strcmp(kind, "PNG") != 0) throw Error(path + ": the texture is not a PNG image");
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(head, static_cast<int>(n), &w, &h, &channels)) {
+    const char* why = stbi_failure_reason();
+    throw Error(path + ": cannot read the texture (" + (why && *why ? why : "its header is malformed") + ")");
+  }
+  if (w <= 0 || h <= 0 || static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > kMaxImagePixels)
+    throw Error(path + ": the texture is " + std::to_string(w) + " x " + std::to_string(h) +
+                " pixels, over the budget of " + std::to_string(kMaxImageSide) + " x " + std::to_string(kMaxImageSide));
 }
 
 }  // namespace

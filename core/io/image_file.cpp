@@ -1,6 +1,7 @@
 #include "core/io/image_file.hpp"
 
-#include <cstdio>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -8,6 +9,8 @@
 #include <stb_image_write.h>
 
 #include "core/error.hpp"
+#include "core/io/atomic_write.hpp"
+#include "core/io/read_file.hpp"
 
 namespace skinlab {
 
@@ -17,7 +20,7 @@ namespace {
 Image take_stb_pixels(unsigned char* data, int w, int h, const std::string& label) {
   if (data == nullptr) {
     const char* why = stbi_failure_reason();
-    throw Error(label + ": cannot read the image (" + (why ? why : "unknown reason") + ")");
+    throw Error(label + ": cannot read the image (" + (why && *why ? why : "the decoder gave no reason") + ")");
   }
   Image image;
   image.width = w;
@@ -30,6 +33,9 @@ Image take_stb_pixels(unsigned char* data, int w, int h, const std::string& labe
 Image embedded_image(const Model& model, const EmbeddedTexture& e) {
   const std::string label = model.name + ": embedded texture " + e.name;
   if (e.width <= 0) return decode_image(e.data.data(), e.data.size(), label);
+  if (static_cast<std::uint64_t>(e.width) * static_cast<std::uint64_t>(e.height) > kMaxImagePixels)
+    throw Error(label + ": the image is " + std::to_string(e.width) + " x " + std::to_string(e.height) +
+                " pixels, over the budget of " + std::to_string(kMaxImageSide) + " x " + std::to_string(kMaxImageSide));
   if (e.data.size() != static_cast<std::size_t>(e.width) * static_cast<std::size_t>(e.height) * 4)
     throw Error(label + ": " + std::to_string(e.data.size()) + " bytes for " + std::to_string(e.width) + " x " +
                 std::to_string(e.height) + " texels");
@@ -72,14 +78,28 @@ class TextureReader {
 }  // namespace
 
 Image read_image_file(const std::string& path) {
-  int w = 0, h = 0, channels = 0;
-  unsigned char* pixels = stbi_load(path.c_str(), &w, &h, &channels, 4);  // before w and h are read
-  return take_stb_pixels(pixels, w, h, path);
+  const std::string bytes = read_file(path, "image", kMaxImageFileBytes);
+  return decode_image(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), path);
+}
+
+const char* image_kind(const unsigned char* data, std::size_t size) {
+  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (size >= sizeof png && std::memcmp(data, png, sizeof png) == 0) return "PNG";
+  if (size >= 3 && data[0] == 0xff && data[1] == 0xd8 && data[2] == 0xff) return "JPEG";
+  return nullptr;
 }
 
 Image decode_image(const unsigned char* data, std::size_t size, const std::string& label) {
+  if (!image_kind(data, size)) throw Error(label + ": not a PNG or JPEG image (by its first bytes)");
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw Error(label + ": image too large");
   int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &channels)) {
+    const char* why = stbi_failure_reason();
+    throw Error(label + ": cannot read the image (" + (why && *why ? why : "its header is malformed") + ")");
+  }
+  if (w <= 0 || h <= 0 || static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > kMaxImagePixels)
+    throw Error(label + ": the image is " + std::to_string(w) + " x " + std::to_string(h) +
+                " pixels, over the budget of " + std::to_string(kMaxImageSide) + " x " + std::to_string(kMaxImageSide));
   unsigned char* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &channels, 4);
   return take_stb_pixels(pixels, w, h, label);
 }
@@ -88,10 +108,13 @@ void write_png(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
     throw Error(path + ": no image to write");
-  if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
-    std::remove(path.c_str());
-    throw Error(path + ": cannot write the PNG file");
-  }
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+    throw Error(path + ": cannot encode the PNG image");
+  write_file_atomically(path, png);  // leaves anything already there alone on failure
 }
 
 ModelTextures load_model_textures(const Model& model) {

@@ -1,7 +1,10 @@
 #pragma once
-// Image files through stb: reading and decoding (PNG, JPEG, TGA, BMP, ...),
-// writing PNG, and a model's textures decoded for the renderer.
+// Image files through stb: reading and decoding (PNG and JPEG only, recognized by
+// their first bytes whatever the file's name), writing PNG, and a model's textures
+// decoded for the renderer. An image's size is read from its header before it is
+// decoded, and one above the pixel budget is refused.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "core/model/image.hpp"
@@ -10,13 +13,21 @@
 
 namespace skinlab {
 
-// Throws Error naming the file when it cannot be read or decoded (any format
-// stb_image reads).
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr std::uint64_t kMaxImagePixels = std::uint64_t{kMaxImageSide} * kMaxImageSide;  // 256 MB as RGBA
+inline constexpr std::size_t kMaxImageFileBytes = std::size_t{256} << 20;
+
+// "PNG" or "JPEG" by the first bytes, or null for anything else.
+const char* image_kind(const unsigned char* data, std::size_t size);
+// Throws Error naming the file, with a reason, when it cannot be read, is neither
+// PNG nor JPEG, is over the pixel budget, or cannot be decoded.
 Image read_image_file(const std::string& path);
-// An image file's bytes held in memory (an embedded texture); throws Error
-// naming `label` when they cannot be decoded.
+// An image file's bytes held in memory (an embedded texture), with the same checks;
+// throws Error naming `label`.
 Image decode_image(const unsigned char* data, std::size_t size, const std::string& label);
-// Writes atomically enough for the CLI: on failure throws Error and removes the file.
+// Encodes in memory, then writes through write_file_atomically (atomic_write.hpp):
+// on failure throws Error with the system's reason and leaves any existing file or
+// directory as it was.
 void write_png(const std::string& path, const Image& image);
 
 // Model::texture_path (a model without submeshes: throws Error when it cannot be
