@@ -17,10 +17,12 @@ check(TP_CAT != "", "the course's cat (SKINLAB_TP_CAT) is needed")
 files = {k: os.path.join(TP_CAT, n) for k, n in
          (("--mesh", "cat.obj"), ("--skeleton", "cat_bind_pose.skeleton"), ("--animation", "cat.animations"),
           ("--names", "cat_bind_pose.names"))}
+empty_dir = os.path.join(d, "dir")  # alone in its parent, so no texture is found beside it
+os.mkdir(empty_dir)
 for option in files:
     args = []
     for o, path in files.items():
-        args += [o, d if o == option else path]
+        args += [o, empty_dir if o == option else path]
     line = fails("export", *args, "--frame", "1", "--out", out)
     check("is a directory" in line and "bad_alloc" not in line, f"{option} DIR: {line}")
 fifo = os.path.join(d, "fifo")
@@ -36,6 +38,7 @@ line = fails("export", "--mesh", files["--mesh"], "--skeleton", proc, "--frame",
 check(line.startswith("skinlab-cli: " + proc), f"a /proc file as --skeleton is read and refused as a skeleton: {line}")
 os.remove(proc)
 check(not os.path.exists(out), "no output for bad inputs")
+os.rmdir(empty_dir)
 
 # A byte-order mark at the start of each course file and of a script: read as if absent.
 bom = os.path.join(d, "bom")
