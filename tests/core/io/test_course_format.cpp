@@ -391,8 +391,20 @@ TEST_CASE("a directory's ambiguous or missing files are reported", "[course][for
     dir.write("m.png", "not a picture\n");
     CHECK(message().find("m.png: the texture is not a PNG image") != std::string::npos);
   }
-  SECTION("a real PNG signature is taken as the texture") {
+  SECTION("a PNG signature alone is refused, with the decoder's reason") {
+    // Measured (stbi_info) when the model loads, not first when it is drawn.
     dir.write("m.png", std::string("\x89PNG\r\n\x1a\n", 8));
+    const std::string m = message();
+    CHECK(m.find("m.png: cannot read the texture (") != std::string::npos);
+    CHECK(m.find("()") == std::string::npos);
+  }
+  SECTION("a real PNG is taken as the texture") {
+    // 1 x 1 RGBA, 70 bytes, written by zlib and struct by hand.
+    static const char png[] =
+        "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x01\x00\x00\x00\x01"
+        "\x08\x06\x00\x00\x00\x1f\x15\xc4\x89\x00\x00\x00\x0d\x49\x44\x41\x54\x78\x9c\x63\xf8\xdf\xc0\xf0"
+        "\x1f\x00\x06\x80\x02\x7f\x10\x4c\x1b\xe1\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82";
+    dir.write("m.png", std::string(png, sizeof png - 1));
     CHECK(message() == "loaded");
     CHECK(load_dir(dir).texture_path == dir.file("m.png"));
   }
