@@ -60,17 +60,13 @@ bool DualQuaternionSkinningJob::validate() const {
 }
 
 bool DualQuaternionSkinningJob::run() const {
-  if (!validate()) return false;
-  const std::size_t n = rest_positions.size();
   const bool with_normals = !normals.empty();
-  for (std::size_t v = 0; v < n; ++v) {
+  return run_per_vertex(*this, [&](std::size_t v, const std::int32_t* joint, const float* weight) {
     float scale = 1.0f;
-    const DualQuaternion b =
-        blend_dual_quaternions(&joints[v * kMaxInfluences], &weights[v * kMaxInfluences], dual_quaternions, &scale);
+    const DualQuaternion b = blend_dual_quaternions(joint, weight, dual_quaternions, &scale);
     positions[v] = transform_point(b, scale * rest_positions[v]);
     if (with_normals) normals[v] = transform_vector(b, rest_normals[v]);
-  }
-  return true;
+  });
 }
 
 namespace {

@@ -17,20 +17,16 @@ bool LinearBlendSkinningJob::validate() const {
 }
 
 bool LinearBlendSkinningJob::run() const {
-  if (!validate()) return false;
-  const std::size_t n = rest_positions.size();
   const bool with_normals = !normals.empty();
-  for (std::size_t v = 0; v < n; ++v) {
-    const glm::mat4 blended =
-        blend_skinning_matrix(&joints[v * kMaxInfluences], &weights[v * kMaxInfluences], skinning_matrices);
+  return run_per_vertex(*this, [&](std::size_t v, const std::int32_t* joint, const float* weight) {
+    const glm::mat4 blended = blend_skinning_matrix(joint, weight, skinning_matrices);
     positions[v] = glm::vec3(blended * glm::vec4(rest_positions[v], 1.0f));
     if (with_normals) {
       const glm::vec3 n3 = glm::mat3(blended) * rest_normals[v];
       const float len = glm::length(n3);
       normals[v] = len > 0.0f ? n3 / len : rest_normals[v];
     }
-  }
-  return true;
+  });
 }
 
 }  // namespace skinlab

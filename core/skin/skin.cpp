@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/fast_skinning.hpp"
+#include "core/skin/skinning_spans.hpp"
 
 namespace skinlab {
 
@@ -16,26 +17,16 @@ void run_skinning(const Model& model, const Pose& pose, SkinningMethod method, s
   switch (method) {
     case SkinningMethod::linear_blend: {
       FastSkinningJob job;
-      job.rest_positions = rest;
-      job.rest_normals = rest_normals;
-      job.joints = weights.joints;
-      job.weights = weights.weights;
+      set_spans(job, rest, rest_normals, weights, positions, normals);
       job.skinning_matrices = pose.skinning;
-      job.positions = positions;
-      job.normals = normals;
       job.pool = pool;
       ran = job.run();
       break;
     }
     case SkinningMethod::dual_quaternion: {
       DualQuaternionSkinningJob job;
-      job.rest_positions = rest;
-      job.rest_normals = rest_normals;
-      job.joints = weights.joints;
-      job.weights = weights.weights;
+      set_spans(job, rest, rest_normals, weights, positions, normals);
       job.dual_quaternions = dual_quaternion_palette(model, pose);
-      job.positions = positions;
-      job.normals = normals;
       ran = job.run();
       break;
     }

@@ -1,6 +1,7 @@
 #pragma once
 // The checks every skinning job (linear blend, dual quaternion, the optimized
 // path) makes of its spans before it runs.
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -40,16 +41,35 @@ bool skinning_job_valid(const Job& job, std::size_t palette_size) {
          joints_in_range(job.joints, palette_size);
 }
 
+// A job's spans: rest positions, rest normals and (joint, weight) pairs in,
+// `positions` and `normals` (sized like the rest data) out.
+template <class Job>
+void set_spans(Job& job, std::span<const glm::vec3> rest_positions, std::span<const glm::vec3> rest_normals,
+               const SkinWeights& weights, std::span<glm::vec3> positions, std::span<glm::vec3> normals) {
+  job.rest_positions = rest_positions;
+  job.rest_normals = rest_normals;
+  job.joints = weights.joints;
+  job.weights = weights.weights;
+  job.positions = positions;
+  job.normals = normals;
+}
+
 // A job's mesh spans for the whole of `model`: its rest positions, normals and
 // weights in, `positions` and `normals` (sized like the mesh) out.
 template <class Job>
 void set_mesh_spans(Job& job, const Model& model, std::span<glm::vec3> positions, std::span<glm::vec3> normals) {
-  job.rest_positions = model.mesh.positions;
-  job.rest_normals = model.mesh.normals;
-  job.joints = model.weights.joints;
-  job.weights = model.weights.weights;
-  job.positions = positions;
-  job.normals = normals;
+  set_spans(job, model.mesh.positions, model.mesh.normals, model.weights, positions, normals);
+}
+
+// What the scalar jobs' run() share: nothing unless validate() passes, then
+// `skin_vertex(v, joints, weights)` for every vertex v, with pointers to its
+// kMaxInfluences joint indices and weights.
+template <class Job, class SkinVertex>
+bool run_per_vertex(const Job& job, SkinVertex&& skin_vertex) {
+  if (!job.validate()) return false;
+  const std::size_t n = job.rest_positions.size();
+  for (std::size_t v = 0; v < n; ++v) skin_vertex(v, &job.joints[v * kMaxInfluences], &job.weights[v * kMaxInfluences]);
+  return true;
 }
 
 }  // namespace skinlab

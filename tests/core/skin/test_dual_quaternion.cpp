@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/anim/pose.hpp"
 #include "core/skin/linear_blend_skinning.hpp"
+#include "core/skin/skinning_spans.hpp"
 
 using namespace skinlab;
 
@@ -258,13 +259,8 @@ TEST_CASE("dual quaternion skinning allocates nothing per frame", "[dual_quatern
   std::vector<DualQuaternion> dqs(3);
   std::vector<glm::vec3> positions(model.mesh.vertex_count()), normals(model.mesh.vertex_count());
   DualQuaternionSkinningJob job;
-  job.rest_positions = model.mesh.positions;
-  job.rest_normals = model.mesh.normals;
-  job.joints = model.weights.joints;
-  job.weights = model.weights.weights;
+  set_mesh_spans(job, model, positions, normals);
   job.dual_quaternions = dqs;
-  job.positions = positions;
-  job.normals = normals;
   test::g_allocations = 0;
   test::g_count_allocations = true;
   skinning_dual_quaternions(model, pose, dqs);
