@@ -288,6 +288,14 @@ SKINLAB_ALWAYS_INLINE void store12(float* out, v16 x) {
   store4(out + 8, high);
 }
 
+// Blocks kI and kJ (four floats each) of a, then blocks kI and kJ of b.
+template <int kI, int kJ>
+SKINLAB_ALWAYS_INLINE v16 join_blocks(v16 a, v16 b) {
+  return __builtin_shufflevector(a, b, 4 * kI, 4 * kI + 1, 4 * kI + 2, 4 * kI + 3, 4 * kJ, 4 * kJ + 1, 4 * kJ + 2,
+                                 4 * kJ + 3, 16 + 4 * kI, 17 + 4 * kI, 18 + 4 * kI, 19 + 4 * kI, 16 + 4 * kJ,
+                                 17 + 4 * kJ, 18 + 4 * kJ, 19 + 4 * kJ);
+}
+
 // Vertices v .. v+3 with whole-register AVX-512 arithmetic: the four blended
 // matrices are transposed by 128-bit blocks, so that C_j holds column j of each of
 // the four, and one FMA a column transforms all four positions (or normals). The
@@ -296,14 +304,10 @@ template <bool kNormals, bool kClamp>
 SKINLAB_ALWAYS_INLINE void skin4_transposed(const Arrays& a, std::size_t v) {
   const v16 m0 = blend<Wide16, kClamp>(a, v).x, m1 = blend<Wide16, kClamp>(a, v + 1).x;
   const v16 m2 = blend<Wide16, kClamp>(a, v + 2).x, m3 = blend<Wide16, kClamp>(a, v + 3).x;
-  const v16 t0 = __builtin_shufflevector(m0, m1, 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23);
-  const v16 t1 = __builtin_shufflevector(m0, m1, 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31);
-  const v16 t2 = __builtin_shufflevector(m2, m3, 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23);
-  const v16 t3 = __builtin_shufflevector(m2, m3, 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31);
-  const v16 c0 = __builtin_shufflevector(t0, t2, 0, 1, 2, 3, 8, 9, 10, 11, 16, 17, 18, 19, 24, 25, 26, 27);
-  const v16 c1 = __builtin_shufflevector(t0, t2, 4, 5, 6, 7, 12, 13, 14, 15, 20, 21, 22, 23, 28, 29, 30, 31);
-  const v16 c2 = __builtin_shufflevector(t1, t3, 0, 1, 2, 3, 8, 9, 10, 11, 16, 17, 18, 19, 24, 25, 26, 27);
-  const v16 c3 = __builtin_shufflevector(t1, t3, 4, 5, 6, 7, 12, 13, 14, 15, 20, 21, 22, 23, 28, 29, 30, 31);
+  const v16 t0 = join_blocks<0, 1>(m0, m1), t1 = join_blocks<2, 3>(m0, m1);
+  const v16 t2 = join_blocks<0, 1>(m2, m3), t3 = join_blocks<2, 3>(m2, m3);
+  const v16 c0 = join_blocks<0, 2>(t0, t2), c1 = join_blocks<1, 3>(t0, t2);
+  const v16 c2 = join_blocks<0, 2>(t1, t3), c3 = join_blocks<1, 3>(t1, t3);
 
   const v16 rp = load12(a.rest_positions + 3 * v);
   store12(a.positions + 3 * v, c0 * spread<0>(rp) + c1 * spread<1>(rp) + c2 * spread<2>(rp) + c3);
@@ -380,6 +384,40 @@ SKINLAB_ALWAYS_INLINE void normalize_exactly(const Arrays& a, std::size_t begin,
   }
 }
 
+// Sixteen (x, y, z) triples packed in three 16-vectors p0, p1, p2 (48 floats):
+// float m is coordinate m % 3 of triple m / 3. Either way two two-register shuffles
+// a vector, lane l of each taking the index f(l).
+#define SKINLAB_SIXTEEN_LANES(f) \
+  f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7), f(8), f(9), f(10), f(11), f(12), f(13), f(14), f(15)
+
+// Coordinate kI (0 x, 1 y, 2 z) of the sixteen triples: triple k's is float 3k + kI,
+// in p0 / p1 below 32, else in p2 (lane 16 + 3k + kI - 32 of the second shuffle).
+template <int kI>
+SKINLAB_ALWAYS_INLINE v16 coordinate16(v16 p0, v16 p1, v16 p2) {
+  constexpr auto from_p01 = [](int k) { return 3 * k + kI < 32 ? 3 * k + kI : 0; };
+  constexpr auto with_p2 = [](int k) { return 3 * k + kI < 32 ? k : 3 * k + kI - 16; };
+  const v16 t = __builtin_shufflevector(p0, p1, SKINLAB_SIXTEEN_LANES(from_p01));
+  return __builtin_shufflevector(t, p2, SKINLAB_SIXTEEN_LANES(with_p2));
+}
+
+// The packed vector kB of the triples x, y, z: lane l is float m = 16 kB + l,
+// from x (lane m / 3) or y (16 + m / 3), then z (16 + m / 3).
+template <int kB>
+SKINLAB_ALWAYS_INLINE v16 packed16(v16 x, v16 y, v16 z) {
+  constexpr auto from_xy = [](int l) {
+    const int m = 16 * kB + l;
+    return m % 3 == 2 ? 0 : 16 * (m % 3) + m / 3;
+  };
+  constexpr auto with_z = [](int l) {
+    const int m = 16 * kB + l;
+    return m % 3 == 2 ? 16 + m / 3 : l;
+  };
+  const v16 xy = __builtin_shufflevector(x, y, SKINLAB_SIXTEEN_LANES(from_xy));
+  return __builtin_shufflevector(xy, z, SKINLAB_SIXTEEN_LANES(with_z));
+}
+
+#undef SKINLAB_SIXTEEN_LANES
+
 // The sixteen normals of vertices v .. v+15 (48 packed floats, blended but not yet
 // unit) divided by their lengths, as x, y and z 16-vectors: six two-register
 // shuffles take them apart and six put them back, a quarter of what four-vertex
@@ -388,12 +426,7 @@ SKINLAB_ALWAYS_INLINE void normalize_exactly(const Arrays& a, std::size_t begin,
 SKINLAB_ALWAYS_INLINE void normalize16(const Arrays& a, std::size_t v) {
   float* out = a.normals + 3 * v;
   const v16 p0 = load16(out), p1 = load16(out + 16), p2 = load16(out + 32);
-  const v16 tx = __builtin_shufflevector(p0, p1, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 0, 0, 0, 0, 0);
-  const v16 ty = __builtin_shufflevector(p0, p1, 1, 4, 7, 10, 13, 16, 19, 22, 25, 28, 31, 0, 0, 0, 0, 0);
-  const v16 tz = __builtin_shufflevector(p0, p1, 2, 5, 8, 11, 14, 17, 20, 23, 26, 29, 0, 0, 0, 0, 0, 0);
-  v16 x = __builtin_shufflevector(tx, p2, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 17, 20, 23, 26, 29);
-  v16 y = __builtin_shufflevector(ty, p2, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 18, 21, 24, 27, 30);
-  v16 z = __builtin_shufflevector(tz, p2, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 16, 19, 22, 25, 28, 31);
+  v16 x = coordinate16<0>(p0, p1, p2), y = coordinate16<1>(p0, p1, p2), z = coordinate16<2>(p0, p1, p2);
   const v16 squared = x * x + y * y + z * z;
 
   // The 12-bit estimate a quarter at a time (SSE), joined through 8-vectors (a
@@ -410,12 +443,7 @@ SKINLAB_ALWAYS_INLINE void normalize16(const Arrays& a, std::size_t v) {
   y *= inverse;
   z *= inverse;
 
-  const v16 xy0 = __builtin_shufflevector(x, y, 0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5);
-  const v16 xy1 = __builtin_shufflevector(x, y, 21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26);
-  const v16 xy2 = __builtin_shufflevector(x, y, 0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0);
-  const v16 q0 = __builtin_shufflevector(xy0, z, 0, 1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15);
-  const v16 q1 = __builtin_shufflevector(xy1, z, 0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15);
-  const v16 q2 = __builtin_shufflevector(xy2, z, 26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31);
+  const v16 q0 = packed16<0>(x, y, z), q1 = packed16<1>(x, y, z), q2 = packed16<2>(x, y, z);
   std::memcpy(out, &q0, sizeof q0);
   std::memcpy(out + 16, &q1, sizeof q1);
   std::memcpy(out + 32, &q2, sizeof q2);
