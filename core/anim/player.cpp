@@ -6,24 +6,21 @@
 
 #include "core/anim/additive.hpp"
 #include "core/math/interpolation.hpp"
+#include "core/model/skeleton.hpp"
+#include "core/names.hpp"
 
 namespace skinlab {
 
-std::optional<LoopMode> parse_loop_mode(std::string_view name) {
-  if (name == "loop") return LoopMode::loop;
-  if (name == "ping-pong") return LoopMode::ping_pong;
-  if (name == "clamp") return LoopMode::clamp;
-  return std::nullopt;
-}
+// The names, read both ways (parse and to_string).
+constexpr Named<LoopMode> kLoopModeNames[] = {
+    {LoopMode::loop, "loop"},
+    {LoopMode::ping_pong, "ping-pong"},
+    {LoopMode::clamp, "clamp"},
+};
 
-const char* to_string(LoopMode mode) {
-  switch (mode) {
-    case LoopMode::loop: return "loop";
-    case LoopMode::ping_pong: return "ping-pong";
-    case LoopMode::clamp: return "clamp";
-  }
-  return "?";
-}
+std::optional<LoopMode> parse_loop_mode(std::string_view name) { return value_named(kLoopModeNames, name); }
+
+const char* to_string(LoopMode mode) { return name_of(kLoopModeNames, mode); }
 
 bool repeats_first_key(const Clip& clip) {
   if (clip.tracked() || clip.key_count() < 3) return false;
@@ -105,11 +102,7 @@ double clip_frame(const Clip& clip, double seconds, LoopMode mode) {
 Player::Player(const Model& model) : model_(&model) {
   const auto n = static_cast<std::size_t>(model.joint_count());
   bind_local_.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    const int p = model.skeleton.parents[j];
-    bind_local_[j] = p < 0 ? model.bind_global[j]
-                           : inverse(model.bind_global[static_cast<std::size_t>(p)]) * model.bind_global[j];
-  }
+  global_to_local(model.skeleton.parents, model.bind_global, bind_local_);
   scratch_.resize(n);
   snapshot_.resize(n);
   layer_key_.resize(n);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/model/skeleton.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/linear_blend_skinning.hpp"
 #include "core/skin/skinning_spans.hpp"
@@ -61,11 +62,7 @@ void evaluate_pose(const Model& model, int clip, double frame, ClipEnd end, Pose
 void evaluate_bind_pose(const Model& model, Pose& pose) {
   pose.resize(model.joint_count());
   // Local frames of the bind pose, recovered from the globals: L_j = G_p^-1 G_j.
-  for (std::size_t j = 0; j < pose.local.size(); ++j) {
-    const int p = model.skeleton.parents[j];
-    pose.local[j] = p < 0 ? model.bind_global[j]
-                          : inverse(model.bind_global[static_cast<std::size_t>(p)]) * model.bind_global[j];
-  }
+  global_to_local(model.skeleton.parents, model.bind_global, pose.local);
   pose.global = model.bind_global;
   std::fill(pose.skinning.begin(), pose.skinning.end(), glm::mat4(1.0f));  // S_j = B_j B_j^-1
   for (std::size_t j = 0; j < pose.global.size(); ++j) pose.global_matrix[j] = glm::inverse(model.inverse_bind[j]);

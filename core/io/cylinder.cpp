@@ -5,24 +5,23 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/names.hpp"
 
 namespace skinlab {
 
+// The names, read both ways (parse and to_string).
+constexpr Named<CylinderWeights> kWeightNames[] = {
+    {CylinderWeights::rigid, "rigid"},
+    {CylinderWeights::linear, "linear"},
+    {CylinderWeights::smooth, "smooth"},
+};
+
 CylinderWeights parse_cylinder_weights(const std::string& name) {
-  if (name == "rigid") return CylinderWeights::rigid;
-  if (name == "linear") return CylinderWeights::linear;
-  if (name == "smooth") return CylinderWeights::smooth;
+  if (const auto w = value_named(kWeightNames, name)) return *w;
   throw Error("unknown weight mode '" + name + "' (expected rigid, linear or smooth)");
 }
 
-const char* to_string(CylinderWeights w) {
-  switch (w) {
-    case CylinderWeights::rigid: return "rigid";
-    case CylinderWeights::linear: return "linear";
-    case CylinderWeights::smooth: return "smooth";
-  }
-  return "?";
-}
+const char* to_string(CylinderWeights w) { return name_of(kWeightNames, w); }
 
 std::optional<std::string> validate(const CylinderParams& p) {
   if (!(p.radius > 0.0f) || !std::isfinite(p.radius)) return std::string("the radius must be > 0");

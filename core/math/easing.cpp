@@ -1,15 +1,12 @@
 #include "core/math/easing.hpp"
 
+#include "core/names.hpp"
+
 namespace skinlab {
 
 namespace {
 
-struct EasingName {
-  Easing easing;
-  const char* name;
-};
-
-constexpr EasingName kNames[] = {
+constexpr Named<Easing> kNames[] = {
     {Easing::linear, "linear"},
     {Easing::ease_in, "ease-in"},
     {Easing::ease_out, "ease-out"},
@@ -55,15 +52,11 @@ float max_slope(Easing e) {
 }
 
 std::optional<Easing> parse_easing(std::string_view name) {
-  for (const EasingName& n : kNames)
-    if (name == n.name) return n.easing;
-  return std::nullopt;
+  return value_named(kNames, name);
 }
 
 const char* to_string(Easing e) {
-  for (const EasingName& n : kNames)
-    if (n.easing == e) return n.name;
-  return "?";
+  return name_of(kNames, e);
 }
 
 const char* easing_names() {

@@ -43,6 +43,15 @@ std::vector<RigidFrame> local_to_global(std::span<const int> parents,
   return global;
 }
 
+void global_to_local(std::span<const int> parents, std::span<const RigidFrame> global,
+                     std::span<RigidFrame> local) {
+  assert(parents.size() == global.size() && global.size() == local.size());
+  for (std::size_t j = 0; j < global.size(); ++j) {
+    const int p = parents[j];
+    local[j] = p < 0 ? global[j] : inverse(global[static_cast<std::size_t>(p)]) * global[j];
+  }
+}
+
 void inverse(std::span<const RigidFrame> in, std::span<RigidFrame> out) {
   assert(in.size() == out.size());
   for (std::size_t j = 0; j < in.size(); ++j) out[j] = inverse(in[j]);

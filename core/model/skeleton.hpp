@@ -1,6 +1,6 @@
 #pragma once
 // A skeleton's hierarchy and the per-joint operations of the lab sheet:
-// local_to_global (question 10), extract_bones (11), inverse (17), multiply (18).
+// local_to_global (question 10) and back, extract_bones (11), inverse (17), multiply (18).
 // Poses are flat arrays of frames, one per joint, in skeleton order.
 #include <optional>
 #include <span>
@@ -31,6 +31,11 @@ void local_to_global(std::span<const int> parents, std::span<const RigidFrame> l
                      std::span<RigidFrame> global);
 std::vector<RigidFrame> local_to_global(std::span<const int> parents,
                                         std::span<const RigidFrame> local);
+
+// The other way: L_j = G_parent(j)^-1 G_j (L_j = G_j for a root), as the bind
+// pose's local frames are recovered from B_j.
+void global_to_local(std::span<const int> parents, std::span<const RigidFrame> global,
+                     std::span<RigidFrame> local);
 
 // out[j] = inverse(in[j]).
 void inverse(std::span<const RigidFrame> in, std::span<RigidFrame> out);

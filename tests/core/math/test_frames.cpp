@@ -90,6 +90,21 @@ TEST_CASE("slerp across a sign-flipped quaternion takes the short way", "[interp
   REQUIRE(glm::length(slerp_shortest(glm::quat(1, 0, 0, 0), c, 0.5f)) == Approx(1.0f).epsilon(1e-6));
 }
 
+TEST_CASE("global_to_local undoes local_to_global", "[skeleton]") {
+  const std::vector<int> parents{-1, 0, 1, 0};
+  const std::vector<RigidFrame> local{{axis_angle({0, 0, 1}, 30), {1, 2, 3}},
+                                      {axis_angle({1, 0, 0}, 45), {0, 0, 25}},
+                                      {axis_angle({0, 1, 0}, -60), {0, 4, 0}},
+                                      {axis_angle({1, 1, 0}, 90), {2, 0, 0}}};
+  const std::vector<RigidFrame> global = local_to_global(parents, local);
+  std::vector<RigidFrame> back(local.size());
+  global_to_local(parents, global, back);
+  for (std::size_t j = 0; j < local.size(); ++j) {
+    require_vec(back[j].translation, local[j].translation);
+    REQUIRE(std::abs(glm::dot(back[j].rotation, local[j].rotation)) == Approx(1.0f).margin(1e-5));
+  }
+}
+
 TEST_CASE("extract_bones gives one segment per non-root joint", "[skeleton]") {
   const std::vector<int> parents{-1, 0, 1};
   const std::vector<RigidFrame> global = local_to_global(parents, cylinder_bind_pose(50.0f));
