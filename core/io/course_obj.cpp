@@ -140,12 +140,8 @@ std::string first_serious_warning(const std::string& warnings) {
   return "";
 }
 
-}  // namespace
-
-CourseMesh read_course_obj(const std::string& path, int joint_count) {
-  const std::string text = read_text_file(path);
-  CourseMesh out;
-  const ObjScan s = scan(path, text, joint_count, out.weights);
+// The scan's counts: v lines, one sk line a v, f lines.
+void check_line_counts(const std::string& path, const ObjScan& s) {
   if (s.v == 0) throw file_error(path, s.last_line, "no v lines: not a mesh");
   const std::size_t sk = s.sk_lines.size();
   if (sk == 0) throw file_error(path, s.last_line, "no sk lines: the course's OBJ gives one per v");
@@ -156,11 +152,13 @@ CourseMesh read_course_obj(const std::string& path, int joint_count) {
                                      " v lines: the course's OBJ gives one per v, in v order");
   }
   if (s.face_lines.empty()) throw file_error(path, s.last_line, "no f lines (truncated?)");
+}
 
+// tinyobjloader's reading of `text`, which must find the v, vt and vn the scan counted.
+void parse_checked(const std::string& path, const std::string& text, const ObjScan& s, tinyobj::ObjReader& reader) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // one face per f line, so faces map back to their lines
   config.vertex_color = false;
-  tinyobj::ObjReader reader;
   if (!reader.ParseFromString(text, "", config)) throw Error(path + ": " + first_line(reader.Error()));
   const tinyobj::attrib_t& a = reader.GetAttrib();
   if (a.vertices.size() != 3 * s.v || a.texcoords.size() != 2 * s.vt || a.normals.size() != 3 * s.vn)
@@ -168,13 +166,62 @@ CourseMesh read_course_obj(const std::string& path, int joint_count) {
                 std::to_string(a.texcoords.size() / 2) + " vt, " + std::to_string(a.normals.size() / 3) +
                 " vn where the file has " + std::to_string(s.v) + ", " + std::to_string(s.vt) + ", " +
                 std::to_string(s.vn));
+}
 
-  const std::size_t n = s.v;
-  Mesh& mesh = out.mesh;
-  mesh.positions.resize(n);
-  for (std::size_t v = 0; v < n; ++v) mesh.positions[v] = {a.vertices[3 * v], a.vertices[3 * v + 1], a.vertices[3 * v + 2]};
-  // The vt / vn index each v got from its first corner, -1 before any.
-  std::vector<int> uv_of(n, -1), normal_of(n, -1);
+// One corner of a face, for its errors: "FILE:LINE: corner C ...". Spelled out only
+// on an error: this runs for every corner of the mesh.
+struct CornerAt {
+  const std::string& path;
+  long line;
+  unsigned corner;  // from 0
+  Error error(const std::string& what) const {
+    return file_error(path, line, "corner " + std::to_string(corner + 1) + " " + what);
+  }
+};
+
+// The corner's v, its vt and vn within the file's counts.
+std::size_t checked_vertex(const CornerAt& at, const tinyobj::index_t& i, const ObjScan& s) {
+  if (i.vertex_index < 0 || static_cast<std::size_t>(i.vertex_index) >= s.v)
+    throw at.error("refers to v " + std::to_string(i.vertex_index + 1) + " but the file has " + std::to_string(s.v) +
+                   " v lines");
+  if (i.texcoord_index >= 0 && static_cast<std::size_t>(i.texcoord_index) >= s.vt)
+    throw at.error("refers to vt " + std::to_string(i.texcoord_index + 1) + " but the file has " +
+                   std::to_string(s.vt) + " vt lines");
+  if (i.normal_index >= 0 && static_cast<std::size_t>(i.normal_index) >= s.vn)
+    throw at.error("refers to vn " + std::to_string(i.normal_index + 1) + " but the file has " +
+                   std::to_string(s.vn) + " vn lines");
+  if (i.texcoord_index < -1 || i.normal_index < -1)
+    throw at.error("has a relative vt or vn index before the start of the file");
+  return static_cast<std::size_t>(i.vertex_index);
+}
+
+// A per-v attribute (vt or vn, `dim` floats each in `values`): v keeps the index
+// its first corner gave it (`index_of`, -1 before any); a second, different value
+// for the same v cannot be kept.
+void claim_attribute(std::vector<int>& index_of, std::size_t v, int index, const std::vector<float>& values, int dim,
+                     const char* kind, const char* noun, const CornerAt& at) {
+  if (index < 0) return;
+  if (index_of[v] < 0) {
+    index_of[v] = index;
+    return;
+  }
+  const auto same = [&](int x, int y) {
+    for (int k = 0; k < dim; ++k)
+      if (values[static_cast<std::size_t>(dim * x + k)] != values[static_cast<std::size_t>(dim * y + k)]) return false;
+    return true;
+  };
+  if (index_of[v] != index && !same(index_of[v], index))
+    throw at.error("gives v " + std::to_string(v + 1) + " " + kind + " " + std::to_string(index + 1) +
+                   " where another face gave it " + kind + " " + std::to_string(index_of[v] + 1) +
+                   ": the course's format has one " + noun + " per v");
+}
+
+// The faces tinyobjloader read, each checked at its f line and fanned into the
+// mesh's triangles from its first corner; uv_of / normal_of (one a v, -1) get the
+// vt / vn index each v has from its first corner.
+void read_faces(const std::string& path, const ObjScan& s, const tinyobj::ObjReader& reader, Mesh& mesh,
+                std::vector<int>& uv_of, std::vector<int>& normal_of) {
+  const tinyobj::attrib_t& a = reader.GetAttrib();
   std::size_t face = 0;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     std::size_t corner = 0;
@@ -182,44 +229,11 @@ CourseMesh read_course_obj(const std::string& path, int joint_count) {
       if (face >= s.face_lines.size()) throw Error(path + ": tinyobjloader read more faces than the file has");
       const long line = s.face_lines[face++];
       for (unsigned c = 0; c < count; ++c) {
+        const CornerAt at{path, line, c};
         const tinyobj::index_t& i = shape.mesh.indices[corner + c];
-        // Only spelled out on an error: this loop runs for every corner of the mesh.
-        auto where = [c] { return "corner " + std::to_string(c + 1) + " "; };
-        if (i.vertex_index < 0 || static_cast<std::size_t>(i.vertex_index) >= n)
-          throw file_error(path, line, where() + "refers to v " + std::to_string(i.vertex_index + 1) +
-                                           " but the file has " + std::to_string(n) + " v lines");
-        if (i.texcoord_index >= 0 && static_cast<std::size_t>(i.texcoord_index) >= s.vt)
-          throw file_error(path, line, where() + "refers to vt " + std::to_string(i.texcoord_index + 1) +
-                                           " but the file has " + std::to_string(s.vt) + " vt lines");
-        if (i.normal_index >= 0 && static_cast<std::size_t>(i.normal_index) >= s.vn)
-          throw file_error(path, line, where() + "refers to vn " + std::to_string(i.normal_index + 1) +
-                                           " but the file has " + std::to_string(s.vn) + " vn lines");
-        if (i.texcoord_index < -1 || i.normal_index < -1)
-          throw file_error(path, line, where() + "has a relative vt or vn index before the start of the file");
-        const auto v = static_cast<std::size_t>(i.vertex_index);
-        // Per-v attributes: a second, different value for the same v cannot be kept.
-        auto same = [](const std::vector<float>& values, int dim, int x, int y) {
-          for (int k = 0; k < dim; ++k)
-            if (values[static_cast<std::size_t>(dim * x + k)] != values[static_cast<std::size_t>(dim * y + k)])
-              return false;
-          return true;
-        };
-        if (i.texcoord_index >= 0) {
-          if (uv_of[v] < 0) uv_of[v] = i.texcoord_index;
-          else if (uv_of[v] != i.texcoord_index && !same(a.texcoords, 2, uv_of[v], i.texcoord_index))
-            throw file_error(path, line, where() + "gives v " + std::to_string(v + 1) + " vt " +
-                                             std::to_string(i.texcoord_index + 1) + " where another face gave it vt " +
-                                             std::to_string(uv_of[v] + 1) +
-                                             ": the course's format has one uv per v");
-        }
-        if (i.normal_index >= 0) {
-          if (normal_of[v] < 0) normal_of[v] = i.normal_index;
-          else if (normal_of[v] != i.normal_index && !same(a.normals, 3, normal_of[v], i.normal_index))
-            throw file_error(path, line, where() + "gives v " + std::to_string(v + 1) + " vn " +
-                                             std::to_string(i.normal_index + 1) + " where another face gave it vn " +
-                                             std::to_string(normal_of[v] + 1) +
-                                             ": the course's format has one normal per v");
-        }
+        const std::size_t v = checked_vertex(at, i, s);
+        claim_attribute(uv_of, v, i.texcoord_index, a.texcoords, 2, "vt", "uv", at);
+        claim_attribute(normal_of, v, i.normal_index, a.normals, 3, "vn", "normal", at);
         if (c >= 2) {  // a fan from the first corner (corners before this one are checked)
           mesh.indices.push_back(static_cast<std::uint32_t>(shape.mesh.indices[corner].vertex_index));
           mesh.indices.push_back(static_cast<std::uint32_t>(shape.mesh.indices[corner + c - 1].vertex_index));
@@ -233,12 +247,14 @@ CourseMesh read_course_obj(const std::string& path, int joint_count) {
     throw file_error(path, s.face_lines[face < s.face_lines.size() ? face : 0],
                      "tinyobjloader dropped this face (" + std::to_string(face) + " of " +
                          std::to_string(s.face_lines.size()) + " read)");
-  // Anything else it noticed is an error too (the course's files give it nothing to
-  // say), except materials: the course has none, and a mesh naming some loads without.
-  if (const std::string warning = first_serious_warning(reader.Warning()); !warning.empty())
-    throw Error(path + ": " + warning);
+}
 
-  if (s.vt > 0) {
+// Each v's uv (where the file has vt lines; (0, 0) for a v no face gives one) and
+// normal (computed from the faces for a v no face gives one).
+void set_uvs_and_normals(const tinyobj::attrib_t& a, std::size_t vt, const std::vector<int>& uv_of,
+                         const std::vector<int>& normal_of, Mesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  if (vt > 0) {
     mesh.uvs.resize(n, glm::vec2(0.0f));
     for (std::size_t v = 0; v < n; ++v)
       if (uv_of[v] >= 0) {
@@ -261,6 +277,30 @@ CourseMesh read_course_obj(const std::string& path, int joint_count) {
     for (std::size_t v = 0; v < n; ++v)
       if (normal_of[v] < 0) mesh.normals[v] = computed[v];
   }
+}
+
+}  // namespace
+
+CourseMesh read_course_obj(const std::string& path, int joint_count) {
+  const std::string text = read_text_file(path);
+  CourseMesh out;
+  const ObjScan s = scan(path, text, joint_count, out.weights);
+  check_line_counts(path, s);
+  tinyobj::ObjReader reader;
+  parse_checked(path, text, s, reader);
+
+  const tinyobj::attrib_t& a = reader.GetAttrib();
+  const std::size_t n = s.v;
+  Mesh& mesh = out.mesh;
+  mesh.positions.resize(n);
+  for (std::size_t v = 0; v < n; ++v) mesh.positions[v] = {a.vertices[3 * v], a.vertices[3 * v + 1], a.vertices[3 * v + 2]};
+  std::vector<int> uv_of(n, -1), normal_of(n, -1);
+  read_faces(path, s, reader, mesh, uv_of, normal_of);
+  // Anything else it noticed is an error too (the course's files give it nothing to
+  // say), except materials: the course has none, and a mesh naming some loads without.
+  if (const std::string warning = first_serious_warning(reader.Warning()); !warning.empty())
+    throw Error(path + ": " + warning);
+  set_uvs_and_normals(a, s.vt, uv_of, normal_of, mesh);
 
   out.weight_sum_min = out.weight_sum_max = s.raw_sums.front();
   for (const float x : s.raw_sums) {
