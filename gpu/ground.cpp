@@ -5,6 +5,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gpu/shader_interface.hpp"
+
 namespace skinlab::gpu {
 
 namespace {
@@ -34,12 +36,12 @@ GroundPass::GroundPass() : empty_vao_(generate<VertexArray>(glGenVertexArrays)) 
   ProgramDesc d;
   d.stages = {{GL_VERTEX_SHADER, &shader_source("ground.vert")}, {GL_FRAGMENT_SHADER, &shader_source("ground.frag")}};
   program_ = ShaderProgram(d);
-  view_projection_ = program_.uniform("u_view_projection");
-  height_ = program_.uniform("u_height");
-  center_ = program_.uniform("u_center");
-  half_size_ = program_.uniform("u_half_size");
-  cell_ = program_.uniform("u_cell");
-  background_ = program_.uniform("u_background");
+  view_projection_ = program_.uniform(ground_uniform::view_projection);
+  height_ = program_.uniform(ground_uniform::height);
+  center_ = program_.uniform(ground_uniform::center);
+  half_size_ = program_.uniform(ground_uniform::half_size);
+  cell_ = program_.uniform(ground_uniform::cell);
+  background_ = program_.uniform(ground_uniform::background);
 }
 
 void GroundPass::draw(const Ground& g, const glm::mat4& view_projection, const glm::vec3& background) const {

@@ -1,6 +1,9 @@
 #include "gpu/shader_interface.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <utility>
+#include <vector>
 
 namespace skinlab::gpu {
 
@@ -18,10 +21,25 @@ std::string make_defines() {
   };
   std::string text;
   for (const auto& [name, value] : constants) text += "#define " + std::string(name) + " " + std::to_string(value) + "\n";
+  // Each uniform once (programs share some names), in the order first declared.
+  std::vector<std::string> uniforms(std::begin(kMeshUniformNames), std::end(kMeshUniformNames));
+  uniforms.insert(uniforms.end(), {kSkinningMatricesUniform, kDualQuaternionsUniform});
+  uniforms.insert(uniforms.end(), std::begin(ground_uniform::kAll), std::end(ground_uniform::kAll));
+  uniforms.insert(uniforms.end(), std::begin(overlay_uniform::kAll), std::end(overlay_uniform::kAll));
+  for (std::size_t i = 0; i < uniforms.size(); ++i)
+    if (std::find(uniforms.begin(), uniforms.begin() + static_cast<std::ptrdiff_t>(i), uniforms[i]) ==
+        uniforms.begin() + static_cast<std::ptrdiff_t>(i))
+      text += "#define " + uniform_macro(uniforms[i].c_str()) + " " + uniforms[i] + "\n";
   return text;
 }
 
 }  // namespace
+
+std::string uniform_macro(const char* name) {
+  std::string macro(name);
+  for (char& c : macro) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return macro;
+}
 
 const std::string& shader_interface_defines() {
   static const std::string defines = make_defines();

@@ -68,16 +68,16 @@ SkeletonOverlay::SkeletonOverlay()
                   {GL_GEOMETRY_SHADER, &shader_source("overlay_line.geom")},
                   {GL_FRAGMENT_SHADER, &shader_source("overlay_line.frag")}};
   lines_ = ShaderProgram(lines);
-  lines_view_projection_ = lines_.uniform("u_view_projection");
-  lines_viewport_ = lines_.uniform("u_viewport_size");
-  lines_width_ = lines_.uniform("u_line_width");
+  lines_view_projection_ = lines_.uniform(overlay_uniform::view_projection);
+  lines_viewport_ = lines_.uniform(overlay_uniform::viewport_size);
+  lines_width_ = lines_.uniform(overlay_uniform::line_width);
 
   ProgramDesc points;
   points.stages = {{GL_VERTEX_SHADER, &shader_source("overlay.vert")},
                    {GL_FRAGMENT_SHADER, &shader_source("overlay_point.frag")}};
   points_ = ShaderProgram(points);
-  points_view_projection_ = points_.uniform("u_view_projection");
-  points_size_ = points_.uniform("u_point_size");
+  points_view_projection_ = points_.uniform(overlay_uniform::view_projection);
+  points_size_ = points_.uniform(overlay_uniform::point_size);
 
   glBindVertexArray(vao_.get());
   glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());

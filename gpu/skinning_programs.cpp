@@ -28,9 +28,9 @@ GLint max_vertex_uniform_components() {
 ShaderProgram skinning_program(const char* define, int joints, const char* array, GLint& array_location,
                                MeshUniformLocations& uniforms) {
   ShaderProgram program = mesh_program(define, joints);
-  array_location = program.uniform(array);
+  array_location = program.uniform((std::string(array) + "[0]").c_str());
   uniforms = locate_mesh_uniforms(program);
-  if (array_location < 0) throw Error(program.label() + ": no " + std::string(array, std::string(array).find('[')) + " uniform");
+  if (array_location < 0) throw Error(program.label() + ": no " + array + " uniform");
   return program;
 }
 

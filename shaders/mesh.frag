@@ -7,14 +7,14 @@ in vec2 v_uv;
 in vec3 v_weight_colour;
 in float v_heat;
 
-uniform int u_colouring;  // COLOURING_SHADED, _WEIGHTS, _HEATMAP, or _FLAT (u_flat_colour)
-uniform int u_textured;
-uniform sampler2D u_texture;
-uniform vec4 u_flat_colour;
-uniform vec3 u_base_colour;   // the material's colour, drawn where it has no texture (shown)
-uniform vec3 u_texture_tint;  // what its texture is multiplied by
-uniform vec3 u_eye;
-uniform vec3 u_light_direction;  // towards the light, unit length
+uniform int U_COLOURING;  // COLOURING_SHADED, _WEIGHTS, _HEATMAP, or _FLAT (U_FLAT_COLOUR)
+uniform int U_TEXTURED;
+uniform sampler2D U_TEXTURE;
+uniform vec4 U_FLAT_COLOUR;
+uniform vec3 U_BASE_COLOUR;   // the material's colour, drawn where it has no texture (shown)
+uniform vec3 U_TEXTURE_TINT;  // what its texture is multiplied by
+uniform vec3 U_EYE;
+uniform vec3 U_LIGHT_DIRECTION;  // towards the light, unit length
 
 out vec4 frag_colour;
 
@@ -33,25 +33,25 @@ vec3 heat_colour(float w) {
 }
 
 void main() {
-  if (u_colouring == COLOURING_FLAT) {
-    frag_colour = u_flat_colour;
+  if (U_COLOURING == COLOURING_FLAT) {
+    frag_colour = U_FLAT_COLOUR;
     return;
   }
-  vec3 view = normalize(u_eye - v_world_position);
+  vec3 view = normalize(U_EYE - v_world_position);
   vec3 n = normalize(v_world_normal);
   // Two-sided: the inside of an open tube is lit as seen.
   if (dot(n, view) < 0.0) n = -n;
 
   vec3 base;
-  if (u_colouring == COLOURING_WEIGHTS) base = v_weight_colour;
-  else if (u_colouring == COLOURING_HEATMAP) base = heat_colour(v_heat);
-  else if (u_textured == 1) base = texture(u_texture, v_uv).rgb * u_texture_tint;
-  else base = u_base_colour;
+  if (U_COLOURING == COLOURING_WEIGHTS) base = v_weight_colour;
+  else if (U_COLOURING == COLOURING_HEATMAP) base = heat_colour(v_heat);
+  else if (U_TEXTURED == 1) base = texture(U_TEXTURE, v_uv).rgb * U_TEXTURE_TINT;
+  else base = U_BASE_COLOUR;
 
-  float key = max(dot(n, u_light_direction), 0.0);
-  float fill = max(dot(n, normalize(vec3(-u_light_direction.x, 0.3, -u_light_direction.z))), 0.0);
+  float key = max(dot(n, U_LIGHT_DIRECTION), 0.0);
+  float fill = max(dot(n, normalize(vec3(-U_LIGHT_DIRECTION.x, 0.3, -U_LIGHT_DIRECTION.z))), 0.0);
   float sky = 0.5 + 0.5 * n.y;
-  vec3 halfway = normalize(u_light_direction + view);
+  vec3 halfway = normalize(U_LIGHT_DIRECTION + view);
   float specular = pow(max(dot(n, halfway), 0.0), 40.0) * 0.18;
   vec3 lit = base * (0.22 + 0.12 * sky + 0.70 * key + 0.18 * fill) + vec3(specular);
   frag_colour = vec4(lit, 1.0);

@@ -9,8 +9,9 @@
 //     core/skin/dual_quaternion_skinning.cpp does;
 //   neither: the static shader, for positions already skinned on the CPU.
 // All compute the weight colours, so the CPU path draws the same picture.
-// Attribute locations and other shared constants are #defines from
-// gpu/shader_interface.hpp, inserted before this file at compile time.
+// Attribute locations, uniform names (U_PLACEMENT: u_placement) and other shared
+// constants are #defines from gpu/shader_interface.hpp, inserted before this file
+// at compile time.
 
 layout(location = A_POSITION) in vec3 a_position;
 layout(location = A_NORMAL) in vec3 a_normal;
@@ -20,15 +21,15 @@ layout(location = A_JOINTS_B) in ivec2 a_joints_b;  // influences 4-5
 layout(location = A_WEIGHTS_A) in vec4 a_weights_a;
 layout(location = A_WEIGHTS_B) in vec2 a_weights_b;
 
-uniform mat4 u_placement;        // model to world (rigid or uniformly scaled)
-uniform mat4 u_view_projection;
-uniform int u_heat_joint;
+uniform mat4 U_PLACEMENT;        // model to world (rigid or uniformly scaled)
+uniform mat4 U_VIEW_PROJECTION;
+uniform int U_HEAT_JOINT;
 
 #ifdef SKINNING_LBS
-uniform mat4 u_skinning[MAX_JOINTS];
+uniform mat4 U_SKINNING[MAX_JOINTS];
 #endif
 #ifdef SKINNING_DQS
-uniform vec4 u_dual_quaternions[2 * MAX_JOINTS];  // joint j: [2j] real, [2j + 1] dual
+uniform vec4 U_DUAL_QUATERNIONS[2 * MAX_JOINTS];  // joint j: [2j] real, [2j + 1] dual
 
 // q v q* for a unit quaternion q.
 vec3 rotate(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
@@ -38,7 +39,7 @@ out vec3 v_world_position;
 out vec3 v_world_normal;
 out vec2 v_uv;
 out vec3 v_weight_colour;  // joints' colours blended by the weights
-out float v_heat;          // weight of u_heat_joint
+out float v_heat;          // weight of U_HEAT_JOINT
 
 // Captured by transform feedback: the skinned position and unit normal in model
 // space, before the placement.
@@ -58,8 +59,8 @@ void main() {
                               a_weights_b.y);
 
 #ifdef SKINNING_LBS
-  mat4 blended = weights[0] * u_skinning[joints[0]];
-  for (int i = 1; i < 6; ++i) blended += weights[i] * u_skinning[joints[i]];
+  mat4 blended = weights[0] * U_SKINNING[joints[0]];
+  for (int i = 1; i < 6; ++i) blended += weights[i] * U_SKINNING[joints[i]];
   vec3 position = (blended * vec4(a_position, 1.0)).xyz;
   vec3 normal = mat3(blended) * a_normal;
   float len = length(normal);
@@ -70,19 +71,19 @@ void main() {
   int pivot = 0;
   for (int i = 1; i < 6; ++i)
     if (weights[i] > weights[pivot]) pivot = i;
-  vec4 pivot_real = u_dual_quaternions[2 * joints[pivot]];
+  vec4 pivot_real = U_DUAL_QUATERNIONS[2 * joints[pivot]];
   // A joint's uniform scale s rides as the dual quaternion's size, |real|^2 = s
   // (core's with_scale; 1 for a rigid one): taken out, and blended on its own.
   vec4 real = vec4(0.0), dual = vec4(0.0);
   float scale = 0.0;
   for (int i = 0; i < 6; ++i) {
-    vec4 r = u_dual_quaternions[2 * joints[i]];
+    vec4 r = U_DUAL_QUATERNIONS[2 * joints[i]];
     float s = dot(r, r);
     float unit = inversesqrt(s);
     scale += weights[i] * s;
     float w = dot(r, pivot_real) < 0.0 ? -weights[i] : weights[i];
     real += (w * unit) * r;
-    dual += (w * unit) * u_dual_quaternions[2 * joints[i] + 1];
+    dual += (w * unit) * U_DUAL_QUATERNIONS[2 * joints[i] + 1];
   }
   // Normalized: real to unit length, then dual made orthogonal to it.
   float inv = 1.0 / length(real);
@@ -104,14 +105,14 @@ void main() {
   float heat = 0.0;
   for (int i = 0; i < 6; ++i) {
     colour += weights[i] * joint_colour(joints[i]);
-    if (joints[i] == u_heat_joint) heat += weights[i];
+    if (joints[i] == U_HEAT_JOINT) heat += weights[i];
   }
   v_weight_colour = colour;
   v_heat = heat;
   v_uv = a_uv;
 
-  vec4 world = u_placement * vec4(position, 1.0);
+  vec4 world = U_PLACEMENT * vec4(position, 1.0);
   v_world_position = world.xyz;
-  v_world_normal = mat3(u_placement) * normal;
-  gl_Position = u_view_projection * world;
+  v_world_normal = mat3(U_PLACEMENT) * normal;
+  gl_Position = U_VIEW_PROJECTION * world;
 }

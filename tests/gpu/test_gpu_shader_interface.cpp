@@ -1,5 +1,6 @@
 // The shader interface declared once in C++ (gpu/shader_interface.hpp) is what
-// the linked programs see: attribute locations, uniform names, and mesh.vert's
+// the linked programs see: attribute locations, uniform names (each active at the
+// C++ name, through the macro the GLSL declares it by), and mesh.vert's
 // joint colours equal to gpu::joint_colour (palette.cpp), read back by
 // transform feedback of its weight colour.
 #include <catch2/catch.hpp>
@@ -33,6 +34,14 @@ void check_attributes(const gpu::ShaderProgram& program, std::initializer_list<N
   }
 }
 
+// Each uniform the GLSL declares by its macro is active at the C++ name.
+void check_uniforms(const gpu::ShaderProgram& program, std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    INFO(program.label() << ": " << name);
+    CHECK(program.uniform(name) >= 0);
+  }
+}
+
 void check_mesh_program(const gpu::ShaderProgram& program) {
   check_attributes(program, {{"a_position", gpu::attribute::position},
                              {"a_normal", gpu::attribute::normal},
@@ -55,13 +64,13 @@ TEST_CASE("the mesh programs' attribute locations and uniforms are shader_interf
   check_mesh_program(gpu::mesh_program());
   const gpu::ShaderProgram lbs = gpu::mesh_program("SKINNING_LBS", 3);
   check_mesh_program(lbs);
-  CHECK(lbs.uniform(gpu::kSkinningMatricesUniform) >= 0);
+  check_uniforms(lbs, {gpu::kSkinningMatricesUniform});
   const gpu::ShaderProgram dqs = gpu::mesh_program("SKINNING_DQS", 3);
   check_mesh_program(dqs);
-  CHECK(dqs.uniform(gpu::kDualQuaternionsUniform) >= 0);
+  check_uniforms(dqs, {gpu::kDualQuaternionsUniform});
 }
 
-TEST_CASE("the overlay program's attribute locations are shader_interface's", "[gpu][shader_interface]") {
+TEST_CASE("the overlay programs' attribute locations and uniforms are shader_interface's", "[gpu][shader_interface]") {
   (void)test::headless();
   gpu::ProgramDesc d;
   d.stages = {{GL_VERTEX_SHADER, &gpu::shader_source("overlay.vert")},
@@ -69,6 +78,26 @@ TEST_CASE("the overlay program's attribute locations are shader_interface's", "[
   const gpu::ShaderProgram points(d);
   check_attributes(points, {{"a_position", gpu::overlay_attribute::position},
                             {"a_colour", gpu::overlay_attribute::colour}});
+  check_uniforms(points, {gpu::overlay_uniform::view_projection, gpu::overlay_uniform::point_size});
+  gpu::ProgramDesc l;
+  l.stages = {{GL_VERTEX_SHADER, &gpu::shader_source("overlay.vert")},
+              {GL_GEOMETRY_SHADER, &gpu::shader_source("overlay_line.geom")},
+              {GL_FRAGMENT_SHADER, &gpu::shader_source("overlay_line.frag")}};
+  const gpu::ShaderProgram lines(l);
+  check_uniforms(lines, {gpu::overlay_uniform::view_projection, gpu::overlay_uniform::viewport_size,
+                         gpu::overlay_uniform::line_width});
+}
+
+TEST_CASE("the ground program's uniforms are shader_interface's", "[gpu][shader_interface]") {
+  (void)test::headless();
+  gpu::ProgramDesc d;
+  d.stages = {{GL_VERTEX_SHADER, &gpu::shader_source("ground.vert")},
+              {GL_FRAGMENT_SHADER, &gpu::shader_source("ground.frag")}};
+  const gpu::ShaderProgram ground(d);
+  for (const char* name : gpu::ground_uniform::kAll) {
+    INFO(name);
+    CHECK(ground.uniform(name) >= 0);
+  }
 }
 
 TEST_CASE("the defines carry the C++ constants", "[gpu][shader_interface]") {
@@ -77,6 +106,18 @@ TEST_CASE("the defines carry the C++ constants", "[gpu][shader_interface]") {
   CHECK(defines.find("#define COLOURING_WEIGHTS " + std::to_string(gpu::colouring_mode::weights) + "\n") !=
         std::string::npos);
   CHECK(defines.find("#define COLOURING_FLAT " + std::to_string(gpu::colouring_mode::flat) + "\n") != std::string::npos);
+  // Uniforms: the macro the GLSL uses, defined to the name the C++ looks up, once each.
+  CHECK(gpu::uniform_macro(gpu::kSkinningMatricesUniform) == "U_SKINNING");
+  const auto defined_once = [&](const char* name) {
+    const std::string line = "#define " + gpu::uniform_macro(name) + " " + name + "\n";
+    const std::size_t at = defines.find(line);
+    return at != std::string::npos && defines.find(line, at + 1) == std::string::npos;
+  };
+  for (const char* name : gpu::kMeshUniformNames) CHECK(defined_once(name));
+  CHECK(defined_once(gpu::kSkinningMatricesUniform));
+  CHECK(defined_once(gpu::kDualQuaternionsUniform));
+  for (const char* name : gpu::ground_uniform::kAll) CHECK(defined_once(name));
+  for (const char* name : gpu::overlay_uniform::kAll) CHECK(defined_once(name));
 }
 
 TEST_CASE("mesh.vert's joint colours are gpu::joint_colour", "[gpu][shader_interface]") {
