@@ -367,7 +367,17 @@ int bench_skin(const Options& o) {
 
 // ---------------------------------------------------------------- bench load
 
-int bench_load(const Options& o) {
+constexpr int kLoadRuns = 9;
+
+struct LoadResult {
+  std::string name;
+  double ms = 0.0, target_ms = 0.0;  // target 0: none
+  std::string skipped;  // why it did not load
+};
+
+// The median time of kLoadRuns loads, after a warm-up, of the cylinder, the
+// course's cat (where found) and the project's cat.
+std::vector<LoadResult> time_loads() {
   struct Entry {
     std::string name;
     ModelRequest request;
@@ -384,19 +394,13 @@ int bench_load(const Options& o) {
   own.model = "cat";
   entries.push_back({"cat", own, 50.0});
 
-  constexpr int kRuns = 9;
-  struct Result {
-    std::string name;
-    double ms = 0.0, target_ms = 0.0;
-    std::string skipped;  // why it did not load
-  };
-  std::vector<Result> results;
+  std::vector<LoadResult> results;
   for (const Entry& e : entries) {
-    Result r{e.name, 0.0, e.target_ms, {}};
+    LoadResult r{e.name, 0.0, e.target_ms, {}};
     try {
       load_model(e.request);  // warm-up (and the check that it loads at all)
       std::vector<double> t;
-      for (int i = 0; i < kRuns; ++i) {
+      for (int i = 0; i < kLoadRuns; ++i) {
         const Clock::time_point start = Clock::now();
         const Model m = load_model(e.request);
         t.push_back(seconds_since(start));
@@ -407,19 +411,23 @@ int bench_load(const Options& o) {
     }
     results.push_back(r);
   }
+  return results;
+}
 
+int bench_load(const Options& o) {
+  const std::vector<LoadResult> results = time_loads();
   if (o.has("--json")) {
     JsonWriter j;
     j.begin_object();
-    for (const Result& r : results)
+    for (const LoadResult& r : results)
       if (r.skipped.empty()) j.field(r.name, r.ms);
     j.end_object();
     std::printf("%s\n", j.str().c_str());
     return 0;
   }
-  std::printf("bench load: median of %d loads after a warm-up; machine: %d cores, %s\n\n", kRuns,
+  std::printf("bench load: median of %d loads after a warm-up; machine: %d cores, %s\n\n", kLoadRuns,
               ThreadPool::hardware_threads(), cpu_model().c_str());
-  for (const Result& r : results) {
+  for (const LoadResult& r : results) {
     if (!r.skipped.empty()) {
       std::printf("%-10s %10s   not loaded: %s\n", r.name.c_str(), "-", r.skipped.c_str());
       continue;

@@ -23,56 +23,56 @@ WeightStats weight_stats(const SkinWeights& w) {
   return s;
 }
 
-int run(const Options& o) {
-  const Model model = load_model(o.model_request());
-  const WeightStats ws = weight_stats(model.weights);
+// info --json: the model's counts, skeleton, clips, weights and meshes as one object.
+void print_json(const Model& model, const WeightStats& ws) {
   const Clip* clip = model.clips.empty() ? nullptr : &model.clips[0];
-  if (o.has("--json")) {
-    JsonWriter j;
-    j.begin_object();
-    j.field("model", model.name);
-    j.field("vertices", model.mesh.vertex_count());
-    j.field("triangles", model.mesh.triangle_count());
-    j.field("joints", model.joint_count());
-    j.key("joint_names").begin_array();
-    for (const std::string& n : model.skeleton.names) j.value(n);
-    j.end_array();
-    j.key("parents").begin_array();
-    for (const int p : model.skeleton.parents) j.value(p);
-    j.end_array();
-    j.field("frames", clip ? clip->key_count() : 0);
-    j.field("fps", clip ? clip->fps : 0.0f);
-    j.field("duration", clip ? clip->duration() : 0.0f);
-    j.key("clips").begin_array();
-    for (const Clip& c : model.clips) {
-      j.begin_object().field("name", c.name).field("frames", c.key_count()).field("fps", c.fps);
-      j.field("duration", c.duration()).end_object();
-    }
-    j.end_array();
-    j.field("max_influences", ws.max_influences);
-    j.field("mean_influences", ws.mean_influences);
-    j.field("weight_sum_min", model.loaded_weight_sum_min);
-    j.field("weight_sum_max", model.loaded_weight_sum_max);
-    j.field("texture", model.texture_path);
-    j.key("meshes").begin_array();
-    for (const Submesh& m : model.submeshes) {
-      j.begin_object().field("name", m.name).field("vertices", static_cast<std::size_t>(m.vertex_count));
-      j.field("triangles", static_cast<std::size_t>(m.index_count / 3)).field("texture", m.texture_path);
-      j.field("embedded_texture",
-              m.embedded_texture >= 0 ? model.embedded_textures[static_cast<std::size_t>(m.embedded_texture)].name : "");
-      j.key("base_color").begin_array();
-      for (int c = 0; c < 4; ++c) j.value(m.base_color[c]);
-      j.end_array();
-      j.end_object();
-    }
-    j.end_array();
-    j.key("warnings").begin_array();
-    for (const std::string& w : model.import_warnings) j.value(w);
+  JsonWriter j;
+  j.begin_object();
+  j.field("model", model.name);
+  j.field("vertices", model.mesh.vertex_count());
+  j.field("triangles", model.mesh.triangle_count());
+  j.field("joints", model.joint_count());
+  j.key("joint_names").begin_array();
+  for (const std::string& n : model.skeleton.names) j.value(n);
+  j.end_array();
+  j.key("parents").begin_array();
+  for (const int p : model.skeleton.parents) j.value(p);
+  j.end_array();
+  j.field("frames", clip ? clip->key_count() : 0);
+  j.field("fps", clip ? clip->fps : 0.0f);
+  j.field("duration", clip ? clip->duration() : 0.0f);
+  j.key("clips").begin_array();
+  for (const Clip& c : model.clips) {
+    j.begin_object().field("name", c.name).field("frames", c.key_count()).field("fps", c.fps);
+    j.field("duration", c.duration()).end_object();
+  }
+  j.end_array();
+  j.field("max_influences", ws.max_influences);
+  j.field("mean_influences", ws.mean_influences);
+  j.field("weight_sum_min", model.loaded_weight_sum_min);
+  j.field("weight_sum_max", model.loaded_weight_sum_max);
+  j.field("texture", model.texture_path);
+  j.key("meshes").begin_array();
+  for (const Submesh& m : model.submeshes) {
+    j.begin_object().field("name", m.name).field("vertices", static_cast<std::size_t>(m.vertex_count));
+    j.field("triangles", static_cast<std::size_t>(m.index_count / 3)).field("texture", m.texture_path);
+    j.field("embedded_texture",
+            m.embedded_texture >= 0 ? model.embedded_textures[static_cast<std::size_t>(m.embedded_texture)].name : "");
+    j.key("base_color").begin_array();
+    for (int c = 0; c < 4; ++c) j.value(m.base_color[c]);
     j.end_array();
     j.end_object();
-    std::printf("%s\n", j.str().c_str());
-    return 0;
   }
+  j.end_array();
+  j.key("warnings").begin_array();
+  for (const std::string& w : model.import_warnings) j.value(w);
+  j.end_array();
+  j.end_object();
+  std::printf("%s\n", j.str().c_str());
+}
+
+// info: the same as text, a line a fact.
+void print_text(const Model& model, const WeightStats& ws) {
   std::printf("model      %s\n", model.name.c_str());
   std::printf("vertices   %zu\n", model.mesh.vertex_count());
   std::printf("triangles  %zu\n", model.mesh.triangle_count());
@@ -98,6 +98,13 @@ int run(const Options& o) {
     std::printf("\n");
   }
   for (const std::string& w : model.import_warnings) std::printf("warning    %s\n", w.c_str());
+}
+
+int run(const Options& o) {
+  const Model model = load_model(o.model_request());
+  const WeightStats ws = weight_stats(model.weights);
+  if (o.has("--json")) print_json(model, ws);
+  else print_text(model, ws);
   return 0;
 }
 

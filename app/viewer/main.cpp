@@ -48,26 +48,50 @@ struct ImGuiBackends {
 
 float aspect_of(glm::ivec2 size) { return size.x > 0 && size.y > 0 ? float(size.x) / float(size.y) : 1.0f; }
 
-int run(const ViewerArgs& args) {
-  std::unique_ptr<gpu::GlfwContext> window;
+// The viewer's window, or null after saying on stderr why there is none.
+std::unique_ptr<gpu::GlfwContext> open_window(const ViewerArgs& args) {
   try {
-    window = gpu::create_window_context("Skinlab", args.width, args.height, /*vsync=*/args.frames < 0);
+    return gpu::create_window_context("Skinlab", args.width, args.height, /*vsync=*/args.frames < 0);
   } catch (const std::exception& e) {
     std::fprintf(stderr,
                  "skinlab: cannot open a window: %s\n"
                  "skinlab: without a display, render headless with `skinlab-cli render MODEL --out FILE.png`\n",
                  e.what());
-    return 2;
+    return nullptr;
   }
+}
+
+// The share of the window the panel covers as it opens: 390 window units wide at
+// the left (panel.cpp), at most half the window.
+float initial_panel_cover(GLFWwindow* window) {
+  int width = 0, height = 0;
+  glfwGetWindowSize(window, &width, &height);
+  return width > 0 ? std::min(0.5f, 400.0f / static_cast<float>(width)) : 0.0f;
+}
+
+// One frame's input, panel and animation step of `dt` seconds, from ImGui's new
+// frame to its render; what the keys asked for.
+KeyRequests update_frame(ViewerApp& app, GLFWwindow* window, float aspect, double dt) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+
+  apply_mouse(app);
+  const KeyRequests keys = apply_keys(app, aspect);
+  if (keys.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  if (app.settings.show_panel) draw_panel(app, aspect);
+  app.update(dt);
+  ImGui::Render();
+  return keys;
+}
+
+int run(const ViewerArgs& args) {
+  const std::unique_ptr<gpu::GlfwContext> window = open_window(args);
+  if (!window) return 2;
 
   const ImGuiBackends imgui(window->window());
   ViewerApp app(make_slots(args.models, args.cylinder), args.view);
-  {
-    // The panel opens 390 window units wide at the left (panel.cpp); at most half the window.
-    int width = 0, height = 0;
-    glfwGetWindowSize(window->window(), &width, &height);
-    app.panel_cover = width > 0 ? std::min(0.5f, 400.0f / static_cast<float>(width)) : 0.0f;
-  }
+  app.panel_cover = initial_panel_cover(window->window());
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
   gpu::Image scratch;  // screenshot read-back, reused
   double last_time = glfwGetTime();
@@ -76,20 +100,11 @@ int run(const ViewerArgs& args) {
     const std::uint64_t allocations_before = allocation_count();
     glfwPollEvents();
     const glm::ivec2 size = window->framebuffer_size();  // 0 x 0 when minimized
-    const float aspect = aspect_of(size);
     const double now = glfwGetTime();
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-
-    apply_mouse(app);
-    const KeyRequests keys = apply_keys(app, aspect);
-    if (keys.quit) glfwSetWindowShouldClose(window->window(), GLFW_TRUE);
-    if (app.settings.show_panel) draw_panel(app, aspect);
     // --fps N: a fixed step, so frame i shows time i / N whatever the machine's speed.
-    app.update(args.fps > 0.0 ? (frame == 0 ? 0.0 : 1.0 / args.fps) : now - last_time);
+    const double dt = args.fps > 0.0 ? (frame == 0 ? 0.0 : 1.0 / args.fps) : now - last_time;
     last_time = now;
-    ImGui::Render();
+    const KeyRequests keys = update_frame(app, window->window(), aspect_of(size), dt);
 
     const bool last = glfwWindowShouldClose(window->window()) || (args.frames > 0 && frame + 1 >= args.frames);
     const bool drawable = size.x > 0 && size.y > 0;

@@ -20,6 +20,56 @@ int index_below(const std::string& text, std::size_t count) {
   return -1;
 }
 
+// --heat, --blink, --clip, --frame and --auto-blink on the first model.
+void apply_pose_options(ViewerApp& app, const ViewerArgs& args, const Model& m, Player& player) {
+  if (!args.heat_joint.empty()) {
+    app.settings.display.heat_joint = require_joint(m, "--heat", args.heat_joint);
+  }
+  if (args.blink > 0.0f) {
+    if (!app.can_blink()) throw UsageError("--blink: " + m.name + " cannot blink: " + app.blink_unavailable());
+    app.held_blink = args.blink;
+  }
+  if (!args.clip.empty()) {
+    const int c = m.find_clip(args.clip);
+    if (c < 0) throw UsageError("--clip: " + m.name + " has no clip '" + args.clip + "'");
+    player.play(c);
+  }
+  if (args.frame >= 0.0) {
+    const int keys = key_count(player);
+    if (args.frame > last_frame(player))
+      throw UsageError("--frame " + std::to_string(args.frame) + " is past the clip's last key (" +
+                       std::to_string(keys - 1) + ")");
+    player.seek_frame(args.frame);
+    player.set_playing(false);  // a still frame, as the CLI's --frame
+  }
+  if (args.auto_blink > 0.0) {
+    if (!app.can_blink()) throw UsageError("--auto-blink: " + m.name + " cannot blink: " + app.blink_unavailable());
+    app.auto_blink.enabled = true;
+    app.auto_blink.interval = args.auto_blink;
+  }
+}
+
+// --select joint:NAME|INDEX or vertex:INDEX on the current model.
+void apply_select(ViewerApp& app, const std::string& select) {
+  const Model* m = app.model();
+  if (!m) return;
+  const std::size_t colon = select.find(':');
+  const std::string what = select.substr(colon + 1);
+  Selection s;
+  s.slot = app.current();
+  if (select.compare(0, colon, "joint") == 0) {
+    s.kind = Selection::Kind::joint;
+    s.index = require_joint(*m, "--select", what);
+  } else {
+    s.kind = Selection::Kind::vertex;
+    s.index = index_below(what, m->mesh.vertex_count());
+    if (s.index < 0)
+      throw UsageError("--select: " + m->name + " has vertices 0 to " + std::to_string(m->mesh.vertex_count() - 1) +
+                       ", not '" + what + "'");
+  }
+  app.selection = s;
+}
+
 }  // namespace
 
 void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
@@ -33,31 +83,7 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
   Player* player = app.player();
   const Model* m = app.model();
   if (!m || !player) return;  // the panel shows why
-  if (!args.heat_joint.empty()) {
-    app.settings.display.heat_joint = require_joint(*m, "--heat", args.heat_joint);
-  }
-  if (args.blink > 0.0f) {
-    if (!app.can_blink()) throw UsageError("--blink: " + m->name + " cannot blink: " + app.blink_unavailable());
-    app.held_blink = args.blink;
-  }
-  if (!args.clip.empty()) {
-    const int c = m->find_clip(args.clip);
-    if (c < 0) throw UsageError("--clip: " + m->name + " has no clip '" + args.clip + "'");
-    player->play(c);
-  }
-  if (args.frame >= 0.0) {
-    const int keys = key_count(*player);
-    if (args.frame > last_frame(*player))
-      throw UsageError("--frame " + std::to_string(args.frame) + " is past the clip's last key (" +
-                       std::to_string(keys - 1) + ")");
-    player->seek_frame(args.frame);
-    player->set_playing(false);  // a still frame, as the CLI's --frame
-  }
-  if (args.auto_blink > 0.0) {
-    if (!app.can_blink()) throw UsageError("--auto-blink: " + m->name + " cannot blink: " + app.blink_unavailable());
-    app.auto_blink.enabled = true;
-    app.auto_blink.interval = args.auto_blink;
-  }
+  apply_pose_options(app, args, *m, *player);
   // Throws Error "FILE:LINE: message" for a bad line, as skinlab-cli does.
   if (!args.script.empty()) app.play_script(parse_timeline_file(args.script));
   app.update(0.0);
@@ -67,25 +93,8 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
                        std::to_string(lesson_step_count()));
     apply_lesson_step(app, args.lesson - 1, aspect);
   }
-  if (!args.select.empty()) {  // after the lesson, whose steps clear the selection
-    m = app.model();  // the lesson's step may have chosen another
-    if (!m) return;
-    const std::size_t colon = args.select.find(':');
-    const std::string what = args.select.substr(colon + 1);
-    Selection s;
-    s.slot = app.current();
-    if (args.select.compare(0, colon, "joint") == 0) {
-      s.kind = Selection::Kind::joint;
-      s.index = require_joint(*m, "--select", what);
-    } else {
-      s.kind = Selection::Kind::vertex;
-      s.index = index_below(what, m->mesh.vertex_count());
-      if (s.index < 0)
-        throw UsageError("--select: " + m->name + " has vertices 0 to " + std::to_string(m->mesh.vertex_count() - 1) +
-                         ", not '" + what + "'");
-    }
-    app.selection = s;
-  }
+  // After the lesson, whose steps clear the selection (and may have chosen another model).
+  if (!args.select.empty()) apply_select(app, args.select);
 }
 
 }  // namespace skinlab::viewer

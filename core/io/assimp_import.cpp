@@ -423,53 +423,13 @@ class Importer {
     has_inverse_bind_.assign(joint_node_.size(), 0);
     std::vector<std::string> missing, mismatched;
     std::size_t skipped_primitives = 0;
-    Mesh& mesh = model_.mesh;
     for (unsigned m = 0; m < scene_.mNumMeshes; ++m) {
       const aiMesh& am = *scene_.mMeshes[m];
       std::vector<int> instances = placed[m];
       if (instances.empty()) instances.push_back(-1);
-      for (const int node : instances) {
-        const glm::mat4 world = placement(am, node);
-        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
-        Submesh sub;
-        sub.name = am.mName.C_Str();
-        sub.first_vertex = static_cast<std::uint32_t>(mesh.positions.size());
-        sub.vertex_count = am.mNumVertices;
-        sub.first_index = static_cast<std::uint32_t>(mesh.indices.size());
-        material(am.mMaterialIndex, sub);
-        const std::uint32_t base = sub.first_vertex;
-        for (unsigned v = 0; v < am.mNumVertices; ++v) {
-          mesh.positions.push_back(glm::vec3(world * glm::vec4(to_glm(am.mVertices[v]), 1.0f)));
-          if (am.HasNormals()) {
-            const glm::vec3 n = normal_matrix * to_glm(am.mNormals[v]);
-            const float len = glm::length(n);
-            mesh.normals.push_back(len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f));
-          }
-          if (any_uvs)
-            mesh.uvs.push_back(am.HasTextureCoords(0) ? glm::vec2(am.mTextureCoords[0][v].x, am.mTextureCoords[0][v].y)
-                                                      : glm::vec2(0.0f));
-        }
-        for (unsigned f = 0; f < am.mNumFaces; ++f) {
-          const aiFace& face = am.mFaces[f];
-          if (face.mNumIndices != 3) {
-            ++skipped_primitives;
-            continue;
-          }
-          for (unsigned k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
-        }
-        sub.index_count = static_cast<std::uint32_t>(mesh.indices.size()) - sub.first_index;
-        if (!am.HasNormals()) {  // area-weighted normals of this mesh's own triangles
-          const std::vector<glm::vec3> local(mesh.positions.begin() + base, mesh.positions.end());
-          std::vector<std::uint32_t> tris(mesh.indices.begin() + sub.first_index, mesh.indices.end());
-          for (std::uint32_t& i : tris) i -= base;
-          const std::vector<glm::vec3> n = compute_vertex_normals(local, tris);
-          mesh.normals.insert(mesh.normals.end(), n.begin(), n.end());
-        }
-        read_weights(am, node, world, base, missing, mismatched);
-        model_.submeshes.push_back(std::move(sub));
-      }
+      for (const int node : instances) append_instance(am, node, any_uvs, skipped_primitives, missing, mismatched);
     }
-    if (mesh.positions.empty()) fail("no mesh vertices");
+    if (model_.mesh.positions.empty()) fail("no mesh vertices");
     if (skipped_primitives)
       warn(std::to_string(skipped_primitives) + " point or line primitives left out (only triangles are drawn)");
     if (!missing.empty())
@@ -482,6 +442,52 @@ class Importer {
       warn("bones whose inverse bind matrix differs from one mesh to another (the first mesh's is used): " +
            join(mismatched));
     finish_weights();
+  }
+
+  // One placement of mesh `am` (by `node`, -1 for none) appended to the model as a
+  // submesh: its vertices, triangles (the faces that are not are counted in
+  // skipped_primitives) and weights.
+  void append_instance(const aiMesh& am, int node, bool any_uvs, std::size_t& skipped_primitives,
+                       std::vector<std::string>& missing, std::vector<std::string>& mismatched) {
+    Mesh& mesh = model_.mesh;
+    const glm::mat4 world = placement(am, node);
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
+    Submesh sub;
+    sub.name = am.mName.C_Str();
+    sub.first_vertex = static_cast<std::uint32_t>(mesh.positions.size());
+    sub.vertex_count = am.mNumVertices;
+    sub.first_index = static_cast<std::uint32_t>(mesh.indices.size());
+    material(am.mMaterialIndex, sub);
+    const std::uint32_t base = sub.first_vertex;
+    for (unsigned v = 0; v < am.mNumVertices; ++v) {
+      mesh.positions.push_back(glm::vec3(world * glm::vec4(to_glm(am.mVertices[v]), 1.0f)));
+      if (am.HasNormals()) {
+        const glm::vec3 n = normal_matrix * to_glm(am.mNormals[v]);
+        const float len = glm::length(n);
+        mesh.normals.push_back(len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f));
+      }
+      if (any_uvs)
+        mesh.uvs.push_back(am.HasTextureCoords(0) ? glm::vec2(am.mTextureCoords[0][v].x, am.mTextureCoords[0][v].y)
+                                                  : glm::vec2(0.0f));
+    }
+    for (unsigned f = 0; f < am.mNumFaces; ++f) {
+      const aiFace& face = am.mFaces[f];
+      if (face.mNumIndices != 3) {
+        ++skipped_primitives;
+        continue;
+      }
+      for (unsigned k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
+    }
+    sub.index_count = static_cast<std::uint32_t>(mesh.indices.size()) - sub.first_index;
+    if (!am.HasNormals()) {  // area-weighted normals of this mesh's own triangles
+      const std::vector<glm::vec3> local(mesh.positions.begin() + base, mesh.positions.end());
+      std::vector<std::uint32_t> tris(mesh.indices.begin() + sub.first_index, mesh.indices.end());
+      for (std::uint32_t& i : tris) i -= base;
+      const std::vector<glm::vec3> n = compute_vertex_normals(local, tris);
+      mesh.normals.insert(mesh.normals.end(), n.begin(), n.end());
+    }
+    read_weights(am, node, world, base, missing, mismatched);
+    model_.submeshes.push_back(std::move(sub));
   }
 
   void read_weights(const aiMesh& am, int node, const glm::mat4& world, std::uint32_t base,
