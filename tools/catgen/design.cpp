@@ -31,6 +31,16 @@ Design make_design() {
     d.joints.push_back({name, parent.empty() ? -1 : d.find(parent), p});
     return static_cast<int>(d.joints.size()) - 1;
   };
+  // A leg a side, four joints from `parent` down: NAME_L at `points`, NAME_R mirrored.
+  auto add_legs = [&](const char* const* names, const dvec3* points, const std::string& parent,
+                      int (&joints)[2][4]) {
+    for (int side = 0; side < 2; ++side)
+      for (int i = 0; i < 4; ++i) {
+        const std::string suffix = side == 0 ? "_L" : "_R";
+        const dvec3 p = side == 0 ? points[i] : mirror(points[i]);
+        joints[side][i] = add(names[i] + suffix, i == 0 ? parent : names[i - 1] + suffix, p);
+      }
+  };
 
   // Spine and tail.
   const int root = add("spine_root", "", {0.0, 19.5, -3.0});
@@ -47,12 +57,7 @@ Design make_design() {
   const dvec3 hind_toe{3.6, 1.0, -9.6};
   const char* hind_names[] = {"hind_hip", "hind_knee", "hind_ankle", "hind_paw"};
   int hind_joint[2][4];
-  for (int side = 0; side < 2; ++side)
-    for (int i = 0; i < 4; ++i) {
-      const std::string suffix = side == 0 ? "_L" : "_R";
-      const dvec3 p = side == 0 ? hind[i] : mirror(hind[i]);
-      hind_joint[side][i] = add(hind_names[i] + suffix, i == 0 ? "pelvis" : hind_names[i - 1] + suffix, p);
-    }
+  add_legs(hind_names, hind, "pelvis", hind_joint);
 
   const int spine_mid = add("spine_mid", "spine_root", {0.0, 20.0, 3.5});
   const int chest = add("chest", "spine_mid", {0.0, 20.5, 10.0});
@@ -78,12 +83,7 @@ Design make_design() {
   const dvec3 front_toe{3.4, 1.0, 14.8};
   const char* front_names[] = {"front_shoulder", "front_elbow", "front_wrist", "front_paw"};
   int front_joint[2][4];
-  for (int side = 0; side < 2; ++side)
-    for (int i = 0; i < 4; ++i) {
-      const std::string suffix = side == 0 ? "_L" : "_R";
-      const dvec3 p = side == 0 ? front[i] : mirror(front[i]);
-      front_joint[side][i] = add(front_names[i] + suffix, i == 0 ? "chest" : front_names[i - 1] + suffix, p);
-    }
+  add_legs(front_names, front, "chest", front_joint);
 
   // The body, from the trunk outwards; blend radii say how softly parts merge.
   std::vector<Shape>& s = d.body.shapes;

@@ -55,25 +55,32 @@ double shape_distance(const Shape& s, const dvec3& p) {
   return round_cone_distance(p, s.a, s.b, s.ra, s.rb);
 }
 
-Shape round_cone(dvec3 a, dvec3 b, double ra, double rb, double blend, int joint) {
+namespace {
+
+// A shape of `kind` with what every kind has; the caller sets its geometry.
+Shape shape_of(Shape::Kind kind, double blend, int joint) {
   Shape s;
-  s.kind = Shape::Kind::round_cone;
-  s.a = a;
-  s.b = b;
-  s.ra = ra;
-  s.rb = rb;
+  s.kind = kind;
   s.blend = blend;
   s.joint = joint;
   return s;
 }
 
+}  // namespace
+
+Shape round_cone(dvec3 a, dvec3 b, double ra, double rb, double blend, int joint) {
+  Shape s = shape_of(Shape::Kind::round_cone, blend, joint);
+  s.a = a;
+  s.b = b;
+  s.ra = ra;
+  s.rb = rb;
+  return s;
+}
+
 Shape ellipsoid(dvec3 center, dvec3 radii, double blend, int joint) {
-  Shape s;
-  s.kind = Shape::Kind::ellipsoid;
+  Shape s = shape_of(Shape::Kind::ellipsoid, blend, joint);
   s.center = center;
   s.radii = radii;
-  s.blend = blend;
-  s.joint = joint;
   return s;
 }
 
