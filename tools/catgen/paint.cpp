@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "tools/catgen/asset.hpp"
 
@@ -63,12 +64,8 @@ double stripes(double x, double duty) {
 
 dvec2 zy(const dvec3& p) { return {p.z, p.y}; }
 
-Rgb body_colour(const Design& d, double z, double y) {
-  const dvec2 q{z, y};
-  const double grain = fbm(z * 1.3, y * 1.3);
-  Rgb fur = scale(kGinger, 0.92 + 0.16 * grain);
-
-  // Tail: rings along its length, a dark tip.
+// Tail: rings along its length, a dark tip; nothing off the tail.
+std::optional<Rgb> tail_colour(const Design& d, const dvec2& q, double z, double grain, const Rgb& fur) {
   double best = 1e9, along = 0.0, run = 0.0;
   const int tail1 = d.find("tail_1");
   for (int i = 0; i < 5; ++i) {
@@ -87,12 +84,16 @@ Rgb body_colour(const Design& d, double z, double y) {
     Rgb c = mix(fur, kStripe, 0.85 * ring);
     return mix(c, kDark, smoothstep(run - 1.0, run + 2.5, along));
   }
+  return std::nullopt;
+}
 
-  // Head: the skull's side-view ellipse and the ears above it.
+// Head: the skull's side-view ellipse and the ears above it, marked over `fur`;
+// head_mask says how much of (z, y) is head.
+Rgb head_colour(const Design& d, const dvec2& q, double z, double y, const Rgb& fur, double& head_mask) {
   const double head_r = glm::length(dvec2((z - 21.5) / 5.4, (y - 28.6) / 5.0));
   const dvec3 ear_base = d.joints[static_cast<std::size_t>(d.find("ear_L"))].position;
   const bool in_ear = y > 31.0 && std::abs(z - ear_base.z) < 1.6;
-  const double head_mask = in_ear ? 1.0 : smoothstep(1.08, 0.96, head_r) * smoothstep(23.0, 24.5, y);
+  head_mask = in_ear ? 1.0 : smoothstep(1.08, 0.96, head_r) * smoothstep(23.0, 24.5, y);
   Rgb head = fur;
   if (head_mask > 0.0) {
     const double eye_z = d.eyes[0].center.z, eye_y = d.eyes[0].center.y;
@@ -121,26 +122,39 @@ Rgb body_colour(const Design& d, double z, double y) {
     const double nose = glm::length(dvec2((z - 26.9) / 0.75, (y - 28.15) / 0.42));
     head = mix(head, kPink, smoothstep(1.0, 0.8, nose));
   }
+  return head;
+}
 
-  // Legs: horizontal bands, cream paws.
-  if (y < 12.5) {
-    const double band = stripes((y + 0.5 * std::sin(z * 0.9)) / 2.4, 0.32) * smoothstep(2.2, 4.0, y);
-    Rgb c = mix(fur, kStripe, 0.75 * band);
-    c = mix(c, kCream, smoothstep(2.6, 1.8, y));
-    // The belly between the legs is pale.
-    return mix(c, kCream, smoothstep(10.5, 12.8, y));
-  }
+// Legs (below y = 12.5): horizontal bands, cream paws.
+Rgb leg_colour(double z, double y, const Rgb& fur) {
+  const double band = stripes((y + 0.5 * std::sin(z * 0.9)) / 2.4, 0.32) * smoothstep(2.2, 4.0, y);
+  Rgb c = mix(fur, kStripe, 0.75 * band);
+  c = mix(c, kCream, smoothstep(2.6, 1.8, y));
+  // The belly between the legs is pale.
+  return mix(c, kCream, smoothstep(10.5, 12.8, y));
+}
 
-  // Trunk: mackerel stripes from the spine down the flanks, a darker line along the
-  // back, a pale belly and bib.
+// Trunk: mackerel stripes from the spine down the flanks, a darker line along the
+// back, a pale belly and bib.
+Rgb trunk_colour(double z, double y, const Rgb& fur) {
   const double wobble = 1.1 * std::sin(0.42 * y + 0.2 * z) + 0.9 * (fbm(z * 0.25, y * 0.25) - 0.5);
   const double stripe = stripes((z + wobble) / 3.3, 0.36);
   Rgb c = mix(fur, kStripe, 0.85 * stripe * smoothstep(14.5, 18.0, y));
   c = mix(c, kStripe, 0.6 * smoothstep(22.8, 24.5, y));
   c = mix(c, kCream, smoothstep(15.0, 12.8, y));
   // The bib: chest and throat.
-  c = mix(c, kCream, smoothstep(12.0, 15.0, z) * smoothstep(25.5, 21.0, y) * smoothstep(13.0, 15.5, y));
-  return mix(c, head, head_mask);
+  return mix(c, kCream, smoothstep(12.0, 15.0, z) * smoothstep(25.5, 21.0, y) * smoothstep(13.0, 15.5, y));
+}
+
+Rgb body_colour(const Design& d, double z, double y) {
+  const dvec2 q{z, y};
+  const double grain = fbm(z * 1.3, y * 1.3);
+  const Rgb fur = scale(kGinger, 0.92 + 0.16 * grain);
+  if (const std::optional<Rgb> tail = tail_colour(d, q, z, grain, fur)) return *tail;
+  double head_mask = 0.0;
+  const Rgb head = head_colour(d, q, z, y, fur, head_mask);
+  if (y < 12.5) return leg_colour(z, y, fur);
+  return mix(trunk_colour(z, y, fur), head, head_mask);
 }
 
 Rgb iris_colour(double x, double y) {
