@@ -871,7 +871,10 @@ void* child_thread(void* arg) {
 
 Model import_with_assimp_in_process(const std::string& path) { return import_in_process(path); }
 
-Model import_with_assimp(const std::string& path) {
+namespace {
+
+// The allow-list, before a child is started.
+void check_importable(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
   const std::string ext = lowercase_extension(path);
@@ -879,7 +882,73 @@ Model import_with_assimp(const std::string& path) {
     throw Error(path + ": the " + format + " format holds no skeleton (a skinned model needs bones: " + kFormatList + ")");
   if (!skinned_format(ext))
     throw Error(path + ": not a format Skinlab imports (" + kFormatList + ")");
+}
 
+struct ChildReply {
+  std::string bytes;
+  bool timed_out = false;
+  int status = 0;  // waitpid's
+};
+
+// Reads the child's pipe to EOF (the child exiting or dying closes its end), with a
+// wall-clock bound for a child that stops without using CPU; then reaps it.
+ChildReply await_child(pid_t pid, int fd) {
+  ChildReply r;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2 * cpu_limit_s() + 5);
+  char buffer[1 << 16];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      r.timed_out = true;
+      kill(pid, SIGKILL);
+      break;
+    }
+    pollfd p{fd, POLLIN, 0};
+    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) continue;
+    const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    r.bytes.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(fd);
+  while (waitpid(pid, &r.status, 0) < 0 && errno == EINTR) {
+  }
+  return r;
+}
+
+// The child's fate as one line, or its model.
+Model model_from_reply(const std::string& path, const ChildReply& r) {
+  const std::string gave_up = path + ": the importer gave up after " + std::to_string(cpu_limit_s()) + " s";
+  if (r.timed_out) throw Error(gave_up);
+  if (WIFSIGNALED(r.status)) {
+    const int sig = WTERMSIG(r.status);
+    if (sig == SIGXCPU || sig == SIGKILL) throw Error(gave_up);
+    throw Error(path + ": the importer crashed (signal " + std::to_string(sig) + "); the file is probably malformed");
+  }
+  if (WIFEXITED(r.status) && WEXITSTATUS(r.status) == kExitMemory)
+    throw Error(path + ": the importer went past its " + memory_limit_text() + " memory limit");
+  if (!WIFEXITED(r.status) || WEXITSTATUS(r.status) != 0 || r.bytes.empty())
+    throw Error(path + ": the importer stopped without an answer (exit status " +
+                std::to_string(WIFEXITED(r.status) ? WEXITSTATUS(r.status) : -1) + ")");
+  if (r.bytes[0] == 'E') {  // the child's own Error, already naming the file: kept to one line
+    std::string message = r.bytes.substr(1);
+    for (char& c : message)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+    throw Error(message);
+  }
+  Model model;
+  if (r.bytes[0] != 'M') throw Error(path + ": the importer's reply is malformed (not a model)");
+  if (auto error = deserialize_model(std::string_view(r.bytes).substr(1), model))
+    throw Error(path + ": the importer's reply is malformed (" + *error + ")");
+  return model;
+}
+
+}  // namespace
+
+Model import_with_assimp(const std::string& path) {
+  check_importable(path);
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw Error(path + ": cannot start the importer: " + std::strerror(errno));
   const pid_t pid = fork();
@@ -894,55 +963,7 @@ Model import_with_assimp(const std::string& path) {
     run_child(path, fds[1]);
   }
   close(fds[1]);
-  // Read to EOF (the child exiting or dying closes its end), with a wall-clock bound
-  // for a child that stops without using CPU; then reap it.
-  std::string reply;
-  bool timed_out = false;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2 * cpu_limit_s() + 5);
-  char buffer[1 << 16];
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      timed_out = true;
-      kill(pid, SIGKILL);
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
-    if (ready < 0 && errno != EINTR) break;
-    if (ready <= 0) continue;
-    const ssize_t n = read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    reply.append(buffer, static_cast<std::size_t>(n));
-  }
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  const std::string gave_up = path + ": the importer gave up after " + std::to_string(cpu_limit_s()) + " s";
-  if (timed_out) throw Error(gave_up);
-  if (WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
-    if (sig == SIGXCPU || sig == SIGKILL) throw Error(gave_up);
-    throw Error(path + ": the importer crashed (signal " + std::to_string(sig) + "); the file is probably malformed");
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == kExitMemory)
-    throw Error(path + ": the importer went past its " + memory_limit_text() + " memory limit");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty())
-    throw Error(path + ": the importer stopped without an answer (exit status " +
-                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
-  if (reply[0] == 'E') {  // the child's own Error, already naming the file: kept to one line
-    std::string message = reply.substr(1);
-    for (char& c : message)
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
-    throw Error(message);
-  }
-  Model model;
-  if (reply[0] != 'M') throw Error(path + ": the importer's reply is malformed (not a model)");
-  if (auto error = deserialize_model(std::string_view(reply).substr(1), model))
-    throw Error(path + ": the importer's reply is malformed (" + *error + ")");
-  return model;
+  return model_from_reply(path, await_child(pid, fds[0]));
 }
 
 }  // namespace skinlab

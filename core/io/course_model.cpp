@@ -8,8 +8,6 @@
 #include <cstring>
 #include <filesystem>
 
-#include <stb_image.h>
-
 #include "core/io/course_animation.hpp"
 #include "core/io/course_names.hpp"
 #include "core/io/course_obj.hpp"
@@ -71,14 +69,7 @@ void check_png(const std::string& path) {
   std::fclose(f);
   const char* kind = image_kind(head, n);
   if (!kind || std::strcmp(kind, "PNG") != 0) throw Error(path + ": the texture is not a PNG image");
-  int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_memory(head, static_cast<int>(n), &w, &h, &channels)) {
-    const char* why = stbi_failure_reason();
-    throw Error(path + ": cannot read the texture (" + (why && *why ? why : "its header is malformed") + ")");
-  }
-  if (w <= 0 || h <= 0 || static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > kMaxImagePixels)
-    throw Error(path + ": the texture is " + std::to_string(w) + " x " + std::to_string(h) +
-                " pixels, over the budget of " + std::to_string(kMaxImageSide) + " x " + std::to_string(kMaxImageSide));
+  measure_image(head, n, path, "texture");
 }
 
 }  // namespace

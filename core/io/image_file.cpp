@@ -89,17 +89,24 @@ const char* image_kind(const unsigned char* data, std::size_t size) {
   return nullptr;
 }
 
+ImageSize measure_image(const unsigned char* data, std::size_t size, const std::string& label, const char* noun) {
+  int w = 0, h = 0, channels = 0;
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
+      !stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &channels)) {
+    const char* why = stbi_failure_reason();
+    throw Error(label + ": cannot read the " + noun + " (" + (why && *why ? why : "its header is malformed") + ")");
+  }
+  if (w <= 0 || h <= 0 || static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > kMaxImagePixels)
+    throw Error(label + ": the " + noun + " is " + std::to_string(w) + " x " + std::to_string(h) +
+                " pixels, over the budget of " + std::to_string(kMaxImageSide) + " x " + std::to_string(kMaxImageSide));
+  return {w, h};
+}
+
 Image decode_image(const unsigned char* data, std::size_t size, const std::string& label) {
   if (!image_kind(data, size)) throw Error(label + ": not a PNG or JPEG image (by its first bytes)");
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw Error(label + ": image too large");
+  measure_image(data, size, label, "image");
   int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &channels)) {
-    const char* why = stbi_failure_reason();
-    throw Error(label + ": cannot read the image (" + (why && *why ? why : "its header is malformed") + ")");
-  }
-  if (w <= 0 || h <= 0 || static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > kMaxImagePixels)
-    throw Error(label + ": the image is " + std::to_string(w) + " x " + std::to_string(h) +
-                " pixels, over the budget of " + std::to_string(kMaxImageSide) + " x " + std::to_string(kMaxImageSide));
   unsigned char* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &channels, 4);
   return take_stb_pixels(pixels, w, h, label);
 }

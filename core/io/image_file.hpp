@@ -19,6 +19,13 @@ inline constexpr std::size_t kMaxImageFileBytes = std::size_t{256} << 20;
 
 // "PNG" or "JPEG" by the first bytes, or null for anything else.
 const char* image_kind(const unsigned char* data, std::size_t size);
+// An image's size from its header alone (stbi_info), checked against the pixel
+// budget before anything is decoded. Throws Error "LABEL: cannot read the NOUN
+// (REASON)" or "LABEL: the NOUN is W x H pixels, over the budget of ...".
+struct ImageSize {
+  int width = 0, height = 0;
+};
+ImageSize measure_image(const unsigned char* data, std::size_t size, const std::string& label, const char* noun);
 // Throws Error naming the file, with a reason, when it cannot be read, is neither
 // PNG nor JPEG, is over the pixel budget, or cannot be decoded.
 Image read_image_file(const std::string& path);

@@ -1,5 +1,6 @@
 #include "core/io/model_wire.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -157,13 +158,91 @@ constexpr std::size_t kMinTrack = 6 * 8;                             // three ch
 constexpr std::size_t kMinSubmesh = 8 + 4 * 4 + sizeof(glm::vec4) + 8 + 4;
 constexpr std::size_t kMinTexture = 8 + 8 + 4 + 4;
 
-}  // namespace
 
-std::string serialize_model(const Model& m) {
-  Writer w;
-  w.pod(kTag);
-  w.pod(kVersion);
-  w.string(m.name);
+// Each part of a Model written and read in the same order, one function pair a part.
+void write_clip(Writer& w, const Clip& c) {
+  w.string(c.name);
+  w.pod(c.fps);
+  w.pod(static_cast<std::int32_t>(c.joint_count));
+  w.frames(c.keys);
+  w.count(c.tracks.size());
+  for (const JointTrack& t : c.tracks) {
+    w.keyframes(t.translation);
+    w.keyframes(t.rotation);
+    w.keyframes(t.scale);
+  }
+  w.pod(c.track_duration);
+}
+
+Clip read_clip(Reader& r, std::size_t i) {
+  Clip c;
+  c.name = r.string();
+  c.fps = r.pod<float>();
+  c.joint_count = r.pod<std::int32_t>();
+  if (!r.error() && !(c.fps > 0.0f)) r.fail("clip " + std::to_string(i) + " has the rate " + std::to_string(c.fps));
+  if (!r.error() && c.joint_count < 0) r.fail("clip " + std::to_string(i) + " has a negative joint count");
+  r.frames(c.keys, "keys");
+  const std::size_t tracks = r.count(kMinTrack, "tracks");
+  for (std::size_t t = 0; t < tracks && !r.error(); ++t) {
+    JointTrack track;
+    r.keyframes(track.translation);
+    r.keyframes(track.rotation);
+    r.keyframes(track.scale);
+    c.tracks.push_back(std::move(track));
+  }
+  c.track_duration = r.pod<float>();
+  if (!r.error() && !(c.track_duration >= 0.0f && c.track_duration * c.fps < 1e9f))
+    r.fail("clip '" + c.name + "' lasts " + std::to_string(c.track_duration) + " s");
+  if (!r.error() && !c.tracks.empty() && c.tracks.size() != static_cast<std::size_t>(c.joint_count))
+    r.fail("clip '" + c.name + "' has " + std::to_string(c.tracks.size()) + " tracks for " +
+           std::to_string(c.joint_count) + " joints");
+  if (!r.error() && c.keys.size() % (c.joint_count > 0 ? static_cast<std::size_t>(c.joint_count) : 1))
+    r.fail("clip '" + c.name + "' has keys that do not fill whole poses");
+  return c;
+}
+
+void write_submesh(Writer& w, const Submesh& s) {
+  w.string(s.name);
+  for (const std::uint32_t x : {s.first_vertex, s.vertex_count, s.first_index, s.index_count}) w.pod(x);
+  w.pod(s.base_color);
+  w.string(s.texture_path);
+  w.pod(static_cast<std::int32_t>(s.embedded_texture));
+}
+
+Submesh read_submesh(Reader& r) {
+  Submesh s;
+  s.name = r.string();
+  for (std::uint32_t* x : {&s.first_vertex, &s.vertex_count, &s.first_index, &s.index_count}) *x = r.pod<std::uint32_t>();
+  s.base_color = r.pod<glm::vec4>();
+  s.texture_path = r.string();
+  s.embedded_texture = r.pod<std::int32_t>();
+  if (!r.error() && s.embedded_texture < -1)
+    r.fail("mesh '" + s.name + "' names embedded texture " + std::to_string(s.embedded_texture));
+  return s;
+}
+
+void write_texture(Writer& w, const EmbeddedTexture& e) {
+  w.string(e.name);
+  w.array(e.data);
+  w.pod(static_cast<std::int32_t>(e.width));
+  w.pod(static_cast<std::int32_t>(e.height));
+}
+
+EmbeddedTexture read_texture(Reader& r) {
+  EmbeddedTexture e;
+  e.name = r.string();
+  r.array(e.data, "texture bytes");
+  e.width = r.pod<std::int32_t>();
+  e.height = r.pod<std::int32_t>();
+  const std::size_t texels = static_cast<std::size_t>(std::max(e.width, 0)) * static_cast<std::size_t>(std::max(e.height, 0));
+  if (!r.error() && (e.width < 0 || e.height < 0 || (e.width > 0 && e.data.size() != 4 * texels)))
+    r.fail("embedded texture '" + e.name + "' has " + std::to_string(e.data.size()) + " bytes for " +
+           std::to_string(e.width) + " x " + std::to_string(e.height) + " texels");
+  return e;
+}
+
+// Mesh, weights, skeleton and bind pose.
+void write_geometry(Writer& w, const Model& m) {
   w.array(m.mesh.positions);
   w.array(m.mesh.normals);
   w.array(m.mesh.uvs);
@@ -174,55 +253,9 @@ std::string serialize_model(const Model& m) {
   w.strings(m.skeleton.names);
   w.frames(m.bind_global);
   w.array(m.inverse_bind);
-  w.count(m.clips.size());
-  for (const Clip& c : m.clips) {
-    w.string(c.name);
-    w.pod(c.fps);
-    w.pod(static_cast<std::int32_t>(c.joint_count));
-    w.frames(c.keys);
-    w.count(c.tracks.size());
-    for (const JointTrack& t : c.tracks) {
-      w.keyframes(t.translation);
-      w.keyframes(t.rotation);
-      w.keyframes(t.scale);
-    }
-    w.pod(c.track_duration);
-  }
-  w.string(m.texture_path);
-  w.pod(static_cast<std::uint8_t>(m.has_scale));
-  w.pod(m.loaded_weight_sum_min);
-  w.pod(m.loaded_weight_sum_max);
-  w.count(m.submeshes.size());
-  for (const Submesh& s : m.submeshes) {
-    w.string(s.name);
-    w.pod(s.first_vertex);
-    w.pod(s.vertex_count);
-    w.pod(s.first_index);
-    w.pod(s.index_count);
-    w.pod(s.base_color);
-    w.string(s.texture_path);
-    w.pod(static_cast<std::int32_t>(s.embedded_texture));
-  }
-  w.count(m.embedded_textures.size());
-  for (const EmbeddedTexture& e : m.embedded_textures) {
-    w.string(e.name);
-    w.array(e.data);
-    w.pod(static_cast<std::int32_t>(e.width));
-    w.pod(static_cast<std::int32_t>(e.height));
-  }
-  w.strings(m.import_warnings);
-  return w.take();
 }
 
-std::optional<std::string> deserialize_model(std::string_view bytes, Model& m) {
-  Reader r(bytes);
-  const auto tag = r.pod<std::array<char, 4>>();
-  if (r.error() || std::memcmp(tag.data(), kTag.data(), kTag.size()) != 0) return std::string("the reply is not a model");
-  const auto version = r.pod<std::uint32_t>();
-  if (!r.error() && version != kVersion)
-    return "the reply is version " + std::to_string(version) + ", not " + std::to_string(kVersion);
-  m = Model{};
-  m.name = r.string();
+void read_geometry(Reader& r, Model& m) {
   r.array(m.mesh.positions, "positions");
   r.array(m.mesh.normals, "normals");
   r.array(m.mesh.uvs, "uvs");
@@ -236,33 +269,48 @@ std::optional<std::string> deserialize_model(std::string_view bytes, Model& m) {
   r.strings(m.skeleton.names, "joint names");
   r.frames(m.bind_global, "bind frames");
   r.array(m.inverse_bind, "inverse bind matrices");
-  const std::size_t clips = r.count(kMinClip, "clips");
-  for (std::size_t i = 0; i < clips && !r.error(); ++i) {
-    Clip c;
-    c.name = r.string();
-    c.fps = r.pod<float>();
-    c.joint_count = r.pod<std::int32_t>();
-    if (!r.error() && !(c.fps > 0.0f)) r.fail("clip " + std::to_string(i) + " has the rate " + std::to_string(c.fps));
-    if (!r.error() && c.joint_count < 0) r.fail("clip " + std::to_string(i) + " has a negative joint count");
-    r.frames(c.keys, "keys");
-    const std::size_t tracks = r.count(kMinTrack, "tracks");
-    for (std::size_t t = 0; t < tracks && !r.error(); ++t) {
-      JointTrack track;
-      r.keyframes(track.translation);
-      r.keyframes(track.rotation);
-      r.keyframes(track.scale);
-      c.tracks.push_back(std::move(track));
-    }
-    c.track_duration = r.pod<float>();
-    if (!r.error() && !(c.track_duration >= 0.0f && c.track_duration * c.fps < 1e9f))
-      r.fail("clip '" + c.name + "' lasts " + std::to_string(c.track_duration) + " s");
-    if (!r.error() && !c.tracks.empty() && c.tracks.size() != static_cast<std::size_t>(c.joint_count))
-      r.fail("clip '" + c.name + "' has " + std::to_string(c.tracks.size()) + " tracks for " +
-             std::to_string(c.joint_count) + " joints");
-    if (!r.error() && c.keys.size() % (c.joint_count > 0 ? static_cast<std::size_t>(c.joint_count) : 1))
-      r.fail("clip '" + c.name + "' has keys that do not fill whole poses");
-    m.clips.push_back(std::move(c));
-  }
+}
+
+// `count` items read by `read` into `out`, stopping at the first error.
+template <class T, class Read>
+void read_list(Reader& r, std::size_t min_size, const char* what, std::vector<T>& out, Read read) {
+  const std::size_t n = r.count(min_size, what);
+  for (std::size_t i = 0; i < n && !r.error(); ++i) out.push_back(read(i));
+}
+
+}  // namespace
+
+std::string serialize_model(const Model& m) {
+  Writer w;
+  w.pod(kTag);
+  w.pod(kVersion);
+  w.string(m.name);
+  write_geometry(w, m);
+  w.count(m.clips.size());
+  for (const Clip& c : m.clips) write_clip(w, c);
+  w.string(m.texture_path);
+  w.pod(static_cast<std::uint8_t>(m.has_scale));
+  w.pod(m.loaded_weight_sum_min);
+  w.pod(m.loaded_weight_sum_max);
+  w.count(m.submeshes.size());
+  for (const Submesh& s : m.submeshes) write_submesh(w, s);
+  w.count(m.embedded_textures.size());
+  for (const EmbeddedTexture& e : m.embedded_textures) write_texture(w, e);
+  w.strings(m.import_warnings);
+  return w.take();
+}
+
+std::optional<std::string> deserialize_model(std::string_view bytes, Model& m) {
+  Reader r(bytes);
+  const auto tag = r.pod<std::array<char, 4>>();
+  if (r.error() || std::memcmp(tag.data(), kTag.data(), kTag.size()) != 0) return std::string("the reply is not a model");
+  const auto version = r.pod<std::uint32_t>();
+  if (!r.error() && version != kVersion)
+    return "the reply is version " + std::to_string(version) + ", not " + std::to_string(kVersion);
+  m = Model{};
+  m.name = r.string();
+  read_geometry(r, m);
+  read_list(r, kMinClip, "clips", m.clips, [&](std::size_t i) { return read_clip(r, i); });
   m.texture_path = r.string();
   const auto scale = r.pod<std::uint8_t>();
   if (!r.error() && scale > 1) r.fail("has_scale is " + std::to_string(scale));
@@ -270,34 +318,8 @@ std::optional<std::string> deserialize_model(std::string_view bytes, Model& m) {
   // INFINITY when there are no vertices: not checked for finiteness.
   m.loaded_weight_sum_min = r.pod<float>();
   m.loaded_weight_sum_max = r.pod<float>();
-  const std::size_t submeshes = r.count(kMinSubmesh, "meshes");
-  for (std::size_t i = 0; i < submeshes && !r.error(); ++i) {
-    Submesh s;
-    s.name = r.string();
-    s.first_vertex = r.pod<std::uint32_t>();
-    s.vertex_count = r.pod<std::uint32_t>();
-    s.first_index = r.pod<std::uint32_t>();
-    s.index_count = r.pod<std::uint32_t>();
-    s.base_color = r.pod<glm::vec4>();
-    s.texture_path = r.string();
-    s.embedded_texture = r.pod<std::int32_t>();
-    if (!r.error() && s.embedded_texture < -1) r.fail("mesh '" + s.name + "' names embedded texture " + std::to_string(s.embedded_texture));
-    m.submeshes.push_back(std::move(s));
-  }
-  const std::size_t textures = r.count(kMinTexture, "embedded textures");
-  for (std::size_t i = 0; i < textures && !r.error(); ++i) {
-    EmbeddedTexture e;
-    e.name = r.string();
-    r.array(e.data, "texture bytes");
-    e.width = r.pod<std::int32_t>();
-    e.height = r.pod<std::int32_t>();
-    if (!r.error() && (e.width < 0 || e.height < 0 ||
-                       (e.width > 0 && e.data.size() != std::size_t{4} * static_cast<std::size_t>(e.width) *
-                                                            static_cast<std::size_t>(e.height))))
-      r.fail("embedded texture '" + e.name + "' has " + std::to_string(e.data.size()) + " bytes for " +
-             std::to_string(e.width) + " x " + std::to_string(e.height) + " texels");
-    m.embedded_textures.push_back(std::move(e));
-  }
+  read_list(r, kMinSubmesh, "meshes", m.submeshes, [&](std::size_t) { return read_submesh(r); });
+  read_list(r, kMinTexture, "embedded textures", m.embedded_textures, [&](std::size_t) { return read_texture(r); });
   r.strings(m.import_warnings, "warnings");
   if (r.error()) return r.error();
   if (r.left() != 0) return std::to_string(r.left()) + " bytes past the end of the model";
