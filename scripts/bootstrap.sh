@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build and the tests need, or says how to.
 # Called by `make`; does nothing when everything is already there.
+# `scripts/bootstrap.sh --list` prints the package list, one a line (tests/packages/ reads it).
 set -euo pipefail
 
 packages=(
@@ -11,6 +12,11 @@ packages=(
   # (libxtst6: synthetic key and mouse input for the viewer's input test)
   assimp-testmodels xvfb xauth libxtst6
 )
+
+if [[ ${1:-} == --list ]]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for p in "${packages[@]}"; do

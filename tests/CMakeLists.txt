@@ -22,6 +22,11 @@ target_link_libraries(skinlab_alloc_tests PRIVATE skinlab_core Catch2::Catch2Wit
 catch_discover_tests(skinlab_alloc_tests TEST_PREFIX "alloc." EXTRA_ARGS --warn NoTests)
 
 # The CLI, end to end: a Python script per behaviour (python3 comes with glad).
+# Debian's python3, not one found first on PATH (pyenv, a virtual environment): the
+# tests run on what scripts/bootstrap.sh installs (packages.test_packages checks).
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the tests")
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 file(GLOB SKINLAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.py)
 foreach(script ${SKINLAB_CLI_TESTS})
@@ -68,3 +73,10 @@ foreach(script ${SKINLAB_VIEWER_SCRIPTS})
   get_filename_component(test_name ${script} NAME_WE)
   add_test(NAME viewer.${test_name} COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab>)
 endforeach()
+
+# Every file the build and the tests take from the system belongs to a package that
+# scripts/bootstrap.sh installs or pulls in (link lines, include directories, programs,
+# Python modules): a fresh machine gets them all.
+add_test(NAME packages.test_packages
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packages/test_packages.py ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
