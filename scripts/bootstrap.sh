@@ -8,6 +8,8 @@ packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev python3-glad libimgui-dev libtinyobjloader-dev
   catch2 libosmesa6-dev libstb-dev libassimp-dev
+  # assimp's CMake package links /usr/lib/x86_64-linux-gnu/libz.so, and nothing pulls it in
+  zlib1g-dev
   # tests: the assimp sample files, and a virtual X server for the viewer test
   # (libxtst6: synthetic key and mouse input for the viewer's input test)
   assimp-testmodels xvfb xauth libxtst6
@@ -25,8 +27,9 @@ done
 ((${#missing[@]} == 0)) && exit 0
 
 if [[ $(id -u) -ne 0 ]]; then
-  echo "skinlab: missing Debian packages; install them with:" >&2
-  echo "  sudo apt-get install -y ${missing[*]}" >&2
+  # A minimal system has no sudo: su asks for root's password.
+  echo "skinlab: missing Debian packages; install them as root, for example with:" >&2
+  echo "  su -c 'apt-get update && apt-get install -y --no-install-recommends ${missing[*]}'" >&2
   exit 1
 fi
 echo "skinlab: installing ${missing[*]}"
