@@ -25,6 +25,10 @@ if(SKINLAB_TP_CAT STREQUAL "")
 elseif(NOT EXISTS "${SKINLAB_TP_CAT}/cat.obj")
   message(FATAL_ERROR "SKINLAB_TP_CAT=${SKINLAB_TP_CAT} holds no cat.obj")
 endif()
+if(SKINLAB_TP_CAT STREQUAL "")
+  message(NOTICE "skinlab: the course's cat is not at ../shared/tp-cat: its tests (label course_cat) will be "
+                 "skipped; to run them, set SKINLAB_TP_CAT=DIR or put it at ../shared/tp-cat, then configure again")
+endif()
 
 include(third_party/dependencies.cmake)
 add_subdirectory(core)

@@ -9,7 +9,15 @@ target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab_core_tests PRIVATE skinlab_core assimp::assimp Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_core_tests PRIVATE
   SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
-catch_discover_tests(skinlab_core_tests EXTRA_ARGS --warn NoTests)
+# The tests of the course's cat ([course_cat]) need its files: configured without them,
+# each exits 77 (SKINLAB_SKIP_RETURN_CODE, test_course_data.hpp) and ctest reports it skipped.
+set(SKINLAB_COURSE_CAT_PROPERTIES LABELS course_cat)
+if(SKINLAB_TP_CAT STREQUAL "")
+  list(APPEND SKINLAB_COURSE_CAT_PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT SKINLAB_SKIP_RETURN_CODE=77)
+endif()
+catch_discover_tests(skinlab_core_tests TEST_SPEC "~[course_cat]" EXTRA_ARGS --warn NoTests)
+catch_discover_tests(skinlab_core_tests TEST_SPEC "[course_cat]" EXTRA_ARGS --warn NoTests
+                     PROPERTIES ${SKINLAB_COURSE_CAT_PROPERTIES})
 # The optimized skinning's AVX2 kernel, which a CPU with AVX-512 never runs otherwise.
 add_test(NAME fast_skinning.without_avx512 COMMAND skinlab_core_tests "[fast_skinning]" --warn NoTests)
 set_tests_properties(fast_skinning.without_avx512 PROPERTIES ENVIRONMENT "SKINLAB_NO_V4=1")
@@ -36,6 +44,10 @@ foreach(script ${SKINLAB_CLI_TESTS})
   set_tests_properties(cli.${test_name} PROPERTIES
     ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT};SKINLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
+set_tests_properties(cli.test_course_cat PROPERTIES LABELS course_cat)
+if(SKINLAB_TP_CAT STREQUAL "")
+  set_tests_properties(cli.test_course_cat PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # The GPU renderer on an OSMesa context (no display): GPU vs CPU skinning and
 # pictures, GL and shader errors; and `skinlab-cli render` / `export --skinning gpu`.

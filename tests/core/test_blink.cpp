@@ -160,7 +160,7 @@ TEST_CASE("a model without eyelids or a blink clip cannot blink, and says why", 
   CHECK(pose[2].rotation == before[2].rotation);
 }
 
-TEST_CASE("the course's cat blinks with its four eyelid joints", "[blink][course]") {
+TEST_CASE("the course's cat blinks with its four eyelid joints", "[blink][course][course_cat]") {
   const Model& m = cat();
   const BlinkRig rig = make_blink_rig(m);
   REQUIRE(rig.joints.size() == 4);
@@ -179,7 +179,7 @@ TEST_CASE("the course's cat blinks with its four eyelid joints", "[blink][course
   for (std::size_t j = 0; j < rig.closed.size(); ++j) CHECK(chosen.closed[j].rotation == rig.closed[j].rotation);
 }
 
-TEST_CASE("a blink moves the cat's eyelids and nothing a few units from its eyes", "[blink][course]") {
+TEST_CASE("a blink moves the cat's eyelids and nothing a few units from its eyes", "[blink][course][course_cat]") {
   const Model& m = cat();
   const BlinkRig rig = make_blink_rig(m);
   const glm::vec3 eye_r = m.bind_global[static_cast<std::size_t>(m.skeleton.find("eye_R"))].translation;
@@ -223,7 +223,7 @@ TEST_CASE("a blink moves the cat's eyelids and nothing a few units from its eyes
   }
 }
 
-TEST_CASE("shut, the cat's lids cover its eyes seen from the front", "[blink][course]") {
+TEST_CASE("shut, the cat's lids cover its eyes seen from the front", "[blink][course][course_cat]") {
   const Model& m = cat();
   const BlinkRig rig = make_blink_rig(m);
   const auto head = static_cast<std::size_t>(m.skeleton.find("head"));

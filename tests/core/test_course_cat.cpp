@@ -97,7 +97,7 @@ void joint_boxes(const Model& m, std::vector<Box>& any, std::vector<Box>& most) 
 
 }  // namespace
 
-TEST_CASE("the course's cat loads with the counts its files hold", "[course][cat]") {
+TEST_CASE("the course's cat loads with the counts its files hold", "[course][cat][course_cat]") {
   const Model& m = cat();
   CHECK(m.mesh.vertex_count() == 5489);
   CHECK(m.mesh.triangle_count() == 8898);
@@ -115,7 +115,7 @@ TEST_CASE("the course's cat loads with the counts its files hold", "[course][cat
   CHECK_FALSE(validate(m).has_value());
 }
 
-TEST_CASE("the cat's positions, uvs, normals and faces are the file's, in its order", "[course][cat]") {
+TEST_CASE("the cat's positions, uvs, normals and faces are the file's, in its order", "[course][cat][course_cat]") {
   const Model& m = cat();
   const auto v = raw_lines(file("cat.obj"), "v");
   const auto vt = raw_lines(file("cat.obj"), "vt");
@@ -138,7 +138,7 @@ TEST_CASE("the cat's positions, uvs, normals and faces are the file's, in its or
   REQUIRE(faces == m.mesh.indices);
 }
 
-TEST_CASE("the cat's weights are normalized, their sums as written kept", "[course][cat]") {
+TEST_CASE("the cat's weights are normalized, their sums as written kept", "[course][cat][course_cat]") {
   const Model& m = cat();
   const auto sk = raw_lines(file("cat.obj"), "sk");
   REQUIRE(sk.size() == 5489);
@@ -162,7 +162,7 @@ TEST_CASE("the cat's weights are normalized, their sums as written kept", "[cour
   CHECK(m.loaded_weight_sum_max == Approx(hi).margin(1e-6));
 }
 
-TEST_CASE("the cat's quaternions are stored unnormalized and loaded as unit rotations", "[course][cat]") {
+TEST_CASE("the cat's quaternions are stored unnormalized and loaded as unit rotations", "[course][cat][course_cat]") {
   const Model& m = cat();
   const auto skeleton = raw_lines(file("cat_bind_pose.skeleton"), "");
   const auto anim = raw_lines(file("cat.animations"), "");
@@ -191,7 +191,7 @@ TEST_CASE("the cat's quaternions are stored unnormalized and loaded as unit rota
   for (const RigidFrame& b : m.bind_global) CHECK(glm::length(b.rotation) == Approx(1.0f).margin(1e-5));
 }
 
-TEST_CASE("between frames whose signs flip the cat's joints take the short way", "[course][cat]") {
+TEST_CASE("between frames whose signs flip the cat's joints take the short way", "[course][cat][course_cat]") {
   const Clip& clip = cat().clips[0];
   const auto anim = raw_lines(file("cat.animations"), "");
   // The data: joint 15's quaternion changes sign from frame 10 to 11 in the file.
@@ -221,7 +221,7 @@ TEST_CASE("between frames whose signs flip the cat's joints take the short way",
   CHECK(flips == 16);  // the README's count
 }
 
-TEST_CASE("the bind-pose file holds global frames applied translation first", "[course][cat][bind]") {
+TEST_CASE("the bind-pose file holds global frames applied translation first", "[course][cat][course_cat][bind]") {
   // Five readings of cat_bind_pose.skeleton's "parent x y z q" lines, B_j each.
   const std::vector<CourseSkeletonLine> lines = read_course_skeleton_lines(file("cat_bind_pose.skeleton"));
   std::vector<int> parents;
@@ -282,7 +282,7 @@ TEST_CASE("the bind-pose file holds global frames applied translation first", "[
   }
 }
 
-TEST_CASE("each joint of the cat's bind pose lies among the vertices it drives", "[course][cat][bind]") {
+TEST_CASE("each joint of the cat's bind pose lies among the vertices it drives", "[course][cat][course_cat][bind]") {
   const Model& m = cat();
   std::vector<Box> any, most;
   joint_boxes(m, any, most);
@@ -298,7 +298,7 @@ TEST_CASE("each joint of the cat's bind pose lies among the vertices it drives",
   }
 }
 
-TEST_CASE("the skinned cat keeps its edge lengths within 5% on every frame", "[course][cat][slow]") {
+TEST_CASE("the skinned cat keeps its edge lengths within 5% on every frame", "[course][cat][course_cat][slow]") {
   const Model& m = cat();
   const auto e = edges(m.mesh);
   Pose pose;
