@@ -8,7 +8,8 @@ target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
 # assimp too: test_assimp_import.cpp computes its references from assimp's own scene.
 target_link_libraries(skinlab_core_tests PRIVATE skinlab_core assimp::assimp Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_core_tests PRIVATE
-  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
+  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}"
+  SKINLAB_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
 # The tests of the course's cat ([course_cat]) need its files: configured without them,
 # each exits 77 (SKINLAB_SKIP_RETURN_CODE, test_course_data.hpp) and ctest reports it skipped.
 set(SKINLAB_COURSE_CAT_PROPERTIES LABELS course_cat)
@@ -57,7 +58,8 @@ add_executable(skinlab_gpu_tests ${SKINLAB_GPU_TESTS} ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_options(skinlab_gpu_tests PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab_gpu_tests PRIVATE skinlab_gpu Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_gpu_tests PRIVATE
-  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
+  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}"
+  SKINLAB_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
 catch_discover_tests(skinlab_gpu_tests TEST_PREFIX "gpu." EXTRA_ARGS --warn NoTests)
 file(GLOB SKINLAB_GPU_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/test_*.py)
 foreach(script ${SKINLAB_GPU_CLI_TESTS})

@@ -2,9 +2,11 @@
 import os
 import subprocess
 import sys
-import tempfile
 
-BIN = sys.argv[1] if len(sys.argv) > 1 else "build/bin"
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/: scratch.py
+from scratch import scratch_dir  # noqa: E402
+
+BIN = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build/bin")
 CLI = os.path.join(BIN, "skinlab-cli")
 TP_CAT = os.environ.get("SKINLAB_TP_CAT", "")
 SOURCE_DIR = os.environ.get("SKINLAB_SOURCE_DIR", ".")
@@ -45,7 +47,8 @@ def read_obj(path):
 
 
 def tmpdir():
-    return tempfile.mkdtemp(prefix="skinlab-test-")
+    """A new empty folder in the build tree (see tests/scratch.py)."""
+    return scratch_dir(BIN)
 
 
 def check(condition, message):

@@ -24,6 +24,7 @@
 #include "core/error.hpp"
 #include "core/model_loader.hpp"
 #include "core/pose.hpp"
+#include "tests/core/scratch_dir.hpp"
 
 using namespace skinlab;
 
@@ -196,6 +197,12 @@ struct Wrapper {
   glm::vec3 s{1.0f};
 };
 
+// The files written here: one folder for the process, removed at its exit.
+const std::filesystem::path& scratch_dir() {
+  static const test::ScratchDir dir("assimp");
+  return dir.path();
+}
+
 std::string write_chain_gltf(int joints, const Wrapper& wrapper = {}, const std::string& tag = "") {
   std::string buf;
   auto put = [&](const void* p, std::size_t n) { buf.append(static_cast<const char*>(p), n); };
@@ -315,8 +322,7 @@ std::string write_chain_gltf(int joints, const Wrapper& wrapper = {}, const std:
       "],\"channels\":[" + channels + "]}],\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) +
       ",\"uri\":\"data:application/octet-stream;base64," + base64(buf) + "\"}],\"bufferViews\":[" + all_views +
       "],\"accessors\":[" + accessors + "]}";
-  const auto dir = std::filesystem::temp_directory_path() / "skinlab-test-assimp";
-  std::filesystem::create_directories(dir);
+  const auto& dir = scratch_dir();
   const std::string path = (dir / ("chain" + std::to_string(joints) + tag + ".gltf")).string();
   std::ofstream(path) << json;
   return path;
@@ -622,8 +628,7 @@ TEST_CASE("more than six influences keep the six largest, renormalized, and are 
 }
 
 TEST_CASE("files assimp cannot use are refused with one line naming them", "[assimp]") {
-  const auto dir = std::filesystem::temp_directory_path() / "skinlab-test-assimp";
-  std::filesystem::create_directories(dir);
+  const auto& dir = scratch_dir();
   const std::string garbage = (dir / "garbage.fbx").string();
   std::ofstream(garbage) << "this is not an FBX file\n";
   for (const std::string& path : {garbage, model_path("FBX/box.fbx"), (dir / "missing.gltf").string()}) {

@@ -6,11 +6,10 @@
 #include <fstream>
 #include <map>
 
-#include <unistd.h>
-
 #include "core/course_format.hpp"
 #include "core/course_model.hpp"
 #include "core/model_loader.hpp"
+#include "tests/core/scratch_dir.hpp"
 
 using namespace skinlab;
 namespace fs = std::filesystem;
@@ -49,18 +48,8 @@ const std::map<std::string, std::string> kGood = {
 };
 
 struct TempDir {
-  fs::path path;
-  TempDir() {
-    // ctest runs test cases in parallel processes: the pid keeps their folders apart.
-    static int count = 0;
-    path = fs::temp_directory_path() /
-           ("skinlab-course-" + std::to_string(::getpid()) + "-" + std::to_string(count++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
+  test::ScratchDir scratch{"course"};
+  const fs::path& path = scratch.path();
   std::string file(const std::string& name) const { return (path / name).string(); }
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(path / name, std::ios::binary) << text;

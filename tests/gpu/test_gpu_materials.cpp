@@ -11,6 +11,7 @@
 #include "core/pose.hpp"
 #include "gpu/image.hpp"
 #include "gpu_fixture.hpp"
+#include "tests/core/scratch_dir.hpp"
 
 using namespace skinlab;
 
@@ -72,8 +73,8 @@ bool dominated_by(glm::ivec3 rgb, int c) {
 }  // namespace
 
 TEST_CASE("each mesh is drawn with its own material colour or texture", "[gpu][materials]") {
-  const fs::path dir = fs::temp_directory_path() / "skinlab_test_materials";
-  fs::create_directories(dir);
+  const test::ScratchDir scratch("materials");
+  const fs::path& dir = scratch.path();
   const std::string magenta = (dir / "magenta.png").string(), unreadable = (dir / "not_a.png").string();
   gpu::Image texture;
   texture.width = texture.height = 4;

@@ -4,10 +4,12 @@ import os
 import struct
 import subprocess
 import sys
-import tempfile
 import zlib
 
-BIN = sys.argv[1] if len(sys.argv) > 1 else "build/bin"
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/: scratch.py
+from scratch import scratch_dir  # noqa: E402
+
+BIN = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build/bin")
 VIEWER = os.path.join(BIN, "skinlab")
 
 
@@ -114,7 +116,8 @@ def count_differing(a, b, threshold=8):
 
 
 def tmpdir():
-    return tempfile.mkdtemp(prefix="skinlab-viewer-test-")
+    """A new empty folder in the build tree (see tests/scratch.py)."""
+    return scratch_dir(BIN)
 
 
 def check(condition, message):
