@@ -2,6 +2,7 @@
 // the edge, then one short loop — events, ImGui frame, input, panel, update,
 // render, screenshot, present.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -74,6 +75,8 @@ int run(const ViewerArgs& args) {
   std::uint64_t steady_allocations = 0;  // over the second half of a --frames run
   for (int frame = 0; !glfwWindowShouldClose(window->window()); ++frame) {
     const std::uint64_t allocations_before = allocation_count();
+    const double input_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     glfwPollEvents();
     const glm::ivec2 size = window->framebuffer_size();  // 0 x 0 when minimized
     const float aspect = aspect_of(size);
@@ -115,6 +118,10 @@ int run(const ViewerArgs& args) {
       save_screenshot(args.screenshot, size, scratch);
     }
     window->swap_buffers();
+    if (args.print_frames) {
+      std::printf("skinlab: frame %d at %.6f\n", frame, input_time);
+      std::fflush(stdout);
+    }
     if (!drawable) glfwWaitEventsTimeout(0.1);  // minimized: nothing to draw, do not spin
     if (last) break;
   }

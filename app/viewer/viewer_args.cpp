@@ -46,7 +46,7 @@ const char* viewer_usage() {
          "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,panel,split]\n"
          "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--size WxH] [--frames N]\n"
          "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
-         "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX]\n"
+         "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX] [--print-frames]\n"
          "MODEL: cylinder, cat, a directory or a file (default: cat, or the cylinder when it cannot load)\n"
          "Without a display, use `skinlab-cli render` to draw headless.\n";
 }
@@ -70,6 +70,10 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
     }
     if (arg == "--split") {  // no value; applied after --show, which would reset it
       split = true;
+      continue;
+    }
+    if (arg == "--print-frames") {
+      a.print_frames = true;
       continue;
     }
     if (arg.size() < 2 || arg.compare(0, 2, "--") != 0) {

@@ -40,6 +40,10 @@ struct ViewerArgs {
   double fps = 0.0;
   double auto_blink = 0.0;  // --auto-blink SECONDS: blink every SECONDS (0: off)
   // --split (or `split` in --show): LBS on the left half, DQS on the right (in `view`).
+  // --print-frames: after each frame, print `skinlab: frame N at T`, T the monotonic clock
+  // (CLOCK_MONOTONIC, seconds) when that frame read its input, so that a script driving
+  // the viewer knows when an event it sent has been seen.
+  bool print_frames = false;
   bool help = false;
 };
 

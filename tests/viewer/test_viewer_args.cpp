@@ -28,6 +28,8 @@ TEST_CASE("no argument: no model named, defaults everywhere", "[args]") {
   CHECK(a.view.show_panel);
   CHECK(a.view.display.mesh);
   CHECK(a.view.display.skinning == gpu::Skinning::gpu);
+  CHECK_FALSE(a.print_frames);
+  CHECK(parse_viewer_args({"--print-frames"}).print_frames);
 }
 
 TEST_CASE("view options", "[args]") {

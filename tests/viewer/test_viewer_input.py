@@ -4,12 +4,8 @@ R resets, the wheel zooms but not over the panel, Space plays and pauses,
 shortcuts are ignored while a panel text field has the keyboard, the window
 survives a resize, and Esc quits with status 0."""
 import os
-import queue
-import subprocess
-import threading
-import time
 
-from viewertest import VIEWER, Xvfb, check, count_differing, read_png, tmpdir
+from viewertest import Viewer, Xvfb, check, count_differing, read_png, tmpdir
 from xinput import Display
 
 W, H = 640, 480
@@ -21,33 +17,21 @@ def crop(image, x0, y0, x1, y1):
     return (x1 - x0, y1 - y0, [row[x0:x1] for row in image[2][y0:y1]])
 
 
-with Xvfb() as x:
-    proc = subprocess.Popen([VIEWER, "cylinder", "--size", f"{W}x{H}", "--frame", "2", "--show", "mesh,panel",
-                             "--screenshot", final], cwd=work, env=x.env(), stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    lines = queue.Queue()
-    threading.Thread(target=lambda: [lines.put(l) for l in proc.stdout], daemon=True).start()
-    display = Display(x.display)
+with Xvfb() as x, Viewer(["cylinder", "--size", f"{W}x{H}", "--frame", "2", "--show", "mesh,panel",
+                          "--screenshot", final], env=x.env(), cwd=work) as viewer:
+    display = Display(x.display, viewer.settle)
     try:
         window = display.find_window("Skinlab")
         display.move(W - 60, H - 60)  # the pointer over the window: keys go to it
 
         def screenshot():
             display.key("s")
-            end = time.time() + 60
-            while time.time() < end:
-                try:
-                    line = lines.get(timeout=1)
-                except queue.Empty:
-                    check(proc.poll() is None, f"viewer exited: {proc.stderr.read()}")
-                    continue
-                if line.startswith("skinlab: saved "):
-                    path = os.path.join(work, line[len("skinlab: saved "):].strip())
-                    check(os.path.exists(path), f"printed path {path} does not exist")
-                    return path
-            raise AssertionError("S printed no screenshot path")
+            line = viewer.next_line("skinlab: saved ", "the screenshot's path printed after S")
+            path = os.path.join(work, line[len("skinlab: saved "):].strip())
+            check(os.path.exists(path), f"printed path {path} does not exist")
+            return path
 
-        time.sleep(1.0)
+        viewer.settle("the window's first frames")
         with_panel = read_png(screenshot())
         check(with_panel[0] == W and with_panel[1] == H, f"screenshot {with_panel[0]}x{with_panel[1]}")
 
@@ -69,7 +53,6 @@ with Xvfb() as x:
         display.key("h")  # panel back; the wheel over it must not zoom
         shown = read_png(screenshot())
         display.move(150, 400)  # hovering the panel is enough for ImGui to want the mouse
-        time.sleep(0.5)
         for _ in range(3):
             display.drag(4, (150, 400), (150, 400), steps=1)  # button 4: wheel up
         over_panel = read_png(screenshot())
@@ -86,29 +69,27 @@ with Xvfb() as x:
         # A text field has the keyboard (ctrl+click turns the radius slider into one):
         # H and Esc go to the field, not to the viewer.
         display.click(130, 69, ctrl=True)  # the radius slider: panel at (10, 10), second row
-        time.sleep(0.5)
         display.key("h")
-        display.key("Escape")  # ends the text edit only
-        time.sleep(1.0)
-        check(proc.poll() is None, "Esc in a text field quit the viewer")
+        display.key("Escape", may_quit=True)  # ends the text edit only
+        check(viewer.proc.poll() is None, "Esc in a text field quit the viewer")
         still = read_png(screenshot())
         n = count_differing(crop(still, 0, 0, 300, 300), crop(no_panel, 0, 0, 300, 300))
         check(n > 0.2 * 300 * 300, f"H in a text field hid the panel (only {n} pixels differ from no panel)")
 
         # Space plays: the picture moves between screenshots (three, at uneven
-        # intervals, so the clip's 4 s period cannot alias them all); Space again stops it.
+        # intervals of the animation's wall clock, so the clip's 4 s period cannot
+        # alias them all); Space again stops it.
         display.move(500, 300)
         display.key("r")
         display.key("space")
         playing = [screenshot()]
-        time.sleep(0.6)
+        viewer.let_time_pass(0.6)
         playing.append(screenshot())
-        time.sleep(1.3)
+        viewer.let_time_pass(1.3)
         playing.append(screenshot())
         display.key("space")
-        time.sleep(0.5)
         paused = [screenshot()]
-        time.sleep(1.5)
+        viewer.let_time_pass(1.5)
         paused.append(screenshot())
         playing = [read_png(p) for p in playing]
         moved = max(count_differing(playing[0], playing[1]), count_differing(playing[1], playing[2]))
@@ -118,18 +99,14 @@ with Xvfb() as x:
         check(n <= 0.001 * W * H, f"paused, the picture still moves ({n} pixels)")
 
         display.resize(window, 640, 360)
-        time.sleep(1.5)
         resized = read_png(screenshot())
         check(resized[0] == 640 and resized[1] == 360, f"after resize: {resized[0]}x{resized[1]}")
 
-        display.key("Escape")
-        proc.wait(timeout=60)
+        display.key("Escape", may_quit=True)
+        status = viewer.wait("its exit after Esc")
     finally:
         display.close()
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
-    check(proc.returncode == 0, f"Esc: exit {proc.returncode}, stderr {proc.stderr.read()}")
+    check(status == 0, f"Esc: exit {status}, stderr {viewer.stderr_text()}")
     image = read_png(final)
     check(image[0] == 640 and image[1] == 360, f"--screenshot of the last frame: {image[0]}x{image[1]}")
 print("ok")

@@ -10,12 +10,9 @@ viewer's own projection. Then, in a live viewer with the same camera:
 - a drag orbits and selects nothing; a click on the background selects nothing;
 - PageDown / PageUp move through the lesson's steps; Esc quits with status 0."""
 import os
-import queue
 import subprocess
-import threading
-import time
 
-from viewertest import BIN, VIEWER, Xvfb, check, read_png, run, tmpdir
+from viewertest import BIN, WAIT, Viewer, Xvfb, check, read_png, run, tmpdir
 from xinput import Display
 
 W, H = 640, 480
@@ -64,42 +61,23 @@ print(f"root at {root}, joint 1 at {joint1}")
 # The export's vertex positions at the same pose.
 obj = os.path.join(work, "bent.obj")
 p = subprocess.run([os.path.join(BIN, "skinlab-cli"), "export", "cylinder", "--frame", "2", "--out", obj],
-                   capture_output=True, text=True, timeout=120)
+                   capture_output=True, text=True, timeout=WAIT)
 check(p.returncode == 0, f"export failed: {p.stderr}")
 exported = [tuple(map(float, l.split()[1:4])) for l in open(obj) if l.startswith("v ")]
 
-with Xvfb() as x:
-    errors = open(os.path.join(work, "stderr.txt"), "w+")
-    proc = subprocess.Popen([VIEWER, *start, "--show", "mesh,skeleton"], cwd=work, env=x.env(),
-                            stdout=subprocess.PIPE, stderr=errors, text=True)
-    lines = queue.Queue()
-    threading.Thread(target=lambda: [lines.put(l) for l in proc.stdout], daemon=True).start()
-    display = Display(x.display)
-
-    def next_line(prefix, timeout=60):
-        end = time.time() + timeout
-        while time.time() < end:
-            try:
-                line = lines.get(timeout=1)
-            except queue.Empty:
-                check(proc.poll() is None, f"viewer exited with status {proc.returncode}")
-                continue
-            print("viewer:", line.rstrip(), flush=True)
-            if line.startswith(prefix):
-                return line.strip()
-        raise AssertionError(f"no line starting {prefix!r} within {timeout} s")
-
+with Xvfb() as x, Viewer([*start, "--show", "mesh,skeleton"], env=x.env(), cwd=work) as viewer:
+    display = Display(x.display, viewer.settle)
     try:
         display.find_window("Skinlab")
-        time.sleep(1.5)
+        viewer.settle("the window's first frames")
         display.click(*joint1)
-        line = next_line("skinlab: selected")
+        line = viewer.next_line("skinlab: selected", "the selection printed after a click on joint 1")
         check(line == "skinlab: selected joint 1 joint1", f"click on joint 1 at {joint1}: {line!r}")
 
         # On the tube between the root and joint 1, 40% of the way: the surface, no joint near.
         on_tube = (round(root[0] + 0.4 * (joint1[0] - root[0])), round(root[1] + 0.4 * (joint1[1] - root[1])))
         display.click(*on_tube)
-        line = next_line("skinlab: selected")
+        line = viewer.next_line("skinlab: selected", "the selection printed after a click on the tube")
         words = line.split()
         check(words[:3] == ["skinlab:", "selected", "vertex"] and words[4] == "at", f"click on the tube: {line!r}")
         v = int(words[3])
@@ -111,30 +89,24 @@ with Xvfb() as x:
         # Show the panel and the inspector, for a look (the test keeps the picture).
         display.key("h")
         display.key("s")
-        saved = next_line("skinlab: saved")
+        saved = viewer.next_line("skinlab: saved", "the screenshot's path printed after S")
         print(saved, "in", work)
 
         display.key("h")
         display.drag(1, (500, 400), (560, 420))  # an orbit: no selection
         display.click(6, H - 6)  # the background corner
-        line = next_line("skinlab: selected")
+        line = viewer.next_line("skinlab: selected", "the selection printed after a click on the background")
         check(line == "skinlab: selected nothing", f"after a drag, a click on the background: {line!r}")
 
         display.move(W // 2, H // 2)  # the pointer well inside: keys go to the window
-        time.sleep(0.5)
-        display.key("Next")  # PageDown
-        check(next_line("skinlab: lesson step").startswith("skinlab: lesson step 1 of 16"), "PageDown: step 1")
-        time.sleep(0.5)
-        display.key("Next")
-        check(next_line("skinlab: lesson step").startswith("skinlab: lesson step 2 of 16"), "PageDown: step 2")
-        time.sleep(0.5)
-        display.key("Prior")  # PageUp
-        check(next_line("skinlab: lesson step").startswith("skinlab: lesson step 1 of 16"), "PageUp: step 1")
+        for key, step in (("Next", 1), ("Next", 2), ("Prior", 1)):  # PageDown, PageDown, PageUp
+            display.key(key)
+            line = viewer.next_line("skinlab: lesson step", f"the lesson step printed after {key}")
+            check(line.startswith(f"skinlab: lesson step {step} of 16"), f"{key}: step {step} expected, {line!r}")
 
-        display.key("Escape")
-        check(proc.wait(timeout=60) == 0, f"Esc: exit {proc.returncode}")
+        display.key("Escape", may_quit=True)
+        status = viewer.wait("its exit after Esc")
+        check(status == 0, f"Esc: exit {status}")
     finally:
-        if proc.poll() is None:
-            proc.kill()
         display.close()
 print("ok")

@@ -4,7 +4,7 @@ toggle changes what is drawn."""
 import os
 import subprocess
 
-from viewertest import BIN, Xvfb, check, count_differing, differ, read_png, run, tmpdir
+from viewertest import BIN, WAIT, Xvfb, check, count_differing, differ, read_png, run, tmpdir
 
 W, H = 400, 300
 out_dir = tmpdir()
@@ -83,7 +83,7 @@ with Xvfb() as x:
     # antialiased edges: the window is not multisampled).
     path = os.path.join(out_dir, "render.png")
     cli = subprocess.run([os.path.join(BIN, "skinlab-cli"), "render", "cylinder", "--frame", "2", "--size",
-                          f"{W}x{H}", "--show", "mesh", "--out", path], capture_output=True, text=True, timeout=300)
+                          f"{W}x{H}", "--show", "mesh", "--out", path], capture_output=True, text=True, timeout=WAIT)
     check(cli.returncode == 0, f"skinlab-cli render: {cli.stderr}")
     n = count_differing(read_png(path), mesh)
     check(n <= 0.01 * W * H, f"viewer and skinlab-cli render differ in {n} pixels")

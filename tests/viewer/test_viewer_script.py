@@ -6,7 +6,7 @@ frames, with the panel's script controls too."""
 import os
 import subprocess
 
-from viewertest import BIN, Xvfb, check, count_differing, differ, read_png, run, steady_allocations, tmpdir
+from viewertest import BIN, WAIT, Xvfb, check, count_differing, differ, read_png, run, steady_allocations, tmpdir
 
 W, H = 320, 240
 out_dir = tmpdir()
@@ -36,7 +36,7 @@ def cli(name, script_file, time):
     path = os.path.join(out_dir, name + ".png")
     p = subprocess.run([os.path.join(BIN, "skinlab-cli"), "render", "cat", "--script", script_file, "--time", str(time),
                         "--size", f"{W}x{H}", "--show", "mesh", "--out", path], capture_output=True, text=True,
-                       timeout=300)
+                       timeout=WAIT)
     check(p.returncode == 0, f"skinlab-cli render: {p.stderr}")
     return read_png(path)
 

@@ -1,9 +1,20 @@
 """Helpers for the viewer's end-to-end tests: an Xvfb display of our own, runs of
-the skinlab binary, and PNG files read back without third-party modules."""
+the skinlab binary, a live viewer to drive (what it prints, the frames it has
+drawn), and PNG files read back without third-party modules.
+
+Nothing here waits a fixed time for the viewer: on a loaded machine a frame can take
+seconds. A test waits for what it needs (a line, a frame that read the input just
+sent, the process's exit), up to WAIT seconds, and says what it was waiting for when
+it gives up."""
+import bisect
 import os
+import queue
+import re
 import struct
 import subprocess
 import sys
+import threading
+import time
 import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/: scratch.py
@@ -11,6 +22,7 @@ from scratch import scratch_dir  # noqa: E402
 
 BIN = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build/bin")
 VIEWER = os.path.join(BIN, "skinlab")
+WAIT = 300  # seconds: the longest any one wait lasts (a loaded machine is slow, not stuck)
 
 
 class Xvfb:
@@ -34,7 +46,7 @@ class Xvfb:
 
     def __exit__(self, *exc):
         self.process.terminate()
-        self.process.wait(timeout=30)
+        self.process.wait(timeout=WAIT)
 
     def env(self):
         e = dict(os.environ)
@@ -45,11 +57,113 @@ class Xvfb:
 
 def run(args, env, expect=0, cwd=None):
     """Runs the viewer; checks its exit status; returns (stdout, stderr)."""
-    p = subprocess.run([VIEWER, *map(str, args)], capture_output=True, text=True, timeout=300, env=env, cwd=cwd)
+    try:
+        p = subprocess.run([VIEWER, *map(str, args)], capture_output=True, text=True, timeout=WAIT, env=env, cwd=cwd)
+    except subprocess.TimeoutExpired as e:
+        raise AssertionError(f"skinlab {' '.join(map(str, args))}: still running after {WAIT} s, waiting for it "
+                             f"to exit\nstdout: {e.stdout}\nstderr: {e.stderr}") from None
     if p.returncode != expect:
         raise AssertionError(f"skinlab {' '.join(map(str, args))}: exit {p.returncode}, expected {expect}\n"
                              f"stdout: {p.stdout}\nstderr: {p.stderr}")
     return p.stdout, p.stderr
+
+
+class Viewer:
+    """A viewer started with --print-frames on a display, driven by a test. Its other
+    stdout lines are echoed and queued for next_line; its frame lines tell when the
+    input sent so far has been seen (settle). Use it as a context manager: the viewer
+    is killed on the way out if it is still running."""
+
+    FRAME = re.compile(r"skinlab: frame (\d+) at ([0-9.]+)$")
+
+    def __init__(self, args, env, cwd):
+        self.args = list(map(str, args))
+        self.stderr = open(os.path.join(cwd, "viewer-stderr.txt"), "w+")
+        self.proc = subprocess.Popen([VIEWER, *self.args, "--print-frames"], cwd=cwd, env=env,
+                                     stdout=subprocess.PIPE, stderr=self.stderr, text=True)
+        self.lines = queue.Queue()
+        self.frame_times = []  # when each frame drawn so far read its input (CLOCK_MONOTONIC)
+        self.frames_changed = threading.Condition()
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self):
+        for line in self.proc.stdout:
+            m = self.FRAME.match(line.strip())
+            if m:
+                with self.frames_changed:
+                    self.frame_times.append(float(m.group(2)))
+                    self.frames_changed.notify_all()
+                continue
+            print("viewer:", line.rstrip(), flush=True)
+            self.lines.put(line)
+        with self.frames_changed:
+            self.frames_changed.notify_all()  # the end of the output: the viewer exited
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        if self.proc.poll() is None:
+            self.proc.kill()
+        self.proc.wait()
+        self.stderr.close()
+
+    def _gone(self, waiting_for):
+        self.stderr.seek(0)
+        return AssertionError(f"skinlab {' '.join(self.args)}: exited with status {self.proc.returncode} while "
+                              f"waiting for {waiting_for}\nstderr: {self.stderr.read()}")
+
+    def settle(self, what="the input sent", frames=2, exit_ok=False):
+        """Waits until `frames` frames that read their input after this call have been
+        drawn: the X events sent (and synced) before it have then been seen. exit_ok:
+        the viewer's exit ends the wait too (the input may have quit it)."""
+        sent = time.monotonic()
+        end = sent + WAIT
+        waiting_for = f"{frames} frames drawn after {what}"
+        with self.frames_changed:
+            while len(self.frame_times) - bisect.bisect_right(self.frame_times, sent) < frames:
+                if self.proc.poll() is not None:
+                    if exit_ok:
+                        return
+                    raise self._gone(waiting_for)
+                if time.monotonic() > end:
+                    raise AssertionError(f"no {waiting_for} within {WAIT} s ({len(self.frame_times)} frames in all)")
+                self.frames_changed.wait(timeout=1)
+
+    def let_time_pass(self, seconds):
+        """The animation's clock runs on the wall clock: lets `seconds` of it pass, over
+        at least two frames drawn after this call."""
+        end = time.monotonic() + seconds
+        self.settle(f"the start of {seconds} s of playing")
+        while time.monotonic() < end:
+            self.settle(f"{seconds} s of playing", frames=1)
+
+    def next_line(self, prefix, what=None):
+        """The next line (other than frame lines) that starts with prefix."""
+        waiting_for = what or f"a line starting {prefix!r}"
+        end = time.monotonic() + WAIT
+        while time.monotonic() < end:
+            try:
+                line = self.lines.get(timeout=1)
+            except queue.Empty:
+                if self.proc.poll() is not None and self.lines.empty():
+                    raise self._gone(waiting_for)
+                continue
+            if line.startswith(prefix):
+                return line.strip()
+        raise AssertionError(f"no {waiting_for} within {WAIT} s")
+
+    def wait(self, what="it to exit"):
+        """The viewer's exit status."""
+        try:
+            return self.proc.wait(timeout=WAIT)
+        except subprocess.TimeoutExpired:
+            raise AssertionError(f"skinlab {' '.join(self.args)}: still running after {WAIT} s waiting for "
+                                 f"{what}") from None
+
+    def stderr_text(self):
+        self.stderr.seek(0)
+        return self.stderr.read()
 
 
 def steady_allocations(out):

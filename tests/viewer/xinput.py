@@ -1,8 +1,15 @@
 """Synthetic keyboard and mouse input for a window on an X display, through the
-XTest extension (libXtst) by ctypes: no third-party Python module needed."""
+XTest extension (libXtst) by ctypes: no third-party Python module needed.
+
+Each press, release and move is followed by `settle(what)` (viewertest.Viewer.settle):
+it returns once the viewer has drawn frames that read that event, so a press and its
+release never fall into one frame (ImGui 1.86 reads key state once a frame, and a tap
+shorter than a frame is lost), however slow the frames are."""
 import ctypes
 import ctypes.util
 import time
+
+from viewertest import WAIT
 
 _x11 = ctypes.CDLL(ctypes.util.find_library("X11") or "libX11.so.6")
 _xtst = ctypes.CDLL(ctypes.util.find_library("Xtst") or "libXtst.so.6")
@@ -30,18 +37,19 @@ _xtst.XTestFakeMotionEvent.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_i
 
 
 class Display:
-    def __init__(self, name):
+    def __init__(self, name, settle):
         self.d = _x11.XOpenDisplay(name.encode())
         if not self.d:
             raise AssertionError(f"cannot open X display {name}")
+        self.settle = settle
 
     def close(self):
         _x11.XCloseDisplay(self.d)
 
-    def find_window(self, title, timeout=60.0):
+    def find_window(self, title, timeout=WAIT):
         """The top-level window called `title`, waiting for it to appear."""
-        end = time.time() + timeout
-        while time.time() < end:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
             root, parent = ctypes.c_ulong(), ctypes.c_ulong()
             children, count = ctypes.POINTER(ctypes.c_ulong)(), ctypes.c_uint()
             _x11.XQueryTree(self.d, _x11.XDefaultRootWindow(self.d), ctypes.byref(root), ctypes.byref(parent),
@@ -57,60 +65,59 @@ class Display:
                 _x11.XFree(children)
             if found:
                 return found
-            time.sleep(0.2)
-        raise AssertionError(f"no window called {title!r} appeared")
+            time.sleep(0.2)  # polling the window list
+        raise AssertionError(f"no window called {title!r} appeared within {timeout} s")
 
     def _flush(self):
         _x11.XSync(self.d, 0)
 
+    def _keycode(self, name):
+        return _x11.XKeysymToKeycode(self.d, _x11.XStringToKeysym(name.encode()))
+
+    def _send_key(self, name, down, may_quit=False):
+        _xtst.XTestFakeKeyEvent(self.d, self._keycode(name), 1 if down else 0, 0)
+        self._flush()
+        self.settle(f"{'pressing' if down else 'releasing'} key {name}", exit_ok=may_quit)
+
+    def _send_button(self, button, down):
+        _xtst.XTestFakeButtonEvent(self.d, button, 1 if down else 0, 0)
+        self._flush()
+        self.settle(f"{'pressing' if down else 'releasing'} mouse button {button}")
+
     def move(self, x, y):
         _xtst.XTestFakeMotionEvent(self.d, -1, x, y, 0)
         self._flush()
+        self.settle(f"moving the pointer to ({x}, {y})")
 
-    def key(self, name, hold=1.0, ctrl=False):
-        """Presses and releases a key (an X keysym name: "s", "Escape", "space")
-        long enough for a frame to see it down (ImGui 1.86 reads key state per frame)."""
-        code = _x11.XKeysymToKeycode(self.d, _x11.XStringToKeysym(name.encode()))
-        ctrl_code = _x11.XKeysymToKeycode(self.d, _x11.XStringToKeysym(b"Control_L"))
+    def key(self, name, ctrl=False, may_quit=False):
+        """Presses and releases a key (an X keysym name: "s", "Escape", "space"), with
+        Control held around it when ctrl. may_quit: the viewer may exit on it (the
+        caller checks whether it did)."""
         if ctrl:
-            _xtst.XTestFakeKeyEvent(self.d, ctrl_code, 1, 0)
-        _xtst.XTestFakeKeyEvent(self.d, code, 1, 0)
-        self._flush()
-        time.sleep(hold)
-        _xtst.XTestFakeKeyEvent(self.d, code, 0, 0)
+            self._send_key("Control_L", True)
+        self._send_key(name, True, may_quit)
+        self._send_key(name, False, may_quit)
         if ctrl:
-            _xtst.XTestFakeKeyEvent(self.d, ctrl_code, 0, 0)
-        self._flush()
+            self._send_key("Control_L", False)
 
-    def drag(self, button, start, end, steps=10, pause=0.1):
-        """Holds `button` (1 left, 2 middle, 3 right) from start to end."""
+    def drag(self, button, start, end, steps=10):
+        """Holds `button` (1 left, 2 middle, 3 right; 4 and 5 the wheel) from start to end."""
         self.move(*start)
-        time.sleep(pause)
-        _xtst.XTestFakeButtonEvent(self.d, button, 1, 0)
-        self._flush()
+        self._send_button(button, True)
         for i in range(1, steps + 1):
-            time.sleep(pause)
             self.move(start[0] + (end[0] - start[0]) * i // steps, start[1] + (end[1] - start[1]) * i // steps)
-        time.sleep(pause)
-        _xtst.XTestFakeButtonEvent(self.d, button, 0, 0)
-        self._flush()
+        self._send_button(button, False)
 
-    def click(self, x, y, ctrl=False, hold=0.4):
-        ctrl_code = _x11.XKeysymToKeycode(self.d, _x11.XStringToKeysym(b"Control_L"))
+    def click(self, x, y, ctrl=False):
         self.move(x, y)
-        time.sleep(0.2)
         if ctrl:
-            _xtst.XTestFakeKeyEvent(self.d, ctrl_code, 1, 0)
-            self._flush()
-            time.sleep(hold)
-        _xtst.XTestFakeButtonEvent(self.d, 1, 1, 0)
-        self._flush()
-        time.sleep(hold)
-        _xtst.XTestFakeButtonEvent(self.d, 1, 0, 0)
+            self._send_key("Control_L", True)
+        self._send_button(1, True)
+        self._send_button(1, False)
         if ctrl:
-            _xtst.XTestFakeKeyEvent(self.d, ctrl_code, 0, 0)
-        self._flush()
+            self._send_key("Control_L", False)
 
     def resize(self, window, width, height):
         _x11.XResizeWindow(self.d, window, width, height)
         self._flush()
+        self.settle(f"resizing the window to {width}x{height}")
