@@ -15,7 +15,9 @@ configure: bootstrap
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+# Only what it runs (the viewer, and the CLI beside it): no test program.
+run: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target skinlab skinlab-cli
 	$(BUILD)/bin/skinlab
 
 test: build
