@@ -78,9 +78,10 @@ class Viewer:
 
     def __init__(self, args, env, cwd):
         self.args = list(map(str, args))
-        self.stderr = open(os.path.join(cwd, "viewer-stderr.txt"), "w+")
-        self.proc = subprocess.Popen([VIEWER, *self.args, "--print-frames"], cwd=cwd, env=env,
-                                     stdout=subprocess.PIPE, stderr=self.stderr, text=True)
+        self.stderr_path = os.path.join(cwd, "viewer-stderr.txt")
+        with open(self.stderr_path, "w") as stderr:
+            self.proc = subprocess.Popen([VIEWER, *self.args, "--print-frames"], cwd=cwd, env=env,
+                                         stdout=subprocess.PIPE, stderr=stderr, text=True)
         self.lines = queue.Queue()
         self.frame_times = []  # when each frame drawn so far read its input (CLOCK_MONOTONIC)
         self.frames_changed = threading.Condition()
@@ -106,12 +107,10 @@ class Viewer:
         if self.proc.poll() is None:
             self.proc.kill()
         self.proc.wait()
-        self.stderr.close()
 
     def _gone(self, waiting_for):
-        self.stderr.seek(0)
         return AssertionError(f"skinlab {' '.join(self.args)}: exited with status {self.proc.returncode} while "
-                              f"waiting for {waiting_for}\nstderr: {self.stderr.read()}")
+                              f"waiting for {waiting_for}\nstderr: {self.stderr_text()}")
 
     def settle(self, what="the input sent", frames=2, exit_ok=False):
         """Waits until `frames` frames that read their input after this call have been
@@ -162,8 +161,8 @@ class Viewer:
                                  f"{what}") from None
 
     def stderr_text(self):
-        self.stderr.seek(0)
-        return self.stderr.read()
+        with open(self.stderr_path) as f:
+            return f.read()
 
 
 def steady_allocations(out):
