@@ -37,12 +37,16 @@ if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the tests")
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The end-to-end scripts start the binaries many times: at a load of 20 on two cores
+# the longest (viewer.test_viewer_lesson) needs about 18 minutes. Their own waits
+# (five minutes each at most) say what hung; ctest's limit is only the backstop.
+set(SKINLAB_SCRIPT_TIMEOUT 2400)
 file(GLOB SKINLAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.py)
 foreach(script ${SKINLAB_CLI_TESTS})
   get_filename_component(test_name ${script} NAME_WE)
   add_test(NAME cli.${test_name}
            COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab-cli>)
-  set_tests_properties(cli.${test_name} PROPERTIES
+  set_tests_properties(cli.${test_name} PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT}
     ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT};SKINLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
 set_tests_properties(cli.test_course_cat PROPERTIES LABELS course_cat)
@@ -66,7 +70,7 @@ foreach(script ${SKINLAB_GPU_CLI_TESTS})
   get_filename_component(test_name ${script} NAME_WE)
   add_test(NAME gpu.cli.${test_name}
            COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab-cli>)
-  set_tests_properties(gpu.cli.${test_name} PROPERTIES
+  set_tests_properties(gpu.cli.${test_name} PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT}
     ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT};SKINLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/cli")
 endforeach()
 
@@ -86,6 +90,7 @@ file(GLOB SKINLAB_VIEWER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/v
 foreach(script ${SKINLAB_VIEWER_SCRIPTS})
   get_filename_component(test_name ${script} NAME_WE)
   add_test(NAME viewer.${test_name} COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab>)
+  set_tests_properties(viewer.${test_name} PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT})
 endforeach()
 
 # Every file the build and the tests take from the system belongs to a package that
