@@ -85,10 +85,9 @@ def closure(roots):
 not_installed = [p for p in listed if p not in installed]
 for p in not_installed:
     fail(f"the bootstrap's package {p} is not installed here (run scripts/bootstrap.sh)")
-pulled = closure(listed)
-available = pulled | closure(base)
-print(f"bootstrap: {len(listed)} packages, {len(pulled)} with their Depends; "
-      f"{len(closure(base))} in a minimal system")
+pulled, minimal = closure(listed), closure(base)
+available = pulled | minimal
+print(f"bootstrap: {len(listed)} packages, {len(pulled)} with their Depends; {len(minimal)} in a minimal system")
 
 
 # --- The files the build takes from the system.
@@ -136,8 +135,7 @@ for directory, _, names in os.walk(BUILD):
         path = os.path.join(directory, name)
         target = os.path.relpath(directory, BUILD)
         if name == "link.txt":
-            words = shlex.split(open(path).read())
-            for i, word in enumerate(words):
+            for word in shlex.split(open(path).read()):
                 if word.startswith("-l") and len(word) > 2:
                     library(word[2:], f"{target}/link.txt")
                 elif word.startswith("-L"):
@@ -201,11 +199,16 @@ for path in sources:
                     isinstance(first.elts[0], ast.Constant) and isinstance(first.elts[0].value, str):
                 program = first.elts[0].value
                 found = shutil.which(program)
-                use(found, f"started by {rel}") if found else fail(f"{program} (started by {rel}) is not installed")
+                if found:
+                    use(found, f"started by {rel}")
+                else:
+                    fail(f"{program} (started by {rel}) is not installed")
             elif func.endswith("find_library") and isinstance(first, ast.Constant):
-                soname = ctypes.util.find_library(first.value)
-                found = ldconfig.get(soname or "")
-                use(found, f"loaded by {rel}") if found else fail(f"lib{first.value} (loaded by {rel}) is not installed")
+                found = ldconfig.get(ctypes.util.find_library(first.value) or "")
+                if found:
+                    use(found, f"loaded by {rel}")
+                else:
+                    fail(f"lib{first.value} (loaded by {rel}) is not installed")
 
 use(sys.executable, "the interpreter running the Python tests")
 for module, rel in sorted(modules):
