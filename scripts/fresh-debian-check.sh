@@ -49,11 +49,21 @@ mounts_below() {
     sort -r
 }
 
-unmount_all() {
-  local m p _
-  # Processes still running in the root (a test's Xvfb, say) would keep /dev busy.
+processes_in_root() {
+  local p
   for p in /proc/[0-9]*; do
-    if [[ $(readlink "$p/root" 2>/dev/null) == "$root" ]]; then kill -KILL "${p#/proc/}" 2>/dev/null || true; fi
+    if [[ $(readlink "$p/root" 2>/dev/null) == "$root" ]]; then echo "${p#/proc/}"; fi
+  done
+}
+
+unmount_all() {
+  local m _
+  # Processes still running in the root (a build, a test's Xvfb) would keep /dev busy;
+  # they are this script's own (nothing else runs in its root).
+  for _ in 1 2 3 4 5; do
+    [[ -z $(processes_in_root) ]] && break
+    processes_in_root | xargs -r kill -KILL 2>/dev/null || true
+    sleep 1
   done
   for _ in 1 2 3; do
     while read -r m; do
@@ -74,12 +84,35 @@ remove_root() {
   rm -rf --one-file-system "$root"
 }
 
+# COMMAND... run in the background and waited for: a signal to this script is then
+# handled at once (bash runs a trap between commands, and `wait` is one it interrupts),
+# and finish stops the command before it unmounts anything.
+child=
+background() {
+  local rc=0
+  "$@" &
+  child=$!
+  wait "$child" || rc=$?
+  child=
+  return "$rc"
+}
+
 finish() {
-  local status=$?
+  local status=$? _
   trap - EXIT INT TERM
+  if [[ -n $child ]]; then  # running (not yet a zombie): asked to stop, then made to
+    kill -TERM "$child" 2>/dev/null || true
+    for _ in 1 2 3 4 5 6 7 8 9 10; do
+      [[ $(awk '{ print $3 }' "/proc/$child/stat" 2>/dev/null) =~ ^[^Z]$ ]] || break
+      sleep 1
+    done
+    kill -KILL "$child" 2>/dev/null || true
+    wait "$child" 2>/dev/null || true
+  fi
   unmount_all || status=1
-  if [[ $keep == false && -d $root ]]; then
-    remove_root || status=1
+  if [[ $keep == false ]]; then
+    rm -f "$root.debootstrap.log"
+    if [[ -d $root ]]; then remove_root || status=1; fi
   fi
   exit "$status"
 }
@@ -106,7 +139,7 @@ if [[ -e $root ]]; then
   remove_root
 fi
 say "debootstrap --variant=minbase bookworm $root $mirror"
-debootstrap --variant=minbase bookworm "$root" "$mirror" > "$root.debootstrap.log" 2>&1 ||
+background debootstrap --variant=minbase bookworm "$root" "$mirror" > "$root.debootstrap.log" 2>&1 ||
   { tail -20 "$root.debootstrap.log" >&2; die "debootstrap failed (log: $root.debootstrap.log)"; }
 mv "$root.debootstrap.log" "$root/root/debootstrap.log"
 
@@ -133,7 +166,7 @@ fi
 
 # A clean login environment: nothing of this shell's (PATH, SKINLAB_*, CMAKE_*) goes in.
 in_root() {
-  chroot "$root" /usr/bin/env -i HOME=/root USER=root LOGNAME=root LANG=C.UTF-8 TERM=dumb \
+  background chroot "$root" /usr/bin/env -i HOME=/root USER=root LOGNAME=root LANG=C.UTF-8 TERM=dumb \
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin bash -c "$1"
 }
 
