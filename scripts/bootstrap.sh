@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build and the tests need, or says how to.
 # Called by `make`; does nothing when everything is already there.
+# `scripts/bootstrap.sh --list` prints the package list, one a line (tests/packages/ reads it).
 set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev python3-glad libimgui-dev libtinyobjloader-dev
   catch2 libosmesa6-dev libstb-dev libassimp-dev libtinygltf-dev
+  # assimp's CMake package links /usr/lib/x86_64-linux-gnu/libz.so, and nothing pulls it in
+  zlib1g-dev
   # tests: the assimp sample files, and a virtual X server for the viewer test
   # (libxtst6: synthetic key and mouse input for the viewer's input test)
   assimp-testmodels xvfb xauth libxtst6
 )
+
+if [[ ${1:-} == --list ]]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -19,8 +27,9 @@ done
 ((${#missing[@]} == 0)) && exit 0
 
 if [[ $(id -u) -ne 0 ]]; then
-  echo "skinlab: missing Debian packages; install them with:" >&2
-  echo "  sudo apt-get install -y ${missing[*]}" >&2
+  # A minimal system has no sudo: su asks for root's password.
+  echo "skinlab: missing Debian packages; install them as root, for example with:" >&2
+  echo "  su -c 'apt-get update && apt-get install -y --no-install-recommends ${missing[*]}'" >&2
   exit 1
 fi
 echo "skinlab: installing ${missing[*]}"

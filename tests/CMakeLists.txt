@@ -8,8 +8,17 @@ target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
 # assimp and tinygltf too: tests compute references from their own reading of the files.
 target_link_libraries(skinlab_core_tests PRIVATE skinlab_io assimp::assimp TinyGLTF::TinyGLTF Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_core_tests PRIVATE
-  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
-catch_discover_tests(skinlab_core_tests EXTRA_ARGS --warn NoTests)
+  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}"
+  SKINLAB_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
+# The tests of the course's cat ([course_cat]) need its files: configured without them,
+# each exits 77 (SKINLAB_SKIP_RETURN_CODE, test_course_data.hpp) and ctest reports it skipped.
+set(SKINLAB_COURSE_CAT_PROPERTIES LABELS course_cat)
+if(SKINLAB_TP_CAT STREQUAL "")
+  list(APPEND SKINLAB_COURSE_CAT_PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT SKINLAB_SKIP_RETURN_CODE=77)
+endif()
+catch_discover_tests(skinlab_core_tests TEST_SPEC "~[course_cat]" EXTRA_ARGS --warn NoTests)
+catch_discover_tests(skinlab_core_tests TEST_SPEC "[course_cat]" EXTRA_ARGS --warn NoTests
+                     PROPERTIES ${SKINLAB_COURSE_CAT_PROPERTIES})
 # The optimized skinning's AVX2 kernel, which a CPU with AVX-512 never runs otherwise.
 add_test(NAME fast_skinning.without_avx512 COMMAND skinlab_core_tests "[fast_skinning]" --warn NoTests)
 set_tests_properties(fast_skinning.without_avx512 PROPERTIES ENVIRONMENT "SKINLAB_NO_V4=1")
@@ -22,15 +31,30 @@ target_link_libraries(skinlab_alloc_tests PRIVATE skinlab_runtime Catch2::Catch2
 catch_discover_tests(skinlab_alloc_tests TEST_PREFIX "alloc." EXTRA_ARGS --warn NoTests)
 
 # The CLI, end to end: a Python script per behaviour (python3 comes with glad).
+# Debian's python3, not one found first on PATH (pyenv, a virtual environment): the
+# tests run on what scripts/bootstrap.sh installs (packages.test_packages checks).
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the tests")
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The end-to-end scripts start the binaries many times: at a load of 20 on two cores
+# the longest (viewer.test_viewer_lesson) needs about 18 minutes. Their own waits
+# (five minutes each at most) say what hung; ctest's limit is only the backstop.
+set(SKINLAB_SCRIPT_TIMEOUT 2400)
 file(GLOB SKINLAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.py)
 foreach(script ${SKINLAB_CLI_TESTS})
   get_filename_component(test_name ${script} NAME_WE)
   add_test(NAME cli.${test_name}
            COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab-cli>)
-  set_tests_properties(cli.${test_name} PROPERTIES
+  set_tests_properties(cli.${test_name} PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT}
     ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT};SKINLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
+# The scripts that need the course's cat (clitest.require_course_cat: exit 77 without it).
+set(SKINLAB_COURSE_CAT_SCRIPTS cli.test_course_cat cli.test_convert cli.test_hostile_files cli.test_hostile_textures)
+set_tests_properties(${SKINLAB_COURSE_CAT_SCRIPTS} PROPERTIES LABELS course_cat)
+if(SKINLAB_TP_CAT STREQUAL "")
+  set_tests_properties(${SKINLAB_COURSE_CAT_SCRIPTS} PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # The GPU renderer on an OSMesa context (no display): GPU vs CPU skinning and
 # pictures, GL and shader errors; and `skinlab-cli render` / `export --skinning gpu`.
@@ -40,14 +64,15 @@ add_executable(skinlab_gpu_tests ${SKINLAB_GPU_TESTS} ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_options(skinlab_gpu_tests PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab_gpu_tests PRIVATE skinlab_gpu skinlab_io Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_gpu_tests PRIVATE
-  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}")
+  SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TP_CAT="${SKINLAB_TP_CAT}"
+  SKINLAB_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
 catch_discover_tests(skinlab_gpu_tests TEST_PREFIX "gpu." EXTRA_ARGS --warn NoTests)
 file(GLOB SKINLAB_GPU_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/test_*.py)
 foreach(script ${SKINLAB_GPU_CLI_TESTS})
   get_filename_component(test_name ${script} NAME_WE)
   add_test(NAME gpu.cli.${test_name}
            COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab-cli>)
-  set_tests_properties(gpu.cli.${test_name} PROPERTIES
+  set_tests_properties(gpu.cli.${test_name} PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT}
     ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT};SKINLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/cli")
 endforeach()
 
@@ -66,4 +91,12 @@ file(GLOB SKINLAB_VIEWER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/v
 foreach(script ${SKINLAB_VIEWER_SCRIPTS})
   get_filename_component(test_name ${script} NAME_WE)
   add_test(NAME viewer.${test_name} COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab>)
+  set_tests_properties(viewer.${test_name} PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT})
 endforeach()
+
+# Every file the build and the tests take from the system belongs to a package that
+# scripts/bootstrap.sh installs or pulls in (link lines, include directories, programs,
+# Python modules): a fresh machine gets them all.
+add_test(NAME packages.test_packages
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packages/test_packages.py ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})

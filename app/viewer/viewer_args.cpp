@@ -28,6 +28,7 @@ constexpr ViewerOption kViewerOptions[] = {
     {"--blink", [](const std::string& v, ViewerArgs& a) { a.blink = parse_blink(v); }},
     {"--show", [](const std::string& v, ViewerArgs& a) { apply_show_list(v, a.view); }},
     {"--split", [](const std::string&, ViewerArgs& a) { a.view.split = true; }},
+    {"--print-frames", [](const std::string&, ViewerArgs& a) { a.print_frames = true; }},
     {"--heat",
      [](const std::string& v, ViewerArgs& a) {
        a.heat_joint = v;  // resolved once the model is loaded
@@ -107,7 +108,7 @@ const char* viewer_usage() {
          "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,panel,split]\n"
          "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--size WxH] [--frames N]\n"
          "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
-         "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX]\n"
+         "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX] [--print-frames]\n"
          "MODEL: cylinder, cat, a directory or a file (default: cat, or the cylinder when it cannot load)\n"
          "Without a display, use `skinlab-cli render` to draw headless.\n";
 }

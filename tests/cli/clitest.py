@@ -2,9 +2,11 @@
 import os
 import subprocess
 import sys
-import tempfile
 
-BIN = sys.argv[1] if len(sys.argv) > 1 else "build/bin"
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/: scratch.py
+from scratch import scratch_dir  # noqa: E402
+
+BIN = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build/bin")
 CLI = os.path.join(BIN, "skinlab-cli")
 TP_CAT = os.environ.get("SKINLAB_TP_CAT", "")
 SOURCE_DIR = os.environ.get("SKINLAB_SOURCE_DIR", ".")
@@ -45,7 +47,18 @@ def read_obj(path):
 
 
 def tmpdir():
-    return tempfile.mkdtemp(prefix="skinlab-test-")
+    """A new empty folder in the build tree (see tests/scratch.py)."""
+    return scratch_dir(BIN)
+
+
+def require_course_cat():
+    """For a test of the course's cat: without its files (a build configured without
+    them) the test exits 77, which ctest reports as skipped (SKIP_RETURN_CODE in
+    tests/CMakeLists.txt); a path given but missing fails."""
+    if TP_CAT == "":
+        print("skipped: the course's cat is not available: set SKINLAB_TP_CAT or put it at ../shared/tp-cat")
+        sys.exit(77)
+    check(os.path.isfile(os.path.join(TP_CAT, "cat.obj")), f"SKINLAB_TP_CAT={TP_CAT} holds no cat.obj")
 
 
 def check(condition, message):

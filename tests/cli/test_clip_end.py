@@ -2,13 +2,14 @@
 the clip directly (--time D is the last key, as Blender shows its last frame and glTF
 players the end of an animation); only later times wrap around, or are held at the last
 key with --clip-end clamp. The test file's head turns from 0 to 90 degrees over 1 s
-(30 fps), so the first and the last key differ."""
+(30 fps), so the first and the last key differ. (The course's cat, a keyed clip, is
+checked the same way in test_convert.py.)"""
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "gpu"))
-from clitest import TP_CAT, check, fails, read_obj, run, tmpdir  # noqa: E402
+from clitest import check, fails, read_obj, run, tmpdir  # noqa: E402
 from gltf_file import write_neck  # noqa: E402
 
 OUT = tmpdir()
@@ -40,9 +41,4 @@ check("--clip-end" in fails("export", neck, "--frame", "3", "--clip-end", "clamp
       "--clip-end without --time is refused")
 check("expected loop or clamp" in fails("export", neck, "--time", "3", "--clip-end", "hold", "--out",
                                         os.path.join(OUT, "x.obj")), "--clip-end names what it takes")
-
-# A keyed clip (the course's cat, 299 keys at 30 fps): --time D is key 298.
-if TP_CAT:
-    cat_last = export(TP_CAT, "--frame", "298")
-    check(distance(export(TP_CAT, "--time", str(298 / 30)), cat_last) <= 1e-4, "course cat: --time D is the last key")
 print("ok")

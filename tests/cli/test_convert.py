@@ -10,7 +10,9 @@ import math
 import os
 import struct
 
-from clitest import TP_CAT, check, fails, read_obj, run, tmpdir
+from clitest import TP_CAT, check, fails, read_obj, require_course_cat, run, tmpdir
+
+require_course_cat()
 
 OUT = tmpdir()
 
@@ -78,7 +80,6 @@ check([a["name"] for a in read_glb(some)[0]["animations"]] == ["sit", "walk"], "
 check("has no clip 'run'" in fails("convert", "cat", "--clip", "run", "--out", some), "an unknown clip is named")
 
 # The course's cat: its six influences, its sign flips.
-check(TP_CAT != "", "the course's cat (SKINLAB_TP_CAT) is needed")
 course = os.path.join(OUT, "course.glb")
 run("convert", TP_CAT, "--out", course)
 doc, binary = read_glb(course)
@@ -125,6 +126,10 @@ flips = sorted({k for k in range(len(keys) - 1) for j in range(joint_count)
 check(len(flips) >= 3, f"the course's animation flips signs ({flips})")
 times = [0, 1, 4.25, (len(keys) - 1) / 30] + [(k + 0.5) / 30 for k in flips[:4]]
 round_trip(TP_CAT, course, None, times)
+# The clip's end, one rule for keyed clips too: --time D is key 298, as --frame 298.
+check(max(math.dist(p, q) for p, q in zip(export(TP_CAT, "--time", str((len(keys) - 1) / 30)),
+                                          export(TP_CAT, "--frame", str(len(keys) - 1)))) <= 1e-4,
+      "course cat: --time D is the last key")
 
 # Bad output: one line, exit 2, no partial file.
 check("glb" in fails("convert", "cylinder", "--out", os.path.join(OUT, "c.obj")), "a name that is not .glb/.gltf")

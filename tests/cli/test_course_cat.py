@@ -5,12 +5,11 @@ import math
 import os
 import re
 import shutil
+import sys
 
-from clitest import TP_CAT, check, fails, read_obj, run, tmpdir
+from clitest import TP_CAT, check, fails, read_obj, require_course_cat, run, tmpdir
 
-# A path that is given but missing fails; so does none at all: never a skip.
-check(TP_CAT != "", "SKINLAB_TP_CAT is not set: the course's cat is needed")
-check(os.path.isfile(os.path.join(TP_CAT, "cat.obj")), f"SKINLAB_TP_CAT={TP_CAT} holds no cat.obj")
+require_course_cat()
 
 
 def tp(name):

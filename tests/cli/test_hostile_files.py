@@ -7,13 +7,14 @@ import os
 import shutil
 import stat
 
-from clitest import TP_CAT, check, fails, read_obj, run, tmpdir
+from clitest import TP_CAT, check, fails, read_obj, require_course_cat, run, tmpdir
+
+require_course_cat()
 
 d = tmpdir()
 out = os.path.join(d, "x.obj")
 
 # A directory, a FIFO and a /proc file where a file is expected: named, no bad_alloc.
-check(TP_CAT != "", "the course's cat (SKINLAB_TP_CAT) is needed")
 files = {k: os.path.join(TP_CAT, n) for k, n in
          (("--mesh", "cat.obj"), ("--skeleton", "cat_bind_pose.skeleton"), ("--animation", "cat.animations"),
           ("--names", "cat_bind_pose.names"))}

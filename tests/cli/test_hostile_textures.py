@@ -12,11 +12,11 @@ import time
 import zlib
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "gpu"))
-from clitest import CLI, TP_CAT, check, fails, run, tmpdir  # noqa: E402
+from clitest import CLI, TP_CAT, check, fails, require_course_cat, run, tmpdir  # noqa: E402
 from gltf_file import FLOAT, IDENTITY, UNSIGNED_SHORT, GltfFile  # noqa: E402
 
 OUT = tmpdir()
-check(TP_CAT != "", "the course's cat (SKINLAB_TP_CAT) is needed")
+require_course_cat()
 
 
 def chunk(kind, body):
