@@ -23,6 +23,7 @@
 #include "app/cli/json_writer.hpp"
 #include "core/error.hpp"
 #include "core/skin/fast_skinning.hpp"
+#include "core/skin/linear_blend_skinning.hpp"
 #include "core/io/model_loader.hpp"
 #include "core/model/skin_weights.hpp"
 #include "core/skin/thread_pool.hpp"
@@ -115,35 +116,17 @@ Workload make_workload(const Model& model, std::size_t min_vertices) {
   return w;
 }
 
-// The plain scalar loop the optimized path is measured against: per vertex, blend
-// the six 3x4 matrices (row-major, taken from the mat4s once per call), apply the
-// blend to the position and to the normal, renormalize the normal.
-struct Matrix3x4 {
-  float m[3][4];
-};
-
-void skin_scalar(const Workload& w, std::vector<Matrix3x4>& rows, std::span<glm::vec3> out_p,
-                 std::span<glm::vec3> out_n) {
-  for (std::size_t j = 0; j < w.matrices.size(); ++j)
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) rows[j].m[r][c] = w.matrices[j][c][r];
+// The plain scalar loop the optimized path is measured against: per vertex, the
+// project's one per-vertex blend (blend_skinning_matrix, as the reference job, the
+// inspector and `inspect` use it), applied to the position and to the normal, the
+// normal renormalized.
+void skin_scalar(const Workload& w, std::span<glm::vec3> out_p, std::span<glm::vec3> out_n) {
   for (std::size_t v = 0; v < w.vertex_count(); ++v) {
-    float b[3][4] = {};
-    for (std::size_t i = 0; i < kMaxInfluences; ++i) {
-      const float weight = w.weights[v * kMaxInfluences + i];
-      const Matrix3x4& m = rows[static_cast<std::size_t>(w.joints[v * kMaxInfluences + i])];
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) b[r][c] += weight * m.m[r][c];
-    }
-    const glm::vec3 p = w.rest_positions[v], n = w.rest_normals[v];
-    out_p[v] = {b[0][0] * p.x + b[0][1] * p.y + b[0][2] * p.z + b[0][3],
-                b[1][0] * p.x + b[1][1] * p.y + b[1][2] * p.z + b[1][3],
-                b[2][0] * p.x + b[2][1] * p.y + b[2][2] * p.z + b[2][3]};
-    const glm::vec3 bn = {b[0][0] * n.x + b[0][1] * n.y + b[0][2] * n.z,
-                          b[1][0] * n.x + b[1][1] * n.y + b[1][2] * n.z,
-                          b[2][0] * n.x + b[2][1] * n.y + b[2][2] * n.z};
-    const float length = std::sqrt(bn.x * bn.x + bn.y * bn.y + bn.z * bn.z);
-    out_n[v] = length > 0.0f ? bn / length : n;
+    const glm::mat4 b = blend_skinning_matrix(&w.joints[v * kMaxInfluences], &w.weights[v * kMaxInfluences], w.matrices);
+    out_p[v] = glm::vec3(b * glm::vec4(w.rest_positions[v], 1.0f));
+    const glm::vec3 bn = glm::mat3(b) * w.rest_normals[v];
+    const float length = glm::length(bn);
+    out_n[v] = length > 0.0f ? bn / length : w.rest_normals[v];
   }
 }
 
@@ -268,7 +251,6 @@ Difference check_against_scalar(std::span<const Outputs* const> outputs, const O
 SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
   const std::size_t n = w.vertex_count();
   Outputs scalar_out(n), fast1_out(n), fastmt_out(n), portable_out(n);
-  std::vector<Matrix3x4> rows(w.matrices.size());
   const FastSkinningJob fast1 = fast_job(w, fast1_out, pool, 1, false);
   const FastSkinningJob fastmt = fast_job(w, fastmt_out, pool, cores, false);
   const FastSkinningJob portable1 = fast_job(w, portable_out, pool, 1, true);
@@ -279,7 +261,7 @@ SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
     for (int kind = 0; kind < kKinds; ++kind) {
       const Clock::time_point start = Clock::now();
       switch (kind) {
-        case kScalar: skin_scalar(w, rows, scalar_out.positions, scalar_out.normals); break;
+        case kScalar: skin_scalar(w, scalar_out.positions, scalar_out.normals); break;
         case kFast1: fast1.run(); break;
         case kFastMt: fastmt.run(); break;
         case kPortable1: portable1.run(); break;
