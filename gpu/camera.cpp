@@ -48,28 +48,52 @@ CameraAxes axes_of(const OrbitCamera& c, float aspect) {
   return a;
 }
 
+// The view's edges as slopes (x / depth and y / depth) for the camera's axes.
+struct RegionSlopes {
+  float left, right, bottom, top;
+};
+
 // For an eye at depth `eye_z` (camera axes about the points' centre, z forward),
-// the eye's x and y that keep every point inside the view's slopes: x / depth in
-// [slope_left, slope_right], |y| / depth <= slope_up. Empty intervals: none.
+// the eye's x and y that keep every point inside the region's slopes. Empty
+// intervals: none.
 struct EyeRange {
   glm::vec2 lo{-1e30f}, hi{1e30f};
   bool empty() const { return lo.x > hi.x || lo.y > hi.y; }
 };
-EyeRange eye_range(std::span<const glm::vec3> local, float eye_z, float slope_left, float slope_right,
-                   float slope_up) {
+EyeRange eye_range(std::span<const glm::vec3> local, float eye_z, const RegionSlopes& s) {
   EyeRange r;
   for (const glm::vec3& p : local) {
     const float depth = p.z - eye_z;
-    r.lo = glm::max(r.lo, glm::vec2(p.x - slope_right * depth, p.y - slope_up * depth));
-    r.hi = glm::min(r.hi, glm::vec2(p.x - slope_left * depth, p.y + slope_up * depth));
+    r.lo = glm::max(r.lo, glm::vec2(p.x - s.right * depth, p.y - s.top * depth));
+    r.hi = glm::min(r.hi, glm::vec2(p.x - s.left * depth, p.y - s.bottom * depth));
   }
   return r;
 }
 
+// The region shrunk about its centre by a small margin (and kept at least a
+// tenth of the view wide and high), as slopes.
+RegionSlopes slopes_of(const ViewRegion& region, const CameraAxes& a) {
+  constexpr float kMargin = 1.08f, kSmallest = 0.2f;
+  auto side = [](float lo, float hi, float tan_half, float& out_lo, float& out_hi) {
+    lo = std::clamp(lo, -1.0f, 1.0f - kSmallest);
+    hi = std::clamp(hi, lo + kSmallest, 1.0f);
+    const float mid = 0.5f * (lo + hi), half = 0.5f * (hi - lo) / kMargin;
+    out_lo = (mid - half) * tan_half;
+    out_hi = (mid + half) * tan_half;
+  };
+  RegionSlopes s{};
+  side(region.left, region.right, a.tan_x, s.left, s.right);
+  side(region.bottom, region.top, a.tan_y, s.bottom, s.top);
+  return s;
+}
+
 }  // namespace
 
-OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect, float left) {
+OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect, const ViewRegion& region,
+                         const ViewDirection& direction) {
   OrbitCamera c;
+  c.yaw_degrees = direction.yaw_degrees;
+  c.pitch_degrees = std::clamp(direction.pitch_degrees, -89.0f, 89.0f);
   if (points.empty()) return c;
   const CameraAxes a = axes_of(c, aspect);
   const glm::vec3 centre = compute_bounds({points.begin(), points.end()}).center();
@@ -82,24 +106,19 @@ OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect, float 
     nearest = std::min(nearest, local.back().z);
     extent = std::max(extent, glm::length(d));
   }
-  // The window [left, 1] x [-1, 1] shrunk about its centre by the margin, as slopes.
-  constexpr float kMargin = 1.08f;
-  left = std::clamp(left, -1.0f, 0.9f);
-  const float mid = 0.5f * (left + 1.0f), half = 0.5f * (1.0f - left) / kMargin;
-  const float slope_left = (mid - half) * a.tan_x, slope_right = (mid + half) * a.tan_x;
-  const float slope_up = a.tan_y / kMargin;
+  const RegionSlopes s = slopes_of(region, a);
   // The ranges only grow as the eye backs away: bisect for the nearest depth
   // that has room, between one just in front of the nearest point and one far
   // enough for any of them.
-  float far_z = nearest - extent * (2.0f + 2.0f / std::min(half * a.tan_x, slope_up));
-  for (int i = 0; i < 30 && eye_range(local, far_z, slope_left, slope_right, slope_up).empty(); ++i)
-    far_z = nearest - 2.0f * (nearest - far_z);
+  const float narrowest = std::min(s.right - s.left, s.top - s.bottom) * 0.5f;
+  float far_z = nearest - extent * (2.0f + 2.0f / narrowest);
+  for (int i = 0; i < 30 && eye_range(local, far_z, s).empty(); ++i) far_z = nearest - 2.0f * (nearest - far_z);
   float near_z = nearest - 1e-4f * extent;
   for (int i = 0; i < 60; ++i) {
     const float z = 0.5f * (far_z + near_z);
-    (eye_range(local, z, slope_left, slope_right, slope_up).empty() ? near_z : far_z) = z;
+    (eye_range(local, z, s).empty() ? near_z : far_z) = z;
   }
-  const EyeRange r = eye_range(local, far_z, slope_left, slope_right, slope_up);
+  const EyeRange r = eye_range(local, far_z, s);
   const glm::vec2 eye = 0.5f * (r.lo + r.hi);
   c.target = centre + eye.x * a.right + eye.y * a.up;
   c.distance = -far_z;

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "core/model/mesh.hpp"
+#include "gpu/view_preset.hpp"
 
 namespace skinlab::gpu {
 
@@ -25,14 +26,21 @@ glm::mat4 projection_matrix(const OrbitCamera& camera, float aspect);
 // projection_matrix * view_matrix: world to clip space, for drawing and picking.
 glm::mat4 view_projection_matrix(const OrbitCamera& camera, float aspect);
 
-// The three-quarter view (yaw 45, pitch 25) of `points` at `aspect`: the nearest
-// eye that keeps every point's projection inside the horizontal part [left, 1] of
-// the view (normalized x; -1: all of it) and inside its height, with a small
-// margin, centred there. The target is on the view axis at the depth of the
-// points' centre. With left > -1 the points sit right of centre (beside a panel
-// over the left of the view): found for the perspective as it is, since moving a
-// centred framing sideways would push near points out of the view.
-OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect, float left = -1.0f);
+// The part of the view a framing must stay inside, in normalized device
+// coordinates (x right, y up, each in [-1, 1]): the whole view by default, or
+// what the windows over it leave free.
+struct ViewRegion {
+  float left = -1.0f, right = 1.0f, bottom = -1.0f, top = 1.0f;
+};
+
+// The view of `points` from `direction` at `aspect`: the nearest eye that keeps
+// every point's projection inside `region`, with a small margin, centred there.
+// The target is on the view axis at the depth of the points' centre. With a
+// region off centre (beside a panel over the left of the view) the framing is
+// found for the perspective as it is, since moving a centred framing sideways
+// would push near points out of the view.
+OrbitCamera frame_points(std::span<const glm::vec3> points, float aspect, const ViewRegion& region = {},
+                         const ViewDirection& direction = {});
 // The same for the eight corners of `bounds`.
 OrbitCamera frame_bounds(const Bounds& bounds, float aspect);
 

@@ -225,7 +225,7 @@ gpu::OrbitCamera ViewerApp::home_view(float aspect) const {
   const float a = view_aspect(aspect);
   const float cover = settings.split || !settings.show_panel ? 0.0f : panel_cover;
   // Framed into the uncovered part of the width, [-1 + 2 cover, 1] in normalized x.
-  return gpu::frame_points(render_model_->framing_points(), a, -1.0f + 2.0f * cover);
+  return gpu::frame_points(render_model_->framing_points(), a, {.left = -1.0f + 2.0f * cover});
 }
 
 bool ViewerApp::blink() {

@@ -129,7 +129,7 @@ TEST_CASE("framing points into part of the view keeps near and far points inside
   for (const float aspect : {0.8f, 1.6f, 2.5f}) {
     for (const float left : {-1.0f, -0.4f, 0.2f}) {
       INFO("aspect " << aspect << ", left edge " << left);
-      const gpu::OrbitCamera c = gpu::frame_points(row, aspect, left);
+      const gpu::OrbitCamera c = gpu::frame_points(row, aspect, {.left = left});
       const float h = 600, w = h * aspect;
       glm::vec2 lo(1e9f), hi(-1e9f);
       for (const glm::vec3& p : row) {
@@ -150,4 +150,48 @@ TEST_CASE("framing points into part of the view keeps near and far points inside
       if (width_used > height_used) CHECK((lo.x + hi.x) / 2 == Approx((left + 1.0f) / 2).margin(0.01));
     }
   }
+}
+
+TEST_CASE("framing from every preset direction keeps the points inside a region on all four sides",
+          "[camera]") {
+  std::vector<glm::vec3> box;
+  for (int i = 0; i < 8; ++i) box.push_back({(i & 1) ? 2.0f : -1.0f, (i & 2) ? 3.0f : 0.0f, (i & 4) ? 0.5f : -0.5f});
+  const gpu::ViewRegion region{.left = -0.5f, .right = 0.8f, .bottom = -0.6f, .top = 0.4f};
+  for (const gpu::ViewPreset preset : gpu::kViewPresets) {
+    INFO("view " << gpu::view_preset_name(preset));
+    const gpu::OrbitCamera c = gpu::frame_points(box, 1.5f, region, gpu::view_direction(preset));
+    const float h = 600, w = h * 1.5f;
+    glm::vec2 lo(1e9f), hi(-1e9f);
+    for (const glm::vec3& p : box) {
+      const glm::vec3 px = to_pixels(c, p, w, h);
+      const glm::vec2 ndc(2.0f * px.x / w - 1.0f, 2.0f * px.y / h - 1.0f);
+      lo = glm::min(lo, ndc);
+      hi = glm::max(hi, ndc);
+    }
+    CHECK(lo.x > region.left);
+    CHECK(hi.x < region.right);
+    CHECK(lo.y > region.bottom);
+    CHECK(hi.y < region.top);
+    // Tight on one side at least: the 8% margin of the narrower extent.
+    const float used = std::max((hi.x - lo.x) / (region.right - region.left), (hi.y - lo.y) / (region.top - region.bottom));
+    CHECK(used == Approx(1.0f / 1.08f).margin(0.01));
+  }
+}
+
+TEST_CASE("the view presets look from the directions their names say", "[camera]") {
+  auto from = [](gpu::ViewPreset p) {
+    gpu::OrbitCamera c;
+    c.yaw_degrees = gpu::view_direction(p).yaw_degrees;
+    c.pitch_degrees = gpu::view_direction(p).pitch_degrees;
+    return glm::normalize(gpu::eye_position(c) - c.target);
+  };
+  CHECK(glm::length(from(gpu::ViewPreset::front) - glm::vec3(0, 0, 1)) < 1e-6f);
+  CHECK(glm::length(from(gpu::ViewPreset::side) - glm::vec3(1, 0, 0)) < 1e-6f);
+  CHECK(from(gpu::ViewPreset::top).y > 0.9998f);  // 89 degrees: cos 1 degree
+  const glm::vec3 three_quarter = from(gpu::ViewPreset::three_quarter);
+  CHECK(three_quarter.x == Approx(three_quarter.z));
+  CHECK(three_quarter.y == Approx(std::sin(glm::radians(25.0f))));
+  for (const gpu::ViewPreset p : gpu::kViewPresets) CHECK(gpu::parse_view_preset(gpu::view_preset_name(p)) == p);
+  CHECK(gpu::view_preset_name(gpu::ViewPreset::three_quarter) == "three-quarter");
+  CHECK_FALSE(gpu::parse_view_preset("back").has_value());
 }
