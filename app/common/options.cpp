@@ -26,7 +26,7 @@ constexpr OptionSpec kOptions[] = {
     {"--vertices", true},
     // The viewer's own.
     {"--frames", true}, {"--screenshot", true}, {"--lesson", true}, {"--select", true},
-    {"--auto-blink", true}, {"--split", false}, {"--print-frames", false}, {"--help", false},
+    {"--auto-blink", true}, {"--split", false}, {"--print-frames", false}, {"--min-frame-ms", true}, {"--help", false},
 };
 
 const OptionSpec* find_spec(const std::string& name) {

@@ -5,7 +5,8 @@
 namespace skinlab::viewer {
 
 void change_clip(Player& player, int clip, const ClipTransition& transition) {
-  if (transition.seconds > 0.0f)
+  // Paused, a fade would never run: the new clip shows at once.
+  if (transition.seconds > 0.0f && player.playing())
     player.crossfade(clip, transition.seconds, transition.easing);
   else
     player.play(clip);

@@ -15,7 +15,8 @@ struct ClipTransition {
   Easing easing = Easing::ease_in_out;
 };
 
-// Plays `clip` on `player` as `transition` says (Player::play or crossfade).
+// Plays `clip` on `player` as `transition` says (Player::play or crossfade); while
+// paused it cuts (a fade would not move until play), so the choice shows at once.
 void change_clip(Player& player, int clip, const ClipTransition& transition);
 
 // A blink every `interval` seconds of the player's clock (the wall clock the

@@ -21,6 +21,21 @@ void zoom_wheel(gpu::OrbitCamera& c, float notches, const CameraSensitivity& s) 
   gpu::zoom(c, std::pow(1.0f / s.zoom_per_notch, notches));
 }
 
+void zoom_toward(gpu::OrbitCamera& c, float notches, glm::vec2 cursor_ndc, float aspect, const CameraSensitivity& s) {
+  const float factor = std::pow(1.0f / s.zoom_per_notch, notches);
+  // The cursor's point on the plane through the target facing the eye.
+  const glm::mat4 view = gpu::view_matrix(c);
+  const glm::vec3 right(view[0][0], view[1][0], view[2][0]), up(view[0][1], view[1][1], view[2][1]);
+  const float half_height = c.distance * std::tan(0.5f * glm::radians(c.fov_y_degrees));
+  const glm::vec3 under = c.target + right * (cursor_ndc.x * aspect * half_height) + up * (cursor_ndc.y * half_height);
+  // Distance over `factor`: offsets on that plane shrink by it, so moving the
+  // target that share of the way keeps `under` where it projects.
+  gpu::zoom(c, factor);
+  const float shrink = half_height > 0.0f ? c.distance * std::tan(0.5f * glm::radians(c.fov_y_degrees)) / half_height
+                                          : 1.0f;
+  c.target = under + (c.target - under) * shrink;
+}
+
 void frame_sphere(gpu::OrbitCamera& c, const Bounds& bounds, float aspect) {
   const float radius = 0.5f * bounds.diagonal();
   const float half_y = 0.5f * glm::radians(c.fov_y_degrees);

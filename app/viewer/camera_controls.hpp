@@ -25,6 +25,13 @@ void pan_drag(gpu::OrbitCamera& c, float dx_pixels, float dy_pixels, float viewp
 // Wheel: `notches` > 0 moves closer, each by zoom_per_notch.
 void zoom_wheel(gpu::OrbitCamera& c, float notches, const CameraSensitivity& s = {});
 
+// Wheel over the view: zooms as zoom_wheel, moving the target toward the point
+// under the cursor at the target's depth, so that point stays under the cursor.
+// `cursor_ndc`: the cursor in the view's normalized device coordinates (x right,
+// y up, -1 to 1); `aspect`: the view's width over its height.
+void zoom_toward(gpu::OrbitCamera& c, float notches, glm::vec2 cursor_ndc, float aspect,
+                 const CameraSensitivity& s = {});
+
 // F: looks at the centre of `bounds` from the current direction, at the distance
 // where the box's bounding sphere fits the narrower field of view.
 void frame_sphere(gpu::OrbitCamera& c, const Bounds& bounds, float aspect);

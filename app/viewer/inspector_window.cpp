@@ -10,6 +10,7 @@
 
 #include "core/analysis/inspection.hpp"
 #include "app/viewer/picking.hpp"
+#include "app/viewer/readout.hpp"
 
 namespace skinlab::viewer {
 
@@ -31,11 +32,15 @@ InspectorState& state() {
 void frame_rows(const char* title, const FrameNumbers& f) {
   if (!ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
   const glm::quat& q = f.rotation;
-  ImGui::Text("q (x y z w) %8.4f %8.4f %8.4f %8.4f", q.x, q.y, q.z, q.w);
-  ImGui::Text("%.3f deg about (%.4f, %.4f, %.4f)", f.angle_degrees, f.axis.x, f.axis.y, f.axis.z);
-  ImGui::Text("t %9.4f %9.4f %9.4f", f.translation.x, f.translation.y, f.translation.z);
+  // Four decimals, as printed: no "-0.0000"; the axis shown as a unit vector.
+  auto v = [](float x) { return shown(x, 4); };
+  ImGui::Text("q (x y z w) %8.4f %8.4f %8.4f %8.4f", v(q.x), v(q.y), v(q.z), v(q.w));
+  const glm::vec3 axis = shown_axis(f.axis);
+  ImGui::Text("%.3f deg about (%.4f, %.4f, %.4f)", shown(f.angle_degrees, 3), v(axis.x), v(axis.y), v(axis.z));
+  ImGui::Text("t %9.4f %9.4f %9.4f", v(f.translation.x), v(f.translation.y), v(f.translation.z));
   for (int r = 0; r < 4; ++r)
-    ImGui::Text("| %9.4f %9.4f %9.4f %9.4f |", f.matrix[0][r], f.matrix[1][r], f.matrix[2][r], f.matrix[3][r]);
+    ImGui::Text("| %9.4f %9.4f %9.4f %9.4f |", v(f.matrix[0][r]), v(f.matrix[1][r]), v(f.matrix[2][r]),
+                v(f.matrix[3][r]));
   ImGui::TreePop();
 }
 
@@ -107,8 +112,8 @@ void joint_body(ViewerApp& app, const Model& m) {
   frame_rows("skinning S_j = G_j B_j^-1", r.skinning);
   const DualQuaternion& d = r.skinning_dual_quaternion;
   ImGui::Text("S_j as a dual quaternion:");
-  ImGui::Text("  real %8.4f %8.4f %8.4f %8.4f", d.real.x, d.real.y, d.real.z, d.real.w);
-  ImGui::Text("  dual %8.4f %8.4f %8.4f %8.4f", d.dual.x, d.dual.y, d.dual.z, d.dual.w);
+  ImGui::Text("  real %8.4f %8.4f %8.4f %8.4f", shown(d.real.x, 4), shown(d.real.y, 4), shown(d.real.z, 4), shown(d.real.w, 4));
+  ImGui::Text("  dual %8.4f %8.4f %8.4f %8.4f", shown(d.dual.x, 4), shown(d.dual.y, 4), shown(d.dual.z, 4), shown(d.dual.w, 4));
   if (std::fabs(r.skinning_scale - 1.0f) > 1e-6f) ImGui::Text("  uniform scale %.6g", r.skinning_scale);
 }
 
@@ -136,7 +141,7 @@ void vertex_body(ViewerApp& app, const Model& m) {
   mark_vertex(app, r);
   ImGui::Text("vertex %zu", v);
   if (ImGui::Button("copy to clipboard")) ImGui::SetClipboardText(format_vertex(r).c_str());
-  ImGui::Text("rest p0 %9.4f %9.4f %9.4f", r.rest.x, r.rest.y, r.rest.z);
+  ImGui::Text("rest p0 %9.4f %9.4f %9.4f", shown(r.rest.x, 4), shown(r.rest.y, 4), shown(r.rest.z, 4));
   if (ImGui::BeginTable("influences", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("joint");
     ImGui::TableSetupColumn("weight");
@@ -149,11 +154,12 @@ void vertex_body(ViewerApp& app, const Model& m) {
       ImGui::TableNextColumn();
       ImGui::Text("%.4f", n.weight);
       ImGui::TableNextColumn();
-      ImGui::Text("%9.4f %9.4f %9.4f", n.transformed.x, n.transformed.y, n.transformed.z);
+      ImGui::Text("%9.4f %9.4f %9.4f", shown(n.transformed.x, 4), shown(n.transformed.y, 4), shown(n.transformed.z, 4));
     }
     ImGui::EndTable();
   }
-  auto row = [](const char* label, const glm::vec3& p) { ImGui::Text("%-22s %9.4f %9.4f %9.4f", label, p.x, p.y, p.z); };
+  auto row = [](const char* label, const glm::vec3& p) { ImGui::Text("%-22s %9.4f %9.4f %9.4f", label, shown(p.x, 4), shown(p.y, 4), shown(p.z, 4));
+  };
   row("LBS sum w_j S_j p0", r.linear_blend);
   if (r.has_gpu && m.joint_count() > 0) {
     row("LBS the GPU drew", r.gpu_linear_blend);
@@ -180,15 +186,18 @@ void draw_inspector(ViewerApp& app) {
   if (s.kind == Selection::Kind::joint && s.index >= m->joint_count()) s = Selection{};
   if (s.kind == Selection::Kind::vertex && static_cast<std::size_t>(s.index) >= m->mesh.vertex_count()) s = Selection{};
   if (s.kind == Selection::Kind::none) return;  // nothing to show: no window
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 430.0f, 10.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(420.0f, std::max(200.0f, io.DisplaySize.y - 220.0f)), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Inspector");
+  // Docked along the right edge (layout.hpp), beside the free area the selection is in.
+  const Rect docked = app.layout().inspector;
+  ImGui::SetNextWindowPos(ImVec2(docked.min.x, docked.min.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(docked.size.x, docked.size.y), ImGuiCond_Always);
+  bool open = true;
+  ImGui::Begin("Inspector", &open, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   if (s.kind == Selection::Kind::joint)
     joint_body(app, *m);
   else
     vertex_body(app, *m);
   ImGui::End();
+  if (!open) app.selection = Selection{};  // its close button
 }
 
 }  // namespace skinlab::viewer

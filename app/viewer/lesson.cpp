@@ -24,6 +24,8 @@ struct StepSetup {
   // textured, skinned on the GPU by linear blend) over the ground.
   gpu::DisplayOptions show{.ground = true};
   float blink = 0.0f;
+  bool needs_eyelids = false;  // taught on the project's cat when the chosen cat has none
+  bool split = false;          // LBS on the left half, DQS on the right
 };
 
 struct Step {
@@ -41,37 +43,41 @@ const std::vector<Step>& steps() {
   using C = gpu::Colouring;
   static const std::vector<Step> s = {
       {{"The cylinder's mesh", "Q3-Q6",
-        "A tube along z, built ring by ring: 40 rings of 40 vertices, joined by two triangles per quad. The rings "
-        "along the axis are what will let the tube bend later; a tube with only its two end rings could not.",
-        "p(i, k) = (r cos(2 pi k / n), r sin(2 pi k / n), L i / (m - 1)),  r = 4, L = 50"},
+        "A tube along z, built ring by ring: m = 40 rings of n = 40 vertices around (41 stored per ring: the first is "
+        "repeated at the seam for the texture), 1640 vertices, two triangles per quad. The rings along the axis "
+        "are what will let the tube bend later; a tube with only its two end rings could not. Vertex k of ring i, "
+        "with radius r and length L:",
+        "p(i, k) = (r cos(2 pi k / n), r sin(2 pi k / n), L i / (m - 1)),   r = 4,   L = 50"},
        with([](StepSetup& s) { s.bind = true; s.show.wireframe = true; })},
       {{"The bind skeleton", "Q7-Q8, Q11-Q12",
         "Three joints on the axis, at z = 0, 25 and 50, none rotated. Each joint's frame is stored relative to its "
         "parent: joint 1 sits 25 along z from joint 0, joint 2 another 25 from joint 1. Bones join each joint to "
-        "its parent.",
+        "its parent. L_j: joint j's local frame, a rotation q (a unit quaternion, 1 for none) and a translation t.",
         "L_1 = (q = 1, t = (0, 0, 25)),  L_2 = (q = 1, t = (0, 0, 25))"},
        with([](StepSetup& s) { s.bind = true; s.show.mesh = false; s.show.wireframe = true; s.show.skeleton = true; s.show.joint_axes = true; })},
       {{"Local and global frames", "Q9-Q10",
         "A local frame says where a joint is seen from its parent; the global frame says where it is in the world. "
-        "Walking from the root down, each global frame is the parent's global frame composed with the local one. "
+        "Walking from the root down, each global frame G_j is the global frame of its parent p(j) composed with the "
+        "local one; q* is the conjugate of q. "
         "Click joint 1 or 2 to read L_j and G_j side by side: at key 2 joint 1 turns 60 degrees, and joint 2, "
         "unrotated locally, is carried along.",
-        "G_j = G_p(j) L_j:   q_j = q_p q_l,   t_j = t_p + q_p t_l q_p*"},
+        "G_j = G_p(j) L_j:   q_j = q_p q_l,   t_j = t_p + q_p t_l q_p*   (q_l, t_l: L_j's)"},
        with([](StepSetup& s) { s.frame = 2.0; s.show.mesh = false; s.show.skeleton = true; s.show.joint_axes = true; s.show.bind_ghost = true; })},
       {{"The animated skeleton", "Q13-Q15",
-        "The bend clip: four key poses, joint 1 turned by 0, 30, 60 and 90 degrees about x. The arrow keys step "
-        "from key to key, Space plays them in a loop.",
+        "The bend clip: four key poses k = 0 to 3, joint 1 turned by 0, 30, 60 and 90 degrees about x. The arrow "
+        "keys step from key to key, Space plays them in a loop.",
         "L_1(k) = (rotation of 30 k degrees about x, (0, 0, 25)),  k = 0, 1, 2, 3"},
        with([](StepSetup& s) { s.frame = 1.0; s.show.mesh = false; s.show.skeleton = true; s.show.joint_axes = true; })},
       {{"Rigid weights", "Q16",
-        "Each vertex follows one joint: weight 1 for joint 0 below z = 25, 1 for joint 1 above. The colours show "
-        "which joint owns each vertex.",
+        "Each vertex p follows one joint: its weight w_j(p) is 1 for joint 0 below z = 25, 1 for joint 1 above. "
+        "The colours show which joint owns each vertex.",
         "w_0(p) = 1 if z < L/2, else 0;   w_1 = 1 - w_0"},
        with([](StepSetup& s) { s.weights = CylinderWeights::rigid; s.bind = true; s.show.colouring = C::weights; s.show.skeleton = true; })},
       {{"Skinning", "Q17-Q19",
         "To move a vertex with its joint, first undo the joint's bind frame (bring the vertex into the joint's own "
-        "frame), then apply the joint's current frame. With rigid weights the two halves turn apart and the tube "
-        "tears open at the joint. Click a vertex to see S_j p0.",
+        "frame), then apply the joint's current frame. B_j is joint j's bind (rest) global frame, G_j its current "
+        "one, p0 the vertex at rest. With rigid weights the two halves turn apart and the tube tears open at the "
+        "joint. Click a vertex to see S_j p0.",
         "S_j = G_j B_j^-1,   p = S_j p0"},
        with([](StepSetup& s) { s.weights = CylinderWeights::rigid; s.frame = 2.0; s.show.skeleton = true; s.show.bind_ghost = true; })},
       {{"Linear weights", "Q20",
@@ -80,9 +86,10 @@ const std::vector<Step>& steps() {
         "p = sum_j w_j S_j p0,   w_1 = z / L,  w_0 = 1 - w_1"},
        with([](StepSetup& s) { s.frame = 2.0; s.show.colouring = C::weights; s.show.skeleton = true; })},
       {{"Interpolating between keys", "Q21-Q23",
-        "Between two keys the pose is interpolated: translations linearly, rotations by slerp along the shorter "
-        "arc, so the animation runs continuously instead of jumping from key to key.",
-        "t = (1 - a) t_k + a t_k+1,   q = slerp(q_k, q_k+1, a),  a = frame - k"},
+        "Between keys k and k+1 the pose is interpolated at the fraction a of the way: translations linearly, "
+        "rotations by slerp along the shorter arc, so the animation runs continuously instead of jumping from key "
+        "to key.",
+        "t = (1 - a) t_k + a t_k+1,   q = slerp(q_k, q_k+1, a),   a = frame - k"},
        with([](StepSetup& s) { s.frame = 1.5; s.playing = true; s.show.skeleton = true; })},
       {{"The cat at rest", "Q24",
         "The cat's mesh as modelled, undeformed: the rest (bind) geometry that every pose starts from.",
@@ -99,31 +106,34 @@ const std::vector<Step>& steps() {
         "G_j(t) = G_p(j)(t) L_j(t)"},
        with([](StepSetup& s) { s.subject = Subject::cat; s.playing = true; s.show.mesh = false; s.show.skeleton = true; s.show.bind_ghost = true; })},
       {{"The cat's deformed surface", "Q24",
-        "Now the surface follows the skeleton: each vertex blends the skinning frames of up to six joints.",
+        "Now the surface follows the skeleton: each vertex blends the skinning frames of up to six joints, each "
+        "with its weight w_j (the weights of a vertex add up to 1).",
         "p = sum_j w_j G_j B_j^-1 p0"},
        with([](StepSetup& s) { s.subject = Subject::cat; s.playing = true; })},
       {{"The cat's weights", "Q25",
-        "Each joint has its colour; a vertex shows its joints' colours mixed by its weights. Pick one joint in the "
-        "panel's list to see its weight alone as a heat map.",
+        "Each joint j has its colour colour_j; a vertex shows its joints' colours mixed by its weights w_j. Pick one "
+        "joint in the panel's list to see its weight alone as a heat map.",
         "colour(p) = sum_j w_j colour_j"},
        with([](StepSetup& s) { s.subject = Subject::cat; s.frame = 8.0; s.show.colouring = C::weights; s.show.skeleton = true; })},
       {{"The blink", "Q27",
         "The eyelids turn shut on top of whatever the cat plays: an additive layer on the eyelid joints, added to "
-        "the clip's local frames before the global ones are built. B blinks; the panel's slider holds them shut.",
-        "L_lid = L_clip * D_blink(a),   a from 0 (open) to 1 (shut)"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.blink = 1.0f; })},
+        "the clip's local frames before the global ones are built: the lid's frame from the clip, L_clip, is "
+        "composed with the blink's turn D_blink scaled by a. B blinks; the panel's slider holds them shut.",
+        "L_lid = L_clip D_blink(a),   a from 0 (open) to 1 (shut)"},
+       with([](StepSetup& s) { s.subject = Subject::cat; s.blink = 1.0f; s.needs_eyelids = true; })},
       {{"GPU against CPU", "Q28",
-        "On the GPU the vertex shader does the blend: the skinning matrices go up as a uniform array, the joints "
-        "and weights ride with each vertex. The CPU path computes the same sum and uploads the vertices. Click a "
+        "On the GPU the vertex shader does the blend: the J skinning matrices go up as a uniform array S, the "
+        "joints j_i and weights w_i ride with each vertex. The CPU path computes the same sum and uploads the vertices. Click a "
         "vertex: the inspector reads back what the GPU drew and shows its difference from the CPU's.",
-        "uniform mat4 S[J];  p = sum_i w_i S[j_i] p0  (per vertex, in the shader)"},
+        "uniform mat4 S[J];   p = sum_i w_i S[j_i] p0   (per vertex, in the shader)"},
        with([](StepSetup& s) { s.subject = Subject::cat; s.frame = 8.0; s.show.skeleton = true; })},
       {{"LBS against DQS", "beyond the sheet",
-        "Averaging matrices is not a rotation: where joints twist apart, the linear blend pinches the surface (the "
-        "twist clip at 120 degrees). Dual quaternion skinning blends the frames as unit dual quaternions and stays "
-        "rigid, so the tube keeps its thickness. Switch 'linear blend' / 'dual quaternion' in the panel.",
+        "Averaging matrices is not a rotation: where joints twist apart, the linear blend pinches the surface into "
+        "a candy wrapper (left: the twist clip at 180 degrees). Dual quaternion skinning (right) blends the frames "
+        "as unit dual quaternions D_j and stays rigid, so the tube keeps its thickness. s_j = +1 or -1 puts every "
+        "D_j on the same side as the first (their real parts' dot product >= 0), so the blend takes the short way.",
         "LBS: p = (sum w_j S_j) p0     DQS: p = normalize(sum s_j w_j D_j) p0"},
-       with([](StepSetup& s) { s.clip = "twist"; s.frame = 2.0; s.show.method = SkinningMethod::dual_quaternion; s.show.skeleton = true; })},
+       with([](StepSetup& s) { s.clip = "twist"; s.frame = 3.0; s.split = true; s.show.skeleton = true; })},
   };
   return s;
 }
@@ -153,9 +163,23 @@ int lesson_step_count() { return static_cast<int>(steps().size()); }
 
 const LessonStep& lesson_step(int index) { return steps()[static_cast<std::size_t>(index)].text; }
 
-void apply_lesson_step(ViewerApp& app, int index, float aspect) {
-  index = std::clamp(index, 0, lesson_step_count() - 1);
-  const StepSetup& s = steps()[static_cast<std::size_t>(index)].setup;
+namespace {
+
+// The project's own cat, for a step that needs what the chosen model lacks.
+int project_cat_slot(ViewerApp& app) {
+  for (int i = 0; i < app.slot_count(); ++i)
+    if (app.slot(i).request.model == "cat" && app.slot(i).model) return i;
+  ModelSlot slot;
+  slot.label = "cat";
+  slot.request.model = "cat";
+  load(slot);
+  if (!slot.model) throw Error("lesson: the project's cat cannot be loaded: " + slot.error);
+  return app.add_slot(std::move(slot));
+}
+
+// Makes the step's model current; says so in app.lesson_note when the step had
+// to take the project's cat because the chosen one lacks eyelids.
+void select_subject(ViewerApp& app, const StepSetup& s, int index, float aspect) {
   const int slot = subject_slot(app, s.subject);
   if (s.subject == Subject::cylinder) {
     CylinderParams wanted;
@@ -165,20 +189,31 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
       app.rebuild_cylinder(aspect);  // reloads the slot, and re-uploads it when current
     }
   }
-  if (app.current() != slot || !app.model()) {
-    app.select(slot, aspect);  // the renderer's home view of the model
-  }
-  app.reset_camera();
-  // The home view shows the cat from behind, its head under the panel: turn to its right side.
-  if (s.subject == Subject::cat) app.camera.yaw_degrees -= 90.0f;
+  if (app.current() != slot || !app.model()) app.select(slot, aspect);
   if (!app.model()) throw Error("lesson step " + std::to_string(index + 1) + ": " + app.slot(slot).error);
-  app.lesson_step = index;
+  app.lesson_note.clear();
+  if (s.needs_eyelids && !app.can_blink()) {
+    const std::string lacking = app.slot(slot).label + " cannot blink (" + app.blink_unavailable() + ")";
+    const int cat = project_cat_slot(app);
+    if (app.current() != cat) app.select(cat, aspect);
+    app.lesson_note = lacking + ": this step shows the project's cat.";
+  }
+}
+
+}  // namespace
+
+void apply_lesson_step(ViewerApp& app, int index, float aspect) {
+  index = std::clamp(index, 0, lesson_step_count() - 1);
+  const StepSetup& s = steps()[static_cast<std::size_t>(index)].setup;
+  select_subject(app, s, index, aspect);
+  app.lesson_step = index;  // before the framing: the lesson window takes its share of the view
   app.selection = Selection{};
 
   const int heat_joint = app.settings.display.heat_joint;  // the panel's choice, kept
   app.settings.display = s.show;
   app.settings.display.heat_joint = heat_joint;
   app.settings.bind_pose = s.bind;
+  app.settings.split = s.split;
   app.held_blink = app.can_blink() ? s.blink : 0.0f;
   if (Player* p = app.player()) {
     const Model& m = p->model();
@@ -187,6 +222,11 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
     p->seek_frame(std::min(s.frame, last_frame(*p)));
     p->set_playing(s.playing);
   }
+  // The three-quarter view; the cat from its right side (from behind, its head
+  // would hide its body), framed over its whole clip in the part of the view left free.
+  gpu::ViewDirection direction;
+  if (s.subject == Subject::cat) direction.yaw_degrees -= 90.0f;
+  app.look_from(direction, aspect);
   app.update(0.0);
   std::printf("skinlab: lesson step %d of %d: %s\n", index + 1, lesson_step_count(), lesson_step(index).title);
   std::fflush(stdout);

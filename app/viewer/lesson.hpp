@@ -7,6 +7,8 @@
 // "The cat" of steps 9-14: the first MODEL of the command line that loaded and
 // is not the cylinder (so `skinlab ../shared/tp-cat` teaches on the course's
 // cat), else the project's own cat, added to the model list when missing.
+#include <string_view>
+
 #include "app/viewer/viewer_app.hpp"
 
 namespace skinlab::viewer {
@@ -19,6 +21,20 @@ struct LessonStep {
 };
 
 int lesson_step_count();
+
+// A formula is written as pieces with two or more spaces between them; each piece
+// is a whole expression. `f(piece)` for each, in order, so the window puts one a
+// line and a formula never breaks inside an expression.
+template <class F>
+void for_each_formula_piece(std::string_view formula, F&& f) {
+  std::size_t begin = formula.find_first_not_of(' ');
+  while (begin != std::string_view::npos) {
+    const std::size_t gap = formula.find("  ", begin);
+    const std::size_t end = gap == std::string_view::npos ? formula.size() : gap;
+    f(formula.substr(begin, end - begin));
+    begin = gap == std::string_view::npos ? gap : formula.find_first_not_of(' ', gap);
+  }
+}
 const LessonStep& lesson_step(int index);  // 0 <= index < lesson_step_count()
 
 // Sets up step `index` (clamped to the steps) and makes it app.lesson_step.

@@ -10,17 +10,22 @@ namespace skinlab::viewer {
 
 void draw_lesson_window(ViewerApp& app, float aspect) {
   if (app.lesson_step < 0) return;
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(400.0f, io.DisplaySize.y - 230.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::max(300.0f, io.DisplaySize.x - 850.0f), 220.0f), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Lesson");
+  // Docked above the timeline (layout.hpp), under the free area the model is framed in.
+  const Rect docked = app.layout().lesson;
+  ImGui::SetNextWindowPos(ImVec2(docked.min.x, docked.min.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(docked.size.x, docked.size.y), ImGuiCond_Always);
+  ImGui::Begin("Lesson", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   const LessonStep& step = lesson_step(app.lesson_step);
-  ImGui::Text("Step %d of %d: %s   (lab sheet %s)", app.lesson_step + 1, lesson_step_count(), step.title,
-              step.questions);
+  ImGui::TextWrapped("Step %d of %d: %s (lab sheet %s)", app.lesson_step + 1, lesson_step_count(), step.title,
+                     step.questions);
   ImGui::Separator();
+  if (!app.lesson_note.empty()) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.4f, 1.0f), "%s", app.lesson_note.c_str());
   ImGui::TextWrapped("%s", step.explanation);
+  // The formula one piece a line, each piece whole: it breaks only between pieces.
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.86f, 0.45f, 1.0f));
-  ImGui::TextWrapped("%s", step.formula);
+  for_each_formula_piece(step.formula, [](std::string_view piece) {
+    ImGui::TextUnformatted(piece.data(), piece.data() + piece.size());
+  });
   ImGui::PopStyleColor();
   ImGui::BeginDisabled(app.lesson_step == 0);
   if (ImGui::Button("< previous (PageUp)")) move_lesson(app, -1, aspect);

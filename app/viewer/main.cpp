@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <thread>
 #include <vector>
 
 #define GLFW_INCLUDE_NONE  // GL comes from glad (gpu/gl.hpp)
@@ -15,6 +16,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/viewer/allocation_counter.hpp"
+#include "app/viewer/help_overlay.hpp"
 #include "app/viewer/input.hpp"
 #include "app/viewer/panel.hpp"
 #include "app/viewer/screenshot.hpp"
@@ -62,12 +64,25 @@ std::unique_ptr<gpu::GlfwContext> open_window(const ViewerArgs& args) {
   }
 }
 
-// The share of the window the panel covers as it opens: 390 window units wide at
-// the left (panel.cpp), at most half the window.
-float initial_panel_cover(GLFWwindow* window) {
+// The window's size in window units, and the panel's share of its width (the
+// split view starts right of it), from the docked layout (layout.hpp).
+void place_windows(ViewerApp& app, GLFWwindow* window) {
   int width = 0, height = 0;
   glfwGetWindowSize(window, &width, &height);
-  return width > 0 ? std::min(0.5f, 400.0f / static_cast<float>(width)) : 0.0f;
+  app.window_units = glm::vec2(static_cast<float>(width), static_cast<float>(height));
+  app.panel_cover = width > 0 ? app.layout().panel.size.x / static_cast<float>(width) : 0.0f;
+}
+
+// --print-frames: the view matrix whenever it changed since the last frame, so a
+// test sees whether input moved the camera ("skinlab: view" and 16 numbers).
+void print_view_if_changed(const ViewerApp& app, glm::mat4& last) {
+  const glm::mat4 view = gpu::view_matrix(app.camera);
+  if (view == last) return;
+  last = view;
+  std::printf("skinlab: view");
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) std::printf(" %.6g", static_cast<double>(view[c][r]));
+  std::printf("\n");
 }
 
 // One frame's input, panel and animation step of `dt` seconds, from ImGui's new
@@ -80,7 +95,9 @@ KeyRequests update_frame(ViewerApp& app, GLFWwindow* window, float aspect, doubl
   apply_mouse(app);
   const KeyRequests keys = apply_keys(app, aspect);
   if (keys.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  place_windows(app, window);
   if (app.settings.show_panel) draw_panel(app, aspect);
+  draw_help_overlay(!app.settings.show_panel);
   app.update(dt);
   ImGui::Render();
   return keys;
@@ -91,13 +108,16 @@ int run(const ViewerArgs& args) {
   if (!window) return 2;
 
   const ImGuiBackends imgui(window->window());
+  install_input_callbacks(window->window());  // after ImGui's, which they call first
   ViewerApp app(make_slots(args.models, args.cylinder), args.view);
-  app.panel_cover = initial_panel_cover(window->window());
+  place_windows(app, window->window());
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
   gpu::Image scratch;  // screenshot read-back, reused
   double last_time = glfwGetTime();
   std::uint64_t steady_allocations = 0;  // over the second half of a --frames run
+  glm::mat4 printed_view(0.0f);
   for (int frame = 0; !glfwWindowShouldClose(window->window()); ++frame) {
+    const auto frame_start = std::chrono::steady_clock::now();
     const std::uint64_t allocations_before = allocation_count();
     const double input_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -134,11 +154,14 @@ int run(const ViewerArgs& args) {
     }
     window->swap_buffers();
     if (args.print_frames) {
+      print_view_if_changed(app, printed_view);
       std::printf("skinlab: frame %d at %.6f\n", frame, input_time);
       std::fflush(stdout);
     }
     if (!drawable) glfwWaitEventsTimeout(0.1);  // minimized: nothing to draw, do not spin
     if (last) break;
+    // --min-frame-ms: a slow frame, as software rendering gives (events pile up meanwhile).
+    if (args.min_frame_ms > 0) std::this_thread::sleep_until(frame_start + std::chrono::milliseconds(args.min_frame_ms));
   }
   if (args.frames > 0)
     std::printf("skinlab: %d frames; C++ heap allocations: %llu since start, %llu in the last %d frames\n",

@@ -6,6 +6,8 @@
 #include "app/viewer/inspector_window.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/lesson_window.hpp"
+#include "app/viewer/timeline.hpp"
+#include "app/viewer/view_controls.hpp"
 #include "gpu/palette.hpp"
 
 namespace skinlab::viewer {
@@ -181,26 +183,23 @@ void statistics_section(ViewerApp& app) {
 }  // namespace
 
 void draw_panel(ViewerApp& app, float aspect) {
-  ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(380.0f, 0.0f), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Skinlab");
+  // Docked along the left edge (layout.hpp); it scrolls when taller than the window.
+  const Rect docked = app.layout().panel;
+  ImGui::SetNextWindowPos(ImVec2(docked.min.x, docked.min.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(docked.size.x, docked.size.y), ImGuiCond_Always);
+  ImGui::Begin("Skinlab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   model_section(app, aspect);
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(app);
   if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app, aspect);
   if (ImGui::CollapsingHeader("playback", ImGuiTreeNodeFlags_DefaultOpen)) playback_section(app);
   if (ImGui::CollapsingHeader("statistics", ImGuiTreeNodeFlags_DefaultOpen)) statistics_section(app);
-  if (ImGui::CollapsingHeader("controls")) {
-    ImGui::TextUnformatted("left drag: orbit   right/middle drag: pan   wheel: zoom\n"
-                           "F: frame the model   R: reset the camera\n"
-                           "Space: play/pause   <- ->: step a key   B: blink\n"
-                           "S: screenshot   H: hide this panel   Esc: quit\n"
-                           "click: inspect a joint or a vertex   PageDown / PageUp: lesson steps");
-  }
+  if (ImGui::CollapsingHeader("controls")) controls_section(app, aspect);
   if (app.lesson_step < 0 && ImGui::Button("start the lesson (PageDown)")) move_lesson(app, +1, aspect);
   ImGui::End();
   split_labels(app);
   draw_inspector(app);
   draw_lesson_window(app, aspect);
+  draw_timeline(app);
 }
 
 }  // namespace skinlab::viewer

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace skinlab::viewer {
 
@@ -41,6 +42,23 @@ void toggle_play(Player& player) {
     if (player.speed() < 0.0 && f <= 0.0) player.seek_frame(last_frame(player));
   }
   player.set_playing(play);
+}
+
+}  // namespace skinlab::viewer
+
+namespace skinlab::viewer {
+
+void format_timeline(const Player& player, char* out, std::size_t size) {
+  const Model& m = player.model();
+  const int clip = player.clip();
+  if (clip < 0 || clip >= static_cast<int>(m.clips.size())) {
+    std::snprintf(out, size, "bind pose");
+    return;
+  }
+  const double frame = player.frame();
+  const bool on_key = std::abs(frame - std::round(frame)) < 0.05;
+  std::snprintf(out, size, on_key ? "%s   %.2f s   frame %.0f / %.0f" : "%s   %.2f s   frame %.1f / %.0f",
+                m.clips[static_cast<std::size_t>(clip)].name.c_str(), player.time(), frame, last_frame(player));
 }
 
 }  // namespace skinlab::viewer

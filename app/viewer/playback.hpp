@@ -2,6 +2,8 @@
 // The viewer's playback controls on top of core's Player: stepping a whole key
 // back or forward (<- / ->), play/pause (Space) and the frame slider's range.
 // Pure logic over Player, unit-tested without a window.
+#include <cstddef>
+
 #include "core/anim/player.hpp"
 
 namespace skinlab::viewer {
@@ -19,5 +21,14 @@ void step_key(Player& player, int direction);
 
 // Space. Playing again from the end of a clamped clip starts it over.
 void toggle_play(Player& player);
+
+}  // namespace skinlab::viewer
+
+namespace skinlab::viewer {
+
+// The timeline's readout into `out` (no allocation): "CLIP   T.TT s   frame n / N",
+// n the frame shown (one decimal between keys), N the last frame (key_count - 1);
+// "bind pose" without a clip.
+void format_timeline(const Player& player, char* out, std::size_t size);
 
 }  // namespace skinlab::viewer

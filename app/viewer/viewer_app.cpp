@@ -215,17 +215,41 @@ void ViewerApp::stop_script() {
 }
 
 void ViewerApp::frame_model(float aspect) {
+  look_from({.yaw_degrees = camera.yaw_degrees, .pitch_degrees = camera.pitch_degrees}, aspect);
+}
+
+void ViewerApp::look_from(const gpu::ViewDirection& direction, float aspect) {
   if (!render_model_) return;
-  frame_sphere(camera, render_model_->motion_bounds(), view_aspect(aspect));
+  const float fov = camera.fov_y_degrees;
+  camera = gpu::frame_points(render_model_->framing_points(), view_aspect(aspect), framing_region(), direction);
+  camera.fov_y_degrees = fov;
 }
 
 void ViewerApp::reset_camera() { camera = home_; }
 
+Layout ViewerApp::layout() const {
+  return dock_windows({.window = window_units,
+                       .panel = settings.show_panel,
+                       .timeline = player_.has_value(),
+                       .lesson = lesson_step >= 0,
+                       .inspector = selection.kind != Selection::Kind::none});
+}
+
+gpu::ViewRegion ViewerApp::framing_region() const {
+  if (window_units.x <= 0.0f || window_units.y <= 0.0f) {
+    // No window size known (tests): the panel's share of the width alone.
+    const float cover = settings.split || !settings.show_panel ? 0.0f : panel_cover;
+    return {.left = -1.0f + 2.0f * cover};
+  }
+  const Layout l = layout();
+  const Rect window{{0.0f, 0.0f}, window_units};
+  gpu::ViewRegion r = region_of(l.free, window);
+  if (settings.split) r.left = -1.0f, r.right = 1.0f;  // each half spans its own width
+  return r;
+}
+
 gpu::OrbitCamera ViewerApp::home_view(float aspect) const {
-  const float a = view_aspect(aspect);
-  const float cover = settings.split || !settings.show_panel ? 0.0f : panel_cover;
-  // Framed into the uncovered part of the width, [-1 + 2 cover, 1] in normalized x.
-  return gpu::frame_points(render_model_->framing_points(), a, {.left = -1.0f + 2.0f * cover});
+  return gpu::frame_points(render_model_->framing_points(), view_aspect(aspect), framing_region());
 }
 
 bool ViewerApp::blink() {

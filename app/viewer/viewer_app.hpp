@@ -13,6 +13,7 @@
 #include "app/viewer/animation_controls.hpp"
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
+#include "app/viewer/layout.hpp"
 #include "app/viewer/playback.hpp"
 #include "app/viewer/script_playback.hpp"
 #include "app/viewer/selection.hpp"
@@ -83,8 +84,17 @@ class ViewerApp {
   void stop_script();
   ScriptPlayback* script() { return script_.get(); }
 
-  void frame_model(float aspect);  // F
+  void frame_model(float aspect);  // F: from the current direction
   void reset_camera();             // R
+  // Keys 1 / 3 / 7 / 5 and the view buttons: the model framed from `direction`.
+  void look_from(const gpu::ViewDirection& direction, float aspect);
+  // The window's size in window units (main sets it each frame; 0 x 0: unknown,
+  // then the framing uses panel_cover alone), and where its windows dock in it.
+  glm::vec2 window_units{0.0f};
+  Layout layout() const;
+  // The part of a view (normalized device coordinates) that framings keep the model
+  // in: the free area of layout(), or, in split view, its height over each half.
+  gpu::ViewRegion framing_region() const;
 
   // B: starts a blink (an additive layer on the player) when the model has
   // eyelids; false, with blink_unavailable() saying why, when it has none.
@@ -117,6 +127,7 @@ class ViewerApp {
   std::uint64_t allocations_last_frame = 0;  // C++ heap allocations (allocation_counter.hpp)
   Selection selection;   // the clicked joint or vertex (picking.hpp), shown by the inspector
   int lesson_step = -1;  // the lesson's current step (lesson.hpp), -1 outside the lesson
+  std::string lesson_note;  // what the step had to change (another model), or empty
 
  private:
   std::vector<std::unique_ptr<ModelSlot>> slots_;  // owned one by one: addresses never move

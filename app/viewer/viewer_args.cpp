@@ -29,6 +29,7 @@ constexpr ViewerOption kViewerOptions[] = {
     {"--show", [](const std::string& v, ViewerArgs& a) { apply_show_list(v, a.view); }},
     {"--split", [](const std::string&, ViewerArgs& a) { a.view.split = true; }},
     {"--print-frames", [](const std::string&, ViewerArgs& a) { a.print_frames = true; }},
+    {"--min-frame-ms", [](const std::string& v, ViewerArgs& a) { a.min_frame_ms = parse_integer("--min-frame-ms", v, 0); }},
     {"--heat",
      [](const std::string& v, ViewerArgs& a) {
        a.heat_joint = v;  // resolved once the model is loaded
@@ -109,6 +110,7 @@ const char* viewer_usage() {
          "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--size WxH] [--frames N]\n"
          "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
          "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX] [--print-frames]\n"
+         "               [--min-frame-ms N]\n"
          "MODEL: cylinder, cat, a directory or a file (default: cat, or the cylinder when it cannot load)\n"
          "Without a display, use `skinlab-cli render` to draw headless.\n";
 }

@@ -40,6 +40,9 @@ struct ViewerArgs {
   // (CLOCK_MONOTONIC, seconds) when that frame read its input, so that a script driving
   // the viewer knows when an event it sent has been seen.
   bool print_frames = false;
+  // --min-frame-ms N (for tests): each frame lasts at least N ms, holding the frame
+  // rate low as software rendering does, so input handling is tested at 3 fps.
+  int min_frame_ms = 0;
   bool help = false;
 };
 

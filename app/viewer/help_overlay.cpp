@@ -1,0 +1,55 @@
+#include "app/viewer/help_overlay.hpp"
+
+#include <imgui.h>
+
+#include "app/viewer/shortcuts.hpp"
+
+namespace skinlab::viewer {
+
+namespace {
+
+bool help_open = false;
+
+void draw_hint() {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(8.0f, io.DisplaySize.y - 8.0f), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing |
+                                      ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
+  ImGui::Begin("##panel hint", nullptr, kFlags);
+  ImGui::TextUnformatted("H: panel   F1: help");
+  ImGui::End();
+}
+
+}  // namespace
+
+void toggle_help_overlay() { help_open = !help_open; }
+
+void draw_help_overlay(bool panel_hidden) {
+  if (panel_hidden) draw_hint();
+  if (!help_open) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0.5f * io.DisplaySize.x, 0.5f * io.DisplaySize.y), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (!ImGui::Begin("Help (F1 or ? to close)", &help_open,
+                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+    for (const Shortcut& s : shortcuts()) {
+      if (*s.keys == 0) continue;  // the same action on another key (the keypad)
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(s.keys);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(s.does);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,11 @@
+#pragma once
+// F1 / ?: a window over the view listing every shortcut and mouse action, from
+// the one table the input code uses (shortcuts.hpp). With the panel hidden, a
+// small "H: panel" hint in a corner says how to get it back.
+namespace skinlab::viewer {
+
+void toggle_help_overlay();
+// Draws the overlay while it is open, and the hint when `panel_hidden`.
+void draw_help_overlay(bool panel_hidden);
+
+}  // namespace skinlab::viewer
