@@ -47,7 +47,7 @@ const std::vector<Step>& steps() {
         "repeated at the seam for the texture), 1640 vertices, two triangles per quad. The rings along the axis "
         "are what will let the tube bend later; a tube with only its two end rings could not. Vertex k of ring i, "
         "with radius r and length L:",
-        "p(i, k) = (r cos(2 pi k / n), r sin(2 pi k / n), L i / (m - 1)),   r = 4,   L = 50"},
+        "p(i, k) = (r cos(2 pi k / n),  r sin(2 pi k / n),  L i / (m - 1)),   r = 4,   L = 50"},
        with([](StepSetup& s) { s.bind = true; s.show.wireframe = true; })},
       {{"The bind skeleton", "Q7-Q8, Q11-Q12",
         "Three joints on the axis, at z = 0, 25 and 50, none rotated. Each joint's frame is stored relative to its "

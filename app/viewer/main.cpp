@@ -103,6 +103,22 @@ KeyRequests update_frame(ViewerApp& app, GLFWwindow* window, float aspect, doubl
   return keys;
 }
 
+// A screenshot whose file is written: its path on stdout (for scripts) and in the
+// panel for a few seconds; or why it failed.
+void report_screenshot(ViewerApp& app, ScreenshotWriter& screenshots) {
+  const auto done = screenshots.finished();
+  if (!done) return;
+  if (done->first) {
+    std::printf("skinlab: saved %s\n", done->second.c_str());
+    std::fflush(stdout);
+    app.status_line = "saved " + done->second;
+  } else {
+    std::fprintf(stderr, "skinlab: %s\n", done->second.c_str());
+    app.status_line = done->second;
+  }
+  app.status_until = ImGui::GetTime() + 4.0;
+}
+
 int run(const ViewerArgs& args) {
   const std::unique_ptr<gpu::GlfwContext> window = open_window(args);
   if (!window) return 2;
@@ -112,7 +128,8 @@ int run(const ViewerArgs& args) {
   ViewerApp app(make_slots(args.models, args.cylinder), args.view);
   place_windows(app, window->window());
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
-  gpu::Image scratch;  // screenshot read-back, reused
+  gpu::Image scratch;  // --screenshot's read-back
+  ScreenshotWriter screenshots;  // S, written off the render thread
   double last_time = glfwGetTime();
   std::uint64_t steady_allocations = 0;  // over the second half of a --frames run
   glm::mat4 printed_view(0.0f);
@@ -138,12 +155,8 @@ int run(const ViewerArgs& args) {
     // The frame's own work, before any screenshot (which allocates its path and file).
     app.allocations_last_frame = allocation_count() - allocations_before;
     if (args.frames > 0 && 2 * frame >= args.frames) steady_allocations += app.allocations_last_frame;
-    if (drawable && keys.screenshot) {
-      const std::string path = next_screenshot_path();
-      save_screenshot(path, size, scratch);
-      std::printf("skinlab: saved %s\n", path.c_str());
-      std::fflush(stdout);
-    }
+    if (drawable && keys.screenshot) screenshots.start(next_screenshot_path(), size);
+    report_screenshot(app, screenshots);
     if (last && !args.screenshot.empty()) {
       if (!drawable) {
         std::fprintf(stderr, "skinlab: --screenshot %s: the window is minimized, there is no frame to save\n",

@@ -1,7 +1,10 @@
 #include "app/viewer/screenshot.hpp"
 
+#include <chrono>
 #include <ctime>
+#include <exception>
 #include <filesystem>
+#include <utility>
 
 #include "core/io/image_file.hpp"
 #include "gpu/framebuffer.hpp"
@@ -11,6 +14,29 @@ namespace skinlab::viewer {
 void save_screenshot(const std::string& path, glm::ivec2 size, gpu::Image& scratch) {
   gpu::read_pixels(size.x, size.y, scratch);
   write_png(path, scratch);
+}
+
+ScreenshotWriter::~ScreenshotWriter() {
+  if (job_.valid()) job_.wait();  // the file is whole before the viewer exits
+}
+
+void ScreenshotWriter::start(const std::string& path, glm::ivec2 size) {
+  gpu::Image image;
+  gpu::read_pixels(size.x, size.y, image);
+  if (job_.valid()) job_.wait();
+  job_ = std::async(std::launch::async, [path, image = std::move(image)]() -> std::pair<bool, std::string> {
+    try {
+      write_png(path, image);
+      return {true, path};
+    } catch (const std::exception& e) {
+      return {false, e.what()};
+    }
+  });
+}
+
+std::optional<std::pair<bool, std::string>> ScreenshotWriter::finished() {
+  if (!job_.valid() || job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
+  return job_.get();
 }
 
 std::string next_screenshot_path() {

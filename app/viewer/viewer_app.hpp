@@ -128,6 +128,8 @@ class ViewerApp {
   Selection selection;   // the clicked joint or vertex (picking.hpp), shown by the inspector
   int lesson_step = -1;  // the lesson's current step (lesson.hpp), -1 outside the lesson
   std::string lesson_note;  // what the step had to change (another model), or empty
+  std::string status_line;  // the panel shows it until status_until (ImGui::GetTime's clock)
+  double status_until = 0.0;
 
  private:
   std::vector<std::unique_ptr<ModelSlot>> slots_;  // owned one by one: addresses never move

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "core/analysis/inspection.hpp"
 #include "core/io/model_loader.hpp"
 #include "app/viewer/lesson.hpp"
@@ -22,6 +24,14 @@ using namespace skinlab;
 using namespace skinlab::viewer;
 
 namespace {
+
+// The index of the lesson step called `title` (steps are counted from the table, never by number).
+int step_titled(const std::string& title) {
+  for (int i = 0; i < lesson_step_count(); ++i)
+    if (title == lesson_step(i).title) return i;
+  FAIL("no lesson step called " << title);
+  return -1;
+}
 
 void inspector_context() {
   static std::unique_ptr<gpu::GlContext> c = gpu::create_headless_context(64, 64);
@@ -217,13 +227,12 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   inspector_context();
   ViewerApp app(cylinder_slots(), ViewSettings{});  // no cat on the command line
   app.select(0, 1.0f);
-  REQUIRE(lesson_step_count() == 16);
   for (int i = 0; i < lesson_step_count(); ++i) {
     INFO("step " << i + 1 << ": " << lesson_step(i).title);
     apply_lesson_step(app, i, 1.0f);
     CHECK(app.lesson_step == i);
     REQUIRE(app.model());
-    const bool cat_step = i >= 8 && i <= 14;
+    const bool cat_step = i >= step_titled("The cat at rest") && i <= step_titled("GPU against CPU");
     CHECK(app.slot(app.current()).is_cylinder() == !cat_step);
     CHECK(std::string(lesson_step(i).formula).size() > 0);
     app.update(0.1);
@@ -232,25 +241,53 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   // The project's cat was added once, for the cat steps.
   REQUIRE(app.slot_count() == 2);
   CHECK(app.slot(1).label == "cat");
-  // Step 5: rigid weights; step 7 linear; step 16 the twist under DQS.
-  apply_lesson_step(app, 4, 1.0f);
+  // Step 5: rigid weights; step 7 linear; LBS against DQS: the split view at 180 degrees of twist.
+  apply_lesson_step(app, step_titled("Rigid weights"), 1.0f);
   CHECK(app.model()->weights.weights[0] == 1.0f);
   CHECK(app.cylinder_params.weights == CylinderWeights::rigid);
   CHECK(app.settings.display.colouring == gpu::Colouring::weights);
-  apply_lesson_step(app, 2, 1.0f);  // local vs global: frame 2, skeleton and axes
+  apply_lesson_step(app, step_titled("Local and global frames"), 1.0f);  // local vs global: frame 2, skeleton and axes
   CHECK(app.player()->frame() == Approx(2.0));
   CHECK(app.settings.display.joint_axes);
   CHECK(app.cylinder_params.weights == CylinderWeights::linear);
-  apply_lesson_step(app, 15, 1.0f);
+  apply_lesson_step(app, step_titled("LBS against DQS"), 1.0f);
   CHECK(app.model()->clips[static_cast<std::size_t>(app.player()->clip())].name == "twist");
-  CHECK(app.settings.display.method == SkinningMethod::dual_quaternion);
+  CHECK(app.settings.split);
+  // The twist turns joint 1 by 60 degrees a key: 180 at frame 3, where LBS pinches most.
+  CHECK(app.player()->frame() == Approx(3.0));
+  CHECK(glm::degrees(glm::angle(app.pose().local[1].rotation)) == Approx(180.0f).margin(0.01));
+  apply_lesson_step(app, step_titled("Interpolating between keys"), 1.0f);
+  CHECK(!app.settings.split);  // the next step that is not the split one turns it off
   // PageUp / PageDown move by one and stop at the ends.
+  const int last = lesson_step_count() - 1;
+  apply_lesson_step(app, last, 1.0f);
   move_lesson(app, +1, 1.0f);
-  CHECK(app.lesson_step == 15);
+  CHECK(app.lesson_step == last);
   move_lesson(app, -1, 1.0f);
-  CHECK(app.lesson_step == 14);
-  apply_lesson_step(app, 13, 1.0f);  // the blink: the cat's lids held shut
+  CHECK(app.lesson_step == last - 1);
+  apply_lesson_step(app, step_titled("The blink"), 1.0f);  // the cat's lids held shut
   CHECK(app.held_blink == 1.0f);
+}
+
+TEST_CASE("lesson: a step that needs eyelids on a model without them says so and takes the project's cat",
+          "[inspector][assimp]") {
+  inspector_context();
+  const char* env = std::getenv("SKINLAB_ASSIMP_MODELS");
+  ModelRequest imported;
+  imported.model = std::string(env && *env ? env : "/usr/share/assimp/models") + "/FBX/huesitos.fbx";
+  ViewerApp app(make_slots({imported}, {}), ViewSettings{});
+  app.select(0, 1.0f);
+  REQUIRE(app.model());
+  REQUIRE(!app.can_blink());
+  apply_lesson_step(app, step_titled("The cat's skeleton"), 1.0f);
+  CHECK(app.current() == 0);  // the imported model is the lesson's cat where eyelids are not needed
+  CHECK(app.lesson_note.empty());
+  apply_lesson_step(app, step_titled("The blink"), 1.0f);
+  CHECK(app.slot(app.current()).request.model == "cat");
+  CHECK(app.can_blink());
+  CHECK(app.held_blink == 1.0f);
+  CHECK(app.lesson_note.find("cannot blink") != std::string::npos);
+  CHECK(app.lesson_note.find("project's cat") != std::string::npos);
 }
 
 TEST_CASE("lesson: a cat given on the command line is the lesson's cat", "[inspector]") {
@@ -260,7 +297,7 @@ TEST_CASE("lesson: a cat given on the command line is the lesson's cat", "[inspe
   cyl.model = "cylinder";
   ViewerApp app(make_slots({cat, cyl}, {}), ViewSettings{});
   app.select(0, 1.0f);
-  apply_lesson_step(app, 8, 1.0f);
+  apply_lesson_step(app, step_titled("The cat at rest"), 1.0f);
   CHECK(app.current() == 0);
   CHECK(app.slot_count() == 2);  // nothing added
   CHECK(app.settings.bind_pose);

@@ -210,7 +210,10 @@ TEST_CASE("the home view is the renderer's framing, R goes back to it", "[app][c
   const float yaw = app.camera.yaw_degrees;
   app.frame_model(1.5f);
   CHECK(app.camera.yaw_degrees == yaw);
-  CHECK(app.camera.target.z == Approx(app.render_model()->motion_bounds().center().z));
+  // The framing of the motion's points from that direction (gpu::frame_points, tested in gpu/).
+  const gpu::OrbitCamera f = gpu::frame_points(app.render_model()->framing_points(), 1.5f, app.framing_region(),
+                                               {.yaw_degrees = yaw, .pitch_degrees = home.pitch_degrees});
+  CHECK(max_difference(gpu::view_matrix(app.camera), gpu::view_matrix(f)) == 0.0f);
   CHECK(app.camera.distance < home.distance * 2.0f);
 }
 
