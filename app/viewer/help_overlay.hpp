@@ -5,6 +5,8 @@
 namespace skinlab::viewer {
 
 void toggle_help_overlay();
+// H was pressed: from now on the hint shows while the panel is hidden.
+void enable_panel_hint();
 // Draws the overlay while it is open, and the hint when `panel_hidden`.
 void draw_help_overlay(bool panel_hidden);
 

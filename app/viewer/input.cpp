@@ -131,7 +131,10 @@ void run_action(ViewerApp& app, Action a, float aspect, KeyRequests& r) {
     case Action::view_top: look_from(app, gpu::ViewPreset::top, aspect); break;
     case Action::view_three_quarter: look_from(app, gpu::ViewPreset::three_quarter, aspect); break;
     case Action::screenshot: r.screenshot = true; break;
-    case Action::toggle_panel: app.settings.show_panel = !app.settings.show_panel; break;
+    case Action::toggle_panel:
+      app.settings.show_panel = !app.settings.show_panel;
+      enable_panel_hint();
+      break;
     case Action::lesson_next: move_lesson(app, +1, aspect); break;
     case Action::lesson_previous: move_lesson(app, -1, aspect); break;
     case Action::help: toggle_help_overlay(); break;

@@ -2,7 +2,7 @@
 S saves a screenshot and prints its path, H hides the panel, a left drag orbits,
 R resets, the wheel zooms but not over the panel, Space plays and pauses,
 shortcuts are ignored while a panel text field has the keyboard, the window
-survives a resize, and Esc quits with status 0."""
+survives a resize, Esc does not quit, and Ctrl+Q quits with status 0."""
 import os
 
 from viewertest import Viewer, Xvfb, check, count_differing, read_png, tmpdir
@@ -68,7 +68,7 @@ with Xvfb() as x, Viewer(["cylinder", "--size", f"{W}x{H}", "--frame", "2", "--s
 
         # A text field has the keyboard (ctrl+click turns the radius slider into one):
         # H and Esc go to the field, not to the viewer.
-        display.click(130, 69, ctrl=True)  # the radius slider: panel at (10, 10), second row
+        display.click(130, 59, ctrl=True)  # the radius slider: the panel docked at (0, 0), second row
         display.key("h")
         display.key("Escape", may_quit=True)  # ends the text edit only
         check(viewer.proc.poll() is None, "Esc in a text field quit the viewer")
@@ -103,10 +103,12 @@ with Xvfb() as x, Viewer(["cylinder", "--size", f"{W}x{H}", "--frame", "2", "--s
         check(resized[0] == 640 and resized[1] == 360, f"after resize: {resized[0]}x{resized[1]}")
 
         display.key("Escape", may_quit=True)
-        status = viewer.wait("its exit after Esc")
+        check(viewer.proc.poll() is None, "Esc quit the viewer")
+        display.key("q", ctrl=True, may_quit=True)
+        status = viewer.wait("its exit after Ctrl+Q")
     finally:
         display.close()
-    check(status == 0, f"Esc: exit {status}, stderr {viewer.stderr_text()}")
+    check(status == 0, f"Ctrl+Q: exit {status}, stderr {viewer.stderr_text()}")
     image = read_png(final)
     check(image[0] == 640 and image[1] == 360, f"--screenshot of the last frame: {image[0]}x{image[1]}")
 print("ok")

@@ -1,16 +1,16 @@
 """Every step of the lesson renders: `skinlab --lesson N --frames 3 --screenshot`
-for N = 1..16 exits 0, says which step it showed, and draws a picture with the
+for every step N (their count is the one step 1 prints: "step 1 of COUNT") exits 0, says which step it showed, and draws a picture with the
 model in it (not just background) that differs from the step before where the
-step changes what is drawn. --lesson outside 1..16 is refused (exit 2). With the
+step changes what is drawn. --lesson outside 1..COUNT is refused (exit 2). With the
 course's cat on the command line (when present) the cat's steps use it."""
 import os
 
 from viewertest import Xvfb, check, count_differing, read_png, run, tmpdir
 
 W, H = 1000, 700
-# The view right of the panel (x >= 400) and above the lesson window (the bottom 240 rows).
-VIEW = (400, 0, W, H - 240)
-STEPS = 16
+# The free area: right of the docked panel (380 wide) and above the lesson window and
+# the timeline (28 % of 700 = 196 and 64 rows: the bottom 260).
+VIEW = (380, 0, W, H - 260)
 work = tmpdir()
 BACKGROUND = (43, 46, 54)  # the renderer's clear colour (0.17, 0.18, 0.21)
 
@@ -26,6 +26,8 @@ def not_background(image):
 
 with Xvfb() as x:
     previous = None
+    out, _ = run(["--lesson", 1, "--frames", "1", "--size", f"{W}x{H}"], env=x.env())
+    STEPS = int(out.split("skinlab: lesson step 1 of ")[1].split(":")[0])
     for n in range(1, STEPS + 1):
         path = os.path.join(work, f"step{n:02d}.png")
         out, err = run(["--lesson", n, "--frames", "3", "--size", f"{W}x{H}", "--screenshot", path], env=x.env())
@@ -42,7 +44,7 @@ with Xvfb() as x:
         previous = image
         print(f"step {n}: {drawn} pixels drawn")
 
-    for bad in ("0", "17"):
+    for bad in ("0", str(STEPS + 1)):
         _, err = run(["--lesson", bad, "--frames", "1"], env=x.env(), expect=2)
         check("--lesson" in err, f"--lesson {bad}: {err!r}")
 
@@ -52,7 +54,7 @@ with Xvfb() as x:
         path = os.path.join(work, "tp_cat_step12.png")
         out, _ = run([tp_cat, "--lesson", "12", "--frames", "3", "--size", f"{W}x{H}", "--screenshot", path],
                      env=x.env())
-        check("lesson step 12 of 16" in out, out)
+        check(f"lesson step 12 of {STEPS}" in out, out)
         own = view(read_png(os.path.join(work, "step12.png")))
         n = count_differing(own, view(read_png(path)))
         check(n > 0.05 * own[0] * own[1], f"the course's cat drew like the project's cat ({n} pixels differ)")

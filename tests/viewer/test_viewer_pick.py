@@ -8,7 +8,7 @@ viewer's own projection. Then, in a live viewer with the same camera:
 - a click on the tube, away from the joints, selects a vertex, and the position
   the inspector gives for it is the one `skinlab-cli export` writes;
 - a drag orbits and selects nothing; a click on the background selects nothing;
-- PageDown / PageUp move through the lesson's steps; Esc quits with status 0."""
+- PageDown / PageUp move through the lesson's steps; Ctrl+Q quits with status 0."""
 import os
 import subprocess
 
@@ -102,11 +102,11 @@ with Xvfb() as x, Viewer([*start, "--show", "mesh,skeleton"], env=x.env(), cwd=w
         for key, step in (("Next", 1), ("Next", 2), ("Prior", 1)):  # PageDown, PageDown, PageUp
             display.key(key)
             line = viewer.next_line("skinlab: lesson step", f"the lesson step printed after {key}")
-            check(line.startswith(f"skinlab: lesson step {step} of 16"), f"{key}: step {step} expected, {line!r}")
+            check(line.startswith(f"skinlab: lesson step {step} of "), f"{key}: step {step} expected, {line!r}")
 
-        display.key("Escape", may_quit=True)
-        status = viewer.wait("its exit after Esc")
-        check(status == 0, f"Esc: exit {status}")
+        display.key("q", ctrl=True, may_quit=True)
+        status = viewer.wait("its exit after Ctrl+Q")
+        check(status == 0, f"Ctrl+Q: exit {status}")
     finally:
         display.close()
 print("ok")

@@ -2,9 +2,9 @@
 XTest extension (libXtst) by ctypes: no third-party Python module needed.
 
 Each press, release and move is followed by `settle(what)` (viewertest.Viewer.settle):
-it returns once the viewer has drawn frames that read that event, so a press and its
-release never fall into one frame (ImGui 1.86 reads key state once a frame, and a tap
-shorter than a frame is lost), however slow the frames are."""
+it returns once the viewer has drawn frames that read that event. The viewer queues
+every event from GLFW's callbacks, so `taps` and `quick_click` send several events
+inside one frame on purpose, to test that none is lost."""
 import ctypes
 import ctypes.util
 import time
@@ -98,7 +98,30 @@ class Display:
         self._send_key(name, True, may_quit)
         self._send_key(name, False, may_quit)
         if ctrl:
-            self._send_key("Control_L", False)
+            self._send_key("Control_L", False, may_quit)
+
+    def taps(self, name, count, hold=0.01, gap=0.01):
+        """`count` taps of a key, each held `hold` seconds, `gap` apart, all sent before
+        any frame is waited for: at a slow frame rate several fall inside one frame
+        (the durations are the input's own, not waits for the viewer). Then settles."""
+        code = self._keycode(name)
+        for _ in range(count):
+            _xtst.XTestFakeKeyEvent(self.d, code, 1, 0)
+            self._flush()
+            time.sleep(hold)
+            _xtst.XTestFakeKeyEvent(self.d, code, 0, 0)
+            self._flush()
+            time.sleep(gap)
+        self.settle(f"{count} taps of {name}")
+
+    def quick_click(self, x, y):
+        """Moves to (x, y), presses and releases the left button at once, then settles:
+        the move and the click reach the viewer inside one frame."""
+        _xtst.XTestFakeMotionEvent(self.d, -1, x, y, 0)
+        _xtst.XTestFakeButtonEvent(self.d, 1, 1, 0)
+        _xtst.XTestFakeButtonEvent(self.d, 1, 0, 0)
+        self._flush()
+        self.settle(f"a quick move and click at ({x}, {y})")
 
     def drag(self, button, start, end, steps=10):
         """Holds `button` (1 left, 2 middle, 3 right; 4 and 5 the wheel) from start to end."""

@@ -1,0 +1,109 @@
+"""Input at a low frame rate (--min-frame-ms 300: about 3 frames a second, as
+software rendering gives), under Xvfb with synthetic X input:
+- ten 10 ms taps of PageDown, all inside a frame or two, give exactly ten lesson steps;
+- a click without motion on joint 1, and a quick move-and-click onto it (the move,
+  press and release inside one frame), each select joint 1 and leave the view matrix
+  unchanged (the viewer prints it, `skinlab: view`, whenever it changes);
+- Esc with a popup open closes the popup and leaves the viewer running; Ctrl+Q quits.
+Joint 1's place on screen is computed here from the printed view matrix (the
+cylinder's joint 1 sits at (0, 0, 25) in every pose; the camera's field of view is 35
+degrees), not taken from the viewer."""
+import math
+
+from viewertest import Viewer, Xvfb, check, tmpdir
+from xinput import Display
+
+W, H = 640, 480
+work = tmpdir()
+
+
+def view_matrix(line):
+    """The 4x4 view matrix of a `skinlab: view` line, as rows."""
+    v = [float(t) for t in line.split()[2:]]
+    check(len(v) == 16, f"view line {line!r}")
+    return [[v[c * 4 + r] for c in range(4)] for r in range(4)]  # printed column by column
+
+
+def on_screen(m, point, fov_y=35.0):
+    x, y, z = (sum(m[r][c] * (list(point) + [1.0])[c] for c in range(4)) for r in range(3))
+    f = 1.0 / math.tan(math.radians(fov_y) / 2)
+    ndc = (f / (W / H) * x / -z, f * y / -z)
+    return round((ndc[0] + 1) / 2 * W), round((1 - ndc[1]) / 2 * H)
+
+
+def lines_until(viewer, prefix):
+    """Every line up to and including the next one starting with prefix."""
+    seen = []
+    while True:
+        line = viewer.next_line("skinlab: ", f"a line starting {prefix!r}")
+        seen.append(line)
+        if line.startswith(prefix):
+            return seen
+
+
+slow = ["--min-frame-ms", "300", "--size", f"{W}x{H}"]
+with Xvfb() as x:
+    # 1. Ten quick PageDown taps from step 1: steps 2 to 11, each once. Esc then leaves
+    # the lesson, which marks the end of what the taps did.
+    with Viewer(["cylinder", "--lesson", "1", *slow], env=x.env(), cwd=work) as viewer:
+        display = Display(x.display, viewer.settle)
+        try:
+            display.find_window("Skinlab")
+            viewer.next_line("skinlab: lesson step 1 of ")
+            display.move(W // 2, H // 3)
+            viewer.settle("the window's first frames")
+            display.taps("Next", 10)
+            display.key("Escape")
+            steps = [l for l in lines_until(viewer, "skinlab: left the lesson") if "lesson step" in l]
+            numbers = [int(l.split()[3]) for l in steps]
+            check(numbers == list(range(2, 12)), f"ten PageDown taps gave steps {numbers}")
+            print(f"ten 10 ms taps at 300 ms a frame: steps {numbers}")
+            check(viewer.proc.poll() is None, "Esc quit the viewer")
+            display.key("q", ctrl=True, may_quit=True)
+            check(viewer.wait("its exit after Ctrl+Q") == 0, "Ctrl+Q: non-zero exit")
+        finally:
+            display.close()
+
+    # 2. Clicks on joint 1 move no camera. The bent cylinder, skeleton drawn, no panel.
+    with Viewer(["cylinder", "--frame", "2", "--show", "mesh,skeleton", *slow], env=x.env(), cwd=work) as viewer:
+        display = Display(x.display, viewer.settle)
+        try:
+            display.find_window("Skinlab")
+            view = viewer.next_line("skinlab: view", "the first view matrix")
+            joint1 = on_screen(view_matrix(view), (0.0, 0.0, 25.0))
+            print(f"joint 1 on screen at {joint1}")
+            display.move(40, 40)
+            display.click(*joint1)
+            seen = lines_until(viewer, "skinlab: selected")
+            check(seen[-1] == "skinlab: selected joint 1 joint1", f"click on joint 1 at {joint1}: {seen[-1]!r}")
+            display.move(40, 40)
+            display.quick_click(*joint1)
+            seen += lines_until(viewer, "skinlab: selected")
+            check(seen[-1] == "skinlab: selected joint 1 joint1", f"quick click on joint 1: {seen[-1]!r}")
+            display.key("Escape")  # clears the selection: the end of what the clicks did
+            seen += lines_until(viewer, "skinlab: selected nothing")
+            moved = [l for l in seen if l.startswith("skinlab: view")]
+            check(not moved, f"a click moved the camera: {moved}")
+            display.key("q", ctrl=True, may_quit=True)
+            check(viewer.wait("its exit after Ctrl+Q") == 0, "Ctrl+Q: non-zero exit")
+        finally:
+            display.close()
+
+    # 3. Esc with the model list's popup open: it closes, the viewer runs on.
+    with Viewer(["cylinder", *slow], env=x.env(), cwd=work) as viewer:
+        display = Display(x.display, viewer.settle)
+        try:
+            display.find_window("Skinlab")
+            viewer.settle("the window's first frames")
+            display.click(100, 36)  # the model combo, the panel's first row
+            display.key("Escape", may_quit=True)
+            viewer.next_line("skinlab: closed the popup", "Esc closing the model list")
+            check(viewer.proc.poll() is None, "Esc with a popup open quit the viewer")
+            display.key("Escape", may_quit=True)  # nothing open, no lesson, no selection: nothing
+            viewer.settle("a second Esc", frames=3)
+            check(viewer.proc.poll() is None, "a second Esc quit the viewer")
+            display.key("q", ctrl=True, may_quit=True)
+            check(viewer.wait("its exit after Ctrl+Q") == 0, "Ctrl+Q: non-zero exit")
+        finally:
+            display.close()
+print("ok")
