@@ -97,9 +97,9 @@ void split_labels(const ViewerApp& app) {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();  // under the panel
   const float middle = static_cast<float>(views[1].origin.x);
   draw->AddLine(ImVec2(middle, 0.0f), ImVec2(middle, size.y), IM_COL32(200, 200, 200, 120), 1.0f);
-  // Either side of the line, at the bottom: the panel sits top left.
+  // Either side of the line, at the top: the timeline and the lesson dock at the bottom.
   const char* left = "linear blend (LBS)";
-  const float y = size.y - ImGui::GetTextLineHeight() - 8.0f;
+  const float y = 8.0f;
   draw->AddText(ImVec2(middle - ImGui::CalcTextSize(left).x - 8.0f, y), IM_COL32(255, 255, 255, 220), left);
   draw->AddText(ImVec2(middle + 8.0f, y), IM_COL32(255, 255, 255, 220), "dual quaternion (DQS)");
 }

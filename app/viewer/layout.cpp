@@ -25,14 +25,21 @@ Layout dock_windows(const LayoutInput& in) {
     out.lesson = {{panel_w, bottom - lh}, {right_w, lh}};
     bottom -= lh;
   }
-  float right = w;
+  float left = panel_w, right = w;
   if (in.inspector) {
     const float iw = std::min(kInspectorWidth, 0.3f * w);
-    out.inspector = {{w - iw, 0.0f}, {iw, bottom}};
-    right -= iw;
+    out.inspector = {{in.inspector_left ? panel_w : w - iw, 0.0f}, {iw, bottom}};
+    (in.inspector_left ? left : right) += in.inspector_left ? iw : -iw;
   }
-  out.free = {{panel_w, 0.0f}, {std::max(right - panel_w, 0.0f), std::max(bottom, 0.0f)}};
+  out.free = {{left, 0.0f}, {std::max(right - left, 0.0f), std::max(bottom, 0.0f)}};
   return out;
+}
+
+bool inspector_on_left(const LayoutInput& in, float click_x) {
+  LayoutInput closed = in;
+  closed.inspector = false;
+  const Rect free = dock_windows(closed).free;
+  return click_x > free.min.x + 0.5f * free.size.x;
 }
 
 gpu::ViewRegion region_of(const Rect& inner, const Rect& view) {

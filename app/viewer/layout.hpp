@@ -23,6 +23,7 @@ struct LayoutInput {
   bool timeline = true;   // a model with a player
   bool lesson = false;    // a lesson step is shown
   bool inspector = false; // something is selected
+  bool inspector_left = false;  // docked right of the panel instead of at the right edge
 };
 
 struct Layout {
@@ -32,11 +33,16 @@ struct Layout {
 
 // The docked windows' sizes: the panel kPanelWidth wide, at most 40 % of the width;
 // the timeline kTimelineHeight high; the lesson 28 % of the height, within
-// [kLessonMinHeight, kLessonMaxHeight]; the inspector kInspectorWidth, at most 30 %.
+// [kLessonMinHeight, kLessonMaxHeight]; the inspector kInspectorWidth, at most 30 %,
+// on the side of the free area away from the selection (inspector_left).
 inline constexpr float kPanelWidth = 380.0f, kTimelineHeight = 64.0f, kLessonMinHeight = 130.0f,
                        kLessonMaxHeight = 220.0f, kInspectorWidth = 360.0f;
 
 Layout dock_windows(const LayoutInput& in);
+
+// Where the inspector opens for a click at window x `click_x`: on the left (beside
+// the panel) when the click falls in the right half of the free area it leaves closed.
+bool inspector_on_left(const LayoutInput& in, float click_x);
 
 // `inner` (a part of `view`) in the normalized device coordinates of `view`
 // (x right, y up, each -1 to 1), for gpu::frame_points.

@@ -16,10 +16,15 @@ void draw_lesson_window(ViewerApp& app, float aspect) {
   ImGui::SetNextWindowSize(ImVec2(docked.size.x, docked.size.y), ImGuiCond_Always);
   ImGui::Begin("Lesson", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   const LessonStep& step = lesson_step(app.lesson_step);
-  ImGui::TextWrapped("Step %d of %d: %s (lab sheet %s)", app.lesson_step + 1, lesson_step_count(), step.title,
-                     step.questions);
+  const bool sheet = step.questions[0] == 'Q';  // lab sheet questions, or a note such as "beyond the sheet"
+  ImGui::TextWrapped("Step %d of %d: %s (%s%s)", app.lesson_step + 1, lesson_step_count(), step.title,
+                     sheet ? "lab sheet " : "", step.questions);
   ImGui::Separator();
-  if (!app.lesson_note.empty()) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.4f, 1.0f), "%s", app.lesson_note.c_str());
+  if (!app.lesson_note.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.6f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", app.lesson_note.c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::TextWrapped("%s", step.explanation);
   // The formula one piece a line, each piece whole: it breaks only between pieces.
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.86f, 0.45f, 1.0f));

@@ -227,12 +227,13 @@ void ViewerApp::look_from(const gpu::ViewDirection& direction, float aspect) {
 
 void ViewerApp::reset_camera() { camera = home_; }
 
-Layout ViewerApp::layout() const {
-  return dock_windows({.window = window_units,
-                       .panel = settings.show_panel,
-                       .timeline = player_.has_value(),
-                       .lesson = lesson_step >= 0,
-                       .inspector = selection.kind != Selection::Kind::none});
+LayoutInput ViewerApp::layout_input() const {
+  return {.window = window_units,
+          .panel = settings.show_panel,
+          .timeline = player_.has_value(),
+          .lesson = lesson_step >= 0,
+          .inspector = selection.kind != Selection::Kind::none,
+          .inspector_left = inspector_left};
 }
 
 gpu::ViewRegion ViewerApp::framing_region() const {

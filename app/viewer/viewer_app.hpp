@@ -91,7 +91,9 @@ class ViewerApp {
   // The window's size in window units (main sets it each frame; 0 x 0: unknown,
   // then the framing uses panel_cover alone), and where its windows dock in it.
   glm::vec2 window_units{0.0f};
-  Layout layout() const;
+  bool inspector_left = false;  // the inspector docks beside the panel (the selection is on the right)
+  LayoutInput layout_input() const;  // which windows are open
+  Layout layout() const { return dock_windows(layout_input()); }
   // The part of a view (normalized device coordinates) that framings keep the model
   // in: the free area of layout(), or, in split view, its height over each half.
   gpu::ViewRegion framing_region() const;

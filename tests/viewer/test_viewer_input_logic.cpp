@@ -153,6 +153,17 @@ TEST_CASE("layout: the windows dock to the edges and the free area is what they 
   CHECK(l.lesson.min.y == Approx(296));
   CHECK(l.inspector.min.x == Approx(560));
   CHECK(l.free.size == glm::vec2(240, 296));
+  // A selection on the right of the free area: the inspector docks beside the panel.
+  LayoutInput in{.window = {1280, 800}, .panel = true, .timeline = true, .lesson = false, .inspector = true};
+  // Free with the inspector closed: x 380 to 1280, middle 830.
+  CHECK(!inspector_on_left(in, 820));
+  CHECK(inspector_on_left(in, 840));
+  in.inspector_left = true;
+  l = dock_windows(in);
+  CHECK(l.inspector.min == glm::vec2(380, 0));
+  CHECK(l.inspector.size == glm::vec2(360, 736));
+  CHECK(l.free.min == glm::vec2(740, 0));
+  CHECK(l.free.size == glm::vec2(540, 736));
   // Panel hidden (H): the whole window is free, nothing docked.
   l = dock_windows({.window = {800, 500}, .panel = false, .timeline = true, .lesson = true, .inspector = true});
   CHECK(l.free.size == glm::vec2(800, 500));
