@@ -158,7 +158,7 @@ void vertex_body(ViewerApp& app, const Model& m) {
     }
     ImGui::EndTable();
   }
-  auto row = [](const char* label, const glm::vec3& p) { ImGui::Text("%-22s %9.4f %9.4f %9.4f", label, shown(p.x, 4), shown(p.y, 4), shown(p.z, 4));
+  auto row = [](const char* label, const glm::vec3& p) { ImGui::Text("%-20s %9.4f %9.4f %9.4f", label, shown(p.x, 4), shown(p.y, 4), shown(p.z, 4));
   };
   row("LBS sum w_j S_j p0", r.linear_blend);
   if (r.has_gpu && m.joint_count() > 0) {

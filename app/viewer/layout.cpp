@@ -27,7 +27,7 @@ Layout dock_windows(const LayoutInput& in) {
   }
   float left = panel_w, right = w;
   if (in.inspector) {
-    const float iw = std::min(kInspectorWidth, 0.3f * w);
+    const float iw = std::min(kInspectorWidth, 0.32f * w);
     out.inspector = {{in.inspector_left ? panel_w : w - iw, 0.0f}, {iw, bottom}};
     (in.inspector_left ? left : right) += in.inspector_left ? iw : -iw;
   }

@@ -33,10 +33,10 @@ struct Layout {
 
 // The docked windows' sizes: the panel kPanelWidth wide, at most 40 % of the width;
 // the timeline kTimelineHeight high; the lesson 28 % of the height, within
-// [kLessonMinHeight, kLessonMaxHeight]; the inspector kInspectorWidth, at most 30 %,
+// [kLessonMinHeight, kLessonMaxHeight]; the inspector kInspectorWidth, at most 32 %,
 // on the side of the free area away from the selection (inspector_left).
 inline constexpr float kPanelWidth = 380.0f, kTimelineHeight = 64.0f, kLessonMinHeight = 130.0f,
-                       kLessonMaxHeight = 220.0f, kInspectorWidth = 360.0f;
+                       kLessonMaxHeight = 220.0f, kInspectorWidth = 400.0f;
 
 Layout dock_windows(const LayoutInput& in);
 

@@ -130,29 +130,29 @@ TEST_CASE("shortcuts: presses count once, arrows repeat, Ctrl+Q quits, Esc is no
 
 TEST_CASE("layout: the windows dock to the edges and the free area is what they leave", "[layout]") {
   // 1280 x 800, everything open: panel 380 (< 40 % = 512), timeline 64 at y 736,
-  // lesson 28 % of 800 = 224 -> 220 (its maximum) at y 516, inspector 360 (< 30 % =
-  // 384) at x 920; free from x 380 to 920, y 0 to 516.
+  // lesson 28 % of 800 = 224 -> 220 (its maximum) at y 516, inspector 400 (< 32 % =
+  // 409.6) at x 880; free from x 380 to 880, y 0 to 516.
   Layout l = dock_windows({.window = {1280, 800}, .panel = true, .timeline = true, .lesson = true, .inspector = true});
   CHECK(l.panel.size == glm::vec2(380, 800));
   CHECK(l.timeline.min == glm::vec2(380, 736));
   CHECK(l.timeline.size == glm::vec2(900, 64));
   CHECK(l.lesson.min == glm::vec2(380, 516));
-  CHECK(l.inspector.min == glm::vec2(920, 0));
-  CHECK(l.inspector.size == glm::vec2(360, 516));
+  CHECK(l.inspector.min == glm::vec2(880, 0));
+  CHECK(l.inspector.size == glm::vec2(400, 516));
   CHECK(l.free.min == glm::vec2(380, 0));
-  CHECK(l.free.size == glm::vec2(540, 516));
+  CHECK(l.free.size == glm::vec2(500, 516));
   const gpu::ViewRegion r = region_of(l.free, {{0, 0}, {1280, 800}});
   CHECK(r.left == Approx(-1.0 + 2.0 * 380 / 1280));  // -0.40625
-  CHECK(r.right == Approx(-1.0 + 2.0 * 920 / 1280));  // 0.4375
+  CHECK(r.right == Approx(-1.0 + 2.0 * 880 / 1280));  // 0.375
   CHECK(r.top == Approx(1.0));
   CHECK(r.bottom == Approx(1.0 - 2.0 * 516 / 800));  // -0.29
   // 800 x 500: panel 40 % = 320, timeline 64 at 436, lesson 28 % = 140 at 296,
-  // inspector 30 % = 240 at 560: free 240 x 296 at x 320.
+  // inspector 32 % = 256 at 544: free 224 x 296 at x 320.
   l = dock_windows({.window = {800, 500}, .panel = true, .timeline = true, .lesson = true, .inspector = true});
   CHECK(l.panel.size.x == Approx(320));
   CHECK(l.lesson.min.y == Approx(296));
-  CHECK(l.inspector.min.x == Approx(560));
-  CHECK(l.free.size == glm::vec2(240, 296));
+  CHECK(l.inspector.min.x == Approx(544));
+  CHECK(l.free.size == glm::vec2(224, 296));
   // A selection on the right of the free area: the inspector docks beside the panel.
   LayoutInput in{.window = {1280, 800}, .panel = true, .timeline = true, .lesson = false, .inspector = true};
   // Free with the inspector closed: x 380 to 1280, middle 830.
@@ -161,9 +161,9 @@ TEST_CASE("layout: the windows dock to the edges and the free area is what they 
   in.inspector_left = true;
   l = dock_windows(in);
   CHECK(l.inspector.min == glm::vec2(380, 0));
-  CHECK(l.inspector.size == glm::vec2(360, 736));
-  CHECK(l.free.min == glm::vec2(740, 0));
-  CHECK(l.free.size == glm::vec2(540, 736));
+  CHECK(l.inspector.size == glm::vec2(400, 736));
+  CHECK(l.free.min == glm::vec2(780, 0));
+  CHECK(l.free.size == glm::vec2(500, 736));
   // Panel hidden (H): the whole window is free, nothing docked.
   l = dock_windows({.window = {800, 500}, .panel = false, .timeline = true, .lesson = true, .inspector = true});
   CHECK(l.free.size == glm::vec2(800, 500));
