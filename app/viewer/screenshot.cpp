@@ -16,9 +16,7 @@ void save_screenshot(const std::string& path, glm::ivec2 size, gpu::Image& scrat
   write_png(path, scratch);
 }
 
-ScreenshotWriter::~ScreenshotWriter() {
-  if (job_.valid()) job_.wait();  // the file is whole before the viewer exits
-}
+ScreenshotWriter::~ScreenshotWriter() { wait(); }  // the file is whole before the viewer exits
 
 void ScreenshotWriter::start(const std::string& path, glm::ivec2 size) {
   gpu::Image image;

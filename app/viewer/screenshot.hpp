@@ -28,6 +28,10 @@ class ScreenshotWriter {
   // Once the write started last has ended: "saved PATH", or why it failed (first
   // = true for success). Empty while it runs or when nothing new ended.
   std::optional<std::pair<bool, std::string>> finished();
+  // Blocks until the write started last has ended (for exit and tests).
+  void wait() const {
+    if (job_.valid()) job_.wait();
+  }
 
  private:
   std::future<std::pair<bool, std::string>> job_;

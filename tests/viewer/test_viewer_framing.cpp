@@ -131,3 +131,21 @@ TEST_CASE("framing: F on imported models frames them over the clip inside the fr
     }
   }
 }
+
+TEST_CASE("framing: the view presets look from their direction and frame the model in the free area",
+          "[framing][camera]") {
+  framing_context();
+  ViewerApp app(slots_of({"cylinder"}), ViewSettings{});
+  app.window_units = {800.0f, 500.0f};
+  app.select(0, 1.6f);
+  REQUIRE(app.model());
+  for (const gpu::ViewPreset preset : gpu::kViewPresets) {
+    INFO(gpu::view_preset_name(preset));
+    app.look_from(gpu::view_direction(preset), 1.6f);
+    // front: from +z, yaw 0 pitch 0; side: yaw 90; top: pitch 89; three-quarter: 45 and 25.
+    const float yaw[] = {0.0f, 90.0f, 0.0f, 45.0f}, pitch[] = {0.0f, 0.0f, 89.0f, 25.0f};
+    CHECK(app.camera.yaw_degrees == Approx(yaw[static_cast<int>(preset)]));
+    CHECK(app.camera.pitch_degrees == Approx(pitch[static_cast<int>(preset)]));
+    check_inside(projected_over_clip(app, 1.6f, 0.25), app.framing_region());
+  }
+}
