@@ -28,7 +28,17 @@ void draw_lesson_window(ViewerApp& app, float aspect) {
   ImGui::TextWrapped("%s", step.explanation);
   // The formula one piece a line, each piece whole: it breaks only between pieces.
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.86f, 0.45f, 1.0f));
-  for_each_formula_piece(step.formula, [](std::string_view piece) {
+  // Pieces share a line while they fit in the window's width.
+  const float width = ImGui::GetContentRegionAvail().x, gap = 2.0f * ImGui::CalcTextSize("  ").x;
+  float line = -1.0f;  // the width used on the current line, < 0 before the first piece
+  for_each_formula_piece(step.formula, [&](std::string_view piece) {
+    const float w = ImGui::CalcTextSize(piece.data(), piece.data() + piece.size()).x;
+    if (line >= 0.0f && line + gap + w <= width) {
+      ImGui::SameLine(0.0f, gap);
+      line += gap + w;
+    } else {
+      line = w;
+    }
     ImGui::TextUnformatted(piece.data(), piece.data() + piece.size());
   });
   ImGui::PopStyleColor();

@@ -188,6 +188,7 @@ void draw_panel(ViewerApp& app, float aspect) {
   ImGui::SetNextWindowPos(ImVec2(docked.min.x, docked.min.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(docked.size.x, docked.size.y), ImGuiCond_Always);
   ImGui::Begin("Skinlab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.55f);  // room for the labels in a narrow panel
   model_section(app, aspect);
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(app);
   if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app, aspect);
@@ -197,6 +198,7 @@ void draw_panel(ViewerApp& app, float aspect) {
   if (app.lesson_step < 0 && ImGui::Button("start the lesson (PageDown)")) move_lesson(app, +1, aspect);
   // Last, so that nothing above it moves while it shows (the saved screenshot's path).
   if (ImGui::GetTime() < app.status_until) ImGui::TextColored(ImVec4(0.5f, 0.9f, 0.5f, 1.0f), "%s", app.status_line.c_str());
+  ImGui::PopItemWidth();
   ImGui::End();
   split_labels(app);
   draw_inspector(app);
