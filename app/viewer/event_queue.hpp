@@ -8,7 +8,7 @@
 
 namespace skinlab::viewer {
 
-template <class Event, std::size_t Capacity = 256>
+template <class Event, std::size_t Capacity = 1024>
 class EventQueue {
  public:
   // False (the event dropped) when the queue is full.

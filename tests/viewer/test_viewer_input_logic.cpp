@@ -65,7 +65,7 @@ TEST_CASE("gesture: a drag starts only past the threshold, with the motion from 
   CHECK(a.delta == glm::vec2(6, 0));
 }
 
-TEST_CASE("gesture: a press the interface owns does nothing in the view; other buttons wait", "[input]") {
+TEST_CASE("gesture: a press the interface owns does nothing in the view, other buttons wait", "[input]") {
   PointerGesture g;
   g.feed(ev(PK::press, 10, 10), true);
   CHECK(g.feed(ev(PK::move, 50, 10), false).kind == AK::none);
@@ -81,7 +81,7 @@ TEST_CASE("gesture: a press the interface owns does nothing in the view; other b
   CHECK(g.feed(wheel, true).kind == AK::none);  // over a panel window
 }
 
-TEST_CASE("event queue: first in, first out, across the ring's end; full drops and counts", "[input]") {
+TEST_CASE("event queue: first in, first out, across the ring's end, and a full one drops and counts", "[input]") {
   EventQueue<int, 3> q;
   int out = 0;
   CHECK(!q.pop(out));
@@ -193,7 +193,7 @@ TEST_CASE("zoom toward the cursor: the point under it stays under it", "[camera]
   CHECK(glm::length(d.target) == Approx(0.0f).margin(1e-6));
 }
 
-TEST_CASE("readouts: no -0 at the printed precision; axes of length 1", "[inspector]") {
+TEST_CASE("readouts: no -0 at the printed precision, axes of length 1", "[inspector]") {
   char text[32];
   std::snprintf(text, sizeof text, "%.4f", shown(-0.00004, 4));
   CHECK(std::string(text) == "0.0000");
@@ -205,7 +205,7 @@ TEST_CASE("readouts: no -0 at the printed precision; axes of length 1", "[inspec
   CHECK(shown_axis({0, 0, 0}) == glm::vec3(1, 0, 0));
 }
 
-TEST_CASE("timeline: clip, seconds and frame n / N; a clip chosen while paused shows at once", "[playback]") {
+TEST_CASE("timeline: clip, seconds and frame n / N, and a clip chosen while paused shows at once", "[playback]") {
   Model m = make_cylinder(CylinderParams{});  // bend and twist: 4 keys at 1 key per second
   Player p(m);
   p.set_playing(false);

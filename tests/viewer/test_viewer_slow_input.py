@@ -42,11 +42,14 @@ def lines_until(viewer, prefix):
 
 
 slow = ["--min-frame-ms", "300", "--size", f"{W}x{H}"]
+# One X connection for the whole test: with it open, Xvfb does not reset between the
+# viewers (a reset refuses connections for a moment).
 with Xvfb() as x:
+    display = Display(x.display, None)
     # 1. Ten quick PageDown taps from step 1: steps 2 to 11, each once. Esc then leaves
     # the lesson, which marks the end of what the taps did.
     with Viewer(["cylinder", "--lesson", "1", *slow], env=x.env(), cwd=work) as viewer:
-        display = Display(x.display, viewer.settle)
+        display.settle = viewer.settle
         try:
             display.find_window("Skinlab")
             viewer.next_line("skinlab: lesson step 1 of ")
@@ -62,11 +65,11 @@ with Xvfb() as x:
             display.key("q", ctrl=True, may_quit=True)
             check(viewer.wait("its exit after Ctrl+Q") == 0, "Ctrl+Q: non-zero exit")
         finally:
-            display.close()
+            display.settle = None
 
     # 2. Clicks on joint 1 move no camera. The bent cylinder, skeleton drawn, no panel.
     with Viewer(["cylinder", "--frame", "2", "--show", "mesh,skeleton", *slow], env=x.env(), cwd=work) as viewer:
-        display = Display(x.display, viewer.settle)
+        display.settle = viewer.settle
         try:
             display.find_window("Skinlab")
             view = viewer.next_line("skinlab: view", "the first view matrix")
@@ -87,11 +90,11 @@ with Xvfb() as x:
             display.key("q", ctrl=True, may_quit=True)
             check(viewer.wait("its exit after Ctrl+Q") == 0, "Ctrl+Q: non-zero exit")
         finally:
-            display.close()
+            display.settle = None
 
     # 3. Esc with the model list's popup open: it closes, the viewer runs on.
     with Viewer(["cylinder", *slow], env=x.env(), cwd=work) as viewer:
-        display = Display(x.display, viewer.settle)
+        display.settle = viewer.settle
         try:
             display.find_window("Skinlab")
             viewer.settle("the window's first frames")
@@ -105,5 +108,6 @@ with Xvfb() as x:
             display.key("q", ctrl=True, may_quit=True)
             check(viewer.wait("its exit after Ctrl+Q") == 0, "Ctrl+Q: non-zero exit")
         finally:
-            display.close()
+            display.settle = None
+    display.close()
 print("ok")
