@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string>
 
+#include <glm/gtc/quaternion.hpp>
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -19,6 +21,7 @@
 #include "app/viewer/pointer_gesture.hpp"
 #include "app/viewer/readout.hpp"
 #include "app/viewer/shortcuts.hpp"
+#include "core/anim/pose.hpp"
 #include "core/io/cylinder.hpp"
 
 using namespace skinlab;
@@ -265,4 +268,32 @@ TEST_CASE("lesson: step 1's figures are the cylinder's", "[lesson]") {
   std::snprintf(l, sizeof l, "L = %g", static_cast<double>(p.length));
   CHECK(formula.find(r) != std::string::npos);
   CHECK(formula.find(l) != std::string::npos);
+}
+
+TEST_CASE("lesson: the skeleton and clip figures of steps 2 to 4 are the cylinder's", "[lesson]") {
+  const Model m = make_cylinder(CylinderParams{});
+  // Step 2: "three joints on the axis, at z = 0, 25 and 50, none rotated".
+  Pose pose;
+  evaluate_bind_pose(m, pose);
+  REQUIRE(m.joint_count() == 3);
+  const float z[] = {0.0f, 25.0f, 50.0f};
+  for (int j = 0; j < 3; ++j) {
+    CHECK(pose.global[static_cast<std::size_t>(j)].translation == glm::vec3(0.0f, 0.0f, z[j]));
+    CHECK(std::abs(pose.global[static_cast<std::size_t>(j)].rotation.w) == Approx(1.0f));
+  }
+  CHECK(std::string(lesson_step(1).explanation).find("at z = 0, 25 and 50, none rotated") != std::string::npos);
+  // Step 4: "four key poses k = 0 to 3, joint 1 turned by 0, 30, 60 and 90 degrees about x";
+  // step 3: "at key 2 joint 1 turns 60 degrees".
+  const int bend = m.find_clip("bend");
+  REQUIRE(bend >= 0);
+  REQUIRE(m.clips[static_cast<std::size_t>(bend)].key_count() == 4);
+  for (int k = 0; k < 4; ++k) {
+    evaluate_pose(m, bend, k, ClipEnd::clamp, pose);
+    const glm::quat q = pose.local[1].rotation;
+    CHECK(glm::degrees(glm::angle(q)) == Approx(30.0f * static_cast<float>(k)).margin(1e-3));
+    if (k > 0) CHECK(glm::abs(glm::axis(q).x) == Approx(1.0f));
+  }
+  CHECK(std::string(lesson_step(3).explanation).find("joint 1 turned by 0, 30, 60 and 90 degrees about x") !=
+        std::string::npos);
+  CHECK(std::string(lesson_step(2).explanation).find("at key 2 joint 1 turns 60 degrees") != std::string::npos);
 }
