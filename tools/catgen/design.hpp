@@ -32,8 +32,13 @@ struct Lid {
   double inner_radius, outer_radius;
   double closed_rotation;  // rotation about the eye's right axis that closes it
 };
-inline constexpr Lid kUpperLid{32.0, 115.0, 1.10, 1.20, 44.0};
-inline constexpr Lid kLowerLid{-30.0, -110.0, 1.03, 1.09, -27.0};
+// Shut, the two lids must cover the whole eyeball that the socket shows, the back
+// too (seen from the side, the socket shows the eye's outer pole and what lies
+// behind it): each reaches past the back of the eye (upper from 32 over the top to
+// 235 degrees, lower from -30 under it to -205), so that turned shut (upper -12 to
+// 191, lower -178 to -3) they overlap by 9 degrees in front and behind.
+inline constexpr Lid kUpperLid{32.0, 235.0, 1.10, 1.20, 44.0};
+inline constexpr Lid kLowerLid{-30.0, -205.0, 1.03, 1.09, -27.0};
 
 struct Design {
   std::vector<Joint> joints;

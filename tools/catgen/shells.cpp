@@ -110,18 +110,27 @@ void add_box_shell(Asset& asset, int nu, int nv, int joint, Place place) {
   for (const auto& [key, v] : index) asset.normals[v] = glm::normalize(asset.normals[v]);
 }
 
+// A lid is a wedge of a spherical shell between two half-planes through the eye's
+// right axis (its elevations), so that turning it about that axis, as the blink
+// does, moves its free edge by the same angle everywhere: closed, the two lids
+// overlap along their whole length. (A band of constant latitude about the up axis
+// barely moves at its ends, and left crescents of eyeball showing at the corners.)
 void add_lid(Asset& asset, const Eye& eye, const Lid& lid, int joint) {
   const glm::dmat3 frame = eye.frame();
-  const double half_width = 78.0;  // degrees of azimuth either side of the gaze
+  // Degrees either side of the gaze's plane, to within half a degree of the right axis's poles,
+  // so that no side of the eyeball shows past a lid's end.
+  const double half_width = 89.5;
   const bool upper = lid.far_elevation > lid.edge_elevation;
-  add_box_shell(asset, 14, 6, joint, [&](double u, double v, int w, dvec3& p, glm::dvec2& uv) {
-    // u: azimuth, v: from the free edge inwards, w: inner or outer surface. The
-    // upper lid runs u from the cat's right to left, the lower the other way, so
-    // that (u, v, w) stays right-handed in space for both.
-    const double az = radians((upper ? -1.0 : 1.0) * half_width * (2.0 * u - 1.0));
+  // 16 x 15 cells: each under 14 degrees, so that a facet's sag (1 - cos 7 degrees, 0.7 %
+  // of the radius) stays inside the 1 % gap between the upper lid's shell and the lower's.
+  add_box_shell(asset, 16, 15, joint, [&](double u, double v, int w, dvec3& p, glm::dvec2& uv) {
+    // u: across (the angle from the gaze's plane), v: from the free edge inwards,
+    // w: inner or outer surface. The upper lid runs u from the cat's right to left,
+    // the lower the other way, so that (u, v, w) stays right-handed in space for both.
+    const double across = radians((upper ? -1.0 : 1.0) * half_width * (2.0 * u - 1.0));
     const double el = radians(lid.edge_elevation + v * (lid.far_elevation - lid.edge_elevation));
     const double r = eye.radius * (w == 0 ? lid.inner_radius : lid.outer_radius);
-    const dvec3 local(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+    const dvec3 local(std::sin(across), std::cos(across) * std::sin(el), std::cos(across) * std::cos(el));
     p = eye.center + r * (frame * local);
     uv = {kLidU0 + kSquareU * (0.05 + 0.9 * u), kSquareV * (0.05 + 0.9 * v)};
   });
