@@ -39,6 +39,7 @@ int run(const Options& o) {
                                        (o.has("--time") ? " time " + o.get("--time") : " frame " + o.get("--frame", "0"))) +
                     (choice.blink > 0.0f ? " blink " + o.get("--blink") : std::string());
   write_obj(out, content);
+  if (!o.has("--quiet")) std::printf("%s\n", out.c_str());
   return 0;
 }
 
@@ -46,8 +47,9 @@ int run(const Options& o) {
 
 const Command& export_command() {
   static const Command c{
-      "export", "export [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE --time T [--clip C] [--weights rigid|linear|smooth] [--method lbs|dqs] [--bind] [--blink AMOUNT] --out FILE.obj",
-      with_model_options({"--frame", "--time", "--clip-end", "--clip", "--bind", "--out", "--skinning", "--method", "--blink", "--script"}),
+      "export", "export [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE --time T [--clip C] [--weights rigid|linear|smooth] [--method lbs|dqs] [--bind] [--blink AMOUNT] [--quiet] --out FILE.obj",
+      with_model_options({"--frame", "--time", "--clip-end", "--clip", "--bind", "--out", "--skinning", "--method", "--blink", "--script",
+                          "--quiet"}),
       1, run};
   return c;
 }

@@ -1,14 +1,18 @@
 // skinlab-cli render MODEL --frame F [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe]
-//   [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] --out FILE.png
+//   [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--view V] [--focus JOINT] [--zoom Z] --out FILE.png|.jpg
 // skinlab-cli render MODEL --script FILE [--fps 30] [...] --out DIR/: one PNG per frame.
 // A headless picture through OSMesa: the model in a pose, framed from a
-// three-quarter view. Deterministic pixels for the same inputs on the same machine.
+// three-quarter view (or --view's). Deterministic pixels for the same inputs on the same machine.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+
+#include <unistd.h>
 
 #include "app/cli/command.hpp"
 #include "app/cli/deform.hpp"
 #include "app/cli/pose_options.hpp"
+#include "app/cli/render_camera.hpp"
 #include "core/error.hpp"
 #include "core/io/image_file.hpp"
 #include "core/io/model_loader.hpp"
@@ -17,15 +21,6 @@
 namespace skinlab::cli {
 
 namespace {
-
-// --show: a comma-separated subset of what can be drawn.
-gpu::DisplayOptions parse_show(const std::string& text) {
-  gpu::DisplayOptions d;
-  d.mesh = false;
-  for_each_show_item(text, "mesh, skeleton, weights, ground, bind, wireframe, axes",
-                     [&](std::string_view item) { return gpu::show_item(item, d); });
-  return d;
-}
 
 // The directory the frames go to: made if missing (its parent must exist).
 void make_frame_directory(const std::string& dir) {
@@ -37,11 +32,67 @@ void make_frame_directory(const std::string& dir) {
     throw Error(dir + ": cannot create the frame directory" + (ec ? " (" + ec.message() + ")" : std::string()));
 }
 
+// --out FILE for one picture: PNG or JPEG by its extension, anything else refused.
+ImageFormat output_format(const std::string& out) {
+  const std::optional<ImageFormat> format = image_format_for(out);
+  if (!format) throw UsageError("render: --out " + out + ": the picture's name must end in .png, .jpg or .jpeg");
+  return *format;
+}
+
+// "frame i of N, about S s left" on stderr, rewritten in place, only on a terminal.
+class Progress {
+ public:
+  explicit Progress(long frames) : frames_(frames), shown_(frames > 1 && isatty(fileno(stderr))) {}
+  void frame_done(long i) {
+    if (!shown_) return;
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double left = spent / static_cast<double>(i + 1) * static_cast<double>(frames_ - i - 1);
+    std::fprintf(stderr, "\rframe %ld of %ld, about %.0f s left   ", i + 1, frames_, left);
+    if (i + 1 == frames_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  long frames_;
+  bool shown_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// How many frames a script renders at --fps (refused past kMaxTimelineFrames); 1 without a script.
+long frame_count(const Timeline* timeline, const Options& o, double& fps) {
+  if (!timeline && o.has("--fps")) throw UsageError("render: --fps needs --script (and no --time)");
+  fps = timeline ? parse_fps(o.get("--fps", "30")) : 0.0;
+  const long frames = timeline ? timeline_frame_count(timeline->duration(), fps) : 1;
+  if (frames > kMaxTimelineFrames) {
+    char why[160];
+    std::snprintf(why, sizeof why, "render: the script lasts %g s: at %g fps that is more than %ld frames",
+                  timeline->duration(), fps, kMaxTimelineFrames);
+    throw UsageError(why);
+  }
+  return frames;
+}
+
+// --view, --focus and --zoom on the frame's camera; without them, the default framing.
+void place_camera(const Model& model, const Options& o, const gpu::RenderModel& gpu_model, SkinningMethod method,
+                  long frames, const std::function<void(long, Pose&)>& pose_at, gpu::FrameSettings& settings) {
+  const CameraChoice camera = choose_camera(model, o);
+  std::vector<glm::vec3> points;
+  if (camera.focus_joint >= 0) {
+    points = focus_points(model, camera.focus_joint, method, frames, pose_at);
+    if (points.empty())
+      throw UsageError("--focus: joint '" + o.get("--focus") + "' of " + model.name + " drives no vertex");
+  } else {
+    points = gpu_model.framing_points();
+  }
+  settings.camera = choose_orbit(camera, points, static_cast<float>(settings.size.x) / static_cast<float>(settings.size.y));
+}
+
 int run(const Options& o) {
   const std::string out = o.required("--out");
   const DeformChoice deform_choice = choose_deform(o, "gpu");
   const glm::ivec2 size = parse_size(o.get("--size", "800x600"));
-  gpu::DisplayOptions display = parse_show(o.get("--show", "mesh,ground"));
+  gpu::DisplayOptions display;
+  read_show_list(o.get("--show", "mesh,ground"), kCommonShowItems, display);
   display.skinning = deform_choice.skinning == "gpu" ? gpu::Skinning::gpu : gpu::Skinning::cpu;
   display.method = deform_choice.method;
   const Model model = load_model(o.model_request());
@@ -53,34 +104,35 @@ int run(const Options& o) {
   // --script without --time: frames at t = i / fps over the script's duration
   // (timeline_script.hpp), written to DIR/frame_0000.png, frame_0001.png, ...
   const std::unique_ptr<Timeline> timeline = o.has("--time") ? nullptr : make_timeline(model, choice);
-  if (!timeline && o.has("--fps")) throw UsageError("render: --fps needs --script (and no --time)");
-  const double fps = timeline ? parse_fps(o.get("--fps", "30")) : 0.0;
-  const long frames = timeline ? timeline_frame_count(timeline->duration(), fps) : 1;
-  if (frames > kMaxTimelineFrames) {
-    char why[160];
-    std::snprintf(why, sizeof why, "render: the script lasts %g s: at %g fps that is more than %ld frames", timeline->duration(),
-                  fps, kMaxTimelineFrames);
-    throw UsageError(why);
-  }
+  double fps = 0.0;
+  const long frames = frame_count(timeline.get(), o, fps);
+  const ImageFormat format = timeline ? ImageFormat::png : output_format(out);  // frames are PNG
+  const auto pose_at = [&](long i, Pose& p) {
+    if (timeline) evaluate(model, choice, *timeline, static_cast<double>(i) / fps, p);
+    else evaluate(model, choice, p);
+  };
   Pose pose;
-  if (!timeline) evaluate(model, choice, pose);
-
   gpu::HeadlessRenderer headless;
   gpu::Image image;
   {
     gpu::RenderModel gpu_model = headless.renderer().upload(model, load_model_textures(model));
     for (const std::string& w : gpu_model.warnings()) std::fprintf(stderr, "skinlab-cli: render: warning: %s\n", w.c_str());
-    const gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, display, size);
+    gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, display, size);
+    place_camera(model, o, gpu_model, deform_choice.method, frames, pose_at, settings);
     if (timeline) make_frame_directory(out);
+    Progress progress(frames);
     for (long i = 0; i < frames; ++i) {
-      if (timeline) evaluate(model, choice, *timeline, static_cast<double>(i) / fps, pose);
+      pose_at(i, pose);
       // Either method, on the GPU (its shader) or the CPU (its core job, drawn
       // unskinned); a model dqs cannot represent throws dual_quaternion_refusal's message.
       headless.render(gpu_model, pose, settings, image);
       if (timeline) write_png((std::filesystem::path(out) / timeline_frame_name(i, frames)).string(), image);
+      progress.frame_done(i);
     }
   }
-  if (!timeline) write_png(out, image);
+  if (!timeline) write_image(out, image, format);
+  if (o.has("--quiet")) return 0;
+  if (!timeline) std::printf("%s\n", out.c_str());
   else std::printf("%ld frames, 0 to %g s at %g fps, in %s\n", frames, timeline->duration(), fps, out.c_str());
   return 0;
 }
@@ -90,10 +142,12 @@ int run(const Options& o) {
 const Command& render_command() {
   static const Command c{
       "render",
-      "render [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
-      "[--heat JOINT] [--blink AMOUNT] [--skinning gpu|cpu] [--method lbs|dqs] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
-      with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--clip-end", "--bind", "--out", "--skinning", "--method",
-                          "--size", "--show", "--heat", "--blink"}),
+      "render [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE [--fps 30] [--clip C] [--size 800x600] "
+      "[--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,untextured] [--heat JOINT] [--blink AMOUNT] "
+      "[--skinning gpu|cpu] [--method lbs|dqs] [--weights rigid|linear|smooth] [--bind] "
+      "[--view front|side|top|three-quarter] [--focus JOINT] [--zoom FACTOR] [--quiet] --out FILE.png|FILE.jpg|DIR/",
+      with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--clip-end", "--bind", "--out", "--skinning",
+                          "--method", "--size", "--show", "--heat", "--blink", "--view", "--focus", "--zoom", "--quiet"}),
       1, run};
   return c;
 }

@@ -31,6 +31,13 @@ void print_usage(std::FILE* to) {
   std::fprintf(to, "\nMODEL: cat (default: the project's own, assets/cat), cylinder, or a directory or file in the course's formats\n");
 }
 
+// `skinlab-cli COMMAND ... --help` (or -h), wherever it stands: the command's usage, exit 0.
+bool asks_for_help(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,9 +52,13 @@ int main(int argc, char** argv) {
   }
   for (const Command* c : commands()) {
     if (name != c->name) continue;
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    if (asks_for_help(args)) {
+      std::printf("usage: skinlab-cli %s\n", c->usage);
+      return 0;
+    }
     try {
-      const Options options = parse_options(name, std::vector<std::string>(argv + 2, argv + argc), c->options,
-                                            c->max_positional);
+      const Options options = parse_options(name, args, c->options, c->max_positional);
       return c->run(options);
     } catch (const UsageError& e) {
       std::fprintf(stderr, "skinlab-cli: %s\n", e.what());

@@ -68,16 +68,7 @@ PoseChoice choose_pose(const Model& model, const Options& options) {
     c.bind = true;
     return c;
   }
-  c.clip = 0;
-  if (options.has("--clip")) {
-    c.clip = model.find_clip(options.get("--clip"));
-    if (c.clip < 0) {
-      std::string names;
-      for (const Clip& clip : model.clips) names += (names.empty() ? "" : ", ") + clip.name;
-      throw UsageError("--clip: " + model.name + " has no clip '" + options.get("--clip") + "' (it has " +
-                       names + ")");
-    }
-  }
+  c.clip = options.has("--clip") ? require_clip(model, options.get("--clip")) : 0;
   const Clip& clip = model.clips[static_cast<std::size_t>(c.clip)];
   if (options.has("--time") && !options.has("--script")) {
     if (options.has("--frame")) throw UsageError("--time and --frame both choose the pose: give one");

@@ -54,6 +54,32 @@ void for_each_show_item(const std::string& list, const char* known, const std::f
   }
 }
 
+void read_show_list(const std::string& list, const std::string& known, gpu::DisplayOptions& d,
+                    const std::function<bool(std::string_view)>& extra) {
+  gpu::DisplayOptions out = d;
+  out.mesh = out.skeleton = out.joint_axes = out.wireframe = out.ground = out.bind_ghost = false;
+  out.texture = true;
+  out.colouring = gpu::Colouring::shaded;
+  for_each_show_item(list, known.c_str(), [&](std::string_view item) {
+    if (gpu::show_item(item, out) || item == "texture") return true;
+    if (item == "untextured") {
+      out.texture = false;
+      return true;
+    }
+    return extra && extra(item);
+  });
+  d = out;
+}
+
+int require_clip(const Model& model, const std::string& name) {
+  if (model.clips.empty()) throw UsageError("--clip: " + model.name + " has no clips");
+  const int c = model.find_clip(name);
+  if (c >= 0) return c;
+  std::string names;
+  for (const Clip& clip : model.clips) names += (names.empty() ? "" : ", ") + clip.name;
+  throw UsageError("--clip: " + model.name + " has no clip '" + name + "' (it has " + names + ")");
+}
+
 int find_joint(const Model& model, const std::string& text) {
   if (const int named = model.skeleton.find(text); named >= 0) return named;
   int index = -1;

@@ -34,6 +34,19 @@ glm::ivec2 parse_size(const std::string& text);
 // listing `known` ("mesh, skeleton, ..."). Empty items are skipped.
 void for_each_show_item(const std::string& list, const char* known, const std::function<bool(std::string_view)>& item);
 
+// The one reading of a --show list, skinlab-cli render's and the viewer's: every
+// item off (colouring shaded) but the texture, then each named item on. A textured
+// model's mesh is drawn textured unless the list says `untextured`; `texture` is
+// taken and changes nothing. Items beyond these go to `extra` (the viewer's panel
+// and split); `known` lists every item for the message refusing another.
+inline constexpr const char* kCommonShowItems = "mesh, skeleton, weights, ground, bind, wireframe, axes, texture, untextured";
+void read_show_list(const std::string& list, const std::string& known, gpu::DisplayOptions& d,
+                    const std::function<bool(std::string_view)>& extra = {});
+
+// --clip NAME: the index of that clip of `model`, refused as "--clip: MODEL has no
+// clip 'NAME' (it has A, B, C)" (or "MODEL has no clips").
+int require_clip(const Model& model, const std::string& name);
+
 // A joint of `model` by name or index: an exact name first, else an index below
 // the joint count; -1 when neither.
 int find_joint(const Model& model, const std::string& text);

@@ -1,5 +1,7 @@
 #include "app/common/options.hpp"
 
+#include <algorithm>
+
 #include "app/common/option_values.hpp"
 
 namespace skinlab {
@@ -27,6 +29,8 @@ constexpr OptionSpec kOptions[] = {
     // The viewer's own.
     {"--frames", true}, {"--screenshot", true}, {"--lesson", true}, {"--select", true},
     {"--auto-blink", true}, {"--split", false}, {"--print-frames", false}, {"--help", false},
+    // skinlab-cli render's camera, and the outputs' report.
+    {"--view", true}, {"--focus", true}, {"--zoom", true}, {"--quiet", false},
 };
 
 const OptionSpec* find_spec(const std::string& name) {
@@ -40,6 +44,39 @@ bool allows(const std::vector<std::string>& allowed, const std::string& name) {
   for (const std::string& n : allowed)
     if (n == name || n == name + "...") return true;
   return false;
+}
+
+// The Levenshtein distance between two option names (insertions, deletions and
+// substitutions of one character each).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean --show?)" for the allowed option nearest `name`, when it is
+// near enough to be a slip (at most a third of its letters, and at least 2, away).
+std::string nearest_hint(const std::string& name, const std::vector<std::string>& allowed) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
+  for (const OptionSpec& s : kOptions) {
+    if (!allows(allowed, s.name)) continue;
+    const std::size_t d = edit_distance(name, s.name);
+    if (d < best_distance) {
+      best_distance = d;
+      best = s.name;
+    }
+  }
+  return best.empty() ? std::string() : " (did you mean " + best + "?)";
 }
 
 bool repeatable(const std::vector<std::string>& allowed, const std::string& name) {
@@ -63,7 +100,8 @@ std::vector<Argument> split_arguments(const std::string& context, const std::vec
     const bool inline_value = eq != std::string::npos;
     Argument arg{inline_value ? a.substr(0, eq) : a, inline_value ? a.substr(eq + 1) : ""};
     const OptionSpec* spec = find_spec(arg.name);
-    if (!spec || !allows(allowed, arg.name)) throw UsageError(context + "unknown option " + arg.name + help);
+    if (!spec || !allows(allowed, arg.name))
+      throw UsageError(context + "unknown option " + arg.name + nearest_hint(arg.name, allowed) + help);
     if (spec->takes_value && !inline_value) {
       if (i + 1 >= args.size()) throw UsageError(context + arg.name + " needs a value");
       arg.value = args[++i];

@@ -29,11 +29,7 @@ void apply_pose_options(ViewerApp& app, const ViewerArgs& args, const Model& m, 
     if (!app.can_blink()) throw UsageError("--blink: " + m.name + " cannot blink: " + app.blink_unavailable());
     app.held_blink = args.blink;
   }
-  if (!args.clip.empty()) {
-    const int c = m.find_clip(args.clip);
-    if (c < 0) throw UsageError("--clip: " + m.name + " has no clip '" + args.clip + "'");
-    player.play(c);
-  }
+  if (!args.clip.empty()) player.play(require_clip(m, args.clip));
   if (args.frame >= 0.0) {
     const int keys = key_count(player);
     if (args.frame > last_frame(player))

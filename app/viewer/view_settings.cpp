@@ -6,20 +6,15 @@ namespace skinlab::viewer {
 
 void apply_show_list(const std::string& list, ViewSettings& s) {
   ViewSettings out = s;
-  gpu::DisplayOptions& d = out.display;
-  d.mesh = d.skeleton = d.joint_axes = d.wireframe = d.ground = d.texture = d.bind_ghost = false;
-  d.colouring = gpu::Colouring::shaded;
   out.show_panel = false;
   out.split = false;
-  for_each_show_item(list, "mesh, skeleton, weights, ground, bind, wireframe, axes, texture, panel, split",
-                     [&](std::string_view item) {
-                       if (gpu::show_item(item, d)) return true;
-                       if (item == "texture") d.texture = true;
-                       else if (item == "panel") out.show_panel = true;
-                       else if (item == "split") out.split = true;
-                       else return false;
-                       return true;
-                     });
+  // skinlab-cli render's reading (option_values.hpp), plus the viewer's panel and split.
+  read_show_list(list, std::string(kCommonShowItems) + ", panel, split", out.display, [&](std::string_view item) {
+    if (item == "panel") out.show_panel = true;
+    else if (item == "split") out.split = true;
+    else return false;
+    return true;
+  });
   s = out;
 }
 

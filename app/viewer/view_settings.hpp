@@ -21,9 +21,9 @@ struct ViewSettings {
   }
 };
 
-// Applies a --show list as skinlab-cli render takes it ("mesh,skeleton,weights,
-// ground,bind,wireframe": bind = the bind pose's ghost) plus the viewer's own
-// "axes", "texture", "panel" and "split": the named items are on, every other one off.
+// Applies a --show list as skinlab-cli render reads it (read_show_list of
+// app/common/option_values.hpp: the named items on, every other one off, the
+// texture on unless `untextured`) plus the viewer's own "panel" and "split".
 // An unknown item is refused (UsageError naming it), leaving `s` unchanged.
 void apply_show_list(const std::string& list, ViewSettings& s);
 

@@ -709,10 +709,10 @@ const char* format_without_skeleton(const std::string& ext) {
 
 // The formats handed to assimp: those that carry skinned meshes (each has a sample
 // in Debian's assimp models). Anything else is refused before assimp reads it.
+constexpr const char* kSkinnedFormats[] = {".gltf", ".glb", ".fbx", ".dae", ".x",    ".md5mesh",
+                                           ".smd",  ".ms3d", ".b3d", ".iqm"};
 bool skinned_format(const std::string& ext) {
-  static const char* const kFormats[] = {".gltf", ".glb", ".fbx", ".dae", ".x",    ".md5mesh",
-                                         ".smd",  ".ms3d", ".b3d", ".iqm"};
-  for (const char* e : kFormats)
+  for (const char* e : kSkinnedFormats)
     if (ext == e) return true;
   return false;
 }
@@ -965,5 +965,8 @@ Model import_with_assimp(const std::string& path) {
   close(fds[1]);
   return model_from_reply(path, await_child(pid, fds[0]));
 }
+
+const char* imported_format_list() { return kFormatList; }
+std::span<const char* const> imported_extensions() { return kSkinnedFormats; }
 
 }  // namespace skinlab

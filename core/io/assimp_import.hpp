@@ -32,6 +32,7 @@
 //     --frame) is the file's ticks per second when that is a frame rate (a whole
 //     number from 1 to 120), else 30.
 //   - no unit or axis conversion beyond what assimp's importer itself applies.
+#include <span>
 #include <string>
 
 #include "core/model/model.hpp"
@@ -53,5 +54,10 @@ namespace skinlab {
 Model import_with_assimp(const std::string& path);
 // The same import without the child process (for tests comparing the two).
 Model import_with_assimp_in_process(const std::string& path);
+
+// The formats handed to assimp, for messages and the viewer's file browser:
+// "glTF (.gltf, .glb), FBX, ..." and the extensions themselves (".gltf", ".glb", ...).
+const char* imported_format_list();
+std::span<const char* const> imported_extensions();
 
 }  // namespace skinlab

@@ -1,5 +1,6 @@
 #include "core/io/image_file.hpp"
 
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -111,17 +112,51 @@ Image decode_image(const unsigned char* data, std::size_t size, const std::strin
   return take_stb_pixels(pixels, w, h, label);
 }
 
-void write_png(const std::string& path, const Image& image) {
+namespace {
+
+void require_pixels(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
     throw Error(path + ": no image to write");
+}
+
+// stb's writers hand their output in pieces: gathered into one string.
+void append_bytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+}
+
+}  // namespace
+
+void write_png(const std::string& path, const Image& image) {
+  require_pixels(path, image);
   std::string png;
-  const auto append = [](void* context, void* data, int size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
-  };
-  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+  if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
     throw Error(path + ": cannot encode the PNG image");
   write_file_atomically(path, png);  // leaves anything already there alone on failure
+}
+
+std::optional<ImageFormat> image_format_for(const std::string& path) {
+  const std::size_t dot = path.find_last_of("./");
+  if (dot == std::string::npos || path[dot] != '.') return std::nullopt;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == "png") return ImageFormat::png;
+  if (ext == "jpg" || ext == "jpeg") return ImageFormat::jpeg;
+  return std::nullopt;
+}
+
+void write_jpeg(const std::string& path, const Image& image, int quality) {
+  require_pixels(path, image);
+  std::string jpeg;
+  // Four components in: stb's JPEG writer drops the alpha.
+  if (!stbi_write_jpg_to_func(append_bytes, &jpeg, image.width, image.height, 4, image.rgba.data(), quality))
+    throw Error(path + ": cannot encode the JPEG image");
+  write_file_atomically(path, jpeg);
+}
+
+void write_image(const std::string& path, const Image& image, ImageFormat format) {
+  if (format == ImageFormat::jpeg) write_jpeg(path, image);
+  else write_png(path, image);
 }
 
 ModelTextures load_model_textures(const Model& model) {

@@ -1,10 +1,11 @@
 #pragma once
 // Image files through stb: reading and decoding (PNG and JPEG only, recognized by
 // their first bytes whatever the file's name), writing PNG, and a model's textures
-// decoded for the renderer. An image's size is read from its header before it is
+// decoded for the renderer; writing PNG or JPEG. An image's size is read from its header before it is
 // decoded, and one above the pixel budget is refused.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/model/image.hpp"
@@ -36,6 +37,14 @@ Image decode_image(const unsigned char* data, std::size_t size, const std::strin
 // on failure throws Error with the system's reason and leaves any existing file or
 // directory as it was.
 void write_png(const std::string& path, const Image& image);
+
+// The formats an output picture may take, named by the file's extension.
+enum class ImageFormat { png, jpeg };
+// .png, or .jpg / .jpeg (any case); nothing for another extension.
+std::optional<ImageFormat> image_format_for(const std::string& path);
+// JPEG at `quality` (1 to 100) through stb's writer, without alpha; written like write_png.
+void write_jpeg(const std::string& path, const Image& image, int quality = 92);
+void write_image(const std::string& path, const Image& image, ImageFormat format);
 
 // Model::texture_path (a model without submeshes: throws Error when it cannot be
 // read), each submesh's texture_path or embedded texture (one that cannot be

@@ -1,13 +1,21 @@
 #include "core/io/model_loader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <vector>
 
 #include "core/io/assimp_import.hpp"
 #include "core/io/course_model.hpp"
 #include "core/error.hpp"
 
 namespace skinlab {
+
+// What a MODEL that names a file may be, for the message refusing one that does not exist.
+static const std::string kAcceptedModelFiles =
+    std::string("a directory in the course's formats (a .obj mesh, its .skeleton, .animations, .names and .png) or "
+                "one of its files, or a skinned file assimp imports: ") +
+    imported_format_list();
 
 // A file whose extension is none of the course's formats goes to assimp (glTF, FBX, .x, ...).
 static bool is_assimp_file(const std::string& path) {
@@ -16,6 +24,36 @@ static bool is_assimp_file(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext != ".obj" && ext != ".skeleton" && ext != ".animations" && ext != ".names";
+}
+
+// The files of `dir` ending in `extension` (lower case), by name.
+static std::vector<std::string> names_ending(const std::filesystem::path& dir, const std::string& extension) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir.empty() ? "." : dir, ec)) {
+    std::string ext = e.path().extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == extension) names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A mesh in the course's formats with no skeleton beside it (and none named): what
+// is missing, where it was looked for, and how to name it.
+static void require_skeleton_beside(const std::filesystem::path& dir, const std::string& mesh) {
+  if (!names_ending(dir, ".skeleton").empty()) return;
+  const std::string where = dir.empty() ? std::string("the working directory") : dir.string() + "/";
+  const std::string obj = !mesh.empty() ? std::filesystem::path(mesh).filename().string() : [&] {
+    const std::vector<std::string> objs = names_ending(dir, ".obj");
+    return objs.empty() ? std::string() : objs.front();
+  }();
+  if (obj.empty()) return;  // no mesh either: the course loader says so
+  const bool clips = !names_ending(dir, ".animations").empty();
+  const std::string subject = mesh.empty() ? (dir.empty() ? std::string(".") : dir.string()) : mesh;
+  throw Error(subject + ": no *.skeleton file beside " + (mesh.empty() ? obj : std::string("this OBJ")) + " in " +
+              where + (clips ? "" : " (nor *.animations for its clips)") +
+              ": put its skeleton there, or name one with --skeleton FILE");
 }
 
 // MODEL a directory in the course's formats (or one of its files, the others found
@@ -35,6 +73,11 @@ static Model load_course_request(const ModelRequest& request) {
     } else if (slot.empty()) {
       slot = request.model;
     }
+  }
+  if (given.skeleton.empty()) {
+    const std::filesystem::path dir =
+        !directory.empty() ? std::filesystem::path(directory) : std::filesystem::path(given.mesh).parent_path();
+    require_skeleton_beside(dir, directory.empty() ? given.mesh : "");
   }
   const CourseFiles files = find_course_files(directory, given);
   return load_course_model(files, request.model.empty() ? files.mesh : request.model);
@@ -76,7 +119,7 @@ Model load_model(const ModelRequest& request) {
     return import_with_assimp(request.model);
   }
   if (request.model.empty() || std::filesystem::exists(request.model, ec)) return load_course_request(request);
-  throw Error("unknown model '" + request.model + "' (expected cylinder, cat, or a directory or file in the course's formats)");
+  throw Error(request.model + ": no such file or directory (MODEL is cylinder, cat, " + kAcceptedModelFiles + ")");
 }
 
 }  // namespace skinlab

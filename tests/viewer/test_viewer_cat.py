@@ -23,7 +23,7 @@ with Xvfb() as x:
     cylinder = shot(env, "cylinder", "cylinder", "--show", "mesh,texture")
     check(count_differing(cylinder, textured) > 0.01 * W * H, "the cat and the cylinder look alike")
 
-    plain = shot(env, "untextured", "cat", "--show", "mesh")
+    plain = shot(env, "untextured", "cat", "--show", "mesh,untextured")
     n = count_differing(plain, textured)
     check(n > 0.01 * W * H, f"texture toggle: only {n} pixels differ")
     print(f"texture: {n} pixels differ")
