@@ -6,6 +6,7 @@
 
 #include "app/cli/command.hpp"
 #include "core/error.hpp"
+#include "core/io/assimp_import.hpp"
 
 using namespace skinlab;
 using namespace skinlab::cli;
@@ -28,7 +29,8 @@ const std::vector<const Command*>& commands() {
 void print_usage(std::FILE* to) {
   std::fprintf(to, "usage: skinlab-cli COMMAND [MODEL] [OPTIONS]\n\ncommands:\n");
   for (const Command* c : commands()) std::fprintf(to, "  %s\n", c->usage);
-  std::fprintf(to, "\nMODEL: cat (default: the project's own, assets/cat), cylinder, or a directory or file in the course's formats\n");
+  std::fprintf(to, "\nMODEL: cat (default: the project's own, assets/cat), cylinder, a directory or file in the course's formats,\n"
+                  "       or a skinned file assimp imports: %s\n", imported_format_list());
 }
 
 // `skinlab-cli COMMAND ... --help` (or -h), wherever it stands: the command's usage, exit 0.

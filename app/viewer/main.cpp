@@ -15,6 +15,8 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/viewer/allocation_counter.hpp"
+#include "app/viewer/drop_target.hpp"
+#include "app/viewer/model_picker.hpp"
 #include "app/viewer/input.hpp"
 #include "app/viewer/panel.hpp"
 #include "app/viewer/screenshot.hpp"
@@ -94,6 +96,8 @@ int run(const ViewerArgs& args) {
   ViewerApp app(make_slots(args.models, args.cylinder), args.view);
   app.panel_cover = initial_panel_cover(window->window());
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
+  install_drop_target(window->window());
+  std::vector<std::string> dropped;  // files and folders dropped on the window, opened as models
   gpu::Image scratch;  // screenshot read-back, reused
   double last_time = glfwGetTime();
   std::uint64_t steady_allocations = 0;  // over the second half of a --frames run
@@ -103,6 +107,7 @@ int run(const ViewerArgs& args) {
         std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     glfwPollEvents();
     const glm::ivec2 size = window->framebuffer_size();  // 0 x 0 when minimized
+    if (take_dropped_paths(dropped)) open_models(app, dropped, aspect_of(size));
     const double now = glfwGetTime();
     // --fps N: a fixed step, so frame i shows time i / N whatever the machine's speed.
     const double dt = args.fps > 0.0 ? (frame == 0 ? 0.0 : 1.0 / args.fps) : now - last_time;

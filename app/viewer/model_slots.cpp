@@ -2,6 +2,8 @@
 
 #include <exception>
 
+#include "app/viewer/model_names.hpp"
+
 namespace skinlab::viewer {
 
 void load(ModelSlot& slot) {
@@ -23,7 +25,7 @@ std::vector<ModelSlot> make_slots(const std::vector<ModelRequest>& models, const
   bool have_cylinder = false;
   for (const ModelRequest& r : models) {
     ModelSlot s;
-    s.label = r.model;
+    s.label = model_display_name(r.model);  // the full path in the panel's tooltip
     s.request = r;
     load(s);
     have_cylinder = have_cylinder || s.is_cylinder();

@@ -11,7 +11,7 @@
 namespace skinlab::viewer {
 
 struct ModelSlot {
-  std::string label;  // as listed in the panel
+  std::string label;  // as listed in the panel: the file's name (model_names.hpp)
   ModelRequest request;
   std::optional<Model> model;  // empty when loading failed
   std::string error;           // why, one line

@@ -6,28 +6,17 @@
 #include "app/viewer/inspector_window.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/lesson_window.hpp"
+#include "app/viewer/model_picker.hpp"
 #include "gpu/palette.hpp"
 
 namespace skinlab::viewer {
 
 namespace {
 
-// List getters for ImGui::Combo / ListBox: no strings are built per frame.
-bool slot_label(void* data, int i, const char** out) {
-  *out = static_cast<const ViewerApp*>(data)->slot(i).label.c_str();
-  return true;
-}
-
 void model_section(ViewerApp& app, float aspect) {
-  int current = app.current();
-  if (ImGui::Combo("model", &current, slot_label, &app, app.slot_count()))
-    app.select(current, aspect);
-  // Every model that failed, with the loader's message, whichever is selected.
-  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-  for (int i = 0; i < app.slot_count(); ++i)
-    if (const ModelSlot& failed = app.slot(i); !failed.error.empty())
-      ImGui::TextWrapped("%s: %s", failed.label.c_str(), failed.error.c_str());
-  ImGui::PopStyleColor();
+  // The models, a remove button, every failure's message (model_picker.hpp).
+  model_picker(app, aspect);
+  const int current = app.current();
   // What the importer adapted and the textures that could not be read: one
   // closed line unless asked for, so a model with many does not push the panel down.
   const Model* model = app.model();
@@ -183,7 +172,11 @@ void statistics_section(ViewerApp& app) {
 void draw_panel(ViewerApp& app, float aspect) {
   ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(380.0f, 0.0f), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Skinlab");
+  ImGui::Begin("Skinlab", nullptr, ImGuiWindowFlags_MenuBar);
+  if (ImGui::BeginMenuBar()) {
+    file_menu();
+    ImGui::EndMenuBar();
+  }
   model_section(app, aspect);
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(app);
   if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app, aspect);
@@ -199,6 +192,7 @@ void draw_panel(ViewerApp& app, float aspect) {
   if (app.lesson_step < 0 && ImGui::Button("start the lesson (PageDown)")) move_lesson(app, +1, aspect);
   ImGui::End();
   split_labels(app);
+  draw_open_window(app, aspect);
   draw_inspector(app);
   draw_lesson_window(app, aspect);
 }

@@ -105,7 +105,7 @@ std::vector<ModelRequest> split_models(const std::vector<std::string>& args, Opt
 const char* viewer_usage() {
   return "usage: skinlab [MODEL ...] [--mesh F] [--skeleton F] [--animation F] [--texture F] [--names F]\n"
          "               [--weights rigid|linear|smooth] [--band W] [--clip C] [--frame F] [--bind] [--blink AMOUNT]\n"
-         "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,panel,split]\n"
+         "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,untextured,panel,split]\n"
          "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--size WxH] [--frames N]\n"
          "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
          "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX] [--print-frames]\n"

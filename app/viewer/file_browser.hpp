@@ -1,0 +1,33 @@
+#pragma once
+// File → Open…: a Dear ImGui window that walks folders and lists what Skinlab
+// opens (directory_listing.hpp): folders, folders in the course's formats (opened
+// as one model) and model files. Double-click a folder to enter it, a model to open
+// it; a path can also be typed.
+#include <string>
+#include <vector>
+
+#include "app/viewer/directory_listing.hpp"
+
+namespace skinlab::viewer {
+
+class FileBrowser {
+ public:
+  // Shows the window, in the folder it was left in (the working directory at first).
+  void show();
+  // Draws the window when shown (between ImGui::NewFrame and ImGui::Render); the
+  // path chosen this frame, else "".
+  std::string draw();
+
+ private:
+  void enter(const std::string& dir);
+  std::string entry_path(const DirectoryEntry& e) const;
+  bool visible_ = false;
+  std::string dir_;
+  std::vector<DirectoryEntry> entries_;
+  std::vector<std::string> labels_;  // "[folder] name", made once a listing (no strings built per frame)
+  std::string error_;
+  int selected_ = -1;
+  char typed_[1024] = {};
+};
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,203 @@
+// Opening models while the viewer runs, without a window: the drop handler (the
+// paths GLFW's drop callback hands over), the recent-files store, the names the
+// panel shows, what the file browser lists; and the viewer's --clip and --show
+// read as skinlab-cli reads them.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "app/common/option_values.hpp"
+#include "app/viewer/directory_listing.hpp"
+#include "app/viewer/model_names.hpp"
+#include "app/viewer/open_models.hpp"
+#include "app/viewer/recent_files.hpp"
+#include "app/viewer/start.hpp"
+#include "app/viewer/viewer_args.hpp"
+#include "gpu/context.hpp"
+#include "tests/core/scratch_dir.hpp"
+
+using namespace skinlab;
+using namespace skinlab::viewer;
+namespace fs = std::filesystem;
+
+namespace {
+
+void make_current() {
+  static std::unique_ptr<gpu::GlContext> c = gpu::create_headless_context(64, 64);
+  c->make_current();
+}
+
+void touch(const fs::path& p, const std::string& text = "x\n") { std::ofstream(p) << text; }
+
+std::vector<ModelRequest> cylinder_only() {
+  ModelRequest r;
+  r.model = "cylinder";
+  return {r};
+}
+
+const std::string kOwnCat = std::string(SKINLAB_SOURCE_DIR) + "/assets/cat";
+
+}  // namespace
+
+TEST_CASE("recent files: newest first, once each, at most 10, missing ones dropped, kept on disk", "[app][files]") {
+  test::ScratchDir dir("recent");
+  const std::string store = (dir.path() / "config" / "skinlab" / "recent").string();
+  std::vector<std::string> files;
+  for (int i = 0; i < 12; ++i) {
+    std::string name = std::to_string(i);
+    name += ".glb";  // (not "m" + ...: gcc 12 warns falsely about that concatenation)
+    files.push_back((dir.path() / name).string());
+    touch(files.back());
+  }
+  {
+    RecentFiles recent(store);  // no file yet: empty, and the folders are made on the first save
+    CHECK(recent.entries().empty());
+    for (const std::string& f : files) recent.add(f);
+    recent.add(files[5]);  // again: moves to the front, not listed twice
+    CHECK(recent.save_error().empty());
+    REQUIRE(recent.entries().size() == kMaxRecentFiles);
+    CHECK(recent.entries()[0] == files[5]);
+    CHECK(recent.entries()[1] == files[11]);
+    CHECK(recent.entries()[9] == files[2]);  // after 5: 11 down to 2 without 5 (11..6, 4, 3, 2)
+  }
+  fs::remove(files[11]);
+  RecentFiles again(store);  // read back; the file that went away is dropped
+  REQUIRE(again.entries().size() == kMaxRecentFiles - 1);
+  CHECK(again.entries()[0] == files[5]);
+  CHECK(again.entries()[1] == files[10]);
+  again.remove(files[10]);
+  CHECK(RecentFiles(store).entries().size() == kMaxRecentFiles - 2);
+}
+
+TEST_CASE("recent files live in $XDG_CONFIG_HOME/skinlab, else ~/.config/skinlab", "[app][files]") {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const std::string saved_xdg = xdg ? xdg : "";
+  ::setenv("XDG_CONFIG_HOME", "/somewhere/config", 1);
+  CHECK(recent_files_path() == "/somewhere/config/skinlab/recent");
+  ::unsetenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  if (home) CHECK(recent_files_path() == std::string(home) + "/.config/skinlab/recent");
+  if (!saved_xdg.empty()) ::setenv("XDG_CONFIG_HOME", saved_xdg.c_str(), 1);
+}
+
+TEST_CASE("a drop opens each path as a model: named by its file, the last that loads current", "[app][files]") {
+  make_current();
+  test::ScratchDir dir("drop");
+  const std::string broken = (dir.path() / "garbage.fbx").string();
+  touch(broken, "not an FBX\n");
+  RecentFiles recent((dir.path() / "recent").string());
+  ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
+  app.select(0, 1.0f);
+  const OpenResult r = open_model_paths(app, {kOwnCat, broken}, &recent, 1.5f);
+  CHECK(r.added == 2);
+  CHECK(r.loaded == 1);
+  REQUIRE(app.slot_count() == 3);
+  CHECK(r.selected == 1);
+  CHECK(app.current() == 1);  // the cat: the last path that loaded
+  REQUIRE(app.model());
+  CHECK(app.model()->joint_count() == 37);
+  CHECK(app.slot(1).label == "cat");          // assets/cat: the folder's name
+  CHECK(app.slot(1).request.model == kOwnCat);  // the full path, for the tooltip
+  CHECK(app.slot(2).label == "garbage.fbx");
+  CHECK_FALSE(app.slot(2).model);
+  // The loader's message names the file: shown once, not after the label again.
+  CHECK(error_names_model(app.slot(2)));
+  CHECK(slot_error_line(app.slot(2)).find(broken + ": " + broken) == std::string::npos);
+  CHECK(slot_error_line(app.slot(2)).rfind(broken, 0) == 0);
+  // Only what loaded is remembered.
+  REQUIRE(recent.entries().size() == 1);
+  CHECK(recent.entries()[0] == fs::path(kOwnCat).lexically_normal().string());
+  // The same folder dropped again: selected, not listed twice.
+  app.select(0, 1.0f);
+  const OpenResult again = open_model_paths(app, {kOwnCat + "/"}, &recent, 1.5f);
+  CHECK(again.added == 0);
+  CHECK(app.slot_count() == 3);
+  CHECK(app.current() == 1);
+}
+
+TEST_CASE("removing a model, current or failed, keeps a model current", "[app][files]") {
+  make_current();
+  test::ScratchDir dir("close");
+  const std::string missing = (dir.path() / "missing.glb").string();
+  ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
+  open_model_paths(app, {kOwnCat, missing}, nullptr, 1.0f);
+  REQUIRE(app.slot_count() == 3);
+  REQUIRE(app.current() == 1);
+  close_model(app, 2, 1.0f);  // the failed one
+  CHECK(app.slot_count() == 2);
+  CHECK(app.current() == 1);
+  close_model(app, 1, 1.0f);  // the current one: the cylinder takes over
+  CHECK(app.slot_count() == 1);
+  CHECK(app.current() == 0);
+  CHECK(app.model());
+}
+
+TEST_CASE("model names: the file's name; the special names as they are", "[app][files]") {
+  CHECK(model_display_name("/usr/share/assimp/models/X/BCN_Epileptic.X") == "BCN_Epileptic.X");
+  CHECK(model_display_name("../shared/tp-cat/") == "tp-cat");
+  CHECK(model_display_name("../shared/tp-cat") == "tp-cat");
+  CHECK(model_display_name("cat") == "cat");
+  CHECK(model_display_name("cylinder") == "cylinder");
+  ModelSlot s;
+  s.label = "x.glb";
+  s.request.model = "dir/x.glb";
+  s.error = "the model has no vertices";
+  CHECK(slot_error_line(s) == "x.glb: the model has no vertices");
+}
+
+TEST_CASE("the file browser lists folders (course folders marked), then the files Skinlab opens", "[app][files]") {
+  test::ScratchDir dir("browse");
+  const fs::path d = dir.path();
+  fs::create_directories(d / "plain");
+  fs::create_directories(d / "course");
+  touch(d / "course" / "cat.obj");
+  touch(d / "course" / "cat.skeleton");
+  fs::create_directories(d / ".hidden");
+  for (const char* f : {"b.GLB", "a.fbx", "mesh.obj", "notes.txt", "shape.stl", ".secret.glb"}) touch(d / f);
+  std::string error;
+  const std::vector<DirectoryEntry> list = list_directory(d.string(), error);
+  CHECK(error.empty());
+  REQUIRE(list.size() == 5);
+  CHECK(list[0].name == "course");
+  CHECK(list[0].kind == DirectoryEntry::Kind::course_folder);
+  CHECK(list[1].name == "plain");
+  CHECK(list[1].kind == DirectoryEntry::Kind::folder);
+  CHECK(list[2].name == "a.fbx");
+  CHECK(list[3].name == "b.GLB");
+  CHECK(list[4].name == "mesh.obj");
+  CHECK(list[4].kind == DirectoryEntry::Kind::model_file);
+  CHECK(list_directory((d / "nope").string(), error).empty());
+  CHECK(error.find("nope") != std::string::npos);
+}
+
+TEST_CASE("--clip names a clip the model lacks: the clips it has, as skinlab-cli says", "[app][args]") {
+  make_current();
+  ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
+  std::string message;
+  try {
+    apply_start(app, parse_viewer_args({"--clip", "sitt"}), 1.0f);
+  } catch (const UsageError& e) {
+    message = e.what();
+  }
+  CHECK(message == "--clip: cylinder has no clip 'sitt' (it has bend, twist)");
+}
+
+TEST_CASE("--show: one rule for the viewer and skinlab-cli render, the texture kept unless untextured", "[args]") {
+  for (const char* list : {"mesh,ground", "mesh", "skeleton,weights", "mesh,untextured", "mesh,texture,bind"}) {
+    gpu::DisplayOptions cli;
+    read_show_list(list, kCommonShowItems, cli);  // what cmd_render.cpp calls
+    const gpu::DisplayOptions viewer = parse_viewer_args({"--show", list}).view.display;
+    INFO(list);
+    CHECK(viewer.mesh == cli.mesh);
+    CHECK(viewer.skeleton == cli.skeleton);
+    CHECK(viewer.ground == cli.ground);
+    CHECK(viewer.texture == cli.texture);
+    CHECK(viewer.bind_ghost == cli.bind_ghost);
+    CHECK(viewer.colouring == cli.colouring);
+  }
+  CHECK(parse_viewer_args({"--show", "mesh,ground"}).view.display.texture);
+  CHECK_FALSE(parse_viewer_args({"--show", "mesh,untextured"}).view.display.texture);
+  CHECK(parse_viewer_args({"--show", "mesh,panel"}).view.show_panel);
+  CHECK_THROWS_AS(parse_viewer_args({"--show", "mesh,bones"}), UsageError);
+}
