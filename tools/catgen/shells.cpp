@@ -52,11 +52,33 @@ void add_eye(Asset& asset, const Eye& eye, int slices, int stacks) {
   for (int k = 0; k < slices; ++k) asset.triangles.push_back({bottom, ring(stacks - 1, k + 1), ring(stacks - 1, k)});
 }
 
+// A closed shell's triangles from `first` on (consistently wound) turned outwards when
+// they enclose a negative volume, and its vertices from `first_vertex` on given
+// area-weighted face normals.
+void orient_and_shade(Asset& asset, std::size_t first, std::uint32_t first_vertex) {
+  double volume = 0.0;
+  for (std::size_t t = first; t < asset.triangles.size(); ++t) {
+    const auto& tri = asset.triangles[t];
+    volume += glm::dot(asset.positions[tri[0]], glm::cross(asset.positions[tri[1]], asset.positions[tri[2]]));
+  }
+  if (volume < 0.0)
+    for (std::size_t t = first; t < asset.triangles.size(); ++t)
+      std::swap(asset.triangles[t][1], asset.triangles[t][2]);
+  for (std::size_t t = first; t < asset.triangles.size(); ++t) {
+    const auto& tri = asset.triangles[t];
+    const dvec3 n = glm::cross(asset.positions[tri[1]] - asset.positions[tri[0]],
+                               asset.positions[tri[2]] - asset.positions[tri[0]]);
+    for (std::uint32_t v : tri) asset.normals[v] += n;
+  }
+  for (std::size_t v = first_vertex; v < asset.positions.size(); ++v) asset.normals[v] = glm::normalize(asset.normals[v]);
+}
+
 // The surface of an nu x nv x 1 grid box, mapped through `place`: a closed shell.
 // Triangles are wound by the box's outward directions; `place` must keep orientation.
 template <class Place>
 void add_box_shell(Asset& asset, int nu, int nv, int joint, Place place) {
   std::map<std::array<int, 3>, std::uint32_t> index;
+  const auto first_vertex = static_cast<std::uint32_t>(asset.positions.size());
   auto vertex = [&](int i, int j, int k) {
     const std::array<int, 3> key{i, j, k};
     const auto it = index.find(key);
@@ -91,23 +113,7 @@ void add_box_shell(Asset& asset, int nu, int nv, int joint, Place place) {
     quad(vertex(0, j, 0), vertex(0, j, 1), vertex(0, j + 1, 1), vertex(0, j + 1, 0));      // -u
     quad(vertex(nu, j, 0), vertex(nu, j + 1, 0), vertex(nu, j + 1, 1), vertex(nu, j, 1));  // +u
   }
-  // Wound outwards when the shell encloses a positive volume.
-  double volume = 0.0;
-  for (std::size_t t = first; t < asset.triangles.size(); ++t) {
-    const auto& tri = asset.triangles[t];
-    volume += glm::dot(asset.positions[tri[0]], glm::cross(asset.positions[tri[1]], asset.positions[tri[2]]));
-  }
-  if (volume < 0.0)
-    for (std::size_t t = first; t < asset.triangles.size(); ++t)
-      std::swap(asset.triangles[t][1], asset.triangles[t][2]);
-  // Normals: area-weighted face normals.
-  for (std::size_t t = first; t < asset.triangles.size(); ++t) {
-    const auto& tri = asset.triangles[t];
-    const dvec3 n = glm::cross(asset.positions[tri[1]] - asset.positions[tri[0]],
-                               asset.positions[tri[2]] - asset.positions[tri[0]]);
-    for (std::uint32_t v : tri) asset.normals[v] += n;
-  }
-  for (const auto& [key, v] : index) asset.normals[v] = glm::normalize(asset.normals[v]);
+  orient_and_shade(asset, first, first_vertex);
 }
 
 // A lid is a wedge of a spherical shell between two half-planes through the eye's
@@ -117,9 +123,10 @@ void add_box_shell(Asset& asset, int nu, int nv, int joint, Place place) {
 // barely moves at its ends, and left crescents of eyeball showing at the corners.)
 void add_lid(Asset& asset, const Eye& eye, const Lid& lid, int joint) {
   const glm::dmat3 frame = eye.frame();
-  // Degrees either side of the gaze's plane, to within half a degree of the right axis's poles,
-  // so that no side of the eyeball shows past a lid's end.
-  const double half_width = 89.5;
+  // Degrees either side of the gaze's plane, to within a degree of the right axis's
+  // poles (add_pole_cap covers the rest), so that no side of the eyeball shows past a
+  // lid's end. Closer, the wedge's end faces would be slivers.
+  const double half_width = 89.0;
   const bool upper = lid.far_elevation > lid.edge_elevation;
   // 16 x 15 cells: each under 14 degrees, so that a facet's sag (1 - cos 7 degrees, 0.7 %
   // of the radius) stays inside the 1 % gap between the upper lid's shell and the lower's.
@@ -136,6 +143,38 @@ void add_lid(Asset& asset, const Eye& eye, const Lid& lid, int joint) {
   });
 }
 
+// The lids stop a degree short of the poles of the eye's right axis, where a wedge
+// narrows to nothing: a small cap on each pole, outside the upper lid (radii 1.21 to
+// 1.25, in the socket's 1.28), covers that last degree. It is centred on the axis the
+// lids turn about, so the lid joint carrying it turns it in place.
+void add_pole_cap(Asset& asset, const Eye& eye, double side, int joint) {
+  constexpr int kRing = 8;
+  const glm::dmat3 frame = eye.frame();
+  const double polar = radians(4.0);
+  const auto first = asset.triangles.size();
+  const auto base = static_cast<std::uint32_t>(asset.positions.size());
+  for (const double radius : {1.21, 1.25}) {  // inner layer, then outer: centre, then the ring
+    for (int k = -1; k < kRing; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / kRing;
+      const dvec3 local = k < 0 ? dvec3(side, 0.0, 0.0)
+                                : dvec3(side * std::cos(polar), std::sin(polar) * std::sin(a), std::sin(polar) * std::cos(a));
+      asset.positions.push_back(eye.center + eye.radius * radius * (frame * local));
+      asset.normals.push_back(dvec3(0.0));
+      asset.uvs.push_back({kLidU0 + 0.5 * kSquareU, 0.5 * kSquareV});  // the lid's fur
+      asset.weights.push_back(rigid(joint));
+    }
+  }
+  const auto inner = [&](int k) { return base + 1 + static_cast<std::uint32_t>(k % kRing); };
+  const auto outer = [&](int k) { return base + kRing + 2 + static_cast<std::uint32_t>(k % kRing); };
+  for (int k = 0; k < kRing; ++k) {
+    asset.triangles.push_back({base + kRing + 1, outer(k), outer(k + 1)});  // outer fan
+    asset.triangles.push_back({base, inner(k + 1), inner(k)});              // inner fan, the other way
+    asset.triangles.push_back({outer(k + 1), outer(k), inner(k)});          // the rim between them
+    asset.triangles.push_back({outer(k + 1), inner(k), inner(k + 1)});
+  }
+  orient_and_shade(asset, first, base);
+}
+
 }  // namespace
 
 void add_eyes_and_lids(Asset& asset, const Design& design) {
@@ -143,6 +182,8 @@ void add_eyes_and_lids(Asset& asset, const Design& design) {
     add_eye(asset, eye, 20, 12);
     add_lid(asset, eye, kUpperLid, eye.upper_lid_joint);
     add_lid(asset, eye, kLowerLid, eye.lower_lid_joint);
+    add_pole_cap(asset, eye, 1.0, eye.upper_lid_joint);
+    add_pole_cap(asset, eye, -1.0, eye.upper_lid_joint);
   }
 }
 
