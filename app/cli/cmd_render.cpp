@@ -32,8 +32,14 @@ void make_frame_directory(const std::string& dir) {
     throw Error(dir + ": cannot create the frame directory" + (ec ? " (" + ec.message() + ")" : std::string()));
 }
 
-// --out FILE for one picture: PNG or JPEG by its extension, anything else refused.
+// --out FILE for one picture: PNG or JPEG by its extension, anything else refused;
+// a PNG to an existing target that is not a file (/dev/stdout, a FIFO), whatever its name.
 ImageFormat output_format(const std::string& out) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(out, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status))
+    return ImageFormat::png;
   const std::optional<ImageFormat> format = image_format_for(out);
   if (!format) throw UsageError("render: --out " + out + ": the picture's name must end in .png, .jpg or .jpeg");
   return *format;

@@ -75,7 +75,7 @@ std::string FileBrowser::draw() {
   if (ImGui::Button("open") && has_selection) chosen = entry_path(entries_[static_cast<std::size_t>(selected_)]);
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::TextDisabled("folders, course folders (.obj + .skeleton), .obj and imported files");
+  ImGui::TextDisabled("folders, course models, .obj and imported files");
   ImGui::End();
   if (!chosen.empty()) visible_ = false;
   return chosen;

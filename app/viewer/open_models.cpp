@@ -42,6 +42,8 @@ OpenResult open_model_paths(ViewerApp& app, const std::vector<std::string>& path
     }
     ++result.loaded;
     last_loaded = index;
+    std::printf("skinlab: opened %s\n", path.c_str());  // for scripts, as a pick prints its line
+    std::fflush(stdout);
     if (recent) recent->add(path);
   }
   if (last_loaded >= 0) {

@@ -20,7 +20,8 @@ struct OpenResult {
 // formats): a slot of its own at the end of the list, named by its file's name,
 // unless a slot already holds that path (then that one is reused). The last that
 // loads becomes current and is framed for `aspect`; each that loads goes first in
-// `recent` (when given); each line of a failure is also printed on stderr.
+// `recent` (when given) and prints `skinlab: opened PATH` on stdout; a failure's message
+// also goes to stderr.
 OpenResult open_model_paths(ViewerApp& app, const std::vector<std::string>& paths, RecentFiles* recent, float aspect);
 
 // Takes slot `index` (loaded or failed) off the list. When it was current, the

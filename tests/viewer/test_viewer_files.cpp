@@ -133,7 +133,7 @@ TEST_CASE("removing a model, current or failed, keeps a model current", "[app][f
   CHECK(app.model());
 }
 
-TEST_CASE("model names: the file's name; the special names as they are", "[app][files]") {
+TEST_CASE("model names: the file's name, the special names as they are", "[app][files]") {
   CHECK(model_display_name("/usr/share/assimp/models/X/BCN_Epileptic.X") == "BCN_Epileptic.X");
   CHECK(model_display_name("../shared/tp-cat/") == "tp-cat");
   CHECK(model_display_name("../shared/tp-cat") == "tp-cat");
@@ -171,7 +171,7 @@ TEST_CASE("the file browser lists folders (course folders marked), then the file
   CHECK(error.find("nope") != std::string::npos);
 }
 
-TEST_CASE("--clip names a clip the model lacks: the clips it has, as skinlab-cli says", "[app][args]") {
+TEST_CASE("a --clip the model lacks is answered with the clips it has, as skinlab-cli says", "[app][args]") {
   make_current();
   ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
   std::string message;
@@ -183,7 +183,7 @@ TEST_CASE("--clip names a clip the model lacks: the clips it has, as skinlab-cli
   CHECK(message == "--clip: cylinder has no clip 'sitt' (it has bend, twist)");
 }
 
-TEST_CASE("--show: one rule for the viewer and skinlab-cli render, the texture kept unless untextured", "[args]") {
+TEST_CASE("the viewer reads --show by skinlab-cli render's rule, the texture kept unless untextured", "[args]") {
   for (const char* list : {"mesh,ground", "mesh", "skeleton,weights", "mesh,untextured", "mesh,texture,bind"}) {
     gpu::DisplayOptions cli;
     read_show_list(list, kCommonShowItems, cli);  // what cmd_render.cpp calls

@@ -68,7 +68,7 @@ with Xvfb() as x, Viewer(["cylinder", "--size", f"{W}x{H}", "--frame", "2", "--s
 
         # A text field has the keyboard (ctrl+click turns the radius slider into one):
         # H and Esc go to the field, not to the viewer.
-        display.click(130, 69, ctrl=True)  # the radius slider: panel at (10, 10), second row
+        display.click(130, 88, ctrl=True)  # the radius slider: panel at (10, 10), below its menu bar, second row
         display.key("h")
         display.key("Escape", may_quit=True)  # ends the text edit only
         check(viewer.proc.poll() is None, "Esc in a text field quit the viewer")
