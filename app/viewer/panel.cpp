@@ -8,28 +8,17 @@
 #include "app/viewer/lesson_window.hpp"
 #include "app/viewer/timeline.hpp"
 #include "app/viewer/view_controls.hpp"
+#include "app/viewer/model_picker.hpp"
 #include "gpu/palette.hpp"
 
 namespace skinlab::viewer {
 
 namespace {
 
-// List getters for ImGui::Combo / ListBox: no strings are built per frame.
-bool slot_label(void* data, int i, const char** out) {
-  *out = static_cast<const ViewerApp*>(data)->slot(i).label.c_str();
-  return true;
-}
-
 void model_section(ViewerApp& app, float aspect) {
-  int current = app.current();
-  if (ImGui::Combo("model", &current, slot_label, &app, app.slot_count()))
-    app.select(current, aspect);
-  // Every model that failed, with the loader's message, whichever is selected.
-  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-  for (int i = 0; i < app.slot_count(); ++i)
-    if (const ModelSlot& failed = app.slot(i); !failed.error.empty())
-      ImGui::TextWrapped("%s: %s", failed.label.c_str(), failed.error.c_str());
-  ImGui::PopStyleColor();
+  // The models, a remove button, every failure's message (model_picker.hpp).
+  model_picker(app, aspect);
+  const int current = app.current();
   // What the importer adapted and the textures that could not be read: one
   // closed line unless asked for, so a model with many does not push the panel down.
   const Model* model = app.model();
@@ -187,7 +176,12 @@ void draw_panel(ViewerApp& app, float aspect) {
   const Rect docked = app.layout().panel;
   ImGui::SetNextWindowPos(ImVec2(docked.min.x, docked.min.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(docked.size.x, docked.size.y), ImGuiCond_Always);
-  ImGui::Begin("Skinlab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Begin("Skinlab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                         ImGuiWindowFlags_MenuBar);
+  if (ImGui::BeginMenuBar()) {
+    file_menu();
+    ImGui::EndMenuBar();
+  }
   ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.55f);  // room for the labels in a narrow panel
   model_section(app, aspect);
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(app);
@@ -201,6 +195,7 @@ void draw_panel(ViewerApp& app, float aspect) {
   ImGui::PopItemWidth();
   ImGui::End();
   split_labels(app);
+  draw_open_window(app, aspect);
   draw_inspector(app);
   draw_lesson_window(app, aspect);
   draw_timeline(app);

@@ -98,7 +98,7 @@ with Xvfb() as x:
         try:
             display.find_window("Skinlab")
             viewer.settle("the window's first frames")
-            display.click(100, 36)  # the model combo, the panel's first row
+            display.click(100, 55)  # the model combo, the panel's first row (below the menu bar)
             display.key("Escape", may_quit=True)
             viewer.next_line("skinlab: closed the popup", "Esc closing the model list")
             check(viewer.proc.poll() is None, "Esc with a popup open quit the viewer")
