@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/bench_cor.hpp"
 #include "app/cli/bench_gpu.hpp"
 #include "app/cli/bench_stats.hpp"
 #include "app/cli/command.hpp"
@@ -423,18 +424,19 @@ int bench_load(const Options& o) {
 }
 
 int run(const Options& o) {
-  if (o.positional.empty()) throw UsageError("bench: expected skin, gpu or load");
+  if (o.positional.empty()) throw UsageError("bench: expected skin, gpu, load or cor");
   const std::string& what = o.positional[0];
   if (what == "skin") return bench_skin(o);
   if (what == "load") return bench_load(o);
+  if (what == "cor") return bench_cor(o, find_course_cat());
   if (what == "gpu") return bench_gpu(o, chosen_model(o, "gpu"));
-  throw UsageError("bench: expected skin, gpu or load, not '" + what + "'");
+  throw UsageError("bench: expected skin, gpu, load or cor, not '" + what + "'");
 }
 
 }  // namespace
 
 const Command& bench_command() {
-  static const Command c{"bench", "bench skin|gpu|load [--model M] [--vertices N] [--out FRAME.png] [--json]",
+  static const Command c{"bench", "bench skin|gpu|load|cor [--model M] [--vertices N] [--out FRAME.png] [--json]",
                          {"--json", "--model", "--vertices", "--out"}, 1, run};
   return c;
 }

@@ -33,7 +33,7 @@ inline glm::vec3 transform_vector(const RigidFrame& f, const glm::vec3& v) {
 
 glm::mat4 to_mat4(const RigidFrame& f);
 
-// A rotation of `degrees` about `axis` (any length > 0).
+// A rotation of `degrees` about `axis` (any length > 0); exact (w = 0) at 180.
 glm::quat axis_angle(const glm::vec3& axis, float degrees);
 
 // Rotation angle in degrees, in [0, 180], of a unit quaternion.

@@ -47,7 +47,7 @@ DualQuaternion blend_dual_quaternions(const std::int32_t* joints, const float* w
     const DualQuaternion& scaled = dual_quaternions[static_cast<std::size_t>(joints[i])];
     const DualQuaternion d = without_scale(scaled);
     s += weights[i] * scale_of(scaled);
-    const float w = glm::dot(d.real, pivot_real) < 0.0f ? -weights[i] : weights[i];
+    const float w = opposite_hemisphere(glm::dot(d.real, pivot_real)) ? -weights[i] : weights[i];
     b.real += w * d.real;
     b.dual += w * d.dual;
   }
@@ -145,9 +145,13 @@ void update_dual_quaternions(const Model& model, Pose& pose) {
 }
 
 std::optional<std::string> dual_quaternion_refusal(const Model& model, const Pose& pose) {
+  return rotation_blend_refusal(model, pose, "dual quaternion skinning");
+}
+
+std::optional<std::string> rotation_blend_refusal(const Model& model, const Pose& pose, const char* method) {
   const auto refuse = [&](std::size_t j, const char* what, const std::string& why) {
     const std::string name = j < model.skeleton.names.size() ? model.skeleton.names[j] : std::to_string(j);
-    return model.name + ": joint '" + name + "' " + why + " " + what + "; dual quaternion skinning needs " +
+    return model.name + ": joint '" + name + "' " + why + " " + what + "; " + method + " needs " +
            (model.has_scale ? "rotations with at most a uniform scale" : "rigid joint transforms") +
            " (use --method lbs)";
   };

@@ -38,6 +38,14 @@ DualQuaternion similarity_dual_quaternion(const glm::mat4& m);
 // for one whose joints carry scale (Model::has_scale). Allocates nothing.
 void skinning_dual_quaternions(const Model& model, const Pose& pose, std::span<DualQuaternion> out);
 
+// Whether a joint's rotation, with dot product `dot` with the pivot's, lies in the
+// other hemisphere and is flipped before blending. A dot within rounding of 0 (a
+// 180 degree turn between the two, stored as w = -4.4e-8 or +4.4e-8 by float
+// trigonometry) is a tie, broken one fixed way (no flip, as the approach from
+// below the half turn has it), so the choice does not pop from frame to frame.
+inline constexpr float kHemisphereTie = 1e-6f;
+inline bool opposite_hemisphere(float dot) { return dot < -kHemisphereTie; }
+
 // One vertex's blend: kMaxInfluences (joint, weight) pairs, weights summing to 1,
 // joints inside `dual_quaternions`. Sign-aligned to the most-weighted joint and
 // normalized. The real part cannot vanish: every aligned term has a non-negative
@@ -80,6 +88,9 @@ std::optional<std::string> why_not_similarity(const glm::mat4& m, float toleranc
 // not a rotation with a uniform scale. Non-uniform scale is refused; linear blend
 // skinning takes such models unchanged.
 std::optional<std::string> dual_quaternion_refusal(const Model& model, const Pose& pose);
+// The same for any method that blends the joints' rotations from this palette
+// (centres of rotation too): `method` names it in the message ("dual quaternion skinning").
+std::optional<std::string> rotation_blend_refusal(const Model& model, const Pose& pose, const char* method);
 
 // dual_quaternion_refusal(model, pose) == nothing, without its message: nothing
 // allocated, for every frame.

@@ -1,6 +1,8 @@
 #include "core/skin/skin.hpp"
 
 #include "core/error.hpp"
+#include "core/skin/centres_of_rotation.hpp"
+#include "core/skin/centres_of_rotation_skinning.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/fast_skinning.hpp"
 #include "core/skin/skinning_spans.hpp"
@@ -9,10 +11,12 @@ namespace skinlab {
 
 namespace {
 
-// One skinning run over plain spans, by the method: the single switch.
+// One skinning run over plain spans, by the method: the single switch. `centres`
+// gives the rest points' centres of rotation (only asked for by that method).
+template <class Centres>
 void run_skinning(const Model& model, const Pose& pose, SkinningMethod method, std::span<const glm::vec3> rest,
                   std::span<const glm::vec3> rest_normals, const SkinWeights& weights, std::span<glm::vec3> positions,
-                  std::span<glm::vec3> normals, ThreadPool* pool) {
+                  std::span<glm::vec3> normals, ThreadPool* pool, const Centres& centres) {
   bool ran = false;
   switch (method) {
     case SkinningMethod::linear_blend: {
@@ -27,6 +31,20 @@ void run_skinning(const Model& model, const Pose& pose, SkinningMethod method, s
       DualQuaternionSkinningJob job;
       set_spans(job, rest, rest_normals, weights, positions, normals);
       job.dual_quaternions = dual_quaternion_palette(model, pose);
+      ran = job.run();
+      break;
+    }
+    case SkinningMethod::centres_of_rotation: {
+      if (!pose.dual_quaternions_valid || pose.dual_quaternions.size() != pose.skinning.size()) {
+        if (auto why = centres_of_rotation_refusal(model, pose)) throw Error(*why);
+        throw Error(model.name + ": the pose has no rotations (not made by finish_pose)");
+      }
+      const std::shared_ptr<const CentresOfRotation> c = centres();  // computed once, then cached
+      CentresOfRotationSkinningJob job;
+      set_spans(job, rest, rest_normals, weights, positions, normals);
+      job.centres = c->centres;
+      job.dual_quaternions = pose.dual_quaternions;
+      job.skinning_matrices = pose.skinning;
       ran = job.run();
       break;
     }
@@ -50,13 +68,14 @@ void skin(const Model& model, const Pose& pose, SkinningMethod method, std::vect
   const std::span<glm::vec3> normals_out =
       model.mesh.normals.empty() ? std::span<glm::vec3>() : std::span<glm::vec3>(normals);
   run_skinning(model, pose, method, model.mesh.positions, model.mesh.normals, model.weights, positions, normals_out,
-               pool);
+               pool, [&] { return model_centres_of_rotation(model); });
 }
 
 void skin_points(const Model& model, const Pose& pose, SkinningMethod method, std::span<const glm::vec3> rest,
                  const SkinWeights& weights, std::vector<glm::vec3>& positions, ThreadPool* pool) {
   positions.resize(rest.size());
-  run_skinning(model, pose, method, rest, {}, weights, positions, {}, pool);
+  run_skinning(model, pose, method, rest, {}, weights, positions, {}, pool,
+               [&] { return point_centres_of_rotation(model, rest, weights); });
 }
 
 }  // namespace skinlab

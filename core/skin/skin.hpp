@@ -6,7 +6,11 @@
 //                     S_j; the scalar LinearBlendSkinningJob stays the reference
 //                     the tests hold it to (within float rounding);
 //  - dual_quaternion: DualQuaternionSkinningJob on the pose's dual quaternion
-//                     palette (Pose::dual_quaternions, built once per pose).
+//                     palette (Pose::dual_quaternions, built once per pose);
+//  - centres_of_rotation: CentresOfRotationSkinningJob on the same palette's
+//                     rotations and the matrices S_j, about the model's centres
+//                     (centres_of_rotation.hpp: computed on first use for a rest
+//                     mesh and weight set, then kept; never per frame).
 // Nothing is allocated once the outputs have the right sizes.
 #include <span>
 #include <vector>
@@ -24,7 +28,8 @@ namespace skinlab {
 // The model's mesh skinned in `pose` by `method`: positions and normals resized
 // to the vertex count (no allocation once they have it). `pool` spreads the
 // linear blend over its threads (null: the calling thread). Throws Error with
-// dual_quaternion_refusal's message where dual quaternion skinning is refused.
+// dual_quaternion_refusal's message where dual quaternion skinning is refused
+// (centres_of_rotation_refusal's for cor).
 void skin(const Model& model, const Pose& pose, SkinningMethod method, std::vector<glm::vec3>& positions,
           std::vector<glm::vec3>& normals, ThreadPool* pool = nullptr);
 

@@ -6,6 +6,7 @@ const char* skinning_method_name(SkinningMethod method) {
   switch (method) {
     case SkinningMethod::linear_blend: return "lbs";
     case SkinningMethod::dual_quaternion: return "dqs";
+    case SkinningMethod::centres_of_rotation: return "cor";
   }
   return "?";
 }
@@ -14,6 +15,7 @@ const char* skinning_method_title(SkinningMethod method) {
   switch (method) {
     case SkinningMethod::linear_blend: return "linear blend";
     case SkinningMethod::dual_quaternion: return "dual quaternion";
+    case SkinningMethod::centres_of_rotation: return "centres of rotation";
   }
   return "?";
 }

@@ -1,0 +1,14 @@
+#pragma once
+// `skinlab-cli bench cor`: how long the centres of rotation take to precompute
+// (core/skin/centres_of_rotation.hpp) for the cylinder, the course's cat and the
+// project's cat, on 2 threads and on all of the machine's.
+#include <string>
+
+#include "app/common/options.hpp"
+
+namespace skinlab::cli {
+
+// `course_cat`: the course's cat directory, or empty when it is not here.
+int bench_cor(const Options& o, const std::string& course_cat);
+
+}  // namespace skinlab::cli

@@ -1,0 +1,90 @@
+#pragma once
+// The precomputation of skinning with optimized centres of rotation (Le and
+// Hodgins, "Real-time Skeletal Skinning with Optimized Centers of Rotation",
+// SIGGRAPH 2016): every vertex i gets, once per rest mesh and weight set, a
+// centre
+//   p*_i = sum_t s(w_i, w_t) a_t v_t / sum_t s(w_i, w_t) a_t
+// over the rest mesh's triangles t (a_t its area, v_t the mean of its corners,
+// w_t the mean of their weight vectors), with the paper's weight similarity
+//   s(w_p, w_v) = sum_{j != k} w_pj w_pk w_vj w_vk exp(-(w_pj w_vk - w_pk w_vj)^2 / sigma^2).
+// The skinning itself (centres_of_rotation_skinning.hpp) rotates about p*_i by
+// the blended quaternion and moves p*_i by the blended matrices.
+//
+// The evaluation is the formula itself, only organised: s is a sum over the
+// joint pairs the two weight vectors share (it is 0 unless they share two), so
+// each pair keeps the list of triangles that carry it, triangles with the same
+// weight vector are summed once (their a_t and a_t v_t), and vertices with the
+// same weights (a centre depends on the weights alone) are computed once, on
+// every thread of a pool. Sums are in double.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/model/mesh.hpp"
+#include "core/model/model.hpp"
+#include "core/model/skin_weights.hpp"
+
+namespace skinlab {
+
+inline constexpr float kDefaultCorSigma = 0.1f;  // the paper's
+
+struct CentresOfRotation {
+  // One per point. A point whose weights sit on one joint (no blend: the method
+  // is that joint's transform) or whose denominator is ~0 (no triangle with
+  // similar weights) gets itself as its centre, which makes the skinned position
+  // exactly linear blend skinning's.
+  std::vector<glm::vec3> centres;
+  std::size_t single_joint = 0;  // points on one joint
+  std::size_t fallbacks = 0;     // points with two joints or more and no similar triangle: LBS
+  std::size_t distinct_weights = 0;  // weight rows evaluated (points sharing a row share a centre)
+  float sigma = kDefaultCorSigma;
+};
+
+// Called now and then from the computing threads' caller with rows done / rows in
+// all (a large model's progress); may be empty.
+using CorProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+// The centres of `points` (weights `point_weights`, one row per point) against the
+// triangles of `mesh` weighted by `mesh_weights` (one row per mesh vertex), on
+// `threads` threads (0: the machine's). Throws Error for sizes that do not fit or
+// sigma <= 0.
+CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points, const SkinWeights& point_weights,
+                                              const Mesh& mesh, const SkinWeights& mesh_weights,
+                                              float sigma = kDefaultCorSigma, int threads = 0,
+                                              const CorProgress& progress = {});
+
+// The reference: the formula summed over every triangle for one weight row
+// (kMaxInfluences joints and weights), in double; nothing where the denominator
+// is 0. O(triangles); for the tests.
+std::optional<glm::dvec3> centre_of_rotation_exact(const std::int32_t* joints, const float* weights, const Mesh& mesh,
+                                                   const SkinWeights& mesh_weights, float sigma = kDefaultCorSigma);
+
+// The paper's s(w_p, w_v) for two dense weight vectors of the same length.
+double weight_similarity(std::span<const double> wp, std::span<const double> wv, double sigma);
+
+// The sigma that skin() and the GPU use (--cor-sigma), kDefaultCorSigma until set.
+// Throws Error for sigma <= 0 or not finite.
+void set_cor_sigma(float sigma);
+float cor_sigma();
+
+// A progress hook for the cached computations below (the CLI's and viewer's
+// display of a large model's precomputation); empty by default.
+void set_cor_progress(CorProgress progress);
+
+// The model's mesh centres, computed once per (rest mesh, weights, sigma) and
+// kept in memory (a few recent sets): the same content gives the same result
+// without recomputing, a changed weight set computes anew. Thread-safe.
+std::shared_ptr<const CentresOfRotation> model_centres_of_rotation(const Model& model);
+
+// The same for arbitrary rest points with their own weights against the model's
+// mesh (skin_points: a cross-section).
+std::shared_ptr<const CentresOfRotation> point_centres_of_rotation(const Model& model,
+                                                                   std::span<const glm::vec3> points,
+                                                                   const SkinWeights& weights);
+
+}  // namespace skinlab
