@@ -103,6 +103,21 @@ void MeshBuffers::update_deformed(std::span<const glm::vec3> positions, std::spa
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
+void MeshBuffers::set_centres(std::span<const glm::vec3> centres) {
+  if (centres.size() != vertex_count_)
+    throw Error("mesh buffers: " + std::to_string(centres.size()) + " centres of rotation, expected " +
+                std::to_string(vertex_count_));
+  if (!has_centres()) centre_vbo_ = generate<Buffer>(glGenBuffers);
+  glBindVertexArray(rest_vao_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, centre_vbo_.get());
+  glBufferData(GL_ARRAY_BUFFER, bytes(centres.size(), sizeof(glm::vec3)), centres.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(attribute::centre);
+  glVertexAttribPointer(attribute::centre, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  check_gl("centres of rotation upload");
+}
+
 void MeshBuffers::bind_rest() const { glBindVertexArray(rest_vao_.get()); }
 void MeshBuffers::bind_deformed() const { glBindVertexArray(deformed_vao_.get()); }
 

@@ -6,6 +6,8 @@
 //   2 uv vec2                       : static
 //   3 joints 0-3 ivec4, 4 joints 4-5 ivec2 (glVertexAttribIPointer, int32)
 //   5 weights 0-3 vec4, 6 weights 4-5 vec2
+//   7 centre of rotation vec3       : static, in the rest VAO, once set_centres
+//                                     gave it (the cor program's only)
 // Vertices in the mesh's own order, so transform feedback reads back in that order.
 #include <cstdint>
 #include <span>
@@ -31,6 +33,11 @@ class MeshBuffers {
   // Sizes must be vertex_count(); no allocation, one glBufferSubData each.
   void update_deformed(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals);
 
+  // The vertices' centres of rotation (vertex_count() of them) as attribute
+  // centre of the rest VAO; once per model (has_centres()), never per frame.
+  void set_centres(std::span<const glm::vec3> centres);
+  bool has_centres() const { return centre_vbo_.get() != 0; }
+
   // Two VAOs share uv, joints, weights and the EBO: the rest one (GPU skinning,
   // transform feedback, the bind ghost) and the deformed one (CPU skinning).
   void bind_rest() const;
@@ -45,6 +52,7 @@ class MeshBuffers {
   VertexArray rest_vao_, deformed_vao_;
   Buffer rest_vbo_, deformed_vbo_;  // positions then normals, in one buffer each
   Buffer uv_vbo_, joint_vbo_, weight_vbo_, ebo_;
+  Buffer centre_vbo_;  // empty until set_centres
   std::size_t vertex_count_ = 0, index_count_ = 0;
 };
 

@@ -4,6 +4,8 @@
 #include <chrono>
 
 #include "core/error.hpp"
+#include "core/skin/centres_of_rotation.hpp"
+#include "core/skin/centres_of_rotation_skinning.hpp"
 #include "core/skin/skin.hpp"
 #include "gpu/gpu_timer.hpp"
 #include "gpu/skeleton_overlay.hpp"
@@ -24,6 +26,13 @@ int colouring_of(const DisplayOptions& d) {
     case Colouring::shaded: break;
   }
   return colouring_mode::shaded;
+}
+
+// The cor program's per-vertex centres, uploaded on its first use for the model
+// (computed once per rest mesh and weights: core's cache).
+void upload_centres_if_needed(MeshBuffers& buffers, const Model& model, SkinningMethod method) {
+  if (method == SkinningMethod::centres_of_rotation && !buffers.has_centres())
+    buffers.set_centres(model_centres_of_rotation(model)->centres);
 }
 
 void check_pose(const RenderModel& rm, const Pose& pose) {
@@ -90,6 +99,7 @@ std::optional<std::string> Renderer::skinning_refusal(const RenderModel& rm, con
                                                       SkinningMethod method) {
   if (method == SkinningMethod::dual_quaternion || skinning == Skinning::gpu)
     return rm.programs_.refusal(rm.model(), pose, method);
+  if (method == SkinningMethod::centres_of_rotation) return centres_of_rotation_refusal(rm.model(), pose);
   return std::nullopt;
 }
 
@@ -160,6 +170,7 @@ const MeshUniformLocations& Renderer::deform(RenderModel& rm, const Pose& pose, 
   const auto upload_start = Clock::now();
   if (deformed_positions == nullptr && d.skinning == Skinning::gpu) {
     const MeshUniformLocations& u = rm.programs_.use(*rm.model_, pose, d.method);
+    upload_centres_if_needed(rm.buffers_, *rm.model_, d.method);
     rm.buffers_.bind_rest();
     timings_.upload_ms = ms_since(upload_start);
     return u;
@@ -256,6 +267,7 @@ void Renderer::skin_on_gpu(RenderModel& rm, const Pose& pose, std::vector<glm::v
   check_pose(rm, pose);
   // The drawing program itself, each vertex once as a point, nothing rasterized.
   const MeshUniformLocations& u = rm.programs_.use(*rm.model_, pose, method);
+  upload_centres_if_needed(rm.buffers_, *rm.model_, method);
   set_mesh_uniforms(u, glm::mat4(1.0f), SceneUniforms{glm::mat4(1.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f)},
                     colouring_mode::shaded, 0);
   rm.feedback_.capture(rm.buffers_, positions, normals);

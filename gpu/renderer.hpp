@@ -111,7 +111,8 @@ class Renderer {
   // Why draw_model (and skin_on_gpu) would refuse `model` in `pose` with this
   // skinning and method, or nothing: GPU lbs for a model with more joints than
   // max_skinning_joints(lbs); dqs for joints that are not rigid (the message of
-  // dual_quaternion_refusal, naming the joint). Allocates only when it refuses:
+  // dual_quaternion_refusal, naming the joint); cor likewise
+  // (centres_of_rotation_refusal), or beyond max_skinning_joints(cor) on the GPU. Allocates only when it refuses:
   // cheap enough to ask every frame before drawing.
   static std::optional<std::string> skinning_refusal(const RenderModel& model, const Pose& pose, Skinning skinning,
                                                      SkinningMethod method);

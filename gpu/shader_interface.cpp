@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <utility>
 #include <vector>
+
+#include "core/skin/dual_quaternion_skinning.hpp"
 
 namespace skinlab::gpu {
 
@@ -14,16 +17,20 @@ std::string make_defines() {
   const std::pair<const char*, long> constants[] = {
       {"A_POSITION", attribute::position},   {"A_NORMAL", attribute::normal},       {"A_UV", attribute::uv},
       {"A_JOINTS_A", attribute::joints_a},   {"A_JOINTS_B", attribute::joints_b},   {"A_WEIGHTS_A", attribute::weights_a},
-      {"A_WEIGHTS_B", attribute::weights_b}, {"A_OVERLAY_POSITION", overlay_attribute::position},
+      {"A_WEIGHTS_B", attribute::weights_b}, {"A_CENTRE", attribute::centre}, {"A_OVERLAY_POSITION", overlay_attribute::position},
       {"A_OVERLAY_COLOUR", overlay_attribute::colour},
       {"COLOURING_SHADED", colouring_mode::shaded}, {"COLOURING_WEIGHTS", colouring_mode::weights},
       {"COLOURING_HEATMAP", colouring_mode::heatmap}, {"COLOURING_FLAT", colouring_mode::flat},
   };
   std::string text;
   for (const auto& [name, value] : constants) text += "#define " + std::string(name) + " " + std::to_string(value) + "\n";
+  // The hemisphere tie of the rotation blends (core's kHemisphereTie), exactly as a float.
+  char tie[64];
+  std::snprintf(tie, sizeof tie, "#define HEMISPHERE_TIE %.9e\n", static_cast<double>(kHemisphereTie));
+  text += tie;
   // Each uniform once (programs share some names), in the order first declared.
   std::vector<std::string> uniforms(std::begin(kMeshUniformNames), std::end(kMeshUniformNames));
-  uniforms.insert(uniforms.end(), {kSkinningMatricesUniform, kDualQuaternionsUniform});
+  uniforms.insert(uniforms.end(), {kSkinningMatricesUniform, kDualQuaternionsUniform, kRotationsUniform});
   uniforms.insert(uniforms.end(), std::begin(ground_uniform::kAll), std::end(ground_uniform::kAll));
   uniforms.insert(uniforms.end(), std::begin(overlay_uniform::kAll), std::end(overlay_uniform::kAll));
   for (std::size_t i = 0; i < uniforms.size(); ++i)

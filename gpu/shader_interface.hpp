@@ -13,10 +13,11 @@
 
 namespace skinlab::gpu {
 
-// Mesh vertex attributes (mesh.vert; MeshBuffers' layout).
+// Mesh vertex attributes (mesh.vert; MeshBuffers' layout). centre: the vertex's
+// centre of rotation (core/skin/centres_of_rotation.hpp), for SKINNING_COR only.
 namespace attribute {
 inline constexpr GLuint position = 0, normal = 1, uv = 2, joints_a = 3, joints_b = 4, weights_a = 5,
-                        weights_b = 6;
+                        weights_b = 6, centre = 7;
 }
 
 // Skeleton overlay vertex attributes (overlay.vert): position xyz, colour rgba.
@@ -51,9 +52,12 @@ inline constexpr const char* kMeshUniformNames[kMeshUniformCount] = {
     "u_placement", "u_view_projection", "u_heat_joint",      "u_colouring",   "u_textured",    "u_texture",
     "u_flat_colour", "u_eye",           "u_light_direction", "u_base_colour", "u_texture_tint"};
 
-// The skinning arrays of mesh.vert (SKINNING_LBS, SKINNING_DQS), located by element 0.
+// The skinning arrays of mesh.vert (SKINNING_LBS, SKINNING_DQS; SKINNING_COR takes
+// u_skinning and u_rotations, the unit quaternion of each S_j with its uniform
+// scale as its squared length), located by element 0.
 inline constexpr const char* kSkinningMatricesUniform = "u_skinning";
 inline constexpr const char* kDualQuaternionsUniform = "u_dual_quaternions";
+inline constexpr const char* kRotationsUniform = "u_rotations";
 
 // ground.vert and ground.frag.
 namespace ground_uniform {

@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
+#include "core/skin/centres_of_rotation_skinning.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/skin.hpp"
 
@@ -16,7 +17,14 @@ namespace {
 // (two mat4 and an int, with room to spare for a driver's padding).
 constexpr int kReservedUniformComponents = 64;
 
-int components_per_joint(SkinningMethod method) { return method == SkinningMethod::dual_quaternion ? 8 : 16; }
+int components_per_joint(SkinningMethod method) {
+  switch (method) {
+    case SkinningMethod::linear_blend: return 16;
+    case SkinningMethod::dual_quaternion: return 8;
+    case SkinningMethod::centres_of_rotation: return 20;  // a mat4 and a quaternion
+  }
+  return 16;
+}
 
 GLint max_vertex_uniform_components() {
   GLint components = 0;
@@ -42,13 +50,14 @@ int max_skinning_joints(SkinningMethod method) {
 
 std::string too_many_joints(const Model& model, SkinningMethod method) {
   const bool dqs = method == SkinningMethod::dual_quaternion;
+  const bool cor = method == SkinningMethod::centres_of_rotation;
   std::string message = model.name + ": " + std::to_string(model.joint_count()) +
                         " joints are too many for GPU skinning: the vertex shader's " +
-                        (dqs ? "dual quaternion" : "matrix") + " array holds at most " +
+                        (dqs ? "dual quaternion" : cor ? "matrix and quaternion" : "matrix") + " array holds at most " +
                         std::to_string(max_skinning_joints(method)) + " here (GL_MAX_VERTEX_UNIFORM_COMPONENTS = " +
                         std::to_string(max_vertex_uniform_components()) + ", " +
                         std::to_string(components_per_joint(method)) + " per joint)";
-  if (!dqs && model.joint_count() <= max_skinning_joints(SkinningMethod::dual_quaternion))
+  if (!dqs && !cor && model.joint_count() <= max_skinning_joints(SkinningMethod::dual_quaternion))
     message += "; --method dqs (8 per joint) or --skinning cpu can draw it";
   return message;
 }
@@ -62,15 +71,31 @@ SkinningPrograms::SkinningPrograms(const Model& model) : joint_count_(model.join
   else
     lbs_too_many_joints_ = too_many_joints(model, SkinningMethod::linear_blend);
   dqs_ = skinning_program("SKINNING_DQS", joint_count_, kDualQuaternionsUniform, dqs_array_, dqs_uniforms_);
+  if (joint_count_ <= max_skinning_joints(SkinningMethod::centres_of_rotation)) {
+    cor_ = skinning_program("SKINNING_COR", joint_count_, kRotationsUniform, cor_rotations_, cor_uniforms_);
+    cor_matrices_ = cor_.uniform((std::string(kSkinningMatricesUniform) + "[0]").c_str());
+    cor_palette_.resize(static_cast<std::size_t>(joint_count_));
+  } else {
+    cor_too_many_joints_ = too_many_joints(model, SkinningMethod::centres_of_rotation);
+  }
 }
 
 bool SkinningPrograms::has(SkinningMethod method) const {
-  return method == SkinningMethod::dual_quaternion ? dqs_.valid() : lbs_.valid();
+  switch (method) {
+    case SkinningMethod::linear_blend: return lbs_.valid();
+    case SkinningMethod::dual_quaternion: return dqs_.valid();
+    case SkinningMethod::centres_of_rotation: return cor_.valid();
+  }
+  return false;
 }
 
 std::optional<std::string> SkinningPrograms::refusal(const Model& model, const Pose& pose,
                                                      SkinningMethod method) const {
   if (method == SkinningMethod::dual_quaternion) return dual_quaternion_refusal(model, pose);
+  if (method == SkinningMethod::centres_of_rotation) {
+    if (!cor_.valid()) return cor_too_many_joints_;
+    return centres_of_rotation_refusal(model, pose);
+  }
   if (!lbs_.valid()) return lbs_too_many_joints_;
   return std::nullopt;
 }
@@ -83,6 +108,15 @@ const MeshUniformLocations& SkinningPrograms::use(const Model& model, const Pose
     // Two vec4 per joint, real then dual, each x, y, z, w (core/math/dual_quaternion.hpp).
     glUniform4fv(dqs_array_, 2 * joint_count_, &palette[0].real.x);
     return dqs_uniforms_;
+  }
+  if (method == SkinningMethod::centres_of_rotation) {
+    // The rotations: the palette's real parts, one vec4 a joint, into the array sized at construction.
+    const std::span<const DualQuaternion> palette = dual_quaternion_palette(model, pose);
+    for (std::size_t j = 0; j < cor_palette_.size(); ++j) cor_palette_[j] = palette[j].real;
+    cor_.use();
+    glUniform4fv(cor_rotations_, joint_count_, &cor_palette_[0].x);
+    glUniformMatrix4fv(cor_matrices_, joint_count_, GL_FALSE, glm::value_ptr(pose.skinning[0]));
+    return cor_uniforms_;
   }
   lbs_.use();
   glUniformMatrix4fv(lbs_matrices_, joint_count_, GL_FALSE, glm::value_ptr(pose.skinning[0]));

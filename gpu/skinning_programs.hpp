@@ -4,7 +4,11 @@
 //   straight from Pose::skinning; absent when the joints exceed max_skinning_joints(lbs);
 // - dqs: SKINNING_DQS, `uniform vec4 u_dual_quaternions[2 * MAX_JOINTS]` (half the
 //   uniforms, so twice the joints fit), fed from the pose's dual quaternion palette
-//   (Pose::dual_quaternions). Both capture tf_position / tf_normal for transform feedback.
+//   (Pose::dual_quaternions);
+// - cor: SKINNING_COR, u_skinning and `uniform vec4 u_rotations[MAX_JOINTS]` (the
+//   palette's rotations), with each vertex's centre of rotation as one more
+//   attribute (MeshBuffers::set_centres); absent beyond max_skinning_joints(cor).
+//   All capture tf_position / tf_normal for transform feedback.
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +53,11 @@ class SkinningPrograms {
   ShaderProgram dqs_;
   GLint dqs_array_ = -1;
   MeshUniformLocations dqs_uniforms_{};
+  ShaderProgram cor_;  // may be absent
+  GLint cor_rotations_ = -1, cor_matrices_ = -1;
+  MeshUniformLocations cor_uniforms_{};
+  std::string cor_too_many_joints_;
+  std::vector<glm::quat> cor_palette_;  // the rotations' upload, sized once
 };
 
 }  // namespace skinlab::gpu

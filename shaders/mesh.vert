@@ -7,6 +7,11 @@
 //     with_scale), two vec4 per joint (real, dual; .xyz vector part, .w scalar
 //     part: the memory of core's DualQuaternion), blended as
 //     core/skin/dual_quaternion_skinning.cpp does;
+//   SKINNING_COR: skinning with optimized centres of rotation (Le and Hodgins
+//     2016), as core/skin/centres_of_rotation_skinning.cpp does: the rotations
+//     (U_ROTATIONS, one vec4 per joint, a joint's uniform scale as its squared
+//     length) blended as quaternions about the vertex's centre a_centre, the
+//     centre moved by the blended U_SKINNING;
 //   neither: the static shader, for positions already skinned on the CPU.
 // All compute the weight colours, so the CPU path draws the same picture.
 // Attribute locations, uniform names (U_PLACEMENT: u_placement) and other shared
@@ -20,17 +25,24 @@ layout(location = A_JOINTS_A) in ivec4 a_joints_a;  // influences 0-3
 layout(location = A_JOINTS_B) in ivec2 a_joints_b;  // influences 4-5
 layout(location = A_WEIGHTS_A) in vec4 a_weights_a;
 layout(location = A_WEIGHTS_B) in vec2 a_weights_b;
+#ifdef SKINNING_COR
+layout(location = A_CENTRE) in vec3 a_centre;  // the vertex's centre of rotation
+#endif
 
 uniform mat4 U_PLACEMENT;        // model to world (rigid or uniformly scaled)
 uniform mat4 U_VIEW_PROJECTION;
 uniform int U_HEAT_JOINT;
 
-#ifdef SKINNING_LBS
+#if defined(SKINNING_LBS) || defined(SKINNING_COR)
 uniform mat4 U_SKINNING[MAX_JOINTS];
 #endif
 #ifdef SKINNING_DQS
 uniform vec4 U_DUAL_QUATERNIONS[2 * MAX_JOINTS];  // joint j: [2j] real, [2j + 1] dual
-
+#endif
+#ifdef SKINNING_COR
+uniform vec4 U_ROTATIONS[MAX_JOINTS];
+#endif
+#if defined(SKINNING_DQS) || defined(SKINNING_COR)
 // q v q* for a unit quaternion q.
 vec3 rotate(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
 #endif
@@ -81,7 +93,7 @@ void main() {
     float s = dot(r, r);
     float unit = inversesqrt(s);
     scale += weights[i] * s;
-    float w = dot(r, pivot_real) < 0.0 ? -weights[i] : weights[i];
+    float w = dot(r, pivot_real) < -HEMISPHERE_TIE ? -weights[i] : weights[i];
     real += (w * unit) * r;
     dual += (w * unit) * U_DUAL_QUATERNIONS[2 * joints[i] + 1];
   }
@@ -94,6 +106,28 @@ void main() {
   vec3 translation = 2.0 * (real.w * dual.xyz - dual.w * real.xyz + cross(real.xyz, dual.xyz));
   vec3 position = rotate(real, scale * a_position) + translation;
   vec3 normal = rotate(real, a_normal);
+#elif defined(SKINNING_COR)
+  // The rotations blended in the most-weighted joint's hemisphere (ties as in DQS),
+  // the scales beside them; the centre moved by the blended matrices.
+  int pivot = 0;
+  for (int i = 1; i < 6; ++i)
+    if (weights[i] > weights[pivot]) pivot = i;
+  vec4 pivot_rotation = U_ROTATIONS[joints[pivot]];
+  vec4 rotation = vec4(0.0);
+  float scale = 0.0;
+  mat4 blended = mat4(0.0);
+  for (int i = 0; i < 6; ++i) {
+    if (weights[i] == 0.0) continue;
+    vec4 r = U_ROTATIONS[joints[i]];
+    float s = dot(r, r);
+    scale += weights[i] * s;
+    float w = dot(r, pivot_rotation) < -HEMISPHERE_TIE ? -weights[i] : weights[i];
+    rotation += (w * inversesqrt(s)) * r;
+    blended += weights[i] * U_SKINNING[joints[i]];
+  }
+  rotation = normalize(rotation);
+  vec3 position = scale * rotate(rotation, a_position - a_centre) + (blended * vec4(a_centre, 1.0)).xyz;
+  vec3 normal = rotate(rotation, a_normal);
 #else
   vec3 position = a_position;
   vec3 normal = a_normal;

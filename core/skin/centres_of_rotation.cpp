@@ -178,35 +178,6 @@ double weight_similarity(std::span<const double> wp, std::span<const double> wv,
   return s;
 }
 
-std::optional<glm::dvec3> centre_of_rotation_exact(const std::int32_t* joints, const float* weights, const Mesh& mesh,
-                                                   const SkinWeights& mesh_weights, float sigma) {
-  std::int32_t joint_count = 0;
-  for (const std::int32_t j : mesh_weights.joints) joint_count = std::max(joint_count, j + 1);
-  for (int i = 0; i < kMaxInfluences; ++i) joint_count = std::max(joint_count, joints[i] + 1);
-  const auto n = static_cast<std::size_t>(joint_count);
-  std::vector<double> wp(n, 0.0), wt(n, 0.0);
-  for (int i = 0; i < kMaxInfluences; ++i) wp[static_cast<std::size_t>(joints[i])] += weights[i];
-  double den = 0.0;
-  glm::dvec3 num(0.0);
-  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    std::fill(wt.begin(), wt.end(), 0.0);
-    glm::dvec3 corner[3];
-    for (int c = 0; c < 3; ++c) {
-      const std::size_t v = mesh.indices[t + static_cast<std::size_t>(c)];
-      corner[c] = glm::dvec3(mesh.positions[v]);
-      for (int i = 0; i < kMaxInfluences; ++i)
-        wt[static_cast<std::size_t>(mesh_weights.joints[v * kMaxInfluences + static_cast<std::size_t>(i)])] +=
-            mesh_weights.weights[v * kMaxInfluences + static_cast<std::size_t>(i)] / 3.0;
-    }
-    const double area = 0.5 * glm::length(glm::cross(corner[1] - corner[0], corner[2] - corner[0]));
-    const double s = weight_similarity(wp, wt, sigma) * area;
-    den += s;
-    num += s * (corner[0] + corner[1] + corner[2]) / 3.0;
-  }
-  if (!(den > 0.0)) return std::nullopt;
-  return num / den;
-}
-
 CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points, const SkinWeights& point_weights,
                                               const Mesh& mesh, const SkinWeights& mesh_weights, float sigma,
                                               int threads, const CorProgress& progress) {

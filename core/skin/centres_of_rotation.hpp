@@ -58,12 +58,6 @@ CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points,
                                               float sigma = kDefaultCorSigma, int threads = 0,
                                               const CorProgress& progress = {});
 
-// The reference: the formula summed over every triangle for one weight row
-// (kMaxInfluences joints and weights), in double; nothing where the denominator
-// is 0. O(triangles); for the tests.
-std::optional<glm::dvec3> centre_of_rotation_exact(const std::int32_t* joints, const float* weights, const Mesh& mesh,
-                                                   const SkinWeights& mesh_weights, float sigma = kDefaultCorSigma);
-
 // The paper's s(w_p, w_v) for two dense weight vectors of the same length.
 double weight_similarity(std::span<const double> wp, std::span<const double> wv, double sigma);
 
