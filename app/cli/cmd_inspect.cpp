@@ -10,6 +10,7 @@
 #include "app/cli/pose_options.hpp"
 #include "core/analysis/inspection.hpp"
 #include "core/io/model_loader.hpp"
+#include "core/skin/centres_of_rotation.hpp"
 
 namespace skinlab::cli {
 
@@ -83,6 +84,10 @@ void write_vertex(JsonWriter& j, const Model& model, const Pose& pose, const Def
   write_vec3(j, positions[v]);
   j.key("normal");
   write_vec3(j, normals[v]);
+  if (deform_choice.method == SkinningMethod::centres_of_rotation) {
+    j.key("centre_of_rotation");  // p*_v, the centre the vertex turns about
+    write_vec3(j, model_centres_of_rotation(model)->centres[v]);
+  }
 }
 
 int run(const Options& o) {
@@ -120,7 +125,7 @@ int run(const Options& o) {
 const Command& inspect_command() {
   static const Command c{
       "inspect", "inspect [MODEL] [--clip C] --frame F (--joint NAME|INDEX | --vertex INDEX) --json",
-      with_model_options({"--frame", "--clip", "--bind", "--joint", "--vertex", "--json", "--method", "--skinning"}),
+      with_model_options({"--frame", "--clip", "--bind", "--joint", "--vertex", "--json", "--method", "--cor-sigma", "--skinning"}),
       1, run};
   return c;
 }

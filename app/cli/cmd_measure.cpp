@@ -1,11 +1,13 @@
-// skinlab-cli measure MODEL [--clip C] --frame F --method lbs|dqs [--json]: what
+// skinlab-cli measure MODEL [--clip C] --frame F --method lbs|dqs|cor [--json]: what
 // the skinning method costs in that pose, against the rest pose (see
-// core/analysis/deformation_measures.hpp for the definitions).
+// core/analysis/deformation_measures.hpp for the definitions). With --over-clip,
+// every frame by several methods (measure_over_clip.hpp).
 #include <cstdio>
 
 #include "app/cli/command.hpp"
 #include "app/cli/deform.hpp"
 #include "app/cli/json_writer.hpp"
+#include "app/cli/measure_over_clip.hpp"
 #include "app/cli/pose_options.hpp"
 #include "core/analysis/deformation_measures.hpp"
 #include "core/io/model_loader.hpp"
@@ -15,6 +17,8 @@ namespace skinlab::cli {
 namespace {
 
 int run(const Options& o) {
+  if (o.has("--over-clip")) return measure_over_clip(o);
+  if (o.has("--csv") || o.has("--plot")) throw UsageError("--csv and --plot go with --over-clip");
   o.required("--frame");
   o.required("--method");
   const DeformChoice deform_choice = choose_deform(o, "cpu");
@@ -61,8 +65,9 @@ int run(const Options& o) {
 
 const Command& measure_command() {
   static const Command c{
-      "measure", "measure [MODEL] [--clip C] --frame F --method lbs|dqs [--weights rigid|linear|smooth] [--json]",
-      with_model_options({"--frame", "--clip", "--method", "--json"}),
+      "measure", "measure [MODEL] [--clip C] --frame F --method lbs|dqs|cor [--weights rigid|linear|smooth] [--json]\n"
+      "  measure [MODEL] --clip C --method lbs,dqs,cor --over-clip [--csv FILE] [--plot FILE.png]",
+      with_model_options({"--frame", "--clip", "--method", "--cor-sigma", "--json", "--over-clip", "--csv", "--plot"}),
       1, run};
   return c;
 }

@@ -1,5 +1,5 @@
 // skinlab-cli render MODEL --frame F [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe]
-//   [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] --out FILE.png
+//   [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs|cor] [--cor-sigma S] --out FILE.png
 // skinlab-cli render MODEL --script FILE [--fps 30] [...] --out DIR/: one PNG per frame.
 // A headless picture through OSMesa: the model in a pose, framed from a
 // three-quarter view. Deterministic pixels for the same inputs on the same machine.
@@ -91,8 +91,8 @@ const Command& render_command() {
   static const Command c{
       "render",
       "render [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE [--fps 30] [--clip C] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe,axes] "
-      "[--heat JOINT] [--blink AMOUNT] [--skinning gpu|cpu] [--method lbs|dqs] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
-      with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--clip-end", "--bind", "--out", "--skinning", "--method",
+      "[--heat JOINT] [--blink AMOUNT] [--skinning gpu|cpu] [--method lbs|dqs|cor] [--cor-sigma S] [--weights rigid|linear|smooth] [--bind] --out FILE.png|DIR/",
+      with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--clip-end", "--bind", "--out", "--skinning", "--method", "--cor-sigma",
                           "--size", "--show", "--heat", "--blink"}),
       1, run};
   return c;

@@ -1,5 +1,6 @@
 #include "app/cli/deform.hpp"
 
+#include "core/skin/centres_of_rotation.hpp"
 #include "core/skin/skin.hpp"
 #include "gpu/headless.hpp"
 
@@ -10,7 +11,15 @@ DeformChoice choose_deform(const Options& options, const std::string& default_sk
   c.skinning = options.get("--skinning", default_skinning);
   parse_skinning(c.skinning);  // gpu or cpu
   c.method = parse_method(options.get("--method", skinning_method_name(SkinningMethod::linear_blend)));
+  apply_cor_sigma(options);
   return c;
+}
+
+void apply_cor_sigma(const Options& options) {
+  if (!options.has("--cor-sigma")) return;
+  const double sigma = options.number("--cor-sigma", kDefaultCorSigma);
+  if (!(sigma > 0.0)) throw UsageError("--cor-sigma expects a number > 0, not '" + options.get("--cor-sigma") + "'");
+  set_cor_sigma(static_cast<float>(sigma));
 }
 
 void deform(const Model& model, const Pose& pose, const DeformChoice& choice, std::vector<glm::vec3>& positions,

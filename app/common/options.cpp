@@ -20,10 +20,10 @@ constexpr OptionSpec kOptions[] = {
     {"--frame", true}, {"--clip", true}, {"--time", true}, {"--clip-end", true}, {"--bind", false}, {"--blink", true},
     {"--script", true}, {"--fps", true},
     // How it is drawn.
-    {"--skinning", true}, {"--method", true}, {"--size", true}, {"--show", true}, {"--heat", true},
+    {"--skinning", true}, {"--method", true}, {"--cor-sigma", true}, {"--size", true}, {"--show", true}, {"--heat", true},
     // skinlab-cli's outputs and subjects.
     {"--out", true}, {"--json", false}, {"--joint", true}, {"--vertex", true}, {"--model", true},
-    {"--vertices", true},
+    {"--vertices", true}, {"--over-clip", false}, {"--csv", true}, {"--plot", true},
     // The viewer's own.
     {"--frames", true}, {"--screenshot", true}, {"--lesson", true}, {"--select", true},
     {"--auto-blink", true}, {"--split", false}, {"--print-frames", false}, {"--help", false},
