@@ -66,14 +66,15 @@ struct AlphaBlend {
 
 }  // namespace
 
-std::array<FrameSettings, 2> split_view(const FrameSettings& whole) {
+std::array<FrameSettings, 2> split_view(const FrameSettings& whole, SkinningMethod left_method,
+                                        SkinningMethod right_method) {
   std::array<FrameSettings, 2> halves{whole, whole};
   const int left = whole.size.x / 2;
   halves[0].size.x = std::max(left, 1);
-  halves[0].display.method = SkinningMethod::linear_blend;
+  halves[0].display.method = left_method;
   halves[1].origin.x = whole.origin.x + left;
   halves[1].size.x = std::max(whole.size.x - left, 1);
-  halves[1].display.method = SkinningMethod::dual_quaternion;
+  halves[1].display.method = right_method;
   return halves;
 }
 

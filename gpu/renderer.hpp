@@ -81,7 +81,10 @@ struct FrameSettings {
 // (width / 2) with display.method = lbs, [1] the right half (the rest of the
 // width) with dqs; camera, display and ground otherwise as in `whole`. Draw each
 // with its own begin_frame/draw_model/end_frame into the same framebuffer.
-std::array<FrameSettings, 2> split_view(const FrameSettings& whole);
+// Any two methods may share the view (LBS | DQS by default, DQS | CoR, LBS | CoR).
+std::array<FrameSettings, 2> split_view(const FrameSettings& whole,
+                                        SkinningMethod left_method = SkinningMethod::linear_blend,
+                                        SkinningMethod right_method = SkinningMethod::dual_quaternion);
 
 // Per-frame costs of the last draw_model, for the viewer's "frame time of each
 // skinning path". CPU times are wall-clock; gpu_ms comes from a GL_TIME_ELAPSED

@@ -26,7 +26,7 @@ constexpr OptionSpec kOptions[] = {
     {"--vertices", true}, {"--over-clip", false}, {"--csv", true}, {"--plot", true},
     // The viewer's own.
     {"--frames", true}, {"--screenshot", true}, {"--lesson", true}, {"--select", true},
-    {"--auto-blink", true}, {"--split", false}, {"--print-frames", false}, {"--help", false},
+    {"--auto-blink", true}, {"--split", false}, {"--split-methods", true}, {"--print-frames", false}, {"--help", false},
 };
 
 const OptionSpec* find_spec(const std::string& name) {

@@ -2,6 +2,10 @@
 
 #include <imgui.h>
 
+#include <cstdio>
+
+#include "app/viewer/method_comparison_panel.hpp"
+
 namespace skinlab::viewer {
 
 namespace {
@@ -84,7 +88,9 @@ void auto_blink_controls(ViewerApp& app) {
 
 void split_controls(ViewerApp& app, float aspect) {
   bool split = app.settings.split;
-  if (ImGui::Checkbox("split view: linear blend | dual quaternion", &split)) app.set_split(split, aspect);
+  if (ImGui::Checkbox("split view", &split)) app.set_split(split, aspect);
+  ImGui::SameLine();
+  split_pair_controls(app);
   if (!app.draw_refusal().empty())
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "not drawn: %s", app.draw_refusal().c_str());
 }
@@ -98,10 +104,14 @@ void split_labels(const ViewerApp& app) {
   const float middle = static_cast<float>(views[1].origin.x);
   draw->AddLine(ImVec2(middle, 0.0f), ImVec2(middle, size.y), IM_COL32(200, 200, 200, 120), 1.0f);
   // Either side of the line, at the bottom: the panel sits top left.
-  const char* left = "linear blend (LBS)";
+  char left[64], right[64];
+  std::snprintf(left, sizeof left, "%s (%s)", skinning_method_title(app.settings.split_left),
+                skinning_method_name(app.settings.split_left));
+  std::snprintf(right, sizeof right, "%s (%s)", skinning_method_title(app.settings.split_right),
+                skinning_method_name(app.settings.split_right));
   const float y = size.y - ImGui::GetTextLineHeight() - 8.0f;
   draw->AddText(ImVec2(middle - ImGui::CalcTextSize(left).x - 8.0f, y), IM_COL32(255, 255, 255, 220), left);
-  draw->AddText(ImVec2(middle + 8.0f, y), IM_COL32(255, 255, 255, 220), "dual quaternion (DQS)");
+  draw->AddText(ImVec2(middle + 8.0f, y), IM_COL32(255, 255, 255, 220), right);
 }
 
 }  // namespace skinlab::viewer

@@ -24,6 +24,9 @@ struct StepSetup {
   // textured, skinned on the GPU by linear blend) over the ground.
   gpu::DisplayOptions show{.ground = true};
   float blink = 0.0f;
+  // The split view and its two methods (off: one view by show.method).
+  bool split = false;
+  SkinningMethod split_left = SkinningMethod::linear_blend, split_right = SkinningMethod::dual_quaternion;
 };
 
 struct Step {
@@ -124,6 +127,14 @@ const std::vector<Step>& steps() {
         "rigid, so the tube keeps its thickness. Switch 'linear blend' / 'dual quaternion' in the panel.",
         "LBS: p = (sum w_j S_j) p0     DQS: p = normalize(sum s_j w_j D_j) p0"},
        with([](StepSetup& s) { s.clip = "twist"; s.frame = 2.0; s.show.method = SkinningMethod::dual_quaternion; s.show.skeleton = true; })},
+      {{"DQS against CoR at a bend", "beyond the sheet",
+        "Dual quaternions turn a vertex rigidly about the joint, so at a bend the outer side keeps its rest "
+        "distance from the joint and bulges out of the elbow. Optimized centres of rotation (Le and Hodgins 2016) "
+        "give each vertex a centre p*, computed once from the rest mesh: the mean of the triangles whose weights "
+        "resemble its own. The vertex turns about p* by the blended quaternion while p* moves by the linear blend: "
+        "no candy wrapper, no bulge. Left DQS, right CoR, the bend at 90 degrees.",
+        "CoR: p = R(normalize(sum s_j w_j q_j)) (p0 - p*) + sum w_j S_j p*,   p* = sum_t s(w, w_t) a_t v_t / sum_t s(w, w_t) a_t"},
+       with([](StepSetup& s) { s.weights = CylinderWeights::smooth; s.clip = "bend"; s.frame = 3.0; s.split = true; s.split_left = SkinningMethod::dual_quaternion; s.split_right = SkinningMethod::centres_of_rotation; s.show.skeleton = true; })},
   };
   return s;
 }
@@ -168,6 +179,9 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   if (app.current() != slot || !app.model()) {
     app.select(slot, aspect);  // the renderer's home view of the model
   }
+  app.settings.split_left = s.split_left;
+  app.settings.split_right = s.split_right;
+  if (app.settings.split != s.split) app.set_split(s.split, aspect);  // frames the model for the new width
   app.reset_camera();
   // The home view shows the cat from behind, its head under the panel: turn to its right side.
   if (s.subject == Subject::cat) app.camera.yaw_degrees -= 90.0f;

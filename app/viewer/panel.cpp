@@ -6,6 +6,7 @@
 #include "app/viewer/inspector_window.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/lesson_window.hpp"
+#include "app/viewer/method_comparison_panel.hpp"
 #include "gpu/palette.hpp"
 
 namespace skinlab::viewer {
@@ -124,7 +125,12 @@ void skinning_section(ViewerApp& app, float aspect) {
   int method = static_cast<int>(d.method);
   ImGui::BeginDisabled(app.settings.split);  // the split view draws both
   for (const SkinningMethod m : kSkinningMethods) {
-    if (m != kSkinningMethods[0]) ImGui::SameLine();
+    if (m != kSkinningMethods[0]) {
+      ImGui::SameLine();  // unless the button would not fit: then on the next line
+      const float needed = ImGui::CalcTextSize(skinning_method_title(m)).x + ImGui::GetFrameHeight() +
+                           ImGui::GetStyle().ItemInnerSpacing.x;
+      if (ImGui::GetContentRegionAvail().x < needed) ImGui::NewLine();
+    }
     ImGui::RadioButton(skinning_method_title(m), &method, static_cast<int>(m));
   }
   ImGui::EndDisabled();
@@ -188,6 +194,7 @@ void draw_panel(ViewerApp& app, float aspect) {
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(app);
   if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app, aspect);
   if (ImGui::CollapsingHeader("playback", ImGuiTreeNodeFlags_DefaultOpen)) playback_section(app);
+  method_comparison_section(app);
   if (ImGui::CollapsingHeader("statistics", ImGuiTreeNodeFlags_DefaultOpen)) statistics_section(app);
   if (ImGui::CollapsingHeader("controls")) {
     ImGui::TextUnformatted("left drag: orbit   right/middle drag: pan   wheel: zoom\n"

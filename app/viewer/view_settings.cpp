@@ -11,12 +11,14 @@ void apply_show_list(const std::string& list, ViewSettings& s) {
   d.colouring = gpu::Colouring::shaded;
   out.show_panel = false;
   out.split = false;
-  for_each_show_item(list, "mesh, skeleton, weights, ground, bind, wireframe, axes, texture, panel, split",
+  out.show_comparison = false;
+  for_each_show_item(list, "mesh, skeleton, weights, ground, bind, wireframe, axes, texture, panel, split, compare",
                      [&](std::string_view item) {
                        if (gpu::show_item(item, d)) return true;
                        if (item == "texture") d.texture = true;
                        else if (item == "panel") out.show_panel = true;
                        else if (item == "split") out.split = true;
+                       else if (item == "compare") out.show_comparison = out.show_panel = true;
                        else return false;
                        return true;
                      });

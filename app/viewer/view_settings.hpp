@@ -15,6 +15,11 @@ struct ViewSettings {
   // The split view: the same pose drawn by linear blend on the left half and by
   // dual quaternions on the right (gpu::split_view), whatever display.method says.
   bool split = false;
+  // The split view's two methods, left | right (any two: LBS | DQS, DQS | CoR, LBS | CoR).
+  SkinningMethod split_left = SkinningMethod::linear_blend;
+  SkinningMethod split_right = SkinningMethod::dual_quaternion;
+  // The panel's "methods compared" section opens at start (--show ...,compare).
+  bool show_comparison = false;
 
   static gpu::DisplayOptions default_display() {
     return {.mesh = true, .skeleton = true, .ground = true, .texture = true};
@@ -23,7 +28,8 @@ struct ViewSettings {
 
 // Applies a --show list as skinlab-cli render takes it ("mesh,skeleton,weights,
 // ground,bind,wireframe": bind = the bind pose's ghost) plus the viewer's own
-// "axes", "texture", "panel" and "split": the named items are on, every other one off.
+// "axes", "texture", "panel", "split" and "compare" (the panel with its methods
+// compared section open): the named items are on, every other one off.
 // An unknown item is refused (UsageError naming it), leaving `s` unchanged.
 void apply_show_list(const std::string& list, ViewSettings& s);
 

@@ -163,7 +163,7 @@ std::array<gpu::FrameSettings, 2> ViewerApp::views(glm::ivec2 size, int& count) 
   frame.origin.x = left;
   frame.size.x = size.x - left;
   count = 2;
-  return gpu::split_view(frame);
+  return gpu::split_view(frame, settings.split_left, settings.split_right);
 }
 
 void ViewerApp::render(glm::ivec2 size) {

@@ -13,6 +13,7 @@
 #include "app/viewer/animation_controls.hpp"
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
+#include "app/viewer/method_comparison.hpp"
 #include "app/viewer/playback.hpp"
 #include "app/viewer/script_playback.hpp"
 #include "app/viewer/selection.hpp"
@@ -115,6 +116,7 @@ class ViewerApp {
   std::string cylinder_error;  // why the panel's parameters cannot build a cylinder
   PathTiming gpu_timing, cpu_timing;
   std::uint64_t allocations_last_frame = 0;  // C++ heap allocations (allocation_counter.hpp)
+  MethodComparison comparison;  // the panel's "methods compared" numbers (method_comparison.hpp)
   Selection selection;   // the clicked joint or vertex (picking.hpp), shown by the inspector
   int lesson_step = -1;  // the lesson's current step (lesson.hpp), -1 outside the lesson
 

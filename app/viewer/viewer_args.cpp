@@ -3,6 +3,8 @@
 #include "app/common/option_values.hpp"
 #include "app/common/options.hpp"
 #include "app/viewer/animation_controls.hpp"
+#include "app/viewer/method_comparison.hpp"
+#include "core/skin/centres_of_rotation.hpp"
 
 namespace skinlab::viewer {
 
@@ -28,6 +30,19 @@ constexpr ViewerOption kViewerOptions[] = {
     {"--blink", [](const std::string& v, ViewerArgs& a) { a.blink = parse_blink(v); }},
     {"--show", [](const std::string& v, ViewerArgs& a) { apply_show_list(v, a.view); }},
     {"--split", [](const std::string&, ViewerArgs& a) { a.view.split = true; }},
+    {"--split-methods",
+     [](const std::string& v, ViewerArgs& a) {
+       const MethodPair pair = parse_split_methods(v);  // implies --split
+       a.view.split = true;
+       a.view.split_left = pair.left;
+       a.view.split_right = pair.right;
+     }},
+    {"--cor-sigma",
+     [](const std::string& v, ViewerArgs&) {
+       const double sigma = parse_number("--cor-sigma", v);
+       if (!(sigma > 0.0)) throw UsageError("--cor-sigma expects a number > 0, not '" + v + "'");
+       set_cor_sigma(static_cast<float>(sigma));
+     }},
     {"--print-frames", [](const std::string&, ViewerArgs& a) { a.print_frames = true; }},
     {"--heat",
      [](const std::string& v, ViewerArgs& a) {
@@ -105,9 +120,10 @@ std::vector<ModelRequest> split_models(const std::vector<std::string>& args, Opt
 const char* viewer_usage() {
   return "usage: skinlab [MODEL ...] [--mesh F] [--skeleton F] [--animation F] [--texture F] [--names F]\n"
          "               [--weights rigid|linear|smooth] [--band W] [--clip C] [--frame F] [--bind] [--blink AMOUNT]\n"
-         "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,panel,split]\n"
-         "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--size WxH] [--frames N]\n"
+         "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,panel,split,compare]\n"
+         "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs|cor] [--size WxH] [--frames N]\n"
          "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
+         "               [--split-methods lbs,dqs|dqs,cor|lbs,cor] [--cor-sigma S]\n"
          "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX] [--print-frames]\n"
          "MODEL: cylinder, cat, a directory or a file (default: cat, or the cylinder when it cannot load)\n"
          "Without a display, use `skinlab-cli render` to draw headless.\n";

@@ -217,10 +217,16 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   inspector_context();
   ViewerApp app(cylinder_slots(), ViewSettings{});  // no cat on the command line
   app.select(0, 1.0f);
-  REQUIRE(lesson_step_count() == 16);
-  for (int i = 0; i < lesson_step_count(); ++i) {
+  // Counted from the table (lesson.cpp), not a literal; the CoR step found by what it shows.
+  const int steps = lesson_step_count();
+  REQUIRE(steps >= 17);
+  int cor_step = -1;
+  for (int i = 0; i < steps; ++i) {
     INFO("step " << i + 1 << ": " << lesson_step(i).title);
     apply_lesson_step(app, i, 1.0f);
+    if (app.settings.split && app.settings.split_left == SkinningMethod::dual_quaternion &&
+        app.settings.split_right == SkinningMethod::centres_of_rotation)
+      cor_step = i;
     CHECK(app.lesson_step == i);
     REQUIRE(app.model());
     const bool cat_step = i >= 8 && i <= 14;
@@ -232,7 +238,8 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   // The project's cat was added once, for the cat steps.
   REQUIRE(app.slot_count() == 2);
   CHECK(app.slot(1).label == "cat");
-  // Step 5: rigid weights; step 7 linear; step 16 the twist under DQS.
+  // Step 5: rigid weights; step 7 linear; the twist under DQS, then DQS | CoR on the bend.
+  REQUIRE(cor_step >= 1);
   apply_lesson_step(app, 4, 1.0f);
   CHECK(app.model()->weights.weights[0] == 1.0f);
   CHECK(app.cylinder_params.weights == CylinderWeights::rigid);
@@ -241,14 +248,25 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   CHECK(app.player()->frame() == Approx(2.0));
   CHECK(app.settings.display.joint_axes);
   CHECK(app.cylinder_params.weights == CylinderWeights::linear);
-  apply_lesson_step(app, 15, 1.0f);
+  apply_lesson_step(app, cor_step - 1, 1.0f);
   CHECK(app.model()->clips[static_cast<std::size_t>(app.player()->clip())].name == "twist");
   CHECK(app.settings.display.method == SkinningMethod::dual_quaternion);
+  CHECK_FALSE(app.settings.split);
+  apply_lesson_step(app, cor_step, 1.0f);
+  CHECK(app.model()->clips[static_cast<std::size_t>(app.player()->clip())].name == "bend");
+  CHECK(app.player()->frame() == Approx(3.0));
+  CHECK(std::string(lesson_step(cor_step).formula).find("p*") != std::string::npos);
+  int count = 0;
+  const auto views = app.views({200, 100}, count);
+  CHECK(count == 2);
+  CHECK(views[0].display.method == SkinningMethod::dual_quaternion);
+  CHECK(views[1].display.method == SkinningMethod::centres_of_rotation);
   // PageUp / PageDown move by one and stop at the ends.
+  apply_lesson_step(app, steps - 1, 1.0f);
   move_lesson(app, +1, 1.0f);
-  CHECK(app.lesson_step == 15);
+  CHECK(app.lesson_step == steps - 1);
   move_lesson(app, -1, 1.0f);
-  CHECK(app.lesson_step == 14);
+  CHECK(app.lesson_step == steps - 2);
   apply_lesson_step(app, 13, 1.0f);  // the blink: the cat's lids held shut
   CHECK(app.held_blink == 1.0f);
 }

@@ -1,16 +1,17 @@
 """Every step of the lesson renders: `skinlab --lesson N --frames 3 --screenshot`
-for N = 1..16 exits 0, says which step it showed, and draws a picture with the
+for N = 1..STEPS exits 0, says which step it showed, and draws a picture with the
 model in it (not just background) that differs from the step before where the
-step changes what is drawn. --lesson outside 1..16 is refused (exit 2). With the
-course's cat on the command line (when present) the cat's steps use it."""
+step changes what is drawn. --lesson outside 1..STEPS is refused (exit 2). With the
+course's cat on the command line (when present) the cat's steps use it. STEPS is
+what the viewer says ("step 1 of STEPS"): the count of lesson.cpp's table."""
 import os
+import re
 
 from viewertest import Xvfb, check, count_differing, read_png, run, tmpdir
 
 W, H = 1000, 700
 # The view right of the panel (x >= 400) and above the lesson window (the bottom 240 rows).
 VIEW = (400, 0, W, H - 240)
-STEPS = 16
 work = tmpdir()
 BACKGROUND = (43, 46, 54)  # the renderer's clear colour (0.17, 0.18, 0.21)
 
@@ -25,6 +26,11 @@ def not_background(image):
 
 
 with Xvfb() as x:
+    first, _ = run(["--lesson", "1", "--frames", "1"], env=x.env())
+    found = re.search(r"lesson step 1 of (\d+):", first)
+    check(found, f"step 1: stdout {first!r}")
+    STEPS = int(found.group(1))
+    check(STEPS >= 17, f"{STEPS} steps: the DQS | CoR step is missing")
     previous = None
     for n in range(1, STEPS + 1):
         path = os.path.join(work, f"step{n:02d}.png")
@@ -42,7 +48,7 @@ with Xvfb() as x:
         previous = image
         print(f"step {n}: {drawn} pixels drawn")
 
-    for bad in ("0", "17"):
+    for bad in ("0", str(STEPS + 1)):
         _, err = run(["--lesson", bad, "--frames", "1"], env=x.env(), expect=2)
         check("--lesson" in err, f"--lesson {bad}: {err!r}")
 
@@ -52,7 +58,7 @@ with Xvfb() as x:
         path = os.path.join(work, "tp_cat_step12.png")
         out, _ = run([tp_cat, "--lesson", "12", "--frames", "3", "--size", f"{W}x{H}", "--screenshot", path],
                      env=x.env())
-        check("lesson step 12 of 16" in out, out)
+        check(f"lesson step 12 of {STEPS}" in out, out)
         own = view(read_png(os.path.join(work, "step12.png")))
         n = count_differing(own, view(read_png(path)))
         check(n > 0.05 * own[0] * own[1], f"the course's cat drew like the project's cat ({n} pixels differ)")

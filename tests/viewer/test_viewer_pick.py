@@ -102,7 +102,7 @@ with Xvfb() as x, Viewer([*start, "--show", "mesh,skeleton"], env=x.env(), cwd=w
         for key, step in (("Next", 1), ("Next", 2), ("Prior", 1)):  # PageDown, PageDown, PageUp
             display.key(key)
             line = viewer.next_line("skinlab: lesson step", f"the lesson step printed after {key}")
-            check(line.startswith(f"skinlab: lesson step {step} of 16"), f"{key}: step {step} expected, {line!r}")
+            check(line.startswith(f"skinlab: lesson step {step} of "), f"{key}: step {step} expected, {line!r}")
 
         display.key("Escape", may_quit=True)
         status = viewer.wait("its exit after Esc")

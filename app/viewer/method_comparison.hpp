@@ -1,0 +1,81 @@
+#pragma once
+// The viewer's comparison of the skinning methods (the panel's "methods
+// compared" section, method_comparison_panel.cpp): the three measures of the
+// current pose for the method(s) on screen, and each measure over the whole clip
+// for every method (core's compare_over_clip), computed once per model, weight
+// set and clip and kept. Window-free: the tests drive it on an OSMesa context.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/viewer/view_settings.hpp"
+#include "core/analysis/clip_comparison.hpp"
+#include "core/anim/pose.hpp"
+#include "core/model/model.hpp"
+
+namespace skinlab::viewer {
+
+// The split view's pairs, left | right, as the panel offers them.
+struct MethodPair {
+  SkinningMethod left, right;
+  const char* label;  // "LBS | DQS"
+};
+inline constexpr MethodPair kSplitPairs[] = {
+    {SkinningMethod::linear_blend, SkinningMethod::dual_quaternion, "LBS | DQS"},
+    {SkinningMethod::dual_quaternion, SkinningMethod::centres_of_rotation, "DQS | CoR"},
+    {SkinningMethod::linear_blend, SkinningMethod::centres_of_rotation, "LBS | CoR"},
+};
+
+// --split-methods A,B: two different method names (skinning_method_name), left
+// then right; UsageError otherwise.
+MethodPair parse_split_methods(const std::string& text);
+
+// The methods the view shows: the split view's two, else display.method.
+std::vector<SkinningMethod> methods_on_screen(const ViewSettings& settings);
+
+class MethodComparison {
+ public:
+  // Every method over every frame of `clip` of `model`, with the cross-section
+  // at `section_height` (the cylinder's joint) when given: computed on the first
+  // call for this model content, clip and sigma, then kept. Throws Error as
+  // compare_over_clip does.
+  const ClipComparison& over_clip(const Model& model, int clip, std::optional<float> section_height);
+  // The curve of `measure` for `method` out of the last over_clip, as floats (ImGui's
+  // PlotLines), with the range of that measure over all methods; empty when not taken.
+  const std::vector<float>& curve(SkinningMethod method, Measure measure) const;
+  std::array<float, 2> range(Measure measure) const;
+
+  // The measures of `pose` (at `frame` of `clip`) by `method`: recomputed when the
+  // pose moved on and at least `min_interval` seconds of `now` passed since the
+  // last computation, so a playing clip costs a few computations a second.
+  const DeformationMeasures& current(const Model& model, const Pose& pose, SkinningMethod method, int clip,
+                                     double frame, std::optional<float> section_height, double now,
+                                     double min_interval = 0.25);
+  // How many times over_clip computed (for the tests: once per model and clip).
+  int computations() const { return computations_; }
+
+ private:
+  struct Key {
+    const Model* model = nullptr;
+    std::size_t vertices = 0;
+    double weight_checksum = 0.0;
+    int clip = -1;
+    float sigma = 0.0f;
+    bool operator==(const Key&) const = default;
+  };
+  struct Current {
+    Key key;
+    double frame = -1.0, computed_at = -1e300;
+    DeformationMeasures measures;
+  };
+  static Key key_of(const Model& model, int clip);
+  Key key_;
+  ClipComparison comparison_;
+  std::vector<std::vector<float>> curves_;  // [method index * 3 + measure]
+  std::array<std::array<float, 2>, 3> ranges_{};
+  std::array<Current, std::size(kSkinningMethods)> current_;
+  int computations_ = 0;
+};
+
+}  // namespace skinlab::viewer

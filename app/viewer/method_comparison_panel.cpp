@@ -1,0 +1,119 @@
+#include "app/viewer/method_comparison_panel.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "gpu/line_plot.hpp"
+
+namespace skinlab::viewer {
+
+namespace {
+
+// The cylinder's cross-section at its middle joint, as `measure` takes it.
+std::optional<float> section_height(const ViewerApp& app) {
+  if (app.current() < 0 || !app.slot(app.current()).is_cylinder()) return std::nullopt;
+  return 0.5f * app.cylinder_params.length;
+}
+
+ImU32 method_colour(SkinningMethod m) {
+  const glm::vec3 c = gpu::plot_colour(static_cast<int>(m));  // the CLI plot's colours
+  return IM_COL32(static_cast<int>(255 * c.r), static_cast<int>(255 * c.g), static_cast<int>(255 * c.b), 255);
+}
+
+// The three measures of the current pose, one column per method on screen.
+void current_table(ViewerApp& app, const Model& model, int clip, double frame, double now) {
+  const std::vector<SkinningMethod> shown = methods_on_screen(app.settings);
+  if (!ImGui::BeginTable("##current", static_cast<int>(shown.size()) + 1, ImGuiTableFlags_SizingFixedFit)) return;
+  ImGui::TableSetupColumn("this pose");
+  for (const SkinningMethod m : shown) ImGui::TableSetupColumn(skinning_method_name(m));
+  ImGui::TableHeadersRow();
+  const std::optional<float> height = section_height(app);
+  for (const Measure measure : kMeasures) {
+    if (measure == Measure::radius_ratio && !height) continue;
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(measure_name(measure));
+    for (const SkinningMethod m : shown) {
+      ImGui::TableNextColumn();
+      try {
+        const DeformationMeasures& d = app.comparison.current(model, app.pose(), m, clip, frame, height, now);
+        if (const auto v = measure_value(d, measure)) ImGui::Text("%.4f", *v);
+      } catch (const std::exception&) {
+        ImGui::TextUnformatted("refused");
+      }
+    }
+  }
+  ImGui::EndTable();
+}
+
+// The chosen measure over the clip, one PlotLines per method on screen on one
+// scale, with a line at the current frame.
+void clip_plots(ViewerApp& app, const Model& model, int clip, double frame) {
+  static int chosen = 0;
+  const std::optional<float> height = section_height(app);
+  const int measures = height ? 3 : 2;
+  chosen = std::min(chosen, measures - 1);
+  const char* names[] = {measure_name(Measure::edge_change), measure_name(Measure::volume_ratio),
+                         measure_name(Measure::radius_ratio)};
+  ImGui::Combo("over the clip", &chosen, names, measures);
+  const auto measure = static_cast<Measure>(chosen);
+  const ClipComparison& c = app.comparison.over_clip(model, clip, height);
+  const std::array<float, 2> range = app.comparison.range(measure);
+  for (const SkinningMethod m : methods_on_screen(app.settings)) {
+    const std::vector<float>& values = app.comparison.curve(m, measure);
+    if (values.empty()) continue;
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "%s  %.4g .. %.4g", skinning_method_name(m), range[0], range[1]);
+    ImGui::PushStyleColor(ImGuiCol_PlotLines, method_colour(m));
+    ImGui::PlotLines(skinning_method_name(m), values.data(), static_cast<int>(values.size()), 0, overlay, range[0],
+                     range[1], ImVec2(0.0f, 60.0f));
+    ImGui::PopStyleColor();
+    // The marker: where the current frame falls along the plot.
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    const float width = hi.x - lo.x - ImGui::CalcTextSize(skinning_method_name(m)).x - ImGui::GetStyle().ItemInnerSpacing.x;
+    const float t = c.frame_count > 1 ? static_cast<float>(frame / (c.frame_count - 1)) : 0.0f;
+    const float x = lo.x + std::clamp(t, 0.0f, 1.0f) * width;
+    ImGui::GetWindowDrawList()->AddLine(ImVec2(x, lo.y), ImVec2(x, hi.y), IM_COL32(255, 255, 255, 200), 1.5f);
+  }
+  ImGui::Text("%s, %d frames; marker: frame %.2f", measure_axis_label(measure), c.frame_count, frame);
+}
+
+}  // namespace
+
+void split_pair_controls(ViewerApp& app) {
+  int current = 0;
+  for (int i = 0; i < static_cast<int>(std::size(kSplitPairs)); ++i)
+    if (kSplitPairs[i].left == app.settings.split_left && kSplitPairs[i].right == app.settings.split_right) current = i;
+  const char* labels[std::size(kSplitPairs)];
+  for (std::size_t i = 0; i < std::size(kSplitPairs); ++i) labels[i] = kSplitPairs[i].label;
+  ImGui::SetNextItemWidth(130.0f);
+  if (ImGui::Combo("##split pair", &current, labels, static_cast<int>(std::size(kSplitPairs)))) {
+    app.settings.split_left = kSplitPairs[current].left;
+    app.settings.split_right = kSplitPairs[current].right;
+  }
+}
+
+void method_comparison_section(ViewerApp& app) {
+  if (app.settings.show_comparison) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!ImGui::CollapsingHeader("methods compared")) return;
+  const Model* model = app.model();
+  Player* player = app.player();
+  if (!model || !player || model->clips.empty()) {
+    ImGui::TextUnformatted("no clip to compare over");
+    return;
+  }
+  const int clip = player->clip();
+  const double frame = player->frame();
+  try {
+    current_table(app, *model, clip, frame, ImGui::GetTime());
+    clip_plots(app, *model, clip, frame);
+  } catch (const std::exception& e) {
+    ImGui::TextWrapped("not compared: %s", e.what());
+  }
+}
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,18 @@
+#pragma once
+// The panel's pieces for comparing the skinning methods (Dear ImGui, at the
+// viewer's edge): the split view's pair of methods, and the "methods compared"
+// section, with the current pose's measures for the method(s) on screen and a
+// plot of one measure over the clip with a marker at the current time. The
+// numbers come from MethodComparison (method_comparison.hpp).
+#include "app/viewer/viewer_app.hpp"
+
+namespace skinlab::viewer {
+
+// "LBS | DQS", "DQS | CoR", "LBS | CoR": which two methods the split view draws.
+void split_pair_controls(ViewerApp& app);
+
+// The "methods compared" section (closed until opened: the clip's measures are
+// computed the first time it opens for a model and clip, about a second for a cat).
+void method_comparison_section(ViewerApp& app);
+
+}  // namespace skinlab::viewer
