@@ -18,9 +18,9 @@ MethodPair parse_split_methods(const std::string& text) {
   return {left, right, ""};
 }
 
-std::vector<SkinningMethod> methods_on_screen(const ViewSettings& settings) {
-  if (settings.split) return {settings.split_left, settings.split_right};
-  return {settings.display.method};
+ScreenMethods methods_on_screen(const ViewSettings& settings) {
+  if (settings.split) return {{settings.split_left, settings.split_right}, 2};
+  return {{settings.display.method, settings.display.method}, 1};
 }
 
 MethodComparison::Key MethodComparison::key_of(const Model& model, int clip) {

@@ -31,8 +31,16 @@ inline constexpr MethodPair kSplitPairs[] = {
 // then right; UsageError otherwise.
 MethodPair parse_split_methods(const std::string& text);
 
-// The methods the view shows: the split view's two, else display.method.
-std::vector<SkinningMethod> methods_on_screen(const ViewSettings& settings);
+// The methods the view shows: the split view's two, else display.method. A
+// value, not a vector: the panel asks every frame and allocates nothing.
+struct ScreenMethods {
+  std::array<SkinningMethod, 2> methods{};
+  std::size_t count = 0;
+  const SkinningMethod* begin() const { return methods.data(); }
+  const SkinningMethod* end() const { return methods.data() + count; }
+  std::size_t size() const { return count; }
+};
+ScreenMethods methods_on_screen(const ViewSettings& settings);
 
 class MethodComparison {
  public:

@@ -26,7 +26,7 @@ ImU32 method_colour(SkinningMethod m) {
 
 // The three measures of the current pose, one column per method on screen.
 void current_table(ViewerApp& app, const Model& model, int clip, double frame, double now) {
-  const std::vector<SkinningMethod> shown = methods_on_screen(app.settings);
+  const ScreenMethods shown = methods_on_screen(app.settings);
   if (!ImGui::BeginTable("##current", static_cast<int>(shown.size()) + 1, ImGuiTableFlags_SizingFixedFit)) return;
   ImGui::TableSetupColumn("this pose");
   for (const SkinningMethod m : shown) ImGui::TableSetupColumn(skinning_method_name(m));

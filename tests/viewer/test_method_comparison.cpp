@@ -22,12 +22,13 @@ TEST_CASE("the split view takes any two methods", "[method_comparison]") {
   CHECK_THROWS_AS(parse_split_methods("lbs,xyz"), UsageError);
   ViewSettings s;
   s.display.method = SkinningMethod::centres_of_rotation;
-  CHECK(methods_on_screen(s) == std::vector<SkinningMethod>{SkinningMethod::centres_of_rotation});
+  const auto list = [](const ScreenMethods& m) { return std::vector<SkinningMethod>(m.begin(), m.end()); };
+  CHECK(list(methods_on_screen(s)) == std::vector<SkinningMethod>{SkinningMethod::centres_of_rotation});
   s.split = true;
   s.split_left = SkinningMethod::linear_blend;
   s.split_right = SkinningMethod::centres_of_rotation;
-  CHECK(methods_on_screen(s) == std::vector<SkinningMethod>{SkinningMethod::linear_blend,
-                                                            SkinningMethod::centres_of_rotation});
+  CHECK(list(methods_on_screen(s)) == std::vector<SkinningMethod>{SkinningMethod::linear_blend,
+                                                                  SkinningMethod::centres_of_rotation});
   const ViewerArgs a = parse_viewer_args({"cylinder", "--split-methods", "lbs,cor"});
   CHECK(a.view.split);
   CHECK(a.view.split_left == SkinningMethod::linear_blend);

@@ -1,0 +1,56 @@
+"""The split view with any two methods (issue 21), under Xvfb: --split-methods dqs,cor
+draws the bent cylinder (smooth weights, bend clip at 90 degrees) by dual quaternions
+on the left half and by centres of rotation on the right, each half what a window half
+as wide draws with that method alone, the two different at the elbow; the panel's
+"methods compared" section open on a paused pose allocates nothing per frame."""
+import os
+
+from viewertest import Xvfb, check, count_differing, read_png, run, tmpdir
+
+W, H = 800, 600
+out_dir = tmpdir()
+POSE = ["cylinder", "--weights", "smooth", "--clip", "bend", "--frame", "3"]
+
+
+def shot(env, name, size, *args):
+    path = os.path.join(out_dir, name + ".png")
+    run([*POSE, "--size", f"{size[0]}x{size[1]}", "--frames", "3", "--screenshot", path, *args], env)
+    return read_png(path)
+
+
+def half(image, x0, width):
+    w, h, rows = image
+    return width, h, [row[x0:x0 + width] for row in rows]
+
+
+with Xvfb() as x:
+    env = x.env()
+    for left_method, right_method in (("dqs", "cor"), ("lbs", "cor")):
+        split = shot(env, f"split_{left_method}_{right_method}", (W, H), "--show", "mesh",
+                     "--split-methods", f"{left_method},{right_method}")
+        left, right = half(split, 0, W // 2), half(split, W // 2, W // 2)
+        for name, part, method in (("left", left, left_method), ("right", right, right_method)):
+            alone = shot(env, f"alone_{method}", (W // 2, H), "--show", "mesh", "--method", method)
+            n = count_differing(part, alone)
+            check(n <= 0.002 * W * H, f"{left_method},{right_method}: the {name} half differs from {method} alone in "
+                                      f"{n} pixels")
+        n = count_differing(left, right)
+        print(f"{left_method} | {right_method}: the halves differ in {n} pixels")
+        check(n > 0.0002 * W * H, f"{left_method} | {right_method}: the halves differ in only {n} pixels")
+
+    # Refused: the same method twice, or one that does not exist.
+    for bad in ("cor,cor", "dqs,foo", "dqs"):
+        _, err = run([*POSE, "--split-methods", bad, "--frames", "1"], env, expect=2)
+        check("--split-methods" in err or "--method" in err, f"--split-methods {bad}: {err!r}")
+
+    # The panel with the comparison open, paused: its numbers are kept, nothing allocated.
+    path = os.path.join(out_dir, "compare.png")
+    out, _ = run([*POSE, "--split-methods", "dqs,cor", "--frames", "30", "--size", "1000x900",
+                  "--show", "mesh,skeleton,ground,panel,split,compare", "--screenshot", path], env)
+    line = [l for l in out.splitlines() if "heap allocations" in l]
+    check(len(line) == 1, f"no allocation summary in {out!r}")
+    words = line[0].split()
+    steady = int(words[words.index("start,") + 1])
+    check(steady == 0, f"the comparison panel: {steady} allocations in the steady frames")
+    print(f"screenshots in {out_dir}")
+print("ok")
