@@ -73,9 +73,14 @@ std::uint64_t pair_key(std::int32_t j, std::int32_t k) {
 struct TriangleIndex {
   std::vector<double> area;           // sum of a_t per group
   std::vector<glm::dvec3> moment;     // sum of a_t v_t per group
+  // One group under one pair: its weights of the pair's two joints, and its
+  // area and moment already multiplied by their product (the part of the term
+  // that does not depend on the vertex).
   struct Entry {
     std::uint32_t group;
-    double wj, wk;  // the group's weights of the pair's two joints
+    double wj, wk;
+    double area;       // wj wk sum a_t
+    glm::dvec3 moment; // wj wk sum a_t v_t
   };
   std::vector<std::uint64_t> pairs;   // distinct pair keys, ascending
   std::vector<std::size_t> offsets;   // entries of pairs[i]: [offsets[i], offsets[i + 1])
@@ -116,7 +121,7 @@ TriangleIndex index_triangles(const Mesh& mesh, const SkinWeights& w) {
     const auto& e = group_weights[g].entries;
     for (std::size_t p = 0; p < e.size(); ++p)
       for (std::size_t q = p + 1; q < e.size(); ++q)
-        keyed.push_back({pair_key(e[p].first, e[q].first), {g, e[p].second, e[q].second}});
+        keyed.push_back({pair_key(e[p].first, e[q].first), {g, e[p].second, e[q].second, 0.0, glm::dvec3(0.0)}});
   }
   std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) {
     return x.first != y.first ? x.first < y.first : x.second.group < y.second.group;
@@ -126,7 +131,11 @@ TriangleIndex index_triangles(const Mesh& mesh, const SkinWeights& w) {
       index.pairs.push_back(keyed[i].first);
       index.offsets.push_back(i);
     }
-    index.entries.push_back(keyed[i].second);
+    TriangleIndex::Entry entry = keyed[i].second;
+    const double product = entry.wj * entry.wk;
+    entry.area = product * index.area[entry.group];
+    entry.moment = product * index.moment[entry.group];
+    index.entries.push_back(entry);
   }
   index.offsets.push_back(keyed.size());
   return index;
@@ -139,15 +148,21 @@ std::optional<glm::dvec3> row_centre(const SparseWeights& row, const TriangleInd
   double den = 0.0;
   glm::dvec3 num(0.0);
   const auto& e = row.entries;
+  const auto inv_sigma2f = static_cast<float>(inv_sigma2);
   for (std::size_t p = 0; p < e.size(); ++p)
     for (std::size_t q = p + 1; q < e.size(); ++q) {
       const double wj = e[p].second, wk = e[q].second;
+      double pair_den = 0.0;
+      glm::dvec3 pair_num(0.0);
       for (const TriangleIndex::Entry& g : index.groups_with(e[p].first, e[q].first)) {
-        const double d = wj * g.wk - wk * g.wj;
-        const double s = wj * wk * g.wj * g.wk * std::exp(-d * d * inv_sigma2);
-        den += s * index.area[g.group];
-        num += s * index.moment[g.group];
+        // exp in float: its 1e-7 relative error is far below what the centres need (1e-4 of the size).
+        const auto d = static_cast<float>(wj * g.wk - wk * g.wj);
+        const double s = std::exp(-d * d * inv_sigma2f);
+        pair_den += s * g.area;
+        pair_num += s * g.moment;
       }
+      den += wj * wk * pair_den;
+      num += wj * wk * pair_num;
     }
   if (!(den > 1e-12 * index.total_area)) return std::nullopt;
   return num / den;

@@ -5,7 +5,7 @@ as wide draws with that method alone, the two different at the elbow; the panel'
 "methods compared" section open on a paused pose allocates nothing per frame."""
 import os
 
-from viewertest import Xvfb, check, count_differing, read_png, run, tmpdir
+from viewertest import Xvfb, check, count_differing, read_png, run, steady_allocations, tmpdir
 
 W, H = 800, 600
 out_dir = tmpdir()
@@ -47,10 +47,7 @@ with Xvfb() as x:
     path = os.path.join(out_dir, "compare.png")
     out, _ = run([*POSE, "--split-methods", "dqs,cor", "--frames", "30", "--size", "1000x900",
                   "--show", "mesh,skeleton,ground,panel,split,compare", "--screenshot", path], env)
-    line = [l for l in out.splitlines() if "heap allocations" in l]
-    check(len(line) == 1, f"no allocation summary in {out!r}")
-    words = line[0].split()
-    steady = int(words[words.index("start,") + 1])
+    steady = steady_allocations(out)
     check(steady == 0, f"the comparison panel: {steady} allocations in the steady frames")
     print(f"screenshots in {out_dir}")
 print("ok")
