@@ -1,5 +1,9 @@
 #include "app/cli/deform.hpp"
 
+#include <unistd.h>
+
+#include <cstdio>
+
 #include "core/skin/centres_of_rotation.hpp"
 #include "core/skin/skin.hpp"
 #include "gpu/headless.hpp"
@@ -15,7 +19,19 @@ DeformChoice choose_deform(const Options& options, const std::string& default_sk
   return c;
 }
 
+namespace {
+
+// A large model's precomputation, on a terminal: "centres of rotation: 45%", redrawn.
+void show_cor_progress(std::size_t done, std::size_t total) {
+  if (total < 20000 || !isatty(fileno(stderr))) return;
+  std::fprintf(stderr, "\rcentres of rotation: %3zu%% of %zu weight rows", 100 * done / total, total);
+  if (done == total) std::fprintf(stderr, "\n");
+}
+
+}  // namespace
+
 void apply_cor_sigma(const Options& options) {
+  set_cor_progress(show_cor_progress);
   if (!options.has("--cor-sigma")) return;
   const double sigma = options.number("--cor-sigma", kDefaultCorSigma);
   if (!(sigma > 0.0)) throw UsageError("--cor-sigma expects a number > 0, not '" + options.get("--cor-sigma") + "'");

@@ -19,7 +19,8 @@ struct DeformChoice {
 DeformChoice choose_deform(const Options& options, const std::string& default_skinning);
 
 // --cor-sigma S: the centres of rotation's sigma (core's set_cor_sigma) for this
-// run; UsageError for a value that is not > 0. choose_deform calls it.
+// run; UsageError for a value that is not > 0. Also shows a large model's
+// precomputation progress on stderr when it is a terminal. choose_deform calls it.
 void apply_cor_sigma(const Options& options);
 
 // Skinned positions and normals, in the mesh's vertex order.

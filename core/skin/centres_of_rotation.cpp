@@ -95,8 +95,24 @@ struct TriangleIndex {
   }
 };
 
-TriangleIndex index_triangles(const Mesh& mesh, const SkinWeights& w) {
-  TriangleIndex index;
+SparseWeights scaled(SparseWeights w, double s) {
+  for (auto& e : w.entries) e.second *= s;
+  return w;
+}
+
+// The bytes that identify a triangle's group: its weights themselves, or with a
+// grid, rounded to multiples of 1 / grid (triangles of nearly equal weights then
+// merge, their weights averaged by area).
+std::string group_key(const SparseWeights& w, int grid) {
+  if (grid <= 0) return w.key();
+  SparseWeights rounded;
+  for (const auto& [j, x] : w.entries)
+    if (const double r = std::round(x * grid) / grid; r != 0.0) rounded.entries.emplace_back(j, r);
+  return rounded.key();
+}
+
+// The triangles summed into groups (area, moment, weights) in `index`; the groups' weights.
+std::vector<SparseWeights> group_triangles(const Mesh& mesh, const SkinWeights& w, int grid, TriangleIndex& index) {
   std::unordered_map<std::string, std::uint32_t> groups;
   std::vector<SparseWeights> group_weights;
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -106,16 +122,28 @@ TriangleIndex index_triangles(const Mesh& mesh, const SkinWeights& w) {
     SparseWeights wt;
     for (const std::uint32_t v : c)
       wt = add(wt, sparse_row(&w.joints[v * kMaxInfluences], &w.weights[v * kMaxInfluences], 1.0 / 3.0));
-    const auto [it, fresh] = groups.try_emplace(wt.key(), static_cast<std::uint32_t>(index.area.size()));
+    const auto [it, fresh] = groups.try_emplace(group_key(wt, grid), static_cast<std::uint32_t>(index.area.size()));
     if (fresh) {
       index.area.push_back(0.0);
       index.moment.push_back(glm::dvec3(0.0));
-      group_weights.push_back(std::move(wt));
+      group_weights.emplace_back();
     }
     index.area[it->second] += area;
     index.moment[it->second] += area * (a + b + d) / 3.0;
     index.total_area += area;
+    // Exact groups hold one weight vector; grid groups its area-weighted mean.
+    if (grid <= 0) group_weights[it->second] = std::move(wt);
+    else group_weights[it->second] = add(group_weights[it->second], scaled(std::move(wt), area));
   }
+  if (grid > 0)
+    for (std::size_t g = 0; g < group_weights.size(); ++g)
+      if (index.area[g] > 0.0) group_weights[g] = scaled(std::move(group_weights[g]), 1.0 / index.area[g]);
+  return group_weights;
+}
+
+TriangleIndex index_triangles(const Mesh& mesh, const SkinWeights& w, int grid) {
+  TriangleIndex index;
+  const std::vector<SparseWeights> group_weights = group_triangles(mesh, w, grid, index);
   std::vector<std::pair<std::uint64_t, TriangleIndex::Entry>> keyed;
   for (std::uint32_t g = 0; g < group_weights.size(); ++g) {
     const auto& e = group_weights[g].entries;
@@ -193,21 +221,17 @@ double weight_similarity(std::span<const double> wp, std::span<const double> wv,
   return s;
 }
 
-CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points, const SkinWeights& point_weights,
-                                              const Mesh& mesh, const SkinWeights& mesh_weights, float sigma,
-                                              int threads, const CorProgress& progress) {
-  check_sizes(points, point_weights, mesh, mesh_weights, sigma);
-  CentresOfRotation result;
-  result.sigma = sigma;
-  result.centres.assign(points.begin(), points.end());
-  const TriangleIndex index = index_triangles(mesh, mesh_weights);
+namespace {
 
-  // Distinct rows of two joints or more; the points that use each.
+// The distinct weight rows of two joints or more among the points, and for each
+// point its row (SIZE_MAX: one joint, counted in result.single_joint).
+std::vector<SparseWeights> distinct_rows(const SkinWeights& w, std::size_t points, std::vector<std::size_t>& point_row,
+                                         CentresOfRotation& result) {
   std::unordered_map<std::string, std::size_t> row_of;
   std::vector<SparseWeights> rows;
-  std::vector<std::size_t> point_row(points.size(), SIZE_MAX);
-  for (std::size_t v = 0; v < points.size(); ++v) {
-    SparseWeights row = sparse_row(&point_weights.joints[v * kMaxInfluences], &point_weights.weights[v * kMaxInfluences]);
+  point_row.assign(points, SIZE_MAX);
+  for (std::size_t v = 0; v < points; ++v) {
+    SparseWeights row = sparse_row(&w.joints[v * kMaxInfluences], &w.weights[v * kMaxInfluences]);
     if (row.entries.size() < 2) {
       ++result.single_joint;
       continue;
@@ -216,9 +240,23 @@ CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points,
     if (fresh) rows.push_back(std::move(row));
     point_row[v] = it->second;
   }
-  result.distinct_weights = rows.size();
+  return rows;
+}
 
-  std::vector<std::optional<glm::dvec3>> row_centres(rows.size());
+// How many (row, group) terms the evaluation sums: what the grid is chosen by.
+double work(const std::vector<SparseWeights>& rows, const TriangleIndex& index) {
+  double n = 0.0;
+  for (const SparseWeights& row : rows)
+    for (std::size_t p = 0; p < row.entries.size(); ++p)
+      for (std::size_t q = p + 1; q < row.entries.size(); ++q)
+        n += static_cast<double>(index.groups_with(row.entries[p].first, row.entries[q].first).size());
+  return n;
+}
+
+// Every row's centre on the pool's threads, `progress` told from the caller's.
+std::vector<std::optional<glm::dvec3>> evaluate_rows(const std::vector<SparseWeights>& rows, const TriangleIndex& index,
+                                                     float sigma, int threads, const CorProgress& progress) {
+  std::vector<std::optional<glm::dvec3>> centres(rows.size());
   const double inv_sigma2 = 1.0 / (static_cast<double>(sigma) * static_cast<double>(sigma));
   std::atomic<std::size_t> next{0}, done{0};
   constexpr std::size_t kChunk = 32;
@@ -226,11 +264,34 @@ CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points,
   pool.run(pool.size(), [&](int part) {
     for (std::size_t first = next.fetch_add(kChunk); first < rows.size(); first = next.fetch_add(kChunk)) {
       const std::size_t last = std::min(rows.size(), first + kChunk);
-      for (std::size_t r = first; r < last; ++r) row_centres[r] = row_centre(rows[r], index, inv_sigma2);
+      for (std::size_t r = first; r < last; ++r) centres[r] = row_centre(rows[r], index, inv_sigma2);
       const std::size_t finished = done.fetch_add(last - first) + (last - first);
-      if (part == 0 && progress) progress(finished, rows.size());  // on the caller's thread only
+      if (part == 0 && progress && finished < rows.size()) progress(finished, rows.size());
     }
   });
+  if (progress) progress(rows.size(), rows.size());  // the end, once, whichever thread finished last
+  return centres;
+}
+
+}  // namespace
+
+CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points, const SkinWeights& point_weights,
+                                              const Mesh& mesh, const SkinWeights& mesh_weights, float sigma,
+                                              int threads, const CorProgress& progress, int weight_grid) {
+  check_sizes(points, point_weights, mesh, mesh_weights, sigma);
+  CentresOfRotation result;
+  result.sigma = sigma;
+  result.centres.assign(points.begin(), points.end());
+  std::vector<std::size_t> point_row;
+  const std::vector<SparseWeights> rows = distinct_rows(point_weights, points.size(), point_row, result);
+  result.distinct_weights = rows.size();
+  TriangleIndex index = index_triangles(mesh, mesh_weights, weight_grid > 0 ? weight_grid : 0);
+  result.weight_grid = weight_grid > 0 ? weight_grid : 0;
+  if (weight_grid == kCorAutoGrid && work(rows, index) > kCorExactWork) {
+    result.weight_grid = kCorGrid;  // a large model: triangles of nearly equal weights merged
+    index = index_triangles(mesh, mesh_weights, kCorGrid);
+  }
+  const std::vector<std::optional<glm::dvec3>> row_centres = evaluate_rows(rows, index, sigma, threads, progress);
   for (std::size_t v = 0; v < points.size(); ++v) {
     if (point_row[v] == SIZE_MAX) continue;
     if (const auto& c = row_centres[point_row[v]]) result.centres[v] = glm::vec3(*c);

@@ -42,12 +42,22 @@ struct CentresOfRotation {
   std::size_t single_joint = 0;  // points on one joint
   std::size_t fallbacks = 0;     // points with two joints or more and no similar triangle: LBS
   std::size_t distinct_weights = 0;  // weight rows evaluated (points sharing a row share a centre)
+  int weight_grid = 0;               // the triangle weight grid used (0: exact)
   float sigma = kDefaultCorSigma;
 };
 
-// Called now and then from the computing threads' caller with rows done / rows in
-// all (a large model's progress); may be empty.
+// Called now and then on the calling thread with rows done / rows in all (a
+// large model's progress), last with done == total; may be empty.
 using CorProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+// The triangle weight grid: 0 sums the formula exactly; G > 0 first merges the
+// triangles whose weights round to the same multiples of 1 / G (their area and
+// moment summed, their weights averaged by area), which bounds the terms a vertex
+// sums; kCorAutoGrid is exact unless that would sum more than kCorExactWork terms
+// (a large imported model), then kCorGrid (within 1e-4 of the size of the exact
+// centres on both cats: tested; the course's cat is 5.4e-5 off at 1024, 3.3e-4 at 512).
+inline constexpr int kCorAutoGrid = -1, kCorGrid = 1024;
+inline constexpr double kCorExactWork = 2e8;
 
 // The centres of `points` (weights `point_weights`, one row per point) against the
 // triangles of `mesh` weighted by `mesh_weights` (one row per mesh vertex), on
@@ -56,7 +66,7 @@ using CorProgress = std::function<void(std::size_t done, std::size_t total)>;
 CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points, const SkinWeights& point_weights,
                                               const Mesh& mesh, const SkinWeights& mesh_weights,
                                               float sigma = kDefaultCorSigma, int threads = 0,
-                                              const CorProgress& progress = {});
+                                              const CorProgress& progress = {}, int weight_grid = kCorAutoGrid);
 
 // The paper's s(w_p, w_v) for two dense weight vectors of the same length.
 double weight_similarity(std::span<const double> wp, std::span<const double> wv, double sigma);

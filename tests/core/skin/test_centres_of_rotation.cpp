@@ -331,3 +331,24 @@ TEST_CASE("cor blends a uniform joint scale as dqs does", "[centres_of_rotation]
   const std::vector<glm::vec3> got = skinned(scaled, pose, SkinningMethod::centres_of_rotation);
   for (std::size_t v = 0; v < want.size(); v += 7) REQUIRE(glm::length(got[v] - 2.5f * want[v]) < 1e-4f);
 }
+
+TEST_CASE("the triangle weight grid stays within 1e-4 of the size of the exact centres", "[centres_of_rotation][own_cat][course_cat]") {
+  // What a large model gets (kCorAutoGrid past kCorExactWork terms), tried on the cats.
+  ModelRequest request;
+  request.model = "cat";
+  const Model own = load_model(request);
+  for (const Model* model : {&own, &course_test::cat()}) {
+    const CentresOfRotation exact = compute_centres_of_rotation(model->mesh.positions, model->weights, model->mesh,
+                                                                model->weights, kDefaultCorSigma, 2, {}, 0);
+    const CentresOfRotation grid = compute_centres_of_rotation(model->mesh.positions, model->weights, model->mesh,
+                                                               model->weights, kDefaultCorSigma, 2, {}, kCorGrid);
+    CHECK(exact.weight_grid == 0);
+    CHECK(grid.weight_grid == kCorGrid);
+    float worst = 0.0f;
+    for (std::size_t v = 0; v < exact.centres.size(); ++v)
+      worst = std::max(worst, glm::length(exact.centres[v] - grid.centres[v]));
+    INFO(model->name << ": grid " << kCorGrid << ", worst " << worst << ", size " << model_size(*model));
+    CHECK(worst <= 1e-4f * model_size(*model));
+    CHECK(grid.fallbacks == exact.fallbacks);
+  }
+}
