@@ -436,8 +436,8 @@ int run(const Options& o) {
 }  // namespace
 
 const Command& bench_command() {
-  static const Command c{"bench", "bench skin|gpu|load|cor [--model M] [--vertices N] [--out FRAME.png] [--json]",
-                         {"--json", "--model", "--vertices", "--out"}, 1, run};
+  static const Command c{"bench", "bench skin|gpu|load|cor [--large] [--model M] [--vertices N] [--out FRAME.png] [--json]",
+                         {"--json", "--model", "--vertices", "--out", "--large"}, 1, run};
   return c;
 }
 

@@ -100,14 +100,13 @@ SparseWeights scaled(SparseWeights w, double s) {
   return w;
 }
 
-// The bytes that identify a triangle's group: its weights themselves, or with a
-// grid, rounded to multiples of 1 / grid (triangles of nearly equal weights then
-// merge, their weights averaged by area).
+// The bytes that identify a group of weight vectors: the weights themselves, or
+// with a grid, the same joints with their weights rounded to multiples of 1 / grid
+// (a weight that rounds to 0 still names its joint: the centre depends on it).
 std::string group_key(const SparseWeights& w, int grid) {
   if (grid <= 0) return w.key();
   SparseWeights rounded;
-  for (const auto& [j, x] : w.entries)
-    if (const double r = std::round(x * grid) / grid; r != 0.0) rounded.entries.emplace_back(j, r);
+  for (const auto& [j, x] : w.entries) rounded.entries.emplace_back(j, std::round(x * grid) / grid);
   return rounded.key();
 }
 
@@ -223,10 +222,11 @@ double weight_similarity(std::span<const double> wp, std::span<const double> wv,
 
 namespace {
 
-// The distinct weight rows of two joints or more among the points, and for each
-// point its row (SIZE_MAX: one joint, counted in result.single_joint).
-std::vector<SparseWeights> distinct_rows(const SkinWeights& w, std::size_t points, std::vector<std::size_t>& point_row,
-                                         CentresOfRotation& result) {
+// The distinct weight rows of two joints or more among the points (with a grid:
+// rows equal once rounded to it are one, the first standing for the others), and
+// for each point its row (SIZE_MAX: one joint, counted in result.single_joint).
+std::vector<SparseWeights> distinct_rows(const SkinWeights& w, std::size_t points, int grid,
+                                         std::vector<std::size_t>& point_row, CentresOfRotation& result) {
   std::unordered_map<std::string, std::size_t> row_of;
   std::vector<SparseWeights> rows;
   point_row.assign(points, SIZE_MAX);
@@ -236,7 +236,7 @@ std::vector<SparseWeights> distinct_rows(const SkinWeights& w, std::size_t point
       ++result.single_joint;
       continue;
     }
-    const auto [it, fresh] = row_of.try_emplace(row.key(), rows.size());
+    const auto [it, fresh] = row_of.try_emplace(group_key(row, grid), rows.size());
     if (fresh) rows.push_back(std::move(row));
     point_row[v] = it->second;
   }
@@ -283,14 +283,19 @@ CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points,
   result.sigma = sigma;
   result.centres.assign(points.begin(), points.end());
   std::vector<std::size_t> point_row;
-  const std::vector<SparseWeights> rows = distinct_rows(point_weights, points.size(), point_row, result);
-  result.distinct_weights = rows.size();
-  TriangleIndex index = index_triangles(mesh, mesh_weights, weight_grid > 0 ? weight_grid : 0);
-  result.weight_grid = weight_grid > 0 ? weight_grid : 0;
-  if (weight_grid == kCorAutoGrid && work(rows, index) > kCorExactWork) {
-    result.weight_grid = kCorGrid;  // a large model: triangles of nearly equal weights merged
-    index = index_triangles(mesh, mesh_weights, kCorGrid);
+  int grid = weight_grid > 0 ? weight_grid : 0;
+  std::vector<SparseWeights> rows = distinct_rows(point_weights, points.size(), grid, point_row, result);
+  TriangleIndex index = index_triangles(mesh, mesh_weights, grid);
+  // A large model: the finest grid, from kCorGrid down, that bounds the terms.
+  for (int g = kCorGrid; weight_grid == kCorAutoGrid && g >= kCorCoarsestGrid && work(rows, index) > kCorExactWork;
+       g /= 2) {
+    grid = g;
+    CentresOfRotation counts;
+    rows = distinct_rows(point_weights, points.size(), grid, point_row, counts);
+    index = index_triangles(mesh, mesh_weights, grid);
   }
+  result.weight_grid = grid;
+  result.distinct_weights = rows.size();
   const std::vector<std::optional<glm::dvec3>> row_centres = evaluate_rows(rows, index, sigma, threads, progress);
   for (std::size_t v = 0; v < points.size(); ++v) {
     if (point_row[v] == SIZE_MAX) continue;

@@ -50,13 +50,16 @@ struct CentresOfRotation {
 // large model's progress), last with done == total; may be empty.
 using CorProgress = std::function<void(std::size_t done, std::size_t total)>;
 
-// The triangle weight grid: 0 sums the formula exactly; G > 0 first merges the
-// triangles whose weights round to the same multiples of 1 / G (their area and
-// moment summed, their weights averaged by area), which bounds the terms a vertex
-// sums; kCorAutoGrid is exact unless that would sum more than kCorExactWork terms
-// (a large imported model), then kCorGrid (within 1e-4 of the size of the exact
-// centres on both cats: tested; the course's cat is 5.4e-5 off at 1024, 3.3e-4 at 512).
-inline constexpr int kCorAutoGrid = -1, kCorGrid = 1024;
+// The weight grid: 0 sums the formula exactly; G > 0 first merges the triangles
+// whose weights round to the same multiples of 1 / G (their area and moment
+// summed, their weights averaged by area) and lets the vertices whose weights
+// round alike share one centre, which bounds the terms summed. kCorAutoGrid is
+// exact unless that would sum more than kCorExactWork terms (a large imported
+// model), then the finest of kCorGrid, kCorGrid / 2, ... down to kCorCoarsestGrid
+// that stays under it (or that one). Both grids skin both cats within 1e-4 of the
+// size of what the exact centres give (tested: 1.2e-7 and 1.9e-6 at 1024, 4.8e-6
+// and 4.3e-5 at 256; 64 would be 1.7e-4 off on the course's cat).
+inline constexpr int kCorAutoGrid = -1, kCorGrid = 1024, kCorCoarsestGrid = 256;
 inline constexpr double kCorExactWork = 2e8;
 
 // The centres of `points` (weights `point_weights`, one row per point) against the

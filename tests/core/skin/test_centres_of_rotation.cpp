@@ -332,23 +332,46 @@ TEST_CASE("cor blends a uniform joint scale as dqs does", "[centres_of_rotation]
   for (std::size_t v = 0; v < want.size(); v += 7) REQUIRE(glm::length(got[v] - 2.5f * want[v]) < 1e-4f);
 }
 
-TEST_CASE("the triangle weight grid stays within 1e-4 of the size of the exact centres", "[centres_of_rotation][own_cat][course_cat]") {
-  // What a large model gets (kCorAutoGrid past kCorExactWork terms), tried on the cats.
+TEST_CASE("the weight grid skins within 1e-4 of the size of the exact centres", "[centres_of_rotation][own_cat][course_cat]") {
+  // What a large model gets (kCorAutoGrid past kCorExactWork terms), tried on the
+  // cats at the finest and the coarsest grid: the skinned surface in a walking pose
+  // against the one the exact centres give. (The centres themselves may move more
+  // for a vertex all but rigid on one joint, whose position hardly depends on its centre.)
   ModelRequest request;
   request.model = "cat";
   const Model own = load_model(request);
   for (const Model* model : {&own, &course_test::cat()}) {
+    Pose pose;
+    evaluate_pose(*model, 0, 10.0, ClipEnd::loop, pose);
+    const auto skin_with = [&](const CentresOfRotation& c) {
+      std::vector<glm::vec3> p(model->mesh.vertex_count()), n(model->mesh.vertex_count());
+      CentresOfRotationSkinningJob job;
+      job.rest_positions = model->mesh.positions;
+      job.rest_normals = model->mesh.normals;
+      job.joints = model->weights.joints;
+      job.weights = model->weights.weights;
+      job.centres = c.centres;
+      job.dual_quaternions = pose.dual_quaternions;
+      job.skinning_matrices = pose.skinning;
+      job.positions = p;
+      job.normals = n;
+      REQUIRE(job.run());
+      return p;
+    };
     const CentresOfRotation exact = compute_centres_of_rotation(model->mesh.positions, model->weights, model->mesh,
                                                                 model->weights, kDefaultCorSigma, 2, {}, 0);
-    const CentresOfRotation grid = compute_centres_of_rotation(model->mesh.positions, model->weights, model->mesh,
-                                                               model->weights, kDefaultCorSigma, 2, {}, kCorGrid);
     CHECK(exact.weight_grid == 0);
-    CHECK(grid.weight_grid == kCorGrid);
-    float worst = 0.0f;
-    for (std::size_t v = 0; v < exact.centres.size(); ++v)
-      worst = std::max(worst, glm::length(exact.centres[v] - grid.centres[v]));
-    INFO(model->name << ": grid " << kCorGrid << ", worst " << worst << ", size " << model_size(*model));
-    CHECK(worst <= 1e-4f * model_size(*model));
-    CHECK(grid.fallbacks == exact.fallbacks);
+    const std::vector<glm::vec3> want = skin_with(exact);
+    for (const int g : {kCorGrid, kCorCoarsestGrid}) {
+      const CentresOfRotation grid = compute_centres_of_rotation(model->mesh.positions, model->weights, model->mesh,
+                                                                 model->weights, kDefaultCorSigma, 2, {}, g);
+      CHECK(grid.weight_grid == g);
+      CHECK(grid.fallbacks == exact.fallbacks);
+      const std::vector<glm::vec3> got = skin_with(grid);
+      float worst = 0.0f;
+      for (std::size_t v = 0; v < got.size(); ++v) worst = std::max(worst, glm::length(got[v] - want[v]));
+      INFO(model->name << ": grid " << g << ", worst " << worst << ", size " << model_size(*model));
+      CHECK(worst <= 1e-4f * model_size(*model));
+    }
   }
 }
