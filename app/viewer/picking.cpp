@@ -111,9 +111,10 @@ Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   if (!d.mesh && !d.wireframe) return app.selection;
   // The surface as the view shows it; only on a click, so the buffers are local.
   std::vector<glm::vec3> positions, normals;
-  // A pose that dual quaternions cannot skin is drawn (and so picked) by linear blend.
-  const bool skinned = d.method == SkinningMethod::dual_quaternion && pose.dual_quaternions_valid;
-  skin(*m, pose, skinned ? SkinningMethod::dual_quaternion : SkinningMethod::linear_blend, positions, normals);
+  // A pose whose rotations cannot be blended (dqs, cor) is drawn (and so picked) by linear blend.
+  const SkinningMethod shown = pose.dual_quaternions_valid ? d.method : SkinningMethod::linear_blend;
+  const bool skinned = shown == SkinningMethod::dual_quaternion;
+  skin(*m, pose, shown, positions, normals);
   const std::int64_t v = pick_vertex(positions, m->mesh.indices, vp, viewport, cursor);
   if (v >= 0) app.selection = {Selection::Kind::vertex, static_cast<int>(v), app.current(), skinned};
   return app.selection;

@@ -29,7 +29,7 @@ if TP_CAT:
     check(load.get("tp-cat", 0) > 0, f"the course's cat was not timed: {load}")
 check(all(ms > 0 for ms in load.values()), f"load {load}")
 
-check("expected skin, gpu or load" in fails("bench", "spin"), "bad target")
-check("expected skin, gpu or load" in fails("bench"), "no target")
+check("expected skin, gpu, load or cor" in fails("bench", "spin"), "bad target")
+check("expected skin, gpu, load or cor" in fails("bench"), "no target")
 check("--vertices" in fails("bench", "skin", "--model", "cylinder", "--vertices", "0"), "zero vertices")
 print("ok")

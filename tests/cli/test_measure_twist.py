@@ -21,7 +21,8 @@ for frame, lbs_ratio in ((1.5, math.cos(math.radians(45))), (3, 0.0)):
     dqs = measure("--clip", "twist", "--frame", frame, "--method", "dqs")
     for m in (lbs, dqs):
         for key in ("edge_change", "radius_ratio", "volume_ratio"):
-            check(key in m and isinstance(m[key], float), f"{key} missing or not a number in {m}")
+            # A JSON number: LBS's ring at the exact 180-degree key lies on the axis, radius 0 printed as 0.
+            check(key in m and isinstance(m[key], (int, float)), f"{key} missing or not a number in {m}")
         check(m["clip"] == "twist" and m["frame"] == frame, f"pose echoed wrongly: {m}")
     check(lbs["method"] == "lbs" and dqs["method"] == "dqs", "method echoed wrongly")
     check(abs(lbs["radius_ratio"] - lbs_ratio) < 1e-4, f"frame {frame}: LBS radius ratio {lbs['radius_ratio']}")
