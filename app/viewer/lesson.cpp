@@ -127,7 +127,7 @@ const std::vector<Step>& steps() {
         "rigid, so the tube keeps its thickness. Switch 'linear blend' / 'dual quaternion' in the panel.",
         "LBS: p = (sum w_j S_j) p0     DQS: p = normalize(sum s_j w_j D_j) p0"},
        with([](StepSetup& s) { s.clip = "twist"; s.frame = 2.0; s.show.method = SkinningMethod::dual_quaternion; s.show.skeleton = true; })},
-      {{"DQS against CoR at a bend", "beyond the sheet",
+      {{"DQS against CoR", "beyond the sheet",
         "Dual quaternions turn a vertex rigidly about the joint, so at a bend the outer side keeps its rest "
         "distance from the joint and bulges out of the elbow. Optimized centres of rotation (Le and Hodgins 2016) "
         "give each vertex a centre p*, computed once from the rest mesh: the mean of the triangles whose weights "
