@@ -81,7 +81,10 @@ struct FrameSettings {
 // (width / 2) with display.method = lbs, [1] the right half (the rest of the
 // width) with dqs; camera, display and ground otherwise as in `whole`. Draw each
 // with its own begin_frame/draw_model/end_frame into the same framebuffer.
-std::array<FrameSettings, 2> split_view(const FrameSettings& whole);
+// Any two methods may share the view (LBS | DQS by default, DQS | CoR, LBS | CoR).
+std::array<FrameSettings, 2> split_view(const FrameSettings& whole,
+                                        SkinningMethod left_method = SkinningMethod::linear_blend,
+                                        SkinningMethod right_method = SkinningMethod::dual_quaternion);
 
 // Per-frame costs of the last draw_model, for the viewer's "frame time of each
 // skinning path". CPU times are wall-clock; gpu_ms comes from a GL_TIME_ELAPSED
@@ -111,7 +114,8 @@ class Renderer {
   // Why draw_model (and skin_on_gpu) would refuse `model` in `pose` with this
   // skinning and method, or nothing: GPU lbs for a model with more joints than
   // max_skinning_joints(lbs); dqs for joints that are not rigid (the message of
-  // dual_quaternion_refusal, naming the joint). Allocates only when it refuses:
+  // dual_quaternion_refusal, naming the joint); cor likewise
+  // (centres_of_rotation_refusal), or beyond max_skinning_joints(cor) on the GPU. Allocates only when it refuses:
   // cheap enough to ask every frame before drawing.
   static std::optional<std::string> skinning_refusal(const RenderModel& model, const Pose& pose, Skinning skinning,
                                                      SkinningMethod method);

@@ -1,5 +1,5 @@
 // skinlab-cli render MODEL --frame F [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe]
-//   [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs] [--view V] [--focus JOINT] [--zoom Z] --out FILE.png|.jpg
+//   [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs|cor] [--cor-sigma S] [--view V] [--focus JOINT] [--zoom Z] --out FILE.png|.jpg
 // skinlab-cli render MODEL --script FILE [--fps 30] [...] --out DIR/: one PNG per frame.
 // A headless picture through OSMesa: the model in a pose, framed from a
 // three-quarter view (or --view's). Deterministic pixels for the same inputs on the same machine.
@@ -150,10 +150,10 @@ const Command& render_command() {
       "render",
       "render [MODEL] --frame F|--time T [--clip-end loop|clamp]|--script FILE [--fps 30] [--clip C] [--size 800x600] "
       "[--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,untextured] [--heat JOINT] [--blink AMOUNT] "
-      "[--skinning gpu|cpu] [--method lbs|dqs] [--weights rigid|linear|smooth] [--bind] "
+      "[--skinning gpu|cpu] [--method lbs|dqs|cor] [--cor-sigma S] [--weights rigid|linear|smooth] [--bind] "
       "[--view front|side|top|three-quarter] [--focus JOINT] [--zoom FACTOR] [--quiet] --out FILE.png|FILE.jpg|DIR/",
       with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--clip-end", "--bind", "--out", "--skinning",
-                          "--method", "--size", "--show", "--heat", "--blink", "--view", "--focus", "--zoom", "--quiet"}),
+                          "--method", "--cor-sigma", "--size", "--show", "--heat", "--blink", "--view", "--focus", "--zoom", "--quiet"}),
       1, run};
   return c;
 }

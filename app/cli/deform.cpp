@@ -1,5 +1,10 @@
 #include "app/cli/deform.hpp"
 
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "core/skin/centres_of_rotation.hpp"
 #include "core/skin/skin.hpp"
 #include "gpu/headless.hpp"
 
@@ -10,7 +15,27 @@ DeformChoice choose_deform(const Options& options, const std::string& default_sk
   c.skinning = options.get("--skinning", default_skinning);
   parse_skinning(c.skinning);  // gpu or cpu
   c.method = parse_method(options.get("--method", skinning_method_name(SkinningMethod::linear_blend)));
+  apply_cor_sigma(options);
   return c;
+}
+
+namespace {
+
+// A large model's precomputation, on a terminal: "centres of rotation: 45%", redrawn.
+void show_cor_progress(std::size_t done, std::size_t total) {
+  if (total < 20000 || !isatty(fileno(stderr))) return;
+  std::fprintf(stderr, "\rcentres of rotation: %3zu%% of %zu weight rows", 100 * done / total, total);
+  if (done == total) std::fprintf(stderr, "\n");
+}
+
+}  // namespace
+
+void apply_cor_sigma(const Options& options) {
+  set_cor_progress(show_cor_progress);
+  if (!options.has("--cor-sigma")) return;
+  const double sigma = options.number("--cor-sigma", kDefaultCorSigma);
+  if (!(sigma > 0.0)) throw UsageError("--cor-sigma expects a number > 0, not '" + options.get("--cor-sigma") + "'");
+  set_cor_sigma(static_cast<float>(sigma));
 }
 
 void deform(const Model& model, const Pose& pose, const DeformChoice& choice, std::vector<glm::vec3>& positions,

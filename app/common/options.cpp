@@ -22,13 +22,13 @@ constexpr OptionSpec kOptions[] = {
     {"--frame", true}, {"--clip", true}, {"--time", true}, {"--clip-end", true}, {"--bind", false}, {"--blink", true},
     {"--script", true}, {"--fps", true},
     // How it is drawn.
-    {"--skinning", true}, {"--method", true}, {"--size", true}, {"--show", true}, {"--heat", true},
+    {"--skinning", true}, {"--method", true}, {"--cor-sigma", true}, {"--size", true}, {"--show", true}, {"--heat", true},
     // skinlab-cli's outputs and subjects.
     {"--out", true}, {"--json", false}, {"--joint", true}, {"--vertex", true}, {"--model", true},
-    {"--vertices", true},
+    {"--vertices", true}, {"--over-clip", false}, {"--large", false}, {"--csv", true}, {"--plot", true},
     // The viewer's own.
     {"--frames", true}, {"--screenshot", true}, {"--lesson", true}, {"--select", true},
-    {"--auto-blink", true}, {"--split", false}, {"--print-frames", false}, {"--min-frame-ms", true}, {"--help", false},
+    {"--auto-blink", true}, {"--split", false}, {"--split-methods", true}, {"--print-frames", false}, {"--min-frame-ms", true}, {"--help", false},
     // skinlab-cli render's camera, and the outputs' report.
     {"--view", true}, {"--focus", true}, {"--zoom", true}, {"--quiet", false},
 };

@@ -25,7 +25,9 @@ struct StepSetup {
   gpu::DisplayOptions show{.ground = true};
   float blink = 0.0f;
   bool needs_eyelids = false;  // taught on the project's cat when the chosen cat has none
-  bool split = false;          // LBS on the left half, DQS on the right
+  // The split view and its two methods (off: one view by show.method).
+  bool split = false;
+  SkinningMethod split_left = SkinningMethod::linear_blend, split_right = SkinningMethod::dual_quaternion;
 };
 
 struct Step {
@@ -134,6 +136,14 @@ const std::vector<Step>& steps() {
         "D_j on the same side as the first (their real parts' dot product >= 0), so the blend takes the short way.",
         "LBS: p = (sum w_j S_j) p0     DQS: p = normalize(sum s_j w_j D_j) p0"},
        with([](StepSetup& s) { s.clip = "twist"; s.frame = 3.0; s.split = true; s.show.skeleton = true; })},
+      {{"DQS against CoR", "beyond the sheet",
+        "Dual quaternions turn a vertex rigidly about the joint, so at a bend the outer side keeps its rest "
+        "distance from the joint and bulges out of the elbow. Optimized centres of rotation (Le and Hodgins 2016) "
+        "give each vertex a centre p*, computed once from the rest mesh: the mean of the triangles whose weights "
+        "resemble its own. The vertex turns about p* by the blended quaternion while p* moves by the linear blend: "
+        "no candy wrapper, no bulge. Left DQS, right CoR, the bend at 90 degrees.",
+        "CoR: p = R(normalize(sum s_j w_j q_j)) (p0 - p*) + sum w_j S_j p*,   p* = sum_t s(w, w_t) a_t v_t / sum_t s(w, w_t) a_t"},
+       with([](StepSetup& s) { s.weights = CylinderWeights::smooth; s.clip = "bend"; s.frame = 3.0; s.split = true; s.split_left = SkinningMethod::dual_quaternion; s.split_right = SkinningMethod::centres_of_rotation; s.show.skeleton = true; })},
   };
   return s;
 }
@@ -214,6 +224,8 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   app.settings.display.heat_joint = heat_joint;
   app.settings.bind_pose = s.bind;
   app.settings.split = s.split;
+  app.settings.split_left = s.split_left;
+  app.settings.split_right = s.split_right;
   app.held_blink = app.can_blink() ? s.blink : 0.0f;
   if (Player* p = app.player()) {
     const Model& m = p->model();

@@ -6,9 +6,10 @@
 #include "app/viewer/inspector_window.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/lesson_window.hpp"
+#include "app/viewer/method_comparison_panel.hpp"
+#include "app/viewer/model_picker.hpp"
 #include "app/viewer/timeline.hpp"
 #include "app/viewer/view_controls.hpp"
-#include "app/viewer/model_picker.hpp"
 #include "gpu/palette.hpp"
 
 namespace skinlab::viewer {
@@ -115,7 +116,12 @@ void skinning_section(ViewerApp& app, float aspect) {
   int method = static_cast<int>(d.method);
   ImGui::BeginDisabled(app.settings.split);  // the split view draws both
   for (const SkinningMethod m : kSkinningMethods) {
-    if (m != kSkinningMethods[0]) ImGui::SameLine();
+    if (m != kSkinningMethods[0]) {
+      ImGui::SameLine();  // unless the button would not fit: then on the next line
+      const float needed = ImGui::CalcTextSize(skinning_method_title(m)).x + ImGui::GetFrameHeight() +
+                           ImGui::GetStyle().ItemInnerSpacing.x;
+      if (ImGui::GetContentRegionAvail().x < needed) ImGui::NewLine();
+    }
     ImGui::RadioButton(skinning_method_title(m), &method, static_cast<int>(m));
   }
   ImGui::EndDisabled();
@@ -187,6 +193,7 @@ void draw_panel(ViewerApp& app, float aspect) {
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(app);
   if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app, aspect);
   if (ImGui::CollapsingHeader("playback", ImGuiTreeNodeFlags_DefaultOpen)) playback_section(app);
+  method_comparison_section(app);
   if (ImGui::CollapsingHeader("statistics", ImGuiTreeNodeFlags_DefaultOpen)) statistics_section(app);
   if (ImGui::CollapsingHeader("controls")) controls_section(app, aspect);
   if (app.lesson_step < 0 && ImGui::Button("start the lesson (PageDown)")) move_lesson(app, +1, aspect);

@@ -8,10 +8,13 @@ void apply_show_list(const std::string& list, ViewSettings& s) {
   ViewSettings out = s;
   out.show_panel = false;
   out.split = false;
-  // skinlab-cli render's reading (option_values.hpp), plus the viewer's panel and split.
-  read_show_list(list, std::string(kCommonShowItems) + ", panel, split", out.display, [&](std::string_view item) {
+  out.show_comparison = false;
+  // skinlab-cli render's reading (option_values.hpp), plus the viewer's panel, split and
+  // compare (the panel with its "methods compared" section open).
+  read_show_list(list, std::string(kCommonShowItems) + ", panel, split, compare", out.display, [&](std::string_view item) {
     if (item == "panel") out.show_panel = true;
     else if (item == "split") out.split = true;
+    else if (item == "compare") out.show_comparison = out.show_panel = true;
     else return false;
     return true;
   });

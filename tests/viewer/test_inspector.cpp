@@ -227,9 +227,16 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   inspector_context();
   ViewerApp app(cylinder_slots(), ViewSettings{});  // no cat on the command line
   app.select(0, 1.0f);
-  for (int i = 0; i < lesson_step_count(); ++i) {
+  // Counted from the table (lesson.cpp), not a literal; the CoR step found by what it shows.
+  const int steps = lesson_step_count();
+  REQUIRE(steps >= 17);
+  int cor_step = -1;
+  for (int i = 0; i < steps; ++i) {
     INFO("step " << i + 1 << ": " << lesson_step(i).title);
     apply_lesson_step(app, i, 1.0f);
+    if (app.settings.split && app.settings.split_left == SkinningMethod::dual_quaternion &&
+        app.settings.split_right == SkinningMethod::centres_of_rotation)
+      cor_step = i;
     CHECK(app.lesson_step == i);
     REQUIRE(app.model());
     const bool cat_step = i >= step_titled("The cat at rest") && i <= step_titled("GPU against CPU");
@@ -242,6 +249,7 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   REQUIRE(app.slot_count() == 2);
   CHECK(app.slot(1).label == "cat");
   // Step 5: rigid weights; step 7 linear; LBS against DQS: the split view at 180 degrees of twist.
+  REQUIRE(cor_step >= 1);
   apply_lesson_step(app, step_titled("Rigid weights"), 1.0f);
   CHECK(app.model()->weights.weights[0] == 1.0f);
   CHECK(app.cylinder_params.weights == CylinderWeights::rigid);
@@ -256,6 +264,15 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   // The twist turns joint 1 by 60 degrees a key: 180 at frame 3, where LBS pinches most.
   CHECK(app.player()->frame() == Approx(3.0));
   CHECK(glm::degrees(glm::angle(app.pose().local[1].rotation)) == Approx(180.0f).margin(0.01));
+  apply_lesson_step(app, cor_step, 1.0f);  // DQS | CoR on the bend
+  CHECK(app.model()->clips[static_cast<std::size_t>(app.player()->clip())].name == "bend");
+  CHECK(app.player()->frame() == Approx(3.0));
+  CHECK(std::string(lesson_step(cor_step).formula).find("p*") != std::string::npos);
+  int count = 0;
+  const auto views = app.views({200, 100}, count);
+  CHECK(count == 2);
+  CHECK(views[0].display.method == SkinningMethod::dual_quaternion);
+  CHECK(views[1].display.method == SkinningMethod::centres_of_rotation);
   apply_lesson_step(app, step_titled("Interpolating between keys"), 1.0f);
   CHECK(!app.settings.split);  // the next step that is not the split one turns it off
   // PageUp / PageDown move by one and stop at the ends.

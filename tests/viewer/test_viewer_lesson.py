@@ -28,6 +28,7 @@ with Xvfb() as x:
     previous = None
     out, _ = run(["--lesson", 1, "--frames", "1", "--size", f"{W}x{H}"], env=x.env())
     STEPS = int(out.split("skinlab: lesson step 1 of ")[1].split(":")[0])
+    check(STEPS >= 17, f"{STEPS} steps: the DQS | CoR step is missing")
     for n in range(1, STEPS + 1):
         path = os.path.join(work, f"step{n:02d}.png")
         out, err = run(["--lesson", n, "--frames", "3", "--size", f"{W}x{H}", "--screenshot", path], env=x.env())
