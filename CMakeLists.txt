@@ -34,6 +34,7 @@ include(third_party/dependencies.cmake)
 add_subdirectory(core)
 add_subdirectory(gpu)
 add_subdirectory(tools/catgen)
+add_subdirectory(tools/bare_viewer)
 add_subdirectory(app)
 
 include(CTest)

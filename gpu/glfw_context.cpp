@@ -37,7 +37,9 @@ std::unique_ptr<GlfwContext> create_window_context(const std::string& title, int
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // No multisampled window: on llvmpipe 4x MSAA at 1280 x 800 costs about 48 MB
+  // and 0.25 s before the first frame (bench startup), a third of the start-up.
+  glfwWindowHint(GLFW_SAMPLES, 0);
   context->window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (context->window_ == nullptr)
     throw Error("no OpenGL 3.3 core window (" + g_glfw_error + "); `skinlab-cli render` draws without a display");

@@ -58,6 +58,8 @@ class RenderModel {
   // joints fit max_skinning_joints(lbs) (a model between the two limits is drawn
   // by dqs on the GPU, and by lbs on the CPU only).
   bool has_gpu_program(SkinningMethod method) const { return programs_.has(method); }
+  // Whether that program has been built yet: on the first draw by `method`.
+  bool gpu_program_built(SkinningMethod method) const { return programs_.built(method); }
 
  private:
   friend class Renderer;

@@ -68,12 +68,27 @@ std::array<FrameSettings, 2> split_view(const FrameSettings& whole) {
   return halves;
 }
 
+// The programs are built on first use: a first frame that shows neither the
+// ground, the skeleton nor the CPU path compiles none of them (tens of
+// milliseconds each on llvmpipe).
 struct Renderer::Impl {
-  ShaderProgram static_mesh = mesh_program();  // without skinning: the CPU path and the bind ghost
-  MeshUniformLocations static_uniforms = locate_mesh_uniforms(static_mesh);
-  GroundPass ground;
-  SkeletonOverlay overlay;
+  std::optional<ShaderProgram> static_mesh_program;  // without skinning: the CPU path and the bind ghost
+  MeshUniformLocations static_uniforms{};
+  std::optional<GroundPass> ground_pass;
+  std::optional<SkeletonOverlay> skeleton_overlay;
   GpuTimer timer;
+
+  // The static program in use; its uniforms' locations.
+  const MeshUniformLocations& use_static_mesh() {
+    if (!static_mesh_program) {
+      static_mesh_program = mesh_program();
+      static_uniforms = locate_mesh_uniforms(*static_mesh_program);
+    }
+    static_mesh_program->use();
+    return static_uniforms;
+  }
+  GroundPass& ground() { return ground_pass ? *ground_pass : ground_pass.emplace(); }
+  SkeletonOverlay& overlay() { return skeleton_overlay ? *skeleton_overlay : skeleton_overlay.emplace(); }
 
   FrameSettings frame;
   SceneUniforms scene;
@@ -124,7 +139,7 @@ void Renderer::begin_frame(const FrameSettings& settings) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
 
-  if (settings.display.ground) m.ground.draw(settings.ground, m.scene.view_projection, settings.background);
+  if (settings.display.ground) m.ground().draw(settings.ground, m.scene.view_projection, settings.background);
 }
 
 void Renderer::draw_model(RenderModel& rm, const Pose& pose, const glm::mat4& placement) {
@@ -142,8 +157,7 @@ void Renderer::draw_model_deformed(RenderModel& rm, const Pose& pose, std::span<
 void Renderer::draw_mesh(const MeshBuffers& mesh, const glm::mat4& placement) {
   Impl& m = *impl_;
   if (!m.in_frame) throw Error("Renderer::draw_mesh outside begin_frame/end_frame");
-  m.static_mesh.use();
-  set_mesh_uniforms(m.static_uniforms, placement, m.scene, colouring_mode::shaded, 0);
+  set_mesh_uniforms(m.use_static_mesh(), placement, m.scene, colouring_mode::shaded, 0);
   mesh.bind_rest();
   mesh.draw_triangles();
   glBindVertexArray(0);
@@ -176,9 +190,9 @@ const MeshUniformLocations& Renderer::deform(RenderModel& rm, const Pose& pose, 
     rm.buffers_.update_deformed(rm.cpu_positions_, rm.cpu_normals_);
     timings_.upload_ms = ms_since(buffer_start);
   }
-  m.static_mesh.use();
+  const MeshUniformLocations& u = m.use_static_mesh();
   rm.buffers_.bind_deformed();
-  return m.static_uniforms;
+  return u;
 }
 
 // One draw a material: its colour, tint and texture.
@@ -208,10 +222,10 @@ void Renderer::draw_wireframe(const RenderModel& rm, const MeshUniformLocations&
 // The rest mesh, unskinned, as a faint see-through shell over the scene.
 void Renderer::draw_bind_ghost(const RenderModel& rm, const glm::mat4& placement) {
   Impl& m = *impl_;
-  m.static_mesh.use();
+  const MeshUniformLocations& u = m.use_static_mesh();
   rm.buffers_.bind_rest();
-  set_mesh_uniforms(m.static_uniforms, placement, m.scene, colouring_mode::shaded, 0);
-  set_flat_colour(m.static_uniforms, glm::vec4(0.75f, 0.85f, 1.0f, 0.16f));
+  set_mesh_uniforms(u, placement, m.scene, colouring_mode::shaded, 0);
+  set_flat_colour(u, glm::vec4(0.75f, 0.85f, 1.0f, 0.16f));
   const AlphaBlend blend;
   glDepthMask(GL_FALSE);
   rm.buffers_.draw_triangles();
@@ -231,7 +245,7 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
   if (d.wireframe) draw_wireframe(rm, u);
   if (d.bind_ghost) draw_bind_ghost(rm, placement);
   if (d.skeleton || d.joint_axes || d.bind_ghost)
-    m.overlay.draw(*rm.model_, pose, placement, d, 0.06f * rm.motion_bounds().diagonal(), rm.overlay_vertices_,
+    m.overlay().draw(*rm.model_, pose, placement, d, 0.06f * rm.motion_bounds().diagonal(), rm.overlay_vertices_,
                    m.scene.view_projection, m.frame.size);
   glBindVertexArray(0);
   timings_.submit_ms = ms_since(submit_start);

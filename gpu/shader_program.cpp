@@ -51,7 +51,11 @@ std::optional<std::string> compile(GLuint shader, const std::string& prefix, con
   return shader_log(shader);
 }
 
+std::size_t g_linked_programs = 0;  // the render thread's, as GL is
+
 }  // namespace
+
+std::size_t linked_program_count() { return g_linked_programs; }
 
 ShaderProgram::ShaderProgram(const ProgramDesc& desc) {
   std::string prefix = "#version 330 core\n";
@@ -105,6 +109,7 @@ ShaderProgram::ShaderProgram(const ProgramDesc& desc) {
     glDeleteShader(s);
   }
   check_gl(("building " + label_).c_str());
+  ++g_linked_programs;
 }
 
 void ShaderProgram::use() const { glUseProgram(id_.get()); }

@@ -28,6 +28,10 @@ struct ProgramDesc {
   std::vector<std::string> feedback_varyings;
 };
 
+// How many programs this process has linked so far (for the tests of what a
+// first frame builds: gpu/skinning_programs.hpp, renderer.cpp).
+std::size_t linked_program_count();
+
 class ShaderProgram {
  public:
   ShaderProgram() = default;

@@ -57,36 +57,53 @@ SkinningPrograms::SkinningPrograms(const Model& model) : joint_count_(model.join
   // The dual quaternion array is the smaller: beyond its limit no GPU program fits.
   if (joint_count_ > max_skinning_joints(SkinningMethod::dual_quaternion))
     throw Error(too_many_joints(model, SkinningMethod::dual_quaternion));
-  if (joint_count_ <= max_skinning_joints(SkinningMethod::linear_blend))
-    lbs_ = skinning_program("SKINNING_LBS", joint_count_, kSkinningMatricesUniform, lbs_matrices_, lbs_uniforms_);
-  else
-    lbs_too_many_joints_ = too_many_joints(model, SkinningMethod::linear_blend);
-  dqs_ = skinning_program("SKINNING_DQS", joint_count_, kDualQuaternionsUniform, dqs_array_, dqs_uniforms_);
+  lbs_.define = "SKINNING_LBS";
+  lbs_.array = kSkinningMatricesUniform;
+  lbs_.available = joint_count_ <= max_skinning_joints(SkinningMethod::linear_blend);
+  if (!lbs_.available) lbs_too_many_joints_ = too_many_joints(model, SkinningMethod::linear_blend);
+  dqs_.define = "SKINNING_DQS";
+  dqs_.array = kDualQuaternionsUniform;
+  dqs_.available = true;
 }
 
-bool SkinningPrograms::has(SkinningMethod method) const {
-  return method == SkinningMethod::dual_quaternion ? dqs_.valid() : lbs_.valid();
+SkinningPrograms::MethodProgram& SkinningPrograms::of(SkinningMethod method) {
+  return method == SkinningMethod::dual_quaternion ? dqs_ : lbs_;
+}
+
+const SkinningPrograms::MethodProgram& SkinningPrograms::of(SkinningMethod method) const {
+  return method == SkinningMethod::dual_quaternion ? dqs_ : lbs_;
+}
+
+bool SkinningPrograms::has(SkinningMethod method) const { return of(method).available; }
+
+bool SkinningPrograms::built(SkinningMethod method) const { return of(method).program.valid(); }
+
+void SkinningPrograms::build(SkinningMethod method) {
+  MethodProgram& p = of(method);
+  if (!p.available || p.program.valid()) return;
+  p.program = skinning_program(p.define, joint_count_, p.array, p.array_location, p.uniforms);
 }
 
 std::optional<std::string> SkinningPrograms::refusal(const Model& model, const Pose& pose,
                                                      SkinningMethod method) const {
   if (method == SkinningMethod::dual_quaternion) return dual_quaternion_refusal(model, pose);
-  if (!lbs_.valid()) return lbs_too_many_joints_;
+  if (!lbs_.available) return lbs_too_many_joints_;
   return std::nullopt;
 }
 
 const MeshUniformLocations& SkinningPrograms::use(const Model& model, const Pose& pose, SkinningMethod method) {
   if (auto why = refusal(model, pose, method)) throw Error(*why);
+  build(method);
+  MethodProgram& p = of(method);
+  p.program.use();
   if (method == SkinningMethod::dual_quaternion) {
     const std::span<const DualQuaternion> palette = dual_quaternion_palette(model, pose);  // the pose's own
-    dqs_.use();
     // Two vec4 per joint, real then dual, each x, y, z, w (core/math/dual_quaternion.hpp).
-    glUniform4fv(dqs_array_, 2 * joint_count_, &palette[0].real.x);
-    return dqs_uniforms_;
+    glUniform4fv(p.array_location, 2 * joint_count_, &palette[0].real.x);
+  } else {
+    glUniformMatrix4fv(p.array_location, joint_count_, GL_FALSE, glm::value_ptr(pose.skinning[0]));
   }
-  lbs_.use();
-  glUniformMatrix4fv(lbs_matrices_, joint_count_, GL_FALSE, glm::value_ptr(pose.skinning[0]));
-  return lbs_uniforms_;
+  return p.uniforms;
 }
 
 }  // namespace skinlab::gpu

@@ -5,6 +5,10 @@
 // - dqs: SKINNING_DQS, `uniform vec4 u_dual_quaternions[2 * MAX_JOINTS]` (half the
 //   uniforms, so twice the joints fit), fed from the pose's dual quaternion palette
 //   (Pose::dual_quaternions). Both capture tf_position / tf_normal for transform feedback.
+// Each program is compiled on its first use(), not at upload: the first frame
+// draws by one method, and on llvmpipe a skinning program costs tens of
+// milliseconds to build. Which methods a model has a program for is known from
+// its joint count alone, before any is built.
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,22 +37,36 @@ class SkinningPrograms {
   explicit SkinningPrograms(const Model& model);
 
   bool has(SkinningMethod method) const;
+  // Whether the program for `method` has been built (by use(), or build()).
+  bool built(SkinningMethod method) const;
+  // Builds the program for `method` now if the model has one (has(method)) and it
+  // is not built yet; throws Error when it does not compile or link.
+  void build(SkinningMethod method);
   // Why the GPU cannot skin `model` in `pose` by `method`, or nothing (see
   // Renderer::skinning_refusal).
   std::optional<std::string> refusal(const Model& model, const Pose& pose, SkinningMethod method) const;
   // The program for `method` in use, with the pose's joints uploaded (nothing
   // allocated); its mesh uniforms' locations. Throws Error with refusal().
+  // Builds the program on its first call.
   const MeshUniformLocations& use(const Model& model, const Pose& pose, SkinningMethod method);
 
  private:
+  // One method's program, its joint array's location and its mesh uniforms.
+  struct MethodProgram {
+    const char* define = nullptr;  // SKINNING_LBS, SKINNING_DQS
+    const char* array = nullptr;   // its joint array uniform
+    bool available = false;        // the joints fit: the program can be built
+    ShaderProgram program;         // built on first use
+    GLint array_location = -1;
+    MeshUniformLocations uniforms{};
+  };
+  MethodProgram& of(SkinningMethod method);
+  const MethodProgram& of(SkinningMethod method) const;
+
   int joint_count_ = 0;
-  ShaderProgram lbs_;  // may be absent
-  GLint lbs_matrices_ = -1;
-  MeshUniformLocations lbs_uniforms_{};
-  std::string lbs_too_many_joints_;  // why lbs_ is absent, or empty
-  ShaderProgram dqs_;
-  GLint dqs_array_ = -1;
-  MeshUniformLocations dqs_uniforms_{};
+  MethodProgram lbs_;                // not available past max_skinning_joints(lbs)
+  std::string lbs_too_many_joints_;  // why lbs_ is not available, or empty
+  MethodProgram dqs_;
 };
 
 }  // namespace skinlab::gpu

@@ -136,8 +136,11 @@ bool same(const CylinderParams& a, const CylinderParams& b) {
 // The slot of the step's subject; adds the project's cat when no cat is listed.
 int subject_slot(ViewerApp& app, Subject subject) {
   const bool cylinder = subject == Subject::cylinder;
-  for (int i = 0; i < app.slot_count(); ++i)
-    if (app.slot(i).is_cylinder() == cylinder && (cylinder || app.slot(i).model)) return i;
+  for (int i = 0; i < app.slot_count(); ++i) {
+    if (app.slot(i).is_cylinder() != cylinder) continue;
+    if (!cylinder) app.load_slot(i);  // a model that is listed but not shown yet
+    if (cylinder || app.slot(i).model) return i;
+  }
   ModelSlot slot;
   slot.label = cylinder ? "cylinder" : "cat";
   slot.request.model = slot.label;

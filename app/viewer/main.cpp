@@ -17,6 +17,7 @@
 #include "app/viewer/allocation_counter.hpp"
 #include "app/viewer/input.hpp"
 #include "app/viewer/panel.hpp"
+#include "app/viewer/process_clock.hpp"
 #include "app/viewer/screenshot.hpp"
 #include "app/viewer/start.hpp"
 #include "app/viewer/viewer_app.hpp"
@@ -133,6 +134,10 @@ int run(const ViewerArgs& args) {
       save_screenshot(args.screenshot, size, scratch);
     }
     window->swap_buffers();
+    if (frame == 0 && args.frames > 0) {  // what bench startup reads
+      std::printf("skinlab: first frame after %.3f s\n", seconds_since_process_start());
+      std::fflush(stdout);
+    }
     if (args.print_frames) {
       std::printf("skinlab: frame %d at %.6f\n", frame, input_time);
       std::fflush(stdout);

@@ -7,6 +7,7 @@ namespace skinlab::viewer {
 void load(ModelSlot& slot) {
   slot.model.reset();
   slot.error.clear();
+  slot.tried = true;
   try {
     slot.model = load_model(slot.request);
     if (slot.model->mesh.vertex_count() == 0) {
@@ -18,6 +19,10 @@ void load(ModelSlot& slot) {
   }
 }
 
+void load_if_untried(ModelSlot& slot) {
+  if (!slot.tried) load(slot);
+}
+
 std::vector<ModelSlot> make_slots(const std::vector<ModelRequest>& models, const CylinderParams& cylinder) {
   std::vector<ModelSlot> slots;
   bool have_cylinder = false;
@@ -25,7 +30,6 @@ std::vector<ModelSlot> make_slots(const std::vector<ModelRequest>& models, const
     ModelSlot s;
     s.label = r.model;
     s.request = r;
-    load(s);
     have_cylinder = have_cylinder || s.is_cylinder();
     slots.push_back(std::move(s));
   }
@@ -41,7 +45,6 @@ std::vector<ModelSlot> make_slots(const std::vector<ModelRequest>& models, const
     s.label = "cylinder";
     s.request.model = "cylinder";
     s.request.cylinder = cylinder;
-    load(s);
     slots.push_back(std::move(s));
   }
   return slots;

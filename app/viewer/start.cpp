@@ -73,12 +73,17 @@ void apply_select(ViewerApp& app, const std::string& select) {
 }  // namespace
 
 void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
-  for (int i = 0; i < app.slot_count(); ++i)
-    if (const ModelSlot& slot = app.slot(i); !slot.error.empty())
-      std::fprintf(stderr, "skinlab: %s\n", slot.error.c_str());
+  // The first slot that loads; the ones before it say why they did not. Those
+  // after it load when shown.
   int first = 0;
-  for (int i = app.slot_count() - 1; i >= 0; --i)
-    if (app.slot(i).model) first = i;
+  for (int i = 0; i < app.slot_count(); ++i) {
+    app.load_slot(i);
+    if (app.slot(i).model) {
+      first = i;
+      break;
+    }
+    std::fprintf(stderr, "skinlab: %s\n", app.slot(i).error.c_str());
+  }
   app.select(first, aspect);
   Player* player = app.player();
   const Model* m = app.model();

@@ -50,6 +50,10 @@ const Model* ViewerApp::model() const {
   return render_model_ ? &render_model_->model() : nullptr;
 }
 
+void ViewerApp::load_slot(int index) {
+  if (index >= 0 && index < slot_count()) load_if_untried(*slots_[static_cast<std::size_t>(index)]);
+}
+
 void ViewerApp::select(int index, float aspect) {
   if (index < -1 || index >= slot_count()) return;
   // Keep the playback choices across models; the clip and time start over.
@@ -65,6 +69,7 @@ void ViewerApp::select(int index, float aspect) {
   current_ = index;
   if (index < 0) return;
   ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
+  load_if_untried(slot);
   if (!slot.model) return;
   try {
     render_model_ = renderer_->upload(*slot.model, load_model_textures(*slot.model));
@@ -99,7 +104,8 @@ void ViewerApp::rebuild_cylinder(float aspect) {
     if (!slot.is_cylinder()) continue;
     slot.request.cylinder = cylinder_params;
     if (i != current_) {
-      load(slot);
+      slot.model.reset();
+      slot.tried = false;  // built when shown
       continue;
     }
     // A live edit keeps the user's view and place in the clip.

@@ -43,7 +43,10 @@ class ViewerApp {
   // Removes slot `index`; the one after takes its index. Removing the current
   // slot leaves no model current (current() == -1) until select().
   void remove_slot(int index);
-  // Makes slot `index` current (-1: none): uploads it, sizes the pose, puts the camera on it.
+  // Loads slot `index` if it has not been tried yet (model_slots.hpp).
+  void load_slot(int index);
+  // Makes slot `index` current (-1: none): loads it if not tried yet, uploads it,
+  // sizes the pose, puts the camera on it.
   // A model that cannot be uploaded keeps its error in the slot.
   void select(int index, float aspect);
   // Rebuilds the cylinder slot from `cylinder_params` and re-uploads it when current.

@@ -1,7 +1,14 @@
 #pragma once
 // What a camera frames and a ground sits under, for a model over all its motion:
 // pure geometry of the rest mesh, the skeleton, and a sample of every clip's
-// poses (linear blend skinning), the same for every frame of the model.
+// poses, the same for every frame of the model.
+// The sampled poses are not skinned. Each joint keeps a box, in its bind frame,
+// around the rest vertices it drives (weight > 0); a pose moves the box's eight
+// corners by the joint's skinning matrix. A linear-blend-skinned vertex is a
+// weighted mean (weights >= 0 summing to 1) of its joints' S_j p, and each S_j p
+// lies in joint j's moved box, so the corners' bounds hold every skinned vertex
+// of the pose: 8 points a joint a pose instead of the whole mesh.
+#include <array>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -17,13 +24,26 @@ void grow(Bounds& b, const std::vector<glm::vec3>& points);
 
 struct Framing {
   Bounds rest;    // the rest mesh
-  Bounds motion;  // rest mesh, bind skeleton, and the sampled poses' surfaces and joints
-  // A sample of the surface's vertices (every one when few, else a spread-out
-  // sample) and every joint, at rest and in each sampled pose: what the camera frames.
+  Bounds motion;  // rest mesh, bind skeleton, and the sampled poses' joints and joint boxes
+  // A sample of the rest surface's vertices (every one when few, else a
+  // spread-out sample), every joint at rest, and in each sampled pose every
+  // joint and its box's corners: what the camera frames.
   std::vector<glm::vec3> points;
 };
 
-// Up to 25 poses of each clip (evaluate_pose, clamped), skinned by linear blend.
+// Per joint, the rest-space corners of its box (see above): 8 a joint, none for
+// a joint that drives no vertex.
+struct JointBoxes {
+  std::vector<std::array<glm::vec3, 8>> corners;  // by joint
+  std::vector<bool> drives;                       // whether the joint drives a vertex
+};
+JointBoxes joint_boxes(const Model& model);
+
+// The corners of every joint's box moved by the pose's skinning matrices,
+// appended to `out`.
+void posed_box_corners(const JointBoxes& boxes, const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out);
+
+// Up to 25 poses of each clip (evaluate_pose, clamped).
 Framing compute_framing(const Model& model);
 
 }  // namespace skinlab

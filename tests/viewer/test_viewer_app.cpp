@@ -39,8 +39,13 @@ float max_difference(const glm::mat4& a, const glm::mat4& b) {
 }  // namespace
 
 TEST_CASE("slots: the command line's models, then the cylinder, failures keep their message", "[app]") {
-  const auto slots = make_slots(requests({"/nonexistent/model", "cylinder"}), {});
+  auto slots = make_slots(requests({"/nonexistent/model", "cylinder"}), {});
   REQUIRE(slots.size() == 2);  // the cylinder was named: not added twice
+  // Nothing is read before it is shown.
+  CHECK_FALSE(slots[0].tried);
+  CHECK_FALSE(slots[1].tried);
+  CHECK_FALSE(slots[1].model);
+  for (ModelSlot& s : slots) load_if_untried(s);
   CHECK_FALSE(slots[0].model);
   CHECK(slots[0].error.find("/nonexistent/model") != std::string::npos);
   CHECK(slots[1].model);
