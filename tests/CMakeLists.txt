@@ -84,7 +84,8 @@ add_executable(skinlab_viewer_tests ${SKINLAB_VIEWER_TESTS})
 target_compile_options(skinlab_viewer_tests PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab_viewer_tests PRIVATE skinlab_viewer_logic Catch2::Catch2WithMain)
 # test_inspector.cpp holds the inspector's text to `skinlab-cli inspect --json`'s numbers.
-target_compile_definitions(skinlab_viewer_tests PRIVATE SKINLAB_CLI="$<TARGET_FILE:skinlab-cli>")
+target_compile_definitions(skinlab_viewer_tests PRIVATE SKINLAB_CLI="$<TARGET_FILE:skinlab-cli>"
+  SKINLAB_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
 add_dependencies(skinlab_viewer_tests skinlab-cli)
 catch_discover_tests(skinlab_viewer_tests TEST_PREFIX "viewer." EXTRA_ARGS --warn NoTests)
 file(GLOB SKINLAB_VIEWER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_*.py)

@@ -78,6 +78,7 @@ KeyRequests update_frame(ViewerApp& app, GLFWwindow* window, float aspect, doubl
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
 
+  app.poll_loading(aspect);  // a model read in the background, uploaded once ready
   apply_mouse(app);
   const KeyRequests keys = apply_keys(app, aspect);
   if (keys.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -94,6 +95,7 @@ int run(const ViewerArgs& args) {
   const ImGuiBackends imgui(window->window());
   ViewerApp app(make_slots(args.models, args.cylinder), args.view);
   app.panel_cover = initial_panel_cover(window->window());
+  app.background_loading = startup_background_loading(args);
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
   gpu::Image scratch;  // screenshot read-back, reused
   double last_time = glfwGetTime();

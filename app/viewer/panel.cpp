@@ -6,6 +6,7 @@
 #include "app/viewer/inspector_window.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/lesson_window.hpp"
+#include "app/viewer/loading_status.hpp"
 #include "gpu/palette.hpp"
 
 namespace skinlab::viewer {
@@ -21,7 +22,8 @@ bool slot_label(void* data, int i, const char** out) {
 void model_section(ViewerApp& app, float aspect) {
   int current = app.current();
   if (ImGui::Combo("model", &current, slot_label, &app, app.slot_count()))
-    app.select(current, aspect);
+    app.select_in_background(current, aspect);
+  draw_loading_status(app);
   // Every model that failed, with the loader's message, whichever is selected.
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
   for (int i = 0; i < app.slot_count(); ++i)

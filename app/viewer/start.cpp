@@ -72,11 +72,27 @@ void apply_select(ViewerApp& app, const std::string& select) {
 
 }  // namespace
 
+ViewerApp::BackgroundLoading startup_background_loading(const ViewerArgs& args) {
+  const bool scripted = args.frames > 0 || !args.screenshot.empty() || !args.heat_joint.empty() || args.blink > 0.0f ||
+                        !args.clip.empty() || args.frame >= 0.0 || args.auto_blink > 0.0 || !args.script.empty() ||
+                        args.lesson > 0 || !args.select.empty();
+  if (scripted) return ViewerApp::BackgroundLoading::none;
+  // A test driving the viewer by its frame events expects the model of its first
+  // frames, except an import's, which it waits for ("skinlab: loaded NAME").
+  if (args.print_frames) return ViewerApp::BackgroundLoading::imports;
+  return ViewerApp::BackgroundLoading::all;
+}
+
 void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
   // The first slot that loads; the ones before it say why they did not. Those
-  // after it load when shown.
+  // after it load when shown. A slot read in the background takes over from
+  // here (ViewerApp::poll_loading goes on to the next if it fails).
   int first = 0;
   for (int i = 0; i < app.slot_count(); ++i) {
+    if (app.reads_in_background(i)) {  // no start option needs the model (startup_background_loading)
+      app.select_in_background(i, aspect);
+      return;
+    }
     app.load_slot(i);
     if (app.slot(i).model) {
       first = i;

@@ -6,6 +6,12 @@
 
 namespace skinlab::viewer {
 
+// How the first model may load (ViewerApp::background_loading): in the
+// background unless the command line asks something of it at once (--frames,
+// --screenshot, --clip, --frame, --heat, --blink, --auto-blink, --script,
+// --lesson, --select); with --print-frames, only an import.
+ViewerApp::BackgroundLoading startup_background_loading(const ViewerArgs& args);
+
 // Selects the first slot (the first that loaded, if any did) and applies the
 // start options. Throws UsageError for a clip, frame or joint the model lacks,
 // Error "FILE:LINE: message" for a script it cannot play.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 
 #include "core/error.hpp"
@@ -34,6 +35,7 @@ int ViewerApp::add_slot(ModelSlot slot) {
 
 void ViewerApp::remove_slot(int index) {
   if (index < 0 || index >= slot_count()) return;
+  if (loading_ && loading_->slot() == slots_[static_cast<std::size_t>(index)].get()) cancel_loading();
   if (index == current_) {
     select(-1, 1.0f);  // lets go of the model before its slot goes
   } else if (index < current_) {
@@ -44,6 +46,8 @@ void ViewerApp::remove_slot(int index) {
 
 ViewerApp::~ViewerApp() {
   render_model_.reset();  // before the renderer, while the context is current
+  loading_.reset();       // cancels, and waits for the workers before the slots go
+  cancelled_loads_.clear();
 }
 
 const Model* ViewerApp::model() const {
@@ -56,6 +60,8 @@ void ViewerApp::load_slot(int index) {
 
 void ViewerApp::select(int index, float aspect) {
   if (index < -1 || index >= slot_count()) return;
+  // Another model chosen meanwhile: the load under way is no longer wanted.
+  if (loading_ && (index < 0 || loading_->slot() != slots_[static_cast<std::size_t>(index)].get())) cancel_loading();
   // Keep the playback choices across models; the clip and time start over.
   const bool playing = player_ ? player_->playing() : true;
   const double speed = player_ ? player_->speed() : 1.0;
@@ -72,7 +78,10 @@ void ViewerApp::select(int index, float aspect) {
   load_if_untried(slot);
   if (!slot.model) return;
   try {
-    render_model_ = renderer_->upload(*slot.model, load_model_textures(*slot.model));
+    // A background load decoded the textures already.
+    const ModelTextures textures = loaded_textures_ ? std::move(*loaded_textures_) : load_model_textures(*slot.model);
+    loaded_textures_.reset();
+    render_model_ = renderer_->upload(*slot.model, textures);
   } catch (const std::exception& e) {
     slot.error = e.what();
     slot.model.reset();
@@ -91,6 +100,71 @@ void ViewerApp::select(int index, float aspect) {
   home_ = home_view(aspect);
   camera = home_;
   update(0.0);
+}
+
+bool ViewerApp::reads_in_background(int index) const {
+  if (index < 0 || index >= slot_count()) return false;
+  const ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
+  if (slot.tried) return false;
+  switch (background_loading) {
+    case BackgroundLoading::none: return false;
+    case BackgroundLoading::imports: return is_assimp_file(slot.request.model);
+    case BackgroundLoading::all: return true;
+  }
+  return false;
+}
+
+void ViewerApp::select_in_background(int index, float aspect) {
+  if (index < 0 || index >= slot_count()) return;
+  const ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
+  if (loading_ && loading_->slot() == &slot) return;  // under way already
+  cancel_loading();
+  if (!reads_in_background(index)) {
+    select(index, aspect);
+    return;
+  }
+  loading_ = std::make_unique<BackgroundLoad>(slot);
+  std::printf("skinlab: loading %s\n", slot.label.c_str());
+  std::fflush(stdout);
+}
+
+void ViewerApp::cancel_loading() {
+  if (!loading_) return;
+  loading_->cancel();
+  std::printf("skinlab: cancelled loading %s\n", loading_->label().c_str());
+  std::fflush(stdout);
+  cancelled_loads_.push_back(std::move(loading_));
+}
+
+std::size_t ViewerApp::cancelled_loads_running() const {
+  return static_cast<std::size_t>(std::count_if(cancelled_loads_.begin(), cancelled_loads_.end(),
+                                                [](const std::unique_ptr<BackgroundLoad>& l) { return !l->finished(); }));
+}
+
+void ViewerApp::poll_loading(float aspect) {
+  std::erase_if(cancelled_loads_, [](const std::unique_ptr<BackgroundLoad>& l) { return l->finished(); });
+  if (!loading_ || !loading_->finished()) return;
+  const ModelSlot* target = loading_->slot();
+  BackgroundLoad::Result result = loading_->take();
+  loading_.reset();
+  int index = -1;
+  for (int i = 0; i < slot_count(); ++i)
+    if (slots_[static_cast<std::size_t>(i)].get() == target) index = i;
+  if (index < 0) return;  // the slot went meanwhile
+  ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
+  slot.model = std::move(result.slot.model);
+  slot.error = std::move(result.slot.error);
+  slot.tried = true;
+  if (!slot.model) {  // the panel lists the error; the current model stays
+    std::fprintf(stderr, "skinlab: %s\n", slot.error.c_str());
+    for (int next = index + 1; current_ < 0 && next < slot_count(); ++next)
+      if (!slots_[static_cast<std::size_t>(next)]->tried) return select_in_background(next, aspect);  // the start-up: the first model that loads
+    return;
+  }
+  loaded_textures_ = std::move(result.textures);
+  select(index, aspect);
+  std::printf("skinlab: loaded %s\n", slot.label.c_str());
+  std::fflush(stdout);
 }
 
 void ViewerApp::rebuild_cylinder(float aspect) {

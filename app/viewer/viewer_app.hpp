@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/viewer/animation_controls.hpp"
+#include "app/viewer/model_loading.hpp"
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
 #include "app/viewer/playback.hpp"
@@ -49,6 +50,25 @@ class ViewerApp {
   // sizes the pose, puts the camera on it.
   // A model that cannot be uploaded keeps its error in the slot.
   void select(int index, float aspect);
+  // Which unread slots select_in_background reads on a worker thread: none (a
+  // scripted run: --frames, --screenshot, options on the first model), imports
+  // only (assimp files, which may take seconds), or every one.
+  enum class BackgroundLoading { none, imports, all };
+  BackgroundLoading background_loading = BackgroundLoading::imports;
+  // select(), except that a slot not read yet (as background_loading says) is
+  // read on a worker thread first (model_loading.hpp): the current model keeps
+  // drawing meanwhile, and stays when the load fails or is cancelled.
+  void select_in_background(int index, float aspect);
+  // Once a frame: when the load has finished, uploads and selects its slot, or
+  // keeps its error (and, with no model shown yet, starts on the next unread slot).
+  void poll_loading(float aspect);
+  // Whether select_in_background would read slot `index` on a worker thread.
+  bool reads_in_background(int index) const;
+  // The load under way, or null.
+  const BackgroundLoad* loading() const { return loading_.get(); }
+  void cancel_loading();
+  // Cancelled loads whose workers have not finished yet (poll_loading drops the others).
+  std::size_t cancelled_loads_running() const;
   // Rebuilds the cylinder slot from `cylinder_params` and re-uploads it when current.
   void rebuild_cylinder(float aspect);
 
@@ -124,6 +144,9 @@ class ViewerApp {
  private:
   std::vector<std::unique_ptr<ModelSlot>> slots_;  // owned one by one: addresses never move
   std::unique_ptr<gpu::Renderer> renderer_;
+  std::unique_ptr<BackgroundLoad> loading_;
+  std::vector<std::unique_ptr<BackgroundLoad>> cancelled_loads_;  // dropped once their workers finish
+  std::optional<ModelTextures> loaded_textures_;  // a finished load's, for the select() that uploads it
   std::optional<gpu::RenderModel> render_model_;
   gpu::Ground ground_;
   std::optional<Player> player_;

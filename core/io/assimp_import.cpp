@@ -28,6 +28,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/io/load_control.hpp"
 #include "core/io/model_wire.hpp"
 
 namespace skinlab {
@@ -887,6 +888,7 @@ void check_importable(const std::string& path) {
 struct ChildReply {
   std::string bytes;
   bool timed_out = false;
+  bool cancelled = false;  // by this thread's LoadControl (load_control.hpp)
   int status = 0;  // waitpid's
 };
 
@@ -898,13 +900,15 @@ ChildReply await_child(pid_t pid, int fd) {
   char buffer[1 << 16];
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      r.timed_out = true;
+    if (left.count() <= 0 || load_cancelled()) {
+      (left.count() <= 0 ? r.timed_out : r.cancelled) = true;
       kill(pid, SIGKILL);
       break;
     }
     pollfd p{fd, POLLIN, 0};
-    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    // A load someone may cancel looks at its control ten times a second.
+    const long long wait_ms = this_thread_load_control() ? 100 : 1000;
+    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), wait_ms)));
     if (ready < 0 && errno != EINTR) break;
     if (ready <= 0) continue;
     const ssize_t n = read(fd, buffer, sizeof buffer);
@@ -921,6 +925,7 @@ ChildReply await_child(pid_t pid, int fd) {
 // The child's fate as one line, or its model.
 Model model_from_reply(const std::string& path, const ChildReply& r) {
   const std::string gave_up = path + ": the importer gave up after " + std::to_string(cpu_limit_s()) + " s";
+  if (r.cancelled) throw Error(path + ": loading cancelled");
   if (r.timed_out) throw Error(gave_up);
   if (WIFSIGNALED(r.status)) {
     const int sig = WTERMSIG(r.status);

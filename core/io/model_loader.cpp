@@ -9,8 +9,7 @@
 
 namespace skinlab {
 
-// A file whose extension is none of the course's formats goes to assimp (glTF, FBX, .x, ...).
-static bool is_assimp_file(const std::string& path) {
+bool is_assimp_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return false;
   std::string ext = std::filesystem::path(path).extension().string();

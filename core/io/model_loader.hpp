@@ -19,4 +19,8 @@ struct ModelRequest {
 // Throws Error with a one-line message naming the file and line at fault.
 Model load_model(const ModelRequest& request);
 
+// Whether load_model hands `path` to assimp (a file whose extension is none of the
+// course's formats: glTF, FBX, .x, ...): a load that may take seconds.
+bool is_assimp_file(const std::string& path);
+
 }  // namespace skinlab

@@ -7,17 +7,14 @@
 #include "app/viewer/start.hpp"
 #include "app/viewer/viewer_app.hpp"
 #include "gpu/context.hpp"
+#include "tests/viewer/headless_context.hpp"
 
 using namespace skinlab;
 using namespace skinlab::viewer;
 
 namespace {
 
-gpu::GlContext& context() {
-  static std::unique_ptr<gpu::GlContext> c = gpu::create_headless_context(64, 64);
-  c->make_current();
-  return *c;
-}
+gpu::GlContext& context() { return test::viewer_context(); }
 
 std::vector<ModelRequest> requests(std::initializer_list<const char*> names) {
   std::vector<ModelRequest> r;
