@@ -2,6 +2,7 @@
 the models it timed; bad targets fail on one line. Small sizes: this checks the
 command, it times nothing."""
 import json
+import os
 
 from clitest import TP_CAT, check, fails, run
 
@@ -29,7 +30,12 @@ if TP_CAT:
     check(load.get("tp-cat", 0) > 0, f"the course's cat was not timed: {load}")
 check(all(ms > 0 for ms in load.values()), f"load {load}")
 
-check("expected skin, gpu or load" in fails("bench", "spin"), "bad target")
-check("expected skin, gpu or load" in fails("bench"), "no target")
+check("expected skin, gpu, load or startup" in fails("bench", "spin"), "bad target")
+check("expected skin, gpu, load or startup" in fails("bench"), "no target")
+# bench startup runs the viewer on the current display: without one it says so (exit 2).
+# With one: tests/viewer/test_bench_startup.py.
+no_display = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+_, err = run("bench", "startup", expect=2, env=no_display)
+check(err.count("\n") == 1 and "needs a display" in err and "xvfb-run" in err, f"bench startup without a display: {err!r}")
 check("--vertices" in fails("bench", "skin", "--model", "cylinder", "--vertices", "0"), "zero vertices")
 print("ok")

@@ -1,0 +1,153 @@
+#include "app/cli/bench_startup.hpp"
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "app/cli/bench_stats.hpp"
+#include "app/cli/json_writer.hpp"
+#include "app/common/usage_error.hpp"
+#include "core/error.hpp"
+
+extern char** environ;
+
+namespace skinlab::cli {
+
+namespace {
+
+constexpr int kRuns = 5;
+constexpr const char* kFirstFrame = "first frame after ";
+
+// A program built beside skinlab-cli (build/bin).
+std::string sibling(const char* name) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path path = exe.parent_path() / name;
+  if (ec || !std::filesystem::exists(path, ec))
+    throw Error(std::string("bench startup: no ") + name + " beside skinlab-cli (build it: it is a target of the build)");
+  return path.string();
+}
+
+struct Run {
+  double first_frame_s = -1.0;  // from the process's start, as it printed it
+  double peak_mb = 0.0;
+};
+
+// Reads the child's stdout to its end; the seconds on its "first frame after" line.
+double first_frame_seconds(int fd) {
+  std::string out;
+  char buffer[4096];
+  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    out.append(buffer, static_cast<std::size_t>(n));
+  }
+  const std::size_t at = out.find(kFirstFrame);
+  return at == std::string::npos ? -1.0 : std::atof(out.c_str() + at + std::strlen(kFirstFrame));
+}
+
+// One start of `argv[0]` with its output on a pipe; waits for its end.
+Run run_once(const std::vector<std::string>& args) {
+  int fds[2];
+  if (pipe(fds) != 0) throw Error(std::string("bench startup: pipe: ") + std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[1]);
+  if (spawned != 0) {
+    close(fds[0]);
+    throw Error("bench startup: cannot start " + args[0] + ": " + std::strerror(spawned));
+  }
+  Run run;
+  run.first_frame_s = first_frame_seconds(fds[0]);
+  close(fds[0]);
+  int status = 0;
+  rusage usage{};
+  while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || run.first_frame_s < 0.0)
+    throw Error("bench startup: " + args[0] + " stopped before its first frame (exit status " +
+                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  run.peak_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
+  return run;
+}
+
+struct Figures {
+  double first_frame_s = 0.0, peak_mb = 0.0;
+};
+
+// Medians of kRuns starts, after one to warm the file cache.
+Figures measure(const std::vector<std::string>& args) {
+  run_once(args);
+  std::vector<double> seconds, megabytes;
+  for (int i = 0; i < kRuns; ++i) {
+    const Run r = run_once(args);
+    seconds.push_back(r.first_frame_s);
+    megabytes.push_back(r.peak_mb);
+  }
+  return {median(seconds), median(megabytes)};
+}
+
+double load_average() {
+  double load = -1.0;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
+}
+
+}  // namespace
+
+int bench_startup(const Options& o) {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    throw UsageError("bench startup: needs a display (DISPLAY is not set); run it under one, e.g. "
+                     "xvfb-run -a -s \"-screen 0 1280x800x24\" skinlab-cli bench startup");
+  std::vector<std::string> viewer{sibling("skinlab")};
+  const std::string model = o.get("--model", "");
+  if (!model.empty()) viewer.push_back(model);
+  viewer.insert(viewer.end(), {"--frames", "1"});
+  const double load_before = load_average();
+  const Figures bare = measure({sibling("skinlab-bare-viewer"), "--frames", "1"});
+  const Figures app = measure(viewer);
+  if (o.has("--json")) {
+    JsonWriter j;
+    j.begin_object();
+    j.field("model", model.empty() ? std::string("(default)") : model).field("runs", kRuns);
+    j.field("first_frame_s", app.first_frame_s).field("peak_mb", app.peak_mb);
+    j.field("bare_first_frame_s", bare.first_frame_s).field("bare_peak_mb", bare.peak_mb);
+    j.field("load_average", load_before);
+    j.end_object();
+    std::printf("%s\n", j.str().c_str());
+    return 0;
+  }
+  std::printf("bench startup: `skinlab %s--frames 1` on DISPLAY=%s, median of %d starts after a warm-up;\n"
+              "time from the process's start to its first frame swapped; load average %.2f\n\n",
+              model.empty() ? "" : (model + " ").c_str(), display, kRuns, load_before);
+  std::printf("%-40s %12s %10s\n", "", "first frame", "peak RSS");
+  std::printf("%-40s %10.3f s %7.1f MB\n", "skinlab", app.first_frame_s, app.peak_mb);
+  std::printf("%-40s %10.3f s %7.1f MB\n", "bare GLFW + glad + ImGui (the floor)", bare.first_frame_s, bare.peak_mb);
+  std::printf("\ntargets: first frame <= 0.5 s: %s; peak <= 130 MB: %s\n", app.first_frame_s <= 0.5 ? "met" : "NOT met",
+              app.peak_mb <= 130.0 ? "met" : "NOT met");
+  return 0;
+}
+
+}  // namespace skinlab::cli
