@@ -1,4 +1,4 @@
-// skinlab-cli bench skin|gpu|load|startup [--model M] [--vertices N] [--out FRAME.png] [--json]:
+// skinlab-cli bench skin|gpu|load|pose|startup [--model M] [--vertices N] [--out FRAME.png] [--json]:
 // how fast the inner loops run on this machine (--vertices: bench skin's size;
 // --out: bench gpu's last GPU-skinned frame of 64 cats, to look at). A benchmark,
 // never a test: figures are medians of several runs after a warm-up, and the ratios
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/cli/bench_gpu.hpp"
+#include "app/cli/bench_pose.hpp"
 #include "app/cli/bench_startup.hpp"
 #include "app/cli/bench_stats.hpp"
 #include "app/cli/command.hpp"
@@ -424,19 +425,20 @@ int bench_load(const Options& o) {
 }
 
 int run(const Options& o) {
-  if (o.positional.empty()) throw UsageError("bench: expected skin, gpu, load or startup");
+  if (o.positional.empty()) throw UsageError("bench: expected skin, gpu, load, pose or startup");
   const std::string& what = o.positional[0];
   if (what == "skin") return bench_skin(o);
   if (what == "load") return bench_load(o);
   if (what == "gpu") return bench_gpu(o, chosen_model(o, "gpu"));
   if (what == "startup") return bench_startup(o);
-  throw UsageError("bench: expected skin, gpu, load or startup, not '" + what + "'");
+  if (what == "pose") return bench_pose(o);
+  throw UsageError("bench: expected skin, gpu, load, pose or startup, not '" + what + "'");
 }
 
 }  // namespace
 
 const Command& bench_command() {
-  static const Command c{"bench", "bench skin|gpu|load|startup [--model M] [--vertices N] [--out FRAME.png] [--json]",
+  static const Command c{"bench", "bench skin|gpu|load|pose|startup [--model M] [--vertices N] [--out FRAME.png] [--json]",
                          {"--json", "--model", "--vertices", "--out"}, 1, run};
   return c;
 }

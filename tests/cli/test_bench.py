@@ -30,8 +30,16 @@ if TP_CAT:
     check(load.get("tp-cat", 0) > 0, f"the course's cat was not timed: {load}")
 check(all(ms > 0 for ms in load.values()), f"load {load}")
 
-check("expected skin, gpu, load or startup" in fails("bench", "spin"), "bad target")
-check("expected skin, gpu, load or startup" in fails("bench"), "no target")
+out, _ = run("bench", "pose", "--json")
+pose = json.loads(out)
+check(set(pose) == {"cat", "synthetic_1000"}, f"bench pose: {sorted(pose)}")
+check(pose["cat"]["joints"] == 37 and pose["synthetic_1000"]["joints"] == 1000, f"bench pose: {pose}")
+for name, f in pose.items():
+    check(set(f) == {"joints", "sample_us", "finish_us", "upload_us", "total_us"}, f"bench pose {name}: {f}")
+    check(all(f[k] > 0 for k in f), f"bench pose {name}: {f}")
+
+check("expected skin, gpu, load, pose or startup" in fails("bench", "spin"), "bad target")
+check("expected skin, gpu, load, pose or startup" in fails("bench"), "no target")
 # bench startup runs the viewer on the current display: without one it says so (exit 2).
 # With one: tests/viewer/test_bench_startup.py.
 no_display = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
