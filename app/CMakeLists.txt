@@ -15,7 +15,7 @@ target_link_libraries(skinlab-cli PRIVATE skinlab_app_common skinlab_io skinlab_
 # its tests; it runs on any current GL context (OSMesa in the tests).
 # skinlab: the interactive viewer, that logic at the edge of a GLFW window and a
 # Dear ImGui panel: the files below, the rest of app/viewer being the library.
-set(SKINLAB_VIEWER_EDGE main input panel animation_panel inspector_window lesson_window loading_status
+set(SKINLAB_VIEWER_EDGE main input panel animation_panel inspector_window lesson_window loading_status frame_breakdown_panel
     allocation_counter)  # allocation_counter replaces the global operator new: the executable's alone
 list(TRANSFORM SKINLAB_VIEWER_EDGE PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/)
 list(TRANSFORM SKINLAB_VIEWER_EDGE APPEND .cpp)

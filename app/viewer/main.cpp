@@ -71,20 +71,31 @@ float initial_panel_cover(GLFWwindow* window) {
   return width > 0 ? std::min(0.5f, 400.0f / static_cast<float>(width)) : 0.0f;
 }
 
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 // One frame's input, panel and animation step of `dt` seconds, from ImGui's new
-// frame to its render; what the keys asked for.
+// frame to its render; what the keys asked for. The pose's time goes to the
+// breakdown's pose part, the rest to the interface (a finished background load's
+// upload, before, to other).
 KeyRequests update_frame(ViewerApp& app, GLFWwindow* window, float aspect, double dt) {
+  app.poll_loading(aspect);  // a model read in the background, uploaded once ready
+  const double start = steady_seconds();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
 
-  app.poll_loading(aspect);  // a model read in the background, uploaded once ready
   apply_mouse(app);
   const KeyRequests keys = apply_keys(app, aspect);
   if (keys.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (app.settings.show_panel) draw_panel(app, aspect);
+  const double pose_start = steady_seconds();
   app.update(dt);
+  const double pose_end = steady_seconds();
   ImGui::Render();
+  app.frame_breakdown.add(FramePart::pose, pose_end - pose_start);
+  app.frame_breakdown.add(FramePart::interface, steady_seconds() - start - (pose_end - pose_start));
   return keys;
 }
 
@@ -102,9 +113,10 @@ int run(const ViewerArgs& args) {
   std::uint64_t steady_allocations = 0;  // over the second half of a --frames run
   for (int frame = 0; !glfwWindowShouldClose(window->window()); ++frame) {
     const std::uint64_t allocations_before = allocation_count();
-    const double input_time =
-        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    const double input_time = steady_seconds();
+    app.frame_breakdown.next_frame(input_time);
     glfwPollEvents();
+    app.frame_breakdown.add(FramePart::interface, steady_seconds() - input_time);
     const glm::ivec2 size = window->framebuffer_size();  // 0 x 0 when minimized
     const double now = glfwGetTime();
     // --fps N: a fixed step, so frame i shows time i / N whatever the machine's speed.
@@ -115,8 +127,13 @@ int run(const ViewerArgs& args) {
     const bool last = glfwWindowShouldClose(window->window()) || (args.frames > 0 && frame + 1 >= args.frames);
     const bool drawable = size.x > 0 && size.y > 0;
     if (drawable) {
+      const double render_start = steady_seconds();
       app.render(size);
+      const double render_end = steady_seconds();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      app.frame_breakdown.add(FramePart::skinning, app.skinning_seconds_last_render);
+      app.frame_breakdown.add(FramePart::drawing, render_end - render_start - app.skinning_seconds_last_render);
+      app.frame_breakdown.add(FramePart::interface, steady_seconds() - render_end);
     }
     // The frame's own work, before any screenshot (which allocates its path and file).
     app.allocations_last_frame = allocation_count() - allocations_before;
@@ -135,7 +152,9 @@ int run(const ViewerArgs& args) {
       }
       save_screenshot(args.screenshot, size, scratch);
     }
+    const double swap_start = steady_seconds();
     window->swap_buffers();
+    app.frame_breakdown.add(FramePart::drawing, steady_seconds() - swap_start);
     if (frame == 0 && args.frames > 0) {  // what bench startup reads
       std::printf("skinlab: first frame after %.3f s\n", seconds_since_process_start());
       std::fflush(stdout);

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "app/viewer/animation_panel.hpp"
+#include "app/viewer/frame_breakdown_panel.hpp"
 #include "app/viewer/inspector_window.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/lesson_window.hpp"
@@ -177,7 +178,7 @@ void statistics_section(ViewerApp& app) {
   if (const Model* m = app.model())
     ImGui::Text("%zu vertices, %zu triangles, %d joints", m->mesh.vertex_count(), m->mesh.triangle_count(),
                 m->joint_count());
-  ImGui::Text("C++ heap allocations last frame: %llu", static_cast<unsigned long long>(app.allocations_last_frame));
+  draw_frame_breakdown(app);
 }
 
 }  // namespace
@@ -191,6 +192,7 @@ void draw_panel(ViewerApp& app, float aspect) {
   if (ImGui::CollapsingHeader("skinning", ImGuiTreeNodeFlags_DefaultOpen)) skinning_section(app, aspect);
   if (ImGui::CollapsingHeader("playback", ImGuiTreeNodeFlags_DefaultOpen)) playback_section(app);
   if (ImGui::CollapsingHeader("statistics", ImGuiTreeNodeFlags_DefaultOpen)) statistics_section(app);
+  draw_developer_section(app);
   if (ImGui::CollapsingHeader("controls")) {
     ImGui::TextUnformatted("left drag: orbit   right/middle drag: pan   wheel: zoom\n"
                            "F: frame the model   R: reset the camera\n"

@@ -248,6 +248,7 @@ std::array<gpu::FrameSettings, 2> ViewerApp::views(glm::ivec2 size, int& count) 
 
 void ViewerApp::render(glm::ivec2 size) {
   draw_refusal_.clear();  // keeps its capacity
+  skinning_seconds_last_render = 0.0;
   int count = 0;
   const std::array<gpu::FrameSettings, 2> shown = views(size, count);
   // The strip under the panel, left of the split view: background only.
@@ -265,6 +266,7 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame) {
   if (render_model_ && !refused) {
     renderer_->draw_model(*render_model_, pose_);
     const gpu::FrameTimings& t = renderer_->timings();
+    skinning_seconds_last_render += 1e-3 * (t.cpu_skinning_ms + t.upload_ms);
     PathTiming& path = frame.display.skinning == gpu::Skinning::gpu ? gpu_timing : cpu_timing;
     smooth(path.cpu_ms, t.cpu_skinning_ms + t.upload_ms + t.submit_ms);
     smooth(path.gpu_ms, t.gpu_ms);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/viewer/animation_controls.hpp"
+#include "app/viewer/frame_breakdown.hpp"
 #include "app/viewer/model_loading.hpp"
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
@@ -138,6 +139,10 @@ class ViewerApp {
   std::string cylinder_error;  // why the panel's parameters cannot build a cylinder
   PathTiming gpu_timing, cpu_timing;
   std::uint64_t allocations_last_frame = 0;  // C++ heap allocations (allocation_counter.hpp)
+  FrameBreakdown frame_breakdown;            // main.cpp measures, the panel shows
+  // The last render()'s skinning and its upload (all views), in seconds: the
+  // breakdown's skinning part.
+  double skinning_seconds_last_render = 0.0;
   Selection selection;   // the clicked joint or vertex (picking.hpp), shown by the inspector
   int lesson_step = -1;  // the lesson's current step (lesson.hpp), -1 outside the lesson
 
