@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "gpu/mipmaps.hpp"
 
 namespace skinlab::gpu {
 
@@ -24,8 +25,13 @@ Texture2D::Texture2D(const Image& image) : id_(generate<Texture>(glGenTextures))
                 &image.rgba[static_cast<std::size_t>(y) * row], row);
   glBindTexture(GL_TEXTURE_2D, id_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
+  // The levels from the CPU (mipmaps.hpp: glGenerateMipmap is slow to start on llvmpipe).
+  Image level{image.width, image.height, std::move(flipped)};
+  for (GLint i = 0;; ++i) {
+    glTexImage2D(GL_TEXTURE_2D, i, GL_RGBA8, level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, level.rgba.data());
+    if (level.width == 1 && level.height == 1) break;
+    level = half_size(level);
+  }
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
