@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include "app/viewer/start.hpp"
 #include "app/viewer/viewer_app.hpp"
 #include "core/io/gltf_writer.hpp"
 #include "tests/viewer/headless_context.hpp"
@@ -116,4 +117,22 @@ TEST_CASE("background load: cancel stops a spinning importer and keeps the curre
   CHECK_FALSE(app.slot(1).tried);  // not read: choosing it again starts over
   while (app.cancelled_loads_running() > 0) std::this_thread::yield();
   CHECK(child_processes() == 0);  // killed and reaped
+}
+
+TEST_CASE("start-up: the first model loads in the background unless the command line needs it at once",
+          "[app][loading]") {
+  auto mode = [](std::vector<std::string> words) {
+    return startup_background_loading(parse_viewer_args(words));
+  };
+  using Mode = ViewerApp::BackgroundLoading;
+  CHECK(mode({"cylinder"}) == Mode::all);
+  CHECK(mode({"cylinder", "--print-frames"}) == Mode::imports);  // a test's first frames show its model
+  for (const std::vector<std::string>& scripted :
+       {std::vector<std::string>{"--frames", "3"}, {"--screenshot", "x.png"}, {"--clip", "bend"}, {"--frame", "2"},
+        {"--heat", "0"}, {"--lesson", "2"}, {"--select", "joint:0"}, {"--auto-blink", "3"}}) {
+    std::vector<std::string> words{"cylinder", "--print-frames"};
+    words.insert(words.end(), scripted.begin(), scripted.end());
+    INFO(scripted[0]);
+    CHECK(mode(words) == Mode::none);
+  }
 }
