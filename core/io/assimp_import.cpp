@@ -17,6 +17,7 @@
 #include <utility>
 
 #include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -734,8 +735,30 @@ std::string one_line(const std::string& message) {
   return s;
 }
 
-Model import_in_process(const std::string& path) {
+bool write_all(int fd, const std::string& bytes);
+
+// The child's progress, to the parent ahead of its reply: 'P' and a byte, the
+// percentage of assimp's read (its file read, then its post-processing steps).
+class PipeProgress : public Assimp::ProgressHandler {
+ public:
+  explicit PipeProgress(int fd) : fd_(fd) {}
+  bool Update(float share) override {
+    if (share >= 0.0f) send_progress(fd_, static_cast<int>(100.0f * std::min(share, 1.0f)));
+    return true;  // never abort the read
+  }
+  static void send_progress(int fd, int percent) {
+    write_all(fd, std::string{'P', static_cast<char>(static_cast<unsigned char>(percent))});
+  }
+
+ private:
+  int fd_;
+};
+
+// progress_fd: where the forked child reports progress (-1: nowhere).
+Model import_in_process(const std::string& path, int progress_fd = -1) {
   Assimp::Importer importer;
+  // The importer deletes its handler (assimp 5.2's ~Importer): given on the heap.
+  if (progress_fd >= 0) importer.SetProgressHandler(new PipeProgress(progress_fd));
   // One node per FBX transform rather than a chain of pivot helpers.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   // Triangulation only splits faces; no step that joins or reorders vertices. The armature
@@ -839,7 +862,9 @@ void* child_thread(void* arg) {
     std::string reply;
     try {
       test_misbehaviour();
-      reply = "M" + serialize_model(import_in_process(job.path));
+      const Model model = import_in_process(job.path, job.fd);
+      PipeProgress::send_progress(job.fd, 100);  // mapped: the reply follows
+      reply = "M" + serialize_model(model);
     } catch (const Error& e) {
       reply = std::string("E") + e.what();
     } catch (const std::string& garbage) {
@@ -886,11 +911,23 @@ void check_importable(const std::string& path) {
 }
 
 struct ChildReply {
-  std::string bytes;
+  std::string bytes;           // the progress frames, then the reply
+  std::size_t reply_start = 0;  // past the progress frames read so far
+  bool in_reply = false;        // a byte that is no progress frame has come
   bool timed_out = false;
   bool cancelled = false;  // by this thread's LoadControl (load_control.hpp)
   int status = 0;  // waitpid's
 };
+
+// The child's progress frames at the head of what it sent so far, to this
+// thread's load control: assimp's read is the first 60% of a model's load.
+void take_progress(ChildReply& r) {
+  while (!r.in_reply && r.bytes.size() >= r.reply_start + 2 && r.bytes[r.reply_start] == 'P') {
+    report_load_progress(6 * static_cast<unsigned char>(r.bytes[r.reply_start + 1]));
+    r.reply_start += 2;
+  }
+  if (r.bytes.size() > r.reply_start && r.bytes[r.reply_start] != 'P') r.in_reply = true;
+}
 
 // Reads the child's pipe to EOF (the child exiting or dying closes its end), with a
 // wall-clock bound for a child that stops without using CPU; then reaps it.
@@ -915,8 +952,10 @@ ChildReply await_child(pid_t pid, int fd) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     r.bytes.append(buffer, static_cast<std::size_t>(n));
+    take_progress(r);
   }
   close(fd);
+  r.bytes.erase(0, r.reply_start);
   while (waitpid(pid, &r.status, 0) < 0 && errno == EINTR) {
   }
   return r;

@@ -42,7 +42,10 @@ namespace skinlab {
 // 512 MB stack, under limits of 2 GB of address space (beyond what the fork
 // inherited) and 30 s of CPU time; the child sends the Model back over a pipe
 // (model_wire.hpp) and the parent checks it before use. A crash, an abort, a limit
-// hit or a malformed reply is one Error line. Only the formats listed in
+// hit or a malformed reply is one Error line. Ahead of its reply the child sends
+// assimp's progress, which the parent reports to its thread's LoadControl (0 to
+// 600 per mille, load_control.hpp); a cancelled control kills the child within
+// a tenth of a second ("FILE: loading cancelled"). Only the formats listed in
 // skinned_format (assimp_import.cpp) are handed to assimp.
 // Test only: SKINLAB_IMPORT_MEMORY_MB and SKINLAB_IMPORT_CPU_SECONDS override the
 // limits; SKINLAB_TEST_IMPORTER=segv|abort|allocate|spin|garbage makes the child
