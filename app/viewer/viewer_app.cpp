@@ -60,8 +60,9 @@ void ViewerApp::load_slot(int index) {
 
 void ViewerApp::select(int index, float aspect) {
   if (index < -1 || index >= slot_count()) return;
-  // Another model chosen meanwhile: the load under way is no longer wanted.
-  if (loading_ && (index < 0 || loading_->slot() != slots_[static_cast<std::size_t>(index)].get())) cancel_loading();
+  // A model shown now supersedes the load under way (poll_loading lets go of a
+  // finished one before it selects its slot).
+  cancel_loading();
   // Keep the playback choices across models; the clip and time start over.
   const bool playing = player_ ? player_->playing() : true;
   const double speed = player_ ? player_->speed() : 1.0;

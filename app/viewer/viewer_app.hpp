@@ -49,7 +49,8 @@ class ViewerApp {
   void load_slot(int index);
   // Makes slot `index` current (-1: none): loads it if not tried yet, uploads it,
   // sizes the pose, puts the camera on it.
-  // A model that cannot be uploaded keeps its error in the slot.
+  // A model that cannot be uploaded keeps its error in the slot. Cancels a load
+  // under way in the background.
   void select(int index, float aspect);
   // Which unread slots select_in_background reads on a worker thread: none (a
   // scripted run: --frames, --screenshot, options on the first model), imports
