@@ -1,4 +1,4 @@
-// skinlab-cli bench skin|gpu|load [--model M] [--vertices N] [--out FRAME.png] [--json]:
+// skinlab-cli bench skin|gpu|load|pose|startup [--model M] [--vertices N] [--out FRAME.png] [--json]:
 // how fast the inner loops run on this machine (--vertices: bench skin's size;
 // --out: bench gpu's last GPU-skinned frame of 64 cats, to look at). A benchmark,
 // never a test: figures are medians of several runs after a warm-up, and the ratios
@@ -19,6 +19,8 @@
 
 #include "app/cli/bench_cor.hpp"
 #include "app/cli/bench_gpu.hpp"
+#include "app/cli/bench_pose.hpp"
+#include "app/cli/bench_startup.hpp"
 #include "app/cli/bench_stats.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/json_writer.hpp"
@@ -424,19 +426,21 @@ int bench_load(const Options& o) {
 }
 
 int run(const Options& o) {
-  if (o.positional.empty()) throw UsageError("bench: expected skin, gpu, load or cor");
+  if (o.positional.empty()) throw UsageError("bench: expected skin, gpu, load, pose, startup or cor");
   const std::string& what = o.positional[0];
   if (what == "skin") return bench_skin(o);
   if (what == "load") return bench_load(o);
   if (what == "cor") return bench_cor(o, find_course_cat());
   if (what == "gpu") return bench_gpu(o, chosen_model(o, "gpu"));
-  throw UsageError("bench: expected skin, gpu, load or cor, not '" + what + "'");
+  if (what == "startup") return bench_startup(o);
+  if (what == "pose") return bench_pose(o);
+  throw UsageError("bench: expected skin, gpu, load, pose, startup or cor, not '" + what + "'");
 }
 
 }  // namespace
 
 const Command& bench_command() {
-  static const Command c{"bench", "bench skin|gpu|load|cor [--large] [--model M] [--vertices N] [--out FRAME.png] [--json]",
+  static const Command c{"bench", "bench skin|gpu|load|pose|startup|cor [--large] [--model M] [--vertices N] [--out FRAME.png] [--json]",
                          {"--json", "--model", "--vertices", "--out", "--large"}, 1, run};
   return c;
 }

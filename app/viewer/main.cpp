@@ -21,6 +21,7 @@
 #include "app/viewer/input.hpp"
 #include "app/viewer/model_picker.hpp"
 #include "app/viewer/panel.hpp"
+#include "app/viewer/process_clock.hpp"
 #include "app/viewer/screenshot.hpp"
 #include "app/viewer/start.hpp"
 #include "app/viewer/viewer_app.hpp"
@@ -87,9 +88,17 @@ void print_view_if_changed(const ViewerApp& app, glm::mat4& last) {
   std::printf("\n");
 }
 
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 // One frame's input, panel and animation step of `dt` seconds, from ImGui's new
-// frame to its render; what the keys asked for.
+// frame to its render; what the keys asked for. The pose's time goes to the
+// breakdown's pose part, the rest to the interface (a finished background load's
+// upload, before, to other).
 KeyRequests update_frame(ViewerApp& app, GLFWwindow* window, float aspect, double dt) {
+  app.poll_loading(aspect);  // a model read in the background, uploaded once ready
+  const double start = steady_seconds();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
@@ -100,8 +109,12 @@ KeyRequests update_frame(ViewerApp& app, GLFWwindow* window, float aspect, doubl
   place_windows(app, window);
   if (app.settings.show_panel) draw_panel(app, aspect);
   draw_help_overlay(!app.settings.show_panel);
+  const double pose_start = steady_seconds();
   app.update(dt);
+  const double pose_end = steady_seconds();
   ImGui::Render();
+  app.frame_breakdown.add(FramePart::pose, pose_end - pose_start);
+  app.frame_breakdown.add(FramePart::interface, steady_seconds() - start - (pose_end - pose_start));
   return keys;
 }
 
@@ -129,6 +142,7 @@ int run(const ViewerArgs& args) {
   install_input_callbacks(window->window());  // after ImGui's, which they call first
   ViewerApp app(make_slots(args.models, args.cylinder), args.view);
   place_windows(app, window->window());
+  app.background_loading = startup_background_loading(args);
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
   install_drop_target(window->window());
   std::vector<std::string> dropped;  // files and folders dropped on the window, opened as models
@@ -140,9 +154,10 @@ int run(const ViewerArgs& args) {
   for (int frame = 0; !glfwWindowShouldClose(window->window()); ++frame) {
     const auto frame_start = std::chrono::steady_clock::now();
     const std::uint64_t allocations_before = allocation_count();
-    const double input_time =
-        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    const double input_time = steady_seconds();
+    app.frame_breakdown.next_frame(input_time);
     glfwPollEvents();
+    app.frame_breakdown.add(FramePart::interface, steady_seconds() - input_time);
     const glm::ivec2 size = window->framebuffer_size();  // 0 x 0 when minimized
     if (take_dropped_paths(dropped)) open_models(app, dropped, aspect_of(size));
     const double now = glfwGetTime();
@@ -154,8 +169,13 @@ int run(const ViewerArgs& args) {
     const bool last = glfwWindowShouldClose(window->window()) || (args.frames > 0 && frame + 1 >= args.frames);
     const bool drawable = size.x > 0 && size.y > 0;
     if (drawable) {
+      const double render_start = steady_seconds();
       app.render(size);
+      const double render_end = steady_seconds();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      app.frame_breakdown.add(FramePart::skinning, app.skinning_seconds_last_render);
+      app.frame_breakdown.add(FramePart::drawing, render_end - render_start - app.skinning_seconds_last_render);
+      app.frame_breakdown.add(FramePart::interface, steady_seconds() - render_end);
     }
     // The frame's own work, before any screenshot (which allocates its path and file).
     app.allocations_last_frame = allocation_count() - allocations_before;
@@ -170,7 +190,13 @@ int run(const ViewerArgs& args) {
       }
       save_screenshot(args.screenshot, size, scratch);
     }
+    const double swap_start = steady_seconds();
     window->swap_buffers();
+    app.frame_breakdown.add(FramePart::drawing, steady_seconds() - swap_start);
+    if (frame == 0 && args.frames > 0) {  // what bench startup reads
+      std::printf("skinlab: first frame after %.3f s\n", seconds_since_process_start());
+      std::fflush(stdout);
+    }
     if (args.print_frames) {
       print_view_if_changed(app, printed_view);
       std::printf("skinlab: frame %d at %.6f\n", frame, input_time);

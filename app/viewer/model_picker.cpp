@@ -97,7 +97,7 @@ void model_picker(ViewerApp& app, float aspect) {
     for (int i = 0; i < app.slot_count(); ++i) {
       const ModelSlot& s = app.slot(i);
       ImGui::PushID(i);
-      if (ImGui::Selectable(s.label.c_str(), i == current) && i != current) app.select(i, aspect);
+      if (ImGui::Selectable(s.label.c_str(), i == current) && i != current) app.select_in_background(i, aspect);
       ImGui::PopID();
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.request.model.c_str());
     }

@@ -9,6 +9,7 @@ namespace skinlab::viewer {
 void load(ModelSlot& slot) {
   slot.model.reset();
   slot.error.clear();
+  slot.tried = true;
   try {
     slot.model = load_model(slot.request);
     if (slot.model->mesh.vertex_count() == 0) {
@@ -20,6 +21,10 @@ void load(ModelSlot& slot) {
   }
 }
 
+void load_if_untried(ModelSlot& slot) {
+  if (!slot.tried) load(slot);
+}
+
 std::vector<ModelSlot> make_slots(const std::vector<ModelRequest>& models, const CylinderParams& cylinder) {
   std::vector<ModelSlot> slots;
   bool have_cylinder = false;
@@ -27,7 +32,6 @@ std::vector<ModelSlot> make_slots(const std::vector<ModelRequest>& models, const
     ModelSlot s;
     s.label = model_display_name(r.model);  // the full path in the panel's tooltip
     s.request = r;
-    load(s);
     have_cylinder = have_cylinder || s.is_cylinder();
     slots.push_back(std::move(s));
   }
@@ -43,7 +47,6 @@ std::vector<ModelSlot> make_slots(const std::vector<ModelRequest>& models, const
     s.label = "cylinder";
     s.request.model = "cylinder";
     s.request.cylinder = cylinder;
-    load(s);
     slots.push_back(std::move(s));
   }
   return slots;

@@ -3,9 +3,11 @@
 #include <imgui.h>
 
 #include "app/viewer/animation_panel.hpp"
+#include "app/viewer/frame_breakdown_panel.hpp"
 #include "app/viewer/inspector_window.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/lesson_window.hpp"
+#include "app/viewer/loading_status.hpp"
 #include "app/viewer/method_comparison_panel.hpp"
 #include "app/viewer/model_picker.hpp"
 #include "app/viewer/timeline.hpp"
@@ -20,6 +22,7 @@ void model_section(ViewerApp& app, float aspect) {
   // The models, a remove button, every failure's message (model_picker.hpp).
   model_picker(app, aspect);
   const int current = app.current();
+  draw_loading_status(app);
   // What the importer adapted and the textures that could not be read: one
   // closed line unless asked for, so a model with many does not push the panel down.
   const Model* model = app.model();
@@ -172,7 +175,7 @@ void statistics_section(ViewerApp& app) {
   if (const Model* m = app.model())
     ImGui::Text("%zu vertices, %zu triangles, %d joints", m->mesh.vertex_count(), m->mesh.triangle_count(),
                 m->joint_count());
-  ImGui::Text("C++ heap allocations last frame: %llu", static_cast<unsigned long long>(app.allocations_last_frame));
+  draw_frame_breakdown(app);
 }
 
 }  // namespace
@@ -195,6 +198,7 @@ void draw_panel(ViewerApp& app, float aspect) {
   if (ImGui::CollapsingHeader("playback", ImGuiTreeNodeFlags_DefaultOpen)) playback_section(app);
   method_comparison_section(app);
   if (ImGui::CollapsingHeader("statistics", ImGuiTreeNodeFlags_DefaultOpen)) statistics_section(app);
+  draw_developer_section(app);
   if (ImGui::CollapsingHeader("controls")) controls_section(app, aspect);
   if (app.lesson_step < 0 && ImGui::Button("start the lesson (PageDown)")) move_lesson(app, +1, aspect);
   // Last, so that nothing above it moves while it shows (the saved screenshot's path).

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "app/viewer/animation_controls.hpp"
+#include "app/viewer/frame_breakdown.hpp"
+#include "app/viewer/model_loading.hpp"
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
 #include "app/viewer/layout.hpp"
@@ -45,9 +47,32 @@ class ViewerApp {
   // Removes slot `index`; the one after takes its index. Removing the current
   // slot leaves no model current (current() == -1) until select().
   void remove_slot(int index);
-  // Makes slot `index` current (-1: none): uploads it, sizes the pose, puts the camera on it.
-  // A model that cannot be uploaded keeps its error in the slot.
+  // Loads slot `index` if it has not been tried yet (model_slots.hpp).
+  void load_slot(int index);
+  // Makes slot `index` current (-1: none): loads it if not tried yet, uploads it,
+  // sizes the pose, puts the camera on it.
+  // A model that cannot be uploaded keeps its error in the slot. Cancels a load
+  // under way in the background.
   void select(int index, float aspect);
+  // Which unread slots select_in_background reads on a worker thread: none (a
+  // scripted run: --frames, --screenshot, options on the first model), imports
+  // only (assimp files, which may take seconds), or every one.
+  enum class BackgroundLoading { none, imports, all };
+  BackgroundLoading background_loading = BackgroundLoading::imports;
+  // select(), except that a slot not read yet (as background_loading says) is
+  // read on a worker thread first (model_loading.hpp): the current model keeps
+  // drawing meanwhile, and stays when the load fails or is cancelled.
+  void select_in_background(int index, float aspect);
+  // Once a frame: when the load has finished, uploads and selects its slot, or
+  // keeps its error (and, with no model shown yet, starts on the next unread slot).
+  void poll_loading(float aspect);
+  // Whether select_in_background would read slot `index` on a worker thread.
+  bool reads_in_background(int index) const;
+  // The load under way, or null.
+  const BackgroundLoad* loading() const { return loading_.get(); }
+  void cancel_loading();
+  // Cancelled loads whose workers have not finished yet (poll_loading drops the others).
+  std::size_t cancelled_loads_running() const;
   // Rebuilds the cylinder slot from `cylinder_params` and re-uploads it when current.
   void rebuild_cylinder(float aspect);
 
@@ -129,6 +154,10 @@ class ViewerApp {
   PathTiming gpu_timing, cpu_timing;
   std::uint64_t allocations_last_frame = 0;  // C++ heap allocations (allocation_counter.hpp)
   MethodComparison comparison;  // the panel's "methods compared" numbers (method_comparison.hpp)
+  FrameBreakdown frame_breakdown;            // main.cpp measures, the panel shows
+  // The last render()'s skinning and its upload (all views), in seconds: the
+  // breakdown's skinning part.
+  double skinning_seconds_last_render = 0.0;
   Selection selection;   // the clicked joint or vertex (picking.hpp), shown by the inspector
   int lesson_step = -1;  // the lesson's current step (lesson.hpp), -1 outside the lesson
   std::string lesson_note;  // what the step had to change (another model), or empty
@@ -138,6 +167,9 @@ class ViewerApp {
  private:
   std::vector<std::unique_ptr<ModelSlot>> slots_;  // owned one by one: addresses never move
   std::unique_ptr<gpu::Renderer> renderer_;
+  std::unique_ptr<BackgroundLoad> loading_;
+  std::vector<std::unique_ptr<BackgroundLoad>> cancelled_loads_;  // dropped once their workers finish
+  std::optional<ModelTextures> loaded_textures_;  // a finished load's, for the select() that uploads it
   std::optional<gpu::RenderModel> render_model_;
   gpu::Ground ground_;
   std::optional<Player> player_;

@@ -17,8 +17,7 @@ static const std::string kAcceptedModelFiles =
                 "one of its files, or a skinned file assimp imports: ") +
     imported_format_list();
 
-// A file whose extension is none of the course's formats goes to assimp (glTF, FBX, .x, ...).
-static bool is_assimp_file(const std::string& path) {
+bool is_assimp_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return false;
   std::string ext = std::filesystem::path(path).extension().string();

@@ -7,17 +7,14 @@
 #include "app/viewer/start.hpp"
 #include "app/viewer/viewer_app.hpp"
 #include "gpu/context.hpp"
+#include "tests/viewer/headless_context.hpp"
 
 using namespace skinlab;
 using namespace skinlab::viewer;
 
 namespace {
 
-gpu::GlContext& context() {
-  static std::unique_ptr<gpu::GlContext> c = gpu::create_headless_context(64, 64);
-  c->make_current();
-  return *c;
-}
+gpu::GlContext& context() { return test::viewer_context(); }
 
 std::vector<ModelRequest> requests(std::initializer_list<const char*> names) {
   std::vector<ModelRequest> r;
@@ -39,8 +36,13 @@ float max_difference(const glm::mat4& a, const glm::mat4& b) {
 }  // namespace
 
 TEST_CASE("slots: the command line's models, then the cylinder, failures keep their message", "[app]") {
-  const auto slots = make_slots(requests({"/nonexistent/model", "cylinder"}), {});
+  auto slots = make_slots(requests({"/nonexistent/model", "cylinder"}), {});
   REQUIRE(slots.size() == 2);  // the cylinder was named: not added twice
+  // Nothing is read before it is shown.
+  CHECK_FALSE(slots[0].tried);
+  CHECK_FALSE(slots[1].tried);
+  CHECK_FALSE(slots[1].model);
+  for (ModelSlot& s : slots) load_if_untried(s);
   CHECK_FALSE(slots[0].model);
   CHECK(slots[0].error.find("/nonexistent/model") != std::string::npos);
   CHECK(slots[1].model);
