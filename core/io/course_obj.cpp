@@ -6,6 +6,7 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <climits>
 
 #include "core/io/course_obj.hpp"
 #include "core/io/line_reader.hpp"
@@ -16,9 +17,19 @@ namespace {
 
 constexpr int kMaxCorners = 255;  // tinyobjloader counts a face's corners in a byte
 
+// A corner's index past the lines of its kind read so far: OBJ allows it, but the
+// file's end must bring that many (checked before anything is indexed).
+struct ForwardIndex {
+  long line;
+  int corner;  // from 0
+  int kind;    // 0 v, 1 vt, 2 vn
+  long index;  // from 1
+};
+
 struct ObjScan {
   std::size_t v = 0, vt = 0, vn = 0;
   std::vector<long> face_lines;  // line of each f, in file order
+  std::vector<ForwardIndex> forward;  // usually none
   long last_line = 0;
   std::vector<long> sk_lines;  // line of each sk, in file order
   std::vector<float> raw_sums;  // per sk line, before normalization
@@ -35,10 +46,27 @@ void expect_numbers(const LineReader& r, std::string_view rest, int at_least, in
   if (n < at_least) throw r.error(std::string("too few numbers: the line should hold ") + what);
 }
 
-// "i", "i/j", "i//k" or "i/j/k", each a non-zero integer; a negative (relative)
-// index may reach back at most to the first line of its kind read so far.
-void expect_corner(const LineReader& r, std::string_view corner, const std::size_t (&seen)[3]) {
-  static const char* const kinds[3] = {"v", "vt", "vn"};
+const char* const kIndexKinds[3] = {"v", "vt", "vn"};
+
+// One index of a corner, non-zero and within int (tinyobjloader keeps 32 bits:
+// 4294967298 would become 2); a negative (relative) one may reach back at most to
+// the first line of its kind read so far, a positive one past them is recorded.
+void expect_index(const LineReader& r, std::string_view corner, int corner_number, int kind, long index,
+                  const std::size_t (&seen)[3], std::vector<ForwardIndex>& forward) {
+  if (index > INT_MAX || index < -INT_MAX)
+    throw r.error("face corner '" + std::string(corner) + "': " + kIndexKinds[kind] + " index " +
+                  std::to_string(index) + " is beyond the largest index an OBJ reader keeps (" +
+                  std::to_string(INT_MAX) + ")");
+  if (index < 0 && static_cast<std::size_t>(-index) > seen[kind])
+    throw r.error("face corner '" + std::string(corner) + "': relative index " + std::to_string(index) +
+                  " reaches before the first " + kIndexKinds[kind] + " (" + std::to_string(seen[kind]) + " so far)");
+  if (index > 0 && static_cast<std::size_t>(index) > seen[kind])
+    forward.push_back({r.number(), corner_number, kind, index});
+}
+
+// "i", "i/j", "i//k" or "i/j/k", each a non-zero integer index (expect_index).
+void expect_corner(const LineReader& r, std::string_view corner, int corner_number, const std::size_t (&seen)[3],
+                   std::vector<ForwardIndex>& forward) {
   int parts = 0;
   std::size_t start = 0;
   while (true) {
@@ -51,10 +79,7 @@ void expect_corner(const LineReader& r, std::string_view corner, const std::size
       if (!parse_long(part, index) || index == 0)
         throw r.error("face corner '" + std::string(corner) + "' is not of the form v, v/vt, v//vn or v/vt/vn " +
                       "with non-zero integer indices");
-      const std::size_t kind = static_cast<std::size_t>(parts - 1);
-      if (index < 0 && static_cast<std::size_t>(-index) > seen[kind])
-        throw r.error("face corner '" + std::string(corner) + "': relative index " + std::to_string(index) +
-                      " reaches before the first " + kinds[kind] + " (" + std::to_string(seen[kind]) + " so far)");
+      expect_index(r, corner, corner_number, parts - 1, index, seen, forward);
     }
     if (slash == std::string_view::npos) break;
     if (parts == 3) throw r.error("face corner '" + std::string(corner) + "' has more than three indices");
@@ -109,11 +134,11 @@ ObjScan scan(const std::string& path, const std::string& text, int joint_count, 
       Fields fields(r, rest);
       int corners = 0;
       for (std::string_view c = fields.token(); !c.empty(); c = fields.token()) {
-        expect_corner(r, c, {s.v, s.vt, s.vn});
+        if (corners == kMaxCorners) throw r.error("a face may have at most 255 corners");
+        expect_corner(r, c, corners, {s.v, s.vt, s.vn}, s.forward);
         ++corners;
       }
       if (corners < 3) throw r.error("a face needs at least 3 corners, this one has " + std::to_string(corners));
-      if (corners > kMaxCorners) throw r.error("a face may have at most 255 corners");
       s.face_lines.push_back(r.number());
     }
   }
@@ -140,7 +165,8 @@ std::string first_serious_warning(const std::string& warnings) {
   return "";
 }
 
-// The scan's counts: v lines, one sk line a v, f lines.
+// The scan's counts: v lines, one sk line a v, f lines, and each index a corner gave
+// past the lines read so far within the whole file's.
 void check_line_counts(const std::string& path, const ObjScan& s) {
   if (s.v == 0) throw file_error(path, s.last_line, "no v lines: not a mesh");
   const std::size_t sk = s.sk_lines.size();
@@ -152,6 +178,12 @@ void check_line_counts(const std::string& path, const ObjScan& s) {
                                      " v lines: the course's OBJ gives one per v, in v order");
   }
   if (s.face_lines.empty()) throw file_error(path, s.last_line, "no f lines (truncated?)");
+  const std::size_t totals[3] = {s.v, s.vt, s.vn};
+  for (const ForwardIndex& f : s.forward)
+    if (static_cast<std::size_t>(f.index) > totals[f.kind])
+      throw file_error(path, f.line, "corner " + std::to_string(f.corner + 1) + " refers to " + kIndexKinds[f.kind] +
+                                         " " + std::to_string(f.index) + " but the file has " +
+                                         std::to_string(totals[f.kind]) + " " + kIndexKinds[f.kind] + " lines");
 }
 
 // tinyobjloader's reading of `text`, which must find the v, vt and vn the scan counted.

@@ -231,6 +231,15 @@ TEST_CASE("bad OBJ files are reported at their line", "[course][format][errors]"
   SECTION("NaN in an sk weight") { require_error("m.obj", replace_line(obj, 15, "sk 0 nan 1 0.5 0 0 0 0 0 0 0 0"), 15, "not a finite number"); }
   SECTION("a v with two numbers") { require_error("m.obj", replace_line(obj, 2, "v 0 0"), 2, "too few numbers"); }
   SECTION("a face beyond the vertices") { require_error("m.obj", replace_line(obj, 19, "f 2/2/2 5/4/4 3/3/3"), 19, "refers to v 5 but the file has 4 v lines"); }
+  SECTION("a face index that 32 bits would wrap to 2") {
+    require_error("m.obj", replace_line(obj, 18, "f 1/1/1 4294967298/2/2 3/3/3"), 18, "v index 4294967298 is beyond the largest index an OBJ reader keeps (2147483647)");
+  }
+  SECTION("a face index just past INT_MAX") { require_error("m.obj", replace_line(obj, 19, "f 2/2/2 4/4/4 3/2147483648/3"), 19, "vt index 2147483648 is beyond"); }
+  SECTION("a relative index below -INT_MAX") { require_error("m.obj", replace_line(obj, 19, "f 2/2/2 4/4/4 3/3/-2147483648"), 19, "vn index -2147483648 is beyond"); }
+  SECTION("a face index above the file's v lines, before any is indexed") {
+    // A face ahead of the v lines it names is valid OBJ; one naming a v the file never has is not.
+    require_error("m.obj", "f 1 2 7\n" + obj, 1, "corner 3 refers to v 7 but the file has 4 v lines");
+  }
   SECTION("a relative face index before the start") { require_error("m.obj", replace_line(obj, 19, "f -5 -1 -2"), 19, "relative index -5 reaches before the first v (4 so far)"); }
   SECTION("a relative vt index before the start") { require_error("m.obj", replace_line(obj, 19, "f -1/-5/1 -2/-1/2 -3/-2/3"), 19, "before the first vt"); }
   SECTION("a face beyond the vt") { require_error("m.obj", replace_line(obj, 18, "f 1/9/1 2/2/2 3/3/3"), 18, "refers to vt 9"); }
