@@ -10,6 +10,9 @@
 #if defined(__SSE__)
 #include <xmmintrin.h>
 #endif
+#if defined(__x86_64__)
+#include <cpuid.h>  // the x86-64-v3 features clang 14's __builtin_cpu_supports cannot name
+#endif
 
 #include "core/model/skin_weights.hpp"
 #include "core/skin/skinning_spans.hpp"
@@ -505,8 +508,21 @@ __attribute__((target("arch=x86-64-v3"))) void skin_v3_positions(const Arrays& a
   skin_range<Wide8, false>(a, begin, end);
 }
 
+// Each feature of x86-64-v3 (and v2 below it), which the kernels' target lets the
+// compiler use: clang 14's __builtin_cpu_supports takes no level names (gcc 12 does),
+// nor "f16c", "lzcnt" or "movbe", read here from CPUID (leaf 1 ECX, leaf 0x80000001 ECX).
+bool cpu_has_x86_64_v3_features() {
+  unsigned eax = 0, ebx = 0, ecx1 = 0, ecx81 = 0, edx = 0;
+  if (!__get_cpuid(1, &eax, &ebx, &ecx1, &edx) || !__get_cpuid(0x80000001, &eax, &ebx, &ecx81, &edx)) return false;
+  const bool by_cpuid = (ecx1 & bit_F16C) && (ecx1 & bit_MOVBE) && (ecx81 & bit_LZCNT);
+  return by_cpuid && __builtin_cpu_supports("sse3") && __builtin_cpu_supports("ssse3") &&
+         __builtin_cpu_supports("sse4.1") && __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("popcnt") &&
+         __builtin_cpu_supports("avx") && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+         __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+}
+
 bool cpu_has_x86_64_v3() {
-  static const bool has = __builtin_cpu_supports("x86-64-v3");
+  static const bool has = cpu_has_x86_64_v3_features();
   return has;
 }
 
@@ -521,7 +537,11 @@ __attribute__((target("arch=x86-64-v4"))) void skin_v4_positions(const Arrays& a
 }
 
 bool cpu_has_x86_64_v4() {
-  static const bool has = __builtin_cpu_supports("x86-64-v4") && !std::getenv("SKINLAB_NO_V4");
+  // x86-64-v4: v3 and the AVX-512 subsets F, BW, CD, DQ and VL.
+  static const bool has = cpu_has_x86_64_v3() && __builtin_cpu_supports("avx512f") &&
+                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512cd") &&
+                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+                          !std::getenv("SKINLAB_NO_V4");
   return has;
 }
 #endif

@@ -94,26 +94,66 @@ FastSkinningJob fast_job(const Data& d, Output& o, bool with_normals, ThreadPool
   return job;
 }
 
-// Every vertex within float rounding of the reference: positions relative to their
-// magnitude (up to about 35 here), normals absolutely (they are unit vectors). The
-// sheared matrices lose a few more bits on the normals (renormalizing a shortened
-// vector magnifies its rounding), hence the looser normal bound for them.
-void require_equal(const Output& got, const Output& want, float normal_bound = 2e-6f) {
+// How far two float evaluations of the same blend may differ, derived rather than
+// tuned (the order of the sums, FMA contraction and the rsqrt step differ between the
+// kernels, the reference and optimization levels). u = 2^-24, gamma(n) = n u / (1 - n u):
+// a sum of n products computed in any order, with or without FMA, is within
+// gamma(n) * sum |terms| of the exact sum (Higham, Accuracy and Stability, 3.1).
+// - Blend: m = sum_i w_i S_i, six products an element: gamma(6) * sum_i w_i |S_i|.
+// - Position p_k = sum_l m_kl r_l + m_k3 (four more terms): within gamma(10) * P_k of the
+//   exact value, P_k = sum_i w_i (sum_l |S_i,kl| |r_l| + |S_i,k3|).
+// - Normal before normalizing, n_k = sum_l m_kl r_l (three terms): gamma(9) * N_k, N_k
+//   the same sum without the translation. Normalizing: |a/|a| - b/|b|| <= 2 |a - b| / |b|,
+//   so the unit normal is within 2 gamma(9) |N| / |n| of the exact one (short blends
+//   of diverging joints, |n| << 1, lose the most), plus its own rounding: the reference's
+//   sqrt and division are within 4 u, the kernels' 12-bit rsqrt estimate (relative
+//   error at most 1.5 * 2^-12) after one Newton step within 1.5 (1.5 * 2^-12)^2 + 4 u,
+//   under 8 u.
+// Two evaluations each within such a bound of the exact value: twice the first terms.
+struct Bounds {
+  float position, normal;
+};
+
+double gamma_n(int n) {
+  const double u = std::ldexp(1.0, -24);
+  return n * u / (1.0 - n * u);
+}
+
+Bounds derived_bounds(const Data& d, std::size_t v) {
+  const double u = std::ldexp(1.0, -24);
+  glm::dvec3 P(0.0), N(0.0), n(0.0);  // magnitudes, and the exact normal in double
+  for (int i = 0; i < kMaxInfluences; ++i) {
+    const double w = d.weights[kMaxInfluences * v + static_cast<std::size_t>(i)];
+    const glm::dmat4 S(d.matrices[static_cast<std::size_t>(d.joints[kMaxInfluences * v + static_cast<std::size_t>(i)])]);
+    for (int k = 0; k < 3; ++k) {
+      double rotated_p = 0.0, rotated_n = 0.0;
+      for (int l = 0; l < 3; ++l) {
+        rotated_p += std::abs(S[l][k]) * std::abs(double{d.rest_positions[v][l]});
+        rotated_n += std::abs(S[l][k]) * std::abs(double{d.rest_normals[v][l]});
+        n[k] += w * S[l][k] * d.rest_normals[v][l];
+      }
+      P[k] += w * (rotated_p + std::abs(S[3][k]));
+      N[k] += w * rotated_n;
+    }
+  }
+  const double length = glm::length(n);
+  const double normal = length > 0.0 ? 2.0 * (2.0 * gamma_n(9) * glm::length(N) / length) + (4.0 + 8.0) * u : 0.0;
+  return {static_cast<float>(2.0 * gamma_n(10) * glm::length(P)), static_cast<float>(normal)};
+}
+
+// Every vertex within its derived bound of the reference (a vertex blended to a zero
+// normal keeps its rest normal in both: bound 0).
+void require_equal(const Output& got, const Output& want, const Data& d) {
   REQUIRE(got.positions.size() == want.positions.size());
   REQUIRE(got.normals.size() == want.normals.size());
-  float worst_p = 0.0f, worst_n = 0.0f;
-  std::size_t worst_v = 0;
   for (std::size_t v = 0; v < want.positions.size(); ++v) {
-    const float e = glm::length(got.positions[v] - want.positions[v]) / (1.0f + glm::length(want.positions[v]));
-    if (!(e <= worst_p)) worst_p = e, worst_v = v;
+    const Bounds b = derived_bounds(d, v);
+    const float e = glm::length(got.positions[v] - want.positions[v]);
+    if (!(e <= b.position)) FAIL("vertex " << v << ": position error " << e << " above its bound " << b.position);
+    if (want.normals.empty()) continue;
+    const float en = glm::length(got.normals[v] - want.normals[v]);
+    if (!(en <= b.normal)) FAIL("vertex " << v << ": normal error " << en << " above its bound " << b.normal);
   }
-  for (std::size_t v = 0; v < want.normals.size(); ++v) {
-    const float e = glm::length(got.normals[v] - want.normals[v]);
-    if (!(e <= worst_n)) worst_n = e;
-  }
-  INFO("worst position error " << worst_p << " at vertex " << worst_v << ", worst normal error " << worst_n);
-  REQUIRE(worst_p < 2e-6f);
-  REQUIRE(worst_n < normal_bound);
 }
 
 }  // namespace
@@ -168,7 +208,7 @@ TEST_CASE("fast skinning equals the reference on every vertex", "[fast_skinning]
       job.portable_only = portable;
       REQUIRE(job.validate());
       REQUIRE(job.run());
-      require_equal(got, want, kind == Matrices::affine ? 1e-5f : 2e-6f);
+      require_equal(got, want, d);
     }
   }
 }
@@ -183,10 +223,10 @@ TEST_CASE("fast skinning: more joints than the aligned copy holds, and odd verte
   const Data d = random_skin(count, joint_count, Matrices::rigid, 77u + static_cast<unsigned>(count));
   Output got;
   REQUIRE(fast_job(d, got, true, nullptr).run());
-  require_equal(got, reference(d, true));
+  require_equal(got, reference(d, true), d);
   Output positions_only;
   REQUIRE(fast_job(d, positions_only, false, nullptr).run());
-  require_equal(positions_only, reference(d, false));
+  require_equal(positions_only, reference(d, false), d);
 }
 
 TEST_CASE("fast skinning: a vertex whose weights are all zero keeps its rest normal", "[fast_skinning]") {
@@ -206,7 +246,7 @@ TEST_CASE("fast skinning: max_threads limits the parts, results unchanged", "[fa
     FastSkinningJob job = fast_job(d, got, true, &pool);
     job.max_threads = max_threads;
     REQUIRE(job.run());
-    require_equal(got, want);
+    require_equal(got, want, d);
   }
 }
 
@@ -249,7 +289,7 @@ TEST_CASE("fast skinning: validation", "[fast_skinning]") {
       // index had been the last joint.
       Data clamped = e;
       clamped.joints[6 * 2 + 0] = 3;
-      require_equal(o, reference(clamped, true));
+      require_equal(o, reference(clamped, true), clamped);
     }
   }
   SECTION("joint indices out of range inside a block of 64 and in the tail after it") {
@@ -263,7 +303,7 @@ TEST_CASE("fast skinning: validation", "[fast_skinning]") {
     FastSkinningJob job = fast_job(e, o, true, nullptr);
     REQUIRE_FALSE(job.validate());
     REQUIRE(job.run());
-    require_equal(o, reference(clamped, true));
+    require_equal(o, reference(clamped, true), clamped);
   }
   SECTION("no vertices") {
     Data e;
