@@ -3,7 +3,9 @@
 list(APPEND CMAKE_MODULE_PATH ${Catch2_DIR})
 include(Catch)
 file(GLOB SKINLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*/*.cpp)  # mirrors core/
-add_executable(skinlab_core_tests ${SKINLAB_CORE_TESTS})
+# The replaced operator new of the allocation tests (tests/alloc/counting_new.cpp, every
+# form, so ASan sees no mismatched pair) counts for this program's no-allocation tests too.
+add_executable(skinlab_core_tests ${SKINLAB_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/alloc/counting_new.cpp)
 target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
 # assimp and tinygltf too: tests compute references from their own reading of the files.
 target_link_libraries(skinlab_core_tests PRIVATE skinlab_io assimp::assimp TinyGLTF::TinyGLTF Catch2::Catch2WithMain)
@@ -60,7 +62,7 @@ endif()
 # pictures, GL and shader errors; and `skinlab-cli render` / `export --skinning gpu`.
 file(GLOB SKINLAB_GPU_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 # The heap-allocation counter of the core tests serves this program too.
-add_executable(skinlab_gpu_tests ${SKINLAB_GPU_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/core/anim/test_player_allocations.cpp)
+add_executable(skinlab_gpu_tests ${SKINLAB_GPU_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/alloc/counting_new.cpp)
 target_compile_options(skinlab_gpu_tests PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab_gpu_tests PRIVATE skinlab_gpu skinlab_io Catch2::Catch2WithMain)
 target_compile_definitions(skinlab_gpu_tests PRIVATE

@@ -11,11 +11,7 @@
 #include "core/anim/pose.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu_fixture.hpp"
-
-namespace skinlab::test {
-extern std::atomic<bool> g_count_allocations;
-extern std::atomic<long> g_allocations;
-}  // namespace skinlab::test
+#include "tests/alloc/counting_new.hpp"  // operator new counted (every form)
 
 using namespace skinlab;
 
@@ -28,11 +24,11 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
   evaluate_pose(model, 0, 1.5, ClipEnd::clamp, pose);
 
   // The control: the counter sees an allocation when there is one.
-  test::g_allocations = 0;
-  test::g_count_allocations = true;
+  alloc_test::allocations = 0;
+  alloc_test::counting = true;
   delete new std::vector<int>(3);
-  test::g_count_allocations = false;
-  REQUIRE(test::g_allocations == 2);
+  alloc_test::counting = false;
+  REQUIRE(alloc_test::allocations == 2);
 
   for (const SkinningMethod method : {SkinningMethod::linear_blend, SkinningMethod::dual_quaternion})
   for (const gpu::Skinning skinning : {gpu::Skinning::gpu, gpu::Skinning::cpu}) {
@@ -49,16 +45,16 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
       renderer.end_frame();
     };
     frame();  // the first frame may size the shared overlay buffer
-    test::g_allocations = 0;
-    test::g_count_allocations = true;
+    alloc_test::allocations = 0;
+    alloc_test::counting = true;
     for (int i = 0; i < 5; ++i) {
       settings.camera.yaw_degrees += 10.0f;
       frame();
     }
-    test::g_count_allocations = false;
+    alloc_test::counting = false;
     INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning, "
                                                            << (method == SkinningMethod::dual_quaternion ? "DQS" : "LBS"));
-    CHECK(test::g_allocations == 0);
+    CHECK(alloc_test::allocations == 0);
   }
 
   // The split view: two passes with a different method each.
@@ -72,10 +68,10 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
     }
   };
   split_frame();
-  test::g_allocations = 0;
-  test::g_count_allocations = true;
+  alloc_test::allocations = 0;
+  alloc_test::counting = true;
   for (int i = 0; i < 5; ++i) split_frame();
-  test::g_count_allocations = false;
+  alloc_test::counting = false;
   INFO("split view");
-  CHECK(test::g_allocations == 0);
+  CHECK(alloc_test::allocations == 0);
 }

@@ -12,12 +12,7 @@
 #include "core/io/cylinder.hpp"
 #include "core/math/easing.hpp"
 #include "core/anim/player.hpp"
-
-namespace skinlab::test {
-// In test_player_allocations.cpp: counts operator new calls while set.
-extern std::atomic<bool> g_count_allocations;
-extern std::atomic<long> g_allocations;
-}  // namespace skinlab::test
+#include "tests/alloc/counting_new.hpp"  // operator new counted (every form)
 
 using namespace skinlab;
 
@@ -449,8 +444,8 @@ TEST_CASE("advancing and evaluating allocate nothing", "[player]") {
   std::vector<RigidFrame> delta(3);
   delta[2].rotation = axis_angle({1, 0, 0}, 40.0f);
   player.evaluate(pose);  // sizes the pose
-  test::g_allocations = 0;
-  test::g_count_allocations = true;
+  alloc_test::allocations = 0;
+  alloc_test::counting = true;
   for (int i = 0; i < 300; ++i) {
     if (i == 30) player.crossfade(kTwist, 1.0, Easing::ease_in_out);
     if (i == 45) player.crossfade(kBend, 0.5, Easing::ease_in);  // a fade during a fade
@@ -461,8 +456,8 @@ TEST_CASE("advancing and evaluating allocate nothing", "[player]") {
     player.advance(1.0 / 30.0);
     player.evaluate(pose);
   }
-  test::g_count_allocations = false;
-  REQUIRE(test::g_allocations == 0);
+  alloc_test::counting = false;
+  REQUIRE(alloc_test::allocations == 0);
 }
 
 TEST_CASE("a blink closes the rig's joints and leaves the pose bit for bit after 200 ms", "[player][additive][blink]") {

@@ -10,6 +10,7 @@
 #include "core/io/cylinder.hpp"
 #include "core/error.hpp"
 #include "core/io/timeline_script_reader.hpp"
+#include "tests/alloc/counting_new.hpp"  // operator new counted (every form)
 
 using namespace skinlab;
 
@@ -256,12 +257,6 @@ TEST_CASE("rendered frames cover the script's duration, named in time order", "[
   REQUIRE(timeline_frame_name(12344, 12345) == "frame_12344.png");
 }
 
-namespace skinlab::test {
-// In test_player_allocations.cpp: counts operator new calls while set.
-extern std::atomic<bool> g_count_allocations;
-extern std::atomic<long> g_allocations;
-}  // namespace skinlab::test
-
 TEST_CASE("evaluating a timeline allocates nothing", "[timeline]") {
   const Model model = cylinder();
   const TimelineScript s = bound(
@@ -271,9 +266,9 @@ TEST_CASE("evaluating a timeline allocates nothing", "[timeline]") {
   Timeline timeline(model, s, nullptr);
   Pose pose;
   timeline.evaluate(0.0, pose);  // sizes the pose
-  test::g_allocations = 0;
-  test::g_count_allocations = true;
+  alloc_test::allocations = 0;
+  alloc_test::counting = true;
   for (int i = 0; i < 150; ++i) timeline.evaluate(i / 30.0, pose);
-  test::g_count_allocations = false;
-  REQUIRE(test::g_allocations == 0);
+  alloc_test::counting = false;
+  REQUIRE(alloc_test::allocations == 0);
 }

@@ -13,6 +13,7 @@
 #include "core/anim/pose.hpp"
 #include "core/skin/linear_blend_skinning.hpp"
 #include "core/skin/skinning_spans.hpp"
+#include "tests/alloc/counting_new.hpp"  // operator new counted (every form)
 
 using namespace skinlab;
 
@@ -246,12 +247,6 @@ TEST_CASE("dual quaternion skinning refuses scaled joints and names them", "[dua
   REQUIRE(positions.size() == model.mesh.vertex_count());
 }
 
-namespace skinlab::test {
-// Defined with the counting operator new in test_player_allocations.cpp.
-extern std::atomic<bool> g_count_allocations;
-extern std::atomic<long> g_allocations;
-}  // namespace skinlab::test
-
 TEST_CASE("dual quaternion skinning allocates nothing per frame", "[dual_quaternion][skinning]") {
   const Model model = make_cylinder(CylinderParams{});
   Pose pose;
@@ -261,20 +256,20 @@ TEST_CASE("dual quaternion skinning allocates nothing per frame", "[dual_quatern
   DualQuaternionSkinningJob job;
   set_mesh_spans(job, model, positions, normals);
   job.dual_quaternions = dqs;
-  test::g_allocations = 0;
-  test::g_count_allocations = true;
+  alloc_test::allocations = 0;
+  alloc_test::counting = true;
   skinning_dual_quaternions(model, pose, dqs);
   const bool ran = job.run();
-  test::g_count_allocations = false;
+  alloc_test::counting = false;
   REQUIRE(ran);
-  REQUIRE(test::g_allocations == 0);
+  REQUIRE(alloc_test::allocations == 0);
   // And the counter does count: the whole-model helper sizes its buffers.
   std::vector<DualQuaternion> fresh;
   std::vector<glm::vec3> p, n;
-  test::g_count_allocations = true;
+  alloc_test::counting = true;
   skin_dual_quaternion(model, pose, fresh, p, n);
-  test::g_count_allocations = false;
-  REQUIRE(test::g_allocations > 0);
+  alloc_test::counting = false;
+  REQUIRE(alloc_test::allocations > 0);
 }
 
 TEST_CASE("a joint's uniform scale rides in its dual quaternion and blends linearly", "[dual_quaternion][skinning]") {
