@@ -16,11 +16,21 @@ namespace skinlab {
 
 namespace {
 
+// stb's failure reason, or `fallback` when it gives none. Printable ASCII only: stb
+// quotes bytes of the file in some (an unknown PNG chunk's type, newlines included),
+// and an error is one line.
+std::string stb_reason(const char* fallback) {
+  const char* why = stbi_failure_reason();
+  std::string reason = why && *why ? why : fallback;
+  for (char& c : reason)
+    if (c < 0x20 || c > 0x7e) c = '?';
+  return reason;
+}
+
 // stb's decoded pixels (or null, for its failure reason) into an Image.
 Image take_stb_pixels(unsigned char* data, int w, int h, const std::string& label) {
   if (data == nullptr) {
-    const char* why = stbi_failure_reason();
-    throw Error(label + ": cannot read the image (" + (why && *why ? why : "the decoder gave no reason") + ")");
+    throw Error(label + ": cannot read the image (" + stb_reason("the decoder gave no reason") + ")");
   }
   Image image;
   image.width = w;
@@ -93,8 +103,7 @@ ImageSize measure_image(const unsigned char* data, std::size_t size, const std::
   int w = 0, h = 0, channels = 0;
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
       !stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &channels)) {
-    const char* why = stbi_failure_reason();
-    throw Error(label + ": cannot read the " + noun + " (" + (why && *why ? why : "its header is malformed") + ")");
+    throw Error(label + ": cannot read the " + noun + " (" + stb_reason("its header is malformed") + ")");
   }
   if (w <= 0 || h <= 0 || static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > kMaxImagePixels)
     throw Error(label + ": the " + noun + " is " + std::to_string(w) + " x " + std::to_string(h) +
