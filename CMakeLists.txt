@@ -30,6 +30,23 @@ if(SKINLAB_TP_CAT STREQUAL "")
                  "skipped; to run them, set SKINLAB_TP_CAT=DIR or put it at ../shared/tp-cat, then configure again")
 endif()
 
+# Sanitized and fuzzing builds (`make asan`, `make fuzz`; clang, each in a build
+# directory of its own): SKINLAB_SANITIZE instruments every target, e.g. with
+# address,undefined,float-cast-overflow; SKINLAB_FUZZ adds the libFuzzer targets of
+# tests/fuzz (the code instrumented for coverage).
+set(SKINLAB_SANITIZE "" CACHE STRING "Sanitizers for every target (-fsanitize=LIST), e.g. address,undefined")
+option(SKINLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(NOT SKINLAB_SANITIZE STREQUAL "")
+  add_compile_options(-fsanitize=${SKINLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SKINLAB_SANITIZE})
+endif()
+if(SKINLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKINLAB_FUZZ needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(third_party/dependencies.cmake)
 add_subdirectory(core)
 add_subdirectory(gpu)

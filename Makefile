@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all bootstrap configure build run test clean
+.PHONY: all bootstrap configure build run test clean fuzz asan test-asan
 
 all: build
 
@@ -25,3 +25,30 @@ test: build
 
 clean:
 	rm -rf $(BUILD)
+
+# Fuzzing and sanitizers (README, "Tests"): clang, each in a build directory of its own.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+ASAN_BUILD ?= build-asan
+SANITIZERS = address,undefined,float-cast-overflow
+CLANG_CONFIGURE = CC=clang CXX=clang++ cmake -S . -DCMAKE_BUILD_TYPE=None \
+	"-DCMAKE_C_FLAGS=-O1 -gline-tables-only" "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only" -DSKINLAB_SANITIZE=$(SANITIZERS)
+# Leaks are findings; the suppressions name Mesa's libraries only (tests/sanitizers/lsan.supp).
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 SKINLAB_SANITIZED=1
+
+# Every libFuzzer target of tests/fuzz for FUZZ_SECONDS seconds each; fails on any finding.
+fuzz: bootstrap
+	@test -f $(FUZZ_BUILD)/CMakeCache.txt || $(CLANG_CONFIGURE) -B $(FUZZ_BUILD) -DSKINLAB_FUZZ=ON
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target skinlab_fuzz_targets
+	tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# The whole project built with clang -fsanitize=address,undefined (float-cast-overflow included).
+asan: bootstrap
+	@test -f $(ASAN_BUILD)/CMakeCache.txt || $(CLANG_CONFIGURE) -B $(ASAN_BUILD)
+	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+
+# The whole ctest suite on that build, with leak detection on.
+test-asan: asan
+	cd $(ASAN_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) --timeout 2400

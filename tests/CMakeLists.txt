@@ -102,3 +102,6 @@ endforeach()
 add_test(NAME packages.test_packages
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packages/test_packages.py ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
+
+# The fuzz targets (tests/fuzz): their replay drivers here, libFuzzer binaries in `make fuzz`.
+add_subdirectory(fuzz)
