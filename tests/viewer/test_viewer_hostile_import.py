@@ -11,7 +11,6 @@ MODELS = os.environ.get("SKINLAB_ASSIMP_MODELS", "/usr/share/assimp/models")
 FBX = os.path.join(MODELS, "FBX/huesitos.fbx")
 WANT = f"skinlab: {FBX}: the importer crashed (signal 11); the file is probably malformed"
 out_dir = tmpdir()
-shot = os.path.join(out_dir, "panel.png")
 
 with Xvfb() as x:
     env = dict(x.env(), SKINLAB_TEST_IMPORTER="segv")
@@ -29,9 +28,17 @@ with Xvfb() as x:
         check(errors == [WANT], f"stderr should be that one line: {errors!r}")
         print(f"error shown, viewer still drawing ({len(v.frame_times)} frames): {errors[0]}")
 
-    # The same start, drawn and saved: the panel beside the cylinder (looked at by hand
-    # when the test was written: the error text under the model list).
-    run([FBX, "--size", "800x600", "--show", "mesh,panel", "--frames", "3", "--screenshot", shot], env)
-    width, height, _ = read_png(shot)
-    check((width, height) == (800, 600), f"screenshot {width}x{height}")
+    # The same start drawn and saved: the panel (left 390 pixels) shows the error in red
+    # text (255, 115, 102) under the model list, which a good load of the file does not.
+    def red_text_pixels(run_env, name):
+        path = os.path.join(out_dir, name)
+        run([FBX, "--size", "800x600", "--show", "mesh,panel", "--frames", "3", "--screenshot", path], run_env)
+        width, height, rows = read_png(path)
+        return sum(1 for y in range(height) for x in range(min(390, width))
+                   if rows[y][x][0] > 180 and rows[y][x][1] < 140 and rows[y][x][2] < 140)
+
+    failed = red_text_pixels(env, "failed.png")
+    loaded = red_text_pixels(x.env(), "loaded.png")
+    check(failed > 500 and loaded == 0, f"red text pixels: {failed} with the failed import, {loaded} without")
+    print(f"red error text in the panel: {failed} pixels (none when the file loads)")
 print("ok")
