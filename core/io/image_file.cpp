@@ -1,5 +1,6 @@
 #include "core/io/image_file.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -99,6 +100,27 @@ const char* image_kind(const unsigned char* data, std::size_t size) {
   return nullptr;
 }
 
+namespace {
+
+// A whole PNG file's chunks each within it (stb reserves what a chunk's length says before
+// it reads the chunk: an 87-byte file declaring a 1.2 GB IDAT had it allocate 2 GB),
+// up to IEND or the end of the bytes. Throws Error naming `label`.
+void check_png_chunks(const unsigned char* data, std::size_t size, const std::string& label, const char* noun) {
+  std::size_t at = 8;  // after the signature
+  while (size - at >= 8) {
+    const std::uint32_t length = std::uint32_t{data[at]} << 24 | std::uint32_t{data[at + 1]} << 16 |
+                                 std::uint32_t{data[at + 2]} << 8 | std::uint32_t{data[at + 3]};
+    const bool end = std::memcmp(data + at + 4, "IEND", 4) == 0;
+    if (length > size - at - 8)
+      throw Error(label + ": cannot read the " + noun + " (a PNG chunk of " + std::to_string(length) +
+                  " bytes runs past the file's end at byte " + std::to_string(size) + ")");
+    if (end) return;
+    at += 8 + std::size_t{length} + std::min<std::size_t>(4, size - at - 8 - length);  // its CRC, when there
+  }
+}
+
+}  // namespace
+
 ImageSize measure_image(const unsigned char* data, std::size_t size, const std::string& label, const char* noun) {
   int w = 0, h = 0, channels = 0;
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
@@ -114,6 +136,7 @@ ImageSize measure_image(const unsigned char* data, std::size_t size, const std::
 Image decode_image(const unsigned char* data, std::size_t size, const std::string& label) {
   if (!image_kind(data, size)) throw Error(label + ": not a PNG or JPEG image (by its first bytes)");
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw Error(label + ": image too large");
+  if (std::strcmp(image_kind(data, size), "PNG") == 0) check_png_chunks(data, size, label, "image");
   measure_image(data, size, label, "image");
   int w = 0, h = 0, channels = 0;
   unsigned char* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &channels, 4);

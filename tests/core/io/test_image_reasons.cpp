@@ -36,3 +36,24 @@ TEST_CASE("an unknown critical PNG chunk named with a newline is refused on one 
     CHECK(m == "t.png: cannot read the image (A??Z PNG chunk not known)");
   }
 }
+
+TEST_CASE("a PNG chunk longer than the bytes left is refused before stb reserves it", "[image][errors]") {
+  // An 87-byte file whose IDAT declared 1,229,209,940 bytes had stb allocate 2 GB (found
+  // by tests/fuzz/texture as a timeout under ASan).
+  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  append_chunk(png, "IHDR", {0, 0, 0, 4, 0, 0, 0, 3, 8, 6, 0, 0, 0});
+  const std::size_t idat = png.size();
+  append_chunk(png, "IDAT", {1, 2, 3});
+  png[idat] = 0x49;  // length 0x49444154: 1,229,209,940
+  png[idat + 1] = 0x44;
+  png[idat + 2] = 0x41;
+  png[idat + 3] = 0x54;
+  const std::string want = "t.png: cannot read the image (a PNG chunk of 1229209940 bytes runs past the file's end at byte " +
+                           std::to_string(png.size()) + ")";
+  try {
+    decode_image(png.data(), png.size(), "t.png");
+    FAIL("decoded");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()) == want);
+  }
+}
