@@ -46,6 +46,20 @@ def read_obj(path):
     return vs, vns, fs
 
 
+def address_sanitized():
+    """Whether skinlab-cli was built with AddressSanitizer (`make asan`): its runtime is
+    linked into the binary."""
+    with open(CLI, "rb") as f:
+        return b"__asan_init" in f.read()
+
+
+# Under AddressSanitizer an allocation past the import child's address-space limit ends
+# in ASan's out-of-memory report and exit 1 (its malloc and operator new never fail
+# softly), not in std::bad_alloc: the memory-limit message cannot come (README, "Tests").
+ASAN_NO_MEMORY_LIMIT_MESSAGE = ("skipped under AddressSanitizer: an allocation past the importer's limit ends in "
+                                "ASan's out-of-memory report, not std::bad_alloc")
+
+
 def tmpdir():
     """A new empty folder in the build tree (see tests/scratch.py)."""
     return scratch_dir(BIN)
