@@ -119,9 +119,43 @@ void check_png_chunks(const unsigned char* data, std::size_t size, const std::st
   }
 }
 
+// A JPEG's Huffman tables (DHT segments) each of at most 256 codes, in the bytes given
+// (a header's first bytes, or the whole file): stb's table holds 257 code sizes and
+// Debian's stb writes past it for larger counts (found by tests/fuzz/texture). Walks
+// the markers from SOI, through entropy-coded data (0xFF 0x00 and RSTn are not
+// markers) to EOI or the end of the bytes. Throws Error naming `label`.
+void check_jpeg_huffman_tables(const unsigned char* data, std::size_t size, const std::string& label,
+                               const char* noun) {
+  std::size_t at = 2;  // after SOI
+  while (at + 4 <= size) {
+    if (data[at] != 0xff || data[at + 1] == 0x00 || (data[at + 1] >= 0xd0 && data[at + 1] <= 0xd7) ||
+        data[at + 1] == 0xff) {
+      ++at;  // entropy-coded data, stuffing, a restart or fill byte
+      continue;
+    }
+    const unsigned char marker = data[at + 1];
+    if (marker == 0xd9) return;  // EOI
+    const std::size_t length = std::size_t{data[at + 2]} << 8 | data[at + 3];
+    const std::size_t end = std::min(size, at + 2 + length);
+    if (marker == 0xc4) {
+      for (std::size_t t = at + 4; t < end; ) {  // tables: class/id, 16 counts, the values
+        std::size_t codes = 0;
+        for (std::size_t i = t + 1; i < std::min(end, t + 17); ++i) codes += data[i];
+        if (codes > 256)
+          throw Error(label + ": cannot read the " + noun + " (a JPEG Huffman table of " + std::to_string(codes) +
+                      " codes, more than 256)");
+        t += 17 + codes;
+      }
+    }
+    at = at + 2 + std::max<std::size_t>(length, 2);
+  }
+}
+
 }  // namespace
 
 ImageSize measure_image(const unsigned char* data, std::size_t size, const std::string& label, const char* noun) {
+  if (const char* kind = image_kind(data, size); kind && std::strcmp(kind, "JPEG") == 0)
+    check_jpeg_huffman_tables(data, size, label, noun);
   int w = 0, h = 0, channels = 0;
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
       !stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &channels)) {

@@ -57,3 +57,24 @@ TEST_CASE("a PNG chunk longer than the bytes left is refused before stb reserves
     CHECK(std::string(e.what()) == want);
   }
 }
+
+TEST_CASE("a JPEG Huffman table of more than 256 codes is refused before stb builds it", "[image][errors]") {
+  // stb's table holds 257 code sizes; Debian's stb wrote past it (found by
+  // tests/fuzz/texture as an out-of-bounds index). Counts 255 + 2 = 257 codes.
+  const std::size_t length = 2 + 17 + 257;
+  std::vector<unsigned char> jpeg = {0xff, 0xd8, 0xff, 0xc4, static_cast<unsigned char>(length >> 8),
+                                     static_cast<unsigned char>(length & 0xff), 0x00};  // a DC table, id 0
+  for (int i = 0; i < 16; ++i) jpeg.push_back(i == 0 ? 255 : i == 1 ? 2 : 0);  // the codes of each length
+  for (int i = 0; i < 257; ++i) jpeg.push_back(0x01);
+  jpeg.push_back(0xff);
+  jpeg.push_back(0xd9);
+  for (const std::size_t given : {jpeg.size(), std::size_t{64}}) {  // the whole file, or a header's first bytes
+    INFO(given << " bytes");
+    try {
+      measure_image(jpeg.data(), given, "t.jpg", "texture");
+      FAIL("measured");
+    } catch (const Error& e) {
+      CHECK(std::string(e.what()) == "t.jpg: cannot read the texture (a JPEG Huffman table of 257 codes, more than 256)");
+    }
+  }
+}
