@@ -34,9 +34,13 @@ SANITIZERS = address,undefined,float-cast-overflow
 CLANG_CONFIGURE = CC=clang CXX=clang++ cmake -S . -DCMAKE_BUILD_TYPE=None \
 	"-DCMAKE_C_FLAGS=-O1 -gline-tables-only" "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only" -DSKINLAB_SANITIZE=$(SANITIZERS)
 # Leaks are findings; the suppressions name Mesa's libraries only (tests/sanitizers/lsan.supp).
+# Mesa's DRI driver (the viewer's GLX context under Xvfb) is preloaded so that it is never
+# unloaded: LeakSanitizer names a library unloaded before exit "<unknown module>", which no
+# suppression can match, and its allocations at context creation would count as leaks.
+MESA_DRI_DRIVER = $(wildcard /usr/lib/$(shell gcc -dumpmachine)/dri/swrast_dri.so)
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
-	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 SKINLAB_SANITIZED=1
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LD_PRELOAD=$(MESA_DRI_DRIVER)
 
 # Every libFuzzer target of tests/fuzz for FUZZ_SECONDS seconds each; fails on any finding.
 fuzz: bootstrap
