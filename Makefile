@@ -29,6 +29,7 @@ clean:
 # Fuzzing and sanitizers (README, "Tests"): clang, each in a build directory of its own.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
+FUZZ_PARALLEL ?= 0  # 1: all targets at once
 ASAN_BUILD ?= build-asan
 SANITIZERS = address,undefined,float-cast-overflow
 CLANG_CONFIGURE = CC=clang CXX=clang++ cmake -S . -DCMAKE_BUILD_TYPE=None \
@@ -46,7 +47,7 @@ SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_
 fuzz: bootstrap
 	@test -f $(FUZZ_BUILD)/CMakeCache.txt || $(CLANG_CONFIGURE) -B $(FUZZ_BUILD) -DSKINLAB_FUZZ=ON
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target skinlab_fuzz_targets
-	tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+	FUZZ_PARALLEL=$(FUZZ_PARALLEL) tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 # The whole project built with clang -fsanitize=address,undefined (float-cast-overflow included).
 asan: bootstrap
