@@ -29,7 +29,8 @@ clean:
 # Fuzzing and sanitizers (README, "Tests"): clang, each in a build directory of its own.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_PARALLEL ?= 0  # 1: all targets at once
+# FUZZ_PARALLEL=1: all targets at once
+FUZZ_PARALLEL ?= 0
 ASAN_BUILD ?= build-asan
 SANITIZERS = address,undefined,float-cast-overflow
 CLANG_CONFIGURE = CC=clang CXX=clang++ cmake -S . -DCMAKE_BUILD_TYPE=None \
