@@ -73,23 +73,28 @@ void add_box_shell(Asset& asset, int nu, int nv, int joint, Place place) {
     return id;
   };
   const auto first = static_cast<std::uint32_t>(asset.triangles.size());
-  // A quad a b c d counter-clockwise seen from outside.
-  auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  // A quad a b c d counter-clockwise seen from outside, by its corners' grid keys. The
+  // corners are made last to first, in sequence: the order gcc evaluated them in as
+  // arguments (an unspecified order; clang's differs) when the committed cat was written.
+  using Key = std::array<int, 3>;
+  auto quad = [&](const Key& ka, const Key& kb, const Key& kc, const Key& kd) {
+    const std::uint32_t d = vertex(kd[0], kd[1], kd[2]), c = vertex(kc[0], kc[1], kc[2]);
+    const std::uint32_t b = vertex(kb[0], kb[1], kb[2]), a = vertex(ka[0], ka[1], ka[2]);
     asset.triangles.push_back({a, b, c});
     asset.triangles.push_back({a, c, d});
   };
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
-      quad(vertex(i, j, 1), vertex(i + 1, j, 1), vertex(i + 1, j + 1, 1), vertex(i, j + 1, 1));  // +w
-      quad(vertex(i, j, 0), vertex(i, j + 1, 0), vertex(i + 1, j + 1, 0), vertex(i + 1, j, 0));  // -w
+      quad({i, j, 1}, {i + 1, j, 1}, {i + 1, j + 1, 1}, {i, j + 1, 1});  // +w
+      quad({i, j, 0}, {i, j + 1, 0}, {i + 1, j + 1, 0}, {i + 1, j, 0});  // -w
     }
   for (int i = 0; i < nu; ++i) {
-    quad(vertex(i, 0, 0), vertex(i + 1, 0, 0), vertex(i + 1, 0, 1), vertex(i, 0, 1));      // -v
-    quad(vertex(i, nv, 0), vertex(i, nv, 1), vertex(i + 1, nv, 1), vertex(i + 1, nv, 0));  // +v
+    quad({i, 0, 0}, {i + 1, 0, 0}, {i + 1, 0, 1}, {i, 0, 1});      // -v
+    quad({i, nv, 0}, {i, nv, 1}, {i + 1, nv, 1}, {i + 1, nv, 0});  // +v
   }
   for (int j = 0; j < nv; ++j) {
-    quad(vertex(0, j, 0), vertex(0, j, 1), vertex(0, j + 1, 1), vertex(0, j + 1, 0));      // -u
-    quad(vertex(nu, j, 0), vertex(nu, j + 1, 0), vertex(nu, j + 1, 1), vertex(nu, j, 1));  // +u
+    quad({0, j, 0}, {0, j, 1}, {0, j + 1, 1}, {0, j + 1, 0});      // -u
+    quad({nu, j, 0}, {nu, j + 1, 0}, {nu, j + 1, 1}, {nu, j, 1});  // +u
   }
   // Wound outwards when the shell encloses a positive volume.
   double volume = 0.0;

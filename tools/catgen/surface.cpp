@@ -98,7 +98,11 @@ struct Surface {
     if (n_in == 1 || n_out == 1) {
       const std::int64_t apex = n_in == 1 ? in[0] : out[0];
       const std::int64_t* others = n_in == 1 ? out : in;
-      emit(vertex_on(apex, others[0]), vertex_on(apex, others[1]), vertex_on(apex, others[2]), outward);
+      // Made last to first, in sequence: the order gcc evaluated these as emit's arguments
+      // (an unspecified order; clang's differs) when the committed cat was written.
+      const std::uint32_t c2 = vertex_on(apex, others[2]), c1 = vertex_on(apex, others[1]);
+      const std::uint32_t c0 = vertex_on(apex, others[0]);
+      emit(c0, c1, c2, outward);
       return;
     }
     const std::uint32_t q0 = vertex_on(in[0], out[0]), q1 = vertex_on(in[0], out[1]);
