@@ -1,5 +1,6 @@
 #include "core/io/image_file.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstring>
@@ -17,11 +18,21 @@ namespace skinlab {
 
 namespace {
 
+// stb's failure reason, or `fallback` when it gives none. Printable ASCII only: stb
+// quotes bytes of the file in some (an unknown PNG chunk's type, newlines included),
+// and an error is one line.
+std::string stb_reason(const char* fallback) {
+  const char* why = stbi_failure_reason();
+  std::string reason = why && *why ? why : fallback;
+  for (char& c : reason)
+    if (c < 0x20 || c > 0x7e) c = '?';
+  return reason;
+}
+
 // stb's decoded pixels (or null, for its failure reason) into an Image.
 Image take_stb_pixels(unsigned char* data, int w, int h, const std::string& label) {
   if (data == nullptr) {
-    const char* why = stbi_failure_reason();
-    throw Error(label + ": cannot read the image (" + (why && *why ? why : "the decoder gave no reason") + ")");
+    throw Error(label + ": cannot read the image (" + stb_reason("the decoder gave no reason") + ")");
   }
   Image image;
   image.width = w;
@@ -90,12 +101,66 @@ const char* image_kind(const unsigned char* data, std::size_t size) {
   return nullptr;
 }
 
+namespace {
+
+// A whole PNG file's chunks each within it (stb reserves what a chunk's length says before
+// it reads the chunk: an 87-byte file declaring a 1.2 GB IDAT had it allocate 2 GB),
+// up to IEND or the end of the bytes. Throws Error naming `label`.
+void check_png_chunks(const unsigned char* data, std::size_t size, const std::string& label, const char* noun) {
+  std::size_t at = 8;  // after the signature
+  while (size - at >= 8) {
+    const std::uint32_t length = std::uint32_t{data[at]} << 24 | std::uint32_t{data[at + 1]} << 16 |
+                                 std::uint32_t{data[at + 2]} << 8 | std::uint32_t{data[at + 3]};
+    const bool end = std::memcmp(data + at + 4, "IEND", 4) == 0;
+    if (length > size - at - 8)
+      throw Error(label + ": cannot read the " + noun + " (a PNG chunk of " + std::to_string(length) +
+                  " bytes runs past the file's end at byte " + std::to_string(size) + ")");
+    if (end) return;
+    at += 8 + std::size_t{length} + std::min<std::size_t>(4, size - at - 8 - length);  // its CRC, when there
+  }
+}
+
+// A JPEG's Huffman tables (DHT segments) each of at most 256 codes, in the bytes given
+// (a header's first bytes, or the whole file): stb's table holds 257 code sizes and
+// Debian's stb writes past it for larger counts (found by tests/fuzz/texture). Walks
+// the markers from SOI, through entropy-coded data (0xFF 0x00 and RSTn are not
+// markers) to EOI or the end of the bytes. Throws Error naming `label`.
+void check_jpeg_huffman_tables(const unsigned char* data, std::size_t size, const std::string& label,
+                               const char* noun) {
+  std::size_t at = 2;  // after SOI
+  while (at + 4 <= size) {
+    if (data[at] != 0xff || data[at + 1] == 0x00 || (data[at + 1] >= 0xd0 && data[at + 1] <= 0xd7) ||
+        data[at + 1] == 0xff) {
+      ++at;  // entropy-coded data, stuffing, a restart or fill byte
+      continue;
+    }
+    const unsigned char marker = data[at + 1];
+    if (marker == 0xd9) return;  // EOI
+    const std::size_t length = std::size_t{data[at + 2]} << 8 | data[at + 3];
+    const std::size_t end = std::min(size, at + 2 + length);
+    if (marker == 0xc4) {
+      for (std::size_t t = at + 4; t < end; ) {  // tables: class/id, 16 counts, the values
+        std::size_t codes = 0;
+        for (std::size_t i = t + 1; i < std::min(end, t + 17); ++i) codes += data[i];
+        if (codes > 256)
+          throw Error(label + ": cannot read the " + noun + " (a JPEG Huffman table of " + std::to_string(codes) +
+                      " codes, more than 256)");
+        t += 17 + codes;
+      }
+    }
+    at = at + 2 + std::max<std::size_t>(length, 2);
+  }
+}
+
+}  // namespace
+
 ImageSize measure_image(const unsigned char* data, std::size_t size, const std::string& label, const char* noun) {
+  if (const char* kind = image_kind(data, size); kind && std::strcmp(kind, "JPEG") == 0)
+    check_jpeg_huffman_tables(data, size, label, noun);
   int w = 0, h = 0, channels = 0;
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
       !stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &channels)) {
-    const char* why = stbi_failure_reason();
-    throw Error(label + ": cannot read the " + noun + " (" + (why && *why ? why : "its header is malformed") + ")");
+    throw Error(label + ": cannot read the " + noun + " (" + stb_reason("its header is malformed") + ")");
   }
   if (w <= 0 || h <= 0 || static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > kMaxImagePixels)
     throw Error(label + ": the " + noun + " is " + std::to_string(w) + " x " + std::to_string(h) +
@@ -106,6 +171,7 @@ ImageSize measure_image(const unsigned char* data, std::size_t size, const std::
 Image decode_image(const unsigned char* data, std::size_t size, const std::string& label) {
   if (!image_kind(data, size)) throw Error(label + ": not a PNG or JPEG image (by its first bytes)");
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw Error(label + ": image too large");
+  if (std::strcmp(image_kind(data, size), "PNG") == 0) check_png_chunks(data, size, label, "image");
   measure_image(data, size, label, "image");
   int w = 0, h = 0, channels = 0;
   unsigned char* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &channels, 4);
