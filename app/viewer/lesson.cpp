@@ -139,10 +139,12 @@ const std::vector<Step>& steps() {
       {{"DQS against CoR", "beyond the sheet",
         "Dual quaternions turn a vertex rigidly about the joint, so at a bend the outer side keeps its rest "
         "distance from the joint and bulges out of the elbow. Optimized centres of rotation (Le and Hodgins 2016) "
-        "give each vertex a centre p*, computed once from the rest mesh: the mean of the triangles whose weights "
-        "resemble its own. The vertex turns about p* by the blended quaternion while p* moves by the linear blend: "
+        "give each vertex a centre p*, computed once from the rest mesh: the mean of the rest triangles' centres "
+        "v_t, each counted by its area a_t and by s(w, w_t), how much its weights w_t resemble the vertex's w. The "
+        "vertex turns about p* by the blended quaternion q while p* moves by the linear blend: "
         "no candy wrapper, no bulge. Left DQS, right CoR, the bend at 90 degrees.",
-        "CoR: p = R(normalize(sum s_j w_j q_j)) (p0 - p*) + sum w_j S_j p*,   p* = sum_t s(w, w_t) a_t v_t / sum_t s(w, w_t) a_t"},
+        "CoR: p = R(q) (p0 - p*) + sum w_j S_j p*,   q = normalize(sum s_j w_j q_j),   "
+        "p* = sum_t s(w, w_t) a_t v_t / sum_t s(w, w_t) a_t"},
        with([](StepSetup& s) { s.weights = CylinderWeights::smooth; s.clip = "bend"; s.frame = 3.0; s.split = true; s.split_left = SkinningMethod::dual_quaternion; s.split_right = SkinningMethod::centres_of_rotation; s.show.skeleton = true; })},
   };
   return s;

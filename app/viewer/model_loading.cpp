@@ -14,7 +14,7 @@ constexpr int kTexturesPermille = 900;  // its textures decoded
 }  // namespace
 
 BackgroundLoad::BackgroundLoad(const ModelSlot& slot)
-    : slot_(&slot), label_(slot.label), shared_(std::make_shared<Shared>()) {
+    : slot_(&slot), label_(slot.label), path_(slot.request.model), shared_(std::make_shared<Shared>()) {
   shared_->result.slot.label = slot.label;
   shared_->result.slot.request = slot.request;
   // The worker owns a share of the state: nothing it touches belongs to the caller.

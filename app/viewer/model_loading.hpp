@@ -28,7 +28,8 @@ class BackgroundLoad {
   BackgroundLoad& operator=(const BackgroundLoad&) = delete;
 
   const ModelSlot* slot() const { return slot_; }
-  const std::string& label() const { return label_; }
+  const std::string& label() const { return label_; }  // as the panel lists it
+  const std::string& path() const { return path_; }    // the MODEL as given, for the status lines
   // 0 to 100.
   int percent() const;
   bool finished() const;
@@ -49,7 +50,7 @@ class BackgroundLoad {
     Result result;  // written by the worker before `finished`
   };
   const ModelSlot* slot_;
-  std::string label_;
+  std::string label_, path_;
   std::shared_ptr<Shared> shared_;
   std::thread worker_;
 };

@@ -60,12 +60,13 @@ void close_model(ViewerApp& app, int index, float aspect) {
   else if (app.selection.slot > index) --app.selection.slot;
   app.remove_slot(index);
   if (!was_current) return;
-  // The slot after it, else the one before, else any with a model.
+  // The slot after it, else the one before, else any that loads (slots are read
+  // when first shown: one not tried yet is read now).
   for (int d = 0; d < app.slot_count(); ++d)
     for (const int i : {index + d, index - 1 - d})
-      if (i >= 0 && i < app.slot_count() && app.slot(i).model) {
+      if (i >= 0 && i < app.slot_count() && (app.slot(i).model || !app.slot(i).tried)) {
         app.select(i, aspect);
-        return;
+        if (app.model()) return;
       }
 }
 

@@ -125,14 +125,14 @@ void ViewerApp::select_in_background(int index, float aspect) {
     return;
   }
   loading_ = std::make_unique<BackgroundLoad>(slot);
-  std::printf("skinlab: loading %s\n", slot.label.c_str());
+  std::printf("skinlab: loading %s\n", slot.request.model.c_str());
   std::fflush(stdout);
 }
 
 void ViewerApp::cancel_loading() {
   if (!loading_) return;
   loading_->cancel();
-  std::printf("skinlab: cancelled loading %s\n", loading_->label().c_str());
+  std::printf("skinlab: cancelled loading %s\n", loading_->path().c_str());
   std::fflush(stdout);
   cancelled_loads_.push_back(std::move(loading_));
 }
@@ -164,7 +164,7 @@ void ViewerApp::poll_loading(float aspect) {
   }
   loaded_textures_ = std::move(result.textures);
   select(index, aspect);
-  std::printf("skinlab: loaded %s\n", slot.label.c_str());
+  std::printf("skinlab: loaded %s\n", slot.request.model.c_str());
   std::fflush(stdout);
 }
 

@@ -12,18 +12,20 @@ void write_obj(const std::string& path, const ObjContent& c) {
   out.reserve(c.positions->size() * 80 + c.indices->size() * 12);
   char line[160];
   if (!c.comment.empty()) out += "# " + c.comment + "\n";
+  // %.9g (FLT_DECIMAL_DIG): every float reads back exactly, so what a reader
+  // recomputes from the file (edge lengths, volumes) is what was measured.
   for (const glm::vec3& p : *c.positions) {
-    std::snprintf(line, sizeof line, "v %.7g %.7g %.7g\n", p.x, p.y, p.z);
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p.x, p.y, p.z);
     out += line;
   }
   const bool with_uv = c.uvs && !c.uvs->empty();
   if (with_uv)
     for (const glm::vec2& t : *c.uvs) {
-      std::snprintf(line, sizeof line, "vt %.7g %.7g\n", t.x, t.y);
+      std::snprintf(line, sizeof line, "vt %.9g %.9g\n", t.x, t.y);
       out += line;
     }
   for (const glm::vec3& n : *c.normals) {
-    std::snprintf(line, sizeof line, "vn %.7g %.7g %.7g\n", n.x, n.y, n.z);
+    std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", n.x, n.y, n.z);
     out += line;
   }
   const std::vector<std::uint32_t>& idx = *c.indices;

@@ -76,16 +76,16 @@ with Xvfb() as x:
         shot = screenshot(viewer, display)
         background = shot[2][H - 5][W - 5]
         # The loading row under the model combo: the Cancel button and the text.
-        n = differing_pixels(shot, 14, 60, 300, 80, background)
+        n = differing_pixels(shot, 14, 69, 300, 88, background)
         check(n > 200, f"no loading line in the panel's second row ({n} pixels)")
-        display.click(40, 69)  # Cancel: the panel at (10, 10), its second row's start
+        display.click(40, 78)  # Cancel: the panel docked at (0, 0) under its menu bar, its second row
         line = viewer.next_line("skinlab: cancelled loading ", "the cancel after a click on Cancel")
         check(line == f"skinlab: cancelled loading {big}", line)
         viewer.settle("frames after the cancel", frames=3)
         # The worker kills the importer within a tenth of a second of the cancel.
         while children(viewer.proc.pid):
             viewer.settle("the importer's end", frames=1)
-        display.key("Escape", may_quit=True)
+        display.key("q", ctrl=True, may_quit=True)
         check(viewer.wait() == 0, "the viewer did not quit with status 0")
 
     # 2. An importer that fails: one line naming the file, then the next model.
@@ -96,7 +96,7 @@ with Xvfb() as x:
         display.move(W - 60, H - 60)
         viewer.next_line("skinlab: loading ", "the start of the background load")
         viewer.settle("the failed load's end", frames=3)
-        display.key("Escape", may_quit=True)
+        display.key("q", ctrl=True, may_quit=True)
         check(viewer.wait() == 0, "the viewer did not quit with status 0")
         errors = [l for l in viewer.stderr_text().splitlines() if big in l]
         check(len(errors) == 1 and "malformed" in errors[0], f"stderr: {viewer.stderr_text()!r}")

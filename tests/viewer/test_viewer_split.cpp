@@ -105,7 +105,10 @@ TEST_CASE("turning the split view on frames the model for a half-wide view", "[s
   app.set_split(true, 2.0f);
   CHECK(app.settings.split);
   CHECK(app.view_aspect(2.0f) == 1.0f);
-  CHECK(app.camera.distance > gpu::frame_points(points, 2.0f).distance);  // narrower: further away
+  // Framed for the half-wide view (from the direction looked from, here the home one):
+  // never nearer than for the whole width.
+  CHECK(same(app.camera, gpu::frame_points(points, 1.0f)));
+  CHECK(app.camera.distance >= gpu::frame_points(points, 2.0f).distance);
   app.reset_camera();
   CHECK(same(app.camera, gpu::frame_points(points, 1.0f)));
   app.set_split(false, 2.0f);
