@@ -4,7 +4,11 @@
 #include <cstdio>
 
 #include "app/common/option_values.hpp"
+#include "app/viewer/layout.hpp"
 #include "app/viewer/lesson.hpp"
+#include "app/viewer/picking.hpp"
+#include "core/analysis/inspection.hpp"
+#include "gpu/camera.hpp"
 #include "core/io/timeline_script_reader.hpp"
 
 namespace skinlab::viewer {
@@ -45,6 +49,26 @@ void apply_pose_options(ViewerApp& app, const ViewerArgs& args, const Model& m, 
   }
 }
 
+// The inspector docks on the free area's side away from the selection, as after a
+// click on it: where the selected joint or vertex projects in the window (one view;
+// the split view's inspector keeps its default side).
+void place_inspector_beside(ViewerApp& app, const Selection& s) {
+  const glm::vec2 window = app.window_units;
+  if (app.settings.split || window.x <= 0.0f || window.y <= 0.0f) return;
+  const Model& m = *app.model();
+  const Pose& pose = app.pose();
+  glm::vec3 p;
+  if (s.kind == Selection::Kind::joint) {
+    if (static_cast<std::size_t>(s.index) >= pose.global.size()) return;
+    p = pose.global[static_cast<std::size_t>(s.index)].translation;
+  } else {
+    p = inspect_vertex(m, pose, static_cast<std::size_t>(s.index)).linear_blend;
+  }
+  glm::vec2 at;
+  if (!project_to_screen(gpu::view_projection_matrix(app.camera, window.x / window.y), p, window, at)) return;
+  app.inspector_left = inspector_on_left(app.layout_input(), at.x);
+}
+
 // --select joint:NAME|INDEX or vertex:INDEX on the current model.
 void apply_select(ViewerApp& app, const std::string& select) {
   const Model* m = app.model();
@@ -64,6 +88,7 @@ void apply_select(ViewerApp& app, const std::string& select) {
                        ", not '" + what + "'");
   }
   app.selection = s;
+  place_inspector_beside(app, s);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include "app/viewer/start.hpp"
 #include "app/viewer/viewer_app.hpp"
+#include "core/skin/skin.hpp"
+#include "gpu/camera.hpp"
 #include "gpu/context.hpp"
 #include "tests/viewer/headless_context.hpp"
 
@@ -242,4 +244,32 @@ TEST_CASE("with the panel covering the left of the window, the home view frames 
   app.select(0, 1.6f);
   const gpu::OrbitCamera framed = gpu::frame_points(app.render_model()->framing_points(), 1.6f);
   CHECK(max_difference(gpu::view_matrix(app.camera), gpu::view_matrix(framed)) == 0.0f);
+}
+
+TEST_CASE("the inspector opens on the side of the view away from what --select chose", "[app][inspector]") {
+  context();
+  // The cylinder's home view in a 1280 x 800 window: joint 0 (the tube's base)
+  // projects into the left half of the free area, joint 2 (its tip) into the right.
+  for (const char* select : {"joint:0", "joint:2", "vertex:0", "vertex:1639"}) {
+    INFO(select);
+    ViewerApp app(make_slots(requests({"cylinder"}), {}), ViewSettings{});
+    app.window_units = {1280.0f, 800.0f};
+    apply_start(app, parse_viewer_args({"--select", select}), 1280.0f / 800.0f);
+    REQUIRE(app.selection.kind != Selection::Kind::none);
+    std::vector<glm::vec3> skinned, normals;
+    skin(*app.model(), app.pose(), SkinningMethod::linear_blend, skinned, normals);
+    const glm::vec3 p = app.selection.kind == Selection::Kind::joint
+                            ? app.pose().global[static_cast<std::size_t>(app.selection.index)].translation
+                            : skinned[static_cast<std::size_t>(app.selection.index)];
+    // Projected here by hand: clip space, then window units with y down.
+    const glm::vec4 clip = gpu::view_projection_matrix(app.camera, 1280.0f / 800.0f) * glm::vec4(p, 1.0f);
+    REQUIRE(clip.w > 0.0f);
+    const glm::vec2 at((clip.x / clip.w + 1.0f) * 640.0f, (1.0f - clip.y / clip.w) * 400.0f);
+    const Layout l = app.layout();
+    REQUIRE(!l.inspector.empty());
+    const bool inside_inspector = at.x >= l.inspector.min.x && at.x <= l.inspector.max().x &&
+                                  at.y >= l.inspector.min.y && at.y <= l.inspector.max().y;
+    CHECK_FALSE(inside_inspector);
+    CHECK((at.x >= l.free.min.x && at.x <= l.free.max().x));  // still in the view the windows leave
+  }
 }
