@@ -33,7 +33,9 @@ FUZZ_SECONDS ?= 60
 FUZZ_PARALLEL ?= 0
 ASAN_BUILD ?= build-asan
 SANITIZERS = address,undefined,float-cast-overflow
-CLANG_CONFIGURE = CC=clang CXX=clang++ cmake -S . -DCMAKE_BUILD_TYPE=None \
+# clang's driver links with binutils' ld (Debian's default); named, or CMake records ld.lld
+# wherever lld happens to be installed, a linker the build never calls (packages.test_packages).
+CLANG_CONFIGURE = CC=clang CXX=clang++ cmake -S . -DCMAKE_BUILD_TYPE=None -DCMAKE_LINKER=/usr/bin/ld \
 	"-DCMAKE_C_FLAGS=-O1 -gline-tables-only" "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only" -DSKINLAB_SANITIZE=$(SANITIZERS)
 # Leaks are findings; the suppressions name Mesa's libraries only (tests/sanitizers/lsan.supp).
 # Mesa's DRI driver (the viewer's GLX context under Xvfb) is preloaded so that it is never
