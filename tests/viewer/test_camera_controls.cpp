@@ -3,6 +3,7 @@
 // of the renderer's own matrices) for the "stays under the cursor" claims.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -20,6 +21,25 @@ bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-4f) { return gl
 // Window coordinates (pixels, y up as GL has them) of a world point.
 glm::vec3 to_pixels(const gpu::OrbitCamera& c, const glm::vec3& p, float w, float h) {
   return glm::project(p, gpu::view_matrix(c), gpu::projection_matrix(c, w / h), glm::vec4(0, 0, w, h));
+}
+
+// The normalized extent (x, y in [-1, 1] across the view) and the depth range
+// (window z) of `points` seen by `c` in a w x h view.
+struct ProjectedExtent {
+  glm::vec2 lo{1e9f}, hi{-1e9f};
+  float nearest = 1e9f, farthest = -1e9f;
+};
+ProjectedExtent projected_extent(const gpu::OrbitCamera& c, const std::vector<glm::vec3>& points, float w, float h) {
+  ProjectedExtent e;
+  for (const glm::vec3& p : points) {
+    const glm::vec3 px = to_pixels(c, p, w, h);
+    const glm::vec2 ndc(2.0f * px.x / w - 1.0f, 2.0f * px.y / h - 1.0f);
+    e.lo = glm::min(e.lo, ndc);
+    e.hi = glm::max(e.hi, ndc);
+    e.nearest = std::min(e.nearest, px.z);
+    e.farthest = std::max(e.farthest, px.z);
+  }
+  return e;
 }
 
 gpu::OrbitCamera camera(float yaw, float pitch, float distance, glm::vec3 target = glm::vec3(0.0f)) {
@@ -131,15 +151,10 @@ TEST_CASE("framing points into part of the view keeps near and far points inside
       INFO("aspect " << aspect << ", left edge " << left);
       const gpu::OrbitCamera c = gpu::frame_points(row, aspect, {.left = left});
       const float h = 600, w = h * aspect;
-      glm::vec2 lo(1e9f), hi(-1e9f);
-      for (const glm::vec3& p : row) {
-        const glm::vec3 px = to_pixels(c, p, w, h);
-        const glm::vec2 ndc(2.0f * px.x / w - 1.0f, 2.0f * px.y / h - 1.0f);
-        lo = glm::min(lo, ndc);
-        hi = glm::max(hi, ndc);
-        CHECK(px.z > 0.0f);
-        CHECK(px.z < 1.0f);
-      }
+      const ProjectedExtent e = projected_extent(c, row, w, h);
+      const glm::vec2 lo = e.lo, hi = e.hi;
+      CHECK(e.nearest > 0.0f);  // every point between the near and far planes
+      CHECK(e.farthest < 1.0f);
       CHECK(lo.x > left);
       CHECK(hi.x < 1.0f);
       CHECK(lo.y > -1.0f);
@@ -160,14 +175,8 @@ TEST_CASE("framing from every preset direction keeps the points inside a region 
   for (const gpu::ViewPreset preset : gpu::kViewPresets) {
     INFO("view " << gpu::view_preset_name(preset));
     const gpu::OrbitCamera c = gpu::frame_points(box, 1.5f, region, gpu::view_direction(preset));
-    const float h = 600, w = h * 1.5f;
-    glm::vec2 lo(1e9f), hi(-1e9f);
-    for (const glm::vec3& p : box) {
-      const glm::vec3 px = to_pixels(c, p, w, h);
-      const glm::vec2 ndc(2.0f * px.x / w - 1.0f, 2.0f * px.y / h - 1.0f);
-      lo = glm::min(lo, ndc);
-      hi = glm::max(hi, ndc);
-    }
+    const ProjectedExtent e = projected_extent(c, box, 900.0f, 600.0f);
+    const glm::vec2 lo = e.lo, hi = e.hi;
     CHECK(lo.x > region.left);
     CHECK(hi.x < region.right);
     CHECK(lo.y > region.bottom);
