@@ -4,6 +4,13 @@ add_library(skinlab_app_common STATIC ${SKINLAB_APP_COMMON_SOURCES})
 target_compile_options(skinlab_app_common PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab_app_common PUBLIC skinlab_io skinlab_gpu)
 
+# skinlab-import: the isolated importer's helper (core/io/importer_process.hpp), which
+# import_with_assimp starts for each assimp file: built with every program that loads models.
+add_executable(skinlab-import ${CMAKE_CURRENT_SOURCE_DIR}/importer/main.cpp)
+target_compile_options(skinlab-import PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab-import PRIVATE skinlab_io)
+add_dependencies(skinlab_app_common skinlab-import)
+
 # skinlab-cli: the headless tool (never opens a window).
 file(GLOB SKINLAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(skinlab-cli ${SKINLAB_CLI_SOURCES})

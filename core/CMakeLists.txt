@@ -17,6 +17,8 @@ add_library(skinlab_io STATIC ${SKINLAB_IO_SOURCES})
 target_compile_options(skinlab_io PRIVATE ${SKINLAB_WARNINGS})
 # The project's own cat (model "cat"), found here unless the executable has one beside it.
 target_compile_definitions(skinlab_io PRIVATE SKINLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The isolated importer's helper (app/importer), found here by a program that has none beside it.
+target_compile_definitions(skinlab_io PRIVATE SKINLAB_IMPORTER_PATH="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/skinlab-import")
 find_library(SKINLAB_STB_LIBRARY stb REQUIRED)  # libstb-dev: stb_image, stb_image_write (io/image_file.cpp)
 target_link_libraries(skinlab_io PUBLIC skinlab_runtime
   PRIVATE tinyobjloader::tinyobjloader assimp::assimp TinyGLTF::TinyGLTF skinlab::stb ${SKINLAB_STB_LIBRARY})

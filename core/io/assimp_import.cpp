@@ -6,11 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <new>
 #include <filesystem>
+#include <new>
 #include <optional>
 #include <unordered_map>
 #include <unordered_set>
@@ -21,14 +18,12 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <fcntl.h>
 #include <poll.h>
-#include <pthread.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/io/importer_process.hpp"
 #include "core/io/load_control.hpp"
 #include "core/io/model_wire.hpp"
 
@@ -735,30 +730,26 @@ std::string one_line(const std::string& message) {
   return s;
 }
 
-bool write_all(int fd, const std::string& bytes);
-
-// The child's progress, to the parent ahead of its reply: 'P' and a byte, the
-// percentage of assimp's read (its file read, then its post-processing steps).
-class PipeProgress : public Assimp::ProgressHandler {
+// assimp's progress, as a percentage of its read (its file read, then its
+// post-processing steps), to the caller's callback.
+class CallbackProgress : public Assimp::ProgressHandler {
  public:
-  explicit PipeProgress(int fd) : fd_(fd) {}
+  explicit CallbackProgress(ImportProgress report) : report_(std::move(report)) {}
   bool Update(float share) override {
-    if (share >= 0.0f) send_progress(fd_, static_cast<int>(100.0f * std::min(share, 1.0f)));
+    if (share >= 0.0f) report_(static_cast<int>(100.0f * std::min(share, 1.0f)));
     return true;  // never abort the read
-  }
-  static void send_progress(int fd, int percent) {
-    write_all(fd, std::string{'P', static_cast<char>(static_cast<unsigned char>(percent))});
   }
 
  private:
-  int fd_;
+  ImportProgress report_;
 };
 
-// progress_fd: where the forked child reports progress (-1: nowhere).
-Model import_in_process(const std::string& path, int progress_fd = -1) {
+}  // namespace
+
+Model import_with_assimp_in_process(const std::string& path, const ImportProgress& progress) {
   Assimp::Importer importer;
   // The importer deletes its handler (assimp 5.2's ~Importer): given on the heap.
-  if (progress_fd >= 0) importer.SetProgressHandler(new PipeProgress(progress_fd));
+  if (progress) importer.SetProgressHandler(new CallbackProgress(progress));
   // One node per FBX transform rather than a chain of pivot helpers.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   // Triangulation only splits faces; no step that joins or reorders vertices. The armature
@@ -775,129 +766,12 @@ Model import_in_process(const std::string& path, int progress_fd = -1) {
   return Importer(path, *scene).run();
 }
 
-// The child's limits: environment overrides are for the tests.
-long limit_from_env(const char* name, long fallback) {
-  const char* v = std::getenv(name);
-  if (!v || !*v) return fallback;
-  char* end = nullptr;
-  const long n = std::strtol(v, &end, 10);
-  return *end == '\0' && n > 0 ? n : fallback;
-}
-long memory_limit_mb() { return limit_from_env("SKINLAB_IMPORT_MEMORY_MB", 2048); }
-long cpu_limit_s() { return limit_from_env("SKINLAB_IMPORT_CPU_SECONDS", 30); }
+namespace {
+
 std::string memory_limit_text() {
-  const long mb = memory_limit_mb();
+  const long mb = import_memory_limit_mb();
   return mb % 1024 == 0 ? std::to_string(mb / 1024) + " GB" : std::to_string(mb) + " MB";
 }
-
-constexpr std::size_t kChildStack = std::size_t{512} << 20;  // assimp recurses once per node level
-constexpr int kExitMemory = 3;                               // the child ran out of its address space
-constexpr int kExitOther = 4;                                // anything else that stopped it
-
-struct ChildJob {
-  std::string path;
-  int fd = -1;
-  int status = kExitOther;
-};
-
-bool write_all(int fd, const std::string& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-// Test only: SKINLAB_TEST_IMPORTER makes the child fail on purpose, to exercise the
-// parent's handling of each way a child can die (never set it otherwise).
-void test_misbehaviour() {
-  const char* mode = std::getenv("SKINLAB_TEST_IMPORTER");
-  if (!mode) return;
-  const std::string m = mode;
-  if (m == "segv") {
-    std::signal(SIGSEGV, SIG_DFL);
-    std::raise(SIGSEGV);
-  } else if (m == "abort") {
-    std::abort();
-  } else if (m == "allocate") {
-    static std::vector<void*> hoard;
-    for (;;) {
-      void* p = std::malloc(std::size_t{64} << 20);
-      if (!p) throw std::bad_alloc();
-      hoard.push_back(p);
-    }
-  } else if (m == "spin") {
-    volatile unsigned long spins = 0;
-    for (;;) spins = spins + 1u;
-  } else if (m == "garbage") {
-    throw std::string("SKLW garbage");
-  }
-}
-
-// Reads /proc/self/statm's first field: the address space already mapped, in bytes.
-std::size_t mapped_bytes() {
-  std::FILE* f = std::fopen("/proc/self/statm", "r");
-  unsigned long pages = 0;
-  if (f) {
-    if (std::fscanf(f, "%lu", &pages) != 1) pages = 0;
-    std::fclose(f);
-  }
-  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-}
-
-void* child_thread(void* arg) {
-  auto& job = *static_cast<ChildJob*>(arg);
-  // The limits count from what the fork inherited (libraries, the parent's heap).
-  const rlim_t as = static_cast<rlim_t>(mapped_bytes()) + (static_cast<rlim_t>(memory_limit_mb()) << 20);
-  const rlimit mem{as, as};
-  const rlimit cpu{static_cast<rlim_t>(cpu_limit_s()), static_cast<rlim_t>(cpu_limit_s()) + 5};
-  const rlimit no_core{0, 0};  // a crash leaves no core file behind
-  setrlimit(RLIMIT_AS, &mem);
-  setrlimit(RLIMIT_CPU, &cpu);
-  setrlimit(RLIMIT_CORE, &no_core);
-  try {
-    std::string reply;
-    try {
-      test_misbehaviour();
-      const Model model = import_in_process(job.path, job.fd);
-      PipeProgress::send_progress(job.fd, 100);  // mapped: the reply follows
-      reply = "M" + serialize_model(model);
-    } catch (const Error& e) {
-      reply = std::string("E") + e.what();
-    } catch (const std::string& garbage) {
-      reply = garbage;
-    }
-    job.status = write_all(job.fd, reply) ? 0 : kExitOther;
-  } catch (const std::bad_alloc&) {
-    job.status = kExitMemory;
-  } catch (...) {
-    job.status = kExitOther;
-  }
-  return nullptr;
-}
-
-[[noreturn]] void run_child(const std::string& path, int fd) {
-  // The parent's handlers (a test framework's, say) are not the child's: a crash is
-  // reported by the parent from the signal that ended the child.
-  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGXCPU, SIGPIPE}) std::signal(sig, SIG_DFL);
-  ChildJob job{path, fd};
-  pthread_attr_t attr;
-  pthread_t thread;
-  if (pthread_attr_init(&attr) != 0 || pthread_attr_setstacksize(&attr, kChildStack) != 0 ||
-      pthread_create(&thread, &attr, child_thread, &job) != 0)
-    _exit(kExitOther);
-  pthread_join(thread, nullptr);
-  _exit(job.status);  // no atexit handlers, no stdio flush: the parent's buffers stay the parent's
-}
-
-}  // namespace
-
-Model import_with_assimp_in_process(const std::string& path) { return import_in_process(path); }
-
-namespace {
 
 // The allow-list, before a child is started.
 void check_importable(const std::string& path) {
@@ -933,7 +807,7 @@ void take_progress(ChildReply& r) {
 // wall-clock bound for a child that stops without using CPU; then reaps it.
 ChildReply await_child(pid_t pid, int fd) {
   ChildReply r;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2 * cpu_limit_s() + 5);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2 * import_cpu_limit_s() + 5);
   char buffer[1 << 16];
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
@@ -963,7 +837,7 @@ ChildReply await_child(pid_t pid, int fd) {
 
 // The child's fate as one line, or its model.
 Model model_from_reply(const std::string& path, const ChildReply& r) {
-  const std::string gave_up = path + ": the importer gave up after " + std::to_string(cpu_limit_s()) + " s";
+  const std::string gave_up = path + ": the importer gave up after " + std::to_string(import_cpu_limit_s()) + " s";
   if (r.cancelled) throw Error(path + ": loading cancelled");
   if (r.timed_out) throw Error(gave_up);
   if (WIFSIGNALED(r.status)) {
@@ -971,7 +845,7 @@ Model model_from_reply(const std::string& path, const ChildReply& r) {
     if (sig == SIGXCPU || sig == SIGKILL) throw Error(gave_up);
     throw Error(path + ": the importer crashed (signal " + std::to_string(sig) + "); the file is probably malformed");
   }
-  if (WIFEXITED(r.status) && WEXITSTATUS(r.status) == kExitMemory)
+  if (WIFEXITED(r.status) && WEXITSTATUS(r.status) == kImportExitMemory)
     throw Error(path + ": the importer went past its " + memory_limit_text() + " memory limit");
   if (!WIFEXITED(r.status) || WEXITSTATUS(r.status) != 0 || r.bytes.empty())
     throw Error(path + ": the importer stopped without an answer (exit status " +
@@ -993,21 +867,9 @@ Model model_from_reply(const std::string& path, const ChildReply& r) {
 
 Model import_with_assimp(const std::string& path) {
   check_importable(path);
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) throw Error(path + ": cannot start the importer: " + std::strerror(errno));
-  const pid_t pid = fork();
-  if (pid < 0) {
-    const int err = errno;
-    close(fds[0]);
-    close(fds[1]);
-    throw Error(path + ": cannot start the importer: " + std::strerror(err));
-  }
-  if (pid == 0) {
-    close(fds[0]);
-    run_child(path, fds[1]);
-  }
-  close(fds[1]);
-  return model_from_reply(path, await_child(pid, fds[0]));
+  int fd = -1;
+  const pid_t pid = start_importer(path, fd);
+  return model_from_reply(path, await_child(pid, fd));
 }
 
 const char* imported_format_list() { return kFormatList; }

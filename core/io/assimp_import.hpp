@@ -32,6 +32,7 @@
 //     --frame) is the file's ticks per second when that is a frame rate (a whole
 //     number from 1 to 120), else 30.
 //   - no unit or axis conversion beyond what assimp's importer itself applies.
+#include <functional>
 #include <span>
 #include <string>
 
@@ -39,24 +40,28 @@
 
 namespace skinlab {
 
-// Isolation: assimp reads the file in a forked child process, on a thread with a
-// 512 MB stack, under limits of 2 GB of address space (beyond what the fork
-// inherited) and 30 s of CPU time; the child sends the Model back over a pipe
+// Isolation: assimp reads the file in a process of its own, the helper program
+// skinlab-import started afresh (posix_spawn, importer_process.hpp), on a thread
+// with a 512 MB stack, under limits of 2 GB of address space (beyond what the helper
+// maps at its start) and 30 s of CPU time; the helper sends the Model back over a pipe
 // (model_wire.hpp) and the parent checks it before use. A crash, an abort, a limit
-// hit or a malformed reply is one Error line. Ahead of its reply the child sends
-// assimp's progress, which the parent reports to its thread's LoadControl (0 to
-// 600 per mille, load_control.hpp); a cancelled control kills the child within
-// a tenth of a second ("FILE: loading cancelled"). Only the formats listed in
-// skinned_format (assimp_import.cpp) are handed to assimp.
+// hit, a child stopped without using CPU for 2 x 30 + 5 s, or a malformed reply is
+// one Error line. Ahead of its reply the helper sends assimp's progress, which the
+// parent reports to its thread's LoadControl (0 to 600 per mille, load_control.hpp);
+// a cancelled control kills the helper within a tenth of a second ("FILE: loading
+// cancelled"). Only the formats listed in skinned_format (assimp_import.cpp) are
+// handed to assimp.
 // Test only: SKINLAB_IMPORT_MEMORY_MB and SKINLAB_IMPORT_CPU_SECONDS override the
-// limits; SKINLAB_TEST_IMPORTER=segv|abort|allocate|spin|garbage makes the child
-// misbehave on purpose.
+// limits; SKINLAB_TEST_IMPORTER=segv|abort|allocate|spin|sleep|garbage|fds makes the
+// helper misbehave on purpose (importer_process.cpp); SKINLAB_IMPORTER names the helper.
 //
 // Throws Error naming the file when assimp cannot read it, when it holds no bone,
 // when what it holds does not make a valid model, or when the importer fails.
 Model import_with_assimp(const std::string& path);
-// The same import without the child process (for tests comparing the two).
-Model import_with_assimp_in_process(const std::string& path);
+// The same import without the child process: what the helper runs, and what tests
+// compare the two with. `progress`, when given, hears assimp's read in percent.
+using ImportProgress = std::function<void(int percent)>;
+Model import_with_assimp_in_process(const std::string& path, const ImportProgress& progress = {});
 
 // The formats handed to assimp, for messages and the viewer's file browser:
 // "glTF (.gltf, .glb), FBX, ..." and the extensions themselves (".gltf", ".glb", ...).

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "core/error.hpp"
 #include "core/io/assimp_import.hpp"
 #include "core/io/model_wire.hpp"
@@ -102,4 +105,33 @@ TEST_CASE("a child that dies or hits a limit becomes one line", "[assimp][isolat
 TEST_CASE("formats outside the allow-list are refused before assimp reads them", "[assimp][isolation]") {
   CHECK(failure(model_path("PLY/cube.ply")).find("the PLY format holds no skeleton") != std::string::npos);
   CHECK(failure(model_path("3DS/CameraRollAnim.3ds")).find("not a format Skinlab imports") != std::string::npos);
+}
+
+TEST_CASE("a child blocked without CPU is killed by the parent's wall-clock deadline", "[assimp][isolation]") {
+  const std::string path = model_path("glTF2/simple_skin/simple_skin.gltf");
+  Env env;
+  env.set("SKINLAB_TEST_IMPORTER", "sleep");  // pause() for ever: the CPU limit never comes
+  env.set("SKINLAB_IMPORT_CPU_SECONDS", "1");
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(failure(path) == path + ": the importer gave up after 1 s");
+  // The deadline is 2 x 1 + 5 s of wall-clock time: only it can have ended the child.
+  CHECK(std::chrono::steady_clock::now() - start >= std::chrono::seconds(7));
+}
+
+TEST_CASE("the importer starts as a fresh program with stdio alone, its reply on the pipe", "[assimp][isolation]") {
+  const std::string path = model_path("glTF2/simple_skin/simple_skin.gltf");
+  // A descriptor left open across exec by this process (no O_CLOEXEC): not the child's.
+  const int leaked = ::open("/dev/null", O_RDONLY);
+  REQUIRE(leaked >= 0);
+  Env env;
+  env.set("SKINLAB_TEST_IMPORTER", "fds");
+  CHECK(failure(path) == "open files: 0 /dev/null, 1 /dev/null, 2, 3 pipe");
+  ::close(leaked);
+}
+
+TEST_CASE("a missing importer program is one line naming the file", "[assimp][isolation]") {
+  const std::string path = model_path("glTF2/simple_skin/simple_skin.gltf");
+  Env env;
+  env.set("SKINLAB_IMPORTER", "/nonexistent/skinlab-import");
+  CHECK(failure(path) == path + ": cannot start the importer: /nonexistent/skinlab-import: No such file or directory");
 }

@@ -1,0 +1,22 @@
+// skinlab-import FILE: the isolated importer's helper (core/io/importer_process.hpp),
+// started by import_with_assimp with its reply pipe as stdout; not a command for users.
+#include <cstdio>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "core/io/importer_process.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: skinlab-import FILE (started by Skinlab, its reply on stdout)\n");
+    return 2;
+  }
+  // The pipe moves off stdout, which becomes /dev/null: nothing printed reaches the reply.
+  const int reply_fd = fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
+  const int null_fd = open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (reply_fd < 0 || null_fd < 0 || dup2(null_fd, STDOUT_FILENO) < 0) return skinlab::kImportExitOther;
+  close(null_fd);
+  // _exit: no atexit handler (a leak check, say) turns an answer given into a failure.
+  _exit(skinlab::run_importer(argv[1], reply_fd));
+}
