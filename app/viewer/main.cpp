@@ -160,6 +160,7 @@ int run(const ViewerArgs& args) {
     app.frame_breakdown.add(FramePart::interface, steady_seconds() - input_time);
     const glm::ivec2 size = window->framebuffer_size();  // 0 x 0 when minimized
     if (take_dropped_paths(dropped)) open_models(app, dropped, aspect_of(size));
+    poll_open_models(app, aspect_of(size));  // File → Open, recent files and drops: loaded in the background
     const double now = glfwGetTime();
     // --fps N: a fixed step, so frame i shows time i / N whatever the machine's speed.
     const double dt = args.fps > 0.0 ? (frame == 0 ? 0.0 : 1.0 / args.fps) : now - last_time;

@@ -16,6 +16,12 @@ std::vector<std::string>& pending_open() {
   return paths;
 }
 
+// The viewer's opens under way (a drop of several paths queues them all).
+OpenQueue& open_queue() {
+  static OpenQueue queue;
+  return queue;
+}
+
 FileBrowser& browser() {
   static FileBrowser b;
   return b;
@@ -70,8 +76,11 @@ RecentFiles& viewer_recent_files() {
 }
 
 void open_models(ViewerApp& app, const std::vector<std::string>& paths, float aspect) {
-  open_model_paths(app, paths, &viewer_recent_files(), aspect);
+  open_queue().add(app, paths);
+  poll_open_models(app, aspect);  // the first load starts at once
 }
+
+void poll_open_models(ViewerApp& app, float aspect) { open_queue().poll(app, &viewer_recent_files(), aspect); }
 
 void file_menu() {
   if (!ImGui::BeginMenu("File")) return;

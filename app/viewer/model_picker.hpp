@@ -21,7 +21,10 @@ void file_menu();
 void model_picker(ViewerApp& app, float aspect);
 // The Open window when shown; opens what it chose. Once a frame, with the panel.
 void draw_open_window(ViewerApp& app, float aspect);
-// Opens `paths` (a drop, a choice) as models and lists them among the recent files.
+// Opens `paths` (a drop, a choice) as models, one load after the other in the
+// background (open_models.hpp), and lists those that load among the recent files.
 void open_models(ViewerApp& app, const std::vector<std::string>& paths, float aspect);
+// Once a frame, panel shown or not: finishes the opens whose loads ended, starts the next.
+void poll_open_models(ViewerApp& app, float aspect);
 
 }  // namespace skinlab::viewer

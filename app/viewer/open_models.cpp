@@ -21,36 +21,79 @@ int slot_of(const ViewerApp& app, const std::string& path) {
 
 }  // namespace
 
-OpenResult open_model_paths(ViewerApp& app, const std::vector<std::string>& paths, RecentFiles* recent, float aspect) {
-  OpenResult result;
-  int last_loaded = -1;
+int OpenQueue::add(ViewerApp& app, const std::vector<std::string>& paths) {
+  int added = 0;
   for (const std::string& path : paths) {
-    int index = slot_of(app, path);
-    if (index < 0 || !app.slot(index).model) {
-      if (index >= 0) app.remove_slot(index);  // a failed one is tried again
-      ModelSlot slot;
-      slot.label = model_display_name(path);
-      slot.request.model = path;
-      load(slot);
-      index = app.add_slot(std::move(slot));
-      ++result.added;
-    }
-    const ModelSlot& slot = app.slot(index);
-    if (!slot.model) {
-      std::fprintf(stderr, "skinlab: %s\n", slot_error_line(slot).c_str());
+    const int held = slot_of(app, path);
+    if (held >= 0 && app.slot(held).model) {
+      entries_.push_back({&app.slot(held), app.slot(held).request.model, path});
       continue;
     }
-    ++result.loaded;
-    last_loaded = index;
-    std::printf("skinlab: opened %s\n", path.c_str());  // for scripts, as a pick prints its line
-    std::fflush(stdout);
-    if (recent) recent->add(path);
+    if (held >= 0) {  // a failed or unread one is tried again, in a slot of its own
+      const ModelSlot* old = &app.slot(held);
+      std::erase_if(entries_, [old](const Entry& e) { return e.slot == old; });
+      app.remove_slot(held);
+    }
+    ModelSlot slot;
+    slot.label = model_display_name(path);
+    slot.request.model = path;
+    const int index = app.add_slot(std::move(slot));
+    entries_.push_back({&app.slot(index), path, path});
+    ++added;
   }
-  if (last_loaded >= 0) {
-    app.select(last_loaded, aspect);
-    result.selected = last_loaded;
+  return added;
+}
+
+int OpenQueue::index_of(const ViewerApp& app, const Entry& entry) const {
+  for (int i = 0; i < app.slot_count(); ++i)
+    if (&app.slot(i) == entry.slot) return app.slot(i).request.model == entry.model ? i : -1;
+  return -1;
+}
+
+void OpenQueue::poll(ViewerApp& app, RecentFiles* recent, float aspect) {
+  while (!entries_.empty()) {
+    Entry& entry = entries_.front();
+    const int index = index_of(app, entry);
+    if (index < 0) {  // its slot was removed meanwhile
+      entries_.pop_front();
+      continue;
+    }
+    const BackgroundLoad* load = app.loading();
+    if (!entry.started) {
+      if (load) return;  // another load first (this one's slot's, even: then it is waited for)
+      entry.started = true;
+      if (app.reads_in_background(index)) {
+        entry.in_background = true;
+        app.select_in_background(index, aspect);
+        return;
+      }
+      app.load_slot(index);  // read here, as background_loading says (a scripted run, a course folder)
+    } else if (load && load->slot() == entry.slot) {
+      return;  // under way
+    }
+    finish(app, index, entry, recent, aspect);
+    entries_.pop_front();
   }
-  return result;
+}
+
+void OpenQueue::finish(ViewerApp& app, int index, const Entry& entry, RecentFiles* recent, float aspect) {
+  const ModelSlot& slot = app.slot(index);
+  if (!slot.tried) {  // its load was cancelled
+    ++cancelled;
+    return;
+  }
+  // poll_loading selected a model read in the background already; a failure there
+  // printed its message, and a failure here keeps the current model too.
+  if (slot.model && app.current() != index) app.select(index, aspect);
+  if (!slot.model || !app.model()) {
+    if (!entry.in_background) std::fprintf(stderr, "skinlab: %s\n", slot_error_line(slot).c_str());
+    ++failed;
+    return;
+  }
+  ++opened;
+  std::printf("skinlab: opened %s\n", entry.path.c_str());  // for scripts, as a pick prints its line
+  std::fflush(stdout);
+  if (recent) recent->add(entry.path);
 }
 
 void close_model(ViewerApp& app, int index, float aspect) {

@@ -2,6 +2,7 @@
 // Opening and closing models while the viewer runs: the files and folders of File → Open…,
 // of the recent-files list, or dropped on the window (GLFW's drop callback hands
 // its paths here). Window-free, so the tests call it as the window would.
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -10,19 +11,40 @@
 
 namespace skinlab::viewer {
 
-struct OpenResult {
-  int added = 0;     // new slots (loaded or failed: a failure stays listed with its message)
-  int loaded = 0;    // of the paths, how many gave a model
-  int selected = -1; // the slot made current: the last path that loaded, else unchanged (-1)
-};
+// The paths being opened, one load at a time in the order given, each read as
+// ViewerApp::select_in_background reads a slot (on a worker thread when its
+// background_loading says so): the window keeps drawing the current model meanwhile.
+class OpenQueue {
+ public:
+  // Each path as a MODEL of the command line (a file, or a folder in the course's
+  // formats) gets its slot now: one of its own at the end of the list, named by its
+  // file's name, unless a slot already holds that path with a model (then that one
+  // is reused; a failed or unread one is replaced). Returns how many slots it added.
+  int add(ViewerApp& app, const std::vector<std::string>& paths);
+  // Once a frame, after ViewerApp::poll_loading. An open whose load has ended is
+  // finished: a model is selected and framed for `aspect`, goes first in `recent`
+  // (when given) and prints `skinlab: opened PATH` on stdout; a failure keeps the
+  // current model, its message in the slot (the panel) and on stderr; a cancelled
+  // load (the panel's Cancel, another model chosen) opens nothing. Then the next
+  // path's load starts, once no load is under way.
+  void poll(ViewerApp& app, RecentFiles* recent, float aspect);
+  bool idle() const { return entries_.empty(); }
 
-// Each path as a MODEL of the command line (a file, or a folder in the course's
-// formats): a slot of its own at the end of the list, named by its file's name,
-// unless a slot already holds that path (then that one is reused). The last that
-// loads becomes current and is framed for `aspect`; each that loads goes first in
-// `recent` (when given) and prints `skinlab: opened PATH` on stdout; a failure's message
-// also goes to stderr.
-OpenResult open_model_paths(ViewerApp& app, const std::vector<std::string>& paths, RecentFiles* recent, float aspect);
+  // Finished opens since the queue was made, by outcome.
+  int opened = 0, failed = 0, cancelled = 0;
+
+ private:
+  struct Entry {
+    const ModelSlot* slot;  // the slot's address (ViewerApp's slots never move) ...
+    std::string model;      // ... and its MODEL: a slot removed meanwhile matches neither
+    std::string path;       // as given (printed, remembered)
+    bool started = false;
+    bool in_background = false;
+  };
+  int index_of(const ViewerApp& app, const Entry& entry) const;
+  void finish(ViewerApp& app, int index, const Entry& entry, RecentFiles* recent, float aspect);
+  std::deque<Entry> entries_;
+};
 
 // Takes slot `index` (loaded or failed) off the list. When it was current, the
 // nearest slot with a model becomes current (none when no model is left); a

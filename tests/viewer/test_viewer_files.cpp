@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <thread>
 
 #include "app/common/option_values.hpp"
 #include "app/viewer/directory_listing.hpp"
@@ -14,6 +15,8 @@
 #include "app/viewer/recent_files.hpp"
 #include "app/viewer/start.hpp"
 #include "app/viewer/viewer_args.hpp"
+#include "core/io/cylinder.hpp"
+#include "core/io/gltf_writer.hpp"
 #include "gpu/context.hpp"
 #include "tests/core/scratch_dir.hpp"
 
@@ -37,6 +40,17 @@ std::vector<ModelRequest> cylinder_only() {
 }
 
 const std::string kOwnCat = std::string(SKINLAB_SOURCE_DIR) + "/assets/cat";
+
+// Opens `paths` as the window does, once a frame, until every open has ended:
+// waits on each background load's own "finished" flag, never on time.
+void open_all(ViewerApp& app, OpenQueue& queue, const std::vector<std::string>& paths, RecentFiles* recent,
+              float aspect) {
+  queue.add(app, paths);
+  for (queue.poll(app, recent, aspect); !queue.idle(); queue.poll(app, recent, aspect)) {
+    while (app.loading() && !app.loading()->finished()) std::this_thread::yield();
+    app.poll_loading(aspect);
+  }
+}
 
 }  // namespace
 
@@ -89,11 +103,16 @@ TEST_CASE("a drop opens each path as a model: named by its file, the last that l
   RecentFiles recent((dir.path() / "recent").string());
   ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
   app.select(0, 1.0f);
-  const OpenResult r = open_model_paths(app, {kOwnCat, broken}, &recent, 1.5f);
-  CHECK(r.added == 2);
-  CHECK(r.loaded == 1);
+  OpenQueue queue;
+  CHECK(queue.add(app, {kOwnCat, broken}) == 2);
+  REQUIRE(app.slot_count() == 3);  // listed at once, before anything is read
+  CHECK_FALSE(app.slot(1).tried);
+  CHECK(app.current() == 0);
+  open_all(app, queue, {}, &recent, 1.5f);
+  CHECK(queue.opened == 1);
+  CHECK(queue.failed == 1);
+  CHECK(queue.cancelled == 0);
   REQUIRE(app.slot_count() == 3);
-  CHECK(r.selected == 1);
   CHECK(app.current() == 1);  // the cat: the last path that loaded
   REQUIRE(app.model());
   CHECK(app.model()->joint_count() == 37);
@@ -110,10 +129,74 @@ TEST_CASE("a drop opens each path as a model: named by its file, the last that l
   CHECK(recent.entries()[0] == fs::path(kOwnCat).lexically_normal().string());
   // The same folder dropped again: selected, not listed twice.
   app.select(0, 1.0f);
-  const OpenResult again = open_model_paths(app, {kOwnCat + "/"}, &recent, 1.5f);
-  CHECK(again.added == 0);
+  CHECK(queue.add(app, {kOwnCat + "/"}) == 0);
+  open_all(app, queue, {}, &recent, 1.5f);
+  CHECK(queue.opened == 2);
   CHECK(app.slot_count() == 3);
   CHECK(app.current() == 1);
+}
+
+// The cylinder as a binary glTF: an import, which the viewer reads on a worker thread.
+static std::string cylinder_glb(const test::ScratchDir& dir, const char* name) {
+  const std::string glb = (dir.path() / name).string();
+  write_gltf(glb, make_cylinder(CylinderParams{}), {0});
+  return glb;
+}
+
+TEST_CASE("opens queued: one background load at a time, each opened when read, the last current", "[app][files]") {
+  make_current();
+  test::ScratchDir dir("open-queue");
+  const std::string a = cylinder_glb(dir, "a.glb"), b = cylinder_glb(dir, "b.glb");
+  RecentFiles recent((dir.path() / "recent").string());
+  ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
+  app.select(0, 1.0f);
+  OpenQueue queue;
+  CHECK(queue.add(app, {a, b}) == 2);
+  queue.poll(app, &recent, 1.0f);
+  REQUIRE(app.loading());
+  CHECK(app.loading()->slot() == &app.slot(1));  // a first; b waits, unread
+  CHECK_FALSE(app.slot(2).tried);
+  CHECK(app.current() == 0);  // the cylinder draws meanwhile
+  CHECK(queue.opened == 0);   // nothing is opened before it is read
+  open_all(app, queue, {}, &recent, 1.0f);
+  CHECK(queue.opened == 2);
+  CHECK(app.current() == 2);
+  REQUIRE(app.model());
+  REQUIRE(recent.entries().size() == 2);
+  CHECK(recent.entries()[0] == b);
+  CHECK(recent.entries()[1] == a);
+}
+
+TEST_CASE("opening a slow import keeps the current model; a cancel opens nothing, the queue goes on", "[app][files]") {
+  make_current();
+  test::ScratchDir dir("open-slow");
+  const std::string slow = cylinder_glb(dir, "slow.glb");
+  RecentFiles recent((dir.path() / "recent").string());
+  ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
+  app.select(0, 1.0f);
+  const Model* cylinder = app.model();
+  OpenQueue queue;
+  ::setenv("SKINLAB_TEST_IMPORTER", "spin", 1);  // the importer never answers ...
+  ::setenv("SKINLAB_IMPORT_CPU_SECONDS", "600", 1);  // ... for ten minutes
+  CHECK(queue.add(app, {slow, kOwnCat}) == 2);
+  for (int frame = 0; frame < 3; ++frame) {  // frames go by: the load is still under way
+    app.poll_loading(1.0f);
+    queue.poll(app, &recent, 1.0f);
+    REQUIRE(app.loading());
+    CHECK_FALSE(app.loading()->finished());
+  }
+  CHECK(app.model() == cylinder);
+  CHECK(queue.opened == 0);
+  app.cancel_loading();  // the panel's Cancel
+  ::unsetenv("SKINLAB_TEST_IMPORTER");
+  ::unsetenv("SKINLAB_IMPORT_CPU_SECONDS");
+  open_all(app, queue, {}, &recent, 1.0f);  // the cat, next in the queue
+  CHECK(queue.cancelled == 1);
+  CHECK(queue.opened == 1);
+  CHECK(app.current() == 2);
+  CHECK_FALSE(app.slot(1).tried);  // listed, unread: choosing it starts over
+  REQUIRE(recent.entries().size() == 1);
+  CHECK(recent.entries()[0] == fs::path(kOwnCat).lexically_normal().string());
 }
 
 TEST_CASE("removing a model, current or failed, keeps a model current", "[app][files]") {
@@ -121,7 +204,8 @@ TEST_CASE("removing a model, current or failed, keeps a model current", "[app][f
   test::ScratchDir dir("close");
   const std::string missing = (dir.path() / "missing.glb").string();
   ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
-  open_model_paths(app, {kOwnCat, missing}, nullptr, 1.0f);
+  OpenQueue queue;
+  open_all(app, queue, {kOwnCat, missing}, nullptr, 1.0f);
   REQUIRE(app.slot_count() == 3);
   REQUIRE(app.current() == 1);
   close_model(app, 2, 1.0f);  // the failed one

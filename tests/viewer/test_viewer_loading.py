@@ -1,12 +1,12 @@
 """A model read in the background, under Xvfb: a 50,000-vertex glTF import whose
-forked importer spins (SKINLAB_TEST_IMPORTER=spin) leaves the window drawing frames,
+importer spins (SKINLAB_TEST_IMPORTER=spin) leaves the window drawing frames,
 with the panel's "loading NAME... N%" line; its Cancel button stops the load and
 kills the importer; an importer that fails (garbage) gives its one-line error and
 the viewer goes on to the next model; an import that works is shown once read."""
 import os
 import sys
 
-from viewertest import Viewer, Xvfb, check, read_png, tmpdir
+from viewertest import Viewer, Xvfb, check, child_processes, differing_pixels, read_png, tmpdir
 from xinput import Display
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "gpu"))
@@ -41,23 +41,10 @@ def write_grid(path, side=224):
                 skins=[{"inverseBindMatrices": ibm, "joints": [0, 1]}])
 
 
-def children(pid):
-    """The process's child processes."""
-    found = []
-    for task in os.listdir(f"/proc/{pid}/task"):
-        with open(f"/proc/{pid}/task/{task}/children") as f:
-            found += f.read().split()
-    return found
-
-
 def screenshot(viewer, display):
     display.key("s")
     line = viewer.next_line("skinlab: saved ", "the screenshot's path printed after S")
     return read_png(os.path.join(work, line[len("skinlab: saved "):].strip()))
-
-
-def differing_pixels(image, x0, y0, x1, y1, colour):
-    return sum(1 for row in image[2][y0:y1] for p in row[x0:x1] if max(abs(a - b) for a, b in zip(p, colour)) > 24)
 
 
 write_grid(big)
@@ -72,7 +59,8 @@ with Xvfb() as x:
         line = viewer.next_line("skinlab: loading ", "the start of the background load")
         check(line == f"skinlab: loading {big}", line)
         viewer.settle("frames while the importer spins", frames=10)
-        check(len(children(viewer.proc.pid)) == 1, f"the importer is not running: {children(viewer.proc.pid)}")
+        importers = child_processes(viewer.proc.pid)
+        check(len(importers) == 1, f"the importer is not running: {importers}")
         shot = screenshot(viewer, display)
         background = shot[2][H - 5][W - 5]
         # The loading row under the model combo: the Cancel button and the text.
@@ -83,7 +71,7 @@ with Xvfb() as x:
         check(line == f"skinlab: cancelled loading {big}", line)
         viewer.settle("frames after the cancel", frames=3)
         # The worker kills the importer within a tenth of a second of the cancel.
-        while children(viewer.proc.pid):
+        while child_processes(viewer.proc.pid):
             viewer.settle("the importer's end", frames=1)
         display.key("q", ctrl=True, may_quit=True)
         check(viewer.wait() == 0, "the viewer did not quit with status 0")

@@ -4,7 +4,7 @@ and on "open": the model opens (`skinlab: opened PATH`) and is kept in the recen
 of $XDG_CONFIG_HOME/skinlab/recent."""
 import os
 
-from viewertest import Viewer, Xvfb, check, tmpdir
+from viewertest import Viewer, Xvfb, check, open_from_file_menu, tmpdir
 from xinput import Display
 
 ASSETS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets", "cat")
@@ -21,16 +21,7 @@ with Xvfb() as x:
         display = Display(x.display, viewer.settle)
         display.find_window("Skinlab")
         viewer.settle("the window's first frames")
-        # The panel docked at (0, 0): its menu bar's "File", then the menu's first item.
-        display.click(25, 28)
-        viewer.settle("the File menu opening")
-        display.click(50, 48)
-        viewer.settle("the Open window appearing")
-        # The Open window at ImGui's first place, (60, 60), 520 x 420: the folder's
-        # first entry (the only one: "[course model] m"), then "open" at its bottom left.
-        display.click(130, 125)
-        viewer.settle("the entry selected")
-        display.click(85, 463)
+        open_from_file_menu(viewer, display)  # the folder's only entry: "[course model] m"
         line = viewer.next_line("skinlab: opened ", "the model chosen in the Open window")
         opened = line[len("skinlab: opened "):].strip()
         check(os.path.realpath(opened) == os.path.realpath(model), f"opened {opened!r}, expected {model}")

@@ -228,6 +228,33 @@ def count_differing(a, b, threshold=8):
     return sum(differ(p, q, threshold) for ra, rb in zip(a[2], b[2]) for p, q in zip(ra, rb))
 
 
+def differing_pixels(image, x0, y0, x1, y1, colour):
+    """Pixels of the box [x0, x1) x [y0, y1) whose largest channel differs from colour by over 24."""
+    return sum(1 for row in image[2][y0:y1] for p in row[x0:x1] if max(abs(a - b) for a, b in zip(p, colour)) > 24)
+
+
+def child_processes(pid):
+    """The process's child processes (the viewer's importer, say)."""
+    found = []
+    for task in os.listdir(f"/proc/{pid}/task"):
+        with open(f"/proc/{pid}/task/{task}/children") as f:
+            found += f.read().split()
+    return found
+
+
+def open_from_file_menu(viewer, display):
+    """File → Open…, the first entry the Open window lists, "open": the panel docked at
+    (0, 0), its menu bar's "File" and the menu's first item; the Open window at ImGui's
+    first place, (60, 60), 520 x 420, "open" at its bottom left."""
+    display.click(25, 28)
+    viewer.settle("the File menu opening")
+    display.click(50, 48)
+    viewer.settle("the Open window appearing")
+    display.click(130, 125)
+    viewer.settle("the entry selected")
+    display.click(85, 463)
+
+
 def tmpdir():
     """A new empty folder in the build tree (see tests/scratch.py)."""
     return scratch_dir(BIN)
