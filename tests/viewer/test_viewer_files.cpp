@@ -167,7 +167,8 @@ TEST_CASE("opens queued: one background load at a time, each opened when read, t
   CHECK(recent.entries()[1] == a);
 }
 
-TEST_CASE("opening a slow import keeps the current model; a cancel opens nothing, the queue goes on", "[app][files]") {
+TEST_CASE("opening a slow import keeps the current model, a cancel opens nothing and the queue goes on",
+          "[app][files]") {
   make_current();
   test::ScratchDir dir("open-slow");
   const std::string slow = cylinder_glb(dir, "slow.glb");

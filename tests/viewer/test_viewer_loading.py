@@ -83,7 +83,9 @@ with Xvfb() as x:
         display.find_window("Skinlab")
         display.move(W - 60, H - 60)
         viewer.next_line("skinlab: loading ", "the start of the background load")
-        viewer.settle("the failed load's end", frames=3)
+        while big not in viewer.stderr_text():  # the failed load's end: its line on stderr
+            viewer.settle("the failed load's end", frames=1)
+        viewer.settle("frames after the failure", frames=3)
         display.key("q", ctrl=True, may_quit=True)
         check(viewer.wait() == 0, "the viewer did not quit with status 0")
         errors = [l for l in viewer.stderr_text().splitlines() if big in l]

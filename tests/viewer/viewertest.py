@@ -237,8 +237,11 @@ def child_processes(pid):
     """The process's child processes (the viewer's importer, say)."""
     found = []
     for task in os.listdir(f"/proc/{pid}/task"):
-        with open(f"/proc/{pid}/task/{task}/children") as f:
-            found += f.read().split()
+        try:
+            with open(f"/proc/{pid}/task/{task}/children") as f:
+                found += f.read().split()
+        except FileNotFoundError:  # a thread that ended since the listing (Mesa's, the loader's)
+            pass
     return found
 
 
