@@ -57,11 +57,6 @@ asan: bootstrap
 	@test -f $(ASAN_BUILD)/CMakeCache.txt || $(CLANG_CONFIGURE) -B $(ASAN_BUILD)
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
 
-# The whole ctest suite on that build, with leak detection on, but for one test:
-# viewer.test_viewer_loading forks the importer from the viewer's worker thread while
-# Mesa's threads run, and under clang 14's AddressSanitizer the child then sometimes
-# hangs on a lock inherited from another thread (1 run in 4 of a background import,
-# measured; never in the gcc build, which runs it in `make test`). README, "Tests".
-ASAN_EXCLUDED_TESTS = ^viewer\.test_viewer_loading$$
+# The whole ctest suite on that build, with leak detection on.
 test-asan: asan
-	cd $(ASAN_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) --timeout 2400 -E '$(ASAN_EXCLUDED_TESTS)'
+	cd $(ASAN_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) --timeout 2400

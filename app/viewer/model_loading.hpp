@@ -2,7 +2,7 @@
 // A model slot read on a worker thread, so that the window keeps drawing while a
 // file loads: load_model (model_slots.hpp's load), then its textures decoded.
 // Uploading it to the GPU stays with the caller, whose thread has the context.
-// Progress comes from the loader's stages: an import's forked reader reports
+// Progress comes from the loader's stages: an import's isolated reader reports
 // assimp's read and post-processing up to 60% (assimp_import.cpp), the file read
 // and checked is 70%, its textures 90%; the upload is the rest (the caller's).
 #include <atomic>

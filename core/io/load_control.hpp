@@ -1,7 +1,7 @@
 #pragma once
 // What a model load running on a worker thread shares with the thread that shows
 // it: how far it got and whether it is still wanted. The loader's long waits (the
-// forked assimp importer, assimp_import.cpp) look at the control of their own
+// isolated assimp importer, assimp_import.cpp) look at the control of their own
 // thread and stop early when it is cancelled.
 #include <atomic>
 

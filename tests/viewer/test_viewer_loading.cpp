@@ -98,7 +98,7 @@ TEST_CASE("background load: a failure keeps the current model and the slot's one
 
 TEST_CASE("background load: cancel stops a spinning importer and keeps the current model", "[app][loading]") {
   context();
-  const ScopedEnv spin("SKINLAB_TEST_IMPORTER", "spin");  // the forked importer never answers
+  const ScopedEnv spin("SKINLAB_TEST_IMPORTER", "spin");  // the importer never answers
   // ... for ten minutes: a cancel that does not kill it leaves this test hanging (ctest's limit fails it).
   const ScopedEnv limit("SKINLAB_IMPORT_CPU_SECONDS", "600");
   test::ScratchDir dir("loading");

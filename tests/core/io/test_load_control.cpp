@@ -1,4 +1,4 @@
-// A load's control (core/io/load_control.hpp): the forked importer reports its
+// A load's control (core/io/load_control.hpp): the isolated importer reports its
 // progress ahead of its reply, and a cancelled import stops with one line.
 #include <catch2/catch.hpp>
 
@@ -11,7 +11,7 @@
 
 using namespace skinlab;
 
-TEST_CASE("the forked import reports its progress, up to 60% of a load, and still gives the model",
+TEST_CASE("the isolated import reports its progress, up to 60% of a load, and still gives the model",
           "[load_control][import]") {
   test::ScratchDir dir("load-control");
   const std::string glb = (dir.path() / "cylinder.glb").string();
