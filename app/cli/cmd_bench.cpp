@@ -27,6 +27,7 @@
 #include "core/error.hpp"
 #include "core/skin/fast_skinning.hpp"
 #include "core/skin/linear_blend_skinning.hpp"
+#include "core/skin/packed_skinning.hpp"
 #include "core/io/model_loader.hpp"
 #include "core/model/skin_weights.hpp"
 #include "core/skin/thread_pool.hpp"
@@ -184,15 +185,15 @@ std::string chosen_model(const Options& o, const std::string& what) {
   return model;
 }
 
-// A memcpy moving as many bytes as the skinning loop (it reads and writes half of
+// A memcpy moving as many bytes as a skinning loop (it reads and writes half of
 // them each), shared out in chunks over the pool as the skinning is
 // (fast_skinning.cpp), 1 MiB each.
 struct MemoryCopy {
   std::size_t bytes;
   std::vector<unsigned char> from, to;
 
-  explicit MemoryCopy(std::size_t vertices)
-      : bytes(vertices * (kBytesRead + kBytesWritten) / 2), from(bytes), to(bytes, 0) {
+  // `bytes_moved`: what the loop reads and writes in all.
+  explicit MemoryCopy(std::size_t bytes_moved) : bytes(bytes_moved / 2), from(bytes), to(bytes, 0) {
     // Bytes that do not repeat: pages of one value could be merged or compressed by
     // the system, and read faster than memory allows.
     std::uint64_t state = 0x9e3779b97f4a7c15u;
@@ -211,7 +212,7 @@ struct MemoryCopy {
   }
 };
 
-enum SkinKind { kScalar, kFast1, kFastMt, kPortable1, kCopy1, kCopyMt, kKinds };
+enum SkinKind { kScalar, kFast1, kFastMt, kPortable1, kCopy1, kCopyMt, kPacked1, kPackedMt, kPackedCopy1, kPackedCopyMt, kKinds };
 constexpr int kRounds = 15;
 
 // What bench skin measures and prints.
@@ -220,6 +221,11 @@ struct SkinFigures {
   int cores = 1;
   double mvps[kKinds] = {}, ms[kKinds] = {};
   double bound = 0.0;     // the faster memcpy, in Mvertices/s
+  double packed_bound = 0.0;  // the same for the bytes the packed job moves
+  std::size_t packed_copy_bytes = 0;
+  double packed_read = 0.0, packed_slots = 0.0;  // bytes read a vertex, influences blended a vertex
+  Difference packed_worst;  // of the packed outputs from the scalar loop's, relative to size + |p|
+  double model_size = 0.0;  // the model's bounding-box diagonal
   double split_s = 0.0;   // the pool's wake-up and wait for an empty task
   Difference worst;       // of the optimized outputs from the scalar loop's
 };
@@ -249,16 +255,56 @@ Difference check_against_scalar(std::span<const Outputs* const> outputs, const O
   return worst;
 }
 
+// The packed job's outputs against the scalar loop's: positions within 1e-4 of the
+// model's size plus |p| (the 16-bit weights' error grows with the distance from the
+// joints' origin, and the tiled copies lie up to 16 model sizes away: packed_skin.hpp),
+// normals within 1e-3.
+Difference check_packed(const Outputs& packed, const Outputs& scalar, double model_size) {
+  Difference d;
+  for (std::size_t v = 0; v < scalar.positions.size(); ++v) {
+    const double p = glm::length(packed.positions[v] - scalar.positions[v]) /
+                     (model_size + glm::length(scalar.positions[v]));
+    const double n = glm::length(packed.normals[v] - scalar.normals[v]);
+    if (!(p <= d.position) || !(n <= d.normal)) d.vertex = v;  // NaN counts as worst
+    if (!(p <= d.position)) d.position = std::isnan(p) ? INFINITY : p;
+    if (!(n <= d.normal)) d.normal = std::isnan(n) ? INFINITY : n;
+  }
+  if (!(d.position <= 1e-4) || !(d.normal <= 1e-3))
+    throw Error("bench skin: the packed job differs from the scalar loop at vertex " + std::to_string(d.vertex) +
+                " (position " + std::to_string(d.position) + ", normal " + std::to_string(d.normal) + ")");
+  return d;
+}
+
+// The packed form of the workload, built once (as a model's would be, offline).
+PackedSkin packed_workload(const Workload& w) {
+  PackedSkinResult packed = build_packed_skin(w.rest_positions, w.rest_normals, w.joints, w.weights);
+  if (!packed.error.empty()) throw Error("bench skin: " + w.model + ": cannot be packed: " + packed.error);
+  return std::move(packed.skin);
+}
+
+// Influences blended a vertex by the packed job, its groups' padding included.
+double packed_slots(const PackedSkin& skin) {
+  double slots = 0.0;
+  for (std::size_t g = 0; g < skin.group_count(); ++g)
+    slots += static_cast<double>(skin.influences[g]) * static_cast<double>(std::min(PackedSkin::kGroup, skin.vertex_count - g * PackedSkin::kGroup));
+  return slots / static_cast<double>(skin.vertex_count);
+}
+
 // Interleaved rounds of every kind, so that a noisy moment costs every figure
 // alike; the first is a warm-up. Then the checks and the medians.
 SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
   const std::size_t n = w.vertex_count();
-  Outputs scalar_out(n), fast1_out(n), fastmt_out(n), portable_out(n);
+  Outputs scalar_out(n), fast1_out(n), fastmt_out(n), portable_out(n), packed1_out(n), packedmt_out(n);
   const FastSkinningJob fast1 = fast_job(w, fast1_out, pool, 1, false);
   const FastSkinningJob fastmt = fast_job(w, fastmt_out, pool, cores, false);
   const FastSkinningJob portable1 = fast_job(w, portable_out, pool, 1, true);
   if (!fast1.validate()) throw Error("bench skin: " + w.model + ": joint indices out of range");
-  MemoryCopy copy(n);
+  const PackedSkin skin = packed_workload(w);
+  const PackedSkinningJob packed1{&skin, w.matrices, packed1_out.positions, packed1_out.normals, &pool, 1};
+  const PackedSkinningJob packedmt{&skin, w.matrices, packedmt_out.positions, packedmt_out.normals, &pool, cores};
+  if (!packed1.validate()) throw Error("bench skin: " + w.model + ": the packed job does not validate");
+  MemoryCopy copy(n * (kBytesRead + kBytesWritten));
+  MemoryCopy packed_copy(skin.bytes() + n * kBytesWritten);
   std::vector<double> times[kKinds];
   for (int round = 0; round <= kRounds; ++round) {
     for (int kind = 0; kind < kKinds; ++kind) {
@@ -270,6 +316,10 @@ SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
         case kPortable1: portable1.run(); break;
         case kCopy1: copy.run(pool, 1); break;
         case kCopyMt: copy.run(pool, cores); break;
+        case kPacked1: packed1.run(); break;
+        case kPackedMt: packedmt.run(); break;
+        case kPackedCopy1: packed_copy.run(pool, 1); break;
+        case kPackedCopyMt: packed_copy.run(pool, cores); break;
       }
       if (round > 0) times[kind].push_back(seconds_since(start));
     }
@@ -277,16 +327,26 @@ SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
   SkinFigures f;
   f.vertices = n;
   f.copy_bytes = copy.bytes;
+  f.packed_copy_bytes = packed_copy.bytes;
+  f.packed_read = static_cast<double>(skin.bytes()) / static_cast<double>(n);
+  f.packed_slots = packed_slots(skin);
   f.cores = cores;
   f.split_s = split_seconds(pool, cores);
   const Outputs* checked[] = {&fast1_out, &fastmt_out, &portable_out};
   f.worst = check_against_scalar(checked, scalar_out);
+  const std::vector<glm::vec3> one_model(w.rest_positions.begin(),
+                                         w.rest_positions.begin() + static_cast<std::ptrdiff_t>(w.model_vertices));
+  f.model_size = compute_bounds(one_model).diagonal();
+  const Difference p1 = check_packed(packed1_out, scalar_out, f.model_size);
+  const Difference pmt = check_packed(packedmt_out, scalar_out, f.model_size);
+  f.packed_worst = {std::max(p1.position, pmt.position), std::max(p1.normal, pmt.normal), 0};
   for (int kind = 0; kind < kKinds; ++kind) {
     const double t = median(times[kind]);
     f.ms[kind] = 1e3 * t;
     f.mvps[kind] = static_cast<double>(n) / t / 1e6;
   }
   f.bound = std::max(f.mvps[kCopy1], f.mvps[kCopyMt]);
+  f.packed_bound = std::max(f.mvps[kPackedCopy1], f.mvps[kPackedCopyMt]);
   return f;
 }
 
@@ -296,6 +356,8 @@ void print_skin_json(const SkinFigures& f) {
   j.field("vertices", f.vertices).field("influences", kMaxInfluences).field("threads", f.cores);
   j.field("scalar_mvps", f.mvps[kScalar]).field("optimized_1t_mvps", f.mvps[kFast1]);
   j.field("optimized_mt_mvps", f.mvps[kFastMt]).field("memory_bound_mvps", f.bound);
+  j.field("packed_1t_mvps", f.mvps[kPacked1]).field("packed_mt_mvps", f.mvps[kPackedMt]);
+  j.field("packed_memory_bound_mvps", f.packed_bound).field("packed_bytes_per_vertex", f.packed_read + kBytesWritten);
   j.end_object();
   std::printf("%s\n", j.str().c_str());
 }
@@ -314,6 +376,12 @@ void print_skin_table(const Workload& w, const SkinFigures& f) {
   std::snprintf(label, sizeof label, "optimized, %d threads (all cores)", f.cores);
   std::printf("%-34s %12.1f %9.2f   %.2fx scalar, %.0f%% of the memory bound\n", label, f.mvps[kFastMt], f.ms[kFastMt],
               f.mvps[kFastMt] / f.mvps[kScalar], 100.0 * f.mvps[kFastMt] / f.bound);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "packed, 1 thread", f.mvps[kPacked1], f.ms[kPacked1],
+              f.mvps[kPacked1] / f.mvps[kScalar]);
+  std::snprintf(label, sizeof label, "packed, %d threads", f.cores);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar, %.0f%% of its memory bound, %.0f%% of the float one\n", label,
+              f.mvps[kPackedMt], f.ms[kPackedMt], f.mvps[kPackedMt] / f.mvps[kScalar],
+              100.0 * f.mvps[kPackedMt] / f.packed_bound, 100.0 * f.mvps[kPackedMt] / f.bound);
   std::printf("%-34s %12.1f %9.2f   %.2fx scalar (the portable build, no AVX2)\n", "optimized portable, 1 thread",
               f.mvps[kPortable1], f.ms[kPortable1], f.mvps[kPortable1] / f.mvps[kScalar]);
   std::printf("%-34s %12.1f %9.2f   memcpy, 1 thread: %.2f GB/s\n", "memory bound, 1 thread", f.mvps[kCopy1],
@@ -321,18 +389,35 @@ void print_skin_table(const Workload& w, const SkinFigures& f) {
   std::snprintf(label, sizeof label, "memory bound, %d threads", f.cores);
   std::printf("%-34s %12.1f %9.2f   memcpy, %d threads: %.2f GB/s\n", label, f.mvps[kCopyMt], f.ms[kCopyMt], f.cores,
               2.0 * static_cast<double>(f.copy_bytes) / (f.ms[kCopyMt] * 1e6));
+  std::snprintf(label, sizeof label, "packed memory bound, %d threads", f.cores);
+  std::printf("%-34s %12.1f %9.2f   memcpy, 1 thread\n", "packed memory bound, 1 thread", f.mvps[kPackedCopy1],
+              f.ms[kPackedCopy1]);
+  std::printf("%-34s %12.1f %9.2f   memcpy, %d threads\n", label, f.mvps[kPackedCopyMt], f.ms[kPackedCopyMt], f.cores);
   std::printf("\nmemory bound: %zu bytes a vertex (%zu read, %zu written) against a memcpy of %zu bytes a vertex\n"
               "(it reads and writes as many), the faster of 1 and %d threads: %.1f Mvertices/s\n",
               kBytesRead + kBytesWritten, kBytesRead, kBytesWritten, (kBytesRead + kBytesWritten) / 2, f.cores, f.bound);
+  std::printf("packed memory bound: %.1f bytes a vertex (%.1f read: positions, normals, %.2f influences a vertex\n"
+              "in 3 bytes each with the groups' padding; %zu written) against a memcpy of %.1f bytes a vertex: %.1f "
+              "Mvertices/s\n",
+              f.packed_read + kBytesWritten, f.packed_read, f.packed_slots, kBytesWritten,
+              (f.packed_read + kBytesWritten) / 2, f.packed_bound);
   std::printf("thread split: %.1f us a run (the pool's %d other thread(s) woken for an empty task, median of "
               "2000)\n",
               1e6 * f.split_s, f.cores - 1);
   std::printf("outputs match the scalar loop: largest position difference %.2g (relative to 1 + |p|), "
               "normal %.2g\n",
               f.worst.position, f.worst.normal);
-  std::printf("targets: 1 thread >= 2x scalar: %s (%.2fx); all cores >= 60%% of the memory bound: %s (%.0f%%)\n",
-              f.mvps[kFast1] >= 2.0 * f.mvps[kScalar] ? "met" : "NOT met", f.mvps[kFast1] / f.mvps[kScalar],
-              f.mvps[kFastMt] >= 0.6 * f.bound ? "met" : "NOT met", 100.0 * f.mvps[kFastMt] / f.bound);
+  std::printf("packed outputs (16-bit weights): largest position difference %.2g (relative to the model's size "
+              "%.3g + |p|), normal %.2g\n",
+              f.packed_worst.position, f.model_size, f.packed_worst.normal);
+  const auto met = [](bool yes) { return yes ? "met" : "NOT met"; };
+  std::printf("targets: 1 thread >= 4x scalar: optimized %s (%.2fx), packed %s (%.2fx); all cores >= 85%% of the\n"
+              "memory bound: optimized %s (%.0f%% of 96 bytes a vertex), packed %s (%.0f%% of its %.1f bytes a vertex)\n",
+              met(f.mvps[kFast1] >= 4.0 * f.mvps[kScalar]), f.mvps[kFast1] / f.mvps[kScalar],
+              met(f.mvps[kPacked1] >= 4.0 * f.mvps[kScalar]), f.mvps[kPacked1] / f.mvps[kScalar],
+              met(f.mvps[kFastMt] >= 0.85 * f.bound), 100.0 * f.mvps[kFastMt] / f.bound,
+              met(f.mvps[kPackedMt] >= 0.85 * f.packed_bound), 100.0 * f.mvps[kPackedMt] / f.packed_bound,
+              f.packed_read + kBytesWritten);
 }
 
 int bench_skin(const Options& o) {

@@ -565,6 +565,14 @@ const char* fast_skinning_isa() {
   return "portable (the build's target)";
 }
 
+int x86_64_level() {
+#if SKINLAB_X86_64_V3
+  if (cpu_has_x86_64_v4()) return 4;
+  if (cpu_has_x86_64_v3()) return 3;
+#endif
+  return 0;
+}
+
 bool FastSkinningJob::validate_sizes() const {
   return skinning_spans_agree(rest_positions, rest_normals, joints, weights, positions, normals) &&
          (rest_positions.empty() || !skinning_matrices.empty());

@@ -57,5 +57,8 @@ struct FastSkinningJob {
 // The kernel run() uses on this machine: "x86-64-v4 (AVX-512)", "x86-64-v3 (AVX2+FMA)"
 // or "portable (the build's target)".
 const char* fast_skinning_isa();
+// The same as a level: 4 (x86-64-v4, unless SKINLAB_NO_V4), 3 (x86-64-v3) or 0 (neither,
+// or not an x86-64 build). The packed job (packed_skinning.hpp) chooses by it too.
+int x86_64_level();
 
 }  // namespace skinlab

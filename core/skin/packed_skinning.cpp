@@ -1,0 +1,361 @@
+#include "core/skin/packed_skinning.hpp"
+
+#include "core/skin/fast_skinning.hpp"  // x86_64_level
+
+#include <algorithm>
+#include <atomic>
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#if !defined(__clang__)
+// GCC 12's AVX-512 headers start vectors from _mm512_undefined_*(), which
+// -Wmaybe-uninitialized reports once inlined (GCC bug 105593).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <immintrin.h>
+#define SKINLAB_PACKED_X86 1
+#else
+#define SKINLAB_PACKED_X86 0
+#endif
+
+namespace skinlab {
+
+namespace {
+
+constexpr std::size_t kGroup = PackedSkin::kGroup;
+constexpr float kWeightUnit = 1.0f / PackedSkin::kWeightScale;
+
+// What a group kernel reads and writes: its record, the (aligned) matrices, and 48
+// output floats each (16 vertices; normals null for positions only).
+struct Group {
+  const float* record;
+  const float* matrices;
+  float* positions;
+  float* normals;
+};
+
+const std::uint8_t* group_joints(const float* record) {
+  return reinterpret_cast<const std::uint8_t*>(record + PackedSkin::kInfluencesAt);
+}
+const std::uint16_t* group_weights(const float* record, std::size_t slots) {
+  return reinterpret_cast<const std::uint16_t*>(group_joints(record) + kGroup * slots);
+}
+
+// The plain loop: per vertex its slots blended into the top three rows, applied,
+// the normal renormalized (the rest normal where it blends to length 0), as the
+// reference does.
+void group_portable(const Group& g, std::size_t slots) {
+  const std::uint8_t* joints = group_joints(g.record);
+  const std::uint16_t* weights = group_weights(g.record, slots);
+  for (std::size_t k = 0; k < kGroup; ++k) {
+    float m[12] = {};  // column-major, three rows
+    for (std::size_t i = 0; i < slots; ++i) {
+      const float w = static_cast<float>(weights[i * kGroup + k]) * kWeightUnit;
+      const float* s = g.matrices + 16 * std::size_t{joints[i * kGroup + k]};
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) m[3 * c + r] += w * s[4 * c + r];
+    }
+    const float* rp = g.record + 3 * k;
+    for (int r = 0; r < 3; ++r) g.positions[3 * k + r] = m[r] * rp[0] + m[3 + r] * rp[1] + m[6 + r] * rp[2] + m[9 + r];
+    if (!g.normals) continue;
+    const float* rn = g.record + PackedSkin::kNormalsAt + 3 * k;
+    float n[3];
+    for (int r = 0; r < 3; ++r) n[r] = m[r] * rn[0] + m[3 + r] * rn[1] + m[6 + r] * rn[2];
+    const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int r = 0; r < 3; ++r) g.normals[3 * k + r] = length > 0.0f ? n[r] / length : rn[r];
+  }
+}
+
+#if SKINLAB_PACKED_X86
+#define SKINLAB_V4 __attribute__((target("arch=x86-64-v4")))
+#define SKINLAB_V3 __attribute__((target("arch=x86-64-v3")))
+#define SKINLAB_INLINE inline __attribute__((always_inline))
+
+// Lane l of the result: output float 16 kPart + l of the group's 48, taken from the
+// two vectors of four vertices (blocks x, y, z, -) it lies in: vertex f / 3 of the
+// group is in vector f / 12, block (f % 12) / 3, lane f % 3.
+template <int kPart>
+SKINLAB_V4 SKINLAB_INLINE __m512i packing_index() {
+  alignas(64) std::int32_t idx[16];
+  for (int l = 0; l < 16; ++l) {
+    const int f = 16 * kPart + l;
+    const int from = f / 12 - (16 * kPart) / 12;  // 0: the first vector, 1: the next
+    idx[l] = 16 * from + 4 * ((f % 12) / 3) + f % 3;
+  }
+  return _mm512_load_si512(idx);
+}
+
+// Four vectors of four vertices (blocks x, y, z, -) as the 48 packed floats.
+SKINLAB_V4 SKINLAB_INLINE void store48(float* out, const __m512 (&v)[4]) {
+  _mm512_storeu_ps(out, _mm512_permutex2var_ps(v[0], packing_index<0>(), v[1]));
+  _mm512_storeu_ps(out + 16, _mm512_permutex2var_ps(v[1], packing_index<1>(), v[2]));
+  _mm512_storeu_ps(out + 32, _mm512_permutex2var_ps(v[2], packing_index<2>(), v[3]));
+}
+
+// n / |n| for four normals (blocks x, y, z, -): rsqrt14 and a Newton step where the
+// squared length is a normal float; exactly, or the rest normal for length 0, elsewhere.
+SKINLAB_V4 SKINLAB_INLINE __m512 normalized4(__m512 n, const float* rest) {
+  const __m512 squares = _mm512_maskz_mul_ps(0x7777, n, n);
+  const __m512 pairs = _mm512_add_ps(squares, _mm512_permute_ps(squares, _MM_SHUFFLE(2, 3, 0, 1)));
+  const __m512 sum = _mm512_add_ps(pairs, _mm512_permute_ps(pairs, _MM_SHUFFLE(1, 0, 3, 2)));
+  const __m512 r = _mm512_rsqrt14_ps(sum);
+  const __m512 half = _mm512_set1_ps(0.5f);
+  const __m512 inverse = _mm512_fmadd_ps(r, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_mul_ps(half, sum), r), r, half), r);
+  const __mmask16 ok = _mm512_cmp_ps_mask(sum, _mm512_set1_ps(FLT_MIN), _CMP_GE_OQ) &
+                       _mm512_cmp_ps_mask(sum, _mm512_set1_ps(FLT_MAX), _CMP_LE_OQ);
+  __m512 unit = _mm512_mul_ps(n, inverse);
+  if (ok == 0xffff) return unit;
+  const __mmask16 positive = _mm512_cmp_ps_mask(sum, _mm512_setzero_ps(), _CMP_GT_OQ) & ~ok;
+  unit = _mm512_mask_div_ps(unit, positive, n, _mm512_sqrt_ps(sum));
+  const __m512 rest_blocks = _mm512_maskz_expandloadu_ps(0x7777, rest);  // x, y, z, 0 a vertex
+  return _mm512_mask_mov_ps(unit, static_cast<__mmask16>(~(ok | positive)), rest_blocks);
+}
+
+// Sixteen vertices, kSlots influences each: the weights widened to floats sixteen at
+// a time; per four vertices the blended mat4s (one FMA an influence) transposed by
+// 128-bit blocks so that c_j holds column j of each, one FMA a column for all four.
+template <int kSlots>
+SKINLAB_V4 SKINLAB_INLINE void group_v4(const Group& g) {
+  const std::uint8_t* joints = group_joints(g.record);
+  const std::uint16_t* bits = group_weights(g.record, kSlots);
+  alignas(64) float weights[kSlots][kGroup];
+  for (int i = 0; i < kSlots; ++i) {
+    const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bits + kGroup * i));
+    _mm512_store_ps(weights[i], _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(q)), _mm512_set1_ps(kWeightUnit)));
+  }
+  __m512 p[4], n[4];
+  for (int s = 0; s < 4; ++s) {
+    __m512 m[4];
+    for (int q = 0; q < 4; ++q) {
+      const int v = 4 * s + q;
+      m[q] = _mm512_mul_ps(_mm512_load_ps(g.matrices + 16 * std::size_t{joints[v]}), _mm512_set1_ps(weights[0][v]));
+    }
+    for (int i = 1; i < kSlots; ++i)
+      for (int q = 0; q < 4; ++q) {
+        const int v = 4 * s + q;
+        m[q] = _mm512_fmadd_ps(_mm512_load_ps(g.matrices + 16 * std::size_t{joints[kGroup * i + v]}), _mm512_set1_ps(weights[i][v]), m[q]);
+      }
+    const __m512 t0 = _mm512_shuffle_f32x4(m[0], m[1], 0x44), t1 = _mm512_shuffle_f32x4(m[0], m[1], 0xee);
+    const __m512 t2 = _mm512_shuffle_f32x4(m[2], m[3], 0x44), t3 = _mm512_shuffle_f32x4(m[2], m[3], 0xee);
+    const __m512 c0 = _mm512_shuffle_f32x4(t0, t2, 0x88), c1 = _mm512_shuffle_f32x4(t0, t2, 0xdd);
+    const __m512 c2 = _mm512_shuffle_f32x4(t1, t3, 0x88), c3 = _mm512_shuffle_f32x4(t1, t3, 0xdd);
+    const __m512i x = _mm512_set_epi32(9, 9, 9, 9, 6, 6, 6, 6, 3, 3, 3, 3, 0, 0, 0, 0);
+    const __m512i y = _mm512_add_epi32(x, _mm512_set1_epi32(1)), z = _mm512_add_epi32(x, _mm512_set1_epi32(2));
+    const __m512 rp = _mm512_maskz_loadu_ps(0x0fff, g.record + 12 * s);
+    p[s] = _mm512_fmadd_ps(c2, _mm512_permutexvar_ps(z, rp),
+                           _mm512_fmadd_ps(c1, _mm512_permutexvar_ps(y, rp), _mm512_fmadd_ps(c0, _mm512_permutexvar_ps(x, rp), c3)));
+    if (!g.normals) continue;
+    const float* rest = g.record + PackedSkin::kNormalsAt + 12 * s;
+    const __m512 rn = _mm512_maskz_loadu_ps(0x0fff, rest);
+    const __m512 blended = _mm512_fmadd_ps(c2, _mm512_permutexvar_ps(z, rn),
+                                           _mm512_fmadd_ps(c1, _mm512_permutexvar_ps(y, rn),
+                                                           _mm512_mul_ps(c0, _mm512_permutexvar_ps(x, rn))));
+    n[s] = normalized4(blended, rest);
+  }
+  store48(g.positions, p);
+  if (g.normals) store48(g.normals, n);
+}
+
+// The outputs of the last group, when it is not whole, go here first.
+struct TailBuffers {
+  alignas(64) float positions[3 * kGroup], normals[3 * kGroup];
+};
+
+// A run's groups: each group's record and outputs.
+struct Range {
+  const PackedSkin* skin;
+  const float* matrices;
+  float* positions;
+  float* normals;  // null: positions only
+
+  std::size_t vertices_in(std::size_t g) const { return std::min(kGroup, skin->vertex_count - g * kGroup); }
+  Group group(std::size_t g, TailBuffers& tail) const {
+    const float* record = reinterpret_cast<const float*>(&skin->data[skin->offsets[g]]);
+    if (vertices_in(g) < kGroup) return {record, matrices, tail.positions, normals ? tail.normals : nullptr};
+    return {record, matrices, positions + 3 * kGroup * g, normals ? normals + 3 * kGroup * g : nullptr};
+  }
+  // The last group's vertices out of the tail buffers.
+  void finish(std::size_t g, const TailBuffers& tail) const {
+    const std::size_t count = vertices_in(g);
+    if (count == kGroup) return;
+    std::memcpy(positions + 3 * kGroup * g, tail.positions, 3 * count * sizeof(float));
+    if (normals) std::memcpy(normals + 3 * kGroup * g, tail.normals, 3 * count * sizeof(float));
+  }
+};
+
+SKINLAB_V4 void skin_v4(const Range& r, std::size_t begin, std::size_t end) {
+  TailBuffers tail;
+  for (std::size_t g = begin; g < end; ++g) {
+    const Group group = r.group(g, tail);
+    switch (r.skin->influences[g]) {
+      case 1: group_v4<1>(group); break;
+      case 2: group_v4<2>(group); break;
+      case 3: group_v4<3>(group); break;
+      case 4: group_v4<4>(group); break;
+      case 5: group_v4<5>(group); break;
+      default: group_v4<6>(group); break;
+    }
+    r.finish(g, tail);
+  }
+}
+
+// Four normals (one a vector) divided by their lengths, stored at stride 3 (each
+// 16-byte store's last float is overwritten by the next, `out` has one float more):
+// rsqrt and a Newton step where the squared length is a normal float, exactly (the
+// rest normal for length 0) elsewhere.
+SKINLAB_V3 SKINLAB_INLINE void store_normalized4(const __m128 (&n)[4], const float* rest, float* out) {
+  __m128 x = n[0], y = n[1], z = n[2], w = n[3];
+  _MM_TRANSPOSE4_PS(x, y, z, w);
+  const __m128 sum = _mm_fmadd_ps(z, z, _mm_fmadd_ps(y, y, _mm_mul_ps(x, x)));
+  const __m128 r = _mm_rsqrt_ps(sum), half = _mm_set1_ps(0.5f);
+  const __m128 inverse = _mm_fmadd_ps(r, _mm_fnmadd_ps(_mm_mul_ps(_mm_mul_ps(half, sum), r), r, half), r);
+  x = _mm_mul_ps(x, inverse), y = _mm_mul_ps(y, inverse), z = _mm_mul_ps(z, inverse);
+  _MM_TRANSPOSE4_PS(x, y, z, w);
+  const __m128 unit[4] = {x, y, z, w};
+  const int ok = _mm_movemask_ps(_mm_and_ps(_mm_cmpge_ps(sum, _mm_set1_ps(FLT_MIN)), _mm_cmple_ps(sum, _mm_set1_ps(FLT_MAX))));
+  for (int q = 0; q < 4; ++q) {
+    if (ok & (1 << q)) {
+      _mm_storeu_ps(out + 3 * q, unit[q]);
+      continue;
+    }
+    alignas(16) float blended[4];
+    _mm_store_ps(blended, n[q]);
+    const float length = std::sqrt(blended[0] * blended[0] + blended[1] * blended[1] + blended[2] * blended[2]);
+    for (int c = 0; c < 3; ++c) out[3 * q + c] = length > 0.0f ? blended[c] / length : rest[3 * q + c];
+  }
+}
+
+// Sixteen vertices, kSlots influences each: a vertex's mat4 blended as two 8-vectors,
+// each column then times a broadcast coordinate; outputs through stack buffers.
+template <int kSlots>
+SKINLAB_V3 SKINLAB_INLINE void group_v3(const Group& g) {
+  const std::uint8_t* joints = group_joints(g.record);
+  const std::uint16_t* bits = group_weights(g.record, kSlots);
+  alignas(32) float weights[kSlots][kGroup];
+  for (int i = 0; i < kSlots; ++i)
+    for (int h = 0; h < 2; ++h) {
+      const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bits + kGroup * i + 8 * h));
+      _mm256_store_ps(weights[i] + 8 * h, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(q)), _mm256_set1_ps(kWeightUnit)));
+    }
+  alignas(16) float positions[3 * kGroup + 4], normals[3 * kGroup + 4];
+  const float* rest_normals = g.record + PackedSkin::kNormalsAt;
+  for (int s = 0; s < 4; ++s) {
+    __m128 n[4];
+    for (int q = 0; q < 4; ++q) {
+      const int v = 4 * s + q;
+      const float* m0 = g.matrices + 16 * std::size_t{joints[v]};
+      __m256 c01 = _mm256_mul_ps(_mm256_load_ps(m0), _mm256_set1_ps(weights[0][v]));
+      __m256 c23 = _mm256_mul_ps(_mm256_load_ps(m0 + 8), _mm256_set1_ps(weights[0][v]));
+      for (int i = 1; i < kSlots; ++i) {
+        const float* m = g.matrices + 16 * std::size_t{joints[kGroup * i + v]};
+        c01 = _mm256_fmadd_ps(_mm256_load_ps(m), _mm256_set1_ps(weights[i][v]), c01);
+        c23 = _mm256_fmadd_ps(_mm256_load_ps(m + 8), _mm256_set1_ps(weights[i][v]), c23);
+      }
+      const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
+      const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
+      const float* rp = g.record + 3 * v;
+      _mm_storeu_ps(positions + 3 * v, _mm_fmadd_ps(c2, _mm_set1_ps(rp[2]), _mm_fmadd_ps(c1, _mm_set1_ps(rp[1]), _mm_fmadd_ps(c0, _mm_set1_ps(rp[0]), c3))));
+      const float* rn = rest_normals + 3 * v;
+      n[q] = _mm_fmadd_ps(c2, _mm_set1_ps(rn[2]), _mm_fmadd_ps(c1, _mm_set1_ps(rn[1]), _mm_mul_ps(c0, _mm_set1_ps(rn[0]))));
+    }
+    if (g.normals) store_normalized4(n, rest_normals + 12 * s, normals + 12 * s);
+  }
+  std::memcpy(g.positions, positions, 3 * kGroup * sizeof(float));
+  if (g.normals) std::memcpy(g.normals, normals, 3 * kGroup * sizeof(float));
+}
+
+SKINLAB_V3 void skin_v3(const Range& r, std::size_t begin, std::size_t end) {
+  TailBuffers tail;
+  for (std::size_t g = begin; g < end; ++g) {
+    const Group group = r.group(g, tail);
+    switch (r.skin->influences[g]) {
+      case 1: group_v3<1>(group); break;
+      case 2: group_v3<2>(group); break;
+      case 3: group_v3<3>(group); break;
+      case 4: group_v3<4>(group); break;
+      case 5: group_v3<5>(group); break;
+      default: group_v3<6>(group); break;
+    }
+    r.finish(g, tail);
+  }
+}
+
+// The same choice as FastSkinningJob's (fast_skinning.hpp), SKINLAB_NO_V4 included.
+bool cpu_has_v4() { return x86_64_level() >= 4; }
+bool cpu_has_v3() { return x86_64_level() >= 3; }
+#else
+struct Range {
+  const PackedSkin* skin;
+  const float* matrices;
+  float* positions;
+  float* normals;
+};
+#endif
+
+void skin_portable(const Range& r, std::size_t begin, std::size_t end) {
+  float tail_positions[3 * kGroup], tail_normals[3 * kGroup];
+  for (std::size_t g = begin; g < end; ++g) {
+    const std::size_t count = std::min(kGroup, r.skin->vertex_count - g * kGroup);
+    const float* record = reinterpret_cast<const float*>(&r.skin->data[r.skin->offsets[g]]);
+    float* positions = count < kGroup ? tail_positions : r.positions + 3 * kGroup * g;
+    float* normals = !r.normals ? nullptr : count < kGroup ? tail_normals : r.normals + 3 * kGroup * g;
+    group_portable({record, r.matrices, positions, normals}, r.skin->influences[g]);
+    if (count == kGroup) continue;
+    std::memcpy(r.positions + 3 * kGroup * g, tail_positions, 3 * count * sizeof(float));
+    if (r.normals) std::memcpy(r.normals + 3 * kGroup * g, tail_normals, 3 * count * sizeof(float));
+  }
+}
+
+using Kernel = void (*)(const Range& r, std::size_t begin, std::size_t end);
+
+Kernel choose_kernel(bool portable_only) {
+#if SKINLAB_PACKED_X86
+  if (!portable_only && cpu_has_v4()) return skin_v4;
+  if (!portable_only && cpu_has_v3()) return skin_v3;
+#endif
+  (void)portable_only;
+  return skin_portable;
+}
+
+}  // namespace
+
+bool PackedSkinningJob::validate() const {
+  if (!skin) return false;
+  const std::size_t n = skin->vertex_count;
+  if (positions.size() != n || !(normals.empty() || normals.size() == n)) return false;
+  return n == 0 || skinning_matrices.size() >= skin->joints_needed;
+}
+
+bool PackedSkinningJob::run() const {
+  if (!validate()) return false;
+  const std::size_t n = skin->vertex_count;
+  if (n == 0) return true;
+  // Each matrix loaded whole (64 bytes) from a cache-line aligned copy: at most 256
+  // joints (8-bit indices), 16 KB.
+  alignas(64) float matrices[PackedSkin::kMaxJoints * 16];
+  std::memcpy(matrices, &skinning_matrices[0][0][0], skin->joints_needed * sizeof(glm::mat4));
+  const Range range{skin, matrices, &positions[0].x, normals.empty() ? nullptr : &normals[0].x};
+  const Kernel kernel = choose_kernel(portable_only);
+  const std::size_t groups = skin->group_count();
+
+  std::size_t parts = pool ? static_cast<std::size_t>(pool->size()) : 1;
+  if (max_threads > 0) parts = std::min(parts, static_cast<std::size_t>(max_threads));
+  parts = std::clamp<std::size_t>(n / kMinVerticesPerPart, 1, parts);
+  if (parts == 1) {
+    kernel(range, 0, groups);
+    return true;
+  }
+  // Chunks taken in turn from a shared counter (a thread the system keeps waiting
+  // holds up only its chunk): about eight a thread, at least 256 groups (4096 vertices).
+  const std::size_t chunk = std::max<std::size_t>(256, groups / (8 * parts));
+  std::atomic<std::size_t> next{0};
+  pool->run(static_cast<int>(parts), [&](int) {
+    for (std::size_t begin; (begin = next.fetch_add(chunk, std::memory_order_relaxed)) < groups;)
+      kernel(range, begin, std::min(groups, begin + chunk));
+  });
+  return true;
+}
+
+}  // namespace skinlab
