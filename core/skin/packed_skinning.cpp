@@ -158,6 +158,9 @@ SKINLAB_V4 SKINLAB_INLINE void group_v4(const Group& g) {
   if (g.normals) store48(g.normals, n);
 }
 
+// Groups ahead that the kernels prefetch (64 vertices: measured 2 to 8 alike).
+constexpr std::size_t kPrefetchAhead = 4;
+
 // The outputs of the last group, when it is not whole, go here first.
 struct TailBuffers {
   alignas(64) float positions[3 * kGroup], normals[3 * kGroup];
@@ -171,6 +174,16 @@ struct Range {
   float* normals;  // null: positions only
 
   std::size_t vertices_in(std::size_t g) const { return std::min(kGroup, skin->vertex_count - g * kGroup); }
+  // Group g's record into the cache, if g < end: the kernels read a record out of
+  // order (influences first), which the hardware prefetchers do not follow (measured:
+  // from memory, without this, a fifth of the speed the kernel has in cache).
+  void prefetch(std::size_t g, std::size_t end) const {
+    if (g >= end) return;
+    const auto* record = reinterpret_cast<const char*>(&skin->data[skin->offsets[g]]);
+    const std::size_t bytes = PackedSkin::record_units(skin->influences[g]) * sizeof(PackedSkin::Unit);
+    // prefetcht0 in asm: GCC 12 drops __builtin_prefetch and _mm_prefetch here as dead code.
+    for (std::size_t at = 0; at < bytes + 63; at += 64) asm volatile("prefetcht0 %0" : : "m"(record[at]));
+  }
   Group group(std::size_t g, TailBuffers& tail) const {
     const float* record = reinterpret_cast<const float*>(&skin->data[skin->offsets[g]]);
     if (vertices_in(g) < kGroup) return {record, matrices, tail.positions, normals ? tail.normals : nullptr};
@@ -188,6 +201,7 @@ struct Range {
 SKINLAB_V4 void skin_v4(const Range& r, std::size_t begin, std::size_t end) {
   TailBuffers tail;
   for (std::size_t g = begin; g < end; ++g) {
+    r.prefetch(g + kPrefetchAhead, end);
     const Group group = r.group(g, tail);
     switch (r.skin->influences[g]) {
       case 1: group_v4<1>(group); break;
@@ -269,6 +283,7 @@ SKINLAB_V3 SKINLAB_INLINE void group_v3(const Group& g) {
 SKINLAB_V3 void skin_v3(const Range& r, std::size_t begin, std::size_t end) {
   TailBuffers tail;
   for (std::size_t g = begin; g < end; ++g) {
+    r.prefetch(g + kPrefetchAhead, end);
     const Group group = r.group(g, tail);
     switch (r.skin->influences[g]) {
       case 1: group_v3<1>(group); break;
