@@ -1,7 +1,6 @@
 #include "core/skin/fast_skinning.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cfloat>
 #include <cstdlib>
@@ -613,17 +612,10 @@ bool FastSkinningJob::run() const {
     skin(a, 0, n);
     return true;
   }
-  // The threads take chunks in turn from a shared counter rather than one fixed
-  // share each, so a thread the system keeps waiting (a busy machine) holds up at
-  // most the chunk it has: the others take the rest. About eight chunks a thread, of
-  // at least kMinVerticesPerPart / 2 vertices, a multiple of four so only the last
-  // chunk has a tail.
+  // About eight chunks a thread (ThreadPool::run_chunks), of at least
+  // kMinVerticesPerPart / 2 vertices, a multiple of four so only the last chunk has a tail.
   const std::size_t chunk = std::max(kMinVerticesPerPart / 2, (n / (8 * parts) + 3) / 4 * 4);
-  std::atomic<std::size_t> next{0};
-  pool->run(static_cast<int>(parts), [&](int) {
-    for (std::size_t begin; (begin = next.fetch_add(chunk, std::memory_order_relaxed)) < n;)
-      skin(a, begin, std::min(n, begin + chunk));
-  });
+  pool->run_chunks(static_cast<int>(parts), n, chunk, [&](std::size_t begin, std::size_t end) { skin(a, begin, end); });
   return true;
 }
 

@@ -3,7 +3,6 @@
 #include "core/skin/fast_skinning.hpp"  // x86_64_level
 
 #include <algorithm>
-#include <atomic>
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
@@ -362,14 +361,10 @@ bool PackedSkinningJob::run() const {
     kernel(range, 0, groups);
     return true;
   }
-  // Chunks taken in turn from a shared counter (a thread the system keeps waiting
-  // holds up only its chunk): about eight a thread, at least 256 groups (4096 vertices).
+  // About eight chunks a thread (ThreadPool::run_chunks), at least 256 groups (4096 vertices).
   const std::size_t chunk = std::max<std::size_t>(256, groups / (8 * parts));
-  std::atomic<std::size_t> next{0};
-  pool->run(static_cast<int>(parts), [&](int) {
-    for (std::size_t begin; (begin = next.fetch_add(chunk, std::memory_order_relaxed)) < groups;)
-      kernel(range, begin, std::min(groups, begin + chunk));
-  });
+  pool->run_chunks(static_cast<int>(parts), groups, chunk,
+                   [&](std::size_t begin, std::size_t end) { kernel(range, begin, end); });
   return true;
 }
 

@@ -4,7 +4,10 @@
 // on the calling thread and returns when every part has returned. run() allocates
 // nothing, so a per-frame job can use it (the split costs a wake-up and a wait,
 // a few microseconds: jobs give each part enough work to hide it).
+#include <algorithm>
+#include <atomic>
 #include <condition_variable>
+#include <cstddef>
 #include <cstdint>
 #include <mutex>
 #include <thread>
@@ -28,6 +31,19 @@ class ThreadPool {
   template <class Task>
   void run(int parts, const Task& task) {
     run_erased(parts, [](const void* t, int part) { (*static_cast<const Task*>(t))(part); }, &task);
+  }
+
+  // Calls task(begin, end) over [0, count) in chunks of `chunk` (at least 1), which
+  // `parts` threads take in turn from a shared counter rather than one fixed share
+  // each: a thread the system keeps waiting (a busy machine) holds up only the chunk
+  // it has, the others take the rest. Allocates nothing.
+  template <class Task>
+  void run_chunks(int parts, std::size_t count, std::size_t chunk, const Task& task) {
+    std::atomic<std::size_t> next{0};
+    run(parts, [&](int) {
+      for (std::size_t begin; (begin = next.fetch_add(chunk, std::memory_order_relaxed)) < count;)
+        task(begin, std::min(count, begin + chunk));
+    });
   }
 
   // The machine's hardware threads (at least 1).

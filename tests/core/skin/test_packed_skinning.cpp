@@ -6,7 +6,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <random>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -16,46 +15,18 @@
 #include "core/skin/packed_skin.hpp"
 #include "core/skin/packed_skinning.hpp"
 #include "core/skin/thread_pool.hpp"
+#include "random_skin.hpp"
 
 using namespace skinlab;
+using skinlab::test::Data;
 
 namespace {
 
-struct Data {
-  std::vector<glm::vec3> rest_positions, rest_normals;
-  std::vector<std::int32_t> joints;
-  std::vector<float> weights;
-  std::vector<glm::mat4> matrices;
-};
-
-// n vertices in [-10, 10]^3 with random normals; 0 to 6 non-zero weights a vertex
-// (vertex 3 none), summing to 1; rigid or scaled and sheared joint matrices.
+// The shared random data, with vertices 16 to 31 on one influence each (a group of one slot).
 Data random_skin(std::size_t n, int joint_count, bool affine, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> coord(-10.0f, 10.0f), unit(-1.0f, 1.0f), positive(0.05f, 1.0f);
-  std::uniform_int_distribution<int> joint(0, joint_count - 1), nonzero(1, kMaxInfluences);
-  Data d;
-  for (std::size_t v = 0; v < n; ++v) {
-    d.rest_positions.push_back({coord(rng), coord(rng), coord(rng)});
-    d.rest_normals.push_back(glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)) + glm::vec3(0.0f, 0.0f, 1e-3f)));
-    const int k = v == 3 ? 0 : v % 16 == 5 ? 1 : nonzero(rng);
-    float w[kMaxInfluences] = {}, sum = 0.0f;
-    for (int i = 0; i < k; ++i) sum += w[i] = positive(rng);
-    for (int i = 0; i < kMaxInfluences; ++i) {
-      d.joints.push_back(joint(rng));
-      d.weights.push_back(sum > 0.0f ? w[i] / sum : 0.0f);
-    }
-  }
-  for (int j = 0; j < joint_count; ++j) {
-    const glm::quat q = glm::normalize(glm::quat(unit(rng), unit(rng), unit(rng), unit(rng) + 1e-3f));
-    glm::mat4 m = glm::mat4_cast(q);
-    m[3] = glm::vec4(coord(rng), coord(rng), coord(rng), 1.0f);
-    if (affine) {
-      m[0] *= 0.5f + positive(rng);
-      m[1] += 0.3f * m[2];
-    }
-    d.matrices.push_back(m);
-  }
+  Data d = test::random_skin(n, joint_count, affine ? test::Matrices::affine : test::Matrices::rigid, seed);
+  for (std::size_t v = 16; v < std::min<std::size_t>(n, 32); ++v)
+    for (std::size_t i = 0; i < kMaxInfluences; ++i) d.weights[kMaxInfluences * v + i] = i == 0 ? 1.0f : 0.0f;
   return d;
 }
 
@@ -249,14 +220,16 @@ TEST_CASE("packed skinning: every kernel within the weights' rounding of the dou
   // the largest, which takes the rounding left over: at most slots / 65535 in all.
   for (std::size_t v = 0; v < count; ++v) {
     const PackedVertex p = packed_vertex(skin, v);
-    double sum = 0.0, error = 0.0;
+    double sum = 0.0, float_sum = 0.0, error = 0.0;
     for (int i = 0; i < p.slots; ++i) sum += p.weights[i];
     for (int i = 0, slot = 0; i < kMaxInfluences; ++i) {
       const float w = d.weights[kMaxInfluences * v + static_cast<std::size_t>(i)];
+      float_sum += w;
       if (w != 0.0f) error += std::abs(double{p.weights[slot++]} - w);
     }
     REQUIRE(error <= p.slots / 65535.0 + 1e-7);
-    REQUIRE(sum == Approx(v == 3 ? 0.0 : 1.0).margin(p.slots * 1e-7));
+    // round(65535 x the float sum) / 65535 (1, or 0 for a row of zeros), up to float decoding.
+    REQUIRE(sum == Approx(float_sum).margin(0.5 / 65535.0 + p.slots * 1e-7));
   }
   for (const bool portable : {false, true}) {
     for (const int threads : {1, 2, 3}) {
