@@ -222,7 +222,7 @@ struct SkinFigures {
   double mvps[kKinds] = {}, ms[kKinds] = {};
   double bound = 0.0;     // the faster memcpy, in Mvertices/s
   double packed_bound = 0.0;  // the same for the bytes the packed job moves
-  std::size_t packed_copy_bytes = 0;
+  std::string packed_skipped;  // why the packed job did not run, or empty
   double packed_read = 0.0, packed_slots = 0.0;  // bytes read a vertex, influences blended a vertex
   Difference packed_worst;  // of the packed outputs from the scalar loop's, relative to size + |p|
   double model_size = 0.0;  // the model's bounding-box diagonal
@@ -275,11 +275,10 @@ Difference check_packed(const Outputs& packed, const Outputs& scalar, double mod
   return d;
 }
 
-// The packed form of the workload, built once (as a model's would be, offline).
-PackedSkin packed_workload(const Workload& w) {
-  PackedSkinResult packed = build_packed_skin(w.rest_positions, w.rest_normals, w.joints, w.weights);
-  if (!packed.error.empty()) throw Error("bench skin: " + w.model + ": cannot be packed: " + packed.error);
-  return std::move(packed.skin);
+// The packed form of the workload, built once (as a model's would be, offline); a
+// model that cannot be packed (over 256 joints) leaves the error and no vertices.
+PackedSkinResult packed_workload(const Workload& w) {
+  return build_packed_skin(w.rest_positions, w.rest_normals, w.joints, w.weights);
 }
 
 // Influences blended a vertex by the packed job, its groups' padding included.
@@ -299,15 +298,17 @@ SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
   const FastSkinningJob fastmt = fast_job(w, fastmt_out, pool, cores, false);
   const FastSkinningJob portable1 = fast_job(w, portable_out, pool, 1, true);
   if (!fast1.validate()) throw Error("bench skin: " + w.model + ": joint indices out of range");
-  const PackedSkin skin = packed_workload(w);
+  const PackedSkinResult packed = packed_workload(w);
+  const PackedSkin& skin = packed.skin;
+  const bool with_packed = packed.error.empty();
   const PackedSkinningJob packed1{&skin, w.matrices, packed1_out.positions, packed1_out.normals, &pool, 1};
   const PackedSkinningJob packedmt{&skin, w.matrices, packedmt_out.positions, packedmt_out.normals, &pool, cores};
-  if (!packed1.validate()) throw Error("bench skin: " + w.model + ": the packed job does not validate");
+  if (with_packed && !packed1.validate()) throw Error("bench skin: " + w.model + ": the packed job does not validate");
   MemoryCopy copy(n * (kBytesRead + kBytesWritten));
-  MemoryCopy packed_copy(skin.bytes() + n * kBytesWritten);
+  MemoryCopy packed_copy(with_packed ? skin.bytes() + n * kBytesWritten : 0);
   std::vector<double> times[kKinds];
   for (int round = 0; round <= kRounds; ++round) {
-    for (int kind = 0; kind < kKinds; ++kind) {
+    for (int kind = 0; kind < (with_packed ? kKinds : kPacked1); ++kind) {
       const Clock::time_point start = Clock::now();
       switch (kind) {
         case kScalar: skin_scalar(w, scalar_out.positions, scalar_out.normals); break;
@@ -327,9 +328,7 @@ SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
   SkinFigures f;
   f.vertices = n;
   f.copy_bytes = copy.bytes;
-  f.packed_copy_bytes = packed_copy.bytes;
-  f.packed_read = static_cast<double>(skin.bytes()) / static_cast<double>(n);
-  f.packed_slots = packed_slots(skin);
+  f.packed_skipped = packed.error;
   f.cores = cores;
   f.split_s = split_seconds(pool, cores);
   const Outputs* checked[] = {&fast1_out, &fastmt_out, &portable_out};
@@ -337,10 +336,15 @@ SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
   const std::vector<glm::vec3> one_model(w.rest_positions.begin(),
                                          w.rest_positions.begin() + static_cast<std::ptrdiff_t>(w.model_vertices));
   f.model_size = compute_bounds(one_model).diagonal();
-  const Difference p1 = check_packed(packed1_out, scalar_out, f.model_size);
-  const Difference pmt = check_packed(packedmt_out, scalar_out, f.model_size);
-  f.packed_worst = {std::max(p1.position, pmt.position), std::max(p1.normal, pmt.normal), 0};
+  if (with_packed) {
+    f.packed_read = static_cast<double>(skin.bytes()) / static_cast<double>(n);
+    f.packed_slots = packed_slots(skin);
+    const Difference p1 = check_packed(packed1_out, scalar_out, f.model_size);
+    const Difference pmt = check_packed(packedmt_out, scalar_out, f.model_size);
+    f.packed_worst = {std::max(p1.position, pmt.position), std::max(p1.normal, pmt.normal), 0};
+  }
   for (int kind = 0; kind < kKinds; ++kind) {
+    if (times[kind].empty()) continue;  // the packed kinds of a model that cannot be packed
     const double t = median(times[kind]);
     f.ms[kind] = 1e3 * t;
     f.mvps[kind] = static_cast<double>(n) / t / 1e6;
@@ -356,10 +360,56 @@ void print_skin_json(const SkinFigures& f) {
   j.field("vertices", f.vertices).field("influences", kMaxInfluences).field("threads", f.cores);
   j.field("scalar_mvps", f.mvps[kScalar]).field("optimized_1t_mvps", f.mvps[kFast1]);
   j.field("optimized_mt_mvps", f.mvps[kFastMt]).field("memory_bound_mvps", f.bound);
-  j.field("packed_1t_mvps", f.mvps[kPacked1]).field("packed_mt_mvps", f.mvps[kPackedMt]);
-  j.field("packed_memory_bound_mvps", f.packed_bound).field("packed_bytes_per_vertex", f.packed_read + kBytesWritten);
+  if (f.packed_skipped.empty()) {
+    j.field("packed_1t_mvps", f.mvps[kPacked1]).field("packed_mt_mvps", f.mvps[kPackedMt]);
+    j.field("packed_memory_bound_mvps", f.packed_bound).field("packed_bytes_per_vertex", f.packed_read + kBytesWritten);
+  }
   j.end_object();
   std::printf("%s\n", j.str().c_str());
+}
+
+// The packed job's rows (after the optimized ones) and its memory bound's.
+void print_packed_rows(const SkinFigures& f) {
+  if (!f.packed_skipped.empty()) {
+    std::printf("%-34s %12s %9s   not run: %s\n", "packed", "-", "-", f.packed_skipped.c_str());
+    return;
+  }
+  char label[64];
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "packed, 1 thread", f.mvps[kPacked1], f.ms[kPacked1],
+              f.mvps[kPacked1] / f.mvps[kScalar]);
+  std::snprintf(label, sizeof label, "packed, %d threads", f.cores);
+  std::printf("%-34s %12.1f %9.2f   %.2fx scalar, %.0f%% of its memory bound, %.0f%% of the float one\n", label,
+              f.mvps[kPackedMt], f.ms[kPackedMt], f.mvps[kPackedMt] / f.mvps[kScalar],
+              100.0 * f.mvps[kPackedMt] / f.packed_bound, 100.0 * f.mvps[kPackedMt] / f.bound);
+  std::printf("%-34s %12.1f %9.2f   memcpy, 1 thread\n", "packed memory bound, 1 thread", f.mvps[kPackedCopy1],
+              f.ms[kPackedCopy1]);
+  std::snprintf(label, sizeof label, "packed memory bound, %d threads", f.cores);
+  std::printf("%-34s %12.1f %9.2f   memcpy, %d threads\n", label, f.mvps[kPackedCopyMt], f.ms[kPackedCopyMt], f.cores);
+}
+
+// What the packed job moves and how close it came, and the targets of both jobs.
+void print_packed_notes_and_targets(const SkinFigures& f) {
+  const bool packed = f.packed_skipped.empty();
+  if (packed) {
+    std::printf("packed memory bound: %.1f bytes a vertex (%.1f read: positions, normals, %.2f influences a vertex\n"
+                "in 3 bytes each with the groups' padding; %zu written) against a memcpy of %.1f bytes a vertex: %.1f "
+                "Mvertices/s\n",
+                f.packed_read + kBytesWritten, f.packed_read, f.packed_slots, kBytesWritten,
+                (f.packed_read + kBytesWritten) / 2, f.packed_bound);
+    std::printf("packed outputs (16-bit weights): largest position difference %.2g (relative to the model's size "
+                "%.3g + |p|), normal %.2g\n",
+                f.packed_worst.position, f.model_size, f.packed_worst.normal);
+  }
+  const auto met = [](bool yes) { return yes ? "met" : "NOT met"; };
+  std::printf("targets: 1 thread >= 4x scalar: optimized %s (%.2fx); all cores >= 85%% of the memory bound: "
+              "optimized %s (%.0f%% of 96 bytes a vertex)\n",
+              met(f.mvps[kFast1] >= 4.0 * f.mvps[kScalar]), f.mvps[kFast1] / f.mvps[kScalar],
+              met(f.mvps[kFastMt] >= 0.85 * f.bound), 100.0 * f.mvps[kFastMt] / f.bound);
+  if (!packed) return;
+  std::printf("         packed: 1 thread %s (%.2fx); all cores %s (%.0f%% of its %.1f bytes a vertex)\n",
+              met(f.mvps[kPacked1] >= 4.0 * f.mvps[kScalar]), f.mvps[kPacked1] / f.mvps[kScalar],
+              met(f.mvps[kPackedMt] >= 0.85 * f.packed_bound), 100.0 * f.mvps[kPackedMt] / f.packed_bound,
+              f.packed_read + kBytesWritten);
 }
 
 void print_skin_table(const Workload& w, const SkinFigures& f) {
@@ -376,12 +426,6 @@ void print_skin_table(const Workload& w, const SkinFigures& f) {
   std::snprintf(label, sizeof label, "optimized, %d threads (all cores)", f.cores);
   std::printf("%-34s %12.1f %9.2f   %.2fx scalar, %.0f%% of the memory bound\n", label, f.mvps[kFastMt], f.ms[kFastMt],
               f.mvps[kFastMt] / f.mvps[kScalar], 100.0 * f.mvps[kFastMt] / f.bound);
-  std::printf("%-34s %12.1f %9.2f   %.2fx scalar\n", "packed, 1 thread", f.mvps[kPacked1], f.ms[kPacked1],
-              f.mvps[kPacked1] / f.mvps[kScalar]);
-  std::snprintf(label, sizeof label, "packed, %d threads", f.cores);
-  std::printf("%-34s %12.1f %9.2f   %.2fx scalar, %.0f%% of its memory bound, %.0f%% of the float one\n", label,
-              f.mvps[kPackedMt], f.ms[kPackedMt], f.mvps[kPackedMt] / f.mvps[kScalar],
-              100.0 * f.mvps[kPackedMt] / f.packed_bound, 100.0 * f.mvps[kPackedMt] / f.bound);
   std::printf("%-34s %12.1f %9.2f   %.2fx scalar (the portable build, no AVX2)\n", "optimized portable, 1 thread",
               f.mvps[kPortable1], f.ms[kPortable1], f.mvps[kPortable1] / f.mvps[kScalar]);
   std::printf("%-34s %12.1f %9.2f   memcpy, 1 thread: %.2f GB/s\n", "memory bound, 1 thread", f.mvps[kCopy1],
@@ -389,35 +433,17 @@ void print_skin_table(const Workload& w, const SkinFigures& f) {
   std::snprintf(label, sizeof label, "memory bound, %d threads", f.cores);
   std::printf("%-34s %12.1f %9.2f   memcpy, %d threads: %.2f GB/s\n", label, f.mvps[kCopyMt], f.ms[kCopyMt], f.cores,
               2.0 * static_cast<double>(f.copy_bytes) / (f.ms[kCopyMt] * 1e6));
-  std::snprintf(label, sizeof label, "packed memory bound, %d threads", f.cores);
-  std::printf("%-34s %12.1f %9.2f   memcpy, 1 thread\n", "packed memory bound, 1 thread", f.mvps[kPackedCopy1],
-              f.ms[kPackedCopy1]);
-  std::printf("%-34s %12.1f %9.2f   memcpy, %d threads\n", label, f.mvps[kPackedCopyMt], f.ms[kPackedCopyMt], f.cores);
+  print_packed_rows(f);
   std::printf("\nmemory bound: %zu bytes a vertex (%zu read, %zu written) against a memcpy of %zu bytes a vertex\n"
               "(it reads and writes as many), the faster of 1 and %d threads: %.1f Mvertices/s\n",
               kBytesRead + kBytesWritten, kBytesRead, kBytesWritten, (kBytesRead + kBytesWritten) / 2, f.cores, f.bound);
-  std::printf("packed memory bound: %.1f bytes a vertex (%.1f read: positions, normals, %.2f influences a vertex\n"
-              "in 3 bytes each with the groups' padding; %zu written) against a memcpy of %.1f bytes a vertex: %.1f "
-              "Mvertices/s\n",
-              f.packed_read + kBytesWritten, f.packed_read, f.packed_slots, kBytesWritten,
-              (f.packed_read + kBytesWritten) / 2, f.packed_bound);
   std::printf("thread split: %.1f us a run (the pool's %d other thread(s) woken for an empty task, median of "
               "2000)\n",
               1e6 * f.split_s, f.cores - 1);
   std::printf("outputs match the scalar loop: largest position difference %.2g (relative to 1 + |p|), "
               "normal %.2g\n",
               f.worst.position, f.worst.normal);
-  std::printf("packed outputs (16-bit weights): largest position difference %.2g (relative to the model's size "
-              "%.3g + |p|), normal %.2g\n",
-              f.packed_worst.position, f.model_size, f.packed_worst.normal);
-  const auto met = [](bool yes) { return yes ? "met" : "NOT met"; };
-  std::printf("targets: 1 thread >= 4x scalar: optimized %s (%.2fx), packed %s (%.2fx); all cores >= 85%% of the\n"
-              "memory bound: optimized %s (%.0f%% of 96 bytes a vertex), packed %s (%.0f%% of its %.1f bytes a vertex)\n",
-              met(f.mvps[kFast1] >= 4.0 * f.mvps[kScalar]), f.mvps[kFast1] / f.mvps[kScalar],
-              met(f.mvps[kPacked1] >= 4.0 * f.mvps[kScalar]), f.mvps[kPacked1] / f.mvps[kScalar],
-              met(f.mvps[kFastMt] >= 0.85 * f.bound), 100.0 * f.mvps[kFastMt] / f.bound,
-              met(f.mvps[kPackedMt] >= 0.85 * f.packed_bound), 100.0 * f.mvps[kPackedMt] / f.packed_bound,
-              f.packed_read + kBytesWritten);
+  print_packed_notes_and_targets(f);
 }
 
 int bench_skin(const Options& o) {

@@ -7,7 +7,8 @@ import os
 from clitest import TP_CAT, check, fails, run
 
 KEYS = {"vertices", "influences", "threads", "scalar_mvps", "optimized_1t_mvps", "optimized_mt_mvps",
-        "memory_bound_mvps"}
+        "memory_bound_mvps", "packed_1t_mvps", "packed_mt_mvps", "packed_memory_bound_mvps",
+        "packed_bytes_per_vertex"}
 
 out, _ = run("bench", "skin", "--model", "cylinder", "--vertices", "20000", "--json")
 skin = json.loads(out)
@@ -18,9 +19,14 @@ check(skin["influences"] == 6, f"influences {skin['influences']}")
 check(isinstance(skin["threads"], int) and skin["threads"] >= 1, f"threads {skin['threads']}")
 for key in KEYS - {"vertices", "influences", "threads"}:
     check(skin[key] > 0, f"{key} = {skin[key]}")
+# The packed job reads its records (positions, normals: 24 bytes; 3 bytes an influence,
+# one to six a vertex) and writes 24 bytes a vertex: between 51 and 66 bytes in all,
+# plus the groups' counts and offsets (5 bytes per 16 vertices).
+check(51 <= skin["packed_bytes_per_vertex"] <= 66.5, f"packed bytes a vertex {skin['packed_bytes_per_vertex']}")
 
 text, _ = run("bench", "skin", "--model", "cylinder", "--vertices", "5000")
-for line in ("scalar loop", "optimized, 1 thread", "all cores", "memory bound", "targets:"):
+for line in ("scalar loop", "optimized, 1 thread", "all cores", "memory bound", "packed, 1 thread",
+             "packed memory bound", "targets:"):
     check(line in text, f"table lacks '{line}':\n{text}")
 
 out, _ = run("bench", "load", "--json")
