@@ -10,6 +10,12 @@
 #include <xmmintrin.h>
 #endif
 #if defined(__x86_64__)
+#if !defined(__clang__)
+// GCC 12's AVX-512 headers start vectors from _mm512_undefined_*(), which
+// -Wmaybe-uninitialized reports once inlined (GCC bug 105593).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <immintrin.h>  // used_slots16
 #include <cpuid.h>  // the x86-64-v3 features clang 14's __builtin_cpu_supports cannot name
 #endif
 
@@ -188,7 +194,8 @@ SKINLAB_ALWAYS_INLINE bool joints_in_range(const Arrays& a, std::size_t v) {
 // summing in another order costs the normals of short blends a few more bits).
 // kClamp: an index outside the matrices reads the last one (the batch failed
 // joints_in_range); otherwise the indices are used as they are.
-template <class Matrix, bool kClamp>
+// kSlots: only the first kSlots influences, the others known to weigh 0 (used_slots16).
+template <class Matrix, bool kClamp, int kSlots = kMaxInfluences>
 SKINLAB_ALWAYS_INLINE Matrix blend(const Arrays& a, std::size_t v) {
   const std::int32_t* j = a.joints + v * kMaxInfluences;
   const float* w = a.weights + v * kMaxInfluences;
@@ -199,7 +206,7 @@ SKINLAB_ALWAYS_INLINE Matrix blend(const Arrays& a, std::size_t v) {
     return a.matrices + 16 * std::size_t{kClamp ? std::min(joint, a.last_joint) : joint};
   };
   Matrix sum = Matrix::load(matrix(0)) * w[0];
-  for (int i = 1; i < kMaxInfluences; ++i) sum.add_scaled(w[i], Matrix::load(matrix(i)));
+  for (int i = 1; i < kSlots; ++i) sum.add_scaled(w[i], Matrix::load(matrix(i)));
   return sum;
 }
 
@@ -302,10 +309,10 @@ SKINLAB_ALWAYS_INLINE v16 join_blocks(v16 a, v16 b) {
 // matrices are transposed by 128-bit blocks, so that C_j holds column j of each of
 // the four, and one FMA a column transforms all four positions (or normals). The
 // normals are stored as blended, not yet unit: normalize16 does sixteen at a time.
-template <bool kNormals, bool kClamp>
+template <bool kNormals, bool kClamp, int kSlots>
 SKINLAB_ALWAYS_INLINE void skin4_transposed(const Arrays& a, std::size_t v) {
-  const v16 m0 = blend<Wide16, kClamp>(a, v).x, m1 = blend<Wide16, kClamp>(a, v + 1).x;
-  const v16 m2 = blend<Wide16, kClamp>(a, v + 2).x, m3 = blend<Wide16, kClamp>(a, v + 3).x;
+  const v16 m0 = blend<Wide16, kClamp, kSlots>(a, v).x, m1 = blend<Wide16, kClamp, kSlots>(a, v + 1).x;
+  const v16 m2 = blend<Wide16, kClamp, kSlots>(a, v + 2).x, m3 = blend<Wide16, kClamp, kSlots>(a, v + 3).x;
   const v16 t0 = join_blocks<0, 1>(m0, m1), t1 = join_blocks<2, 3>(m0, m1);
   const v16 t2 = join_blocks<0, 1>(m2, m3), t3 = join_blocks<2, 3>(m2, m3);
   const v16 c0 = join_blocks<0, 2>(t0, t2), c1 = join_blocks<1, 3>(t0, t2);
@@ -321,10 +328,10 @@ SKINLAB_ALWAYS_INLINE void skin4_transposed(const Arrays& a, std::size_t v) {
 }
 
 // Vertices v .. v+3.
-template <class Eight, bool kNormals, bool kClamp>
+template <class Eight, bool kNormals, bool kClamp, int kSlots = kMaxInfluences>
 SKINLAB_ALWAYS_INLINE void skin4_with(const Arrays& a, std::size_t v) {
   if constexpr (std::is_same_v<Eight, Wide16>) {
-    skin4_transposed<kNormals, kClamp>(a, v);
+    skin4_transposed<kNormals, kClamp, kSlots>(a, v);
   } else {
     v4 p[4], n[4];
     for (std::size_t k = 0; k < 4; ++k) {
@@ -467,14 +474,50 @@ SKINLAB_ALWAYS_INLINE void normalize16(const Arrays& a, std::size_t v) {
 // out. Not sooner: reading back 64 bytes just written as 16-byte pieces waits for
 // the stores to finish (measured: renormalizing each 16 at once gained nothing,
 // after 64 about 10%).
+#if SKINLAB_X86_64_V3
+// How many leading influences of vertices v .. v+15 carry all their non-zero weights
+// (at least 1): the six-wide rows of the sixteen vertices OR-ed together, as a mask of
+// the 96 weights' non-zero bit patterns folded by slot (-0 counts as used: harmless).
+// Most vertices have one to three (the course's cat: 2.0 on average, 2.6 as the
+// largest of each 16), so the blend skips the trailing zero weights, which add nothing.
+__attribute__((target("arch=x86-64-v4"))) SKINLAB_ALWAYS_INLINE int used_slots16(const Arrays& a, std::size_t v) {
+  const float* w = a.weights + kMaxInfluences * v;
+  // Floats f and f + 48 share slot f % 6: OR them, then one bit a float of the 48.
+  const __m512i x0 = _mm512_or_si512(_mm512_loadu_si512(w), _mm512_loadu_si512(w + 48));
+  const __m512i x1 = _mm512_or_si512(_mm512_loadu_si512(w + 16), _mm512_loadu_si512(w + 64));
+  const __m512i x2 = _mm512_or_si512(_mm512_loadu_si512(w + 32), _mm512_loadu_si512(w + 80));
+  const std::uint64_t nonzero = std::uint64_t{_mm512_test_epi32_mask(x0, x0)} |
+                                std::uint64_t{_mm512_test_epi32_mask(x1, x1)} << 16 |
+                                std::uint64_t{_mm512_test_epi32_mask(x2, x2)} << 32;
+  std::uint64_t slots = 0;
+  for (int k = 0; k < 8; ++k) slots |= nonzero >> (kMaxInfluences * k);
+  slots &= (1u << kMaxInfluences) - 1;
+  return slots ? 64 - __builtin_clzll(slots) : 1;
+}
+
+// Vertices v .. v+15, their joints in range, their first kSlots influences blended.
+template <bool kNormals, int kSlots>
+SKINLAB_ALWAYS_INLINE void skin16_with(const Arrays& a, std::size_t v) {
+  for (std::size_t k = 0; k < 16; k += 4) skin4_with<Wide16, kNormals, false, kSlots>(a, v + k);
+}
+
 template <bool kNormals>
-SKINLAB_ALWAYS_INLINE void skin_range_in_blocks(const Arrays a, std::size_t begin, std::size_t end) {
+__attribute__((target("arch=x86-64-v4"))) SKINLAB_ALWAYS_INLINE void skin_range_in_blocks(const Arrays a,
+                                                                                            std::size_t begin,
+                                                                                            std::size_t end) {
   std::size_t v = begin;
   constexpr std::size_t kBlock = 64;
   for (; v + kBlock <= end; v += kBlock) {
     for (std::size_t b = v; b < v + kBlock; b += 16) {
       if (joints_in_range<v16u>(a, b)) {
-        for (std::size_t k = 0; k < 16; k += 4) skin4_with<Wide16, kNormals, false>(a, b + k);
+        switch (used_slots16(a, b)) {
+          case 1: skin16_with<kNormals, 1>(a, b); break;
+          case 2: skin16_with<kNormals, 2>(a, b); break;
+          case 3: skin16_with<kNormals, 3>(a, b); break;
+          case 4: skin16_with<kNormals, 4>(a, b); break;
+          case 5: skin16_with<kNormals, 5>(a, b); break;
+          default: skin16_with<kNormals, 6>(a, b); break;
+        }
       } else {
         for (std::size_t k = 0; k < 16; k += 4) skin4<Wide16, kNormals>(a, b + k);
       }
@@ -487,6 +530,8 @@ SKINLAB_ALWAYS_INLINE void skin_range_in_blocks(const Arrays a, std::size_t begi
   if (v < end) skin_tail<Wide16, kNormals>(a, v, end - v);
   if constexpr (kNormals) normalize_exactly(a, blocks_end, end);
 }
+
+#endif
 
 // Matrices copied to a cache-line boundary when there are at most this many (16 KB).
 constexpr std::size_t kAlignedMatrices = 256;

@@ -192,6 +192,26 @@ TEST_CASE("fast skinning: more joints than the aligned copy holds, and odd verte
   require_equal(positions_only, reference(d, false), d);
 }
 
+TEST_CASE("fast skinning: blocks of sixteen vertices using fewer than six influences", "[fast_skinning]") {
+  // Block b of 16 vertices uses slots 0 .. b % 6 only (the AVX-512 kernel blends just
+  // those); every third vertex has its slot 0 at zero and its weight in the block's
+  // last slot, so a block's count comes from its last non-zero slot, not its first.
+  Data d = random_skin(16 * 13 + 5, 39, Matrices::affine, 2024u);
+  for (std::size_t v = 0; v < d.rest_positions.size(); ++v) {
+    const std::size_t used = 1 + (v / 16) % kMaxInfluences;
+    float* w = &d.weights[kMaxInfluences * v];
+    float sum = 0.0f;
+    for (std::size_t i = 0; i < kMaxInfluences; ++i) sum += w[i] = i < used ? 0.1f + 0.2f * static_cast<float>(i) : 0.0f;
+    if (v % 3 == 0 && used > 1) sum -= w[0], w[0] = 0.0f;
+    for (std::size_t i = 0; i < kMaxInfluences; ++i) w[i] /= sum;
+  }
+  for (const bool with_normals : {true, false}) {
+    Output got;
+    REQUIRE(fast_job(d, got, with_normals, nullptr).run());
+    require_equal(got, reference(d, with_normals), d);
+  }
+}
+
 TEST_CASE("fast skinning: a vertex whose weights are all zero keeps its rest normal", "[fast_skinning]") {
   const Data d = random_skin(9, 5, Matrices::rigid, 99u);  // vertex 3 has six zero weights
   Output got;
