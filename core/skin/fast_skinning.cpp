@@ -335,7 +335,7 @@ SKINLAB_ALWAYS_INLINE void skin4_with(const Arrays& a, std::size_t v) {
   } else {
     v4 p[4], n[4];
     for (std::size_t k = 0; k < 4; ++k) {
-      const Eight m = blend<Eight, kClamp>(a, v + k);
+      const Eight m = blend<Eight, kClamp, kSlots>(a, v + k);
       apply<Eight, kNormals>(m, a.rest_positions + 3 * (v + k), kNormals ? a.rest_normals + 3 * (v + k) : nullptr,
                              p[k], n[k]);
     }
@@ -344,10 +344,39 @@ SKINLAB_ALWAYS_INLINE void skin4_with(const Arrays& a, std::size_t v) {
   }
 }
 
-template <class Eight, bool kNormals>
+template <class Eight, bool kNormals, int kSlots = kMaxInfluences>
 SKINLAB_ALWAYS_INLINE void skin4(const Arrays& a, std::size_t v) {
-  if (joints_in_range<v4u>(a, v)) skin4_with<Eight, kNormals, false>(a, v);
-  else skin4_with<Eight, kNormals, true>(a, v);
+  if (joints_in_range<v4u>(a, v)) skin4_with<Eight, kNormals, false, kSlots>(a, v);
+  else skin4_with<Eight, kNormals, true, kSlots>(a, v);
+}
+
+typedef std::uint32_t v8u __attribute__((vector_size(32)));
+
+// How many leading influences of vertices v .. v+15 carry all their non-zero weights
+// (at least 1), with the target's vectors: the 96 weights' bit patterns OR-ed by slot
+// (float f's slot is f % 6), folding 96 floats to 24, 12 and 6 (-0 counts as used).
+SKINLAB_ALWAYS_INLINE int used_slots16_portable(const Arrays& a, std::size_t v) {
+  const float* w = a.weights + kMaxInfluences * v;
+  v8u g[3] = {};
+  for (int k = 0; k < 12; ++k) {
+    v8u x;
+    std::memcpy(&x, w + 8 * k, sizeof x);
+    g[k % 3] |= x;  // floats f and f + 24 share a slot
+  }
+  // Floats 0..11 with 12..23: g0 with g1[4..7] g2[0..3], g1[0..3] with g2[4..7].
+  const v8u h0 = g[0] | __builtin_shufflevector(g[1], g[2], 4, 5, 6, 7, 8, 9, 10, 11);
+  const v8u h1 = g[1] | __builtin_shufflevector(g[2], g[2], 4, 5, 6, 7, 4, 5, 6, 7);
+  // Floats 0..5 with 6..11: h0[6, 7] and h1[0..3].
+  const v8u r = h0 | __builtin_shufflevector(h0, h1, 6, 7, 8, 9, 10, 11, 0, 0);
+  for (int slot = kMaxInfluences - 1; slot > 0; --slot)
+    if (r[slot]) return slot + 1;
+  return 1;
+}
+
+// Vertices v .. v+15 by four, their first kSlots influences blended.
+template <class Eight, bool kNormals, int kSlots>
+SKINLAB_ALWAYS_INLINE void skin16(const Arrays& a, std::size_t v) {
+  for (std::size_t k = 0; k < 16; k += 4) skin4<Eight, kNormals, kSlots>(a, v + k);
 }
 
 // The last 1-3 vertices: the four-vertex kernel on zero-padded copies.
@@ -376,6 +405,16 @@ template <class Eight, bool kNormals>
 SKINLAB_ALWAYS_INLINE void skin_range(const Arrays a, std::size_t begin, std::size_t end) {
   static_assert(!std::is_same_v<Eight, Wide16>, "Wide16 leaves the normals to normalize16: skin_range_in_blocks");
   std::size_t v = begin;
+  for (; v + 16 <= end; v += 16) {
+    switch (used_slots16_portable(a, v)) {
+      case 1: skin16<Eight, kNormals, 1>(a, v); break;
+      case 2: skin16<Eight, kNormals, 2>(a, v); break;
+      case 3: skin16<Eight, kNormals, 3>(a, v); break;
+      case 4: skin16<Eight, kNormals, 4>(a, v); break;
+      case 5: skin16<Eight, kNormals, 5>(a, v); break;
+      default: skin16<Eight, kNormals, 6>(a, v); break;
+    }
+  }
   for (; v + 4 <= end; v += 4) skin4<Eight, kNormals>(a, v);
   if (v < end) skin_tail<Eight, kNormals>(a, v, end - v);
 }

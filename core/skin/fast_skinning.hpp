@@ -4,9 +4,9 @@
 //  - No branch per vertex: the influences are blended (a zero weight adds nothing) as
 //    whole mat4s (one 16-wide AVX-512 vector, or two 8-wide AVX ones), so each
 //    blended column comes out as a 4-vector ready to multiply a broadcast coordinate.
-//    With AVX-512, sixteen vertices at a time blend only their leading influences up
-//    to the last non-zero weight any of them has (the course's cat: 2.6 instead of 6),
-//    one branch per sixteen; AVX2 and the portable build blend all six.
+//    Sixteen vertices at a time blend only their leading influences up to the last
+//    non-zero weight any of them has (the course's cat: 2.6 instead of 6), one branch
+//    per sixteen (AVX-512: found with mask tests; AVX2 and portable: OR-folded vectors).
 //  - Four vertices at a time: outputs leave as three 16-byte stores per array (with
 //    AVX-512 a 32-byte and a 16-byte one), and the four normals are renormalized
 //    together (with AVX: rsqrt and one Newton step; portable: one square root,

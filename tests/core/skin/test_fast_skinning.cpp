@@ -193,8 +193,8 @@ TEST_CASE("fast skinning: more joints than the aligned copy holds, and odd verte
 }
 
 TEST_CASE("fast skinning: blocks of sixteen vertices using fewer than six influences", "[fast_skinning]") {
-  // Block b of 16 vertices uses slots 0 .. b % 6 only (the AVX-512 kernel blends just
-  // those); every third vertex has its slot 0 at zero and its weight in the block's
+  // Block b of 16 vertices uses slots 0 .. b % 6 only (the kernels blend just those);
+  // every third vertex has its slot 0 at zero and its weight in the block's
   // last slot, so a block's count comes from its last non-zero slot, not its first.
   Data d = random_skin(16 * 13 + 5, 39, Matrices::affine, 2024u);
   for (std::size_t v = 0; v < d.rest_positions.size(); ++v) {
@@ -206,9 +206,14 @@ TEST_CASE("fast skinning: blocks of sixteen vertices using fewer than six influe
     for (std::size_t i = 0; i < kMaxInfluences; ++i) w[i] /= sum;
   }
   for (const bool with_normals : {true, false}) {
-    Output got;
-    REQUIRE(fast_job(d, got, with_normals, nullptr).run());
-    require_equal(got, reference(d, with_normals), d);
+    for (const bool portable : {false, true}) {
+      INFO("normals " << with_normals << ", portable kernel " << portable);
+      Output got;
+      FastSkinningJob job = fast_job(d, got, with_normals, nullptr);
+      job.portable_only = portable;
+      REQUIRE(job.run());
+      require_equal(got, reference(d, with_normals), d);
+    }
   }
 }
 
