@@ -1,7 +1,6 @@
 #include "core/skin/fast_skinning.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cfloat>
 #include <cstdlib>
@@ -11,6 +10,12 @@
 #include <xmmintrin.h>
 #endif
 #if defined(__x86_64__)
+#if !defined(__clang__)
+// GCC 12's AVX-512 headers start vectors from _mm512_undefined_*(), which
+// -Wmaybe-uninitialized reports once inlined (GCC bug 105593).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <immintrin.h>  // used_slots16
 #include <cpuid.h>  // the x86-64-v3 features clang 14's __builtin_cpu_supports cannot name
 #endif
 
@@ -189,7 +194,8 @@ SKINLAB_ALWAYS_INLINE bool joints_in_range(const Arrays& a, std::size_t v) {
 // summing in another order costs the normals of short blends a few more bits).
 // kClamp: an index outside the matrices reads the last one (the batch failed
 // joints_in_range); otherwise the indices are used as they are.
-template <class Matrix, bool kClamp>
+// kSlots: only the first kSlots influences, the others known to weigh 0 (used_slots16).
+template <class Matrix, bool kClamp, int kSlots = kMaxInfluences>
 SKINLAB_ALWAYS_INLINE Matrix blend(const Arrays& a, std::size_t v) {
   const std::int32_t* j = a.joints + v * kMaxInfluences;
   const float* w = a.weights + v * kMaxInfluences;
@@ -200,7 +206,7 @@ SKINLAB_ALWAYS_INLINE Matrix blend(const Arrays& a, std::size_t v) {
     return a.matrices + 16 * std::size_t{kClamp ? std::min(joint, a.last_joint) : joint};
   };
   Matrix sum = Matrix::load(matrix(0)) * w[0];
-  for (int i = 1; i < kMaxInfluences; ++i) sum.add_scaled(w[i], Matrix::load(matrix(i)));
+  for (int i = 1; i < kSlots; ++i) sum.add_scaled(w[i], Matrix::load(matrix(i)));
   return sum;
 }
 
@@ -303,10 +309,10 @@ SKINLAB_ALWAYS_INLINE v16 join_blocks(v16 a, v16 b) {
 // matrices are transposed by 128-bit blocks, so that C_j holds column j of each of
 // the four, and one FMA a column transforms all four positions (or normals). The
 // normals are stored as blended, not yet unit: normalize16 does sixteen at a time.
-template <bool kNormals, bool kClamp>
+template <bool kNormals, bool kClamp, int kSlots>
 SKINLAB_ALWAYS_INLINE void skin4_transposed(const Arrays& a, std::size_t v) {
-  const v16 m0 = blend<Wide16, kClamp>(a, v).x, m1 = blend<Wide16, kClamp>(a, v + 1).x;
-  const v16 m2 = blend<Wide16, kClamp>(a, v + 2).x, m3 = blend<Wide16, kClamp>(a, v + 3).x;
+  const v16 m0 = blend<Wide16, kClamp, kSlots>(a, v).x, m1 = blend<Wide16, kClamp, kSlots>(a, v + 1).x;
+  const v16 m2 = blend<Wide16, kClamp, kSlots>(a, v + 2).x, m3 = blend<Wide16, kClamp, kSlots>(a, v + 3).x;
   const v16 t0 = join_blocks<0, 1>(m0, m1), t1 = join_blocks<2, 3>(m0, m1);
   const v16 t2 = join_blocks<0, 1>(m2, m3), t3 = join_blocks<2, 3>(m2, m3);
   const v16 c0 = join_blocks<0, 2>(t0, t2), c1 = join_blocks<1, 3>(t0, t2);
@@ -322,14 +328,14 @@ SKINLAB_ALWAYS_INLINE void skin4_transposed(const Arrays& a, std::size_t v) {
 }
 
 // Vertices v .. v+3.
-template <class Eight, bool kNormals, bool kClamp>
+template <class Eight, bool kNormals, bool kClamp, int kSlots = kMaxInfluences>
 SKINLAB_ALWAYS_INLINE void skin4_with(const Arrays& a, std::size_t v) {
   if constexpr (std::is_same_v<Eight, Wide16>) {
-    skin4_transposed<kNormals, kClamp>(a, v);
+    skin4_transposed<kNormals, kClamp, kSlots>(a, v);
   } else {
     v4 p[4], n[4];
     for (std::size_t k = 0; k < 4; ++k) {
-      const Eight m = blend<Eight, kClamp>(a, v + k);
+      const Eight m = blend<Eight, kClamp, kSlots>(a, v + k);
       apply<Eight, kNormals>(m, a.rest_positions + 3 * (v + k), kNormals ? a.rest_normals + 3 * (v + k) : nullptr,
                              p[k], n[k]);
     }
@@ -338,10 +344,39 @@ SKINLAB_ALWAYS_INLINE void skin4_with(const Arrays& a, std::size_t v) {
   }
 }
 
-template <class Eight, bool kNormals>
+template <class Eight, bool kNormals, int kSlots = kMaxInfluences>
 SKINLAB_ALWAYS_INLINE void skin4(const Arrays& a, std::size_t v) {
-  if (joints_in_range<v4u>(a, v)) skin4_with<Eight, kNormals, false>(a, v);
-  else skin4_with<Eight, kNormals, true>(a, v);
+  if (joints_in_range<v4u>(a, v)) skin4_with<Eight, kNormals, false, kSlots>(a, v);
+  else skin4_with<Eight, kNormals, true, kSlots>(a, v);
+}
+
+typedef std::uint32_t v8u __attribute__((vector_size(32)));
+
+// How many leading influences of vertices v .. v+15 carry all their non-zero weights
+// (at least 1), with the target's vectors: the 96 weights' bit patterns OR-ed by slot
+// (float f's slot is f % 6), folding 96 floats to 24, 12 and 6 (-0 counts as used).
+SKINLAB_ALWAYS_INLINE int used_slots16_portable(const Arrays& a, std::size_t v) {
+  const float* w = a.weights + kMaxInfluences * v;
+  v8u g[3] = {};
+  for (int k = 0; k < 12; ++k) {
+    v8u x;
+    std::memcpy(&x, w + 8 * k, sizeof x);
+    g[k % 3] |= x;  // floats f and f + 24 share a slot
+  }
+  // Floats 0..11 with 12..23: g0 with g1[4..7] g2[0..3], g1[0..3] with g2[4..7].
+  const v8u h0 = g[0] | __builtin_shufflevector(g[1], g[2], 4, 5, 6, 7, 8, 9, 10, 11);
+  const v8u h1 = g[1] | __builtin_shufflevector(g[2], g[2], 4, 5, 6, 7, 4, 5, 6, 7);
+  // Floats 0..5 with 6..11: h0[6, 7] and h1[0..3].
+  const v8u r = h0 | __builtin_shufflevector(h0, h1, 6, 7, 8, 9, 10, 11, 0, 0);
+  for (int slot = kMaxInfluences - 1; slot > 0; --slot)
+    if (r[slot]) return slot + 1;
+  return 1;
+}
+
+// Vertices v .. v+15 by four, their first kSlots influences blended.
+template <class Eight, bool kNormals, int kSlots>
+SKINLAB_ALWAYS_INLINE void skin16(const Arrays& a, std::size_t v) {
+  for (std::size_t k = 0; k < 16; k += 4) skin4<Eight, kNormals, kSlots>(a, v + k);
 }
 
 // The last 1-3 vertices: the four-vertex kernel on zero-padded copies.
@@ -370,6 +405,16 @@ template <class Eight, bool kNormals>
 SKINLAB_ALWAYS_INLINE void skin_range(const Arrays a, std::size_t begin, std::size_t end) {
   static_assert(!std::is_same_v<Eight, Wide16>, "Wide16 leaves the normals to normalize16: skin_range_in_blocks");
   std::size_t v = begin;
+  for (; v + 16 <= end; v += 16) {
+    switch (used_slots16_portable(a, v)) {
+      case 1: skin16<Eight, kNormals, 1>(a, v); break;
+      case 2: skin16<Eight, kNormals, 2>(a, v); break;
+      case 3: skin16<Eight, kNormals, 3>(a, v); break;
+      case 4: skin16<Eight, kNormals, 4>(a, v); break;
+      case 5: skin16<Eight, kNormals, 5>(a, v); break;
+      default: skin16<Eight, kNormals, 6>(a, v); break;
+    }
+  }
   for (; v + 4 <= end; v += 4) skin4<Eight, kNormals>(a, v);
   if (v < end) skin_tail<Eight, kNormals>(a, v, end - v);
 }
@@ -468,14 +513,50 @@ SKINLAB_ALWAYS_INLINE void normalize16(const Arrays& a, std::size_t v) {
 // out. Not sooner: reading back 64 bytes just written as 16-byte pieces waits for
 // the stores to finish (measured: renormalizing each 16 at once gained nothing,
 // after 64 about 10%).
+#if SKINLAB_X86_64_V3
+// How many leading influences of vertices v .. v+15 carry all their non-zero weights
+// (at least 1): the six-wide rows of the sixteen vertices OR-ed together, as a mask of
+// the 96 weights' non-zero bit patterns folded by slot (-0 counts as used: harmless).
+// Most vertices have one to three (the course's cat: 2.0 on average, 2.6 as the
+// largest of each 16), so the blend skips the trailing zero weights, which add nothing.
+__attribute__((target("arch=x86-64-v4"))) SKINLAB_ALWAYS_INLINE int used_slots16(const Arrays& a, std::size_t v) {
+  const float* w = a.weights + kMaxInfluences * v;
+  // Floats f and f + 48 share slot f % 6: OR them, then one bit a float of the 48.
+  const __m512i x0 = _mm512_or_si512(_mm512_loadu_si512(w), _mm512_loadu_si512(w + 48));
+  const __m512i x1 = _mm512_or_si512(_mm512_loadu_si512(w + 16), _mm512_loadu_si512(w + 64));
+  const __m512i x2 = _mm512_or_si512(_mm512_loadu_si512(w + 32), _mm512_loadu_si512(w + 80));
+  const std::uint64_t nonzero = std::uint64_t{_mm512_test_epi32_mask(x0, x0)} |
+                                std::uint64_t{_mm512_test_epi32_mask(x1, x1)} << 16 |
+                                std::uint64_t{_mm512_test_epi32_mask(x2, x2)} << 32;
+  std::uint64_t slots = 0;
+  for (int k = 0; k < 8; ++k) slots |= nonzero >> (kMaxInfluences * k);
+  slots &= (1u << kMaxInfluences) - 1;
+  return slots ? 64 - __builtin_clzll(slots) : 1;
+}
+
+// Vertices v .. v+15, their joints in range, their first kSlots influences blended.
+template <bool kNormals, int kSlots>
+SKINLAB_ALWAYS_INLINE void skin16_with(const Arrays& a, std::size_t v) {
+  for (std::size_t k = 0; k < 16; k += 4) skin4_with<Wide16, kNormals, false, kSlots>(a, v + k);
+}
+
 template <bool kNormals>
-SKINLAB_ALWAYS_INLINE void skin_range_in_blocks(const Arrays a, std::size_t begin, std::size_t end) {
+__attribute__((target("arch=x86-64-v4"))) SKINLAB_ALWAYS_INLINE void skin_range_in_blocks(const Arrays a,
+                                                                                            std::size_t begin,
+                                                                                            std::size_t end) {
   std::size_t v = begin;
   constexpr std::size_t kBlock = 64;
   for (; v + kBlock <= end; v += kBlock) {
     for (std::size_t b = v; b < v + kBlock; b += 16) {
       if (joints_in_range<v16u>(a, b)) {
-        for (std::size_t k = 0; k < 16; k += 4) skin4_with<Wide16, kNormals, false>(a, b + k);
+        switch (used_slots16(a, b)) {
+          case 1: skin16_with<kNormals, 1>(a, b); break;
+          case 2: skin16_with<kNormals, 2>(a, b); break;
+          case 3: skin16_with<kNormals, 3>(a, b); break;
+          case 4: skin16_with<kNormals, 4>(a, b); break;
+          case 5: skin16_with<kNormals, 5>(a, b); break;
+          default: skin16_with<kNormals, 6>(a, b); break;
+        }
       } else {
         for (std::size_t k = 0; k < 16; k += 4) skin4<Wide16, kNormals>(a, b + k);
       }
@@ -488,6 +569,8 @@ SKINLAB_ALWAYS_INLINE void skin_range_in_blocks(const Arrays a, std::size_t begi
   if (v < end) skin_tail<Wide16, kNormals>(a, v, end - v);
   if constexpr (kNormals) normalize_exactly(a, blocks_end, end);
 }
+
+#endif
 
 // Matrices copied to a cache-line boundary when there are at most this many (16 KB).
 constexpr std::size_t kAlignedMatrices = 256;
@@ -565,6 +648,14 @@ const char* fast_skinning_isa() {
   return "portable (the build's target)";
 }
 
+int x86_64_level() {
+#if SKINLAB_X86_64_V3
+  if (cpu_has_x86_64_v4()) return 4;
+  if (cpu_has_x86_64_v3()) return 3;
+#endif
+  return 0;
+}
+
 bool FastSkinningJob::validate_sizes() const {
   return skinning_spans_agree(rest_positions, rest_normals, joints, weights, positions, normals) &&
          (rest_positions.empty() || !skinning_matrices.empty());
@@ -605,17 +696,10 @@ bool FastSkinningJob::run() const {
     skin(a, 0, n);
     return true;
   }
-  // The threads take chunks in turn from a shared counter rather than one fixed
-  // share each, so a thread the system keeps waiting (a busy machine) holds up at
-  // most the chunk it has: the others take the rest. About eight chunks a thread, of
-  // at least kMinVerticesPerPart / 2 vertices, a multiple of four so only the last
-  // chunk has a tail.
+  // About eight chunks a thread (ThreadPool::run_chunks), of at least
+  // kMinVerticesPerPart / 2 vertices, a multiple of four so only the last chunk has a tail.
   const std::size_t chunk = std::max(kMinVerticesPerPart / 2, (n / (8 * parts) + 3) / 4 * 4);
-  std::atomic<std::size_t> next{0};
-  pool->run(static_cast<int>(parts), [&](int) {
-    for (std::size_t begin; (begin = next.fetch_add(chunk, std::memory_order_relaxed)) < n;)
-      skin(a, begin, std::min(n, begin + chunk));
-  });
+  pool->run_chunks(static_cast<int>(parts), n, chunk, [&](std::size_t begin, std::size_t end) { skin(a, begin, end); });
   return true;
 }
 
