@@ -24,7 +24,7 @@ namespace {
 // A large model's precomputation, on a terminal: "centres of rotation: 45%", redrawn.
 void show_cor_progress(std::size_t done, std::size_t total) {
   if (total < 20000 || !isatty(fileno(stderr))) return;
-  std::fprintf(stderr, "\rcentres of rotation: %3zu%% of %zu weight rows", 100 * done / total, total);
+  std::fprintf(stderr, "\rcentres of rotation: %3zu%%", 100 * done / total);
   if (done == total) std::fprintf(stderr, "\n");
 }
 

@@ -11,11 +11,20 @@
 // the blended quaternion and moves p*_i by the blended matrices.
 //
 // The evaluation is the formula itself, only organised: s is a sum over the
-// joint pairs the two weight vectors share (it is 0 unless they share two), so
-// each pair keeps the list of triangles that carry it, triangles with the same
-// weight vector are summed once (their a_t and a_t v_t), and vertices with the
-// same weights (a centre depends on the weights alone) are computed once, on
-// every thread of a pool. Sums are in double.
+// joint pairs the two weight vectors share (it is 0 unless they share two), and a
+// pair's term sees a triangle only through its two weights of the pair (x, y),
+// a_t and a_t v_t. So triangles with the same weight vector are summed once,
+// vertices with the same weights computed once, and each pair keeps the groups
+// that carry it as arrays summed four at a time (centres_of_rotation_pair_sums.hpp),
+// a pair's vertices together, on every thread of a pool. Sums are in double.
+//
+// A large model (past kCorExactWork terms) bins each pair's groups on a grid of
+// its two weights and lets the vertices whose two weights of the pair fall in
+// one cell of a grid twice as fine share one evaluation, carried to each by the
+// sums' gradient: both errors are of second order in the cell, see kCorGrid.
+// (Summing only the groups within c sigma in the exponent would not pay for
+// sigma = 0.1: for two-joint weights d = a - x, and |a - x| < 5.3 sigma, the
+// window where exp(-d^2 / sigma^2) > 1e-12, holds about 80% of the groups.)
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -42,24 +51,25 @@ struct CentresOfRotation {
   std::size_t single_joint = 0;  // points on one joint
   std::size_t fallbacks = 0;     // points with two joints or more and no similar triangle: LBS
   std::size_t distinct_weights = 0;  // weight rows evaluated (points sharing a row share a centre)
-  int weight_grid = 0;               // the triangle weight grid used (0: exact)
+  int weight_grid = 0;               // the pair weight grid used (0: exact), see kCorGrid
   float sigma = kDefaultCorSigma;
 };
 
-// Called now and then on the calling thread with rows done / rows in all (a
-// large model's progress), last with done == total; may be empty.
+// Called now and then on the calling thread with steps done / steps in all (a
+// large model's progress; a step is one evaluation of a joint pair's sums), first
+// with done == 0 once the sums are set up, last with done == total; may be empty.
 using CorProgress = std::function<void(std::size_t done, std::size_t total)>;
 
-// The weight grid: 0 sums the formula exactly; G > 0 first merges the triangles
-// whose weights round to the same multiples of 1 / G (their area and moment
-// summed, their weights averaged by area) and lets the vertices whose weights
-// round alike share one centre, which bounds the terms summed. kCorAutoGrid is
-// exact unless that would sum more than kCorExactWork terms (a large imported
-// model), then the finest of kCorGrid, kCorGrid / 2, ... down to kCorCoarsestGrid
-// that stays under it (or that one). Both grids skin both cats within 1e-4 of the
-// size of what the exact centres give (tested: 1.2e-7 and 1.9e-6 at 1024, 4.8e-6
-// and 4.3e-5 at 256; 64 would be 1.7e-4 off on the course's cat).
-inline constexpr int kCorAutoGrid = -1, kCorGrid = 1024, kCorCoarsestGrid = 256;
+// The weight grid: 0 sums the formula exactly; G > 0 sums, for each joint pair,
+// the groups whose two weights of the pair fall in one cell of side 1 / G as one
+// bin at their P-weighted mean weights, keeping the first-order term of the
+// moment's sum (the area's vanishes at the mean), and evaluates the vertices whose
+// two weights fall in one cell of side 1 / (2 G) at their mean with the sums'
+// gradient. kCorAutoGrid is exact unless that would sum more than kCorExactWork
+// terms (a large imported model), then kCorGrid. Tested against the exact sums on
+// the project's cat subdivided (32,710 vertices): 6e-6 of the size off at 128
+// (the vertices' cells 1 / 256), 3e-5 at 64; the cats themselves are exact.
+inline constexpr int kCorAutoGrid = -1, kCorGrid = 128;
 inline constexpr double kCorExactWork = 2e8;
 
 // The centres of `points` (weights `point_weights`, one row per point) against the

@@ -15,7 +15,9 @@
 #include "core/error.hpp"
 #include "core/io/cylinder.hpp"
 #include "core/io/model_loader.hpp"
+#include "core/model/subdivision.hpp"
 #include "core/skin/centres_of_rotation.hpp"
+#include "core/skin/centres_of_rotation_pair_sums.hpp"
 #include "core/skin/centres_of_rotation_skinning.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/skin.hpp"
@@ -98,9 +100,10 @@ struct ExactCentres {
 
 // The fast precomputation against the formula over every triangle, on `samples`
 // of the model's vertices that blend two joints or more (spread over the mesh).
-void check_against_exact(const Model& model, std::size_t samples) {
-  const CentresOfRotation fast =
-      compute_centres_of_rotation(model.mesh.positions, model.weights, model.mesh, model.weights, kDefaultCorSigma, 2);
+// Returns the worst distance.
+double check_against_exact(const Model& model, std::size_t samples, int weight_grid = kCorAutoGrid) {
+  const CentresOfRotation fast = compute_centres_of_rotation(model.mesh.positions, model.weights, model.mesh,
+                                                             model.weights, kDefaultCorSigma, 2, {}, weight_grid);
   std::vector<std::size_t> blended;
   for (std::size_t v = 0; v < model.mesh.vertex_count(); ++v)
     if (std::count_if(&model.weights.weights[v * kMaxInfluences], &model.weights.weights[(v + 1) * kMaxInfluences],
@@ -121,6 +124,7 @@ void check_against_exact(const Model& model, std::size_t samples) {
   }
   INFO(model.name << ": worst " << worst << " over " << checked << " vertices, tolerance " << tolerance);
   CHECK(worst <= tolerance);
+  return worst;
 }
 
 }  // namespace
@@ -141,6 +145,27 @@ TEST_CASE("the precomputation gives the formula summed over every triangle", "[c
   check_against_exact(load_model(request), 300);
   check_against_exact(course_test::cat(), 300);
   check_against_exact(cylinder(CylinderWeights::smooth), 200);
+}
+
+TEST_CASE("on a large model the binned evaluation stays within 1e-4 of the size of the exact one",
+          "[centres_of_rotation][own_cat][large]") {
+  // The project's cat subdivided once (32,710 vertices, 65,376 triangles): past
+  // kCorExactWork terms, so the automatic choice bins the pairs' weights.
+  ModelRequest request;
+  request.model = "cat";
+  const Model large = subdivided(load_model(request));
+  const CentresOfRotation binned = compute_centres_of_rotation(large.mesh.positions, large.weights, large.mesh,
+                                                               large.weights, kDefaultCorSigma, 2);
+  CHECK(binned.weight_grid == kCorGrid);
+  check_against_exact(large, 300);
+}
+
+TEST_CASE("the sums' exp is std::exp's within 1e-9 relative", "[centres_of_rotation]") {
+  double worst = 0.0;
+  for (double t = 0.0; t >= -700.0; t -= 0.0137) worst = std::max(worst, std::abs(exp_nonpositive(t) / std::exp(t) - 1.0));
+  CHECK(worst < 1e-9);
+  CHECK(exp_nonpositive(0.0) == 1.0);
+  CHECK(exp_nonpositive(-1e4) == exp_nonpositive(-700.0));  // clamped: far below any term that counts
 }
 
 TEST_CASE("the linear cylinder's centres lie on its axis, each at its own ring's height",
@@ -334,7 +359,7 @@ TEST_CASE("cor blends a uniform joint scale as dqs does", "[centres_of_rotation]
 
 TEST_CASE("the weight grid skins within 1e-4 of the size of the exact centres", "[centres_of_rotation][own_cat][course_cat]") {
   // What a large model gets (kCorAutoGrid past kCorExactWork terms), tried on the
-  // cats at the finest and the coarsest grid: the skinned surface in a walking pose
+  // cats at kCorGrid and at half of it: the skinned surface in a walking pose
   // against the one the exact centres give. (The centres themselves may move more
   // for a vertex all but rigid on one joint, whose position hardly depends on its centre.)
   ModelRequest request;
@@ -362,7 +387,7 @@ TEST_CASE("the weight grid skins within 1e-4 of the size of the exact centres", 
                                                                 model->weights, kDefaultCorSigma, 2, {}, 0);
     CHECK(exact.weight_grid == 0);
     const std::vector<glm::vec3> want = skin_with(exact);
-    for (const int g : {kCorGrid, kCorCoarsestGrid}) {
+    for (const int g : {kCorGrid, kCorGrid / 2}) {
       const CentresOfRotation grid = compute_centres_of_rotation(model->mesh.positions, model->weights, model->mesh,
                                                                  model->weights, kDefaultCorSigma, 2, {}, g);
       CHECK(grid.weight_grid == g);
