@@ -72,7 +72,13 @@ const DeformationMeasures& MethodComparison::current(const Model& model, const P
   const Key key = key_of(model, clip);
   const bool moved = !(key == c.key) || frame != c.frame;
   if (moved && (now - c.computed_at >= min_interval || !(key == c.key))) {
-    c.measures = measure_deformation(model, pose, method, section_height);
+    // Prepared once per model and section (allocates), then measured without allocating.
+    if (!(meter_key_ == key) || meter_height_ != section_height) {
+      meter_.prepare(model, section_height);
+      meter_key_ = key;
+      meter_height_ = section_height;
+    }
+    c.measures = meter_.measure(model, pose, method);
     c.key = key;
     c.frame = frame;
     c.computed_at = now;

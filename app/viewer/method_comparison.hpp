@@ -56,7 +56,8 @@ class MethodComparison {
 
   // The measures of `pose` (at `frame` of `clip`) by `method`: recomputed when the
   // pose moved on and at least `min_interval` seconds of `now` passed since the
-  // last computation, so a playing clip costs a few computations a second.
+  // last computation, so a playing clip costs a few computations a second; none
+  // allocates once the model's first has (DeformationMeter).
   const DeformationMeasures& current(const Model& model, const Pose& pose, SkinningMethod method, int clip,
                                      double frame, std::optional<float> section_height, double now,
                                      double min_interval = 0.25);
@@ -83,6 +84,9 @@ class MethodComparison {
   std::vector<std::vector<float>> curves_;  // [method index * 3 + measure]
   std::array<std::array<float, 2>, 3> ranges_{};
   std::array<Current, std::size(kSkinningMethods)> current_;
+  DeformationMeter meter_;  // for current(): no allocation per computation
+  Key meter_key_;
+  std::optional<float> meter_height_;
   int computations_ = 0;
 };
 

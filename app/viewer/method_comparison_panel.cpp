@@ -97,13 +97,25 @@ void split_pair_controls(ViewerApp& app) {
   }
 }
 
+void centres_progress_line(const ViewerApp& app) {
+  if (!app.centres_precompute.running()) return;
+  ImGui::Text("computing centres of rotation... %d%%", app.centres_precompute.percent());
+}
+
 void method_comparison_section(ViewerApp& app) {
   if (app.settings.show_comparison) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (!ImGui::CollapsingHeader("methods compared")) return;
+
   const Model* model = app.model();
   Player* player = app.player();
   if (!model || !player || model->clips.empty()) {
     ImGui::TextUnformatted("no clip to compare over");
+    return;
+  }
+  // Every method's measures over the clip, cor's too, need the centres: computed
+  // on the worker (on this thread below 20k vertices), meanwhile the progress.
+  if (!app.centres_precompute.ready(*model, app.slot(app.current()).request.model)) {
+    centres_progress_line(app);
     return;
   }
   const int clip = player->clip();

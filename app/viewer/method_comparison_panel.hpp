@@ -11,6 +11,10 @@ namespace skinlab::viewer {
 // "LBS | DQS", "DQS | CoR", "LBS | CoR": which two methods the split view draws.
 void split_pair_controls(ViewerApp& app);
 
+// "computing centres of rotation... N%" while the centres are computed on the
+// worker thread (centres_precompute.hpp), nothing otherwise.
+void centres_progress_line(const ViewerApp& app);
+
 // The "methods compared" section (closed until opened: the clip's measures are
 // computed the first time it opens for a model and clip, about a second for a cat).
 void method_comparison_section(ViewerApp& app);

@@ -130,6 +130,7 @@ void skinning_section(ViewerApp& app, float aspect) {
   ImGui::EndDisabled();
   d.method = static_cast<SkinningMethod>(method);
   split_controls(app, aspect);
+  centres_progress_line(app);
   auto row = [](const char* name, const PathTiming& t) {
     if (t.cpu_ms < 0.0)
       ImGui::Text("%s: not measured yet", name);

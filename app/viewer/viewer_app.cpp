@@ -234,6 +234,7 @@ std::array<gpu::FrameSettings, 2> ViewerApp::views(glm::ivec2 size, int& count) 
   frame.camera = camera;
   frame.size = size;
   frame.display = settings.display;
+  frame.display.method = drawn(settings.display.method);
   frame.ground = ground_;
   if (!render_model_) frame.display.ground = false;
   if (!settings.split || size.x < 2) {
@@ -244,12 +245,28 @@ std::array<gpu::FrameSettings, 2> ViewerApp::views(glm::ivec2 size, int& count) 
   frame.origin.x = left;
   frame.size.x = size.x - left;
   count = 2;
-  return gpu::split_view(frame, settings.split_left, settings.split_right);
+  return gpu::split_view(frame, drawn(settings.split_left), drawn(settings.split_right));
+}
+
+void ViewerApp::update_centres() {
+  if (!settings.split && settings.display.method != SkinningMethod::centres_of_rotation)
+    method_before_cor_ = settings.display.method;
+  const ScreenMethods shown = methods_on_screen(settings);
+  const bool cor_shown = std::find(shown.begin(), shown.end(), SkinningMethod::centres_of_rotation) != shown.end();
+  const Model* m = model();
+  // A pose whose rotations cannot be blended is refused by cor whatever its centres.
+  cor_drawable_ = !m || !cor_shown || !pose_.dual_quaternions_valid ||
+                  centres_precompute.ready(*m, slot(current_).request.model);
+  if (const auto label = centres_precompute.take_finished()) {
+    std::printf("skinlab: centres of rotation ready %s\n", label->c_str());
+    std::fflush(stdout);
+  }
 }
 
 void ViewerApp::render(glm::ivec2 size) {
   draw_refusal_.clear();  // keeps its capacity
   skinning_seconds_last_render = 0.0;
+  update_centres();
   int count = 0;
   const std::array<gpu::FrameSettings, 2> shown = views(size, count);
   // The strip under the panel, left of the split view: background only.

@@ -16,6 +16,7 @@
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
 #include "app/viewer/layout.hpp"
+#include "app/viewer/centres_precompute.hpp"
 #include "app/viewer/method_comparison.hpp"
 #include "app/viewer/playback.hpp"
 #include "app/viewer/script_playback.hpp"
@@ -154,6 +155,11 @@ class ViewerApp {
   PathTiming gpu_timing, cpu_timing;
   std::uint64_t allocations_last_frame = 0;  // C++ heap allocations (allocation_counter.hpp)
   MethodComparison comparison;  // the panel's "methods compared" numbers (method_comparison.hpp)
+  // The current model's centres of rotation, computed on a worker thread when cor
+  // is first on screen (centres_precompute.hpp); until then cor_drawable() is
+  // false and views() draws the method shown before in place of cor.
+  CentresPrecompute centres_precompute;
+  bool cor_drawable() const { return cor_drawable_; }
   FrameBreakdown frame_breakdown;            // main.cpp measures, the panel shows
   // The last render()'s skinning and its upload (all views), in seconds: the
   // breakdown's skinning part.
@@ -177,6 +183,12 @@ class ViewerApp {
   std::unique_ptr<ScriptPlayback> script_;
   std::string draw_refusal_;
   void draw_view(const gpu::FrameSettings& frame);
+  void update_centres();  // render()'s: cor_drawable_, and the line printed when the centres are ready
+  SkinningMethod drawn(SkinningMethod method) const {
+    return method == SkinningMethod::centres_of_rotation && !cor_drawable_ ? method_before_cor_ : method;
+  }
+  bool cor_drawable_ = true;
+  SkinningMethod method_before_cor_ = SkinningMethod::linear_blend;
   Pose pose_;
   gpu::OrbitCamera home_;
   gpu::OrbitCamera home_view(float aspect) const;

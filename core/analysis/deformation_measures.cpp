@@ -213,4 +213,91 @@ DeformationMeasures measure_deformation(const Model& model, const Pose& pose, Sk
   return m;
 }
 
+void DeformationMeter::prepare(const Model& model, std::optional<float> section_height) {
+  const Mesh& mesh = model.mesh;
+  weld_ = weld_by_position(mesh.positions);
+  const std::vector<Edge> edges = welded_edges(mesh, weld_);
+  edges_.clear();
+  std::vector<Edge> boundary;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t k = i + 1;
+    while (k < edges.size() && same_edge(edges[k], edges[i])) ++k;
+    if (k - i == 1) boundary.push_back(edges[i]);
+    const double l0 = glm::length(glm::dvec3(mesh.positions[edges[i].hi]) - glm::dvec3(mesh.positions[edges[i].lo]));
+    if (l0 != 0.0) edges_.push_back({edges[i].lo, edges[i].hi, l0});
+    i = k;
+  }
+  // The loops as enclosed_volume finds them: union-find over the boundary edges,
+  // each loop's vertices in the order first met, its edges in theirs.
+  std::vector<std::uint32_t> parent(mesh.vertex_count());
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (const Edge& e : boundary) parent[find_root(parent, e.lo)] = find_root(parent, e.hi);
+  std::vector<std::uint32_t> loop_of_root(mesh.vertex_count(), UINT32_MAX);
+  std::uint32_t loops = 0;
+  const auto loop_of = [&](std::uint32_t v) {
+    std::uint32_t& l = loop_of_root[find_root(parent, v)];
+    if (l == UINT32_MAX) l = loops++;
+    return l;
+  };
+  loop_vertices_.clear();
+  caps_.clear();
+  std::vector<bool> seen(mesh.vertex_count(), false);
+  for (const Edge& e : boundary)
+    for (const std::uint32_t v : {e.lo, e.hi})
+      if (!seen[v]) {
+        seen[v] = true;
+        loop_vertices_.push_back({v, loop_of(v)});
+      }
+  for (const Edge& e : boundary) caps_.push_back({e.from, e.to, loop_of(e.from)});
+  loop_sum_.assign(loops, glm::dvec3(0.0));
+  loop_count_.assign(loops, 0.0);
+  rest_volume_ = enclosed_volume(mesh, mesh.positions);
+  section_height_ = section_height;
+  section_ = section_height ? section_at_height(mesh, model.weights, *section_height) : SurfaceSection{};
+  rest_radius_ = mean_distance_from_centroid(section_.positions);
+  skinned_.reserve(mesh.vertex_count());
+  moved_.reserve(section_.positions.size());
+}
+
+double DeformationMeter::edge_change(std::span<const glm::vec3> deformed) const {
+  double sum = 0.0;
+  for (const LengthEdge& e : edges_) {
+    const double l = glm::length(glm::dvec3(deformed[e.hi]) - glm::dvec3(deformed[e.lo]));
+    sum += std::fabs(l / e.rest_length - 1.0);
+  }
+  return edges_.empty() ? 0.0 : sum / static_cast<double>(edges_.size());
+}
+
+double DeformationMeter::volume(const Mesh& rest, std::span<const glm::vec3> positions) {
+  const auto p = [&](std::uint32_t i) { return glm::dvec3(positions[weld_[i]]); };
+  double six_v = 0.0;
+  for (std::size_t t = 0; t + 2 < rest.indices.size(); t += 3)
+    six_v += det(p(rest.indices[t]), p(rest.indices[t + 1]), p(rest.indices[t + 2]));
+  if (caps_.empty()) return six_v / 6.0;
+  std::fill(loop_sum_.begin(), loop_sum_.end(), glm::dvec3(0.0));
+  std::fill(loop_count_.begin(), loop_count_.end(), 0.0);
+  for (const auto& [v, loop] : loop_vertices_) {
+    loop_sum_[loop] += glm::dvec3(positions[v]);
+    loop_count_[loop] += 1.0;
+  }
+  for (const CapEdge& e : caps_)
+    six_v += det(glm::dvec3(positions[e.to]), glm::dvec3(positions[e.from]), loop_sum_[e.loop] / loop_count_[e.loop]);
+  return six_v / 6.0;
+}
+
+DeformationMeasures DeformationMeter::measure(const Model& model, const Pose& pose, SkinningMethod method) {
+  DeformationMeasures m;
+  skin_points(model, pose, method, model.mesh.positions, model.weights, skinned_);
+  m.edge_change = edge_change(skinned_);
+  m.volume_ratio = rest_volume_ != 0.0 ? volume(model.mesh, skinned_) / rest_volume_ : 1.0;
+  if (section_height_) {
+    m.section_points = section_.positions.size();
+    if (rest_radius_ > 0.0) {
+      skin_points(model, pose, method, section_.positions, section_.weights, moved_);
+      m.radius_ratio = mean_distance_from_centroid(moved_) / rest_radius_;
+    }
+  }
+  return m;
+}
+
 }  // namespace skinlab

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/model/mesh.hpp"
+#include "core/model/model.hpp"
 #include "core/anim/pose.hpp"
 #include "core/model/skin_weights.hpp"
 #include "core/skin/skin.hpp"  // skin_points
@@ -61,5 +62,40 @@ struct DeformationMeasures {
 // the rest section. Throws Error where dual quaternion skinning is refused.
 DeformationMeasures measure_deformation(const Model& model, const Pose& pose, SkinningMethod method,
                                         std::optional<float> section_height);
+
+// measure_deformation for one model measured pose after pose (the viewer's panel
+// during playback): the welded edges, the boundary loops, the rest volume and the
+// cross-section found once by prepare(), which allocates; measure() then gives
+// the same numbers, summed in the same order, and allocates nothing (cor's
+// centres once cached).
+class DeformationMeter {
+ public:
+  void prepare(const Model& model, std::optional<float> section_height);
+  // For the model prepare() saw (same mesh and weights); throws Error as measure_deformation does.
+  DeformationMeasures measure(const Model& model, const Pose& pose, SkinningMethod method);
+
+ private:
+  struct LengthEdge {
+    std::uint32_t lo, hi;
+    double rest_length;
+  };
+  struct CapEdge {
+    std::uint32_t from, to, loop;
+  };
+  double edge_change(std::span<const glm::vec3> deformed) const;
+  double volume(const Mesh& rest, std::span<const glm::vec3> positions);
+
+  std::vector<std::uint32_t> weld_;
+  std::vector<LengthEdge> edges_;  // distinct, of non-zero rest length, in mean_relative_edge_change's order
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> loop_vertices_;  // (vertex, loop), as first met
+  std::vector<CapEdge> caps_;      // the boundary edges, in enclosed_volume's order
+  std::vector<glm::dvec3> loop_sum_;
+  std::vector<double> loop_count_;
+  double rest_volume_ = 0.0;
+  std::optional<float> section_height_;
+  SurfaceSection section_;
+  double rest_radius_ = 0.0;
+  std::vector<glm::vec3> skinned_, moved_;
+};
 
 }  // namespace skinlab

@@ -448,9 +448,8 @@ float g_sigma = kDefaultCorSigma;
 CorProgress g_progress;
 constexpr std::size_t kCacheEntries = 8;
 
-std::shared_ptr<const CentresOfRotation> cached(const Model& model, std::span<const glm::vec3> points,
-                                                const SkinWeights& weights) {
-  const std::lock_guard lock(g_cache_mutex);
+std::uint64_t fingerprint(const Model& model, std::span<const glm::vec3> points, const SkinWeights& weights,
+                          float sigma) {
   std::uint64_t h = 0x5eed;
   h = hash_span(h, points);
   h = hash_span(h, std::span<const std::int32_t>(weights.joints));
@@ -459,14 +458,33 @@ std::shared_ptr<const CentresOfRotation> cached(const Model& model, std::span<co
   h = hash_span(h, std::span<const std::uint32_t>(model.mesh.indices));
   h = hash_span(h, std::span<const std::int32_t>(model.weights.joints));
   h = hash_span(h, std::span<const float>(model.weights.weights));
-  h = hash_span(h, std::span<const float>(&g_sigma, 1));
+  return hash_span(h, std::span<const float>(&sigma, 1));
+}
+
+// The cached result for `h`, made the most recent, or null. Under g_cache_mutex.
+std::shared_ptr<const CentresOfRotation> find_locked(std::uint64_t h) {
   for (auto it = g_cache.begin(); it != g_cache.end(); ++it)
     if (it->fingerprint == h) {
       std::rotate(it, it + 1, g_cache.end());
       return g_cache.back().centres;
     }
+  return nullptr;
+}
+
+// The lock is not held while computing: another thread (the viewer's window)
+// can ask whether a result is there meanwhile.
+std::shared_ptr<const CentresOfRotation> cached(const Model& model, std::span<const glm::vec3> points,
+                                                const SkinWeights& weights, const CorProgress* progress = nullptr) {
+  std::unique_lock lock(g_cache_mutex);
+  const float sigma = g_sigma;
+  const std::uint64_t h = fingerprint(model, points, weights, sigma);
+  if (auto found = find_locked(h)) return found;
+  const CorProgress tell = progress ? *progress : g_progress;
+  lock.unlock();
   auto centres = std::make_shared<const CentresOfRotation>(
-      compute_centres_of_rotation(points, weights, model.mesh, model.weights, g_sigma, 0, g_progress));
+      compute_centres_of_rotation(points, weights, model.mesh, model.weights, sigma, 0, tell));
+  lock.lock();
+  if (auto found = find_locked(h)) return found;  // computed by another thread meanwhile
   if (g_cache.size() == kCacheEntries) g_cache.erase(g_cache.begin());
   g_cache.push_back({h, centres});
   return centres;
@@ -492,6 +510,15 @@ void set_cor_progress(CorProgress progress) {
 
 std::shared_ptr<const CentresOfRotation> model_centres_of_rotation(const Model& model) {
   return cached(model, model.mesh.positions, model.weights);
+}
+
+std::shared_ptr<const CentresOfRotation> model_centres_of_rotation(const Model& model, const CorProgress& progress) {
+  return cached(model, model.mesh.positions, model.weights, &progress);
+}
+
+std::shared_ptr<const CentresOfRotation> find_model_centres_of_rotation(const Model& model) {
+  const std::lock_guard lock(g_cache_mutex);
+  return find_locked(fingerprint(model, model.mesh.positions, model.weights, g_sigma));
 }
 
 std::shared_ptr<const CentresOfRotation> point_centres_of_rotation(const Model& model,

@@ -97,6 +97,12 @@ void set_cor_progress(CorProgress progress);
 // kept in memory (a few recent sets): the same content gives the same result
 // without recomputing, a changed weight set computes anew. Thread-safe.
 std::shared_ptr<const CentresOfRotation> model_centres_of_rotation(const Model& model);
+// The same with its own progress hook instead of set_cor_progress's (the viewer's
+// worker thread, centres_precompute.hpp).
+std::shared_ptr<const CentresOfRotation> model_centres_of_rotation(const Model& model, const CorProgress& progress);
+// The model's centres when the cache holds them, else null: never computes (the
+// lock is not held during a computation, so this does not wait for one). Allocates nothing.
+std::shared_ptr<const CentresOfRotation> find_model_centres_of_rotation(const Model& model);
 
 // The same for arbitrary rest points with their own weights against the model's
 // mesh (skin_points: a cross-section).

@@ -2,7 +2,8 @@
 draws the bent cylinder (smooth weights, bend clip at 90 degrees) by dual quaternions
 on the left half and by centres of rotation on the right, each half what a window half
 as wide draws with that method alone, the two different at the elbow; the panel's
-"methods compared" section open on a paused pose allocates nothing per frame."""
+"methods compared" section open allocates nothing per frame, paused or playing; the
+centres of rotation are announced ("skinlab: centres of rotation ready MODEL")."""
 import os
 
 from viewertest import Xvfb, check, count_differing, read_png, run, steady_allocations, tmpdir
@@ -49,5 +50,15 @@ with Xvfb() as x:
                   "--show", "mesh,skeleton,ground,panel,split,compare", "--screenshot", path], env)
     steady = steady_allocations(out)
     check(steady == 0, f"the comparison panel: {steady} allocations in the steady frames")
+    # cor's centres, computed before its first frame (a small model): announced once.
+    check(out.count("skinlab: centres of rotation ready cylinder") == 1, f"no single 'centres ready' line: {out}")
+
+    # Playing (no --frame): the current pose's measures are recomputed a few times a
+    # second, still without allocating (the meter prepared once, DeformationMeter).
+    out, _ = run(["cylinder", "--weights", "smooth", "--clip", "bend", "--split-methods", "dqs,cor", "--frames", "60",
+                  "--min-frame-ms", "30", "--size", "1000x900", "--show", "mesh,skeleton,ground,panel,split,compare"],
+                 env)
+    steady = steady_allocations(out)
+    check(steady == 0, f"the comparison panel while playing: {steady} allocations in the steady frames")
     print(f"screenshots in {out_dir}")
 print("ok")
