@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "core/analysis/inspection.hpp"
+#include "core/skin/centres_of_rotation.hpp"
 #include "app/viewer/picking.hpp"
 #include "app/viewer/readout.hpp"
 
@@ -87,9 +88,8 @@ void mark_joint(const ViewerApp& app, const RigidFrame& g) {
 // The vertex where each view draws it: by its method (DQS when it can).
 void mark_vertex(const ViewerApp& app, const VertexReport& r) {
   for_each_view(app, [&](const gpu::FrameSettings& view, glm::vec2 viewport, const glm::mat4& vp) {
-    const bool dqs = view.display.method == SkinningMethod::dual_quaternion && r.dual_quaternion_valid;
     glm::vec2 s;
-    if (project_to_screen(vp, dqs ? r.dual_quaternion : r.linear_blend, viewport, s))
+    if (project_to_screen(vp, reported_position(r, view.display.method), viewport, s))
       ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(s.x + static_cast<float>(view.origin.x), s.y), 7.0f,
                                                 IM_COL32(255, 255, 0, 255), 0, 2.0f);
   });
@@ -121,7 +121,9 @@ void vertex_body(ViewerApp& app, const Model& m) {
   InspectorState& readback = state();
   const auto v = static_cast<std::size_t>(app.selection.index);
   VertexReport& r = readback.vertex;
-  inspect_vertex(m, app.pose(), v, r);
+  // cor's numbers when its centres are there (computed once cor was on screen).
+  const auto centres = find_model_centres_of_rotation(m);
+  inspect_vertex(m, app.pose(), v, r, centres ? std::span<const glm::vec3>(centres->centres) : std::span<const glm::vec3>());
   std::string gpu_error;
   if (gpu::RenderModel* rm = app.render_model()) {
     try {
@@ -132,6 +134,12 @@ void vertex_body(ViewerApp& app, const Model& m) {
       if (r.dual_quaternion_valid) {
         app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals, SkinningMethod::dual_quaternion);
         r.gpu_dual_quaternion = readback.positions[v];
+      }
+      if (r.centres_of_rotation_valid && rm->has_gpu_program(SkinningMethod::centres_of_rotation)) {
+        app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals,
+                                   SkinningMethod::centres_of_rotation);
+        r.gpu_centres_of_rotation = readback.positions[v];
+        r.has_gpu_centres_of_rotation = true;
       }
       r.has_gpu = true;
     } catch (const std::exception& e) {
@@ -173,6 +181,14 @@ void vertex_body(ViewerApp& app, const Model& m) {
     }
   } else {
     ImGui::TextUnformatted("DQS: not available, the joints are not rigid");
+  }
+  if (r.centres_of_rotation_valid) {
+    row("CoR centre p*", r.centre);
+    row("CoR on the CPU", r.centres_of_rotation);
+    if (r.has_gpu_centres_of_rotation) {
+      row("CoR the GPU drew", r.gpu_centres_of_rotation);
+      ImGui::Text("CoR |GPU - CPU| %.3g", glm::length(r.gpu_centres_of_rotation - r.centres_of_rotation));
+    }
   }
   if (!gpu_error.empty()) ImGui::TextWrapped("GPU read-back: %s", gpu_error.c_str());
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/analysis/inspection.hpp"
+#include "core/skin/centres_of_rotation.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/skin.hpp"
 
@@ -113,10 +114,9 @@ Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   std::vector<glm::vec3> positions, normals;
   // A pose whose rotations cannot be blended (dqs, cor) is drawn (and so picked) by linear blend.
   const SkinningMethod shown = pose.dual_quaternions_valid ? d.method : SkinningMethod::linear_blend;
-  const bool skinned = shown == SkinningMethod::dual_quaternion;
   skin(*m, pose, shown, positions, normals);
   const std::int64_t v = pick_vertex(positions, m->mesh.indices, vp, viewport, cursor);
-  if (v >= 0) app.selection = {Selection::Kind::vertex, static_cast<int>(v), app.current(), skinned};
+  if (v >= 0) app.selection = {Selection::Kind::vertex, static_cast<int>(v), app.current(), shown};
   return app.selection;
 }
 
@@ -127,9 +127,11 @@ void print_selection(const ViewerApp& app) {
     std::printf("skinlab: selected joint %d %s\n", s.index, m->skeleton.names[static_cast<std::size_t>(s.index)].c_str());
   else if (s.kind == Selection::Kind::vertex && m) {
     // The position the vertex inspector shows for the method of the view it was picked in (CPU).
-    const VertexReport r = inspect_vertex(*m, app.pose(), static_cast<std::size_t>(s.index));
-    const bool dqs = s.in_dqs_view && r.dual_quaternion_valid;
-    const glm::vec3 p = dqs ? r.dual_quaternion : r.linear_blend;
+    VertexReport r;
+    const auto centres = find_model_centres_of_rotation(*m);  // there when a cor view drew it
+    inspect_vertex(*m, app.pose(), static_cast<std::size_t>(s.index), r,
+                   centres ? std::span<const glm::vec3>(centres->centres) : std::span<const glm::vec3>());
+    const glm::vec3 p = reported_position(r, s.view_method);
     std::printf("skinlab: selected vertex %d at %.6f %.6f %.6f\n", s.index, p.x, p.y, p.z);
   }
   else

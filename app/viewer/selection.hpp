@@ -1,6 +1,8 @@
 #pragma once
 // What the user clicked: a joint or a mesh vertex of the model in one slot
 // (a selection made on another model means nothing once the model changes).
+#include "core/skin/skinning_method.hpp"
+
 namespace skinlab::viewer {
 
 struct Selection {
@@ -8,9 +10,9 @@ struct Selection {
   Kind kind = Kind::none;
   int index = -1;  // joint or vertex index
   int slot = -1;   // ViewerApp::current() when it was made
-  // Picked in a view that draws by dual quaternions (the split view's right half,
-  // or a DQS view): the vertex is where that view puts it.
-  bool in_dqs_view = false;
+  // The method of the view it was picked in (a split view's half, or the one
+  // view): the vertex is reported where that method puts it.
+  SkinningMethod view_method = SkinningMethod::linear_blend;
 };
 
 }  // namespace skinlab::viewer

@@ -87,6 +87,7 @@ void apply_select(ViewerApp& app, const std::string& select) {
       throw UsageError("--select: " + m->name + " has vertices 0 to " + std::to_string(m->mesh.vertex_count() - 1) +
                        ", not '" + what + "'");
   }
+  s.view_method = app.settings.split ? app.settings.split_left : app.settings.display.method;  // reported by it
   app.selection = s;
   place_inspector_beside(app, s);
 }

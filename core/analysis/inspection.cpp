@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/skin/centres_of_rotation_skinning.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/linear_blend_skinning.hpp"
 
@@ -77,14 +78,17 @@ JointReport inspect_joint(const Model& model, const Pose& pose, int joint) {
   return r;
 }
 
-void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& r) {
+void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& r,
+                    std::span<const glm::vec3> centres) {
   r.vertex = v;
   r.rest = model.mesh.positions[v];
   r.linear_blend = glm::vec3(0.0f);
   r.dual_quaternion = glm::vec3(0.0f);
   r.dual_quaternion_valid = false;
-  r.has_gpu = false;
-  r.gpu_linear_blend = r.gpu_dual_quaternion = glm::vec3(0.0f);
+  r.has_gpu = r.has_gpu_centres_of_rotation = false;
+  r.gpu_linear_blend = r.gpu_dual_quaternion = r.gpu_centres_of_rotation = glm::vec3(0.0f);
+  r.centres_of_rotation_valid = false;
+  r.centre = r.centres_of_rotation = glm::vec3(0.0f);
   const std::int32_t* joints = &model.weights.joints[v * kMaxInfluences];
   const float* weights = &model.weights.weights[v * kMaxInfluences];
   // Resized, not cleared and refilled: the same vertex keeps its influences' names' storage.
@@ -106,7 +110,20 @@ void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexR
     const DualQuaternion blend = blend_dual_quaternions(joints, weights, pose.dual_quaternions, &scale);
     r.dual_quaternion = transform_point(blend, scale * r.rest);
     r.dual_quaternion_valid = true;
+    if (v < centres.size()) {
+      glm::quat rotation;
+      r.centre = centres[v];
+      r.centres_of_rotation =
+          centre_of_rotation_point(joints, weights, r.rest, r.centre, pose.dual_quaternions, pose.skinning, rotation);
+      r.centres_of_rotation_valid = true;
+    }
   }
+}
+
+glm::vec3 reported_position(const VertexReport& r, SkinningMethod method) {
+  if (method == SkinningMethod::dual_quaternion && r.dual_quaternion_valid) return r.dual_quaternion;
+  if (method == SkinningMethod::centres_of_rotation && r.centres_of_rotation_valid) return r.centres_of_rotation;
+  return r.linear_blend;
 }
 
 VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v) {
@@ -164,6 +181,14 @@ std::string format_vertex(const VertexReport& r) {
     }
   } else {
     out += "DQS  not available: the joints are not rigid\n";
+  }
+  if (r.centres_of_rotation_valid) {
+    append_vec3(out, "CoR  centre p*", r.centre);
+    append_vec3(out, "CoR  CPU", r.centres_of_rotation);
+    if (r.has_gpu_centres_of_rotation) {
+      append_vec3(out, "CoR  GPU drew", r.gpu_centres_of_rotation);
+      append(out, "CoR  |GPU - CPU| %.3g\n", glm::length(r.gpu_centres_of_rotation - r.centres_of_rotation));
+    }
   }
   return out;
 }

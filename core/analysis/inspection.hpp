@@ -11,6 +11,7 @@
 // G_j = G_parent L_j and S_j = G_j B_j^-1 hold of the matrices. For vertex v: p0, its (joint, weight) pairs, each S_j p0 and
 // the linear blend sum_j w_j S_j p0, plus the dual quaternion blend.
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "core/math/dual_quaternion.hpp"
 #include "core/model/model.hpp"
 #include "core/anim/pose.hpp"
+#include "core/skin/skinning_method.hpp"
 
 namespace skinlab {
 
@@ -66,16 +68,27 @@ struct VertexReport {
   glm::vec3 linear_blend{0.0f};      // sum_j w_j S_j p0 (skin_vertex)
   glm::vec3 dual_quaternion{0.0f};   // the normalized dual quaternion blend applied to p0
   bool dual_quaternion_valid = false;  // the pose's dual quaternion palette is (Pose::dual_quaternions_valid)
+  // Skinning with centres of rotation, when the centres were given: p* and where it puts p0.
+  bool centres_of_rotation_valid = false;
+  glm::vec3 centre{0.0f};
+  glm::vec3 centres_of_rotation{0.0f};
   // What the GPU drew (transform feedback), when read back.
   bool has_gpu = false;
-  glm::vec3 gpu_linear_blend{0.0f}, gpu_dual_quaternion{0.0f};
+  glm::vec3 gpu_linear_blend{0.0f}, gpu_dual_quaternion{0.0f}, gpu_centres_of_rotation{0.0f};
+  bool has_gpu_centres_of_rotation = false;
 };
+
+// Where `method` puts the vertex in the report (the CPU's); linear blend where
+// the report lacks that method's position (a pose that cannot blend rotations).
+glm::vec3 reported_position(const VertexReport& r, SkinningMethod method);
 
 // The CPU side of a vertex's report (gpu fields left empty); v < vertex_count.
 VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v);
 // The same into `out` (the dual quaternion blend from the pose's palette): no
-// allocation once it has held this vertex.
-void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& out);
+// allocation once it has held this vertex. With `centres` (the model's, one per
+// vertex) the centres-of-rotation position too.
+void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& out,
+                    std::span<const glm::vec3> centres = {});
 
 // Text blocks, one value per line, as the inspector shows them and copies them.
 std::string format_frame(const char* title, const FrameNumbers& f);

@@ -359,10 +359,10 @@ TEST_CASE("split view beside the panel: the halves share the part the panel leav
   REQUIRE(root.x < half.x);
   s = pick(app, root + glm::vec2(300.0f, 0.0f), glm::vec2(1000.0f, 500.0f));
   CHECK(s.kind == Selection::Kind::vertex);
-  CHECK_FALSE(s.in_dqs_view);
+  CHECK(s.view_method == SkinningMethod::linear_blend);
   s = pick(app, root + glm::vec2(650.0f, 0.0f), glm::vec2(1000.0f, 500.0f));
   CHECK(s.kind == Selection::Kind::vertex);
-  CHECK(s.in_dqs_view);
+  CHECK(s.view_method == SkinningMethod::dual_quaternion);
   // With the panel hidden the halves take the whole width; without the split, one view.
   app.settings.show_panel = false;
   views = app.views({1000, 500}, count);
