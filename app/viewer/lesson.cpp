@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -28,6 +29,11 @@ struct StepSetup {
   // The split view and its two methods (off: one view by show.method).
   bool split = false;
   SkinningMethod split_left = SkinningMethod::linear_blend, split_right = SkinningMethod::dual_quaternion;
+  // A close-up of one joint instead of the whole model (-1): the cube of this many
+  // tube radii about it framed, from `direction`.
+  int close_up_joint = -1;
+  float close_up_radii = 0.0f;
+  gpu::ViewDirection direction;
 };
 
 struct Step {
@@ -142,10 +148,23 @@ const std::vector<Step>& steps() {
         "give each vertex a centre p*, computed once from the rest mesh: the mean of the rest triangles' centres "
         "v_t, each counted by its area a_t and by s(w, w_t), how much its weights w_t resemble the vertex's w. The "
         "vertex turns about p* by the blended quaternion q while p* moves by the linear blend: "
-        "no candy wrapper, no bulge. Left DQS, right CoR, the bend at 90 degrees.",
+        "no candy wrapper, no bulge. Left DQS, right CoR, the bend at 90 degrees, the elbow close up from the side: "
+        "the knob on the outer corner is the DQS bulge.",
         "CoR: p = R(q) (p0 - p*) + sum w_j S_j p*,   q = normalize(sum s_j w_j q_j),   "
         "p* = sum_t s(w, w_t) a_t v_t / sum_t s(w, w_t) a_t"},
-       with([](StepSetup& s) { s.weights = CylinderWeights::smooth; s.clip = "bend"; s.frame = 3.0; s.split = true; s.split_left = SkinningMethod::dual_quaternion; s.split_right = SkinningMethod::centres_of_rotation; s.show.skeleton = true; })},
+       with([](StepSetup& s) {
+         s.weights = CylinderWeights::smooth;
+         s.clip = "bend";
+         s.frame = 3.0;
+         s.split = true;
+         s.split_left = SkinningMethod::dual_quaternion;
+         s.split_right = SkinningMethod::centres_of_rotation;
+         s.show.skeleton = true;
+         // The elbow from the side, across the bend (about x): the outer outline is where DQS bulges.
+         s.close_up_joint = 1;
+         s.close_up_radii = 1.6f;
+         s.direction = {90.0f, 0.0f};
+       })},
   };
   return s;
 }
@@ -217,6 +236,18 @@ void select_subject(ViewerApp& app, const StepSetup& s, int index, float aspect)
 
 }  // namespace
 
+// The camera framing the cube of half-side `reach` about `centre` in the part of
+// the view the panels leave free, from `direction`.
+void close_up(ViewerApp& app, const glm::vec3& centre, float reach, const gpu::ViewDirection& direction,
+              float aspect) {
+  std::vector<glm::vec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.push_back(centre + reach * glm::vec3(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f));
+  const float fov = app.camera.fov_y_degrees;
+  app.camera = gpu::frame_points(corners, app.view_aspect(aspect), app.framing_region(), direction);
+  app.camera.fov_y_degrees = fov;
+}
+
 void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   index = std::clamp(index, 0, lesson_step_count() - 1);
   const StepSetup& s = steps()[static_cast<std::size_t>(index)].setup;
@@ -241,10 +272,13 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   }
   // The three-quarter view; the cat from its right side (from behind, its head
   // would hide its body), framed over its whole clip in the part of the view left free.
-  gpu::ViewDirection direction;
+  gpu::ViewDirection direction = s.direction;
   if (s.subject == Subject::cat) direction.yaw_degrees -= 90.0f;
   app.look_from(direction, aspect);
   app.update(0.0);
+  if (s.close_up_joint >= 0 && s.close_up_joint < static_cast<int>(app.pose().global.size()))
+    close_up(app, app.pose().global[static_cast<std::size_t>(s.close_up_joint)].translation,
+             s.close_up_radii * app.cylinder_params.radius, direction, aspect);
   std::printf("skinlab: lesson step %d of %d: %s\n", index + 1, lesson_step_count(), lesson_step(index).title);
   std::fflush(stdout);
 }

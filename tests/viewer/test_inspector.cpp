@@ -264,7 +264,14 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   // The twist turns joint 1 by 60 degrees a key: 180 at frame 3, where LBS pinches most.
   CHECK(app.player()->frame() == Approx(3.0));
   CHECK(glm::degrees(glm::angle(app.pose().local[1].rotation)) == Approx(180.0f).margin(0.01));
+  const float whole_tube_distance = app.camera.distance;  // LBS | DQS frames the whole tube
   apply_lesson_step(app, cor_step, 1.0f);  // DQS | CoR on the bend
+  // A close-up of the elbow from the side (+x, across the bend about x): the cube of
+  // 1.6 radii about joint 1 framed, where the DQS bulge shows in the outline.
+  CHECK(app.camera.yaw_degrees == Approx(90.0f));
+  CHECK(app.camera.pitch_degrees == Approx(0.0f).margin(1e-4));
+  CHECK(app.camera.distance < 0.6f * whole_tube_distance);
+  CHECK(glm::length(app.camera.target - app.pose().global[1].translation) < 2.0f * app.cylinder_params.radius);
   CHECK(app.model()->clips[static_cast<std::size_t>(app.player()->clip())].name == "bend");
   CHECK(app.player()->frame() == Approx(3.0));
   CHECK(std::string(lesson_step(cor_step).formula).find("p*") != std::string::npos);
