@@ -248,6 +248,10 @@ void close_up(ViewerApp& app, const glm::vec3& centre, float reach, const gpu::V
   app.camera.fov_y_degrees = fov;
 }
 
+int lesson_close_up_joint(int index) {
+  return steps()[static_cast<std::size_t>(std::clamp(index, 0, lesson_step_count() - 1))].setup.close_up_joint;
+}
+
 void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   index = std::clamp(index, 0, lesson_step_count() - 1);
   const StepSetup& s = steps()[static_cast<std::size_t>(index)].setup;

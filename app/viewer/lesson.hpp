@@ -36,6 +36,9 @@ void for_each_formula_piece(std::string_view formula, F&& f) {
   }
 }
 const LessonStep& lesson_step(int index);  // 0 <= index < lesson_step_count()
+// The joint step `index` frames close up (the DQS | CoR step's elbow) instead of
+// the whole model over its clip, or -1.
+int lesson_close_up_joint(int index);
 
 // Sets up step `index` (clamped to the steps) and makes it app.lesson_step.
 // Prints "skinlab: lesson step N of M: TITLE" on stdout (for scripts).
