@@ -104,11 +104,14 @@ void split_labels(const ViewerApp& app) {
   const float middle = static_cast<float>(views[1].origin.x);
   draw->AddLine(ImVec2(middle, 0.0f), ImVec2(middle, size.y), IM_COL32(200, 200, 200, 120), 1.0f);
   // Either side of the line, at the top: the timeline and the lesson dock at the bottom.
-  char left[64], right[64];
-  std::snprintf(left, sizeof left, "%s (%s)", skinning_method_title(app.settings.split_left),
-                skinning_method_name(app.settings.split_left));
-  std::snprintf(right, sizeof right, "%s (%s)", skinning_method_title(app.settings.split_right),
-                skinning_method_name(app.settings.split_right));
+  // What each half draws: the method shown before cor while its centres are computed.
+  char left[96], right[96];
+  const auto label = [](char* out, std::size_t n, SkinningMethod drawn, SkinningMethod wanted) {
+    std::snprintf(out, n, "%s (%s)%s", skinning_method_title(drawn), skinning_method_name(drawn),
+                  drawn == wanted ? "" : ", until cor is ready");
+  };
+  label(left, sizeof left, views[0].display.method, app.settings.split_left);
+  label(right, sizeof right, views[1].display.method, app.settings.split_right);
   const float y = 8.0f;
   draw->AddText(ImVec2(middle - ImGui::CalcTextSize(left).x - 8.0f, y), IM_COL32(255, 255, 255, 220), left);
   draw->AddText(ImVec2(middle + 8.0f, y), IM_COL32(255, 255, 255, 220), right);
