@@ -23,8 +23,9 @@
 // one cell of a grid twice as fine share one evaluation, carried to each by the
 // sums' gradient: both errors are of second order in the cell, see kCorGrid.
 // (Summing only the groups within c sigma in the exponent would not pay for
-// sigma = 0.1: for two-joint weights d = a - x, and |a - x| < 5.3 sigma, the
-// window where exp(-d^2 / sigma^2) > 1e-12, holds about 80% of the groups.)
+// sigma = 0.1: for two-joint weights (a + b = x + y = 1) d = a y - b x = a - x,
+// and the window |a - x| < 5.3 sigma, where exp(-d^2 / sigma^2) > 1e-12, holds
+// 1 - 0.47^2 = 78% of the pairs (a, x) for weights spread evenly over [0, 1].)
 #include <cstddef>
 #include <functional>
 #include <memory>
