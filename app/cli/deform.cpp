@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 
 #include "core/skin/centres_of_rotation.hpp"
@@ -21,9 +22,16 @@ DeformChoice choose_deform(const Options& options, const std::string& default_sk
 
 namespace {
 
-// A large model's precomputation, on a terminal: "centres of rotation: 45%", redrawn.
+// A precomputation that lasts (a large model), on a terminal: "centres of
+// rotation: 45%", redrawn, from half a second after its start.
 void show_cor_progress(std::size_t done, std::size_t total) {
-  if (total < 20000 || !isatty(fileno(stderr))) return;
+  using Clock = std::chrono::steady_clock;
+  static Clock::time_point start;
+  static bool shown = false;
+  if (!isatty(fileno(stderr))) return;
+  if (done == 0) start = Clock::now(), shown = false;
+  if (total == 0 || (!shown && Clock::now() - start < std::chrono::milliseconds(500))) return;
+  shown = true;
   std::fprintf(stderr, "\rcentres of rotation: %3zu%%", 100 * done / total);
   if (done == total) std::fprintf(stderr, "\n");
 }
