@@ -93,16 +93,28 @@ struct Figures {
   double first_frame_s = 0.0, peak_mb = 0.0;
 };
 
-// Medians of kRuns starts, after one to warm the file cache.
-Figures measure(const std::vector<std::string>& args) {
-  run_once(args);
-  std::vector<double> seconds, megabytes;
+struct Comparison {
+  Figures app, bare;
+  double gap_s = 0.0;  // the median over the pairs of app - bare
+};
+
+// kRuns pairs of starts, the floor then the viewer, after one of each to warm the
+// file and shader caches: both see the same load, which other processes change
+// from second to second, and each pair's difference is the viewer's own cost.
+Comparison measure(const std::vector<std::string>& app_args, const std::vector<std::string>& bare_args) {
+  run_once(bare_args);
+  run_once(app_args);
+  std::vector<double> app_s, app_mb, bare_s, bare_mb, gaps;
   for (int i = 0; i < kRuns; ++i) {
-    const Run r = run_once(args);
-    seconds.push_back(r.first_frame_s);
-    megabytes.push_back(r.peak_mb);
+    const Run bare = run_once(bare_args);
+    const Run app = run_once(app_args);
+    bare_s.push_back(bare.first_frame_s);
+    bare_mb.push_back(bare.peak_mb);
+    app_s.push_back(app.first_frame_s);
+    app_mb.push_back(app.peak_mb);
+    gaps.push_back(app.first_frame_s - bare.first_frame_s);
   }
-  return {median(seconds), median(megabytes)};
+  return {{median(app_s), median(app_mb)}, {median(bare_s), median(bare_mb)}, median(gaps)};
 }
 
 double load_average() {
@@ -126,25 +138,28 @@ int bench_startup(const Options& o) {
   if (!model.empty()) viewer.push_back(model);
   viewer.insert(viewer.end(), {"--frames", "1"});
   const double load_before = load_average();
-  const Figures bare = measure({sibling("skinlab-bare-viewer"), "--frames", "1"});
-  const Figures app = measure(viewer);
+  const Comparison c = measure(viewer, {sibling("skinlab-bare-viewer"), "--frames", "1"});
+  const Figures& app = c.app;
+  const Figures& bare = c.bare;
   if (o.has("--json")) {
     JsonWriter j;
     j.begin_object();
     j.field("model", model.empty() ? std::string("(default)") : model).field("runs", kRuns);
     j.field("first_frame_s", app.first_frame_s).field("peak_mb", app.peak_mb);
     j.field("bare_first_frame_s", bare.first_frame_s).field("bare_peak_mb", bare.peak_mb);
-    j.field("load_average", load_before);
+    j.field("gap_s", c.gap_s).field("load_average", load_before);
     j.end_object();
     std::printf("%s\n", j.str().c_str());
     return 0;
   }
-  std::printf("bench startup: `skinlab %s--frames 1` on DISPLAY=%s, median of %d starts after a warm-up;\n"
+  std::printf("bench startup: `skinlab %s--frames 1` on DISPLAY=%s, median of %d starts after a warm-up,\n"
+              "each after one of the floor;\n"
               "time from the process's start to its first frame swapped; load average %.2f\n\n",
               model.empty() ? "" : (model + " ").c_str(), display, kRuns, load_before);
   std::printf("%-40s %12s %10s\n", "", "first frame", "peak RSS");
   std::printf("%-40s %10.3f s %7.1f MB\n", "skinlab", app.first_frame_s, app.peak_mb);
   std::printf("%-40s %10.3f s %7.1f MB\n", "bare GLFW + glad + ImGui (the floor)", bare.first_frame_s, bare.peak_mb);
+  std::printf("%-40s %10.3f s\n", "skinlab - floor (median of the pairs)", c.gap_s);
   std::printf("\ntargets: first frame <= 0.5 s: %s; peak <= 130 MB: %s\n", app.first_frame_s <= 0.5 ? "met" : "NOT met",
               app.peak_mb <= 130.0 ? "met" : "NOT met");
   return 0;

@@ -24,6 +24,7 @@
 #include "app/viewer/process_clock.hpp"
 #include "app/viewer/screenshot.hpp"
 #include "app/viewer/start.hpp"
+#include "app/viewer/start_trace.hpp"
 #include "app/viewer/viewer_app.hpp"
 #include "app/viewer/viewer_args.hpp"
 #include "gpu/glfw_context.hpp"
@@ -137,13 +138,15 @@ void report_screenshot(ViewerApp& app, ScreenshotWriter& screenshots) {
 int run(const ViewerArgs& args) {
   const std::unique_ptr<gpu::GlfwContext> window = open_window(args);
   if (!window) return 2;
-
+  trace_start("window");
   const ImGuiBackends imgui(window->window());
+  trace_start("imgui");
   install_input_callbacks(window->window());  // after ImGui's, which they call first
   ViewerApp app(make_slots(args.models, args.cylinder), args.view);
   place_windows(app, window->window());
   app.background_loading = startup_background_loading(args);
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
+  trace_start("first view");
   install_drop_target(window->window());
   std::vector<std::string> dropped;  // files and folders dropped on the window, opened as models
   gpu::Image scratch;  // --screenshot's read-back
@@ -165,6 +168,7 @@ int run(const ViewerArgs& args) {
     const double dt = args.fps > 0.0 ? (frame == 0 ? 0.0 : 1.0 / args.fps) : now - last_time;
     last_time = now;
     const KeyRequests keys = update_frame(app, window->window(), aspect_of(size), dt);
+    if (frame == 0) trace_start("panel");
 
     const bool last = glfwWindowShouldClose(window->window()) || (args.frames > 0 && frame + 1 >= args.frames);
     const bool drawable = size.x > 0 && size.y > 0;
@@ -172,7 +176,9 @@ int run(const ViewerArgs& args) {
       const double render_start = steady_seconds();
       app.render(size);
       const double render_end = steady_seconds();
+      if (frame == 0) trace_start("scene drawn");
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (frame == 0) trace_start("panel drawn");
       app.frame_breakdown.add(FramePart::skinning, app.skinning_seconds_last_render);
       app.frame_breakdown.add(FramePart::drawing, render_end - render_start - app.skinning_seconds_last_render);
       app.frame_breakdown.add(FramePart::interface, steady_seconds() - render_end);
@@ -217,6 +223,7 @@ int run(const ViewerArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  trace_start("main");
   ViewerArgs args;
   try {
     args = parse_viewer_args(std::vector<std::string>(argv + 1, argv + argc));

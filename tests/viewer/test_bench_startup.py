@@ -1,5 +1,5 @@
 """skinlab-cli bench startup under Xvfb: the viewer and the bare GLFW + ImGui program
-each started five times with --frames 1; --json prints exactly its keys, with
+each started five times with --frames 1, in pairs; --json prints exactly its keys, with
 positive times and memory. It checks the command; it times nothing."""
 import json
 import os
@@ -7,7 +7,7 @@ import subprocess
 
 from viewertest import BIN, Xvfb, check
 
-KEYS = {"model", "runs", "first_frame_s", "peak_mb", "bare_first_frame_s", "bare_peak_mb", "load_average"}
+KEYS = {"model", "runs", "first_frame_s", "peak_mb", "bare_first_frame_s", "bare_peak_mb", "gap_s", "load_average"}
 
 with Xvfb() as x:
     p = subprocess.run([os.path.join(BIN, "skinlab-cli"), "bench", "startup", "--model", "cylinder", "--json"],
@@ -18,4 +18,6 @@ with Xvfb() as x:
     check(figures["model"] == "cylinder" and figures["runs"] == 5, f"{figures}")
     for key in ("first_frame_s", "peak_mb", "bare_first_frame_s", "bare_peak_mb"):
         check(figures[key] > 0, f"{key} = {figures[key]}")
+    # A median of per-pair differences: within what the two programs' times allow.
+    check(isinstance(figures["gap_s"], (int, float)), f"gap_s = {figures['gap_s']}")
 print("ok")

@@ -37,9 +37,20 @@ double seconds_since_process_start() {
   return double(now.tv_sec) + 1e-9 * double(now.tv_nsec) - double(start_ticks) / double(sysconf(_SC_CLK_TCK));
 }
 
+// SKINLAB_TRACE_START=1: the viewer's start-up trace lines (app/viewer/start_trace.hpp)
+// for the same steps, so the two traces compare step by step.
+void trace_start(const char* step) {
+  static const bool enabled = [] {
+    const char* value = std::getenv("SKINLAB_TRACE_START");
+    return value && *value && *value != '0';
+  }();
+  if (enabled) std::fprintf(stderr, "skinlab-bare-viewer: start %s at %.4f s\n", step, seconds_since_process_start());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  trace_start("main");
   int frames = 1;
   if (argc == 3 && std::strcmp(argv[1], "--frames") == 0) frames = std::atoi(argv[2]);
   if (frames < 1) {
@@ -64,11 +75,13 @@ int main(int argc, char** argv) {
   glfwMakeContextCurrent(window);
   gladLoadGL(glfwGetProcAddress);
   glfwSwapInterval(0);
+  trace_start("window");
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
+  trace_start("imgui");
   for (int frame = 0; frame < frames && !glfwWindowShouldClose(window); ++frame) {
     glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
@@ -78,12 +91,14 @@ int main(int argc, char** argv) {
     ImGui::Text("frame %d", frame);
     ImGui::End();
     ImGui::Render();
+    if (frame == 0) trace_start("panel");
     int w = 0, h = 0;
     glfwGetFramebufferSize(window, &w, &h);
     glViewport(0, 0, w, h);
     glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (frame == 0) trace_start("panel drawn");
     glfwSwapBuffers(window);
     if (frame == 0) std::printf("skinlab-bare-viewer: first frame after %.3f s\n", seconds_since_process_start());
   }
