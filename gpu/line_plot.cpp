@@ -140,11 +140,6 @@ Canvas lay_out(const LinePlot& plot, glm::ivec2 size) {
 
 }  // namespace
 
-glm::vec3 plot_colour(int index) {
-  static const glm::vec3 colours[] = {{0.86f, 0.18f, 0.16f}, {0.16f, 0.38f, 0.86f}, {0.1f, 0.62f, 0.24f}};
-  return colours[static_cast<std::size_t>(index) % 3];
-}
-
 void render_line_plot(const LinePlot& plot, glm::ivec2 size, Image& out) {
   check_plot(plot, size);
   const Canvas canvas = lay_out(plot, size);

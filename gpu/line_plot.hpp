@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "gpu/image.hpp"
+#include "gpu/plot_colour.hpp"  // the curves' colours
 
 namespace skinlab::gpu {
 
@@ -29,10 +30,6 @@ struct LinePlot {
   std::vector<double> x;
   std::vector<PlotPanel> panels;
 };
-
-// The colours that stand for the methods in a plot (one per kSkinningMethods
-// entry, by index): red, blue, green.
-glm::vec3 plot_colour(int index);
 
 // The plot at `size` pixels into `out`, on its own off-screen context. Throws
 // Error for an empty plot, curves whose length is not x's, or no OSMesa.

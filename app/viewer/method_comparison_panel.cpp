@@ -7,7 +7,7 @@
 #include <exception>
 #include <string>
 
-#include "gpu/line_plot.hpp"
+#include "gpu/plot_colour.hpp"
 
 namespace skinlab::viewer {
 
