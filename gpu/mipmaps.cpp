@@ -26,4 +26,10 @@ Image half_size(const Image& level) {
   return out;
 }
 
+int mip_level_count(int width, int height) {
+  int count = 1;
+  for (int side = std::max(width, height); side > 1; side /= 2) ++count;
+  return count;
+}
+
 }  // namespace skinlab::gpu

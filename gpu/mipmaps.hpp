@@ -13,4 +13,8 @@ namespace skinlab::gpu {
 // a side of 1 averages the pair along the other side only).
 Image half_size(const Image& level);
 
+// How many levels half_size makes of a `width` x `height` image, itself and 1 x 1
+// included: 1 + floor(log2(max(width, height))).
+int mip_level_count(int width, int height);
+
 }  // namespace skinlab::gpu

@@ -25,6 +25,10 @@ Texture2D::Texture2D(const Image& image) : id_(generate<Texture>(glGenTextures))
                 &image.rgba[static_cast<std::size_t>(y) * row], row);
   glBindTexture(GL_TEXTURE_2D, id_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // The whole chain declared before level 0: without it Mesa stores level 0 alone,
+  // then reallocates (and copies) the texture for level 1 (3 to 8 ms more for the
+  // course's cat on llvmpipe, before the first frame).
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, mip_level_count(image.width, image.height) - 1);
   // The levels from the CPU (mipmaps.hpp: glGenerateMipmap is slow to start on llvmpipe).
   Image level{image.width, image.height, std::move(flipped)};
   for (GLint i = 0;; ++i) {

@@ -50,6 +50,15 @@ TEST_CASE("half_size: each pixel the rounded mean of its 2 x 2 block", "[gpu][mi
   CHECK(grey_at(tall, 0, 1) == 151);  // (2 * 100 + 2 * 201 + 2) / 4
 }
 
+TEST_CASE("the mipmap chain's length counts the halvings of the longer side", "[gpu][mipmaps]") {
+  CHECK(gpu::mip_level_count(1, 1) == 1);
+  CHECK(gpu::mip_level_count(4, 2) == 3);       // 4x2, 2x1, 1x1
+  CHECK(gpu::mip_level_count(5, 3) == 3);       // 5x3, 2x1, 1x1
+  CHECK(gpu::mip_level_count(1, 7) == 3);       // 1x7, 1x3, 1x1
+  CHECK(gpu::mip_level_count(512, 512) == 10);  // the course's cat: 2^9
+  CHECK(gpu::mip_level_count(1024, 512) == 11);  // the project's cat
+}
+
 TEST_CASE("a texture carries every mipmap level down to 1 x 1", "[gpu][mipmaps]") {
   test::headless();  // a current context
   // 4 x 2, flipped on upload (bottom row first): levels 4x2, 2x1, 1x1.
@@ -61,6 +70,9 @@ TEST_CASE("a texture carries every mipmap level down to 1 x 1", "[gpu][mipmaps]"
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 2, GL_TEXTURE_HEIGHT, &height);
   CHECK(width == 1);
   CHECK(height == 1);
+  GLint max_level = -1;  // declared before the upload: the chain, not GL's default of 1000
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, &max_level);
+  CHECK(max_level == 2);
   std::uint8_t texel[4] = {};
   glGetTexImage(GL_TEXTURE_2D, 2, GL_RGBA, GL_UNSIGNED_BYTE, texel);
   glBindTexture(GL_TEXTURE_2D, 0);
