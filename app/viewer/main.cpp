@@ -9,6 +9,8 @@
 #include <thread>
 #include <vector>
 
+#include <malloc.h>
+
 #define GLFW_INCLUDE_NONE  // GL comes from glad (gpu/gl.hpp)
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -25,6 +27,7 @@
 #include "app/viewer/screenshot.hpp"
 #include "app/viewer/start.hpp"
 #include "app/viewer/start_trace.hpp"
+#include "app/viewer/startup_models.hpp"
 #include "app/viewer/viewer_app.hpp"
 #include "app/viewer/viewer_args.hpp"
 #include "gpu/glfw_context.hpp"
@@ -136,15 +139,24 @@ void report_screenshot(ViewerApp& app, ScreenshotWriter& screenshots) {
 }
 
 int run(const ViewerArgs& args) {
+  const ViewerApp::BackgroundLoading loading = startup_background_loading(args);
+  // GLFW's own start before the worker: it opens the input method, which reads the
+  // locale's Compose table by getc, several times slower once a second thread
+  // runs. create_window_context's glfwInit is then a no-op, or says why it failed.
+  glfwInit();
+  StartupModels startup_models(args, loading);  // read while the window opens
   const std::unique_ptr<gpu::GlfwContext> window = open_window(args);
   if (!window) return 2;
   trace_start("window");
   const ImGuiBackends imgui(window->window());
   trace_start("imgui");
   install_input_callbacks(window->window());  // after ImGui's, which they call first
-  ViewerApp app(make_slots(args.models, args.cylinder), args.view);
+  StartupModels::Ready models = startup_models.take();
+  trace_start("models read");
+  ViewerApp app(std::move(models.slots), args.view);
+  if (models.textures) app.use_decoded_textures(std::move(*models.textures));
   place_windows(app, window->window());
-  app.background_loading = startup_background_loading(args);
+  app.background_loading = loading;
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
   trace_start("first view");
   install_drop_target(window->window());
@@ -224,6 +236,12 @@ int run(const ViewerArgs& args) {
 
 int main(int argc, char** argv) {
   trace_start("main");
+  // One malloc arena for every thread: the start-up's worker (startup_models.hpp)
+  // would otherwise allocate the model from fresh pages of an arena of its own,
+  // whose freed memory the main thread never reuses (2,000 more page faults and
+  // 8 MB more peak memory for the project's cat). The viewer's threads allocate
+  // nothing per frame, so they do not contend for it.
+  mallopt(M_ARENA_MAX, 1);
   ViewerArgs args;
   try {
     args = parse_viewer_args(std::vector<std::string>(argv + 1, argv + argc));

@@ -105,9 +105,12 @@ void ViewerApp::select(int index, float aspect) {
 
 bool ViewerApp::reads_in_background(int index) const {
   if (index < 0 || index >= slot_count()) return false;
-  const ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
+  return reads_in_background(*slots_[static_cast<std::size_t>(index)], background_loading);
+}
+
+bool ViewerApp::reads_in_background(const ModelSlot& slot, BackgroundLoading loading) {
   if (slot.tried) return false;
-  switch (background_loading) {
+  switch (loading) {
     case BackgroundLoading::none: return false;
     case BackgroundLoading::imports: return is_assimp_file(slot.request.model);
     case BackgroundLoading::all: return true;

@@ -68,6 +68,11 @@ class ViewerApp {
   void poll_loading(float aspect);
   // Whether select_in_background would read slot `index` on a worker thread.
   bool reads_in_background(int index) const;
+  // The same for `slot` under `loading`, before there is an app (startup_models.hpp).
+  static bool reads_in_background(const ModelSlot& slot, BackgroundLoading loading);
+  // The textures of the model the next select() uploads, decoded already (the
+  // start-up reads the first model while the window opens: startup_models.hpp).
+  void use_decoded_textures(ModelTextures textures) { loaded_textures_ = std::move(textures); }
   // The load under way, or null.
   const BackgroundLoad* loading() const { return loading_.get(); }
   void cancel_loading();
