@@ -36,7 +36,7 @@ target_link_libraries(skinlab_viewer_logic PUBLIC skinlab_app_common skinlab_io 
 
 add_executable(skinlab ${SKINLAB_VIEWER_EDGE})
 target_compile_options(skinlab PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab PRIVATE skinlab_viewer_logic skinlab::imgui glfw skinlab::stb)
+target_link_libraries(skinlab PRIVATE skinlab_viewer_logic skinlab::imgui glfw)
 # Only the shared libraries the viewer calls: not OSMesa (skinlab_gpu's off-screen
 # context, for the CLI), which would load LLVM before main and keep the start-up's
 # worker thread (startup_models.hpp) from reading the model while the window opens.

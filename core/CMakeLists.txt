@@ -19,6 +19,6 @@ target_compile_options(skinlab_io PRIVATE ${SKINLAB_WARNINGS})
 target_compile_definitions(skinlab_io PRIVATE SKINLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 # The isolated importer's helper (app/importer), found here by a program that has none beside it.
 target_compile_definitions(skinlab_io PRIVATE SKINLAB_IMPORTER_PATH="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/skinlab-import")
-find_library(SKINLAB_STB_LIBRARY stb REQUIRED)  # libstb-dev: stb_image, stb_image_write (io/image_file.cpp)
+# stb is compiled in from its headers (io/stb_image_impl.cpp says why).
 target_link_libraries(skinlab_io PUBLIC skinlab_runtime
-  PRIVATE tinyobjloader::tinyobjloader assimp::assimp TinyGLTF::TinyGLTF skinlab::stb ${SKINLAB_STB_LIBRARY})
+  PRIVATE skinlab::stb tinyobjloader::tinyobjloader assimp::assimp TinyGLTF::TinyGLTF)
