@@ -8,6 +8,7 @@
 #include "core/model/skin_weights.hpp"
 #include "core/skin/thread_pool.hpp"
 #include "counting_new.hpp"
+#include "skinning_runs.hpp"
 
 using namespace skinlab;
 using skinlab::alloc_test::allocations_during;
@@ -22,34 +23,18 @@ TEST_CASE("the allocation counter sees allocations, on other threads too", "[all
 TEST_CASE("fast skinning allocates nothing per call", "[alloc][fast_skinning]") {
   // Enough vertices for run() to split over all three parts, and a tail of 3.
   const std::size_t n = 3 * FastSkinningJob::kMinVerticesPerPart + 3;
-  std::vector<glm::vec3> rest_p(n, glm::vec3(1, 2, 3)), rest_n(n, glm::vec3(0, 0, 1)), p(n), nn(n);
-  std::vector<std::int32_t> joints(n * kMaxInfluences);
-  std::vector<float> weights(n * kMaxInfluences, 1.0f / kMaxInfluences);
-  for (std::size_t i = 0; i < joints.size(); ++i) joints[i] = static_cast<std::int32_t>(i % 7);
-  const std::vector<glm::mat4> matrices(7, glm::mat4(1.0f));
+  alloc_test::SkinningInputs in(n);
   ThreadPool pool(3);
   FastSkinningJob job;
-  job.rest_positions = rest_p;
-  job.rest_normals = rest_n;
-  job.joints = joints;
-  job.weights = weights;
-  job.skinning_matrices = matrices;
-  job.positions = p;
-  job.normals = nn;
+  job.rest_positions = in.rest_p;
+  job.rest_normals = in.rest_n;
+  job.joints = in.joints;
+  job.weights = in.weights;
+  job.skinning_matrices = in.matrices;
+  job.positions = in.p;
+  job.normals = in.nn;
   job.pool = &pool;
   REQUIRE(job.validate());
-  for (const bool portable : {false, true}) {
-    job.portable_only = portable;
-    for (const int threads : {1, 2, 3}) {
-      job.max_threads = threads;
-      bool ok = true;
-      const long count = allocations_during([&] {
-        for (int call = 0; call < 20; ++call) ok = job.run() && ok;
-      });
-      INFO(threads << " threads, portable kernel " << portable);
-      REQUIRE(ok);
-      REQUIRE(count == 0);
-    }
-  }
-  REQUIRE(p[n - 1] == glm::vec3(1, 2, 3));  // identity matrices: the rest position
+  alloc_test::require_runs_allocate_nothing(job);
+  REQUIRE(in.p[n - 1] == glm::vec3(1, 2, 3));  // identity matrices: the rest position
 }
