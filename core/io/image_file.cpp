@@ -140,8 +140,10 @@ void check_jpeg_huffman_tables(const unsigned char* data, std::size_t size, cons
     const std::size_t end = std::min(size, at + 2 + length);
     if (marker == 0xc4) {
       for (std::size_t t = at + 4; t < end; ) {  // tables: class/id, 16 counts, the values
+        // stb reads a table's 16 counts whole, past the segment's length when it ends
+        // inside them (found by tests/fuzz/texture): so are they counted here.
         std::size_t codes = 0;
-        for (std::size_t i = t + 1; i < std::min(end, t + 17); ++i) codes += data[i];
+        for (std::size_t i = t + 1; i < std::min(size, t + 17); ++i) codes += data[i];
         if (codes > 256)
           throw Error(label + ": cannot read the " + noun + " (a JPEG Huffman table of " + std::to_string(codes) +
                       " codes, more than 256)");

@@ -78,3 +78,23 @@ TEST_CASE("a JPEG Huffman table of more than 256 codes is refused before stb bui
     }
   }
 }
+
+TEST_CASE("a JPEG Huffman table whose counts run past its segment is measured as stb reads it", "[image][errors]") {
+  // stb reads the 16 counts of a table whole, whatever the segment's length says
+  // (found by tests/fuzz/texture): a second table starting 6 bytes before the
+  // segment's end has counts 200 + 100 = 300 codes, 5 of its counts inside it.
+  const std::size_t length = 2 + 17 + 1 + 6;  // one table of one code, then 6 bytes of the next
+  std::vector<unsigned char> jpeg = {0xff, 0xd8, 0xff, 0xc4, 0x00, static_cast<unsigned char>(length), 0x00};
+  for (int i = 0; i < 16; ++i) jpeg.push_back(i == 0 ? 1 : 0);
+  jpeg.push_back(0x00);  // its one value
+  jpeg.push_back(0x01);  // the next table: class 0, id 1
+  for (int i = 0; i < 16; ++i) jpeg.push_back(i == 0 ? 0 : i == 1 ? 0 : i == 7 ? 200 : i == 8 ? 100 : 0);
+  jpeg.push_back(0xff);
+  jpeg.push_back(0xd9);
+  try {
+    measure_image(jpeg.data(), jpeg.size(), "t.jpg", "texture");
+    FAIL("measured");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()) == "t.jpg: cannot read the texture (a JPEG Huffman table of 300 codes, more than 256)");
+  }
+}
