@@ -7,6 +7,13 @@
 
 #include "core/io/importer_process.hpp"
 
+// Under AddressSanitizer (make asan), a malloc past the address-space limit returns
+// null as it does in a plain build, so the limit gives its one line there too (ASan
+// otherwise aborts with its own report). Its throwing operator new still aborts.
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
+#endif
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: skinlab-import FILE (started by Skinlab, its reply on stdout)\n");

@@ -53,11 +53,12 @@ def address_sanitized():
         return b"__asan_init" in f.read()
 
 
-# Under AddressSanitizer an allocation past the import child's address-space limit ends
-# in ASan's out-of-memory report and exit 1 (its malloc and operator new never fail
-# softly), not in std::bad_alloc: the memory-limit message cannot come (README, "Tests").
-ASAN_NO_MEMORY_LIMIT_MESSAGE = ("skipped under AddressSanitizer: an allocation past the importer's limit ends in "
-                                "ASan's out-of-memory report, not std::bad_alloc")
+# Under AddressSanitizer the import helper's malloc returns null past its limit
+# (allocator_may_return_null, app/importer/main.cpp), but its throwing operator new, as
+# assimp allocates, ends in ASan's out-of-memory report and exit 1, not in
+# std::bad_alloc: the memory-limit line cannot come for such a file (README, "Tests").
+ASAN_NO_MEMORY_LIMIT_MESSAGE = ("skipped under AddressSanitizer: an allocation past the importer's limit by "
+                                "operator new ends in ASan's out-of-memory report, not std::bad_alloc")
 
 
 def tmpdir():

@@ -35,9 +35,6 @@ cases = {"segv": f"{SIMPLE}: the importer crashed (signal 11); the file is proba
          "abort": f"{SIMPLE}: the importer crashed (signal 6); the file is probably malformed",
          "allocate": f"{SIMPLE}: the importer went past its 2 GB memory limit",
          "spin": f"{SIMPLE}: the importer gave up after 1 s"}
-if address_sanitized():
-    del cases["allocate"]
-    print(f"allocate: {ASAN_NO_MEMORY_LIMIT_MESSAGE}")
 for mode, want in cases.items():
     env = dict(os.environ, SKINLAB_TEST_IMPORTER=mode, SKINLAB_IMPORT_CPU_SECONDS="1")
     status, lines, seconds, _ = cli("export", SIMPLE, "--bind", "--out", out, env=env)
@@ -46,11 +43,10 @@ for mode, want in cases.items():
     check(not os.path.exists(out), f"{mode}: an output file was left")
     print(f"{mode}: {lines[0]} ({seconds:.1f} s)")
 # A shorter memory limit, as the tests may set it, is named as set.
-if not address_sanitized():
-    env = dict(os.environ, SKINLAB_TEST_IMPORTER="allocate", SKINLAB_IMPORT_MEMORY_MB="300")
-    status, lines, _, _ = cli("info", SIMPLE, env=env)
-    check(status == 2 and lines == [f"skinlab-cli: {SIMPLE}: the importer went past its 300 MB memory limit"],
-          f"{lines}")
+env = dict(os.environ, SKINLAB_TEST_IMPORTER="allocate", SKINLAB_IMPORT_MEMORY_MB="300")
+status, lines, _, _ = cli("info", SIMPLE, env=env)
+check(status == 2 and lines == [f"skinlab-cli: {SIMPLE}: the importer went past its 300 MB memory limit"],
+      f"{lines}")
 # Without the variable the same file imports, through the child, as before.
 info = json.loads(run("info", SIMPLE, "--json")[0])
 check(len(info["meshes"]) == 1, f"info {info}")

@@ -35,22 +35,6 @@ struct Env {
   }
 };
 
-// Under AddressSanitizer an allocation past the child's address-space limit ends in
-// ASan's out-of-memory report and exit 1 (its malloc and operator new never fail
-// softly), not in std::bad_alloc: the memory-limit message cannot come, and that one
-// case is skipped there (README, "Tests").
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
 std::string failure(const std::string& path) {
   try {
     import_with_assimp(path);
@@ -85,11 +69,6 @@ TEST_CASE("a child that dies or hits a limit becomes one line", "[assimp][isolat
       {"garbage", path + ": the importer's reply is malformed (not a model)"},
   };
   for (const Case& c : cases) {
-    if (kAddressSanitizer && std::string(c.mode) == "allocate") {
-      WARN("allocate: skipped under AddressSanitizer: an allocation past the importer's limit ends in ASan's "
-           "out-of-memory report, not std::bad_alloc");
-      continue;
-    }
     INFO(c.mode);
     Env env;
     env.set("SKINLAB_TEST_IMPORTER", c.mode);
