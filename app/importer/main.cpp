@@ -10,7 +10,12 @@
 // Under AddressSanitizer (make asan), a malloc past the address-space limit returns
 // null as it does in a plain build, so the limit gives its one line there too (ASan
 // otherwise aborts with its own report). Its throwing operator new still aborts.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang's test; gcc defines __SANITIZE_ADDRESS__
+#define SKINLAB_IMPORTER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(SKINLAB_IMPORTER_ASAN)
 extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
 #endif
 
