@@ -212,6 +212,11 @@ struct MemoryCopy {
   }
 };
 
+// The packed job's largest differences from the scalar loop (check_packed).
+struct PackedDifference {
+  double model = 0.0, tiled = 0.0, normal = 0.0;
+};
+
 enum SkinKind { kScalar, kFast1, kFastMt, kPortable1, kCopy1, kCopyMt, kPacked1, kPackedMt, kPackedCopy1, kPackedCopyMt, kKinds };
 constexpr int kRounds = 15;
 
@@ -224,7 +229,8 @@ struct SkinFigures {
   double packed_bound = 0.0;  // the same for the bytes the packed job moves
   std::string packed_skipped;  // why the packed job did not run, or empty
   double packed_read = 0.0, packed_slots = 0.0;  // bytes read a vertex, influences blended a vertex
-  Difference packed_worst;  // of the packed outputs from the scalar loop's, relative to size + |p|
+  double packed_palettes = 0.0;                   // the share of its vertices in palette groups
+  PackedDifference packed_worst;  // of the packed outputs from the scalar loop's
   double model_size = 0.0;  // the model's bounding-box diagonal
   double split_s = 0.0;   // the pool's wake-up and wait for an empty task
   Difference worst;       // of the optimized outputs from the scalar loop's
@@ -255,23 +261,29 @@ Difference check_against_scalar(std::span<const Outputs* const> outputs, const O
   return worst;
 }
 
-// The packed job's outputs against the scalar loop's: positions within 1e-4 of the
-// model's size plus |p| (the 16-bit weights' error grows with the distance from the
-// joints' origin, and the tiled copies lie up to 16 model sizes away: packed_skin.hpp),
-// normals within 1e-3.
-Difference check_packed(const Outputs& packed, const Outputs& scalar, double model_size) {
-  Difference d;
+// The packed job's outputs against the scalar loop's, positions as the issue asks,
+// within 1e-4 of the model's size on the model itself (the first copy, where the
+// workload's joints are); over the tiled copies, up to 16 model sizes away, within 1e-4
+// of the size plus the rest position's distance from the origin (the 16-bit weights'
+// error grows with it: packed_skin.hpp; the skinned position can come back near the
+// origin, so its own length is not the scale). Normals within 1e-3.
+PackedDifference check_packed(const Workload& w, const Outputs& packed, const Outputs& scalar, double model_size) {
+  PackedDifference d;
+  std::size_t worst = 0;
   for (std::size_t v = 0; v < scalar.positions.size(); ++v) {
-    const double p = glm::length(packed.positions[v] - scalar.positions[v]) /
-                     (model_size + glm::length(scalar.positions[v]));
+    const double error = glm::length(packed.positions[v] - scalar.positions[v]);
+    const double tiled = error / (model_size + glm::length(w.rest_positions[v]));
+    const double model = v < w.model_vertices ? error / model_size : 0.0;
     const double n = glm::length(packed.normals[v] - scalar.normals[v]);
-    if (!(p <= d.position) || !(n <= d.normal)) d.vertex = v;  // NaN counts as worst
-    if (!(p <= d.position)) d.position = std::isnan(p) ? INFINITY : p;
+    if (!(model <= d.model) || !(tiled <= d.tiled) || !(n <= d.normal)) worst = v;  // NaN counts as worst
+    if (!(model <= d.model)) d.model = std::isnan(model) ? INFINITY : model;
+    if (!(tiled <= d.tiled)) d.tiled = std::isnan(tiled) ? INFINITY : tiled;
     if (!(n <= d.normal)) d.normal = std::isnan(n) ? INFINITY : n;
   }
-  if (!(d.position <= 1e-4) || !(d.normal <= 1e-3))
-    throw Error("bench skin: the packed job differs from the scalar loop at vertex " + std::to_string(d.vertex) +
-                " (position " + std::to_string(d.position) + ", normal " + std::to_string(d.normal) + ")");
+  if (!(d.model <= 1e-4) || !(d.tiled <= 1e-4) || !(d.normal <= 1e-3))
+    throw Error("bench skin: the packed job differs from the scalar loop at vertex " + std::to_string(worst) +
+                " (position " + std::to_string(d.model) + " of the size on the model, " + std::to_string(d.tiled) +
+                " over the copies; normal " + std::to_string(d.normal) + ")");
   return d;
 }
 
@@ -281,12 +293,21 @@ PackedSkinResult packed_workload(const Workload& w) {
   return build_packed_skin(w.rest_positions, w.rest_normals, w.joints, w.weights);
 }
 
-// Influences blended a vertex by the packed job, its groups' padding included.
+// Influences blended a vertex by the packed job (a slot group's slots, a palette's
+// joints), its groups' padding included.
 double packed_slots(const PackedSkin& skin) {
   double slots = 0.0;
   for (std::size_t g = 0; g < skin.group_count(); ++g)
-    slots += static_cast<double>(skin.influences[g]) * static_cast<double>(std::min(PackedSkin::kGroup, skin.vertex_count - g * PackedSkin::kGroup));
+    slots += static_cast<double>(skin.shapes[g].count) * static_cast<double>(std::min(PackedSkin::kGroup, skin.vertex_count - g * PackedSkin::kGroup));
   return slots / static_cast<double>(skin.vertex_count);
+}
+
+// The share of the vertices in palette groups.
+double packed_palettes(const PackedSkin& skin) {
+  double vertices = 0.0;
+  for (std::size_t g = 0; g < skin.group_count(); ++g)
+    if (skin.shapes[g].palette) vertices += static_cast<double>(std::min(PackedSkin::kGroup, skin.vertex_count - g * PackedSkin::kGroup));
+  return vertices / static_cast<double>(skin.vertex_count);
 }
 
 // Interleaved rounds of every kind, so that a noisy moment costs every figure
@@ -339,9 +360,10 @@ SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
   if (with_packed) {
     f.packed_read = static_cast<double>(skin.bytes()) / static_cast<double>(n);
     f.packed_slots = packed_slots(skin);
-    const Difference p1 = check_packed(packed1_out, scalar_out, f.model_size);
-    const Difference pmt = check_packed(packedmt_out, scalar_out, f.model_size);
-    f.packed_worst = {std::max(p1.position, pmt.position), std::max(p1.normal, pmt.normal), 0};
+    f.packed_palettes = packed_palettes(skin);
+    const PackedDifference p1 = check_packed(w, packed1_out, scalar_out, f.model_size);
+    const PackedDifference pmt = check_packed(w, packedmt_out, scalar_out, f.model_size);
+    f.packed_worst = {std::max(p1.model, pmt.model), std::max(p1.tiled, pmt.tiled), std::max(p1.normal, pmt.normal)};
   }
   for (int kind = 0; kind < kKinds; ++kind) {
     if (times[kind].empty()) continue;  // the packed kinds of a model that cannot be packed
@@ -391,14 +413,15 @@ void print_packed_rows(const SkinFigures& f) {
 void print_packed_notes_and_targets(const SkinFigures& f) {
   const bool packed = f.packed_skipped.empty();
   if (packed) {
-    std::printf("packed memory bound: %.1f bytes a vertex (%.1f read: positions, normals, %.2f influences a vertex\n"
-                "in 3 bytes each with the groups' padding; %zu written) against a memcpy of %.1f bytes a vertex: %.1f "
-                "Mvertices/s\n",
-                f.packed_read + kBytesWritten, f.packed_read, f.packed_slots, kBytesWritten,
+    std::printf("packed memory bound: %.1f bytes a vertex (%.1f read: %.1f%% of the vertices in palette groups, with\n"
+                "16-bit positions and normals, the others in slot groups, with floats; %.2f influences blended a vertex,\n"
+                "the groups' padding included; %zu written) against a memcpy of %.1f bytes a vertex: %.1f Mvertices/s\n",
+                f.packed_read + kBytesWritten, f.packed_read, 100.0 * f.packed_palettes, f.packed_slots, kBytesWritten,
                 (f.packed_read + kBytesWritten) / 2, f.packed_bound);
-    std::printf("packed outputs (16-bit weights): largest position difference %.2g (relative to the model's size "
-                "%.3g + |p|), normal %.2g\n",
-                f.packed_worst.position, f.model_size, f.packed_worst.normal);
+    std::printf("packed outputs (16-bit weights and rest data): largest position difference %.2g of the model's size "
+                "(%.3g) on the model,\n%.2g of the size plus the rest position's distance from the origin over the tiled "
+                "copies; normal %.2g\n",
+                f.packed_worst.model, f.model_size, f.packed_worst.tiled, f.packed_worst.normal);
   }
   const auto met = [](bool yes) { return yes ? "met" : "NOT met"; };
   std::printf("targets: 1 thread >= 4x scalar: optimized %s (%.2fx); all cores >= 85%% of the memory bound: "

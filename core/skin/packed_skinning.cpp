@@ -66,6 +66,52 @@ void group_portable(const Group& g, std::size_t slots) {
   }
 }
 
+// A palette record's parts (packed_skin.hpp).
+struct PaletteRecord {
+  PackedSkin::PaletteHeader header;
+  const std::uint16_t* positions;  // x, y, z: 16 each
+  const std::int16_t* normals;
+  const std::uint8_t* joints;
+  const std::uint16_t* weights;  // 16 a joint
+};
+PaletteRecord palette_record(const float* record) {
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(record);
+  PaletteRecord r;
+  std::memcpy(&r.header, bytes, sizeof r.header);
+  r.positions = reinterpret_cast<const std::uint16_t*>(bytes + PackedSkin::kPalettePositionsAt);
+  r.normals = reinterpret_cast<const std::int16_t*>(bytes + PackedSkin::kPaletteNormalsAt);
+  r.joints = bytes + PackedSkin::kPaletteJointsAt;
+  r.weights = reinterpret_cast<const std::uint16_t*>(bytes + PackedSkin::kPaletteWeightsAt);
+  return r;
+}
+
+// The plain loop for a palette: per vertex the palette's joints blended (those it
+// weighs 0 on add nothing), applied and renormalized as group_portable does.
+void palette_portable(const Group& g, std::size_t count) {
+  const PaletteRecord pr = palette_record(g.record);
+  const PackedSkin::PaletteHeader& h = pr.header;
+  for (std::size_t k = 0; k < kGroup; ++k) {
+    float m[12] = {};  // column-major, three rows
+    for (std::size_t i = 0; i < count; ++i) {
+      const float w = static_cast<float>(pr.weights[i * kGroup + k]) * kWeightUnit;
+      const float* s = g.matrices + 16 * std::size_t{pr.joints[i]};
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) m[3 * c + r] += w * s[4 * c + r];
+    }
+    float rp[3], rn[3];
+    for (std::size_t c = 0; c < 3; ++c) {  // decoded as packed_vertex decodes
+      rp[c] = std::fma(static_cast<float>(pr.positions[kGroup * c + k]), h.step[c], h.origin[c]);
+      rn[c] = static_cast<float>(pr.normals[kGroup * c + k]) * h.normal_step;
+    }
+    for (int r = 0; r < 3; ++r) g.positions[3 * k + r] = m[r] * rp[0] + m[3 + r] * rp[1] + m[6 + r] * rp[2] + m[9 + r];
+    if (!g.normals) continue;
+    float n[3];
+    for (int r = 0; r < 3; ++r) n[r] = m[r] * rn[0] + m[3 + r] * rn[1] + m[6 + r] * rn[2];
+    const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int r = 0; r < 3; ++r) g.normals[3 * k + r] = length > 0.0f ? n[r] / length : rn[r];
+  }
+}
+
 #if SKINLAB_PACKED_X86
 #define SKINLAB_V4 __attribute__((target("arch=x86-64-v4")))
 #define SKINLAB_V3 __attribute__((target("arch=x86-64-v3")))
@@ -156,8 +202,105 @@ SKINLAB_V4 SKINLAB_INLINE void group_v4(const Group& g) {
   if (g.normals) store48(g.normals, n);
 }
 
-// Groups ahead that the kernels prefetch (64 vertices: measured 2 to 8 alike).
-constexpr std::size_t kPrefetchAhead = 4;
+// Lane l of output vector kPart (of three) for 16 vertices held as x, y, z vectors:
+// float f = 16 kPart + l is coordinate f % 3 of vertex f / 3. The index takes x (0-15)
+// or y (16-31) by permutex2var; the lanes of z are the mask's.
+template <int kPart>
+SKINLAB_V4 SKINLAB_INLINE __m512i interleave_index() {
+  alignas(64) std::int32_t idx[16];
+  for (int l = 0; l < 16; ++l) {
+    const int f = 16 * kPart + l;
+    idx[l] = (f % 3 == 1 ? 16 : 0) + f / 3;
+  }
+  return _mm512_load_si512(idx);
+}
+template <int kPart>
+constexpr __mmask16 z_lanes() {
+  unsigned mask = 0;
+  for (int l = 0; l < 16; ++l) mask |= (16 * kPart + l) % 3 == 2 ? 1u << l : 0u;
+  return static_cast<__mmask16>(mask);
+}
+
+// 16 vertices' x, y, z as the 48 floats x, y, z a vertex.
+SKINLAB_V4 SKINLAB_INLINE void store_interleaved(float* out, __m512 x, __m512 y, __m512 z) {
+  const __m512 a = _mm512_permutex2var_ps(x, interleave_index<0>(), y);
+  const __m512 b = _mm512_permutex2var_ps(x, interleave_index<1>(), y);
+  const __m512 c = _mm512_permutex2var_ps(x, interleave_index<2>(), y);
+  _mm512_storeu_ps(out, _mm512_mask_permutexvar_ps(a, z_lanes<0>(), interleave_index<0>(), z));
+  _mm512_storeu_ps(out + 16, _mm512_mask_permutexvar_ps(b, z_lanes<1>(), interleave_index<1>(), z));
+  _mm512_storeu_ps(out + 32, _mm512_mask_permutexvar_ps(c, z_lanes<2>(), interleave_index<2>(), z));
+}
+
+// One palette joint's 16 weights, decoded.
+SKINLAB_V4 SKINLAB_INLINE __m512 palette_weights(const std::uint16_t* bits) {
+  const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bits));
+  return _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(q)), _mm512_set1_ps(kWeightUnit));
+}
+
+// Coordinate c of a palette's 16 rest positions, or normals, decoded as packed_vertex does.
+SKINLAB_V4 SKINLAB_INLINE __m512 decoded_position(const std::uint16_t* codes, const PackedSkin::PaletteHeader& h, int c) {
+  const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(codes + kGroup * static_cast<std::size_t>(c)));
+  return _mm512_fmadd_ps(_mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(q)), _mm512_set1_ps(h.step[c]), _mm512_set1_ps(h.origin[c]));
+}
+SKINLAB_V4 SKINLAB_INLINE __m512 decoded_normal(const std::int16_t* codes, const PackedSkin::PaletteHeader& h, int c) {
+  const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(codes + kGroup * static_cast<std::size_t>(c)));
+  return _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(q)), _mm512_set1_ps(h.normal_step));
+}
+
+// A palette's 16 vertices: the 12 entries of their blended matrices as 16-lane vectors,
+// one FMA an entry a joint (its entry broadcast), then x, y, z at once.
+SKINLAB_V4 SKINLAB_INLINE void palette_v4(const Group& g, std::size_t count) {
+  const PaletteRecord pr = palette_record(g.record);
+  const PackedSkin::PaletteHeader& h = pr.header;
+  const std::uint8_t* joints = pr.joints;
+  const std::uint16_t* bits = pr.weights;
+  __m512 m[12];  // column c, row r at 3 c + r
+  {
+    const __m512 w = palette_weights(bits);
+    const float* s = g.matrices + 16 * std::size_t{joints[0]};
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r) m[3 * c + r] = _mm512_mul_ps(w, _mm512_set1_ps(s[4 * c + r]));
+  }
+  for (std::size_t i = 1; i < count; ++i) {
+    const __m512 w = palette_weights(bits + kGroup * i);
+    const float* s = g.matrices + 16 * std::size_t{joints[i]};
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r) m[3 * c + r] = _mm512_fmadd_ps(w, _mm512_set1_ps(s[4 * c + r]), m[3 * c + r]);
+  }
+  const __m512 x = decoded_position(pr.positions, h, 0), y = decoded_position(pr.positions, h, 1),
+               z = decoded_position(pr.positions, h, 2);
+  __m512 p[3];
+  for (int r = 0; r < 3; ++r) p[r] = _mm512_fmadd_ps(m[6 + r], z, _mm512_fmadd_ps(m[3 + r], y, _mm512_fmadd_ps(m[r], x, m[9 + r])));
+  store_interleaved(g.positions, p[0], p[1], p[2]);
+  if (!g.normals) return;
+  const __m512 nx = decoded_normal(pr.normals, h, 0), ny = decoded_normal(pr.normals, h, 1),
+               nz = decoded_normal(pr.normals, h, 2);
+  __m512 n[3];
+  for (int r = 0; r < 3; ++r) n[r] = _mm512_fmadd_ps(m[6 + r], nz, _mm512_fmadd_ps(m[3 + r], ny, _mm512_mul_ps(m[r], nx)));
+  // 1 / |n|: rsqrt14 and a Newton step where the squared length is a normal float;
+  // exactly elsewhere, and the rest normal for length 0 (as normalized4).
+  const __m512 sum = _mm512_fmadd_ps(n[2], n[2], _mm512_fmadd_ps(n[1], n[1], _mm512_mul_ps(n[0], n[0])));
+  const __m512 r = _mm512_rsqrt14_ps(sum), half = _mm512_set1_ps(0.5f);
+  const __m512 inverse = _mm512_fmadd_ps(r, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_mul_ps(half, sum), r), r, half), r);
+  const __mmask16 ok = _mm512_cmp_ps_mask(sum, _mm512_set1_ps(FLT_MIN), _CMP_GE_OQ) &
+                       _mm512_cmp_ps_mask(sum, _mm512_set1_ps(FLT_MAX), _CMP_LE_OQ);
+  if (ok == 0xffff) {
+    store_interleaved(g.normals, _mm512_mul_ps(n[0], inverse), _mm512_mul_ps(n[1], inverse), _mm512_mul_ps(n[2], inverse));
+    return;
+  }
+  const __mmask16 positive = _mm512_cmp_ps_mask(sum, _mm512_setzero_ps(), _CMP_GT_OQ) & ~ok;
+  const __m512 length = _mm512_sqrt_ps(sum);
+  __m512 u[3] = {nx, ny, nz};  // the rest normal where neither
+  for (int c = 0; c < 3; ++c) {
+    u[c] = _mm512_mask_mul_ps(u[c], ok, n[c], inverse);
+    u[c] = _mm512_mask_div_ps(u[c], positive, n[c], length);
+  }
+  store_interleaved(g.normals, u[0], u[1], u[2]);
+}
+
+// Groups ahead that the kernels prefetch (128 vertices: with palettes, measured a
+// little faster than 4 or 16 groups).
+constexpr std::size_t kPrefetchAhead = 8;
 
 // The outputs of the last group, when it is not whole, go here first.
 struct TailBuffers {
@@ -178,7 +321,7 @@ struct Range {
   void prefetch(std::size_t g, std::size_t end) const {
     if (g >= end) return;
     const auto* record = reinterpret_cast<const char*>(&skin->data[skin->offsets[g]]);
-    const std::size_t bytes = PackedSkin::record_units(skin->influences[g]) * sizeof(PackedSkin::Unit);
+    const std::size_t bytes = PackedSkin::record_units(skin->shapes[g]) * sizeof(PackedSkin::Unit);
     // prefetcht0 in asm: GCC 12 drops __builtin_prefetch and _mm_prefetch here as dead code.
     for (std::size_t at = 0; at < bytes + 63; at += 64) asm volatile("prefetcht0 %0" : : "m"(record[at]));
   }
@@ -201,7 +344,13 @@ SKINLAB_V4 void skin_v4(const Range& r, std::size_t begin, std::size_t end) {
   for (std::size_t g = begin; g < end; ++g) {
     r.prefetch(g + kPrefetchAhead, end);
     const Group group = r.group(g, tail);
-    switch (r.skin->influences[g]) {
+    const PackedSkin::GroupShape shape = r.skin->shapes[g];
+    if (shape.palette) {
+      palette_v4(group, shape.count);
+      r.finish(g, tail);
+      continue;
+    }
+    switch (shape.count) {
       case 1: group_v4<1>(group); break;
       case 2: group_v4<2>(group); break;
       case 3: group_v4<3>(group); break;
@@ -278,12 +427,73 @@ SKINLAB_V3 SKINLAB_INLINE void group_v3(const Group& g) {
   if (g.normals) std::memcpy(g.normals, normals, 3 * kGroup * sizeof(float));
 }
 
+// A palette's 16 vertices as two halves of eight, as palette_v4 (with AVX2 the
+// broadcasts take an instruction each); outputs through x, y, z buffers.
+SKINLAB_V3 SKINLAB_INLINE void palette_v3(const Group& g, std::size_t count) {
+  const PaletteRecord pr = palette_record(g.record);
+  const PackedSkin::PaletteHeader& h = pr.header;
+  const std::uint8_t* joints = pr.joints;
+  const std::uint16_t* bits = pr.weights;
+  alignas(32) float positions[3][kGroup], normals[3][kGroup], rest[3][kGroup];
+  for (std::size_t first = 0; first < kGroup; first += 8) {
+    __m256 m[12];
+    for (__m256& e : m) e = _mm256_setzero_ps();
+    for (std::size_t i = 0; i < count; ++i) {
+      const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bits + kGroup * i + first));
+      const __m256 w = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(q)), _mm256_set1_ps(kWeightUnit));
+      const float* s = g.matrices + 16 * std::size_t{joints[i]};
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) m[3 * c + r] = _mm256_fmadd_ps(w, _mm256_broadcast_ss(s + 4 * c + r), m[3 * c + r]);
+    }
+    __m256 rp[3], rn[3];
+    for (std::size_t c = 0; c < 3; ++c) {  // decoded as packed_vertex decodes
+      const __m128i pq = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pr.positions + kGroup * c + first));
+      const __m128i nq = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pr.normals + kGroup * c + first));
+      rp[c] = _mm256_fmadd_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(pq)), _mm256_set1_ps(h.step[c]), _mm256_set1_ps(h.origin[c]));
+      rn[c] = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(nq)), _mm256_set1_ps(h.normal_step));
+      _mm256_store_ps(rest[c] + first, rn[c]);
+    }
+    const __m256 x = rp[0], y = rp[1], z = rp[2];
+    for (int r = 0; r < 3; ++r)
+      _mm256_store_ps(positions[r] + first, _mm256_fmadd_ps(m[6 + r], z, _mm256_fmadd_ps(m[3 + r], y, _mm256_fmadd_ps(m[r], x, m[9 + r]))));
+    if (!g.normals) continue;
+    const __m256 nx = rn[0], ny = rn[1], nz = rn[2];
+    __m256 n[3];
+    for (int r = 0; r < 3; ++r) n[r] = _mm256_fmadd_ps(m[6 + r], nz, _mm256_fmadd_ps(m[3 + r], ny, _mm256_mul_ps(m[r], nx)));
+    const __m256 sum = _mm256_fmadd_ps(n[2], n[2], _mm256_fmadd_ps(n[1], n[1], _mm256_mul_ps(n[0], n[0])));
+    const __m256 r = _mm256_rsqrt_ps(sum), half = _mm256_set1_ps(0.5f);
+    const __m256 inverse = _mm256_fmadd_ps(r, _mm256_fnmadd_ps(_mm256_mul_ps(_mm256_mul_ps(half, sum), r), r, half), r);
+    for (int c = 0; c < 3; ++c) _mm256_store_ps(normals[c] + first, _mm256_mul_ps(n[c], inverse));
+    const int ok = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(sum, _mm256_set1_ps(FLT_MIN), _CMP_GE_OQ),
+                                                    _mm256_cmp_ps(sum, _mm256_set1_ps(FLT_MAX), _CMP_LE_OQ)));
+    if (ok == 0xff) continue;
+    alignas(32) float blended[3][8];
+    for (int c = 0; c < 3; ++c) _mm256_store_ps(blended[c], n[c]);
+    for (std::size_t l = 0; l < 8; ++l) {
+      if (ok & (1 << l)) continue;
+      const float length = std::sqrt(blended[0][l] * blended[0][l] + blended[1][l] * blended[1][l] + blended[2][l] * blended[2][l]);
+      for (int c = 0; c < 3; ++c) normals[c][first + l] = length > 0.0f ? blended[c][l] / length : rest[c][first + l];
+    }
+  }
+  for (std::size_t k = 0; k < kGroup; ++k)
+    for (int c = 0; c < 3; ++c) g.positions[3 * k + c] = positions[c][k];
+  if (!g.normals) return;
+  for (std::size_t k = 0; k < kGroup; ++k)
+    for (int c = 0; c < 3; ++c) g.normals[3 * k + c] = normals[c][k];
+}
+
 SKINLAB_V3 void skin_v3(const Range& r, std::size_t begin, std::size_t end) {
   TailBuffers tail;
   for (std::size_t g = begin; g < end; ++g) {
     r.prefetch(g + kPrefetchAhead, end);
     const Group group = r.group(g, tail);
-    switch (r.skin->influences[g]) {
+    const PackedSkin::GroupShape shape = r.skin->shapes[g];
+    if (shape.palette) {
+      palette_v3(group, shape.count);
+      r.finish(g, tail);
+      continue;
+    }
+    switch (shape.count) {
       case 1: group_v3<1>(group); break;
       case 2: group_v3<2>(group); break;
       case 3: group_v3<3>(group); break;
@@ -314,7 +524,11 @@ void skin_portable(const Range& r, std::size_t begin, std::size_t end) {
     const float* record = reinterpret_cast<const float*>(&r.skin->data[r.skin->offsets[g]]);
     float* positions = count < kGroup ? tail_positions : r.positions + 3 * kGroup * g;
     float* normals = !r.normals ? nullptr : count < kGroup ? tail_normals : r.normals + 3 * kGroup * g;
-    group_portable({record, r.matrices, positions, normals}, r.skin->influences[g]);
+    const PackedSkin::GroupShape shape = r.skin->shapes[g];
+    if (shape.palette)
+      palette_portable({record, r.matrices, positions, normals}, shape.count);
+    else
+      group_portable({record, r.matrices, positions, normals}, shape.count);
     if (count == kGroup) continue;
     std::memcpy(r.positions + 3 * kGroup * g, tail_positions, 3 * count * sizeof(float));
     if (r.normals) std::memcpy(r.normals + 3 * kGroup * g, tail_normals, 3 * count * sizeof(float));

@@ -1,15 +1,19 @@
 #pragma once
 // Linear blend skinning of a PackedSkin (packed_skin.hpp): the prepared input of
-// FastSkinningJob's results (within the 16-bit weights' rounding: packed_skin.hpp),
-// read once as a stream, blending each 16-vertex group's own number of influences
-// rather than all six. The float jobs (FastSkinningJob, LinearBlendSkinningJob) stay
-// the reference.
-//  - With AVX-512 (chosen at run time, as FastSkinningJob): the 16 vertices' weights
-//    widened to floats at once, four blended mat4s transposed so one FMA a column
-//    transforms four vertices, the normals renormalized in registers (rsqrt14 and a
-//    Newton step) and each group's 48 output floats stored as three 64-byte vectors.
-//    With AVX2 + FMA: a vertex's mat4 as two 8-vectors, four normals renormalized
-//    together. Elsewhere (or portable_only) a plain loop.
+// FastSkinningJob's results (within the rounding of the 16-bit weights, and of the
+// palettes' 16-bit rest positions and normals: packed_skin.hpp), read once as a
+// stream, each 16-vertex group blending its own palette of joints or its own number
+// of slots rather than six influences. The float jobs (FastSkinningJob,
+// LinearBlendSkinningJob) stay the reference.
+//  - With AVX-512 (chosen at run time, as FastSkinningJob): a palette group's 16
+//    vertices at once, lane by vertex: per joint its 16 weights widened to floats and
+//    12 FMAs with the joint's entries broadcast, then x, y, z for all 16 and two
+//    permutes a vector back to x, y, z a vertex. A slot group: the 16 vertices'
+//    weights widened at once, four blended mat4s transposed so one FMA a column
+//    transforms four vertices. Normals renormalized in registers (rsqrt14 and a
+//    Newton step); each group's 48 output floats stored as three 64-byte vectors.
+//    With AVX2 + FMA: a palette as two halves of eight, a slot group's vertex mat4 as
+//    two 8-vectors. Elsewhere (or portable_only) a plain loop.
 //  - Allocates nothing per call; the groups shared over a ThreadPool in chunks.
 #include <cstdint>
 #include <span>
