@@ -427,21 +427,32 @@ SKINLAB_V3 SKINLAB_INLINE void group_v3(const Group& g) {
   if (g.normals) std::memcpy(g.normals, normals, 3 * kGroup * sizeof(float));
 }
 
+// Eight vertices' x, y, z (an 8-vector each) as the 24 floats x, y, z a vertex: per
+// 128-bit lane four (x, y, z, 0), stored 12 bytes apart (each store's last float is
+// overwritten by the next; `out` has room for one float more).
+SKINLAB_V3 SKINLAB_INLINE void store_interleaved8(float* out, __m256 x, __m256 y, __m256 z) {
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 xy_lo = _mm256_unpacklo_ps(x, y), xy_hi = _mm256_unpackhi_ps(x, y);  // x0 y0 x1 y1, x2 y2 x3 y3
+  const __m256 z_lo = _mm256_unpacklo_ps(z, zero), z_hi = _mm256_unpackhi_ps(z, zero);  // z0 0 z1 0, z2 0 z3 0
+  const __m256 v[4] = {_mm256_shuffle_ps(xy_lo, z_lo, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(xy_lo, z_lo, _MM_SHUFFLE(3, 2, 3, 2)),
+                       _mm256_shuffle_ps(xy_hi, z_hi, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(xy_hi, z_hi, _MM_SHUFFLE(3, 2, 3, 2))};
+  for (int q = 0; q < 4; ++q) _mm_storeu_ps(out + 3 * q, _mm256_castps256_ps128(v[q]));
+  for (int q = 0; q < 4; ++q) _mm_storeu_ps(out + 12 + 3 * q, _mm256_extractf128_ps(v[q], 1));
+}
+
 // A palette's 16 vertices as two halves of eight, as palette_v4 (with AVX2 the
-// broadcasts take an instruction each); outputs through x, y, z buffers.
+// broadcasts take a load each); outputs through stack buffers.
 SKINLAB_V3 SKINLAB_INLINE void palette_v3(const Group& g, std::size_t count) {
   const PaletteRecord pr = palette_record(g.record);
   const PackedSkin::PaletteHeader& h = pr.header;
-  const std::uint8_t* joints = pr.joints;
-  const std::uint16_t* bits = pr.weights;
-  alignas(32) float positions[3][kGroup], normals[3][kGroup], rest[3][kGroup];
+  alignas(32) float positions[3 * kGroup + 4], normals[3 * kGroup + 4];
   for (std::size_t first = 0; first < kGroup; first += 8) {
     __m256 m[12];
     for (__m256& e : m) e = _mm256_setzero_ps();
     for (std::size_t i = 0; i < count; ++i) {
-      const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bits + kGroup * i + first));
+      const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pr.weights + kGroup * i + first));
       const __m256 w = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(q)), _mm256_set1_ps(kWeightUnit));
-      const float* s = g.matrices + 16 * std::size_t{joints[i]};
+      const float* s = g.matrices + 16 * std::size_t{pr.joints[i]};
       for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 3; ++r) m[3 * c + r] = _mm256_fmadd_ps(w, _mm256_broadcast_ss(s + 4 * c + r), m[3 * c + r]);
     }
@@ -451,35 +462,34 @@ SKINLAB_V3 SKINLAB_INLINE void palette_v3(const Group& g, std::size_t count) {
       const __m128i nq = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pr.normals + kGroup * c + first));
       rp[c] = _mm256_fmadd_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(pq)), _mm256_set1_ps(h.step[c]), _mm256_set1_ps(h.origin[c]));
       rn[c] = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(nq)), _mm256_set1_ps(h.normal_step));
-      _mm256_store_ps(rest[c] + first, rn[c]);
     }
-    const __m256 x = rp[0], y = rp[1], z = rp[2];
-    for (int r = 0; r < 3; ++r)
-      _mm256_store_ps(positions[r] + first, _mm256_fmadd_ps(m[6 + r], z, _mm256_fmadd_ps(m[3 + r], y, _mm256_fmadd_ps(m[r], x, m[9 + r]))));
+    __m256 p[3], n[3];
+    for (int r = 0; r < 3; ++r) {
+      p[r] = _mm256_fmadd_ps(m[6 + r], rp[2], _mm256_fmadd_ps(m[3 + r], rp[1], _mm256_fmadd_ps(m[r], rp[0], m[9 + r])));
+      n[r] = _mm256_fmadd_ps(m[6 + r], rn[2], _mm256_fmadd_ps(m[3 + r], rn[1], _mm256_mul_ps(m[r], rn[0])));
+    }
+    store_interleaved8(positions + 3 * first, p[0], p[1], p[2]);
     if (!g.normals) continue;
-    const __m256 nx = rn[0], ny = rn[1], nz = rn[2];
-    __m256 n[3];
-    for (int r = 0; r < 3; ++r) n[r] = _mm256_fmadd_ps(m[6 + r], nz, _mm256_fmadd_ps(m[3 + r], ny, _mm256_mul_ps(m[r], nx)));
     const __m256 sum = _mm256_fmadd_ps(n[2], n[2], _mm256_fmadd_ps(n[1], n[1], _mm256_mul_ps(n[0], n[0])));
     const __m256 r = _mm256_rsqrt_ps(sum), half = _mm256_set1_ps(0.5f);
     const __m256 inverse = _mm256_fmadd_ps(r, _mm256_fnmadd_ps(_mm256_mul_ps(_mm256_mul_ps(half, sum), r), r, half), r);
-    for (int c = 0; c < 3; ++c) _mm256_store_ps(normals[c] + first, _mm256_mul_ps(n[c], inverse));
+    __m256 unit[3] = {_mm256_mul_ps(n[0], inverse), _mm256_mul_ps(n[1], inverse), _mm256_mul_ps(n[2], inverse)};
     const int ok = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(sum, _mm256_set1_ps(FLT_MIN), _CMP_GE_OQ),
                                                     _mm256_cmp_ps(sum, _mm256_set1_ps(FLT_MAX), _CMP_LE_OQ)));
-    if (ok == 0xff) continue;
-    alignas(32) float blended[3][8];
-    for (int c = 0; c < 3; ++c) _mm256_store_ps(blended[c], n[c]);
-    for (std::size_t l = 0; l < 8; ++l) {
-      if (ok & (1 << l)) continue;
-      const float length = std::sqrt(blended[0][l] * blended[0][l] + blended[1][l] * blended[1][l] + blended[2][l] * blended[2][l]);
-      for (int c = 0; c < 3; ++c) normals[c][first + l] = length > 0.0f ? blended[c][l] / length : rest[c][first + l];
+    if (ok != 0xff) {  // exactly, or the rest normal for length 0, lane by lane
+      alignas(32) float blended[3][8], fixed[3][8], rest[3][8];
+      for (int c = 0; c < 3; ++c) _mm256_store_ps(blended[c], n[c]), _mm256_store_ps(fixed[c], unit[c]), _mm256_store_ps(rest[c], rn[c]);
+      for (int l = 0; l < 8; ++l) {
+        if (ok & (1 << l)) continue;
+        const float length = std::sqrt(blended[0][l] * blended[0][l] + blended[1][l] * blended[1][l] + blended[2][l] * blended[2][l]);
+        for (int c = 0; c < 3; ++c) fixed[c][l] = length > 0.0f ? blended[c][l] / length : rest[c][l];
+      }
+      for (int c = 0; c < 3; ++c) unit[c] = _mm256_load_ps(fixed[c]);
     }
+    store_interleaved8(normals + 3 * first, unit[0], unit[1], unit[2]);
   }
-  for (std::size_t k = 0; k < kGroup; ++k)
-    for (int c = 0; c < 3; ++c) g.positions[3 * k + c] = positions[c][k];
-  if (!g.normals) return;
-  for (std::size_t k = 0; k < kGroup; ++k)
-    for (int c = 0; c < 3; ++c) g.normals[3 * k + c] = normals[c][k];
+  std::memcpy(g.positions, positions, 3 * kGroup * sizeof(float));
+  if (g.normals) std::memcpy(g.normals, normals, 3 * kGroup * sizeof(float));
 }
 
 SKINLAB_V3 void skin_v3(const Range& r, std::size_t begin, std::size_t end) {
