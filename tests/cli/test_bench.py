@@ -4,7 +4,7 @@ command, it times nothing."""
 import json
 import os
 
-from clitest import TP_CAT, check, fails, run
+from clitest import TP_CAT, check, fails, run, tmpdir
 
 KEYS = {"vertices", "influences", "threads", "scalar_mvps", "optimized_1t_mvps", "optimized_mt_mvps",
         "memory_bound_mvps", "packed_1t_mvps", "packed_mt_mvps", "packed_memory_bound_mvps",
@@ -54,4 +54,20 @@ no_display = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
 _, err = run("bench", "startup", expect=2, env=no_display)
 check(err.count("\n") == 1 and "needs a display" in err and "xvfb-run" in err, f"bench startup without a display: {err!r}")
 check("--vertices" in fails("bench", "skin", "--model", "cylinder", "--vertices", "0"), "zero vertices")
+
+# A model over 256 joints cannot be packed (8-bit joints): the float jobs still run, the
+# packed row says why not, and --json leaves the packed keys out. A chain of 300 joints
+# in the course's formats, four vertices on joints 0, 100, 299 and 256.
+big = tmpdir()
+with open(os.path.join(big, "chain.skeleton"), "w") as f:
+    f.writelines(f"{j - 1} {0.0 if j == 0 else 0.1} 0 0 0 0 0 1\n" for j in range(300))
+with open(os.path.join(big, "chain.obj"), "w") as f:
+    f.writelines(f"v {0.1 * i} {i % 2} 0\nvn 0 0 1\n" for i in range(4))
+    f.write("f 1//1 2//2 3//3\nf 2//2 4//4 3//3\n")
+    f.writelines(f"sk {j} 1 0 0 0 0 0 0 0 0 0 0\n" for j in (0, 100, 299, 256))
+text, _ = run("bench", "skin", "--model", big, "--vertices", "1000")
+check("not run: vertex 2: joint 299 does not fit in 8 bits" in text, f"a 300-joint model, packed row:\n{text}")
+check("optimized, 1 thread" in text and "packed, 1 thread" not in text, f"a 300-joint model:\n{text}")
+out, _ = run("bench", "skin", "--model", big, "--vertices", "1000", "--json")
+check(set(json.loads(out)) == KEYS - {k for k in KEYS if k.startswith("packed_")}, f"a 300-joint model, JSON: {out}")
 print("ok")
