@@ -3,6 +3,7 @@
 // textures, skinning programs, framing (core/analysis/framing.hpp), and the
 // scratch arrays the renderer draws it with, all sized at upload so that
 // drawing allocates nothing.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/analysis/framing.hpp"
 #include "core/model/model.hpp"
 #include "core/model/model_textures.hpp"
+#include "core/skin/centres_of_rotation.hpp"
 #include "gpu/mesh_buffers.hpp"
 #include "gpu/skinning_programs.hpp"
 #include "gpu/texture.hpp"
@@ -60,6 +62,8 @@ class RenderModel {
   bool has_gpu_program(SkinningMethod method) const { return programs_.has(method); }
   // Whether that program has been built yet: on the first draw by `method`.
   bool gpu_program_built(SkinningMethod method) const { return programs_.built(method); }
+  // cor's centres once a cor view has drawn this model (CPU or GPU path), else null.
+  const CentresOfRotation* held_centres() const { return centres_.get(); }
 
  private:
   friend class Renderer;
@@ -73,6 +77,7 @@ class RenderModel {
   SkinningPrograms programs_;
   // CPU path scratch, sized once at upload.
   std::vector<glm::vec3> cpu_positions_, cpu_normals_;
+  std::shared_ptr<const CentresOfRotation> centres_;  // cor's, held from their first use (renderer.cpp)
   FeedbackBuffers feedback_;            // skin_on_gpu's targets, created on first use
   std::vector<float> overlay_vertices_;  // SkeletonOverlay::floats_for(joint count)
 };

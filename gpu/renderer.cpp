@@ -28,11 +28,20 @@ int colouring_of(const DisplayOptions& d) {
   return colouring_mode::shaded;
 }
 
-// The cor program's per-vertex centres, uploaded on its first use for the model
-// (computed once per rest mesh and weights: core's cache).
-void upload_centres_if_needed(MeshBuffers& buffers, const Model& model, SkinningMethod method) {
+// cor's per-vertex centres for the model: found in core's cache (computed once per
+// rest mesh and weights) on their first use, then held with the render model, as the
+// uploaded buffer is: a lookup fingerprints the mesh and weights, not a thing to do
+// once a frame on the CPU path.
+const CentresOfRotation& held_centres(std::shared_ptr<const CentresOfRotation>& held, const Model& model) {
+  if (!held) held = model_centres_of_rotation(model);
+  return *held;
+}
+
+// The cor program's per-vertex centres, uploaded on its first use for the model.
+void upload_centres_if_needed(MeshBuffers& buffers, std::shared_ptr<const CentresOfRotation>& held, const Model& model,
+                              SkinningMethod method) {
   if (method == SkinningMethod::centres_of_rotation && !buffers.has_centres())
-    buffers.set_centres(model_centres_of_rotation(model)->centres);
+    buffers.set_centres(held_centres(held, model).centres);
 }
 
 void check_pose(const RenderModel& rm, const Pose& pose) {
@@ -185,7 +194,7 @@ const MeshUniformLocations& Renderer::deform(RenderModel& rm, const Pose& pose, 
   const auto upload_start = Clock::now();
   if (deformed_positions == nullptr && d.skinning == Skinning::gpu) {
     const MeshUniformLocations& u = rm.programs_.use(*rm.model_, pose, d.method);
-    upload_centres_if_needed(rm.buffers_, *rm.model_, d.method);
+    upload_centres_if_needed(rm.buffers_, rm.centres_, *rm.model_, d.method);
     rm.buffers_.bind_rest();
     timings_.upload_ms = ms_since(upload_start);
     return u;
@@ -196,7 +205,9 @@ const MeshUniformLocations& Renderer::deform(RenderModel& rm, const Pose& pose, 
     timings_.upload_ms = ms_since(upload_start);
   } else {
     // Into arrays sized at upload: no allocation. skin() throws the dual quaternion refusal.
-    skin(*rm.model_, pose, d.method, rm.cpu_positions_, rm.cpu_normals_);
+    const CentresOfRotation* centres =
+        d.method == SkinningMethod::centres_of_rotation ? &held_centres(rm.centres_, *rm.model_) : nullptr;
+    skin(*rm.model_, pose, d.method, rm.cpu_positions_, rm.cpu_normals_, nullptr, centres);
     timings_.cpu_skinning_ms = ms_since(upload_start);
     const auto buffer_start = Clock::now();
     rm.buffers_.update_deformed(rm.cpu_positions_, rm.cpu_normals_);
@@ -282,7 +293,7 @@ void Renderer::skin_on_gpu(RenderModel& rm, const Pose& pose, std::vector<glm::v
   check_pose(rm, pose);
   // The drawing program itself, each vertex once as a point, nothing rasterized.
   const MeshUniformLocations& u = rm.programs_.use(*rm.model_, pose, method);
-  upload_centres_if_needed(rm.buffers_, *rm.model_, method);
+  upload_centres_if_needed(rm.buffers_, rm.centres_, *rm.model_, method);
   set_mesh_uniforms(u, glm::mat4(1.0f), SceneUniforms{glm::mat4(1.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f)},
                     colouring_mode::shaded, 0);
   rm.feedback_.capture(rm.buffers_, positions, normals);

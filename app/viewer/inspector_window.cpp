@@ -121,11 +121,15 @@ void vertex_body(ViewerApp& app, const Model& m) {
   InspectorState& readback = state();
   const auto v = static_cast<std::size_t>(app.selection.index);
   VertexReport& r = readback.vertex;
-  // cor's numbers when its centres are there (computed once cor was on screen).
-  const auto centres = find_model_centres_of_rotation(m);
+  // cor's numbers when its centres are there (computed once cor was on screen): the
+  // render model's, held once drawn; else a lookup (which fingerprints the model).
+  gpu::RenderModel* rm = app.render_model();
+  const CentresOfRotation* held = rm ? rm->held_centres() : nullptr;
+  const auto found = held ? nullptr : find_model_centres_of_rotation(m);
+  const CentresOfRotation* centres = held ? held : found.get();
   inspect_vertex(m, app.pose(), v, r, centres ? std::span<const glm::vec3>(centres->centres) : std::span<const glm::vec3>());
   std::string gpu_error;
-  if (gpu::RenderModel* rm = app.render_model()) {
+  if (rm) {
     try {
       if (rm->has_gpu_program(SkinningMethod::linear_blend)) {
         app.renderer().skin_on_gpu(*rm, app.pose(), readback.positions, readback.normals, SkinningMethod::linear_blend);

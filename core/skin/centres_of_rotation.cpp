@@ -448,8 +448,11 @@ float g_sigma = kDefaultCorSigma;
 CorProgress g_progress;
 constexpr std::size_t kCacheEntries = 8;
 
+std::atomic<std::size_t> g_lookups{0};
+
 std::uint64_t fingerprint(const Model& model, std::span<const glm::vec3> points, const SkinWeights& weights,
                           float sigma) {
+  g_lookups.fetch_add(1, std::memory_order_relaxed);
   std::uint64_t h = 0x5eed;
   h = hash_span(h, points);
   h = hash_span(h, std::span<const std::int32_t>(weights.joints));
@@ -526,5 +529,7 @@ std::shared_ptr<const CentresOfRotation> point_centres_of_rotation(const Model& 
                                                                    const SkinWeights& weights) {
   return cached(model, points, weights);
 }
+
+std::size_t cor_cache_lookups() { return g_lookups.load(std::memory_order_relaxed); }
 
 }  // namespace skinlab

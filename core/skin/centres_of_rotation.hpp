@@ -111,4 +111,9 @@ std::shared_ptr<const CentresOfRotation> point_centres_of_rotation(const Model& 
                                                                    std::span<const glm::vec3> points,
                                                                    const SkinWeights& weights);
 
+// How many cache lookups so far: each fingerprints the mesh and the weights (0.37 ms
+// for the project's cat, 5.8 ms at 130k vertices), so the per-frame paths hold their
+// centres instead; for tests.
+std::size_t cor_cache_lookups();
+
 }  // namespace skinlab

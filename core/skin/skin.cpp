@@ -61,14 +61,18 @@ std::span<const DualQuaternion> dual_quaternion_palette(const Model& model, cons
 }
 
 void skin(const Model& model, const Pose& pose, SkinningMethod method, std::vector<glm::vec3>& positions,
-          std::vector<glm::vec3>& normals, ThreadPool* pool) {
+          std::vector<glm::vec3>& normals, ThreadPool* pool, const CentresOfRotation* centres) {
   positions.resize(model.mesh.vertex_count());
   normals.resize(model.mesh.vertex_count());
   // A mesh without normals (none in the loaders' output) gets positions only.
   const std::span<glm::vec3> normals_out =
       model.mesh.normals.empty() ? std::span<glm::vec3>() : std::span<glm::vec3>(normals);
   run_skinning(model, pose, method, model.mesh.positions, model.mesh.normals, model.weights, positions, normals_out,
-               pool, [&] { return model_centres_of_rotation(model); });
+               pool, [&] {
+                 // Held by the caller: not owned here (the aliasing constructor, no count).
+                 if (centres) return std::shared_ptr<const CentresOfRotation>(std::shared_ptr<const CentresOfRotation>(), centres);
+                 return model_centres_of_rotation(model);
+               });
 }
 
 void skin_points(const Model& model, const Pose& pose, SkinningMethod method, std::span<const glm::vec3> rest,

@@ -25,13 +25,18 @@
 
 namespace skinlab {
 
+struct CentresOfRotation;  // core/skin/centres_of_rotation.hpp
+
 // The model's mesh skinned in `pose` by `method`: positions and normals resized
 // to the vertex count (no allocation once they have it). `pool` spreads the
 // linear blend over its threads (null: the calling thread). Throws Error with
 // dual_quaternion_refusal's message where dual quaternion skinning is refused
-// (centres_of_rotation_refusal's for cor).
+// (centres_of_rotation_refusal's for cor). `centres`: the model's centres of
+// rotation where the caller holds them (the renderer, every frame); null: found in
+// the cache (model_centres_of_rotation), which fingerprints the mesh and weights on
+// each call.
 void skin(const Model& model, const Pose& pose, SkinningMethod method, std::vector<glm::vec3>& positions,
-          std::vector<glm::vec3>& normals, ThreadPool* pool = nullptr);
+          std::vector<glm::vec3>& normals, ThreadPool* pool = nullptr, const CentresOfRotation* centres = nullptr);
 
 // Arbitrary rest points with their own weights (a cross-section, say), skinned
 // by the model's pose: positions only, resized to rest.size(). Throws Error where

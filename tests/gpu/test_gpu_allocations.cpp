@@ -1,6 +1,7 @@
 // The per-frame path (uniform upload, dual quaternions, CPU skinning and buffer
 // update, overlay, draw calls) allocates nothing once the model is uploaded, for
-// either method; a split view's two passes neither.
+// every method; a split view's two passes neither. Nor does it look the centres of
+// rotation up in the cache after the first frame (a lookup fingerprints the model).
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -9,6 +10,7 @@
 #include "core/io/image_file.hpp"
 #include "core/io/cylinder.hpp"
 #include "core/anim/pose.hpp"
+#include "core/skin/centres_of_rotation.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu_fixture.hpp"
 #include "tests/alloc/counting_new.hpp"  // operator new counted (every form)
@@ -30,7 +32,7 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
   alloc_test::counting = false;
   REQUIRE(alloc_test::allocations == 2);
 
-  for (const SkinningMethod method : {SkinningMethod::linear_blend, SkinningMethod::dual_quaternion})
+  for (const SkinningMethod method : kSkinningMethods)
   for (const gpu::Skinning skinning : {gpu::Skinning::gpu, gpu::Skinning::cpu}) {
     gpu::DisplayOptions d;
     d.method = method;
@@ -44,7 +46,8 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
       renderer.draw_model(gpu_model, pose);
       renderer.end_frame();
     };
-    frame();  // the first frame may size the shared overlay buffer
+    frame();  // the first frame may size the shared overlay buffer, and finds cor's centres
+    const std::size_t lookups = cor_cache_lookups();
     alloc_test::allocations = 0;
     alloc_test::counting = true;
     for (int i = 0; i < 5; ++i) {
@@ -52,9 +55,9 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
       frame();
     }
     alloc_test::counting = false;
-    INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning, "
-                                                           << (method == SkinningMethod::dual_quaternion ? "DQS" : "LBS"));
+    INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning, " << skinning_method_name(method));
     CHECK(alloc_test::allocations == 0);
+    CHECK(cor_cache_lookups() == lookups);
   }
 
   // The split view: two passes with a different method each.

@@ -325,6 +325,34 @@ TEST_CASE("the centres are computed once per rest mesh and weight set", "[centre
   CHECK(changed->centres != first->centres);
 }
 
+TEST_CASE("skin() skins about the centres its caller holds", "[centres_of_rotation][cylinder]") {
+  // The renderer passes the centres it holds (no lookup a frame): skin() must use
+  // those, not the cache's. Centres moved 2 along y (across the bend's axis, x) give
+  // the job's own result about them, and not the cached centres' result.
+  const Model model = cylinder(CylinderWeights::linear);
+  Pose pose;
+  evaluate_pose(model, model.find_clip("bend"), 3.0, ClipEnd::clamp, pose);
+  CentresOfRotation moved = *model_centres_of_rotation(model);
+  for (glm::vec3& c : moved.centres) c.y += 2.0f;
+  std::vector<glm::vec3> p, n;
+  skin(model, pose, SkinningMethod::centres_of_rotation, p, n, nullptr, &moved);
+  std::vector<glm::vec3> want_p(p.size()), want_n(n.size());
+  CentresOfRotationSkinningJob job;
+  job.rest_positions = model.mesh.positions;
+  job.rest_normals = model.mesh.normals;
+  job.joints = model.weights.joints;
+  job.weights = model.weights.weights;
+  job.centres = moved.centres;
+  job.dual_quaternions = pose.dual_quaternions;
+  job.skinning_matrices = pose.skinning;
+  job.positions = want_p;
+  job.normals = want_n;
+  REQUIRE(job.run());
+  CHECK(p == want_p);
+  CHECK(n == want_n);
+  CHECK(max_distance(p, skinned(model, pose, SkinningMethod::centres_of_rotation)) > 0.1f);
+}
+
 TEST_CASE("cor refuses a non-uniform joint scale by the joint's name", "[centres_of_rotation][cylinder]") {
   const Model model = cylinder(CylinderWeights::linear);
   Pose pose;
