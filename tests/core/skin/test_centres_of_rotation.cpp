@@ -21,6 +21,7 @@
 #include "core/skin/centres_of_rotation_skinning.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
 #include "core/skin/skin.hpp"
+#include "core/skin/skinning_spans.hpp"
 #include "tests/core/test_course_data.hpp"
 
 using namespace skinlab;
@@ -338,15 +339,10 @@ TEST_CASE("skin() skins about the centres its caller holds", "[centres_of_rotati
   skin(model, pose, SkinningMethod::centres_of_rotation, p, n, nullptr, &moved);
   std::vector<glm::vec3> want_p(p.size()), want_n(n.size());
   CentresOfRotationSkinningJob job;
-  job.rest_positions = model.mesh.positions;
-  job.rest_normals = model.mesh.normals;
-  job.joints = model.weights.joints;
-  job.weights = model.weights.weights;
+  set_spans(job, model.mesh.positions, model.mesh.normals, model.weights, want_p, want_n);
   job.centres = moved.centres;
   job.dual_quaternions = pose.dual_quaternions;
   job.skinning_matrices = pose.skinning;
-  job.positions = want_p;
-  job.normals = want_n;
   REQUIRE(job.run());
   CHECK(p == want_p);
   CHECK(n == want_n);
