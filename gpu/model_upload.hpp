@@ -33,10 +33,12 @@ class RenderModel {
   };
 
   RenderModel() = default;
-  // Uploads `model` (kept by reference: it must outlive the RenderModel) with its
-  // decoded `textures` (core/io's load_model_textures; missing entries leave a
-  // material untextured) and builds its skinning programs. Throws Error when the
-  // model has no joint or more than max_skinning_joints(dqs).
+  // Uploads `model` (kept by reference: it must outlive the RenderModel, and not
+  // change, for its buffers and its centres of rotation are taken once: an edit means
+  // a new upload, as the viewer does) with its decoded `textures` (core/io's
+  // load_model_textures; missing entries leave a material untextured) and builds its
+  // skinning programs. Throws Error when the model has no joint or more than
+  // max_skinning_joints(dqs).
   RenderModel(const Model& model, const ModelTextures& textures);
   RenderModel(RenderModel&&) noexcept = default;
   RenderModel& operator=(RenderModel&&) noexcept = default;

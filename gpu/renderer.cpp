@@ -205,8 +205,11 @@ const MeshUniformLocations& Renderer::deform(RenderModel& rm, const Pose& pose, 
     timings_.upload_ms = ms_since(upload_start);
   } else {
     // Into arrays sized at upload: no allocation. skin() throws the dual quaternion refusal.
-    const CentresOfRotation* centres =
-        d.method == SkinningMethod::centres_of_rotation ? &held_centres(rm.centres_, *rm.model_) : nullptr;
+    // The centres only for a pose cor can skin: skin() throws the refusal otherwise,
+    // before any centres are computed.
+    const bool cor = d.method == SkinningMethod::centres_of_rotation && pose.dual_quaternions_valid &&
+                     pose.dual_quaternions.size() == pose.skinning.size();
+    const CentresOfRotation* centres = cor ? &held_centres(rm.centres_, *rm.model_) : nullptr;
     skin(*rm.model_, pose, d.method, rm.cpu_positions_, rm.cpu_normals_, nullptr, centres);
     timings_.cpu_skinning_ms = ms_since(upload_start);
     const auto buffer_start = Clock::now();

@@ -269,19 +269,22 @@ Difference check_against_scalar(std::span<const Outputs* const> outputs, const O
 // origin, so its own length is not the scale). Normals within 1e-3.
 PackedDifference check_packed(const Workload& w, const Outputs& packed, const Outputs& scalar, double model_size) {
   PackedDifference d;
-  std::size_t worst = 0;
+  std::size_t worst[3] = {};  // the vertex of each largest difference: model, tiled, normal
+  const auto keep = [](double value, double& largest, std::size_t& at, std::size_t v) {
+    if (value <= largest) return;
+    largest = std::isnan(value) ? INFINITY : value;  // NaN counts as worst
+    at = v;
+  };
   for (std::size_t v = 0; v < scalar.positions.size(); ++v) {
     const double error = glm::length(packed.positions[v] - scalar.positions[v]);
-    const double tiled = error / (model_size + glm::length(w.rest_positions[v]));
-    const double model = v < w.model_vertices ? error / model_size : 0.0;
-    const double n = glm::length(packed.normals[v] - scalar.normals[v]);
-    if (!(model <= d.model) || !(tiled <= d.tiled) || !(n <= d.normal)) worst = v;  // NaN counts as worst
-    if (!(model <= d.model)) d.model = std::isnan(model) ? INFINITY : model;
-    if (!(tiled <= d.tiled)) d.tiled = std::isnan(tiled) ? INFINITY : tiled;
-    if (!(n <= d.normal)) d.normal = std::isnan(n) ? INFINITY : n;
+    keep(v < w.model_vertices ? error / model_size : 0.0, d.model, worst[0], v);
+    keep(error / (model_size + glm::length(w.rest_positions[v])), d.tiled, worst[1], v);
+    keep(glm::length(packed.normals[v] - scalar.normals[v]), d.normal, worst[2], v);
   }
-  if (!(d.model <= 1e-4) || !(d.tiled <= 1e-4) || !(d.normal <= 1e-3))
-    throw Error("bench skin: the packed job differs from the scalar loop at vertex " + std::to_string(worst) +
+  const bool model_ok = d.model <= 1e-4, tiled_ok = d.tiled <= 1e-4;
+  if (!model_ok || !tiled_ok || !(d.normal <= 1e-3))
+    throw Error("bench skin: the packed job differs from the scalar loop at vertex " +
+                std::to_string(!model_ok ? worst[0] : !tiled_ok ? worst[1] : worst[2]) +
                 " (position " + std::to_string(d.model) + " of the size on the model, " + std::to_string(d.tiled) +
                 " over the copies; normal " + std::to_string(d.normal) + ")");
   return d;

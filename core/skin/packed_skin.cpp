@@ -1,6 +1,7 @@
 #include "core/skin/packed_skin.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -127,6 +128,25 @@ std::int16_t normal_code(float n, float step) {
   return static_cast<std::int16_t>(std::clamp(std::round(double{n} / step), -32767.0, 32767.0));
 }
 
+// Whether group g's data survives a palette's rounding as the header promises: every
+// vertex's weights on one joint add up to at most 1 (unorm16), and its box and normal
+// step decode within normal floats (no infinity past coordinates near FLT_MAX, no
+// subnormal step, whose rounding is not half a step).
+bool palette_holds(std::size_t g, std::size_t vertices, std::span<const glm::vec3> rest_positions,
+                   std::span<const glm::vec3> rest_normals, std::span<const std::int32_t> joints,
+                   std::span<const float> weights) {
+  for (std::size_t k = 0; k < vertices; ++k) {
+    const Row merged = nonzero_row(joints, weights, g * kGroup + k, true);
+    for (int i = 0; i < merged.count; ++i)
+      if (!(merged.weights[i] <= 1.0f)) return false;
+  }
+  const PackedSkin::PaletteHeader h = palette_header(rest_positions, rest_normals, g * kGroup, vertices);
+  const auto normal_or_zero = [](float step) { return step == 0.0f || step >= FLT_MIN; };
+  for (int c = 0; c < 3; ++c)
+    if (!std::isfinite(std::fma(65535.0f, h.step[c], h.origin[c])) || !normal_or_zero(h.step[c])) return false;
+  return std::isfinite(32767.0f * h.normal_step) && normal_or_zero(h.normal_step);
+}
+
 // Group g's record: positions and normals (zero beyond the last vertex), then its influences.
 void write_record(PackedSkin::Unit* record, std::size_t g, const GroupRows& group, PackedSkin::GroupShape shape,
                   std::span<const glm::vec3> rest_positions, std::span<const glm::vec3> rest_normals) {
@@ -193,7 +213,8 @@ PackedSkinResult build_packed_skin(std::span<const glm::vec3> rest_positions, st
   for (std::size_t g = 0; g < groups; ++g) {
     read_group(group, g, n, joints, weights, false);
     PackedSkin::GroupShape& shape = s.shapes[g];
-    shape.palette = palette_pays(group.distinct.size(), group.slots);
+    shape.palette = palette_pays(group.distinct.size(), group.slots) &&
+                    palette_holds(g, group.vertices, rest_positions, rest_normals, joints, weights);
     shape.count = static_cast<std::uint8_t>(shape.palette ? group.distinct.size() : group.slots);
     s.joints_needed = std::max<std::size_t>(s.joints_needed, std::size_t{group.distinct.back()} + 1);
     s.offsets[g] = static_cast<std::uint32_t>(units);

@@ -12,7 +12,12 @@
 //      joints a group, and 99.7% of its vertices are in palettes. Its rest positions are
 //      16 bits an axis within the group's own box (PaletteHeader: an error of at most
 //      half a step, 1/131070 of the group's extent an axis), its rest normals snorm16
-//      of the group's largest normal coordinate, as engines ship them (KHR_mesh_quantization).
+//      of the group's largest normal coordinate: normalized integers as engines ship
+//      them (KHR_mesh_quantization's attribute types), with a box per group. A group
+//      that would not survive this keeps slots (palette_holds in the builder): a vertex
+//      weighing more than 1 on one joint once its weights there are added, or a box
+//      that does not decode within normal floats (coordinates near FLT_MAX, an extent
+//      so small that its step is subnormal).
 //    - slots: as many influences a vertex as the group's vertex with the most non-zero
 //      weights has (1 to 6): the joints in 8 bits, the weights in 16 bits, slot-major
 //      (slot i of the 16 vertices together). A vertex with fewer influences has (joint

@@ -6,6 +6,7 @@
 // positions' and the normals' rounding and the float arithmetic.
 #include <catch2/catch.hpp>
 
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -296,6 +297,46 @@ TEST_CASE("packed skin: a group over many joints keeps slots and float rest data
   REQUIRE(v9.normal == normals[9]);
 }
 
+TEST_CASE("packed skin: a group a palette's rounding would change keeps slots", "[fast_skinning][packed]") {
+  // Each group alone would be a palette (two joints), but: vertex 0 weighs 0.7 twice on
+  // joint 0 (1.4, past unorm16's 1; the slots keep 0.7 and 0.7); coordinates near
+  // FLT_MAX (a box whose top decodes past it, to infinity); an extent of 1e-35 (a
+  // subnormal step). The last group, ordinary, is a palette.
+  const std::size_t n = 64;
+  std::vector<glm::vec3> positions(n), normals(n, glm::vec3(0, 0, 1));
+  for (std::size_t k = 0; k < n; ++k) positions[k] = glm::vec3(0.25f * static_cast<float>(k % 16), 1.0f, 2.0f);
+  for (std::size_t k = 16; k < 32; ++k) positions[k].x = k % 2 ? FLT_MAX : -FLT_MAX;
+  for (std::size_t k = 32; k < 48; ++k) positions[k] = glm::vec3(k % 2 ? 1e-35f : 0.0f, 0.0f, 0.0f);
+  SkinWeights w;
+  w.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    w.set(k, 0, 0, 0.5f);
+    w.set(k, 1, 1, 0.5f);
+  }
+  w.set(0, 0, 0, 0.7f);
+  w.set(0, 1, 0, 0.7f);
+  w.set(0, 2, 1, 0.2f);
+  const PackedSkinResult r = build_packed_skin(positions, normals, w.joints, w.weights);
+  REQUIRE(r.error.empty());
+  REQUIRE(r.skin.shapes == std::vector<PackedSkin::GroupShape>{{3, false}, {2, false}, {2, false}, {2, true}});
+  // Skinned by the identity: each vertex at its rest position times its weights' sum
+  // (1.6 for vertex 0), finite.
+  const std::vector<glm::mat4> identity(2, glm::mat4(1.0f));
+  for (const bool portable : {false, true}) {
+    std::vector<glm::vec3> p(n), nn(n);
+    PackedSkinningJob job{&r.skin, identity, p, nn};
+    job.portable_only = portable;
+    REQUIRE(job.run());
+    REQUIRE(p[0].y == Approx(1.6).epsilon(1e-4));
+    for (std::size_t k = 1; k < n; ++k) {
+      INFO("vertex " << k << ", portable " << portable);
+      REQUIRE(std::isfinite(p[k].x));
+      REQUIRE(p[k].x == Approx(positions[k].x).epsilon(1e-4).margin(1e-38));
+      REQUIRE(nn[k] == glm::vec3(0, 0, 1));
+    }
+  }
+}
+
 TEST_CASE("packed skin: a palette pays for few joints a group, at most 16", "[fast_skinning][packed]") {
   REQUIRE(palette_pays(1, 1));
   REQUIRE(palette_pays(6, 6));
@@ -383,8 +424,12 @@ TEST_CASE("packed skinning: every kernel within the weights' rounding of the dou
       if (d.weights[k] != 0.0f) original[d.joints[k]] += d.weights[k];
     }
     for (const auto& [joint, w] : decoded) original.try_emplace(joint, 0.0);
-    for (const auto& [joint, w] : original) error += std::abs(decoded[joint] - w);
-    REQUIRE(error <= static_cast<double>(original.size()) / 65535.0 + 1e-7);
+    std::size_t weighed = 0;  // joints with a weight in either (not a slot group's padding)
+    for (const auto& [joint, w] : original) {
+      error += std::abs(decoded[joint] - w);
+      weighed += w != 0.0 || decoded[joint] != 0.0;
+    }
+    REQUIRE(error <= static_cast<double>(weighed) / 65535.0 + 1e-7);
     // round(65535 x the float sum) / 65535 (1, or 0 for a row of zeros), up to float decoding.
     REQUIRE(sum == Approx(float_sum).margin(0.5 / 65535.0 + p.pairs * 1e-7));
     require_packing_error_bounded(d, skin, v, with_normals);
