@@ -30,16 +30,24 @@ def cli(*args, env=None):
     return p.returncode, p.stderr.strip().splitlines(), seconds, peak_mb
 
 
-# Each test-only misbehaviour of the child: its line, exit 2, within 10 s, no file.
+# Each test-only misbehaviour of the child: its line, exit 2, within seconds, no file.
+# "Within seconds" as a hang would not be: spin ends by its 1 s CPU limit or, at the
+# latest, the parent's wall-clock deadline (2 x 1 + 5 s). Under ASan at load 15 on 2
+# cores the cases took up to 8.6 s, so the bound is 30 s (subprocess's own is 120 s).
+WITHIN_S = 30
 cases = {"segv": f"{SIMPLE}: the importer crashed (signal 11); the file is probably malformed",
          "abort": f"{SIMPLE}: the importer crashed (signal 6); the file is probably malformed",
          "allocate": f"{SIMPLE}: the importer went past its 2 GB memory limit",
          "spin": f"{SIMPLE}: the importer gave up after 1 s"}
 for mode, want in cases.items():
-    env = dict(os.environ, SKINLAB_TEST_IMPORTER=mode, SKINLAB_IMPORT_CPU_SECONDS="1")
+    # Only "spin" needs the 1 s CPU limit: under ASan on a loaded machine, "allocate"
+    # spent more than 1 s of CPU before reaching the memory limit (a CI run).
+    env = dict(os.environ, SKINLAB_TEST_IMPORTER=mode)
+    if mode == "spin":
+        env["SKINLAB_IMPORT_CPU_SECONDS"] = "1"
     status, lines, seconds, _ = cli("export", SIMPLE, "--bind", "--out", out, env=env)
     check(status == 2 and lines == ["skinlab-cli: " + want], f"{mode}: exit {status}, stderr {lines}")
-    check(seconds < 10, f"{mode}: {seconds:.1f} s")
+    check(seconds < WITHIN_S, f"{mode}: {seconds:.1f} s")
     check(not os.path.exists(out), f"{mode}: an output file was left")
     print(f"{mode}: {lines[0]} ({seconds:.1f} s)")
 # A shorter memory limit, as the tests may set it, is named as set.
@@ -93,7 +101,7 @@ if address_sanitized() and any("AddressSanitizer: allocator is out of memory" in
 check(status == 2 and len(lines) == 1 and lines[0].startswith(f"skinlab-cli: {hostile}: "), f"exit {status}, {lines}")
 check("0.123456" not in lines[0] and "654321" not in lines[0], f"the message quotes the file: {lines[0]}")
 check(len(lines[0]) < 400, f"a long line: {lines[0]}")
-check(seconds < 10 and peak_mb < 1024, f"{seconds:.1f} s, {peak_mb:.0f} MB")
+check(seconds < WITHIN_S and peak_mb < 1024, f"{seconds:.1f} s, {peak_mb:.0f} MB")
 check(not os.path.exists(out), "an output file was left")
 print(f"2 x 10^8 vertices: {lines[0]} ({seconds:.1f} s, peak {peak_mb:.0f} MB)")
 print("ok")

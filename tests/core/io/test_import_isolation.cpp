@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fcntl.h>
@@ -73,10 +74,14 @@ TEST_CASE("a child that dies or hits a limit becomes one line", "[assimp][isolat
     Env env;
     env.set("SKINLAB_TEST_IMPORTER", c.mode);
     env.set("SKINLAB_IMPORT_MEMORY_MB", "256");
-    env.set("SKINLAB_IMPORT_CPU_SECONDS", "1");
+    // Only "spin" needs the 1 s CPU limit: under ASan on a loaded machine, "allocate"
+    // can spend more than 1 s of CPU before it reaches the memory limit.
+    if (std::string_view(c.mode) == "spin") env.set("SKINLAB_IMPORT_CPU_SECONDS", "1");
     const auto start = std::chrono::steady_clock::now();
     CHECK(failure(path) == c.want);
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+    // Within seconds, as a hang would not be (30: a loaded machine under ASan took up
+    // to 8.6 s in test_hostile_imports.py's same cases).
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(30));
   }
   CHECK(failure(path) == "no error");  // the environment restored
 }
