@@ -207,8 +207,7 @@ const MeshUniformLocations& Renderer::deform(RenderModel& rm, const Pose& pose, 
     // Into arrays sized at upload: no allocation. skin() throws the dual quaternion refusal.
     // The centres only for a pose cor can skin: skin() throws the refusal otherwise,
     // before any centres are computed.
-    const bool cor = d.method == SkinningMethod::centres_of_rotation && pose.dual_quaternions_valid &&
-                     pose.dual_quaternions.size() == pose.skinning.size();
+    const bool cor = d.method == SkinningMethod::centres_of_rotation && pose.has_dual_quaternion_palette();
     const CentresOfRotation* centres = cor ? &held_centres(rm.centres_, *rm.model_) : nullptr;
     skin(*rm.model_, pose, d.method, rm.cpu_positions_, rm.cpu_normals_, nullptr, centres);
     timings_.cpu_skinning_ms = ms_since(upload_start);

@@ -28,6 +28,7 @@
 #include "core/skin/fast_skinning.hpp"
 #include "core/skin/linear_blend_skinning.hpp"
 #include "core/skin/packed_skinning.hpp"
+#include "core/skin/skinning_spans.hpp"
 #include "core/io/model_loader.hpp"
 #include "core/model/skin_weights.hpp"
 #include "core/skin/thread_pool.hpp"
@@ -79,8 +80,7 @@ struct Workload {
   std::size_t model_vertices = 0;
   std::size_t copies = 0;
   std::vector<glm::vec3> rest_positions, rest_normals;
-  std::vector<std::int32_t> joints;
-  std::vector<float> weights;
+  SkinWeights weights;
   std::vector<glm::mat4> matrices;  // random rigid frames, fixed seed
   std::size_t vertex_count() const { return rest_positions.size(); }
 };
@@ -99,14 +99,14 @@ Workload make_workload(const Model& model, std::size_t min_vertices) {
   const std::size_t n = w.copies * w.model_vertices;
   w.rest_positions.reserve(n);
   w.rest_normals.reserve(n);
-  w.joints.reserve(n * kMaxInfluences);
-  w.weights.reserve(n * kMaxInfluences);
+  w.weights.joints.reserve(n * kMaxInfluences);
+  w.weights.weights.reserve(n * kMaxInfluences);
   for (std::size_t c = 0; c < w.copies; ++c) {
     const glm::vec3 offset(static_cast<float>(c % 16) * size.x, 0.0f, static_cast<float>(c / 16) * size.z);
     for (const glm::vec3& p : mesh.positions) w.rest_positions.push_back(p + offset);
     w.rest_normals.insert(w.rest_normals.end(), normals.begin(), normals.end());
-    w.joints.insert(w.joints.end(), model.weights.joints.begin(), model.weights.joints.end());
-    w.weights.insert(w.weights.end(), model.weights.weights.begin(), model.weights.weights.end());
+    w.weights.joints.insert(w.weights.joints.end(), model.weights.joints.begin(), model.weights.joints.end());
+    w.weights.weights.insert(w.weights.weights.end(), model.weights.weights.begin(), model.weights.weights.end());
   }
   std::mt19937 rng(20261212u);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
@@ -126,7 +126,7 @@ Workload make_workload(const Model& model, std::size_t min_vertices) {
 // normal renormalized.
 void skin_scalar(const Workload& w, std::span<glm::vec3> out_p, std::span<glm::vec3> out_n) {
   for (std::size_t v = 0; v < w.vertex_count(); ++v) {
-    const glm::mat4 b = blend_skinning_matrix(&w.joints[v * kMaxInfluences], &w.weights[v * kMaxInfluences], w.matrices);
+    const glm::mat4 b = blend_skinning_matrix(&w.weights.joints[v * kMaxInfluences], &w.weights.weights[v * kMaxInfluences], w.matrices);
     out_p[v] = glm::vec3(b * glm::vec4(w.rest_positions[v], 1.0f));
     const glm::vec3 bn = glm::mat3(b) * w.rest_normals[v];
     const float length = glm::length(bn);
@@ -141,13 +141,8 @@ struct Outputs {
 
 FastSkinningJob fast_job(const Workload& w, Outputs& out, ThreadPool& pool, int threads, bool portable) {
   FastSkinningJob job;
-  job.rest_positions = w.rest_positions;
-  job.rest_normals = w.rest_normals;
-  job.joints = w.joints;
-  job.weights = w.weights;
+  set_spans(job, w.rest_positions, w.rest_normals, w.weights, out.positions, out.normals);
   job.skinning_matrices = w.matrices;
-  job.positions = out.positions;
-  job.normals = out.normals;
   job.pool = &pool;
   job.max_threads = threads;
   job.portable_only = portable;
@@ -293,7 +288,7 @@ PackedDifference check_packed(const Workload& w, const Outputs& packed, const Ou
 // The packed form of the workload, built once (as a model's would be, offline); a
 // model that cannot be packed (over 256 joints) leaves the error and no vertices.
 PackedSkinResult packed_workload(const Workload& w) {
-  return build_packed_skin(w.rest_positions, w.rest_normals, w.joints, w.weights);
+  return build_packed_skin(w.rest_positions, w.rest_normals, w.weights.joints, w.weights.weights);
 }
 
 // Influences blended a vertex by the packed job (a slot group's slots, a palette's

@@ -21,6 +21,10 @@ struct Pose {
   bool dual_quaternions_valid = false;
 
   void resize(int joint_count);
+  // Whether dual_quaternions is a palette for every joint: valid and sized like skinning.
+  bool has_dual_quaternion_palette() const {
+    return dual_quaternions_valid && dual_quaternions.size() == skinning.size();
+  }
 };
 
 // The model's clip `clip` at `frame`. Allocates nothing once `pose` has the

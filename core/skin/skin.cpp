@@ -35,7 +35,7 @@ void run_skinning(const Model& model, const Pose& pose, SkinningMethod method, s
       break;
     }
     case SkinningMethod::centres_of_rotation: {
-      if (!pose.dual_quaternions_valid || pose.dual_quaternions.size() != pose.skinning.size()) {
+      if (!pose.has_dual_quaternion_palette()) {
         if (auto why = centres_of_rotation_refusal(model, pose)) throw Error(*why);
         throw Error(model.name + ": the pose has no rotations (not made by finish_pose)");
       }
@@ -55,7 +55,7 @@ void run_skinning(const Model& model, const Pose& pose, SkinningMethod method, s
 }  // namespace
 
 std::span<const DualQuaternion> dual_quaternion_palette(const Model& model, const Pose& pose) {
-  if (pose.dual_quaternions_valid && pose.dual_quaternions.size() == pose.skinning.size()) return pose.dual_quaternions;
+  if (pose.has_dual_quaternion_palette()) return pose.dual_quaternions;
   if (auto why = dual_quaternion_refusal(model, pose)) throw Error(*why);
   throw Error(model.name + ": the pose has no dual quaternions (not made by finish_pose)");
 }

@@ -17,13 +17,14 @@ namespace skinlab::alloc_test {
 
 struct SkinningInputs {
   explicit SkinningInputs(std::size_t n)
-      : rest_p(n, glm::vec3(1, 2, 3)), rest_n(n, glm::vec3(0, 0, 1)), p(n), nn(n), joints(n * kMaxInfluences),
-        weights(n * kMaxInfluences, 1.0f / kMaxInfluences), matrices(7, glm::mat4(1.0f)) {
-    for (std::size_t i = 0; i < joints.size(); ++i) joints[i] = static_cast<std::int32_t>(i % 7);
+      : rest_p(n, glm::vec3(1, 2, 3)), rest_n(n, glm::vec3(0, 0, 1)), p(n), nn(n), matrices(7, glm::mat4(1.0f)) {
+    weights.resize(n);
+    for (std::size_t v = 0; v < n; ++v)
+      for (int i = 0; i < kMaxInfluences; ++i)
+        weights.set(v, i, static_cast<int>((v * kMaxInfluences + static_cast<std::size_t>(i)) % 7), 1.0f / kMaxInfluences);
   }
   std::vector<glm::vec3> rest_p, rest_n, p, nn;
-  std::vector<std::int32_t> joints;
-  std::vector<float> weights;
+  SkinWeights weights;
   std::vector<glm::mat4> matrices;
 };
 

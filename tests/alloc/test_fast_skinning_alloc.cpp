@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/skin/fast_skinning.hpp"
+#include "core/skin/skinning_spans.hpp"
 #include "core/model/skin_weights.hpp"
 #include "core/skin/thread_pool.hpp"
 #include "counting_new.hpp"
@@ -26,13 +27,8 @@ TEST_CASE("fast skinning allocates nothing per call", "[alloc][fast_skinning]") 
   alloc_test::SkinningInputs in(n);
   ThreadPool pool(3);
   FastSkinningJob job;
-  job.rest_positions = in.rest_p;
-  job.rest_normals = in.rest_n;
-  job.joints = in.joints;
-  job.weights = in.weights;
+  set_spans(job, in.rest_p, in.rest_n, in.weights, in.p, in.nn);
   job.skinning_matrices = in.matrices;
-  job.positions = in.p;
-  job.normals = in.nn;
   job.pool = &pool;
   REQUIRE(job.validate());
   alloc_test::require_runs_allocate_nothing(job);

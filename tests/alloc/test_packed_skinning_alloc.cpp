@@ -11,7 +11,7 @@ using namespace skinlab;
 TEST_CASE("packed skinning allocates nothing per call", "[alloc][fast_skinning]") {
   const std::size_t n = 3 * PackedSkinningJob::kMinVerticesPerPart + 3;
   alloc_test::SkinningInputs in(n);
-  const PackedSkinResult built = build_packed_skin(in.rest_p, in.rest_n, in.joints, in.weights);
+  const PackedSkinResult built = build_packed_skin(in.rest_p, in.rest_n, in.weights.joints, in.weights.weights);
   REQUIRE(built.error.empty());
   ThreadPool pool(3);
   PackedSkinningJob job{&built.skin, in.matrices, in.p, in.nn, &pool};
