@@ -35,7 +35,9 @@ target_link_libraries(skinlab-cli PRIVATE skinlab_app_common skinlab_io skinlab_
 file(GLOB SKINLAB_VIEWER_LOGIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
 add_library(skinlab_viewer_logic STATIC ${SKINLAB_VIEWER_LOGIC_SOURCES})
 target_compile_options(skinlab_viewer_logic PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab_viewer_logic PUBLIC skinlab_app_common skinlab_io skinlab_gpu)
+target_link_libraries(skinlab_viewer_logic PUBLIC skinlab_app_common skinlab_io skinlab_gpu skinlab_lab_host)
+# --lab runs the student's code in this helper (lab/worker), built with the viewer.
+add_dependencies(skinlab_viewer_logic skinlab-lab-worker)
 
 # ui/allocation_counter.cpp replaces the global operator new: the executable's alone.
 file(GLOB SKINLAB_VIEWER_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/ui/*.cpp)

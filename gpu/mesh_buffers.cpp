@@ -106,6 +106,17 @@ void MeshBuffers::update_deformed(std::span<const glm::vec3> positions, std::spa
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
+void MeshBuffers::update_weights(const SkinWeights& weights) {
+  if (weights.vertex_count() != vertex_count_)
+    throw Error("mesh buffers: weights for " + std::to_string(weights.vertex_count()) + " vertices, expected " +
+                std::to_string(vertex_count_));
+  glBindBuffer(GL_ARRAY_BUFFER, joint_vbo_.get());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, bytes(weights.joints.size(), sizeof(std::int32_t)), weights.joints.data());
+  glBindBuffer(GL_ARRAY_BUFFER, weight_vbo_.get());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, bytes(weights.weights.size(), sizeof(float)), weights.weights.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
 void MeshBuffers::set_centres(std::span<const glm::vec3> centres) {
   if (centres.size() != vertex_count_)
     throw Error("mesh buffers: " + std::to_string(centres.size()) + " centres of rotation, expected " +

@@ -33,6 +33,12 @@ class MeshBuffers {
   // Sizes must be vertex_count(); no allocation, one glBufferSubData each.
   void update_deformed(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals);
 
+  // Replaces the (joint, weight) pairs (weights.vertex_count() must be
+  // vertex_count()): two glBufferSubData, no allocation. For a model drawn only
+  // with deformed vertices whose weights carry a value to colour (the viewer's
+  // lab error view, through the heat map).
+  void update_weights(const SkinWeights& weights);
+
   // The vertices' centres of rotation (vertex_count() of them) as attribute
   // centre of the rest VAO; once per model (has_centres()), never per frame.
   void set_centres(std::span<const glm::vec3> centres);

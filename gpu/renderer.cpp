@@ -174,6 +174,8 @@ void Renderer::draw_model_deformed(RenderModel& rm, const Pose& pose, std::span<
   draw(rm, pose, positions.data(), normals.data(), placement);
 }
 
+void Renderer::replace_weights(RenderModel& rm, const SkinWeights& weights) { rm.buffers_.update_weights(weights); }
+
 void Renderer::draw_mesh(const MeshBuffers& mesh, const glm::mat4& placement) {
   Impl& m = *impl_;
   if (!m.in_frame) throw Error("Renderer::draw_mesh outside begin_frame/end_frame");

@@ -140,6 +140,10 @@ class Renderer {
   // `pose` still places the skeleton overlay. Ignores display.skinning.
   void draw_model_deformed(RenderModel& model, const Pose& pose, std::span<const glm::vec3> positions,
                            std::span<const glm::vec3> normals, const glm::mat4& placement = glm::mat4(1.0f));
+  // Replaces `model`'s weights on the GPU (MeshBuffers::update_weights): for a
+  // model drawn by draw_model_deformed alone, whose weights then only colour it
+  // (the lab's error view: a value per vertex as joint 0's weight, the heat map).
+  void replace_weights(RenderModel& model, const SkinWeights& weights);
   // `mesh` as its buffers hold it (the rest vertices, no skinning: meshes skinned
   // once beforehand), lit untextured clay, with the static program: the bound
   // for GPU skinning in `skinlab-cli bench gpu`.

@@ -30,3 +30,9 @@ file(GLOB SKINLAB_LAB_GRADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(skinlab_lab_grader STATIC ${SKINLAB_LAB_GRADER_SOURCES})
 target_compile_options(skinlab_lab_grader PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab_lab_grader PUBLIC skinlab_lab_host)
+
+# skinlab-lab-worker: the viewer's helper that runs a student's functions (--lab),
+# each request in a child process (worker/main.cpp says why not in the viewer).
+add_executable(skinlab-lab-worker ${CMAKE_CURRENT_SOURCE_DIR}/worker/main.cpp)
+target_compile_options(skinlab-lab-worker PRIVATE ${SKINLAB_WARNINGS})
+target_link_libraries(skinlab-lab-worker PRIVATE skinlab_lab_host)

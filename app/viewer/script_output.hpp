@@ -33,6 +33,26 @@
 //                                               (%.3f) after the process started
 //   skinlab: N frames; C++ heap allocations: A since start, B in the last K frames
 //                                               --frames N: at the end (K = N / 2)
+//   skinlab: lab built DIR in S s               --lab: DIR built (S: %.1f), its code now in use
+//   skinlab: lab build failed: ERROR            ... did not build: the first error,
+//                                               "FILE:LINE:COL: error: ..."; the last good code runs on
+//   skinlab: lab fault FUNCTION: WHAT           a student function failed ("threw ... in F",
+//                                               "crashed (signal 11) in F", "timed out after 2 s in F"):
+//                                               the reference stands in for it until the next build
+//   skinlab: lab worker WHAT                    the worker process itself ended (WHAT: "crashed
+//                                               (signal 11)") and was started again
+//   skinlab: lab error at key K alpha A: max E on N of V vertices
+//                                               a pose answer: K and A (%.3f) the student's key and
+//                                               alpha; E (%.6g) the largest distance between the
+//                                               student's and the reference's CPU-skinned positions;
+//                                               N the vertices farther apart than rounding
+//                                               (LabSession::rounding())
+//   skinlab: lab graded P of T                  the lab panel's grade ended: P of T questions pass
+//   skinlab: lab grade failed: WHY              ... it could not run (a build error: its first line)
+//   skinlab: lab shader ready PATH              --lab: the student's skinning.vert compiled and
+//                                               linked, the GPU path draws with it
+//   skinlab: lab shader failed: ERROR           ... it did not ("PATH:LINE: error: ..."), or was
+//                                               refused by the trial process: the last good program draws
 //
 // Not part of it: stderr, where errors go as "skinlab: MESSAGE" (a file's problem as
 // "FILE:LINE: message") and SKINLAB_TRACE_START's lines (start_trace.hpp), for people.
@@ -62,6 +82,15 @@ void report_text_field(bool active);
 void report_view(const glm::mat4& view);
 void report_frame(int frame, double input_seconds);
 void report_first_frame(double seconds_since_start);
+void report_lab_built(const std::string& dir, double seconds);
+void report_lab_build_failed(const std::string& first_error);
+void report_lab_fault(const char* function, const std::string& what);
+void report_lab_worker(const std::string& what);
+void report_lab_error(int key, float alpha, double max_error, int above, int vertices);
+void report_lab_graded(int passed, int total);
+void report_lab_grade_failed(const std::string& why);
+void report_lab_shader_ready(const std::string& path);
+void report_lab_shader_failed(const std::string& error);
 void report_allocations(int frames, std::uint64_t since_start, std::uint64_t last_frames_total, int last_frames);
 
 }  // namespace skinlab::viewer

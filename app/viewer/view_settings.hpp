@@ -21,6 +21,11 @@ struct ViewSettings {
   // A,B); the panel offers LBS | DQS, DQS | CoR and LBS | CoR (kSplitPairs).
   SkinningMethod split_left = SkinningMethod::linear_blend;
   SkinningMethod split_right = SkinningMethod::dual_quaternion;
+  // --lab: the split view's halves are the student's pipeline | the reference's
+  // (each by display.method) instead of two methods; and the error view, the
+  // student's surface coloured by its distance to the reference's (lab_session.hpp).
+  bool split_lab = false;
+  bool lab_error_view = false;
   // The panel's "methods compared" section opens at start (--show ...,compare).
   bool show_comparison = false;
   // --cor-sigma: the sigma of cor's centres, taken by the ViewerApp when it is made

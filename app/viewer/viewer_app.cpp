@@ -8,6 +8,7 @@
 #include "app/viewer/script_output.hpp"
 #include "core/error.hpp"
 #include "core/io/image_file.hpp"
+#include "core/model/model_textures.hpp"
 
 namespace skinlab::viewer {
 
@@ -185,26 +186,33 @@ void ViewerApp::rebuild_cylinder(const CylinderParams& params, float aspect) {
       slot.tried = false;  // built when shown
       continue;
     }
-    // A live edit keeps the user's view and place in the clip.
-    const gpu::OrbitCamera kept = camera_;
-    const bool playing = player_ && player_->playing();
-    const double speed = player_ ? player_->speed() : 1.0;
-    const LoopMode mode = player_ ? player_->loop_mode() : LoopMode::loop;
-    const double frame = player_ ? player_->frame() : 0.0;
-    const int clip = player_ ? player_->clip() : 0;
-    player_.reset();
-    render_model_.reset();  // both refer to the model about to be replaced
-    load(slot);
-    select(i, aspect);
-    camera_ = kept;
-    if (player_) {
-      player_->set_speed(speed);
-      player_->set_loop_mode(mode);
-      if (clip >= 0 && clip < static_cast<int>(slot.model->clips.size())) player_->play(clip);
-      player_->seek_frame(frame);
-      player_->set_playing(playing);
-      update(0.0);
-    }
+    replace_current_model(i, aspect, [](ModelSlot& s) { load(s); });
+  }
+  if (lab_) lab_->want_scene(lab_scene_request(cylinder_params_));
+}
+
+void ViewerApp::replace_current_model(int index, float aspect, const std::function<void(ModelSlot&)>& replace) {
+  ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
+  // A live edit keeps the user's view and place in the clip.
+  const gpu::OrbitCamera kept = camera_;
+  const bool playing = player_ && player_->playing();
+  const double speed = player_ ? player_->speed() : 1.0;
+  const LoopMode mode = player_ ? player_->loop_mode() : LoopMode::loop;
+  const double frame = player_ ? player_->frame() : 0.0;
+  const int clip = player_ ? player_->clip() : 0;
+  player_.reset();
+  render_model_.reset();  // both refer to the model about to be replaced
+  lab_error_model_.reset();
+  replace(slot);
+  select(index, aspect);
+  camera_ = kept;
+  if (player_) {
+    player_->set_speed(speed);
+    player_->set_loop_mode(mode);
+    if (clip >= 0 && clip < static_cast<int>(slot.model->clips.size())) player_->play(clip);
+    player_->seek_frame(frame);
+    player_->set_playing(playing);
+    update(0.0);
   }
 }
 
@@ -241,12 +249,24 @@ std::array<gpu::FrameSettings, 2> ViewerApp::views(glm::ivec2 size, int& count) 
   if (!render_model_) frame.display.ground = false;
   if (!settings_.split || size.x < 2) {
     count = 1;
+    if (lab_ && settings_.lab_error_view) {
+      frame.display.colouring = gpu::Colouring::heatmap;
+      frame.display.heat_joint = 0;
+    }
     return {frame, frame};
   }
   const int left = std::clamp(static_cast<int>(std::lround(split_left() * static_cast<float>(size.x))), 0, size.x - 2);
   frame.origin.x = left;
   frame.size.x = size.x - left;
   count = 2;
+  if (settings_.split_lab && lab_) {  // the student's | the reference's, by the same method
+    std::array<gpu::FrameSettings, 2> halves = gpu::split_view(frame, frame.display.method, frame.display.method);
+    if (settings_.lab_error_view) {
+      halves[0].display.colouring = gpu::Colouring::heatmap;
+      halves[0].display.heat_joint = 0;
+    }
+    return halves;
+  }
   return gpu::split_view(frame, drawn(settings_.split_left), drawn(settings_.split_right));
 }
 
@@ -270,11 +290,22 @@ void ViewerApp::render(glm::ivec2 size) {
   const std::array<gpu::FrameSettings, 2> shown = views(size, count);
   // The strip under the panel, left of the split view: background only.
   if (shown[0].origin.x > 0) renderer_->clear({0, 0}, {shown[0].origin.x, size.y}, shown[0].background);
-  for (int i = 0; i < count; ++i) draw_view(shown[static_cast<std::size_t>(i)]);
+  // In lab mode the first view is the student's; split student | reference, the second the reference's.
+  for (int i = 0; i < count; ++i)
+    draw_view(shown[static_cast<std::size_t>(i)], !lab_ ? -1 : (settings_.split && !settings_.split_lab ? 0 : i));
 }
 
-void ViewerApp::draw_view(const gpu::FrameSettings& frame) {
+void ViewerApp::draw_view(const gpu::FrameSettings& frame, int lab_side) {
   renderer_->begin_frame(frame);
+  if (lab_side >= 0 && render_model_ && lab_drawable()) {
+    const LabSide& side = lab_sides_[static_cast<std::size_t>(lab_side)];
+    const lab_host::LabPose& answer = *lab_->pose();
+    const std::vector<glm::vec3>& positions = lab_side == 0 ? answer.student.positions : answer.reference.positions;
+    const bool error_view = lab_side == 0 && settings_.lab_error_view && lab_error_model_;
+    renderer_->draw_model_deformed(error_view ? *lab_error_model_ : *render_model_, side.pose, positions, side.normals);
+    renderer_->end_frame();
+    return;
+  }
   // A method that cannot draw this model leaves its view empty and says why.
   const auto refused = render_model_ ? gpu::Renderer::skinning_refusal(*render_model_, pose_, frame.display.skinning,
                                                                        frame.display.method)
@@ -289,6 +320,84 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame) {
     smooth(path.gpu_ms, t.gpu_ms);
   }
   renderer_->end_frame();
+}
+
+void ViewerApp::start_lab(std::string dir, lab_host::LabBuildSettings settings) {
+  lab_ = std::make_unique<LabSession>(std::move(dir), std::move(settings));
+  lab_->want_scene(lab_scene_request(cylinder_params_));
+}
+
+int ViewerApp::lab_elapsed_ms() const {
+  if (!player_) return -1;
+  const double frame = settings_.bind_pose ? 0.0 : player_->frame();  // the clip's one key a second
+  return static_cast<int>(std::lround(std::max(0.0, frame) * lab_host::kLabKeyMilliseconds));
+}
+
+bool ViewerApp::lab_drawable() const {
+  if (!lab_ || !lab_->pose() || !render_model_ || lab_pose_shown_ != lab_->pose_count()) return false;
+  const std::size_t n = render_model_->model().mesh.vertex_count();
+  const lab_host::LabPose& p = *lab_->pose();
+  const auto joints = static_cast<std::size_t>(render_model_->joint_count());
+  return p.student.positions.size() == n && p.reference.positions.size() == n && p.student.global.size() == joints &&
+         p.reference.global.size() == joints;
+}
+
+void ViewerApp::poll_lab(float aspect) {
+  if (!lab_) return;
+  lab_->poll();
+  if (lab_->scene() && lab_->scene_count() != lab_scene_shown_) take_lab_scene(aspect);
+  if (lab_->pose() && lab_->pose_count() != lab_pose_shown_) take_lab_pose();
+  if (const int ms = lab_elapsed_ms(); ms >= 0) lab_->want_pose(ms);
+}
+
+void ViewerApp::take_lab_scene(float aspect) {
+  lab_scene_shown_ = lab_->scene_count();
+  int index = -1;
+  for (int i = 0; i < slot_count(); ++i)
+    if (slots_[static_cast<std::size_t>(i)]->is_cylinder()) index = i;
+  if (index < 0) return;
+  const lab_host::LabScene& scene = *lab_->scene();
+  ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
+  Model model = lab_scene_model(scene, cylinder_params_);
+  if (const auto why = validate(model)) {
+    std::fprintf(stderr, "skinlab: the lab's scene: %s\n", why->c_str());
+    return;
+  }
+  const auto put = [&model](ModelSlot& s) {
+    s.model = std::move(model);
+    s.error.clear();
+    s.tried = true;
+  };
+  if (index == current_) {
+    replace_current_model(index, aspect, put);
+  } else {
+    put(slot);
+  }
+  lab_sides_ = {};
+  if (render_model_) {
+    lab_error_model_ = renderer_->upload(render_model_->model(), ModelTextures{});
+    lab_heat_.resize(render_model_->model().mesh.vertex_count());
+  }
+}
+
+void ViewerApp::take_lab_pose() {
+  lab_pose_shown_ = lab_->pose_count();
+  if (!lab_drawable()) return;
+  const lab_host::LabPose& p = *lab_->pose();
+  const Model& m = render_model_->model();
+  for (int s = 0; s < 2; ++s) {
+    const lab_host::LabPose::Side& answer = s == 0 ? p.student : p.reference;
+    LabSide& side = lab_sides_[static_cast<std::size_t>(s)];
+    side.pose.resize(m.joint_count());
+    for (std::size_t j = 0; j < answer.global.size(); ++j) side.pose.global[j] = {answer.global[j].rotation, answer.global[j].translation};
+    side.normals = compute_vertex_normals(answer.positions, m.mesh.indices);  // the sheet's fill_normal after skinning
+  }
+  if (lab_error_model_ && lab_heat_.vertex_count() == lab_->errors().size()) {
+    const float scale = lab_->error_scale();
+    for (std::size_t v = 0; v < lab_->errors().size(); ++v)
+      lab_heat_.weights[v * kMaxInfluences] = std::min(1.0f, lab_->errors()[v] / scale);
+    renderer_->replace_weights(*lab_error_model_, lab_heat_);
+  }
 }
 
 void ViewerApp::set_split(bool on, float aspect) {

@@ -9,6 +9,7 @@
 // camera(), animation() and selection(), each read again every frame; every other
 // change goes through a function that keeps what depends on it in step.
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "app/viewer/model_loading.hpp"
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
+#include "app/viewer/lab_session.hpp"
 #include "app/viewer/layout.hpp"
 #include "app/viewer/centres_precompute.hpp"
 #include "app/viewer/method_comparison.hpp"
@@ -210,6 +212,22 @@ class ViewerApp {
   }
   int lesson_left_at() const { return lesson_left_at_; }
 
+  // ---- The lab (skinlab --lab DIR) ----
+  // Starts the lab mode on `dir` (lab_session.hpp): the cylinder's views then
+  // draw the student's pipeline (and, split, the reference's beside it).
+  void start_lab(std::string dir, lab_host::LabBuildSettings settings);
+  LabSession* lab() { return lab_.get(); }
+  const LabSession* lab() const { return lab_.get(); }
+  // Once a frame: the lab's answers; a new scene replaces the cylinder's model,
+  // keeping the camera, the clip, the frame and the playback; the time shown is asked.
+  void poll_lab(float aspect);
+  // The milliseconds since the animation's start that the lab is asked for (the
+  // player's frame at one key a second), or -1 without a player.
+  int lab_elapsed_ms() const;
+  // Whether the view drawing the student's (or the reference's) side has a lab
+  // answer to draw this frame.
+  bool lab_drawable() const;
+
   // ---- The methods compared ----
   // The panel's "methods compared" numbers (method_comparison.hpp).
   MethodComparison& comparison() { return comparison_; }
@@ -248,7 +266,22 @@ class ViewerApp {
   BlinkRig blink_rig_;
   std::unique_ptr<ScriptPlayback> script_;
   std::string draw_refusal_;
-  void draw_view(const gpu::FrameSettings& frame);
+  void draw_view(const gpu::FrameSettings& frame, int lab_side);
+  // Reselects current slot `index` after `replace` changed its model: the camera,
+  // clip, frame and playback stay (a live edit: the cylinder's sliders, the lab's code).
+  void replace_current_model(int index, float aspect, const std::function<void(ModelSlot&)>& replace);
+  std::unique_ptr<LabSession> lab_;
+  int lab_scene_shown_ = 0, lab_pose_shown_ = 0;
+  // Each side's pose for the skeleton overlay and its normals, from the last answer.
+  struct LabSide {
+    Pose pose;
+    std::vector<glm::vec3> normals;
+  };
+  std::array<LabSide, 2> lab_sides_;  // [0] the student's, [1] the reference's
+  std::optional<gpu::RenderModel> lab_error_model_;  // the model again, its weights the errors' colours
+  SkinWeights lab_heat_;
+  void take_lab_scene(float aspect);
+  void take_lab_pose();
   void update_centres();  // render()'s: cor_drawable_, and the line printed when the centres are ready
   SkinningMethod drawn(SkinningMethod method) const {
     return skinning_method_info(method).needs.centres && !cor_drawable_ ? method_before_cor_ : method;

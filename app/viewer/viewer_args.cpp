@@ -62,6 +62,8 @@ constexpr ViewerOption kViewerOptions[] = {
        a.select = v;
      }},
     {"--script", [](const std::string& v, ViewerArgs& a) { a.script = v; }},
+    {"--lab", [](const std::string& v, ViewerArgs& a) { a.lab = v; }},
+    {"--question", [](const std::string& v, ViewerArgs& a) { a.lab_question = v; }},
     {"--fps", [](const std::string& v, ViewerArgs& a) { a.fps = parse_fps(v); }},
     {"--auto-blink",
      [](const std::string& v, ViewerArgs& a) {
@@ -120,7 +122,7 @@ const char* viewer_usage() {
          "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
          "               [--split-methods lbs,dqs|dqs,cor|lbs,cor] [--cor-sigma S]\n"
          "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX] [--print-frames]\n"
-         "               [--min-frame-ms N]\n"
+         "               [--min-frame-ms N] [--lab DIR [--question Q]]\n"
          "MODEL: cylinder, cat, a directory or a file (default: cat, or the cylinder when it cannot load)\n"
          "Without a display, use `skinlab-cli render` to draw headless.\n";
 }
@@ -134,6 +136,12 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
   refuse_with_script(options);  // as in skinlab-cli: the script chooses the pose
   for (const ViewerOption& o : kViewerOptions)
     if (options.has(o.name)) o.apply(options.get(o.name), a);
+  if (!a.lab_question.empty() && a.lab.empty()) throw UsageError("--question needs --lab DIR");
+  if (!a.lab.empty()) {  // the lab's scene is the cylinder
+    if (!a.models.empty()) throw UsageError("--lab DIR shows the lab's cylinder: no MODEL with it");
+    a.models.emplace_back().model = "cylinder";
+    a.models.back().cylinder = a.cylinder;
+  }
   return a;
 }
 

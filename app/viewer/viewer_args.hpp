@@ -44,6 +44,10 @@ struct ViewerArgs {
   // --min-frame-ms N (for tests): each frame lasts at least N ms, holding the frame
   // rate low as software rendering does, so input handling is tested at 3 fps.
   int min_frame_ms = 0;
+  // --lab DIR: the lab mode on the student's code in DIR (docs/lab.md), on the
+  // cylinder; --question Q (with --lab): start with question Q's scene and panel entry.
+  std::string lab;
+  std::string lab_question;
   bool help = false;
 };
 

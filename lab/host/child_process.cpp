@@ -38,6 +38,17 @@ std::string demangled(const char* name) {
 
 }  // namespace
 
+std::string describe_current_exception() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return demangled(typeid(e).name()) + " (" + e.what() + ")";
+  } catch (...) {
+    const std::type_info* t = abi::__cxa_current_exception_type();
+    return t ? demangled(t->name()) : std::string("an exception of unknown type");
+  }
+}
+
 // The child, after fork: its stdio, signals and limits, then the body; the
 // frame that says how the body ended.
 class ChildRunner {
@@ -64,11 +75,8 @@ class ChildRunner {
       body(channel);
     } catch (const ::lab::not_started& e) {
       channel.send(kNotStarted, e.what());
-    } catch (const std::exception& e) {
-      channel.send(kException, demangled(typeid(e).name()) + " (" + e.what() + ")");
     } catch (...) {
-      const std::type_info* t = abi::__cxa_current_exception_type();
-      channel.send(kException, t ? demangled(t->name()) : std::string("an exception of unknown type"));
+      channel.send(kException, describe_current_exception());
     }
     std::fflush(stdout);
     std::_Exit(0);  // no atexit handlers, no leak report: the parent's process is not this one's

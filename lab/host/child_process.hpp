@@ -68,6 +68,10 @@ struct ChildOutcome {
 // no core file. Returns once the child is gone.
 ChildOutcome run_in_child(const std::function<void(ChildChannel&)>& body, const ChildLimits& limits);
 
+// The exception being handled (call it in a catch block) as the child reports
+// one: "TYPE (what())", the type demangled.
+std::string describe_current_exception();
+
 // The limits for a lab function: 10 s of CPU time unless SKINLAB_LAB_CPU_SECONDS
 // says otherwise (tests), and six times that, at least 60 s, of wall-clock time.
 ChildLimits lab_child_limits();

@@ -186,6 +186,7 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
     open_arrivals(app, dropped, aspect);
     const double dt = step.next(frame);
     app.poll_loading(aspect);  // a model read in the background, uploaded once ready
+    app.poll_lab(aspect);      // --lab: builds finished, the worker's answers
     probe.lap(FramePart::other);
 
     new_imgui_frame();
@@ -239,6 +240,7 @@ int run(const ViewerArgs& args) {
   if (models.textures) app.use_decoded_textures(std::move(*models.textures));
   app.place_in_window(window_units_of(window->window()));
   app.set_background_loading(loading);
+  if (!args.lab.empty()) app.start_lab(args.lab, lab_host::default_lab_build_settings());
   apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
   trace_start("first view");
   install_drop_target(window->window());

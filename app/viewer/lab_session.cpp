@@ -1,0 +1,181 @@
+#include "app/viewer/lab_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+
+#include "app/viewer/script_output.hpp"
+#include "lab/reference/lab_types.hpp"
+
+namespace skinlab::viewer {
+
+using namespace lab_host;
+
+LabSession::LabSession(std::string dir, LabBuildSettings settings)
+    : watch_(std::move(dir), std::move(settings)), faults_reported_(kLabFunctionCount) {}
+
+LabSession::~LabSession() = default;
+
+void LabSession::want_scene(const SceneRequest& request) {
+  scene_wanted_ = request;
+  send_next();
+}
+
+void LabSession::want_pose(int elapsed_ms) {
+  pose_wanted_ = elapsed_ms;
+  send_next();
+}
+
+void LabSession::start_worker() {
+  worker_.reset();
+  in_flight_ = false;
+  scene_sent_ = false;
+  pose_sent_ = -1;
+  worker_error_.clear();
+  try {
+    worker_ = std::make_unique<LabWorkerClient>(*built_);
+  } catch (const std::exception& e) {
+    worker_error_ = e.what();
+    std::fprintf(stderr, "skinlab: %s\n", e.what());
+  }
+}
+
+// One request at a time: the scene when it changed (or the worker is new), else the pose.
+void LabSession::send_next() {
+  if (!worker_ || in_flight_ || worker_->ended()) return;
+  WireWriter out;
+  if (scene_wanted_ || !scene_sent_) {
+    if (scene_wanted_) scene_request_ = *scene_wanted_;
+    scene_wanted_.reset();
+    out.pod(kSceneRequest);
+    out.pod(scene_request_);
+    scene_sent_ = true;
+    pose_sent_ = -1;  // a new scene: the pose again
+  } else if (pose_wanted_ >= 0 && pose_wanted_ != pose_sent_) {
+    out.pod(kPoseRequest);
+    out.pod(PoseRequest{pose_wanted_});
+    pose_sent_ = pose_wanted_;
+  } else {
+    return;
+  }
+  in_flight_ = worker_->send(out.take());
+}
+
+void LabSession::poll() {
+  if (std::optional<LabBuildResult> build = watch_.take()) {
+    if (build->ok) {
+      build_error_.clear();
+      built_ = std::move(build->built);
+      ++builds_;
+      restarts_ = 0;
+      states_ = FunctionStates{};
+      std::fill(faults_reported_.begin(), faults_reported_.end(), std::string());
+      start_worker();  // the last answers stay on screen until the new code's come
+      report_lab_built(dir(), build->seconds);
+    } else {
+      build_error_ = build->first_error;
+      report_lab_build_failed(build_error_);
+    }
+  }
+  if (!worker_) return;
+  std::string answer;
+  while (worker_->poll(answer)) {
+    in_flight_ = false;
+    take_answer(answer);
+  }
+  if (worker_->ended() && !worker_error_.empty()) return;  // it said why: no restart
+  if (worker_->ended()) {
+    const std::string how = worker_->how_it_ended();
+    report_lab_worker(how);
+    if (++restarts_ > 3) {
+      worker_error_ = "the lab worker " + how + " four times; waiting for the next build";
+      worker_.reset();
+      return;
+    }
+    start_worker();
+  }
+  send_next();
+}
+
+void LabSession::take_answer(const std::string& answer) {
+  if (answer.empty()) return;
+  WireReader in(std::string_view(answer).substr(1));
+  if (answer[0] == kErrorAnswer) {
+    worker_error_ = answer.substr(1);
+    report_lab_worker(worker_error_);
+    return;
+  }
+  FunctionStates states;
+  read_states(in, states);
+  if (answer[0] == kSceneRequest) {
+    LabScene scene;
+    read_scene(in, scene);
+    if (!in.ok()) return;
+    scene_ = std::move(scene);
+    ++scene_count_;
+    pose_.reset();
+    errors_.clear();
+    const auto& p = scene_->reference.mesh.positions;
+    float size = 0.0f;
+    for (const glm::vec3& v : p) size = std::max(size, glm::length(v));
+    rounding_ = 40.0f * std::numeric_limits<float>::epsilon() * std::max(size, 1.0f);
+  } else if (answer[0] == kPoseRequest) {
+    LabPose pose;
+    read_pose(in, pose);
+    if (!in.ok() || !scene_) return;
+    pose_ = std::move(pose);
+    ++pose_count_;
+    const std::vector<glm::vec3>& s = pose_->student.positions;
+    const std::vector<glm::vec3>& r = pose_->reference.positions;
+    errors_.assign(std::min(s.size(), r.size()), 0.0f);
+    max_error_ = 0.0f;
+    vertices_off_ = 0;
+    for (std::size_t v = 0; v < errors_.size(); ++v) {
+      const float e = glm::length(s[v] - r[v]);
+      errors_[v] = std::isfinite(e) ? e : std::numeric_limits<float>::max();
+      max_error_ = std::max(max_error_, errors_[v]);
+      if (errors_[v] > rounding_) ++vertices_off_;
+    }
+    report_lab_error(pose_->student.key, pose_->student.alpha, max_error_, vertices_off_,
+                     static_cast<int>(errors_.size()));
+  }
+  states_ = std::move(states);
+  for (int i = 0; i < kLabFunctionCount; ++i) {
+    const FunctionState& f = states_[static_cast<std::size_t>(i)];
+    std::string& said = faults_reported_[static_cast<std::size_t>(i)];
+    if (f.provenance == Provenance::fault && f.fault != said) {
+      report_lab_fault(lab_function_name(i), f.fault);
+      said = f.fault;
+    }
+  }
+}
+
+float LabSession::error_scale() const {
+  const float top = std::max(max_error_, 10.0f * rounding_);
+  const float decade = std::pow(10.0f, std::floor(std::log10(top)));
+  for (const float step : {1.0f, 2.0f, 5.0f, 10.0f})
+    if (top <= step * decade) return step * decade;
+  return 10.0f * decade;
+}
+
+SceneRequest lab_scene_request(const CylinderParams& p) {
+  return {.radius = p.radius,
+          .length = p.length,
+          .samples_around = p.samples_around,
+          .samples_along = p.samples_along,
+          .rigid_weights = p.weights == CylinderWeights::rigid};
+}
+
+Model lab_scene_model(const LabScene& scene, const CylinderParams& params) {
+  Model m = make_cylinder(params);
+  const ::lab::mesh_skinned& mesh = scene.reference.mesh;
+  m.mesh = lab_reference::to_core(mesh);
+  m.mesh.normals = compute_vertex_normals(m.mesh.positions, m.mesh.indices);
+  m.weights = lab_reference::to_core(mesh.weights);
+  m.name = "lab cylinder";
+  return m;
+}
+
+}  // namespace skinlab::viewer

@@ -1,0 +1,102 @@
+#pragma once
+// The viewer's lab mode (skinlab --lab DIR, docs/lab.md): DIR built and rebuilt
+// when a file changes (lab_build_watch.hpp), its library run by a lab worker
+// (lab_worker_client.hpp) that answers the scene (the student's cylinder,
+// skeleton, animation, weights) and, at each time shown, both pipelines' pose
+// (lab_pipeline.hpp); and what the panel and the views show of it: each
+// function's state, the build's output, the per-vertex distance between the
+// student's positions and the reference's. Window-free; once a frame, poll().
+// The last answers stay until newer ones come: a slow or faulty worker never
+// holds the frame loop up, the views keep drawing the last pose.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/viewer/lab_build_watch.hpp"
+#include "app/viewer/lab_worker_client.hpp"
+#include "core/model/cylinder.hpp"
+#include "core/model/model.hpp"
+#include "lab/host/lab_pipeline.hpp"
+
+namespace skinlab::viewer {
+
+class LabSession {
+ public:
+  // Starts building `dir` (a lab folder) in the background.
+  LabSession(std::string dir, lab_host::LabBuildSettings settings);
+  ~LabSession();
+
+  const std::string& dir() const { return watch_.dir(); }
+  // Once a frame: a finished build (its worker started, the scene asked again),
+  // answers arrived, requests sent. Prints the script output's lab lines.
+  void poll();
+
+  // What to show: the cylinder (its sliders) and the time (the player's frame, at
+  // one key a second). Sent when the worker is free, the latest one only.
+  void want_scene(const lab_host::SceneRequest& request);
+  void want_pose(int elapsed_ms);
+
+  // ---- The answers ----
+  // The last scene answered, and how many have been (a new one: a new model).
+  const lab_host::LabScene* scene() const { return scene_ ? &*scene_ : nullptr; }
+  int scene_count() const { return scene_count_; }
+  // The last pose answered for the current scene, and how many have been.
+  const lab_host::LabPose* pose() const { return pose_ ? &*pose_ : nullptr; }
+  int pose_count() const { return pose_count_; }
+  // Its per-vertex distances between the student's and the reference's positions
+  // (empty without a pose), their maximum, and how many exceed rounding().
+  const std::vector<float>& errors() const { return errors_; }
+  float max_error() const { return max_error_; }
+  int vertices_off() const { return vertices_off_; }
+  // What counts as equal: 40 float epsilons (40 operations' rounding, each of the
+  // pipeline's steps being a few) times the scene's size, its length plus radius.
+  float rounding() const { return rounding_; }
+  // The colour scale's top (red): the maximum rounded up to 1, 2 or 5 times a power of ten.
+  float error_scale() const;
+  const lab_host::FunctionStates& states() const { return states_; }
+
+  // ---- The build ----
+  bool building() const { return watch_.building(); }
+  std::vector<std::string> build_output() const { return watch_.output(); }
+  // The last build's first error ("" when it built); and the library in use.
+  const std::string& build_error() const { return build_error_; }
+  const std::optional<lab_host::BuiltLab>& built() const { return built_; }
+  int builds() const { return builds_; }  // successful ones
+  // Why the worker gives no answer (it could not load the library, say), or "".
+  const std::string& worker_error() const { return worker_error_; }
+
+ private:
+  void start_worker();
+  void take_answer(const std::string& answer);
+  void send_next();
+  LabBuildWatch watch_;
+  std::optional<lab_host::BuiltLab> built_;
+  std::unique_ptr<LabWorkerClient> worker_;
+  bool in_flight_ = false;
+  int restarts_ = 0;
+  std::optional<lab_host::SceneRequest> scene_wanted_;
+  lab_host::SceneRequest scene_request_;
+  bool scene_sent_ = false;
+  int pose_wanted_ = -1, pose_sent_ = -1;
+  std::optional<lab_host::LabScene> scene_;
+  std::optional<lab_host::LabPose> pose_;
+  int scene_count_ = 0, pose_count_ = 0, builds_ = 0;
+  std::vector<float> errors_;
+  float max_error_ = 0.0f, rounding_ = 0.0f;
+  int vertices_off_ = 0;
+  lab_host::FunctionStates states_;
+  std::vector<std::string> faults_reported_;  // per function, the fault last printed
+  std::string build_error_, worker_error_;
+};
+
+// What the lab is asked for the cylinder of `params`: its size and samples, rigid
+// weights (Q16) when they are rigid, else linear (Q20; the lab has no smooth band).
+lab_host::SceneRequest lab_scene_request(const CylinderParams& params);
+
+// The viewer's model for a lab scene: the project's cylinder for `params` (its
+// skeleton, clips and names) with the student's mesh and the reference's
+// weights on it, so the player, the camera and the panel work as for any model.
+Model lab_scene_model(const lab_host::LabScene& scene, const CylinderParams& params);
+
+}  // namespace skinlab::viewer

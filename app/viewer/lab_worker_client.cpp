@@ -1,0 +1,116 @@
+#include "app/viewer/lab_worker_client.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "core/error.hpp"
+
+extern char** environ;
+
+namespace skinlab::viewer {
+
+std::string lab_worker_program() {
+  if (const char* env = std::getenv("SKINLAB_LAB_WORKER"); env && *env) return env;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::string beside = (self.parent_path() / "skinlab-lab-worker").string();
+    if (access(beside.c_str(), X_OK) == 0) return beside;
+  }
+  return "skinlab-lab-worker";
+}
+
+LabWorkerClient::LabWorkerClient(const lab_host::BuiltLab& built) {
+  int fds[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
+    throw Error(std::string("cannot start the lab worker: ") + std::strerror(errno));
+  const std::string program = lab_worker_program();
+  std::vector<std::string> args{program, built.build_dir, built.library};
+  if (!built.shader.empty()) args.push_back(built.shader);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 0);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attr, &none);  // the viewer's threads may block some
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+  const int err = posix_spawnp(&pid_, program.c_str(), &actions, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  close(fds[1]);
+  if (err != 0) {
+    close(fds[0]);
+    throw Error("cannot start the lab worker " + program + ": " + std::strerror(err));
+  }
+  fd_ = fds[0];
+}
+
+LabWorkerClient::~LabWorkerClient() {
+  if (fd_ >= 0) close(fd_);  // the worker reads the end of its input and exits
+  if (!reaped_ && pid_ > 0) {
+    kill(pid_, SIGKILL);  // without waiting for a request under way (its child dies with its socket)
+    while (waitpid(pid_, &status_, 0) < 0 && errno == EINTR) {
+    }
+  }
+}
+
+bool LabWorkerClient::send(std::string_view request) {
+  if (ended_) return false;
+  const auto n = static_cast<std::uint32_t>(request.size());
+  std::string frame(reinterpret_cast<const char*>(&n), sizeof n);
+  frame.append(request);
+  std::size_t sent = 0;
+  while (sent < frame.size()) {
+    const ssize_t w = ::send(fd_, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      ended_ = true;
+      return false;
+    }
+    sent += static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+bool LabWorkerClient::poll(std::string& answer) {
+  if (frames_.next(answer)) return true;
+  char chunk[65536];
+  while (!ended_) {
+    const ssize_t r = recv(fd_, chunk, sizeof chunk, MSG_DONTWAIT);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) break;
+    if (r <= 0) {
+      ended_ = true;
+      break;
+    }
+    frames_.take(chunk, static_cast<std::size_t>(r));
+  }
+  return frames_.next(answer);
+}
+
+std::string LabWorkerClient::how_it_ended() {
+  if (!reaped_ && pid_ > 0) {
+    if (waitpid(pid_, &status_, WNOHANG) == pid_) reaped_ = true;
+  }
+  if (!reaped_) return "ended";
+  if (WIFSIGNALED(status_)) return "crashed (signal " + std::to_string(WTERMSIG(status_)) + ")";
+  return "exited with status " + std::to_string(WEXITSTATUS(status_));
+}
+
+}  // namespace skinlab::viewer
