@@ -9,12 +9,14 @@ void apply_show_list(const std::string& list, ViewSettings& s) {
   out.show_panel = false;
   out.split = false;
   out.show_comparison = false;
-  // skinlab-cli render's reading (option_values.hpp), plus the viewer's panel, split and
-  // compare (the panel with its "methods compared" section open).
-  read_show_list(list, std::string(kCommonShowItems) + ", panel, split, compare", out.display, [&](std::string_view item) {
+  out.lab_error_view = false;
+  // skinlab-cli render's reading (option_values.hpp), plus the viewer's panel, split,
+  // compare (the panel with its "methods compared" section open) and error (--lab's error view).
+  read_show_list(list, std::string(kCommonShowItems) + ", panel, split, compare, error", out.display, [&](std::string_view item) {
     if (item == "panel") out.show_panel = true;
     else if (item == "split") out.split = true;
     else if (item == "compare") out.show_comparison = out.show_panel = true;
+    else if (item == "error") out.lab_error_view = true;
     else return false;
     return true;
   });

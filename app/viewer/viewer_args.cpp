@@ -141,6 +141,7 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
     if (!a.models.empty()) throw UsageError("--lab DIR shows the lab's cylinder: no MODEL with it");
     a.models.emplace_back().model = "cylinder";
     a.models.back().cylinder = a.cylinder;
+    a.view.split_lab = !options.has("--split-methods");  // the split view: student | reference
   }
   return a;
 }

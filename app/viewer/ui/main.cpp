@@ -177,6 +177,9 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
   AnimationStep step(args.fps);
   Screenshots screenshots(args);
   StatusLine status;
+  // --lab with --frames N: the N frames count from the lab's first answer drawn
+  // (or its first build's failure), so a scripted run shows the student's code.
+  int frames_before_lab = 0;
   for (int frame = 0; !glfwWindowShouldClose(window.window()); ++frame) {
     probe.begin_frame(frame);
     glfwPollEvents();
@@ -206,7 +209,10 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
       probe.lap(FramePart::interface, "panel drawn");
     }
     probe.frame_work_done();
-    const bool last = glfwWindowShouldClose(window.window()) || probe.ends_run(frame);
+    if (const LabSession* lab = app.lab(); lab && !app.lab_drawable() && lab->build_error().empty() &&
+                                           lab->worker_error().empty())
+      frames_before_lab = frame + 1;
+    const bool last = glfwWindowShouldClose(window.window()) || probe.ends_run(frame - frames_before_lab);
     if (!screenshots.take(keys.screenshot, size, last, status)) return 2;
     probe.lap(FramePart::other);
     window.swap_buffers();
