@@ -74,10 +74,20 @@ void LabSession::poll() {
       std::fill(faults_reported_.begin(), faults_reported_.end(), std::string());
       start_worker();  // the last answers stay on screen until the new code's come
       report_lab_built(dir(), build->seconds);
+      if (builds_ == 1) regrade();
     } else {
       build_error_ = build->first_error;
       report_lab_build_failed(build_error_);
     }
+  }
+  if (grade_ && grade_->finished()) {
+    last_grade_ = grade_->report();
+    last_grade_error_ = grade_->error();
+    grade_.reset();
+    if (last_grade_)
+      report_lab_graded(last_grade_->passed, last_grade_->total);
+    else
+      report_lab_grade_failed(last_grade_error_);
   }
   if (!worker_) return;
   std::string answer;
@@ -150,6 +160,10 @@ void LabSession::take_answer(const std::string& answer) {
       said = f.fault;
     }
   }
+}
+
+void LabSession::regrade() {
+  if (!grading()) grade_ = std::make_unique<LabGrade>(dir());
 }
 
 float LabSession::error_scale() const {

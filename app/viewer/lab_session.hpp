@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/viewer/lab_build_watch.hpp"
+#include "app/viewer/lab_grade.hpp"
 #include "app/viewer/lab_worker_client.hpp"
 #include "core/model/cylinder.hpp"
 #include "core/model/model.hpp"
@@ -66,6 +67,17 @@ class LabSession {
   // Why the worker gives no answer (it could not load the library, say), or "".
   const std::string& worker_error() const { return worker_error_; }
 
+  // ---- The grade (the panel's questions) ----
+  // Grades DIR again (skinlab-cli grade, lab_grade.hpp) unless a grade is under
+  // way; the first build's success starts one too.
+  void regrade();
+  bool grading() const { return grade_ && !grade_->finished(); }
+  // The last finished grade's report (or why it failed: last_grade_error()).
+  const std::optional<LabGradeReport>& last_grade() const { return last_grade_; }
+  const std::string& last_grade_error() const { return last_grade_error_; }
+  // The question the panel shows ("Q19"), "" for none.
+  std::string selected_question;
+
  private:
   void start_worker();
   void take_answer(const std::string& answer);
@@ -88,6 +100,9 @@ class LabSession {
   lab_host::FunctionStates states_;
   std::vector<std::string> faults_reported_;  // per function, the fault last printed
   std::string build_error_, worker_error_;
+  std::unique_ptr<LabGrade> grade_;
+  std::optional<LabGradeReport> last_grade_;
+  std::string last_grade_error_;
 };
 
 // What the lab is asked for the cylinder of `params`: its size and samples, rigid

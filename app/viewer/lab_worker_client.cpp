@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <vector>
 
 #include <spawn.h>
@@ -13,22 +12,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "app/viewer/lab_grade.hpp"
 #include "core/error.hpp"
 
 extern char** environ;
 
 namespace skinlab::viewer {
 
-std::string lab_worker_program() {
-  if (const char* env = std::getenv("SKINLAB_LAB_WORKER"); env && *env) return env;
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::string beside = (self.parent_path() / "skinlab-lab-worker").string();
-    if (access(beside.c_str(), X_OK) == 0) return beside;
-  }
-  return "skinlab-lab-worker";
-}
+std::string lab_worker_program() { return program_beside_self("skinlab-lab-worker", "SKINLAB_LAB_WORKER"); }
 
 LabWorkerClient::LabWorkerClient(const lab_host::BuiltLab& built) {
   int fds[2];

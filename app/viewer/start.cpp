@@ -5,6 +5,7 @@
 
 #include "app/common/option_values.hpp"
 #include "app/viewer/layout.hpp"
+#include "app/viewer/lab_questions.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/picking.hpp"
 #include "core/analysis/inspection.hpp"
@@ -136,6 +137,8 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
                        std::to_string(lesson_step_count()));
     apply_lesson_step(app, args.lesson - 1, aspect);
   }
+  if (!args.lab_question.empty() && !apply_lab_question(app, args.lab_question, aspect))
+    throw UsageError("--question " + args.lab_question + ": the lab has no scene for it (Q3 to Q28)");
   // After the lesson, whose steps clear the selection (and may have chosen another model).
   if (!args.select.empty()) apply_select(app, args.select);
 }

@@ -101,6 +101,12 @@ void split_labels(const ViewerApp& app) {
   // Either side of the line, at the top: the timeline and the lesson dock at the bottom.
   // What each half draws: the method shown before cor while its centres are computed.
   char left[96], right[96];
+  if (app.lab() && app.settings().split_lab) {
+    const float y = 8.0f;
+    draw->AddText(ImVec2(middle - ImGui::CalcTextSize("yours").x - 8.0f, y), IM_COL32(255, 255, 255, 220), "yours");
+    draw->AddText(ImVec2(middle + 8.0f, y), IM_COL32(255, 255, 255, 220), "reference");
+    return;
+  }
   const auto label = [](char* out, std::size_t n, SkinningMethod drawn, SkinningMethod wanted) {
     std::snprintf(out, n, "%s (%s)%s", skinning_method_title(drawn), skinning_method_name(drawn),
                   drawn == wanted ? "" : ", until cor is ready");

@@ -178,7 +178,8 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
   Screenshots screenshots(args);
   StatusLine status;
   // --lab with --frames N: the N frames count from the lab's first answer drawn
-  // (or its first build's failure), so a scripted run shows the student's code.
+  // and its first grade (or its first build's failure), so a scripted run shows
+  // the student's code and the panel's questions.
   int frames_before_lab = 0;
   for (int frame = 0; !glfwWindowShouldClose(window.window()); ++frame) {
     probe.begin_frame(frame);
@@ -209,8 +210,8 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
       probe.lap(FramePart::interface, "panel drawn");
     }
     probe.frame_work_done();
-    if (const LabSession* lab = app.lab(); lab && !app.lab_drawable() && lab->build_error().empty() &&
-                                           lab->worker_error().empty())
+    if (const LabSession* lab = app.lab();
+        lab && (!app.lab_drawable() || lab->grading()) && lab->build_error().empty() && lab->worker_error().empty())
       frames_before_lab = frame + 1;
     const bool last = glfwWindowShouldClose(window.window()) || probe.ends_run(frame - frames_before_lab);
     if (!screenshots.take(keys.screenshot, size, last, status)) return 2;
@@ -247,7 +248,7 @@ int run(const ViewerArgs& args) {
   app.place_in_window(window_units_of(window->window()));
   app.set_background_loading(loading);
   if (!args.lab.empty()) app.start_lab(args.lab, lab_host::default_lab_build_settings());
-  apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
+  apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError, after start_lab
   trace_start("first view");
   install_drop_target(window->window());
   return run_frames(app, *window, args);

@@ -7,6 +7,7 @@
 #include "app/viewer/ui/animation_controls_panel.hpp"
 #include "app/viewer/ui/frame_breakdown_panel.hpp"
 #include "app/viewer/ui/inspector_window.hpp"
+#include "app/viewer/ui/lab_panel.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/ui/lesson_window.hpp"
 #include "app/viewer/ui/model_loading_panel.hpp"
@@ -220,6 +221,7 @@ void draw_panel(ViewerApp& app, const FrameProbe& probe, const StatusLine& statu
     ImGui::EndMenuBar();
   }
   ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.55f);  // room for the labels in a narrow panel
+  lab_section(app, aspect);  // --lab only
   model_section(app, aspect);
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen))
     display_section(app.settings(), app.model(), app.render_model());

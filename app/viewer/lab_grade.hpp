@@ -1,0 +1,53 @@
+#pragma once
+// The lab panel's grade: `skinlab-cli grade --lab DIR --json` run as a child
+// process on a thread of its own (the grader builds, then runs every question in
+// processes of its own: nothing of it runs in the viewer), its report read back.
+#include <atomic>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace skinlab::viewer {
+
+struct GradedQuestion {
+  std::string id;      // "Q18"
+  std::string status;  // pass | fail | not_started | crashed | timeout
+  std::string mistake, hint;  // the diagnosis, when the grader named one
+  std::string case_name, input, at, expected, got;  // the smallest failing case
+};
+
+struct LabGradeReport {
+  std::vector<GradedQuestion> questions;
+  int passed = 0, total = 0;
+};
+
+class LabGrade {
+ public:
+  explicit LabGrade(std::string dir);  // starts grading
+  ~LabGrade();                         // waits for it
+  LabGrade(const LabGrade&) = delete;
+  LabGrade& operator=(const LabGrade&) = delete;
+
+  bool finished() const { return finished_.load(); }
+  // Once finished: the report, or why there is none ("Q...: ..." of a build error).
+  const std::optional<LabGradeReport>& report() const { return report_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  void run();
+  std::string dir_;
+  std::optional<LabGradeReport> report_;
+  std::string error_;
+  std::atomic<bool> finished_{false};
+  std::thread thread_;
+};
+
+// The report's JSON (skinlab-cli grade --json) as a LabGradeReport; throws Error.
+LabGradeReport parse_grade_report(const std::string& json);
+
+// The program `name` beside this one (the build's bin/), or `name` on the PATH;
+// `env` names a variable that overrides it when set.
+std::string program_beside_self(const char* name, const char* env);
+
+}  // namespace skinlab::viewer

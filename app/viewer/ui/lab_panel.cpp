@@ -1,0 +1,155 @@
+#include "app/viewer/ui/lab_panel.hpp"
+
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "app/viewer/lab_questions.hpp"
+#include "gpu/palette.hpp"
+
+namespace skinlab::viewer {
+
+namespace {
+
+const ImVec4 kRed(1.0f, 0.45f, 0.4f, 1.0f), kGreen(0.5f, 0.9f, 0.5f, 1.0f), kGrey(0.65f, 0.65f, 0.65f, 1.0f);
+
+void build_lines(const LabSession& lab) {
+  ImGui::TextWrapped("lab: %s", lab.dir().c_str());
+  if (lab.building()) {
+    ImGui::TextColored(kGrey, "building...");
+  } else if (!lab.build_error().empty()) {
+    ImGui::TextColored(kRed, "build failed, the last good code runs:");
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::TextWrapped("%s", lab.build_error().c_str());
+    ImGui::PopStyleColor();
+  } else if (lab.builds() > 0) {
+    ImGui::TextColored(kGreen, "built: your code is in use");
+  }
+  if (!lab.worker_error().empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::TextWrapped("%s", lab.worker_error().c_str());
+    ImGui::PopStyleColor();
+  }
+  if (ImGui::TreeNode("compiler output")) {
+    ImGui::BeginChild("##output", ImVec2(-1.0f, 8.0f * ImGui::GetTextLineHeightWithSpacing()), true,
+                      ImGuiWindowFlags_HorizontalScrollbar);
+    for (const std::string& line : lab.build_output()) ImGui::TextUnformatted(line.c_str());
+    ImGui::EndChild();
+    ImGui::TreePop();
+  }
+}
+
+void function_rows(const LabSession& lab) {
+  if (!ImGui::TreeNodeEx("your functions", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  for (int i = 0; i < lab_host::kLabFunctionCount; ++i) {
+    const lab_host::FunctionState& f = lab.states()[static_cast<std::size_t>(i)];
+    ImGui::Text("%-4s %s:", lab_host::lab_function_question(i), lab_host::lab_function_name(i));
+    ImGui::SameLine();
+    switch (f.provenance) {
+      case lab_host::Provenance::student: ImGui::TextColored(kGreen, "yours"); break;
+      case lab_host::Provenance::not_started: ImGui::TextColored(kGrey, "reference (not started)"); break;
+      case lab_host::Provenance::unused: ImGui::TextColored(kGrey, "not used yet"); break;
+      case lab_host::Provenance::fault:
+        ImGui::TextColored(kRed, "reference (fault)");
+        ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+        ImGui::TextWrapped("  %s", f.fault.c_str());
+        ImGui::PopStyleColor();
+        break;
+    }
+  }
+  ImGui::TreePop();
+}
+
+void view_controls(ViewerApp& app, float aspect) {
+  ViewSettings& v = app.settings();
+  bool split = v.split && v.split_lab;
+  if (ImGui::Checkbox("yours | reference", &split)) {
+    v.split_lab = split;
+    app.set_split(split, aspect);
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("error view", &v.lab_error_view);
+  const LabSession& lab = *app.lab();
+  if (!lab.pose()) return;
+  ImGui::Text("max error %.4g on %d of %zu vertices", static_cast<double>(lab.max_error()), lab.vertices_off(),
+              lab.errors().size());
+  if (!v.lab_error_view) return;
+  // The scale: the heat ramp from 0 to its top, with its numbers.
+  const float scale = lab.error_scale();
+  for (int i = 0; i <= 4; ++i) {
+    const float t = static_cast<float>(i) / 4.0f;
+    const glm::vec3 c = gpu::heat_colour(t);
+    if (i > 0) ImGui::SameLine();
+    ImGui::ColorButton("##scale", ImVec4(c.r, c.g, c.b, 1.0f), ImGuiColorEditFlags_NoTooltip,
+                       ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
+    ImGui::SameLine();
+    ImGui::Text("%.3g", static_cast<double>(t * scale));
+  }
+  ImGui::TextColored(kGrey, "equal within rounding: %.2g", static_cast<double>(lab.rounding()));
+}
+
+// The grader's statuses as its table writes them, in words (the panel's font has no ✔ / ✘).
+const char* status_word(const std::string& status) {
+  if (status == "pass") return "right";
+  if (status == "fail") return "WRONG";
+  if (status == "not_started") return "not started";
+  if (status == "crashed") return "crashed";
+  if (status == "timeout") return "timed out";
+  return status.c_str();
+}
+
+// The selected question's smallest failing case, the mistake named and its hint.
+void diagnosis(const GradedQuestion& q) {
+  ImGui::Text("%s: %s", q.id.c_str(), status_word(q.status));
+  if (!q.case_name.empty()) ImGui::TextWrapped("case: %s", q.case_name.c_str());
+  if (!q.input.empty()) ImGui::TextWrapped("input: %s", q.input.c_str());
+  if (!q.at.empty()) ImGui::TextWrapped("at: %s", q.at.c_str());
+  if (!q.expected.empty()) ImGui::TextWrapped("expected: %s", q.expected.c_str());
+  if (!q.got.empty()) ImGui::TextWrapped("got: %s", q.got.c_str());
+  if (!q.mistake.empty()) ImGui::TextColored(kRed, "diagnosis: %s", q.mistake.c_str());
+  if (!q.hint.empty()) ImGui::TextWrapped("hint: %s", q.hint.c_str());
+  ImGui::Separator();
+}
+
+void question_list(ViewerApp& app, float aspect) {
+  LabSession& lab = *app.lab();
+  ImGui::BeginDisabled(lab.grading());
+  if (ImGui::Button(lab.grading() ? "grading..." : "regrade")) lab.regrade();
+  ImGui::EndDisabled();
+  if (!lab.last_grade_error().empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::TextWrapped("%s", lab.last_grade_error().c_str());
+    ImGui::PopStyleColor();
+  }
+  if (!lab.last_grade()) return;
+  const LabGradeReport& report = *lab.last_grade();
+  ImGui::SameLine();
+  ImGui::Text("%d of %d pass", report.passed, report.total);
+  // The selected question's diagnosis first, where it shows without scrolling.
+  for (const GradedQuestion& q : report.questions)
+    if (lab.selected_question == q.id) diagnosis(q);
+  for (const GradedQuestion& q : report.questions) {
+    char label[64];
+    std::snprintf(label, sizeof label, "%-4s %s", q.id.c_str(), status_word(q.status));
+    ImGui::PushStyleColor(ImGuiCol_Text, q.status == "pass" ? kGreen : q.status == "not_started" ? kGrey : kRed);
+    if (ImGui::Selectable(label, lab.selected_question == q.id)) apply_lab_question(app, q.id, aspect);
+    ImGui::PopStyleColor();
+  }
+}
+
+
+}  // namespace
+
+void lab_section(ViewerApp& app, float aspect) {
+  if (!app.lab()) return;
+  if (!ImGui::CollapsingHeader("lab", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  build_lines(*app.lab());
+  view_controls(app, aspect);
+  function_rows(*app.lab());
+  if (ImGui::TreeNodeEx("questions", ImGuiTreeNodeFlags_DefaultOpen)) {
+    question_list(app, aspect);
+    ImGui::TreePop();
+  }
+}
+
+}  // namespace skinlab::viewer
