@@ -116,8 +116,12 @@ file(GLOB SKINLAB_VIEWER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/v
 foreach(script ${SKINLAB_VIEWER_SCRIPTS})
   skinlab_script_test_name(${script} viewer test_name)
   add_test(NAME viewer.${test_name} COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE_DIR:skinlab>)
+  # SKINLAB_SOURCE_DIR: the lab folders of the --lab tests (tests/lab/labtest.py).
   set_tests_properties(viewer.${test_name} PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT}
-    ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT}")
+    ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT};SKINLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/lab/solution)
+    set_tests_properties(viewer.${test_name} PROPERTIES SKIP_RETURN_CODE 77)  # labtest.require_solution
+  endif()
 endforeach()
 
 # Every file the build and the tests take from the system belongs to a package that

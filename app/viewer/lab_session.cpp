@@ -84,8 +84,14 @@ void LabSession::poll() {
     last_grade_ = grade_->report();
     last_grade_error_ = grade_->error();
     grade_.reset();
-    if (last_grade_)
-      report_lab_graded(last_grade_->passed, last_grade_->total);
+    if (last_grade_) {
+      std::string others;
+      for (const GradedQuestion& q : last_grade_->questions) {
+        if (q.status == "pass") continue;
+        others += (others.empty() ? "" : ", ") + q.id + " " + (q.mistake.empty() ? q.status : q.mistake);
+      }
+      report_lab_graded(last_grade_->passed, last_grade_->total, others);
+    }
     else
       report_lab_grade_failed(last_grade_error_);
   }

@@ -73,7 +73,9 @@ void report_lab_error(int key, float alpha, double max_error, int above, int ver
   line("lab error at key %d alpha %.3f: max %.6g on %d of %d vertices", key, static_cast<double>(alpha), max_error,
        above, vertices);
 }
-void report_lab_graded(int passed, int total) { line("lab graded %d of %d", passed, total); }
+void report_lab_graded(int passed, int total, const std::string& others) {
+  line("lab graded %d of %d%s%s", passed, total, others.empty() ? "" : ": ", others.c_str());
+}
 void report_lab_grade_failed(const std::string& why) { line("lab grade failed: %s", why.c_str()); }
 void report_lab_shader_ready(const std::string& path) { line("lab shader ready %s", path.c_str()); }
 void report_lab_shader_failed(const std::string& error) { line("lab shader failed: %s", error.c_str()); }

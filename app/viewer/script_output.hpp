@@ -47,7 +47,9 @@
 //                                               student's and the reference's CPU-skinned positions;
 //                                               N the vertices farther apart than rounding
 //                                               (LabSession::rounding())
-//   skinlab: lab graded P of T                  the lab panel's grade ended: P of T questions pass
+//   skinlab: lab graded P of T[: Q MISTAKE, ...] the lab panel's grade ended: P of T questions pass;
+//                                               each other one with its named mistake, or its status
+//                                               (fail, not_started, crashed, timeout) when none is named
 //   skinlab: lab grade failed: WHY              ... it could not run (a build error: its first line)
 //   skinlab: lab shader ready PATH              --lab: the student's skinning.vert compiled and
 //                                               linked, the GPU path draws with it
@@ -87,7 +89,7 @@ void report_lab_build_failed(const std::string& first_error);
 void report_lab_fault(const char* function, const std::string& what);
 void report_lab_worker(const std::string& what);
 void report_lab_error(int key, float alpha, double max_error, int above, int vertices);
-void report_lab_graded(int passed, int total);
+void report_lab_graded(int passed, int total, const std::string& others);  // others: "Q18 wrong_order, ..."
 void report_lab_grade_failed(const std::string& why);
 void report_lab_shader_ready(const std::string& path);
 void report_lab_shader_failed(const std::string& error);

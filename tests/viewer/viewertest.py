@@ -35,7 +35,9 @@ PREFIX = "skinlab: "
 EVENTS = ("selected joint", "selected vertex", "selected nothing", "cancelled loading", "loading", "loaded",
           "opened", "saved", "centres of rotation ready", "lesson step", "left the lesson", "closed the popup",
           "showed the help", "closed the help", "closed the Open window", "text field active",
-          "text field inactive", "view", "frame", "first frame after")
+          "text field inactive", "view", "frame", "first frame after",
+          "lab built", "lab build failed", "lab fault", "lab worker", "lab error", "lab graded", "lab grade failed",
+          "lab shader ready", "lab shader failed")
 SELECTION_EVENTS = ("selected joint", "selected vertex", "selected nothing")
 # The events whose line ends in one PATH (a model or file as given) or model LABEL.
 PATH_EVENTS = ("cancelled loading", "loading", "loaded", "opened", "saved", "centres of rotation ready")
@@ -52,7 +54,7 @@ def event_of(line):
         return None
     rest = line[len(PREFIX):].rstrip("\n")
     for event in EVENTS:
-        if rest == event or rest.startswith(event + " "):
+        if rest == event or rest.startswith(event + " ") or rest.startswith(event + ":"):
             return event
     return "frames" if re.match(r"\d+ frames; ", rest) else None
 
@@ -96,6 +98,17 @@ def parse_frame(line):
     or None for another line."""
     m = FRAME.match(line.strip())
     return (int(m.group(1)), float(m.group(2))) if m else None
+
+
+LabError = collections.namedtuple("LabError", "key alpha max above vertices")
+
+
+def parse_lab_error(line):
+    """A `lab error at key K alpha A: max E on N of V vertices` line, as a LabError."""
+    m = re.match(r"skinlab: lab error at key (-?\d+) alpha (\S+): max (\S+) on (\d+) of (\d+) vertices$", line.strip())
+    if not m:
+        raise AssertionError(f"not a lab error line: {line!r}")
+    return LabError(int(m[1]), float(m[2]), float(m[3]), int(m[4]), int(m[5]))
 
 
 def parse_lesson_step(line):

@@ -1,0 +1,127 @@
+"""skinlab --lab (docs/lab.md): the student's pipeline beside the reference's.
+
+- lab/solution, split yours | reference at the 60 degree pose of the sheet's figure 4
+  (Q19): the printed per-vertex maximum is within rounding and no vertex is off; the
+  two halves are the same picture; the error view has no pixel off the ramp's zero.
+- The solution with Q18's product order swapped (multiply gives b_j a_j): the error is
+  non-zero on exactly the vertices that move, the printed maximum equals the maximum
+  over vertices of the distance between the two pipelines' positions computed here,
+  independently, and the grade the panel shows names the mistake."""
+import math
+import os
+import sys
+
+from viewertest import Xvfb, check, count_differing, event_of, parse_lab_error, read_png, run, tmpdir
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "lab"))
+import labtest  # noqa: E402
+
+labtest.require_solution()
+W, H = 800, 400
+out_dir = tmpdir()
+
+# The viewer's cylinder (its defaults): radius 4, length 50; the solution's
+# build_cylinder makes 40 rings of 40 vertices, ring i at z = 50 i / 39.
+RADIUS, LENGTH, AROUND, ALONG = 4.0, 50.0, 40, 40
+
+
+def lab_run(name, lab, *args):
+    """A --lab run of a few frames (counted from the lab's first answer and grade);
+    its picture and its lab lines by event."""
+    path = os.path.join(out_dir, name + ".png")
+    out, _ = run(["--lab", lab, "--size", f"{W}x{H}", "--frames", "2", "--screenshot", path, *args], env)
+    lines = {}
+    for line in out.splitlines():
+        event = event_of(line)
+        if event and event.startswith("lab"):
+            lines.setdefault(event, []).append(line)
+    check("lab built" in lines, f"{name}: no 'lab built' line in {out}")
+    return read_png(path), lines
+
+
+def halves(image):
+    """The picture's left and right halves as two images of the same size."""
+    w, h, rows = image
+    half = w // 2
+    return (half, h, [r[:half] for r in rows]), (half, h, [r[half:2 * half] for r in rows])
+
+
+def off_zero(image):
+    """Pixels of the error view's left half that are not the heat ramp's zero (dark blue,
+    however lit): green or red above blue."""
+    w, h, rows = image
+    return sum(1 for y in range(h) for x in range(w // 2)
+               if max(rows[y][x][0], rows[y][x][1]) > rows[y][x][2] + 12)
+
+
+def rotate_x(p, degrees):
+    """p turned about +x (right-handed: +z towards -y), as the lab's animation turns joint 1."""
+    c, s = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+    return (p[0], c * p[1] - s * p[2], s * p[1] + c * p[2])
+
+
+def expected_q18_error():
+    """The two pipelines at key 2 (joint 1 turned 60 degrees about x at (0, 0, L/2)), rigid
+    weights: the reference's S_1 = T_1 B_1^-1 turns a vertex about the joint, c + R (p - c);
+    the mistaken B_1^-1 T_1 turns it about the origin, R p. Joint 0 does not move (T_0 = B_0
+    = identity). Returns (the largest distance, how many vertices are apart, the count)."""
+    c = (0.0, 0.0, LENGTH / 2)
+    largest, moved, count = 0.0, 0, 0
+    for i in range(ALONG):
+        z = LENGTH * i / (ALONG - 1)
+        for k in range(AROUND):
+            a = 2 * math.pi * k / AROUND
+            p = (RADIUS * math.cos(a), RADIUS * math.sin(a), z)
+            count += 1
+            if z < LENGTH / 2:
+                continue  # weight 1 on joint 0: both pipelines leave it where it is
+            right = tuple(ci + ri for ci, ri in zip(c, rotate_x(tuple(pi - ci for pi, ci in zip(p, c)), 60)))
+            wrong = rotate_x(p, 60)
+            d = math.dist(right, wrong)
+            largest = max(largest, d)
+            moved += d > 1e-3
+    return largest, moved, count
+
+
+with Xvfb() as x:
+    env = {**x.env(), "SKINLAB_LAB_FRAME_SECONDS": "5"}
+
+    # The solution: the same as the reference, number for number and pixel for pixel.
+    image, lines = lab_run("solution", labtest.SOLUTION, "--frame", "2", "--weights", "rigid", "--split",
+                           "--show", "mesh")
+    e = parse_lab_error(lines["lab error"][-1])
+    print("solution:", e)
+    check(e.key == 2 and e.alpha == 0.0, f"the solution at key {e.key} alpha {e.alpha}, expected key 2 (60 degrees)")
+    check(e.vertices == AROUND * ALONG, f"{e.vertices} vertices, expected {AROUND * ALONG}")
+    check(e.max < 1e-4 and e.above == 0, f"the solution differs from the reference: {e}")
+    left, right = halves(image)
+    differing = count_differing(left, right)
+    check(differing == 0, f"the solution's half and the reference's differ on {differing} pixels")
+    check(count_differing(left, (left[0], left[1], [[left[2][0][0]] * left[0]] * left[1])) > 0.02 * W * H / 2,
+          "the solution's half shows no model")
+    check("lab fault" not in lines, f"the solution has faults: {lines.get('lab fault')}")
+    graded = lines.get("lab graded", [""])[-1]
+    check(graded.endswith("lab graded 16 of 16"), f"the solution's grade: {graded!r}")
+
+    error_view, lines = lab_run("solution-error", labtest.SOLUTION, "--question", "Q19", "--show", "mesh")
+    check(off_zero(error_view) == 0, f"the solution's error view has {off_zero(error_view)} pixels off zero")
+
+    # One mistake: Q18's product in the wrong order.
+    mistaken = labtest.copy_lab(labtest.SOLUTION, "q18-wrong-order")
+    labtest.replace_in(os.path.join(mistaken, "skeleton.cpp"),
+                       "product[j].rotation = a[j].rotation * b[j].rotation;\n"
+                       "    product[j].translation = a[j].translation + a[j].rotation * b[j].translation;",
+                       "product[j].rotation = b[j].rotation * a[j].rotation;\n"
+                       "    product[j].translation = b[j].translation + b[j].rotation * a[j].translation;")
+    image, lines = lab_run("q18-wrong-order", mistaken, "--question", "Q19", "--show", "mesh")
+    e = parse_lab_error(lines["lab error"][-1])
+    largest, moved, count = expected_q18_error()
+    print("Q18 mistake:", e, "expected max", largest, "on", moved, "of", count)
+    check(e.key == 2 and e.alpha == 0.0, f"Q19's scene at key {e.key} alpha {e.alpha}, expected key 2")
+    check(e.vertices == count, f"{e.vertices} vertices, expected {count}")
+    check(abs(e.max - largest) <= 1e-4 * largest, f"printed maximum {e.max}, computed {largest}")
+    check(e.above == moved, f"the error is non-zero on {e.above} vertices, {moved} move")
+    check(off_zero(image) > 0.01 * W * H / 2, "the error view shows no error")
+    graded = lines.get("lab graded", [""])[-1]
+    check(graded.endswith("lab graded 15 of 16: Q18 wrong_order"), f"the grade does not name the mistake: {graded!r}")
+print("ok")
