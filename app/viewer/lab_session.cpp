@@ -125,6 +125,17 @@ void LabSession::take_answer(const std::string& answer) {
   }
   FunctionStates states;
   read_states(in, states);
+  if (!in.ok()) return;
+  // The faults first: the pose line after them is the pose with the reference standing in.
+  states_ = std::move(states);
+  for (int i = 0; i < kLabFunctionCount; ++i) {
+    const FunctionState& f = states_[static_cast<std::size_t>(i)];
+    std::string& said = faults_reported_[static_cast<std::size_t>(i)];
+    if (f.provenance == Provenance::fault && f.fault != said) {
+      report_lab_fault(lab_function_name(i), f.fault);
+      said = f.fault;
+    }
+  }
   if (answer[0] == kSceneRequest) {
     LabScene scene;
     read_scene(in, scene);
@@ -156,15 +167,6 @@ void LabSession::take_answer(const std::string& answer) {
     }
     report_lab_error(pose_->student.key, pose_->student.alpha, max_error_, vertices_off_,
                      static_cast<int>(errors_.size()));
-  }
-  states_ = std::move(states);
-  for (int i = 0; i < kLabFunctionCount; ++i) {
-    const FunctionState& f = states_[static_cast<std::size_t>(i)];
-    std::string& said = faults_reported_[static_cast<std::size_t>(i)];
-    if (f.provenance == Provenance::fault && f.fault != said) {
-      report_lab_fault(lab_function_name(i), f.fault);
-      said = f.fault;
-    }
   }
 }
 

@@ -85,7 +85,9 @@ ChildLimits frame_limits() {
     const double s = std::strtod(v, nullptr);
     if (s > 0.0 && s <= 600.0) limits.cpu_seconds = s;
   }
-  limits.wall_seconds = std::max(3.0, 3.0 * limits.cpu_seconds);
+  // The wall clock only for a child that waits without computing: a loaded machine
+  // gives a loop far less than a core.
+  limits.wall_seconds = std::max(10.0, 10.0 * limits.cpu_seconds);
   return limits;
 }
 

@@ -54,9 +54,13 @@ def grade_json(lab, *args, expect=None, env=None):
 
 
 def copy_lab(source, name):
-    """A copy of the lab folder `source` in this script's scratch folder, as NAME."""
+    """A copy of the lab folder `source` in this script's scratch folder, as NAME, its files
+    dated now: a scratch folder of an earlier run has the same path, hence the same build
+    folder, whose objects are newer than the sources' own dates (make would keep them)."""
     target = os.path.join(scratch_dir(BIN), name)
     shutil.copytree(source, target)
+    for entry in os.listdir(target):
+        os.utime(os.path.join(target, entry))
     return target
 
 
