@@ -34,16 +34,16 @@ struct Grid {
     const glm::dvec3 q = (p - origin) / h;
     return glm::clamp(glm::ivec3(glm::floor(q)), glm::ivec3(0), dims - 1);
   }
-  std::size_t index(const glm::ivec3& c) const {
-    return (static_cast<std::size_t>(c.z) * dims.y + c.y) * dims.x + c.x;
-  }
+  std::size_t index(const glm::ivec3& c) const { return (static_cast<std::size_t>(c.z) * dims.y + c.y) * dims.x + c.x; }
   glm::ivec3 coords(std::size_t i) const {
     const int x = static_cast<int>(i % dims.x);
     const int y = static_cast<int>((i / dims.x) % dims.y);
     return {x, y, static_cast<int>(i / (static_cast<std::size_t>(dims.x) * dims.y))};
   }
   glm::dvec3 centre(const glm::ivec3& c) const { return origin + (glm::dvec3(c) + 0.5) * h; }
-  bool inside(const glm::ivec3& c) const { return glm::all(glm::greaterThanEqual(c, glm::ivec3(0))) && glm::all(glm::lessThan(c, dims)); }
+  bool inside(const glm::ivec3& c) const {
+    return glm::all(glm::greaterThanEqual(c, glm::ivec3(0))) && glm::all(glm::lessThan(c, dims));
+  }
 };
 
 // Calls visit(p) for points along segment a-b at most `step` apart, both ends included.
@@ -82,7 +82,8 @@ PointDistances voxel_distances(const RigSurface& s, int threads, int resolution)
     const int m = std::max(1, static_cast<int>(std::ceil(longest_edge / step)));
     for (int i = 0; i <= m; ++i)
       for (int j = 0; i + j <= m; ++j)
-        surface[g.index(g.cell_of(a + (b - a) * (static_cast<double>(i) / m) + (c - a) * (static_cast<double>(j) / m)))] = 1;
+        surface[g.index(
+            g.cell_of(a + (b - a) * (static_cast<double>(i) / m) + (c - a) * (static_cast<double>(j) / m)))] = 1;
   }
   std::vector<unsigned char> outside(cells, 0);
   {
@@ -277,61 +278,74 @@ void count_reach(WeightsReport& r, Reach reach) {
   else ++r.fallback;
 }
 
+// Both voxel methods' start: the surface, an empty result and the distances
+// through the voxels, each point's reach counted; `weigh(s, pd, out)` then fills
+// out's weights (never called without bones: there is nothing to weigh by).
+template <class Weigh>
+ComputedWeights with_voxel_distances(const Mesh& mesh, std::span<const int> parents,
+                                     std::span<const RigidFrame> bind_global, int threads, int grid,
+                                     const Weigh& weigh) {
+  const RigSurface s = make_rig_surface(mesh, parents, bind_global);
+  ComputedWeights out = empty_result(mesh, s, grid);
+  if (s.bones.empty()) return out;
+  const PointDistances pd = voxel_distances(s, threads, grid);
+  for (const Reach reach : pd.reach) count_reach(out.report, reach);
+  weigh(s, pd, out);
+  return out;
+}
+
 }  // namespace
 
 ComputedWeights geodesic_voxel_weights(const Mesh& mesh, std::span<const int> parents,
                                        std::span<const RigidFrame> bind_global, int threads, int grid) {
-  const RigSurface s = make_rig_surface(mesh, parents, bind_global);
-  ComputedWeights out = empty_result(mesh, s, grid);
-  if (s.bones.empty()) return out;
-  const PointDistances pd = voxel_distances(s, threads, grid);
-  const auto joints = static_cast<std::size_t>(s.joint_count);
-  std::vector<std::vector<JointWeight>> rows(s.points.size());
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
-    count_reach(out.report, pd.reach[i]);
-    if (pd.reach[i] == Reach::none) {
-      double d = 0.0;
-      for (const int j : nearest_joints(s, s.points[i], d)) rows[i].push_back({1.0, j});
-    } else {
-      for (std::size_t j = 0; j < joints; ++j) {
-        const float d = pd.distance[i * joints + j];
-        if (d == kUnreached) continue;
-        const double cells = std::max(static_cast<double>(d) / pd.cell, 0.5);
-        const double falloff = (1.0 - kFalloff) * cells + kFalloff * cells * cells;
-        rows[i].push_back({std::pow(falloff, -kFalloffPower), static_cast<int>(j)});
-      }
-    }
-    keep_largest(rows[i]);
-  }
-  out.weights = rows_to_vertices(s, rows);
-  return out;
+  return with_voxel_distances(mesh, parents, bind_global, threads, grid,
+                              [](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
+                                const auto joints = static_cast<std::size_t>(s.joint_count);
+                                std::vector<std::vector<JointWeight>> rows(s.points.size());
+                                for (std::size_t i = 0; i < s.points.size(); ++i) {
+                                  if (pd.reach[i] == Reach::none) {
+                                    double d = 0.0;
+                                    for (const int j : nearest_joints(s, s.points[i], d)) rows[i].push_back({1.0, j});
+                                  } else {
+                                    for (std::size_t j = 0; j < joints; ++j) {
+                                      const float d = pd.distance[i * joints + j];
+                                      if (d == kUnreached) continue;
+                                      const double cells = std::max(static_cast<double>(d) / pd.cell, 0.5);
+                                      const double falloff = (1.0 - kFalloff) * cells + kFalloff * cells * cells;
+                                      rows[i].push_back({std::pow(falloff, -kFalloffPower), static_cast<int>(j)});
+                                    }
+                                  }
+                                  keep_largest(rows[i]);
+                                }
+                                out.weights = rows_to_vertices(s, rows);
+                              });
 }
 
 ComputedWeights heat_with_geodesic_sources(const Mesh& mesh, std::span<const int> parents,
                                            std::span<const RigidFrame> bind_global, int threads, int grid) {
-  const RigSurface s = make_rig_surface(mesh, parents, bind_global);
-  ComputedWeights out = empty_result(mesh, s, grid);
-  if (s.bones.empty()) return out;
-  const PointDistances pd = voxel_distances(s, threads, grid);
-  const auto joints = static_cast<std::size_t>(s.joint_count);
-  HeatSources sources;
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
-    count_reach(out.report, pd.reach[i]);
-    double nearest = HUGE_VAL;
-    std::vector<int> chosen;
-    if (pd.reach[i] == Reach::none) {
-      chosen = nearest_joints(s, s.points[i], nearest);
-    } else {
-      for (std::size_t j = 0; j < joints; ++j) nearest = std::min(nearest, static_cast<double>(pd.distance[i * joints + j]));
-      for (std::size_t j = 0; j < joints; ++j)
-        if (pd.distance[i * joints + j] <= nearest * (1.0 + kTie)) chosen.push_back(static_cast<int>(j));
-    }
-    sources.add_point(std::max(nearest, kMinDistance));
-    for (const int j : chosen) sources.add_share(j, 1.0 / static_cast<double>(chosen.size()));
-  }
-  out.weights = rows_to_vertices(s, diffuse_heat(s, sources, threads));
-  out.report.max_influences = max_influences(out.weights);
-  return out;
+  return with_voxel_distances(mesh, parents, bind_global, threads, grid,
+                              [threads](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
+                                const auto joints = static_cast<std::size_t>(s.joint_count);
+                                HeatSources sources;
+                                for (std::size_t i = 0; i < s.points.size(); ++i) {
+                                  double nearest = HUGE_VAL;
+                                  std::vector<int> chosen;
+                                  if (pd.reach[i] == Reach::none) {
+                                    chosen = nearest_joints(s, s.points[i], nearest);
+                                  } else {
+                                    for (std::size_t j = 0; j < joints; ++j)
+                                      nearest = std::min(nearest, static_cast<double>(pd.distance[i * joints + j]));
+                                    for (std::size_t j = 0; j < joints; ++j)
+                                      if (pd.distance[i * joints + j] <= nearest * (1.0 + kTie))
+                                        chosen.push_back(static_cast<int>(j));
+                                  }
+                                  sources.add_point(std::max(nearest, kMinDistance));
+                                  for (const int j : chosen)
+                                    sources.add_share(j, 1.0 / static_cast<double>(chosen.size()));
+                                }
+                                out.weights = rows_to_vertices(s, diffuse_heat(s, sources, threads));
+                                out.report.max_influences = max_influences(out.weights);
+                              });
 }
 
 }  // namespace skinlab
