@@ -19,7 +19,7 @@ import sys
 
 SOURCE = os.path.realpath(sys.argv[1])
 # The folders and root files a path in the docs may name (build/ is the build's, not the tree's).
-TREE = {".ci", "app", "assets", "core", "docs", "gpu", "scripts", "shaders", "tests", "third_party", "tools"}
+TREE = {".ci", "app", "assets", "core", "docs", "gpu", "lab", "scripts", "shaders", "tests", "third_party", "tools"}
 ROOT_FILES = {"README.md", "CMakeLists.txt", "Makefile", ".clang-format", ".gitignore"}
 CODE_EXTENSIONS = (".hpp", ".cpp", ".h", ".c", ".py", ".glsl", ".vert", ".frag", ".geom", ".cmake", ".sh", ".md")
 # Files another branch is adding, linked ahead of it: a note while they are missing,
@@ -151,7 +151,8 @@ def check_code_comments():
             continue
         # A comment's lines joined: "(docs/performance.md,\n// "Start-up")" reads as one.
         joined = re.sub(r"\n\s*(//|#)\s*", " ", text)
-        for m in re.finditer(r"docs/([\w-]+\.md)(?:(?:,\s*|\s*\(\s*)\"([^\"]+)\")?", joined):
+        # A heading never starts with a space: "docs/lab.md, " + q.id is code, not a citation.
+        for m in re.finditer(r"docs/([\w-]+\.md)(?:(?:,\s*|\s*\(\s*)\"([^\"\s][^\"]*)\")?", joined):
             doc = os.path.join(SOURCE, "docs", m.group(1))
             if not os.path.exists(doc):
                 fail(rel, f"names docs/{m.group(1)}, which does not exist")
