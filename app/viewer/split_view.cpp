@@ -1,6 +1,7 @@
 #include "app/viewer/split_view.hpp"
 
 #include <array>
+#include <cstdio>
 
 #include "app/common/option_values.hpp"
 #include "app/common/usage_error.hpp"
@@ -29,6 +30,21 @@ const SplitSettingInfo& split_setting_info(SplitSetting setting) {
   for (const SplitSettingInfo& info : kSplitSettings)
     if (info.setting == setting) return info;
   return kSplitSettings[0];
+}
+
+void split_half_label(SplitSetting differs, const ViewHalf& drawn, const ViewHalf& wanted, char* out, std::size_t size) {
+  switch (differs) {
+    case SplitSetting::method:
+      std::snprintf(out, size, "%s (%s)%s", skinning_method_title(drawn.method), skinning_method_name(drawn.method),
+                    drawn.method == wanted.method ? "" : ", until cor is ready");
+      return;
+    case SplitSetting::weights:
+      if (drawn.weights == wanted.weights) std::snprintf(out, size, "%s weights", weight_set_name(drawn.weights));
+      else
+        std::snprintf(out, size, "%s weights, until %s is ready", weight_set_name(drawn.weights),
+                      weight_set_name(wanted.weights));
+      return;
+  }
 }
 
 MethodPair parse_split_methods(const std::string& text) {

@@ -5,10 +5,13 @@
 // the skinning method (LBS | DQS, ...) or the weight set (own | heat, ...). Every
 // other setting a half takes from the one view's (ViewSettings).
 //
-// A new kind of split is one more SplitSetting with its row in kSplitSettings, its
-// pair of values in ViewSettings, its field in ViewHalf (what a half draws with)
-// and its case in view_halves (view_settings.hpp); what draws a half reads
-// ViewHalf only.
+// A new kind of split (issue 32's student | reference) is one more SplitSetting with
+// its row in kSplitSettings, its field in ViewHalf (what a half draws with), its pair
+// of values in ViewSettings and its cases in the switches over SplitSetting, which
+// the compiler's -Wswitch lists: view_halves (view_settings.cpp), split_half_label
+// (below) and the panel's pair choice (ui/method_comparison_panel.cpp). What draws a
+// half reads ViewHalf only.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -35,6 +38,13 @@ struct ViewHalf {
   SkinningMethod method = SkinningMethod::linear_blend;
   WeightSet weights;
 };
+
+// A half's label over the split view, in the setting the halves differ in: what it
+// draws (`drawn`) and, while that is a stand-in, what it will (`wanted`): "dual
+// quaternion (dqs)", "linear blend (lbs), until cor is ready", "heat weights", "own
+// weights, until heat is ready". Written into `out` (of `size` chars, cut to fit):
+// no allocation, once a frame.
+void split_half_label(SplitSetting differs, const ViewHalf& drawn, const ViewHalf& wanted, char* out, std::size_t size);
 
 // The method pairs, left | right, as the panel offers them.
 struct MethodPair {

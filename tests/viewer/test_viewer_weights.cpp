@@ -174,6 +174,21 @@ TEST_CASE("the split view's halves differ in one setting: the method or the weig
   CHECK((v.halves[1].method == SkinningMethod::dual_quaternion && v.halves[1].weights == kHeat));
   CHECK(methods_on_screen(s).size() == 1);  // one method on screen: one column of measures
 
+  // Each half's label says what it draws in the setting that differs, and what it stands in for.
+  char label[48];
+  const ViewHalf lbs_own{SkinningMethod::linear_blend, kOwn}, cor_own{SkinningMethod::centres_of_rotation, kOwn},
+      lbs_heat{SkinningMethod::linear_blend, kHeat};
+  split_half_label(SplitSetting::method, lbs_own, lbs_own, label, sizeof label);
+  CHECK(std::string(label) == "linear blend (lbs)");
+  split_half_label(SplitSetting::method, lbs_own, cor_own, label, sizeof label);
+  CHECK(std::string(label) == "linear blend (lbs), until cor is ready");
+  split_half_label(SplitSetting::weights, lbs_heat, lbs_heat, label, sizeof label);
+  CHECK(std::string(label) == "heat weights");
+  split_half_label(SplitSetting::weights, lbs_own, lbs_heat, label, sizeof label);
+  CHECK(std::string(label) == "own weights, until heat is ready");
+  split_half_label(SplitSetting::method, lbs_own, cor_own, label, 8);  // cut to fit
+  CHECK(std::string(label) == "linear ");
+
   // Every two weight sets, in kWeightSets' order.
   REQUIRE(weight_set_pairs().size() == 3);
   CHECK(weight_set_pairs()[0].label == "own | heat");

@@ -102,20 +102,9 @@ void split_labels(const ViewerApp& app) {
   // What each half draws in the setting the halves differ in: the method shown before
   // cor while its centres are computed, the own weights while others are.
   const ViewHalves wanted = view_halves(app.settings()), drawn = app.drawn_halves();
-  const SplitSetting differs = app.settings().split_differs;
   char labels[2][96];
-  for (std::size_t i = 0; i < 2; ++i) {
-    const ViewHalf& d = drawn.halves[i];
-    const ViewHalf& w = wanted.halves[i];
-    if (differs == SplitSetting::weights && d.weights == w.weights)
-      std::snprintf(labels[i], sizeof labels[i], "%s weights", weight_set_name(d.weights));
-    else if (differs == SplitSetting::weights)
-      std::snprintf(labels[i], sizeof labels[i], "%s weights, until %s is ready", weight_set_name(d.weights),
-                    weight_set_name(w.weights));
-    else
-      std::snprintf(labels[i], sizeof labels[i], "%s (%s)%s", skinning_method_title(d.method),
-                    skinning_method_name(d.method), d.method == w.method ? "" : ", until cor is ready");
-  }
+  for (std::size_t i = 0; i < 2; ++i)
+    split_half_label(app.settings().split_differs, drawn.halves[i], wanted.halves[i], labels[i], sizeof labels[i]);
   const char* left = labels[0];
   const char* right = labels[1];
   const float y = 8.0f;

@@ -95,25 +95,31 @@ bool weight_pair_label(void*, int i, const char** out) {
 
 void split_pair_controls(ViewSettings& settings) {
   ImGui::SetNextItemWidth(130.0f);
-  if (settings.split_differs == SplitSetting::method) {
-    int current = 0;
-    for (int i = 0; i < static_cast<int>(std::size(kSplitPairs)); ++i)
-      if (kSplitPairs[i].left == settings.split_left && kSplitPairs[i].right == settings.split_right) current = i;
-    const char* labels[std::size(kSplitPairs)];
-    for (std::size_t i = 0; i < std::size(kSplitPairs); ++i) labels[i] = kSplitPairs[i].label;
-    if (ImGui::Combo("##split pair", &current, labels, static_cast<int>(std::size(kSplitPairs)))) {
-      settings.split_left = kSplitPairs[current].left;
-      settings.split_right = kSplitPairs[current].right;
+  switch (settings.split_differs) {
+    case SplitSetting::method: {
+      int current = 0;
+      for (int i = 0; i < static_cast<int>(std::size(kSplitPairs)); ++i)
+        if (kSplitPairs[i].left == settings.split_left && kSplitPairs[i].right == settings.split_right) current = i;
+      const char* labels[std::size(kSplitPairs)];
+      for (std::size_t i = 0; i < std::size(kSplitPairs); ++i) labels[i] = kSplitPairs[i].label;
+      if (ImGui::Combo("##split pair", &current, labels, static_cast<int>(std::size(kSplitPairs)))) {
+        settings.split_left = kSplitPairs[current].left;
+        settings.split_right = kSplitPairs[current].right;
+      }
+      break;
     }
-  } else {
-    const std::vector<WeightSetPair>& pairs = weight_set_pairs();
-    int current = 0;
-    for (int i = 0; i < static_cast<int>(pairs.size()); ++i)
-      if (pairs[static_cast<std::size_t>(i)].left == settings.split_weights[0] &&
-          pairs[static_cast<std::size_t>(i)].right == settings.split_weights[1])
-        current = i;
-    if (ImGui::Combo("##split weights", &current, weight_pair_label, nullptr, static_cast<int>(pairs.size())))
-      settings.split_weights = {pairs[static_cast<std::size_t>(current)].left, pairs[static_cast<std::size_t>(current)].right};
+    case SplitSetting::weights: {
+      const std::vector<WeightSetPair>& pairs = weight_set_pairs();
+      int current = 0;
+      for (int i = 0; i < static_cast<int>(pairs.size()); ++i)
+        if (pairs[static_cast<std::size_t>(i)].left == settings.split_weights[0] &&
+            pairs[static_cast<std::size_t>(i)].right == settings.split_weights[1])
+          current = i;
+      if (ImGui::Combo("##split weights", &current, weight_pair_label, nullptr, static_cast<int>(pairs.size())))
+        settings.split_weights = {pairs[static_cast<std::size_t>(current)].left,
+                                  pairs[static_cast<std::size_t>(current)].right};
+      break;
+    }
   }
   // The one setting the halves differ in; every other they share.
   ImGui::PushID("split differs");
