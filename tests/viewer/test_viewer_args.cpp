@@ -97,7 +97,7 @@ TEST_CASE("bad options are refused with a message naming them", "[args]") {
   CHECK(message({"--frames", "2", "--frames", "3"}).find("twice") != std::string::npos);
 }
 
-TEST_CASE("--weights and --split-weights on the viewer's command line", "[weights][args]") {
+TEST_CASE("the viewer's command line: --weights and --split-weights", "[weights][args]") {
   ViewerArgs a = parse_viewer_args({"cat", "--weights", "heat"});
   CHECK(a.view.weights == WeightSet{WeightMethod::heat});
   CHECK(a.models[0].cylinder.weights == CylinderParams{}.weights);
@@ -108,6 +108,8 @@ TEST_CASE("--weights and --split-weights on the viewer's command line", "[weight
   CHECK(a.view.weights == WeightSet{});
   CHECK(a.cylinder.weights == CylinderWeights::rigid);
   CHECK(a.cylinder.band == 3.0f);
+  // Unlike skinlab-cli's one model, the viewer always lists the cylinder: its --band stands beside any MODEL.
+  CHECK(parse_viewer_args({"cat", "--band", "3"}).cylinder.band == 3.0f);
   CHECK(parse_viewer_args({"--weights", "own"}).view.weights == WeightSet{});
   a = parse_viewer_args({"cat", "--split-weights", "own,geodesic"});
   CHECK(a.view.split);
