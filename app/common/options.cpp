@@ -29,7 +29,8 @@ constexpr OptionSpec kOptions[] = {
     {"--vertices", true}, {"--over-clip", false}, {"--large", false}, {"--candidates", false}, {"--csv", true}, {"--plot", true},
     // The viewer's own.
     {"--frames", true}, {"--screenshot", true}, {"--lesson", true}, {"--select", true},
-    {"--auto-blink", true}, {"--split", false}, {"--split-methods", true}, {"--print-frames", false}, {"--min-frame-ms", true}, {"--help", false},
+    {"--auto-blink", true}, {"--split", false}, {"--split-methods", true}, {"--split-weights", true},
+    {"--print-frames", false}, {"--min-frame-ms", true}, {"--help", false},
     // skinlab-cli render's camera, and the outputs' report.
     {"--view", true}, {"--focus", true}, {"--zoom", true}, {"--quiet", false},
     // skinlab-cli grade's lab folder and questions (docs/lab.md).
@@ -149,6 +150,9 @@ ModelRequest Options::model_request() const {
   if (positional.empty() && (has("--mesh") || has("--skeleton"))) r.model.clear();
   // --weights: the cylinder's band and mode, or the weights computed on load.
   const WeightsChoice weights = parse_weights_choice(get("--weights", "own"));
+  if (has("--band") && r.model != "cylinder")
+    throw UsageError(context + "--band is the width of the cylinder's smooth band: " +
+                     (r.model.empty() ? std::string("this model") : r.model) + " has none");
   r.cylinder.band = static_cast<float>(number("--band", r.cylinder.band));
   apply_weights_choice(r, weights);
   return r;
