@@ -57,7 +57,7 @@ bool apply_lab_question(ViewerApp& app, const std::string& id, float aspect) {
   v.display.colouring = s->weight_colours ? gpu::Colouring::weights : gpu::Colouring::shaded;
   v.display.skinning = id == "Q28" ? gpu::Skinning::gpu : v.display.skinning;
   v.lab_error_view = s->error_view;
-  v.split_lab = true;
+  v.split_differs = SplitSetting::lab;
   if (!v.split) app.set_split(true, aspect);
   if (Player* p = app.player()) {
     p->seek_frame(std::min(s->frame, last_frame(*p)));

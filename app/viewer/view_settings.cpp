@@ -4,6 +4,29 @@
 
 namespace skinlab::viewer {
 
+ViewHalves view_halves(const ViewSettings& s) {
+  const ViewHalf one{s.display.method, s.weights, s.lab ? 0 : -1};
+  ViewHalves v{{one, one}, s.split ? 2 : 1};
+  if (!s.split) return v;
+  // A split by method or weights shows the project's methods: the student's code is one pipeline.
+  v.halves[0].lab_side = v.halves[1].lab_side = -1;
+  switch (s.split_differs) {
+    case SplitSetting::method:
+      v.halves[0].method = s.split_left;
+      v.halves[1].method = s.split_right;
+      break;
+    case SplitSetting::weights:
+      v.halves[0].weights = s.split_weights[0];
+      v.halves[1].weights = s.split_weights[1];
+      break;
+    case SplitSetting::lab:
+      v.halves[0].lab_side = s.lab ? 0 : -1;
+      v.halves[1].lab_side = s.lab ? 1 : -1;
+      break;
+  }
+  return v;
+}
+
 void apply_show_list(const std::string& list, ViewSettings& s) {
   ViewSettings out = s;
   out.show_panel = false;

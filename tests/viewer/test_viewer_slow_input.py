@@ -5,9 +5,9 @@ software rendering gives), under Xvfb with synthetic X input:
   press and release inside one frame), each select joint 1 and leave the view matrix
   unchanged (the viewer prints it, `skinlab: view`, whenever it changes);
 - Esc with a popup open closes the popup and leaves the viewer running; Ctrl+Q quits;
-- in lesson step 3, with joint 1 clicked and the help open, each 0 ms tap of Esc closes
+- in the lesson's local-global step, with joint 1 clicked and the help open, each 0 ms tap of Esc closes
   one thing, innermost first: the help, then the inspector (the selection), and only
-  then, with nothing open, leaves the lesson; PageDown returns to step 3, not step 1.
+  then, with nothing open, leaves the lesson; PageDown returns to that step, not the first.
 Joint 1's place on screen is computed here from the printed view matrix (the
 cylinder's joint 1 sits at (0, 0, 25) in every pose; the camera's field of view is 35
 degrees), not taken from the viewer."""
@@ -113,24 +113,24 @@ with Xvfb() as x:
         finally:
             display.settle = None
 
-    # 4. Esc in the lesson, innermost first. Step 3 ("click joint 1 or 2"), in a window
+    # 4. Esc in the lesson, innermost first. Local and global frames ("click joint 1 or 2"), in a window
     # where the docked panel and lesson window leave joint 1 in view.
     LW, LH = 1000, 700
-    with Viewer(["cylinder", "--lesson", "3", "--min-frame-ms", "300", "--size", f"{LW}x{LH}"], env=x.env(),
-                cwd=work) as viewer:
+    with Viewer(["cylinder", "--lesson", "local-global", "--min-frame-ms", "300", "--size", f"{LW}x{LH}"],
+                env=x.env(), cwd=work) as viewer:
         display.settle = viewer.settle
         try:
             display.find_window("Skinlab")
-            check(viewer.next_lesson_step().step == 3, "--lesson 3 did not start at step 3")
+            check(viewer.next_lesson_step().name == "local-global", "--lesson local-global did not start there")
             display.move(LW - 20, 20)
             viewer.settle("the window's first frames", frames=3)
             views = [l for l in viewer.lines_so_far() if event_of(l) == "view"]
             check(views, "no view matrix printed")
             joint1 = on_screen(parse_view(views[-1]), (0.0, 0.0, 25.0), size=(LW, LH))
-            print(f"lesson step 3: joint 1 on screen at {joint1}")
+            print(f"lesson step local-global: joint 1 on screen at {joint1}")
             display.click(*joint1)
             check(selected(viewer.next_event(SELECTION_EVENTS, "the click on joint 1")) == ("joint", 1, "joint1"),
-                  "the click in step 3 did not select joint 1")
+                  "the click in step local-global did not select joint 1")
             display.tap("F1")
             viewer.next_event("showed the help", "F1 opening the help")
             viewer.lines_so_far()
@@ -147,8 +147,8 @@ with Xvfb() as x:
             esc_does([], "Esc outside the lesson, nothing open")
             display.tap("Next")
             back = viewer.next_lesson_step("PageDown after leaving the lesson")
-            check(back.step == 3, f"PageDown after leaving step 3 went to step {back.step}")
-            print("Esc closed the help, then the inspector, then left the lesson; PageDown: step 3")
+            check(back.name == "local-global", f"PageDown after leaving local-global went to {back.name}")
+            print("Esc closed the help, then the inspector, then left the lesson; PageDown: back to local-global")
             display.key("q", ctrl=True, may_quit=True)
             check(viewer.wait("its exit after Ctrl+Q") == 0, "Ctrl+Q: non-zero exit")
         finally:

@@ -62,9 +62,9 @@ void function_rows(const LabSession& lab) {
 
 void view_controls(ViewerApp& app, float aspect) {
   ViewSettings& v = app.settings();
-  bool split = v.split && v.split_lab;
+  bool split = v.split && v.split_differs == SplitSetting::lab;
   if (ImGui::Checkbox("yours | reference", &split)) {
-    v.split_lab = split;
+    if (split) v.split_differs = SplitSetting::lab;
     app.set_split(split, aspect);
   }
   ImGui::SameLine();
