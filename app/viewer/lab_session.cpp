@@ -7,6 +7,8 @@
 #include <limits>
 
 #include "app/viewer/script_output.hpp"
+#include "lab/host/lab_library.hpp"
+#include "lab/host/lab_shader.hpp"
 #include "lab/reference/lab_types.hpp"
 
 namespace skinlab::viewer {
@@ -33,6 +35,8 @@ void LabSession::start_worker() {
   in_flight_ = false;
   scene_sent_ = false;
   pose_sent_ = -1;
+  if (shader_sent_ && !shader_wanted_) shader_wanted_ = std::move(shader_sent_);  // asked of the old worker: again
+  shader_sent_.reset();
   worker_error_.clear();
   try {
     worker_ = std::make_unique<LabWorkerClient>(*built_);
@@ -42,11 +46,37 @@ void LabSession::start_worker() {
   }
 }
 
-// One request at a time: the scene when it changed (or the worker is new), else the pose.
+void LabSession::want_shader() {
+  lab_host::LabFunctions text;
+  try {
+    lab_host::read_lab_shader(built_->shader, text);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skinlab: %s\n", e.what());
+  }
+  shader_not_started_ = text.skinning_vert.empty() || lab_host::shader_not_started(text.skinning_vert);
+  shader_wanted_.reset();
+  if (!shader_not_started_) shader_wanted_ = ShaderTrial{false, "", text.skinning_vert_path, text.skinning_vert};
+}
+
+std::optional<LabSession::ShaderTrial> LabSession::take_shader_trial() {
+  std::optional<ShaderTrial> t = std::move(shader_trial_);
+  shader_trial_.reset();
+  return t;
+}
+
+// One request at a time: the scene when it changed (or the worker is new), the
+// shader to try, else the pose.
 void LabSession::send_next() {
   if (!worker_ || in_flight_ || worker_->ended()) return;
   WireWriter out;
-  if (scene_wanted_ || !scene_sent_) {
+  if (!scene_wanted_ && scene_sent_ && shader_wanted_) {
+    out.pod(kShaderRequest);
+    out.pod(static_cast<std::int32_t>(scene_ ? scene_->reference.parents.size() : 3));
+    out.string(shader_wanted_->path);
+    out.string(shader_wanted_->text);
+    shader_sent_ = std::move(shader_wanted_);
+    shader_wanted_.reset();
+  } else if (scene_wanted_ || !scene_sent_) {
     if (scene_wanted_) scene_request_ = *scene_wanted_;
     scene_wanted_.reset();
     out.pod(kSceneRequest);
@@ -74,6 +104,7 @@ void LabSession::poll() {
       std::fill(faults_reported_.begin(), faults_reported_.end(), std::string());
       start_worker();  // the last answers stay on screen until the new code's come
       report_lab_built(dir(), build->seconds);
+      want_shader();
       if (builds_ == 1) regrade();
     } else {
       build_error_ = build->first_error;
@@ -121,6 +152,14 @@ void LabSession::take_answer(const std::string& answer) {
   if (answer[0] == kErrorAnswer) {
     worker_error_ = answer.substr(1);
     report_lab_worker(worker_error_);
+    return;
+  }
+  if (answer[0] == kShaderRequest) {
+    ShaderTrial trial = shader_sent_ ? std::move(*shader_sent_) : ShaderTrial{};
+    shader_sent_.reset();
+    trial.ok = in.pod<bool>();
+    trial.message = in.string();
+    if (in.ok()) shader_trial_ = std::move(trial);
     return;
   }
   FunctionStates states;

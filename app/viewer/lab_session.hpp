@@ -67,6 +67,19 @@ class LabSession {
   // Why the worker gives no answer (it could not load the library, say), or "".
   const std::string& worker_error() const { return worker_error_; }
 
+  // ---- The vertex shader (Q28) ----
+  // skinning.vert of each build, tried by the worker on a headless context of its
+  // own (a shader that hangs the driver is refused there): the trial's outcome, once.
+  struct ShaderTrial {
+    bool ok = false;
+    std::string message;  // !ok: "PATH:LINE:COL: error: ...", or "PATH: refused: timed out ..."
+    std::string path, text;
+  };
+  std::optional<ShaderTrial> take_shader_trial();
+  // Whether the last build's skinning.vert is the stub (or missing): the CPU's
+  // apply_skinning then stands in on the GPU path.
+  bool shader_not_started() const { return shader_not_started_; }
+
   // ---- The grade (the panel's questions) ----
   // Grades DIR again (skinlab-cli grade, lab_grade.hpp) unless a grade is under
   // way; the first build's success starts one too.
@@ -82,6 +95,7 @@ class LabSession {
   void start_worker();
   void take_answer(const std::string& answer);
   void send_next();
+  void want_shader();  // the built skinning.vert, to be tried
   LabBuildWatch watch_;
   std::optional<lab_host::BuiltLab> built_;
   std::unique_ptr<LabWorkerClient> worker_;
@@ -100,6 +114,8 @@ class LabSession {
   lab_host::FunctionStates states_;
   std::vector<std::string> faults_reported_;  // per function, the fault last printed
   std::string build_error_, worker_error_;
+  std::optional<ShaderTrial> shader_wanted_, shader_sent_, shader_trial_;
+  bool shader_not_started_ = true;
   std::unique_ptr<LabGrade> grade_;
   std::optional<LabGradeReport> last_grade_;
   std::string last_grade_error_;

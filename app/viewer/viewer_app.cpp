@@ -10,6 +10,8 @@
 #include "core/error.hpp"
 #include "core/io/image_file.hpp"
 #include "core/model/model_textures.hpp"
+#include "lab/host/lab_shader.hpp"
+#include "lab/reference/lab_types.hpp"
 
 namespace skinlab::viewer {
 
@@ -381,9 +383,13 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* mod
   if (lab_side >= 0 && render_model_ && lab_drawable()) {
     const LabSide& side = lab_sides_[static_cast<std::size_t>(lab_side)];
     const lab_host::LabPose& answer = *lab_->pose();
-    const std::vector<glm::vec3>& positions = lab_side == 0 ? answer.student.positions : answer.reference.positions;
+    // The student's half on the GPU path: what the student's shader computed, when there is one.
+    const bool gpu_path = lab_side == 0 && lab_gpu_drawn_ && frame.display.skinning == gpu::Skinning::gpu;
+    const std::vector<glm::vec3>& positions =
+        gpu_path ? lab_gpu_positions_ : lab_side == 0 ? answer.student.positions : answer.reference.positions;
+    const std::vector<glm::vec3>& normals = gpu_path ? lab_gpu_normals_ : side.normals;
     const bool error_view = lab_side == 0 && settings_.lab_error_view && lab_error_model_;
-    renderer_->draw_model_deformed(error_view ? *lab_error_model_ : *render_model_, side.pose, positions, side.normals);
+    renderer_->draw_model_deformed(error_view ? *lab_error_model_ : *render_model_, side.pose, positions, normals);
     renderer_->end_frame();
     return;
   }
@@ -427,7 +433,9 @@ void ViewerApp::poll_lab(float aspect) {
   if (!lab_) return;
   lab_->poll();
   if (lab_->scene() && lab_->scene_count() != lab_scene_shown_) take_lab_scene(aspect);
-  if (lab_->pose() && lab_->pose_count() != lab_pose_shown_) take_lab_pose();
+  take_lab_shader();
+  const bool gpu_wanted = lab_program_ && settings_.display.skinning == gpu::Skinning::gpu && !lab_gpu_drawn_;
+  if (lab_->pose() && (lab_->pose_count() != lab_pose_shown_ || (gpu_wanted && lab_drawable()))) take_lab_pose();
   if (const int ms = lab_elapsed_ms(); ms >= 0) lab_->want_pose(ms);
 }
 
@@ -455,9 +463,38 @@ void ViewerApp::take_lab_scene(float aspect) {
     put(slot);
   }
   lab_sides_ = {};
+  lab_gpu_drawn_ = false;
+  lab_student_buffers_.reset();
   if (render_model_) {
+    Mesh mesh = lab_reference::to_core(scene.student.mesh);
+    mesh.normals = compute_vertex_normals(mesh.positions, mesh.indices);
+    try {
+      lab_student_buffers_.emplace(mesh, lab_reference::to_core(scene.student.mesh.weights));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "skinlab: the lab's mesh for the GPU path: %s\n", e.what());
+    }
     lab_error_model_ = renderer_->upload(render_model_->model(), ModelTextures{});
     lab_heat_.resize(render_model_->model().mesh.vertex_count());
+  }
+}
+
+void ViewerApp::take_lab_shader() {
+  std::optional<LabSession::ShaderTrial> trial = lab_->take_shader_trial();
+  if (!trial) return;
+  if (!trial->ok) {
+    lab_shader_error_ = trial->message;
+    report_lab_shader_failed(lab_shader_error_);
+    return;
+  }
+  const int joints = lab_->scene() ? static_cast<int>(lab_->scene()->student.parents.size()) : 3;
+  try {
+    lab_program_ = lab_host::build_lab_shader(trial->text, trial->path, joints);
+    lab_shader_error_.clear();
+    report_lab_shader_ready(trial->path);
+    lab_pose_shown_ = -1;  // the last pose again, through it
+  } catch (const std::exception& e) {
+    lab_shader_error_ = e.what();
+    report_lab_shader_failed(lab_shader_error_);
   }
 }
 
@@ -472,6 +509,22 @@ void ViewerApp::take_lab_pose() {
     side.pose.resize(m.joint_count());
     for (std::size_t j = 0; j < answer.global.size(); ++j) side.pose.global[j] = {answer.global[j].rotation, answer.global[j].translation};
     side.normals = compute_vertex_normals(answer.positions, m.mesh.indices);  // the sheet's fill_normal after skinning
+  }
+  // The GPU path: the student's skinning.vert over the student's mesh, with the student's S_j.
+  lab_gpu_drawn_ = false;
+  if (lab_program_ && lab_student_buffers_ && settings_.display.skinning == gpu::Skinning::gpu &&
+      lab_student_buffers_->vertex_count() == p.student.positions.size()) {
+    lab_matrices_.assign(p.student.binded.size(), glm::mat4(1.0f));
+    for (std::size_t j = 0; j < p.student.binded.size(); ++j)
+      lab_matrices_[j] = to_mat4(lab_reference::to_core(p.student.binded[j]));
+    if (!lab_matrices_.empty()) {
+      lab_host::skin_with_lab_shader(*lab_program_, *lab_student_buffers_, lab_matrices_, lab_feedback_,
+                                     lab_gpu_positions_, lab_gpu_normals_);
+      lab_gpu_drawn_ = lab_gpu_positions_.size() == p.student.positions.size();
+      // Normals from the positions, as the CPU path's (the sheet's fill_normal): the
+      // halves then differ only where the positions do.
+      if (lab_gpu_drawn_) lab_gpu_normals_ = compute_vertex_normals(lab_gpu_positions_, m.mesh.indices);
+    }
   }
   if (lab_error_model_ && lab_heat_.vertex_count() == lab_->errors().size()) {
     const float scale = lab_->error_scale();

@@ -235,6 +235,10 @@ class ViewerApp {
   // Whether the view drawing the student's (or the reference's) side has a lab
   // answer to draw this frame.
   bool lab_drawable() const;
+  // The student's skinning.vert on this context (Q28): whether the GPU path draws
+  // with it, and its last error (the last good program drawing on), or "".
+  bool lab_shader_in_use() const { return lab_program_.has_value(); }
+  const std::string& lab_shader_error() const { return lab_shader_error_; }
 
   // ---- The weights ----
   // The current model's computed weight sets (weight_set.hpp), computed when a view
@@ -313,6 +317,16 @@ class ViewerApp {
   std::array<LabSide, 2> lab_sides_;  // [0] the student's, [1] the reference's
   std::optional<gpu::RenderModel> lab_error_model_;  // the model again, its weights the errors' colours
   SkinWeights lab_heat_;
+  // The GPU path's: the student's program, the student's mesh and weights, the
+  // positions and normals its transform feedback read back for the last pose.
+  std::optional<gpu::ShaderProgram> lab_program_;
+  std::string lab_shader_error_;
+  std::optional<gpu::MeshBuffers> lab_student_buffers_;
+  gpu::FeedbackBuffers lab_feedback_;
+  std::vector<glm::vec3> lab_gpu_positions_, lab_gpu_normals_;
+  std::vector<glm::mat4> lab_matrices_;
+  bool lab_gpu_drawn_ = false;  // lab_gpu_* hold the last pose's
+  void take_lab_shader();
   void take_lab_scene(float aspect);
   void take_lab_pose();
   void update_centres();  // render()'s: cor_drawable_, and the line printed when the centres are ready

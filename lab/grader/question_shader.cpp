@@ -53,15 +53,8 @@ class ShaderBench {
             std::vector<glm::vec3>& normals) {
     context_->make_current();
     const gpu::MeshBuffers buffers(in.mesh, in.weights);
-    program.use();
-    const glm::mat4 identity(1.0f);
-    glUniformMatrix4fv(program.uniform(gpu::skinning_uniform::skinning), kJoints, GL_FALSE, glm::value_ptr(in.matrices[0]));
-    glUniformMatrix4fv(program.uniform(gpu::kMeshUniformNames[gpu::u_placement]), 1, GL_FALSE, glm::value_ptr(identity));
-    glUniformMatrix4fv(program.uniform(gpu::kMeshUniformNames[gpu::u_view_projection]), 1, GL_FALSE,
-                       glm::value_ptr(identity));
     gpu::FeedbackBuffers feedback;
-    feedback.capture(buffers, positions, normals);
-    gpu::check_gl("reading skinning.vert back");
+    lab_host::skin_with_lab_shader(program, buffers, in.matrices, feedback, positions, normals);
   }
 
  private:

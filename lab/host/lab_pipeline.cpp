@@ -189,9 +189,11 @@ LabPose::Side pose_side(const LabFunctions& f, const LabScene::Side& s, const Po
   if (!check.ok(LabFunctionId::local_to_global, bind_global.size() == joints,
                 count_text(bind_global.size(), "frames", joints)))
     bind_global = ref.local_to_global(s.bind_local, s.parents);
-  ::lab::skeleton_geometry binded = f.binded_skeleton(p.global, bind_global);
-  if (!check.ok(LabFunctionId::binded_skeleton, binded.size() == joints, count_text(binded.size(), "frames", joints)))
-    binded = ref.binded_skeleton(p.global, bind_global);
+  p.binded = f.binded_skeleton(p.global, bind_global);
+  if (!check.ok(LabFunctionId::binded_skeleton, p.binded.size() == joints,
+                count_text(p.binded.size(), "frames", joints)))
+    p.binded = ref.binded_skeleton(p.global, bind_global);
+  const ::lab::skeleton_geometry& binded = p.binded;
   p.positions = f.apply_skinning(s.mesh, binded);
   if (!check.ok(LabFunctionId::apply_skinning, p.positions.size() == s.mesh.positions.size(),
                 count_text(p.positions.size(), "positions", s.mesh.positions.size()) + " vertices"))
@@ -297,6 +299,7 @@ void write_side(WireWriter& out, const LabPose::Side& p) {
   out.pod(p.key);
   out.pod(p.alpha);
   out.array(p.global);
+  out.array(p.binded);
   out.array(p.bones);
   out.array(p.positions);
 }
@@ -305,6 +308,7 @@ void read_side(WireReader& in, LabPose::Side& p) {
   p.key = in.pod<std::int32_t>();
   p.alpha = in.pod<float>();
   in.array(p.global);
+  in.array(p.binded);
   in.array(p.bones);
   in.array(p.positions);
 }

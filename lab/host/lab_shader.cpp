@@ -2,7 +2,11 @@
 
 #include <regex>
 
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/model/cylinder.hpp"
 #include "core/model/skin_weights.hpp"
+#include "gpu/context.hpp"
 #include "gpu/shader_interface.hpp"
 
 namespace skinlab::lab_host {
@@ -75,6 +79,33 @@ gpu::ShaderProgram build_lab_shader(const std::string& text, const std::string& 
     const auto link = what.find("does not link: ");
     throw LabShaderError(path + ": " + (link == std::string::npos ? what : "does not link: " + what.substr(link + 15)));
   }
+}
+
+void skin_with_lab_shader(const gpu::ShaderProgram& program, const gpu::MeshBuffers& mesh,
+                          std::span<const glm::mat4> matrices, gpu::FeedbackBuffers& feedback,
+                          std::vector<glm::vec3>& positions, std::vector<glm::vec3>& normals) {
+  program.use();
+  const glm::mat4 identity(1.0f);
+  glUniformMatrix4fv(program.uniform(gpu::skinning_uniform::skinning), static_cast<GLsizei>(matrices.size()), GL_FALSE,
+                     glm::value_ptr(matrices[0]));
+  glUniformMatrix4fv(program.uniform(gpu::kMeshUniformNames[gpu::u_placement]), 1, GL_FALSE, glm::value_ptr(identity));
+  glUniformMatrix4fv(program.uniform(gpu::kMeshUniformNames[gpu::u_view_projection]), 1, GL_FALSE,
+                     glm::value_ptr(identity));
+  feedback.capture(mesh, positions, normals);
+  glUseProgram(0);
+  gpu::check_gl("reading skinning.vert back");
+}
+
+void try_lab_shader(const std::string& text, const std::string& path, int max_joints) {
+  const std::unique_ptr<gpu::GlContext> context = gpu::create_headless_context();
+  const gpu::ShaderProgram program = build_lab_shader(text, path, max_joints);
+  const Mesh mesh = build_cylinder_mesh(1.0f, 2.0f, 6, 3);
+  const SkinWeights weights = cylinder_weights(mesh, CylinderWeights::linear, 2.0f, 1.0f);
+  const gpu::MeshBuffers buffers(mesh, weights);
+  const std::vector<glm::mat4> matrices(static_cast<std::size_t>(max_joints), glm::mat4(1.0f));
+  gpu::FeedbackBuffers feedback;
+  std::vector<glm::vec3> positions, normals;
+  skin_with_lab_shader(program, buffers, matrices, feedback, positions, normals);
 }
 
 }  // namespace skinlab::lab_host

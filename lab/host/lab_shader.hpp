@@ -7,8 +7,15 @@
 #include <string>
 #include <string_view>
 
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
 #include "core/error.hpp"
+#include "gpu/mesh_buffers.hpp"
 #include "gpu/shader_program.hpp"
+#include "gpu/transform_feedback.hpp"
 
 namespace skinlab::lab_host {
 
@@ -30,5 +37,18 @@ struct LabShaderError : Error {
 // linked with tf_position and tf_normal captured by transform feedback, on the
 // current context. Throws LabShaderError.
 gpu::ShaderProgram build_lab_shader(const std::string& text, const std::string& path, int max_joints);
+
+// `program` (build_lab_shader's) run over `mesh`'s rest vertices with the skinning
+// matrices S_j `matrices` (as many as its MAX_JOINTS), placement and view-projection
+// the identity: its tf_position and tf_normal read back by transform feedback.
+void skin_with_lab_shader(const gpu::ShaderProgram& program, const gpu::MeshBuffers& mesh,
+                          std::span<const glm::mat4> matrices, gpu::FeedbackBuffers& feedback,
+                          std::vector<glm::vec3>& positions, std::vector<glm::vec3>& normals);
+
+// A shader tried before a viewer takes it (the lab worker's child, lab/worker): on
+// a headless context of its own, `text` built for `max_joints` joints and run once
+// over a small cylinder. Throws LabShaderError; a shader that hangs the driver
+// hangs the caller (a child process with a time limit).
+void try_lab_shader(const std::string& text, const std::string& path, int max_joints);
 
 }  // namespace skinlab::lab_host

@@ -2,14 +2,16 @@
 // What the viewer and its lab worker (lab/worker/main.cpp) say on their pipes:
 // frames of a 32-bit length (native order) then that many bytes, the first a kind.
 //   viewer -> worker: 'S' SceneRequest      'P' PoseRequest      (lab_pipeline.hpp)
+//                     'V' max_joints (int32) path text          (skinning.vert to try)
 //   worker -> viewer: 'S' states scene      'P' states pose      'E' message
+//                     'V' ok (bool) message  (the shader's first error, or why it was refused)
 // One answer for each request, in order.
 #include <string>
 #include <string_view>
 
 namespace skinlab::lab_host {
 
-inline constexpr char kSceneRequest = 'S', kPoseRequest = 'P', kErrorAnswer = 'E';
+inline constexpr char kSceneRequest = 'S', kPoseRequest = 'P', kShaderRequest = 'V', kErrorAnswer = 'E';
 
 // Blocking, for the worker: false at the end of the input (or on an error).
 bool read_frame(int fd, std::string& payload);

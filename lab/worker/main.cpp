@@ -22,6 +22,7 @@
 #include "lab/host/child_process.hpp"
 #include "lab/host/lab_library.hpp"
 #include "lab/host/lab_pipeline.hpp"
+#include "lab/host/lab_shader.hpp"
 #include "lab/host/lab_worker_protocol.hpp"
 
 using namespace skinlab;
@@ -78,6 +79,38 @@ std::string answer(const LabFunctions& student, FunctionStates& states, LabScene
   return tagged(kErrorAnswer, "every function failed");
 }
 
+// skinning.vert tried on a headless context in a child: a shader that hangs or
+// crashes the driver is refused, not given to the viewer.
+std::string try_shader(WireReader& request, const ChildLimits& limits) {
+  const auto max_joints = request.pod<std::int32_t>();
+  const std::string path = request.string();
+  const std::string text = request.string();
+  WireWriter out;
+  if (!request.ok()) {
+    out.pod(false);
+    out.string("a shader request the worker cannot read");
+    return tagged(kShaderRequest, out.take());
+  }
+  const ChildOutcome outcome = run_in_child(
+      [&](ChildChannel& channel) {
+        channel.entering("skinning.vert");
+        try {
+          try_lab_shader(text, path, max_joints);
+          channel.reply("");
+        } catch (const LabShaderError& e) {
+          channel.reply(e.what());
+        }
+        channel.left();
+      },
+      limits);
+  out.pod(outcome.end == ChildEnd::replied && outcome.payload.empty());
+  if (outcome.end == ChildEnd::replied)
+    out.string(outcome.payload);
+  else
+    out.string(path + ": refused: " + outcome.describe());
+  return tagged(kShaderRequest, out.take());
+}
+
 ChildLimits frame_limits() {
   ChildLimits limits;
   limits.cpu_seconds = 2.0;
@@ -119,7 +152,9 @@ int main(int argc, char** argv) {
   while (read_frame(0, request)) {
     if (request.empty()) continue;
     WireReader in(std::string_view(request).substr(1));
-    if (!write_frame(answers, answer(library->functions(), states, scene, request[0], in, limits))) return 1;
+    const std::string reply = request[0] == kShaderRequest ? try_shader(in, limits)
+                                                           : answer(library->functions(), states, scene, request[0], in, limits);
+    if (!write_frame(answers, reply)) return 1;
   }
   return 0;
 }

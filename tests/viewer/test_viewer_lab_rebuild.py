@@ -3,7 +3,8 @@ mistake (Q18's product order) is rebuilt in the background and its code is in us
 (the printed error becomes the mistake's), with the camera and the time unchanged (no
 new view line, the same key); a file saved with a compile error keeps the last good
 code running (a step forward shows the mistake's error at the next key) and prints
-its first error with the file and line."""
+its first error with the file and line; skinning.vert saved with a syntax error is
+refused with its line while the last good program stays."""
 import math
 import os
 import sys
@@ -66,6 +67,21 @@ with Xvfb() as x, Viewer(["--lab", lab, "--question", "Q19", "--size", "800x400"
         # At 90 degrees: L sin(45 degrees) apart.
         check(abs(e.max - LENGTH * math.sin(math.radians(45))) < 1e-3, f"the last good code is not in use: {e}")
         viewer.settle("frames after the failed build", frames=3)
+
+        # The file mended, then skinning.vert saved with a syntax error: the shader's line,
+        # the build itself fine (the last good program draws on).
+        labtest.replace_in(skeleton, "skeleton_geometry inversed( this is not C++", "skeleton_geometry inversed(")
+        lines = lines_until(viewer, "lab shader ready", "the mended build's shader")
+        check(any(event_of(line) == "lab built" for line in lines), f"no rebuild after mending: {lines}")
+        shader = os.path.join(lab, "skinning.vert")
+        broken_line = labtest.line_of(shader, "vec4 position = blended * vec4(a_position, 1.0);")
+        labtest.replace_in(shader, "vec4 position = blended * vec4(a_position, 1.0);",
+                           "vec4 position = blended * vec4(a_position, 1.0) oops;")
+        lines = lines_until(viewer, "lab shader failed", "the broken shader's error")
+        print(lines[-1])
+        check(any(event_of(line) == "lab built" for line in lines), f"no rebuild after saving the shader: {lines}")
+        check(f"skinning.vert:{broken_line}:" in lines[-1], f"the shader's error does not name line {broken_line}")
+        viewer.settle("frames after the broken shader", frames=3)
     finally:
         display.close()
 print("ok")
