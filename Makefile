@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all bootstrap configure build run test clean grade fuzz asan test-asan
+.PHONY: all bootstrap configure build run test clean grade lab-run fuzz asan test-asan
 
 all: build
 
@@ -28,6 +28,10 @@ LAB ?= lab/student
 grade: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target skinlab-cli
 	@$(BUILD)/bin/skinlab-cli grade --lab $(LAB)
+# The viewer on the lab's code (docs/lab.md): rebuilt as its files are saved.
+lab-run: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target skinlab skinlab-cli
+	$(BUILD)/bin/skinlab --lab $(LAB)
 
 clean:
 	rm -rf $(BUILD)

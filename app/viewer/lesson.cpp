@@ -319,6 +319,12 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   app.settings().split_left = s.split_left;
   app.settings().split_right = s.split_right;
   app.settings().split_weights = s.split_weights;
+  // --lab: a cylinder step without a comparison of its own shows the student's result
+  // for it beside the reference's.
+  if (app.lab() && s.subject == Subject::cylinder && !s.split) {
+    app.settings().split = true;
+    app.settings().split_differs = SplitSetting::lab;
+  }
   app.animation().held_blink = app.can_blink() ? s.blink : 0.0f;
   if (Player* p = app.player()) {
     const Model& m = p->model();

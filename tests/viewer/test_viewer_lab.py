@@ -6,7 +6,8 @@
 - The solution with Q18's product order swapped (multiply gives b_j a_j): the error is
   non-zero on exactly the vertices that move, the printed maximum equals the maximum
   over vertices of the distance between the two pipelines' positions computed here,
-  independently, and the grade the panel shows names the mistake."""
+  independently, and the grade the panel shows names the mistake.
+- A lesson step in lab mode shows the student's result beside the reference's."""
 import math
 import os
 import sys
@@ -19,6 +20,7 @@ import labtest  # noqa: E402
 labtest.require_solution()
 W, H = 800, 400
 out_dir = tmpdir()
+run_lines = []  # the last run's stdout lines
 
 # The viewer's cylinder (its defaults): radius 4, length 50; the solution's
 # build_cylinder makes 40 rings of 40 vertices, ring i at z = 50 i / 39.
@@ -30,6 +32,7 @@ def lab_run(name, lab, *args):
     its picture and its lab lines by event."""
     path = os.path.join(out_dir, name + ".png")
     out, _ = run(["--lab", lab, "--size", f"{W}x{H}", "--frames", "2", "--screenshot", path, *args], env)
+    run_lines[:] = out.splitlines()
     lines = {}
     for line in out.splitlines():
         event = event_of(line)
@@ -102,6 +105,15 @@ with Xvfb() as x:
     check("lab fault" not in lines, f"the solution has faults: {lines.get('lab fault')}")
     graded = lines.get("lab graded", [""])[-1]
     check(graded.endswith("lab graded 16 of 16"), f"the solution's grade: {graded!r}")
+
+    # A lesson step in lab mode: the student's result for it beside the reference's.
+    image, lines = lab_run("solution-lesson", labtest.SOLUTION, "--lesson", "skinning", "--show", "mesh")
+    check(any(line.startswith("skinlab: lesson step 6 of") for line in run_lines), "no lesson step line")
+    w, h, rows = image
+    left, right = halves((w, h * 2 // 5, rows[:h * 2 // 5]))  # above the lesson's window
+    check(count_differing(left, right) == 0, "the lesson's step: the solution's half and the reference's differ")
+    check(count_differing(left, (left[0], left[1], [[left[2][0][0]] * left[0]] * left[1])) > 0.02 * W * H / 2,
+          "the lesson's step shows no split view of the model")
 
     error_view, lines = lab_run("solution-error", labtest.SOLUTION, "--question", "Q19", "--show", "mesh")
     check(off_zero(error_view) == 0, f"the solution's error view has {off_zero(error_view)} pixels off zero")

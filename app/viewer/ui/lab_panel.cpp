@@ -39,7 +39,26 @@ void build_lines(const LabSession& lab) {
   }
 }
 
-void function_rows(const LabSession& lab) {
+// Q28: which program the GPU path's student half draws with.
+void shader_line(const ViewerApp& app) {
+  ImGui::Text("Q28  skinning.vert:");
+  ImGui::SameLine();
+  if (app.lab()->shader_not_started())
+    ImGui::TextColored(kGrey, "not started (GPU path: your apply_skinning stands in)");
+  else if (app.lab_shader_in_use())
+    ImGui::TextColored(kGreen, "yours, on the GPU path");
+  else
+    ImGui::TextColored(kGrey, "not in use yet");
+  if (!app.lab_shader_error().empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::TextWrapped("%s%s", app.lab_shader_error().c_str(),
+                       app.lab_shader_in_use() ? " (the last good program draws)" : "");
+    ImGui::PopStyleColor();
+  }
+}
+
+void function_rows(const ViewerApp& app) {
+  const LabSession& lab = *app.lab();
   if (!ImGui::TreeNodeEx("your functions", ImGuiTreeNodeFlags_DefaultOpen)) return;
   for (int i = 0; i < lab_host::kLabFunctionCount; ++i) {
     const lab_host::FunctionState& f = lab.states()[static_cast<std::size_t>(i)];
@@ -57,6 +76,7 @@ void function_rows(const LabSession& lab) {
         break;
     }
   }
+  shader_line(app);
   ImGui::TreePop();
 }
 
@@ -145,7 +165,7 @@ void lab_section(ViewerApp& app, float aspect) {
   if (!ImGui::CollapsingHeader("lab", ImGuiTreeNodeFlags_DefaultOpen)) return;
   build_lines(*app.lab());
   view_controls(app, aspect);
-  function_rows(*app.lab());
+  function_rows(app);
   if (ImGui::TreeNodeEx("questions", ImGuiTreeNodeFlags_DefaultOpen)) {
     question_list(app, aspect);
     ImGui::TreePop();
