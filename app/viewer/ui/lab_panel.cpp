@@ -1,6 +1,8 @@
 #include "app/viewer/ui/lab_panel.hpp"
 
 #include <cstdio>
+#include <string>
+#include <string_view>
 
 #include <imgui.h>
 
@@ -13,6 +15,18 @@ namespace {
 
 const ImVec4 kRed(1.0f, 0.45f, 0.4f, 1.0f), kGreen(0.5f, 0.9f, 0.5f, 1.0f), kGrey(0.65f, 0.65f, 0.65f, 1.0f);
 
+// The compiler's quotes (‘’, UTF-8) as ', which the panel's font has.
+std::string plain_quotes(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const bool quote = text.compare(i, 3, "\u2018") == 0 || text.compare(i, 3, "\u2019") == 0;
+    out.push_back(quote ? '\'' : text[i]);
+    if (quote) i += 2;
+  }
+  return out;
+}
+
 void build_lines(const LabSession& lab) {
   ImGui::TextWrapped("lab: %s", lab.dir().c_str());
   if (lab.building()) {
@@ -20,7 +34,7 @@ void build_lines(const LabSession& lab) {
   } else if (!lab.build_error().empty()) {
     ImGui::TextColored(kRed, "build failed, the last good code runs:");
     ImGui::PushStyleColor(ImGuiCol_Text, kRed);
-    ImGui::TextWrapped("%s", lab.build_error().c_str());
+    ImGui::TextWrapped("%s", plain_quotes(lab.build_error()).c_str());
     ImGui::PopStyleColor();
   } else if (lab.builds() > 0) {
     ImGui::TextColored(kGreen, "built: your code is in use");
@@ -33,7 +47,7 @@ void build_lines(const LabSession& lab) {
   if (ImGui::TreeNode("compiler output")) {
     ImGui::BeginChild("##output", ImVec2(-1.0f, 8.0f * ImGui::GetTextLineHeightWithSpacing()), true,
                       ImGuiWindowFlags_HorizontalScrollbar);
-    for (const std::string& line : lab.build_output()) ImGui::TextUnformatted(line.c_str());
+    for (const std::string& line : lab.build_output()) ImGui::TextUnformatted(plain_quotes(line).c_str());
     ImGui::EndChild();
     ImGui::TreePop();
   }
