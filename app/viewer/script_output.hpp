@@ -52,7 +52,8 @@
 //                                               student's and the reference's CPU-skinned positions;
 //                                               N the vertices farther apart than rounding
 //                                               (LabSession::rounding())
-//   skinlab: lab graded P of T[: Q MISTAKE, ...] the lab panel's grade ended: P of T questions pass;
+//   skinlab: lab graded P of T[: Q MISTAKE, ...]
+//                                               the lab panel's grade ended: P of T questions pass;
 //                                               each other one with its named mistake, or its status
 //                                               (fail, not_started, crashed, timeout) when none is named
 //   skinlab: lab grade failed: WHY              ... it could not run (a build error: its first line)
