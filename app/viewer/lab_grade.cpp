@@ -31,6 +31,18 @@ std::string program_beside_self(const char* name, const char* env) {
   return name;
 }
 
+int spawn_unblocked(pid_t& pid, char* const argv[], const posix_spawn_file_actions_t& actions) {
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+  const int err = posix_spawnp(&pid, argv[0], &actions, &attr, argv, environ);
+  posix_spawnattr_destroy(&attr);
+  return err;
+}
+
 LabGrade::LabGrade(std::string dir) : dir_(std::move(dir)), thread_([this] { run(); }) {}
 
 LabGrade::~LabGrade() { thread_.join(); }
@@ -54,16 +66,9 @@ int run_capturing(const std::vector<std::string>& args, std::string& out, std::s
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, o[1], 1);
   posix_spawn_file_actions_adddup2(&actions, e[1], 2);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = -1;
-  const int spawn_error = posix_spawnp(&pid, argv[0], &actions, &attr, argv.data(), environ);
+  const int spawn_error = spawn_unblocked(pid, argv.data(), actions);
   posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
   close(o[1]);
   close(e[1]);
   if (spawn_error != 0) {

@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include <spawn.h>
+
 namespace skinlab::viewer {
 
 struct GradedQuestion {
@@ -45,6 +47,10 @@ class LabGrade {
 
 // The report's JSON (skinlab-cli grade --json) as a LabGradeReport; throws Error.
 LabGradeReport parse_grade_report(const std::string& json);
+
+// posix_spawnp of argv[0] with `actions` and every signal unblocked (the viewer's
+// threads may block some, and a child inherits the mask): 0, or the error number.
+int spawn_unblocked(pid_t& pid, char* const argv[], const posix_spawn_file_actions_t& actions);
 
 // The program `name` beside this one (the build's bin/), or `name` on the PATH;
 // `env` names a variable that overrides it when set.

@@ -15,8 +15,6 @@
 #include "app/viewer/lab_grade.hpp"
 #include "core/error.hpp"
 
-extern char** environ;
-
 namespace skinlab::viewer {
 
 std::string lab_worker_program() { return program_beside_self("skinlab-lab-worker", "SKINLAB_LAB_WORKER"); }
@@ -35,15 +33,8 @@ LabWorkerClient::LabWorkerClient(const lab_host::BuiltLab& built) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[1], 0);
   posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);  // the viewer's threads may block some
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-  const int err = posix_spawnp(&pid_, program.c_str(), &actions, &attr, argv.data(), environ);
+  const int err = spawn_unblocked(pid_, argv.data(), actions);
   posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
   close(fds[1]);
   if (err != 0) {
     close(fds[0]);

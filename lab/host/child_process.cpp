@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "lab/host/lab_worker_protocol.hpp"
 #include "lab/lab.hpp"
 
 namespace skinlab::lab_host {
@@ -88,15 +89,7 @@ void ChildChannel::send(char tag, std::string_view bytes) {
   std::string frame(1, tag);
   frame.append(reinterpret_cast<const char*>(&n), sizeof n);
   frame.append(bytes);
-  const char* p = frame.data();
-  std::size_t left = frame.size();
-  while (left > 0) {
-    const ssize_t w = write(fd_, p, left);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) std::_Exit(111);  // the parent is gone
-    p += w;
-    left -= static_cast<std::size_t>(w);
-  }
+  if (!write_all(fd_, frame)) std::_Exit(111);  // the parent is gone
 }
 
 void ChildChannel::entering(std::string_view function) { send(kEntering, function); }

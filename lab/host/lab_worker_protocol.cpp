@@ -30,12 +30,9 @@ bool read_frame(int fd, std::string& payload) {
   return read_all(fd, payload.data(), n);
 }
 
-bool write_frame(int fd, std::string_view payload) {
-  const auto n = static_cast<std::uint32_t>(payload.size());
-  std::string frame(reinterpret_cast<const char*>(&n), sizeof n);
-  frame.append(payload);
-  const char* p = frame.data();
-  std::size_t left = frame.size();
+bool write_all(int fd, std::string_view bytes) {
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
   while (left > 0) {
     const ssize_t w = write(fd, p, left);
     if (w < 0 && errno == EINTR) continue;
@@ -44,6 +41,13 @@ bool write_frame(int fd, std::string_view payload) {
     left -= static_cast<std::size_t>(w);
   }
   return true;
+}
+
+bool write_frame(int fd, std::string_view payload) {
+  const auto n = static_cast<std::uint32_t>(payload.size());
+  std::string frame(reinterpret_cast<const char*>(&n), sizeof n);
+  frame.append(payload);
+  return write_all(fd, frame);
 }
 
 bool FrameAssembler::next(std::string& payload) {

@@ -13,6 +13,9 @@ namespace skinlab::lab_host {
 
 inline constexpr char kSceneRequest = 'S', kPoseRequest = 'P', kShaderRequest = 'V', kErrorAnswer = 'E';
 
+// All of `bytes` to `fd` (blocking, through EINTR); false when it cannot be written.
+bool write_all(int fd, std::string_view bytes);
+
 // Blocking, for the worker: false at the end of the input (or on an error).
 bool read_frame(int fd, std::string& payload);
 bool write_frame(int fd, std::string_view payload);
