@@ -174,6 +174,18 @@ void Renderer::draw_model_deformed(RenderModel& rm, const Pose& pose, std::span<
   draw(rm, pose, positions.data(), normals.data(), placement);
 }
 
+void Renderer::draw_skeleton(RenderModel& rm, const Pose& pose, const glm::mat4& placement) {
+  Impl& m = *impl_;
+  if (!m.in_frame) throw Error("Renderer::draw_skeleton outside begin_frame/end_frame");
+  check_pose(rm, pose);
+  DisplayOptions d = m.frame.display;
+  d.skeleton = true;
+  d.joint_axes = d.bind_ghost = false;
+  m.overlay().draw(*rm.model_, pose, placement, d, 0.06f * rm.motion_bounds().diagonal(), rm.overlay_vertices_,
+                   m.scene.view_projection, m.frame.size);
+  glBindVertexArray(0);
+}
+
 void Renderer::replace_weights(RenderModel& rm, const SkinWeights& weights) { rm.buffers_.update_weights(weights); }
 
 void Renderer::draw_mesh(const MeshBuffers& mesh, const glm::mat4& placement) {

@@ -45,12 +45,17 @@ int spawn_unblocked(pid_t& pid, char* const argv[], const posix_spawn_file_actio
 
 LabGrade::LabGrade(std::string dir) : dir_(std::move(dir)), thread_([this] { run(); }) {}
 
-LabGrade::~LabGrade() { thread_.join(); }
+LabGrade::~LabGrade() {
+  // A viewer closing while it grades does not wait for the grade: the grader goes,
+  // its question's child with it (its pipe to the grader closes).
+  if (const pid_t pid = child_.load(); pid > 0 && !finished_) kill(pid, SIGKILL);
+  thread_.join();
+}
 
 namespace {
 
 // Runs `args`, its standard output and standard error read to their ends; its exit status.
-int run_capturing(const std::vector<std::string>& args, std::string& out, std::string& err) {
+int run_capturing(const std::vector<std::string>& args, std::string& out, std::string& err, std::atomic<pid_t>& child) {
   int o[2], e[2];
   if (pipe2(o, O_CLOEXEC) != 0) throw Error(std::string("cannot start the grader: ") + std::strerror(errno));
   if (pipe2(e, O_CLOEXEC) != 0) {
@@ -69,6 +74,7 @@ int run_capturing(const std::vector<std::string>& args, std::string& out, std::s
   pid_t pid = -1;
   const int spawn_error = spawn_unblocked(pid, argv.data(), actions);
   posix_spawn_file_actions_destroy(&actions);
+  if (spawn_error == 0) child = pid;
   close(o[1]);
   close(e[1]);
   if (spawn_error != 0) {
@@ -103,6 +109,7 @@ int run_capturing(const std::vector<std::string>& args, std::string& out, std::s
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  child = -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -112,7 +119,7 @@ void LabGrade::run() {
   try {
     std::string out, err;
     const int status = run_capturing({program_beside_self("skinlab-cli", "SKINLAB_CLI"), "grade", "--lab", dir_, "--json"},
-                                     out, err);
+                                     out, err, child_);
     if (status == 0 || status == 1) {
       report_ = parse_grade_report(out);
     } else {

@@ -27,7 +27,7 @@ struct LabGradeReport {
 class LabGrade {
  public:
   explicit LabGrade(std::string dir);  // starts grading
-  ~LabGrade();                         // waits for it
+  ~LabGrade();                         // stops it (the grader killed) and waits
   LabGrade(const LabGrade&) = delete;
   LabGrade& operator=(const LabGrade&) = delete;
 
@@ -42,6 +42,7 @@ class LabGrade {
   std::optional<LabGradeReport> report_;
   std::string error_;
   std::atomic<bool> finished_{false};
+  std::atomic<pid_t> child_{-1};  // the grader while it runs
   std::thread thread_;
 };
 

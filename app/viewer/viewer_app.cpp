@@ -390,6 +390,9 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* mod
     const std::vector<glm::vec3>& normals = gpu_path ? lab_gpu_normals_ : side.normals;
     const bool error_view = lab_side == 0 && settings_.lab_error_view && lab_error_model_;
     renderer_->draw_model_deformed(error_view ? *lab_error_model_ : *render_model_, side.pose, positions, normals);
+    // The student's skeleton over the reference's, where a joint is elsewhere.
+    if (lab_side == 1 && frame.display.skeleton && lab_skeletons_differ_)
+      renderer_->draw_skeleton(*render_model_, lab_sides_[0].pose);
     renderer_->end_frame();
     return;
   }
@@ -510,6 +513,10 @@ void ViewerApp::take_lab_pose() {
     for (std::size_t j = 0; j < answer.global.size(); ++j) side.pose.global[j] = {answer.global[j].rotation, answer.global[j].translation};
     side.normals = compute_vertex_normals(answer.positions, m.mesh.indices);  // the sheet's fill_normal after skinning
   }
+  lab_skeletons_differ_ = false;
+  for (std::size_t j = 0; j < p.student.global.size(); ++j)
+    lab_skeletons_differ_ = lab_skeletons_differ_ || glm::length(p.student.global[j].translation -
+                                                                 p.reference.global[j].translation) > lab_->rounding();
   // The GPU path: the student's skinning.vert over the student's mesh, with the student's S_j.
   lab_gpu_drawn_ = false;
   if (lab_program_ && lab_student_buffers_ && settings_.display.skinning == gpu::Skinning::gpu &&
