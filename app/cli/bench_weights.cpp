@@ -78,7 +78,8 @@ int bench_weights(const Options& o, const std::string& course_cat) {
     }
     if (o.has("--candidates"))
       rows.push_back(time_method(s, "heat-geo", [](const Model& model) {
-        return heat_with_geodesic_sources(model.mesh, model.skeleton.parents, model.bind_global, kThreads);
+        WeightsProgress unread;
+        return heat_with_geodesic_sources(model.mesh, model.skeleton.parents, model.bind_global, kThreads, unread);
       }, 2.0 * s.heat_target_s));
   }
   if (o.has("--json")) {

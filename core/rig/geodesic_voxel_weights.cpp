@@ -53,7 +53,9 @@ void sample_segment(const glm::dvec3& a, const glm::dvec3& b, double step, const
   for (int i = 0; i <= m; ++i) visit(a + (b - a) * (static_cast<double>(i) / m));
 }
 
-PointDistances voxel_distances(const RigSurface& s, int threads, int resolution) {
+PointDistances voxel_distances(const RigSurface& s, int threads, int resolution, WeightsProgress& progress,
+                               const GeodesicProgressShares& shares) {
+  progress.begin(WeightsPhase::voxels, shares.voxels, shares.distances);
   const std::size_t n = s.points.size();
   const auto joints = static_cast<std::size_t>(s.joint_count);
   glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
@@ -160,10 +162,11 @@ PointDistances voxel_distances(const RigSurface& s, int threads, int resolution)
   // Dijkstra per joint.
   std::vector<std::vector<float>> field(joints);
   ThreadPool pool(std::max(1, threads));
+  progress.begin(WeightsPhase::distances, shares.distances, shares.weighting, joints);
   pool.run_chunks(pool.size(), joints, 1, [&](std::size_t begin, std::size_t end) {
     using Entry = std::pair<double, std::uint32_t>;
     std::vector<double> dist;
-    for (std::size_t j = begin; j < end; ++j) {
+    for (std::size_t j = begin; j < end; progress.advance(), ++j) {
       if (seeds[j].empty()) continue;
       dist.assign(domain, HUGE_VAL);
       std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
@@ -213,6 +216,9 @@ PointDistances voxel_distances(const RigSurface& s, int threads, int resolution)
     }
   }
   // 4. The points: trilinear blends of the 8 centres around each.
+  // A step every kPointsStep points, and one for the weights from the distances.
+  constexpr std::size_t kPointsStep = 4096;
+  progress.begin(WeightsPhase::weighting, shares.weighting, shares.end, (n + kPointsStep - 1) / kPointsStep + 1);
   PointDistances out;
   out.cell = g.h;
   out.distance.assign(n * joints, kUnreached);
@@ -246,6 +252,7 @@ PointDistances voxel_distances(const RigSurface& s, int threads, int resolution)
       }
     }
     if (any) out.reach[i] = solid_reach[g.index(g.cell_of(s.points[i]))] ? Reach::solid : Reach::outside;
+    if ((i + 1) % kPointsStep == 0 || i + 1 == n) progress.advance();
   }
   return out;
 }
@@ -284,11 +291,13 @@ void count_reach(WeightsReport& r, Reach reach) {
 template <class Weigh>
 ComputedWeights with_voxel_distances(const Mesh& mesh, std::span<const int> parents,
                                      std::span<const RigidFrame> bind_global, int threads, int grid,
+                                     WeightsProgress& progress, const GeodesicProgressShares& shares,
                                      const Weigh& weigh) {
+  progress.begin(WeightsPhase::surface, 0.0f, shares.voxels);
   const RigSurface s = make_rig_surface(mesh, parents, bind_global);
   ComputedWeights out = empty_result(mesh, s, grid);
   if (s.bones.empty()) return out;
-  const PointDistances pd = voxel_distances(s, threads, grid);
+  const PointDistances pd = voxel_distances(s, threads, grid, progress, shares);
   for (const Reach reach : pd.reach) count_reach(out.report, reach);
   weigh(s, pd, out);
   return out;
@@ -297,9 +306,10 @@ ComputedWeights with_voxel_distances(const Mesh& mesh, std::span<const int> pare
 }  // namespace
 
 ComputedWeights geodesic_voxel_weights(const Mesh& mesh, std::span<const int> parents,
-                                       std::span<const RigidFrame> bind_global, int threads, int grid) {
-  return with_voxel_distances(mesh, parents, bind_global, threads, grid,
-                              [](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
+                                       std::span<const RigidFrame> bind_global, int threads,
+                                       WeightsProgress& progress, int grid) {
+  return with_voxel_distances(mesh, parents, bind_global, threads, grid, progress, kGeodesicProgress,
+                              [&progress](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
                                 const auto joints = static_cast<std::size_t>(s.joint_count);
                                 std::vector<std::vector<JointWeight>> rows(s.points.size());
                                 for (std::size_t i = 0; i < s.points.size(); ++i) {
@@ -318,13 +328,15 @@ ComputedWeights geodesic_voxel_weights(const Mesh& mesh, std::span<const int> pa
                                   keep_largest(rows[i]);
                                 }
                                 out.weights = rows_to_vertices(s, rows);
+                                progress.advance();
                               });
 }
 
 ComputedWeights heat_with_geodesic_sources(const Mesh& mesh, std::span<const int> parents,
-                                           std::span<const RigidFrame> bind_global, int threads, int grid) {
-  return with_voxel_distances(mesh, parents, bind_global, threads, grid,
-                              [threads](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
+                                           std::span<const RigidFrame> bind_global, int threads,
+                                           WeightsProgress& progress, int grid) {
+  return with_voxel_distances(mesh, parents, bind_global, threads, grid, progress, kGeodesicSourcesProgress,
+                              [threads, &progress](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
                                 const auto joints = static_cast<std::size_t>(s.joint_count);
                                 HeatSources sources;
                                 for (std::size_t i = 0; i < s.points.size(); ++i) {
@@ -343,7 +355,7 @@ ComputedWeights heat_with_geodesic_sources(const Mesh& mesh, std::span<const int
                                   for (const int j : chosen)
                                     sources.add_share(j, 1.0 / static_cast<double>(chosen.size()));
                                 }
-                                out.weights = rows_to_vertices(s, diffuse_heat(s, sources, threads));
+                                out.weights = rows_to_vertices(s, diffuse_heat(s, sources, threads, progress, kGeodesicSourcesHeatProgress));
                                 out.report.max_influences = max_influences(out.weights);
                               });
 }

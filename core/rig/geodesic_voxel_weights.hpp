@@ -25,7 +25,9 @@
 // Vertices sharing a position are one point: seams get one row.
 #include <span>
 
+#include "core/rig/heat_diffusion.hpp"
 #include "core/rig/weight_method.hpp"
+#include "core/rig/weights_progress.hpp"
 
 namespace skinlab {
 
@@ -35,15 +37,28 @@ inline constexpr double kOutsideCost = 4.0;
 inline constexpr double kFalloff = 0.5;
 inline constexpr double kFalloffPower = 3.0;
 
+// Where the phases start in the progress reported (WeightsProgress), as fractions of
+// the whole: the voxels, the distances (one step a joint), the points' weighting,
+// and where that ends.
+struct GeodesicProgressShares {
+  float voxels, distances, weighting, end;
+};
+// About where they do in time (the cat subdivided twice, 2 threads: the surface and
+// voxels 5%, the distances 35% (most of the time on the cats), the points 60%).
+inline constexpr GeodesicProgressShares kGeodesicProgress{0.03f, 0.06f, 0.4f, 0.99f};
+
 ComputedWeights geodesic_voxel_weights(const Mesh& mesh, std::span<const int> parents,
                                        std::span<const RigidFrame> bind_global, int threads,
-                                       int grid = kGeodesicGrid);
+                                       WeightsProgress& progress, int grid = kGeodesicGrid);
 
 // The same voxel distances turned into bone heat's sources instead (the candidate
 // compared with it, bench weights --candidates): each point heated by the joint
 // nearest through the volume, from that distance (in the normalized units).
+// Its progress: the voxels' phases, then bone heat's factorization and solve.
+inline constexpr GeodesicProgressShares kGeodesicSourcesProgress{0.02f, 0.04f, 0.25f, 0.5f};
+inline constexpr HeatProgressShares kGeodesicSourcesHeatProgress{0.25f, 0.5f, 0.75f, 0.99f};
 ComputedWeights heat_with_geodesic_sources(const Mesh& mesh, std::span<const int> parents,
                                            std::span<const RigidFrame> bind_global, int threads,
-                                           int grid = kGeodesicGrid);
+                                           WeightsProgress& progress, int grid = kGeodesicGrid);
 
 }  // namespace skinlab

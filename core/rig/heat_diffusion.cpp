@@ -82,10 +82,12 @@ std::vector<std::uint32_t> surface_pieces(const RigSurface& s, std::uint32_t& pi
   return piece;
 }
 
-std::vector<std::vector<JointWeight>> diffuse_heat(const RigSurface& s, const HeatSources& src, int threads) {
+std::vector<std::vector<JointWeight>> diffuse_heat(const RigSurface& s, const HeatSources& src, int threads,
+                                                   WeightsProgress& progress, const HeatProgressShares& shares) {
   const std::size_t n = s.points.size();
   std::vector<std::vector<JointWeight>> rows(n);
   if (n == 0) return rows;
+  progress.begin(WeightsPhase::factorization, shares.factorization, shares.solve);
   // The stiffness matrix L (cotangent weights, clamped) and the lumped areas.
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(s.triangles.size() * 12 + n);
@@ -121,6 +123,7 @@ std::vector<std::vector<JointWeight>> diffuse_heat(const RigSurface& s, const He
   entries = {};
   const Factor ldlt(K);
   if (ldlt.info() != Eigen::Success) throw Error("bone heat: the heat equation could not be factored");
+  progress.advance();
 
   // The joints that heat some point, each solved alone.
   std::vector<std::vector<std::uint32_t>> heated(static_cast<std::size_t>(s.joint_count));
@@ -133,6 +136,7 @@ std::vector<std::vector<JointWeight>> diffuse_heat(const RigSurface& s, const He
   std::vector<std::vector<double>> solution(joints.size());
   ThreadPool pool(std::max(1, threads));
   const std::size_t blocks = (joints.size() + kBlock - 1) / kBlock;
+  progress.begin(WeightsPhase::solve, shares.solve, shares.end, blocks);
   pool.run_chunks(pool.size(), blocks, 1, [&](std::size_t begin, std::size_t end) {
     std::vector<double> x, y;
     for (std::size_t block = begin; block < end; ++block) {
@@ -149,6 +153,7 @@ std::vector<std::vector<JointWeight>> diffuse_heat(const RigSurface& s, const He
         solution[c].resize(n);
         for (std::size_t i = 0; i < n; ++i) solution[c][i] = x[i * kBlock + (c - first)];
       }
+      progress.advance();
     }
   });
   for (std::size_t i = 0; i < n; ++i) {

@@ -14,6 +14,7 @@
 
 #include "core/model/skin_weights.hpp"
 #include "core/rig/rig_surface.hpp"
+#include "core/rig/weights_progress.hpp"
 
 namespace skinlab {
 
@@ -52,9 +53,18 @@ inline constexpr double kMinDistance = 1e-4;
 // order of their first point.
 std::vector<std::uint32_t> surface_pieces(const RigSurface& s, std::uint32_t& piece_count);
 
+// Where a computation that ends in diffuse_heat reports its phases to start, as
+// fractions of the whole (WeightsProgress): the sources' phase (bone heat's
+// visibility), the factorization and the solve, and where the solve ends.
+struct HeatProgressShares {
+  float sources, factorization, solve, end;
+};
+
 // Every point's weights: the joints' solutions, each row through keep_largest. Every
 // piece of the surface must have a source (the system is singular otherwise).
-std::vector<std::vector<JointWeight>> diffuse_heat(const RigSurface& s, const HeatSources& sources, int threads);
+// Reports the factorization and then each sweep of the solve to `progress`.
+std::vector<std::vector<JointWeight>> diffuse_heat(const RigSurface& s, const HeatSources& sources, int threads,
+                                                   WeightsProgress& progress, const HeatProgressShares& shares);
 
 // Rows per point to the mesh's rows (point_of).
 SkinWeights rows_to_vertices(const RigSurface& s, const std::vector<std::vector<JointWeight>>& rows);

@@ -58,7 +58,8 @@ PointSource nearest_source(const RigSurface& s, const std::vector<BoneDistance>&
 }  // namespace
 
 ComputedWeights heat_weights(const Mesh& mesh, std::span<const int> parents, std::span<const RigidFrame> bind_global,
-                             int threads) {
+                             int threads, WeightsProgress& progress) {
+  progress.begin(WeightsPhase::surface, 0.0f, kHeatProgress.sources);
   const RigSurface s = make_rig_surface(mesh, parents, bind_global);
   const std::size_t n = s.points.size();
   ComputedWeights out;
@@ -70,6 +71,7 @@ ComputedWeights heat_weights(const Mesh& mesh, std::span<const int> parents, std
   const TriangleBvh bvh(s.points, s.triangles);
   std::vector<PointSource> seen(n), nearest(n);
   ThreadPool pool(std::max(1, threads));
+  progress.begin(WeightsPhase::visibility, kHeatProgress.sources, kHeatProgress.factorization, n);
   pool.run_chunks(pool.size(), n, 256, [&](std::size_t begin, std::size_t end) {
     std::vector<BoneDistance> sorted;
     for (std::size_t i = begin; i < end; ++i) {
@@ -80,6 +82,7 @@ ComputedWeights heat_weights(const Mesh& mesh, std::span<const int> parents, std
       });
       nearest[i] = nearest_source(s, sorted, sorted.size(), [](std::uint32_t) { return true; });
     }
+    progress.advance(end - begin);
   });
 
   // The pieces none of whose points sees a bone take the nearest bone unseen.
@@ -98,7 +101,7 @@ ComputedWeights heat_weights(const Mesh& mesh, std::span<const int> parents, std
     sources.add_point(src.distance > 0.0 || src.joints.empty() ? src.distance : kMinDistance);
     for (const int j : src.joints) sources.add_share(j, 1.0 / static_cast<double>(src.joints.size()));
   }
-  std::vector<std::vector<JointWeight>> rows = diffuse_heat(s, sources, threads);
+  std::vector<std::vector<JointWeight>> rows = diffuse_heat(s, sources, threads, progress, kHeatProgress);
   // A row the solve left empty (no positive value reached it): the nearest bone.
   for (std::size_t i = 0; i < n; ++i)
     if (rows[i].empty()) {

@@ -16,7 +16,9 @@
 //    bone unseen as its source (counted as `fallback`), as does a point alone.
 #include <span>
 
+#include "core/rig/heat_diffusion.hpp"
 #include "core/rig/weight_method.hpp"
+#include "core/rig/weights_progress.hpp"
 
 namespace skinlab {
 
@@ -25,7 +27,12 @@ inline constexpr double kTie = 1e-6;  // bones within (1 + kTie) of the nearest 
 // that sees none stays bounded); seeing none of them, it sees none.
 inline constexpr std::size_t kMaxTried = 8;
 
+// Where its phases start in the progress reported (WeightsProgress): about where
+// they do in time past 20k vertices (the cat subdivided twice, 2 threads: the
+// surface and its BVH 10%, visibility, factorization and solve about 30% each).
+inline constexpr HeatProgressShares kHeatProgress{0.1f, 0.4f, 0.7f, 0.99f};
+
 ComputedWeights heat_weights(const Mesh& mesh, std::span<const int> parents, std::span<const RigidFrame> bind_global,
-                             int threads);
+                             int threads, WeightsProgress& progress);
 
 }  // namespace skinlab

@@ -22,11 +22,15 @@ std::optional<WeightMethod> parse_weight_method(std::string_view name) {
 std::string weight_method_names() { return "heat or geodesic"; }
 
 ComputedWeights compute_weights(const Mesh& mesh, std::span<const int> parents,
-                                std::span<const RigidFrame> bind_global, WeightMethod method, int threads) {
+                                std::span<const RigidFrame> bind_global, WeightMethod method, int threads,
+                                WeightsProgress* progress) {
   const auto start = std::chrono::steady_clock::now();
-  ComputedWeights out = method == WeightMethod::heat ? heat_weights(mesh, parents, bind_global, threads)
-                                                     : geodesic_voxel_weights(mesh, parents, bind_global, threads);
+  WeightsProgress unread;  // when no one reads it
+  WeightsProgress& p = progress ? *progress : unread;
+  ComputedWeights out = method == WeightMethod::heat ? heat_weights(mesh, parents, bind_global, threads, p)
+                                                     : geodesic_voxel_weights(mesh, parents, bind_global, threads, p);
   out.report.max_influences = max_influences(out.weights);
+  p.finish();
   out.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -10,6 +10,7 @@
 #include "core/math/rigid_frame.hpp"
 #include "core/model/mesh.hpp"
 #include "core/model/skin_weights.hpp"
+#include "core/rig/weights_progress.hpp"
 
 namespace skinlab {
 
@@ -42,8 +43,10 @@ struct ComputedWeights {
 };
 
 // The weights of `mesh` for the skeleton `parents` in its bind pose by `method`, on
-// `threads` threads (the same weights, bit for bit, on any number).
+// `threads` threads (the same weights, bit for bit, on any number), reporting how
+// far it has come to `progress` when given (the same weights with or without it).
 ComputedWeights compute_weights(const Mesh& mesh, std::span<const int> parents,
-                                std::span<const RigidFrame> bind_global, WeightMethod method, int threads);
+                                std::span<const RigidFrame> bind_global, WeightMethod method, int threads,
+                                WeightsProgress* progress = nullptr);
 
 }  // namespace skinlab
