@@ -75,13 +75,15 @@ std::shared_ptr<const ComputedWeights> WeightsCache::find(const Model& model, We
 }
 
 std::shared_ptr<const ComputedWeights> computed_weights(const Model& model, WeightMethod method,
-                                                        const WeightsCache* cache) {
+                                                        const WeightsCache* cache, WeightsProgress* progress) {
   const auto compute = [&] {
     return compute_weights(model.mesh, model.skeleton.parents, model.bind_global, method,
-                           ThreadPool::hardware_threads());
+                           ThreadPool::hardware_threads(), progress);
   };
   if (!cache) return std::make_shared<const ComputedWeights>(compute());
-  return cache->cache_.get(weights_key(model, method), compute);
+  auto weights = cache->cache_.get(weights_key(model, method), compute);
+  if (progress) progress->finish();  // found in the cache: nothing left to do
+  return weights;
 }
 
 }  // namespace skinlab

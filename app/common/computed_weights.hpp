@@ -43,15 +43,18 @@ class WeightsCache {
   std::size_t lookups() const { return cache_.lookups(); }
 
  private:
-  friend std::shared_ptr<const ComputedWeights> computed_weights(const Model&, WeightMethod, const WeightsCache*);
+  friend std::shared_ptr<const ComputedWeights> computed_weights(const Model&, WeightMethod, const WeightsCache*,
+                                                                 WeightsProgress*);
   DerivedCache<ComputedWeights> cache_;
 };
 
 // The weights of `model` by `method`: those `cache` keeps (when given), else computed
 // now on the machine's threads (and kept there). Every command and the viewer
-// compute weights here. Throws Error as core/rig does.
+// compute weights here. Throws Error as core/rig does. `progress`, when given, is
+// told how far the computation has come (finished at once when `cache` had them).
 std::shared_ptr<const ComputedWeights> computed_weights(const Model& model, WeightMethod method,
-                                                        const WeightsCache* cache = nullptr);
+                                                        const WeightsCache* cache = nullptr,
+                                                        WeightsProgress* progress = nullptr);
 
 // The model's own weights where it has them (a row per vertex), else `method`'s,
 // computed and kept in `cache`: a mesh without weights of its own (an OBJ without sk

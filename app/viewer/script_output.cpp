@@ -40,6 +40,10 @@ void report_computing_weights(const char* method, const std::string& path) {
   line("computing weights %s %s", method, path.c_str());
 }
 
+void report_weights_progress(const char* method, int percent, const char* phase, const std::string& path) {
+  line("weights progress %s %d%% %s %s", method, percent, phase, path.c_str());
+}
+
 void report_weights_ready(const char* method, const std::string& path) {
   line("weights ready %s %s", method, path.c_str());
 }

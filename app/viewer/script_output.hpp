@@ -15,6 +15,11 @@
 //   skinlab: centres of rotation ready LABEL    cor can draw the current model
 //   skinlab: computing weights METHOD PATH      METHOD's weights (heat, geodesic) for a view,
 //                                               started on a worker (20k vertices and more)
+//   skinlab: weights progress METHOD P% PHASE PATH
+//                                               ... its fraction passed P% (25, 50, 75, 100:
+//                                               each once, in order), in PHASE (surface,
+//                                               visibility, factorization, solve, voxels,
+//                                               distances, weighting, done) when seen
 //   skinlab: weights ready METHOD PATH          a view can draw them (computed, at once or
 //                                               on the worker, or found computed on load)
 //   skinlab: lesson step N of M NAME: TITLE     a lesson step was set up (N 1-based, NAME
@@ -58,6 +63,7 @@ void report_opened(const std::string& path);
 void report_saved(const std::string& path);
 void report_centres_ready(const std::string& label);
 void report_computing_weights(const char* method, const std::string& path);
+void report_weights_progress(const char* method, int percent, const char* phase, const std::string& path);
 void report_weights_ready(const char* method, const std::string& path);
 void report_lesson_step(int step, int count, const char* name, const char* title);  // step from 1
 void report_left_lesson();

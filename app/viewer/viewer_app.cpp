@@ -317,6 +317,8 @@ void ViewerApp::update_weights() {
   while (const auto e = weights_precompute_.take_event()) {
     const char* method = weight_method_name(e->method);
     if (e->kind == WeightsPrecompute::Event::Kind::computing) report_computing_weights(method, e->label);
+    else if (e->kind == WeightsPrecompute::Event::Kind::progress)
+      report_weights_progress(method, e->percent, weights_phase_name(e->phase), e->label);
     else if (e->kind == WeightsPrecompute::Event::Kind::ready) report_weights_ready(method, e->label);
     else std::fprintf(stderr, "skinlab: %s: %s\n", e->label.c_str(), e->error.c_str());
   }

@@ -34,7 +34,16 @@ void WeightsPrecompute::keep(Result result, const std::string& label) {
 }
 
 void WeightsPrecompute::poll() {
-  if (!worker_.joinable() || !shared_->finished.load(std::memory_order_acquire)) return;
+  if (!worker_.joinable()) return;
+  const bool finished = shared_->finished.load(std::memory_order_acquire);  // then the progress is final
+  const WeightsProgress::State p = shared_->progress.state();
+  // Every quarter passed since the last poll, each an event (a slow frame may see several at once).
+  for (int next = percent_reported_ + kProgressStep; next <= 100 && p.fraction * 100.0f >= static_cast<float>(next);
+       next += kProgressStep) {
+    events_.push_back({Event::Kind::progress, computing_.method, computing_label_, {}, next, p.phase});
+    percent_reported_ = next;
+  }
+  if (!finished) return;
   worker_.join();
   keep(std::move(shared_->result), computing_label_);
 }
@@ -48,27 +57,28 @@ std::shared_ptr<const ComputedWeights> WeightsPrecompute::ready(const Model& mod
     keep({known, found, {}}, label);
     return found;
   }
-  const auto compute = [cache = cache_, known](const Model& m) {
+  const auto compute = [cache = cache_, known](const Model& m, WeightsProgress* progress) {
     Result r{known, nullptr, {}};
     try {
-      r.weights = computed_weights(m, known.method, cache.get());
+      r.weights = computed_weights(m, known.method, cache.get(), progress);
     } catch (const std::exception& e) {
       r.error = std::string(weight_method_name(known.method)) + " weights: " + e.what();
     }
     return r;
   };
   if (model.mesh.vertex_count() < background_vertices) {
-    keep(compute(model), label);
+    keep(compute(model, nullptr), label);
     return results_.back().weights;
   }
   shared_ = std::make_shared<Shared>();
   computing_ = known;
   computing_label_ = label;
   started_ = std::chrono::steady_clock::now();
+  percent_reported_ = 0;
   events_.push_back({Event::Kind::computing, method, label, {}});
   // The worker owns a copy of the model and a share of the state: nothing it touches is the caller's.
   worker_ = std::thread([shared = shared_, copy = std::make_shared<const Model>(model), compute] {
-    shared->result = compute(*copy);
+    shared->result = compute(*copy, &shared->progress);
     shared->finished.store(true, std::memory_order_release);
   });
   return nullptr;
@@ -80,6 +90,10 @@ std::optional<WeightMethod> WeightsPrecompute::running_method() const {
 
 double WeightsPrecompute::running_seconds() const {
   return worker_.joinable() ? std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() : 0.0;
+}
+
+WeightsProgress::State WeightsPrecompute::running_progress() const {
+  return worker_.joinable() ? shared_->progress.state() : WeightsProgress::State{};
 }
 
 const std::string& WeightsPrecompute::error(const Model& model, WeightMethod method) const {

@@ -2,8 +2,10 @@
 // A model's automatic weights (app/common/computed_weights.hpp) computed for the
 // views on a worker thread: choosing heat on a large model does not freeze the
 // window. Until they are there the views draw the model's own weights
-// (ViewerApp), the panel says what is computed and for how long, and once done the
-// viewer prints "skinlab: weights ready METHOD MODEL". The results land in the
+// (ViewerApp), the panel shows what is computed, for how long and how far it has
+// come (core/rig/weights_progress.hpp), the viewer prints "skinlab: weights progress
+// METHOD P% PHASE MODEL" as it passes each quarter, and once done "skinlab: weights
+// ready METHOD MODEL". The results land in the
 // viewer's cache of weights, which this object holds, per model and method.
 #include <atomic>
 #include <chrono>
@@ -47,24 +49,30 @@ class WeightsPrecompute {
   std::size_t background_vertices = 20000;
 
   // The computation under way (until the poll() after it finished): its method,
-  // how long it has run, and the model's vertices.
+  // how long it has run, the model's vertices, and how far it has come (its phase
+  // and fraction; the start's when none runs).
   bool running() const { return worker_.joinable(); }
   std::optional<WeightMethod> running_method() const;
   double running_seconds() const;
   std::size_t running_vertices() const { return running() ? computing_.vertices : 0; }
+  WeightsProgress::State running_progress() const;
+  static constexpr int kProgressStep = 25;  // percent: a progress event each time the fraction passes a multiple
 
   // Why `model`'s weights by `method` could not be computed, or empty.
   const std::string& error(const Model& model, WeightMethod method) const;
 
   // What happened since the last call, in order, once each: a computation started on
-  // the worker, or weights became ready (computed, or found computed on load), or a
-  // computation failed (`error` says why).
+  // the worker, its fraction passed `percent` (each multiple of kProgressStep up to
+  // 100, once, in order, in `phase` when poll() saw it), weights became ready
+  // (computed, or found computed on load), or a computation failed (`error` says why).
   struct Event {
-    enum class Kind { computing, ready, failed };
+    enum class Kind { computing, progress, ready, failed };
     Kind kind;
     WeightMethod method;
     std::string label;
     std::string error;
+    int percent = 0;
+    WeightsPhase phase = WeightsPhase::surface;
   };
   std::optional<Event> take_event();
 
@@ -88,7 +96,8 @@ class WeightsPrecompute {
 
   struct Shared {
     std::atomic<bool> finished{false};
-    Result result;  // written by the worker before `finished`
+    WeightsProgress progress;  // the worker's computation reports here, the window's thread reads
+    Result result;             // written by the worker before `finished`
   };
   std::shared_ptr<const WeightsCache> cache_;
   std::vector<Result> results_;  // the latest last, a few kept
@@ -98,6 +107,7 @@ class WeightsPrecompute {
   Known computing_;
   std::string computing_label_;
   std::chrono::steady_clock::time_point started_;
+  int percent_reported_ = 0;  // of the computation under way
 };
 
 }  // namespace skinlab::viewer

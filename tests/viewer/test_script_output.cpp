@@ -25,6 +25,7 @@ TEST_CASE("script output: each line as script_output.hpp gives its format", "[ap
   report_saved("skinlab-20261223-101500.png");
   report_centres_ready("cylinder");
   report_computing_weights("heat", "big tube/");
+  report_weights_progress("heat", 25, "visibility", "big tube/");
   report_weights_ready("geodesic", "cat");
   report_lesson_step(3, 17, "rigid-weights", "Weights");
   report_left_lesson();
@@ -49,6 +50,7 @@ TEST_CASE("script output: each line as script_output.hpp gives its format", "[ap
         "skinlab: saved skinlab-20261223-101500.png\n"
         "skinlab: centres of rotation ready cylinder\n"
         "skinlab: computing weights heat big tube/\n"
+        "skinlab: weights progress heat 25% visibility big tube/\n"
         "skinlab: weights ready geodesic cat\n"
         "skinlab: lesson step 3 of 17 rigid-weights: Weights\n"
         "skinlab: left the lesson\n"

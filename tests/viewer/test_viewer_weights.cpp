@@ -139,10 +139,17 @@ TEST_CASE("the views' weights: at once for a small model, on a worker past the t
   CHECK_FALSE(pre.take_event());
   std::shared_ptr<const ComputedWeights> done;
   double seconds = 0.0;
+  WeightsProgress::State progress;  // the start: surface, 0
   wait_until(
       [&] {
         CHECK(pre.running_seconds() >= seconds);
         seconds = pre.running_seconds();
+        const WeightsProgress::State now = pre.running_progress();
+        if (pre.running()) {  // as far as it was, or further
+          CHECK(now.phase >= progress.phase);
+          CHECK(now.fraction >= progress.fraction);
+          progress = now;
+        }
         pre.poll();
         done = pre.ready(big, WeightMethod::geodesic, "big");
       },
@@ -150,6 +157,19 @@ TEST_CASE("the views' weights: at once for a small model, on a worker past the t
   CHECK(same_weights(done->weights, direct(big, WeightMethod::geodesic)));
   CHECK(pre.cache()->find(big, WeightMethod::geodesic) == done);
   CHECK_FALSE(pre.running());
+  CHECK(pre.running_progress().fraction == 0.0f);  // none runs
+  // Each quarter passed once, in order, in a phase no earlier than the last; 100% when done.
+  WeightsPhase phase = WeightsPhase::surface;
+  for (const int percent : {25, 50, 75, 100}) {
+    e = pre.take_event();
+    REQUIRE(e);
+    INFO(percent << "%");
+    CHECK((e->kind == Kind::progress && e->method == WeightMethod::geodesic && e->label == "big"));
+    CHECK(e->percent == percent);
+    CHECK(e->phase >= phase);
+    phase = e->phase;
+  }
+  CHECK(phase == WeightsPhase::done);
   e = pre.take_event();
   REQUIRE(e);
   CHECK((e->kind == Kind::ready && e->method == WeightMethod::geodesic && e->label == "big"));

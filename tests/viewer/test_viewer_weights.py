@@ -7,13 +7,15 @@
 - refusals: a set that is none, the same set twice, --split-methods with --split-weights (exit 2);
 - an OBJ without sk lines opens with --skeleton under --weights heat, and is refused without it;
 - past 20k vertices the weights are computed on a worker while the viewer draws: "computing weights
-  heat PATH", frames, then "weights ready heat PATH"; the panel's "geodesic" starts the next;
+  heat PATH", frames, its progress as each quarter passes ("weights progress heat P% PHASE PATH": 25, 50,
+  75, 100, the phases heat's in order, done at 100%), then "weights ready heat PATH"; the panel's
+  "geodesic" starts the next, its progress reported the same way in geodesic's phases;
 - the course's cat (when present): own | heat differ."""
 import math
 import os
 
-from viewertest import (Viewer, Weights, Xvfb, check, count_differing, event_of, parse_weights, read_png, run,
-                        steady_allocations, tmpdir)
+from viewertest import (Viewer, Weights, Xvfb, check, count_differing, event_of, parse_weights,
+                        parse_weights_progress, read_png, run, steady_allocations, tmpdir)
 from xinput import Display
 
 W, H = 480, 320
@@ -32,6 +34,27 @@ def shot(env, name, size, *args, model="cat"):
 def half(image, x0, width):
     w, h, rows = image
     return width, h, [row[x0:x0 + width] for row in rows]
+
+
+# Each method's phases in the order it goes through them (app/viewer/script_output.hpp).
+PHASES = {"heat": ["surface", "visibility", "factorization", "solve", "done"],
+          "geodesic": ["surface", "voxels", "distances", "weighting", "done"]}
+
+
+def computed_on_worker(viewer, method, path):
+    """After "computing weights METHOD PATH": its progress lines up to "weights ready METHOD PATH" (returned),
+    each quarter once, in order, in METHOD's phases in their order, the last (100%) when done."""
+    lines = viewer.lines_until("weights ready", f"the {method} weights ready")
+    done = lines[-1]
+    check(parse_weights(done) == Weights(method, path), done)
+    progress = [parse_weights_progress(l) for l in lines if event_of(l) == "weights progress"]
+    check([p.percent for p in progress] == [25, 50, 75, 100], f"{method}: progress printed {progress}")
+    check(all(p.method == method and p.path == path for p in progress), f"{method}: progress printed {progress}")
+    check(all(p.phase in PHASES[method] for p in progress), f"{method}: phases {progress}")
+    order = [PHASES[method].index(p.phase) for p in progress]
+    check(order == sorted(order) and progress[-1].phase == "done", f"{method}: phases {progress}")
+    print(f"{method} on {path}: progress " + ", ".join(f"{p.percent}% {p.phase}" for p in progress))
+    return done
 
 
 def write_tube(folder, around, along, rigged=True):
@@ -125,8 +148,7 @@ with Xvfb() as x:
             display.find_window("Skinlab")
             started = viewer.next_event("computing weights", "the heat weights started on the worker")
             check(parse_weights(started) == Weights("heat", big), started)
-            done = viewer.next_event("weights ready", "the heat weights ready")
-            check(parse_weights(done) == Weights("heat", big), done)
+            done = computed_on_worker(viewer, "heat", big)
             frames = viewer.frames_before(done) - viewer.frames_before(started)
             check(frames >= 1, "no frame drawn while the heat weights were computed")
             print(f"heat on {big}: {frames} frame(s) drawn while computing")
@@ -135,8 +157,7 @@ with Xvfb() as x:
             display.click(225, 78)  # "geodesic"
             started = viewer.next_event("computing weights", "geodesic started after a click on the panel")
             check(parse_weights(started) == Weights("geodesic", big), started)
-            done = viewer.next_event("weights ready", "the geodesic weights ready")
-            check(parse_weights(done) == Weights("geodesic", big), done)
+            computed_on_worker(viewer, "geodesic", big)
             display.key("q", ctrl=True, may_quit=True)
             check(viewer.wait("its exit after Ctrl+Q") == 0, "Ctrl+Q: not exit 0")
         finally:

@@ -33,9 +33,9 @@ WAIT = 300  # seconds: the longest any one wait lasts (a loaded machine is slow,
 PREFIX = "skinlab: "
 # The events, longest first where one begins another ("cancelled loading" / "loading").
 EVENTS = ("selected joint", "selected vertex", "selected nothing", "cancelled loading", "loading", "loaded",
-          "opened", "saved", "centres of rotation ready", "computing weights", "weights ready", "lesson step",
-          "left the lesson", "closed the popup", "showed the help", "closed the help", "closed the Open window",
-          "text field active", "text field inactive", "view", "frame", "first frame after")
+          "opened", "saved", "centres of rotation ready", "computing weights", "weights progress", "weights ready",
+          "lesson step", "left the lesson", "closed the popup", "showed the help", "closed the help",
+          "closed the Open window", "text field active", "text field inactive", "view", "frame", "first frame after")
 SELECTION_EVENTS = ("selected joint", "selected vertex", "selected nothing")
 # The events whose line ends in one PATH (a model or file as given) or model LABEL.
 PATH_EVENTS = ("cancelled loading", "loading", "loaded", "opened", "saved", "centres of rotation ready")
@@ -43,6 +43,7 @@ PATH_EVENTS = ("cancelled loading", "loading", "loaded", "opened", "saved", "cen
 Selection = collections.namedtuple("Selection", "kind index name position")  # kind: joint, vertex, nothing
 LessonStep = collections.namedtuple("LessonStep", "step count name title")
 Weights = collections.namedtuple("Weights", "method path")  # a "computing weights" or "weights ready" line
+WeightsProgress = collections.namedtuple("WeightsProgress", "method percent phase path")  # a "weights progress" line
 Allocations = collections.namedtuple("Allocations", "frames since_start last_frames_total last_frames")
 
 
@@ -112,6 +113,13 @@ def parse_weights(line):
     check(event in ("computing weights", "weights ready"), f"not a weights line: {line!r}")
     method, _, path = line.strip()[len(PREFIX) + len(event) + 1:].partition(" ")
     return Weights(method, path)
+
+
+def parse_weights_progress(line):
+    """`skinlab: weights progress METHOD P% PHASE PATH` as WeightsProgress (percent an int)."""
+    m = re.match(r"skinlab: weights progress ([a-z]+) (\d+)% ([a-z]+) (.*)$", line.strip())
+    check(m is not None, f"not a weights progress line: {line!r}")
+    return WeightsProgress(m.group(1), int(m.group(2)), m.group(3), m.group(4))
 
 
 def lesson_steps(out):
