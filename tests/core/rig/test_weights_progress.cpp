@@ -27,17 +27,6 @@ RigCase bar() {
 
 using State = WeightsProgress::State;
 
-std::vector<State> reports(const RigCase& c, WeightMethod m) {
-  WeightsProgress progress;
-  std::vector<State> seen{progress.state()};  // the start: surface, 0
-  progress.on_change = [&](const State& s) { seen.push_back(s); };
-  compute_weights(c.mesh, c.parents, c.bind, m, 1, &progress);
-  const State last = progress.state();
-  CHECK(last.phase == WeightsPhase::done);
-  CHECK(last.fraction == 1.0f);
-  return seen;
-}
-
 // The phases in the order they were first reported.
 std::vector<WeightsPhase> phases_of(const std::vector<State>& seen) {
   std::vector<WeightsPhase> out;
@@ -58,6 +47,18 @@ void require_monotone(const std::vector<State>& seen) {
   CHECK(seen.front().fraction >= 0.0f);
   CHECK(seen.back().phase == WeightsPhase::done);
   CHECK(seen.back().fraction == 1.0f);
+}
+
+// What `m` reports on `c` on one thread (every step, in order), checked monotone.
+std::vector<State> monotone_reports(const RigCase& c, WeightMethod m) {
+  WeightsProgress progress;
+  std::vector<State> seen{progress.state()};  // the start: surface, 0
+  progress.on_change = [&](const State& s) { seen.push_back(s); };
+  compute_weights(c.mesh, c.parents, c.bind, m, 1, &progress);
+  CHECK(progress.state().phase == WeightsPhase::done);
+  CHECK(progress.state().fraction == 1.0f);
+  require_monotone(seen);
+  return seen;
 }
 
 std::size_t reports_in(const std::vector<State>& seen, WeightsPhase phase) {
@@ -101,9 +102,7 @@ TEST_CASE("weights progress: steps map into the phase's range, never back", "[ri
 }
 
 TEST_CASE("weights progress: heat goes through surface, visibility, factorization, solve", "[rig][progress]") {
-  const RigCase c = bar();
-  const std::vector<State> seen = reports(c, WeightMethod::heat);
-  require_monotone(seen);
+  const std::vector<State> seen = monotone_reports(bar(), WeightMethod::heat);
   CHECK(phases_of(seen) == std::vector<WeightsPhase>{WeightsPhase::surface, WeightsPhase::visibility,
                                                      WeightsPhase::factorization, WeightsPhase::solve,
                                                      WeightsPhase::done});
@@ -115,13 +114,12 @@ TEST_CASE("weights progress: heat goes through surface, visibility, factorizatio
 }
 
 TEST_CASE("weights progress: geodesic goes through surface, voxels, distances, weighting", "[rig][progress]") {
-  const RigCase c = bar();
-  const std::vector<State> seen = reports(c, WeightMethod::geodesic);
-  require_monotone(seen);
+  const std::vector<State> seen = monotone_reports(bar(), WeightMethod::geodesic);
   CHECK(phases_of(seen) == std::vector<WeightsPhase>{WeightsPhase::surface, WeightsPhase::voxels,
                                                      WeightsPhase::distances, WeightsPhase::weighting,
                                                      WeightsPhase::done});
   CHECK(reports_in(seen, WeightsPhase::distances) == 1 + 3);  // its start, then one a joint
+  CHECK(reports_in(seen, WeightsPhase::weighting) == 1 + 2);  // 3458 points: one step of 4096, then the weights
 }
 
 TEST_CASE("weights progress: read from another thread while two compute, it only grows", "[rig][progress]") {
