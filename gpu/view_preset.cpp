@@ -1,5 +1,7 @@
 #include "gpu/view_preset.hpp"
 
+#include "core/names.hpp"
+
 namespace skinlab::gpu {
 
 namespace {
@@ -24,6 +26,12 @@ std::optional<ViewPreset> parse_view_preset(std::string_view name) {
   for (const PresetRow& r : kRows)
     if (r.name == name) return r.preset;
   return std::nullopt;
+}
+
+std::string view_preset_names(std::string_view separator) {
+  std::vector<std::string_view> names;
+  for (const PresetRow& r : kRows) names.push_back(r.name);
+  return joined_names(names, separator);
 }
 
 }  // namespace skinlab::gpu

@@ -3,6 +3,7 @@
 // 3 side, 7 top, 5 here the three-quarter view), for the viewer's keys and
 // buttons and `skinlab-cli render --view`: one table, one parser.
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace skinlab::gpu {
@@ -23,5 +24,7 @@ struct ViewDirection {
 ViewDirection view_direction(ViewPreset preset);
 std::string_view view_preset_name(ViewPreset preset);  // "front", "side", "top", "three-quarter"
 std::optional<ViewPreset> parse_view_preset(std::string_view name);
+// "front, side, top or three-quarter", or joined by `separator` ("front|side|top|three-quarter").
+std::string view_preset_names(std::string_view separator = {});
 
 }  // namespace skinlab::gpu

@@ -15,7 +15,7 @@ CameraChoice choose_camera(const Model& model, const Options& options) {
   if (options.has("--view")) {
     const std::optional<gpu::ViewPreset> preset = gpu::parse_view_preset(options.get("--view"));
     if (!preset)
-      throw UsageError("--view expects front, side, top or three-quarter, not '" + options.get("--view") + "'");
+      throw UsageError("--view expects " + gpu::view_preset_names() + ", not '" + options.get("--view") + "'");
     c.direction = gpu::view_direction(*preset);
   }
   if (options.has("--focus")) c.focus_joint = require_joint(model, "--focus", options.get("--focus"));

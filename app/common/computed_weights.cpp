@@ -10,7 +10,7 @@ WeightsChoice parse_weights_choice(const std::string& text) {
   c.name = text;
   if (text == "own") return c;
   if ((c.computed = parse_weight_method(text))) return c;
-  for (const CylinderWeights w : {CylinderWeights::rigid, CylinderWeights::linear, CylinderWeights::smooth})
+  for (const CylinderWeights w : kCylinderWeights)
     if (text == to_string(w)) {
       c.cylinder = w;
       return c;
@@ -32,8 +32,11 @@ std::vector<WeightsChoice> parse_weights_list(const std::string& text) {
   return list;
 }
 
-std::string weights_choice_names() {
-  return "own, heat, geodesic (the cylinder also rigid, linear, smooth)";
+std::string weights_choice_names(std::string_view separator) {
+  if (!separator.empty())
+    return "own" + std::string(separator) + weight_method_names(separator) + std::string(separator) +
+           cylinder_weights_names(separator);
+  return "own, " + weight_method_names(", ") + " (the cylinder also " + cylinder_weights_names(", ") + ")";
 }
 
 void apply_weights_choice(ModelRequest& request, const WeightsChoice& choice) {
@@ -42,7 +45,7 @@ void apply_weights_choice(ModelRequest& request, const WeightsChoice& choice) {
     if (request.model != "cylinder")
       throw UsageError("--weights " + choice.name + " is one of the cylinder's modes: " +
                        (request.model.empty() ? std::string("this model") : request.model) +
-                       " takes own, heat or geodesic");
+                       " takes own, " + weight_method_names());
     request.cylinder.weights = *choice.cylinder;
   }
   if (choice.computed) {

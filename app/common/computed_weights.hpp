@@ -6,6 +6,7 @@
 // that computes a model's weights on load.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/io/model_loader.hpp"
@@ -24,8 +25,9 @@ struct WeightsChoice {
 WeightsChoice parse_weights_choice(const std::string& text);
 // A comma-separated list of them, each once, in the order given.
 std::vector<WeightsChoice> parse_weights_list(const std::string& text);
-// "own, heat, geodesic (the cylinder also rigid, linear, smooth)": for usage lines and messages.
-std::string weights_choice_names();
+// "own, heat, geodesic (the cylinder also rigid, linear, smooth)", for messages; or
+// joined by `separator` ("own|heat|geodesic|rigid|linear|smooth"), for usage lines.
+std::string weights_choice_names(std::string_view separator = {});
 
 // `request` set up to give its model `choice`'s weights: a cylinder mode sets the
 // cylinder's (UsageError for another model), a method computes them on load.

@@ -18,10 +18,12 @@ constexpr Named<CylinderWeights> kWeightNames[] = {
 
 CylinderWeights parse_cylinder_weights(const std::string& name) {
   if (const auto w = value_named(kWeightNames, name)) return *w;
-  throw Error("unknown weight mode '" + name + "' (expected rigid, linear or smooth)");
+  throw Error("unknown weight mode '" + name + "' (expected " + cylinder_weights_names() + ")");
 }
 
 const char* to_string(CylinderWeights w) { return name_of(kWeightNames, w); }
+
+std::string cylinder_weights_names(std::string_view separator) { return joined_names(kWeightNames, separator); }
 
 std::optional<std::string> validate(const CylinderParams& p) {
   if (!(p.radius > 0.0f) || !std::isfinite(p.radius)) return std::string("the radius must be > 0");

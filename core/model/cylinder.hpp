@@ -2,15 +2,20 @@
 // The lab sheet's two-bone cylinder: mesh (question 3), skeleton (7-8),
 // bend clip (13), weights (16 rigid, 20 linear, and a smooth band).
 #include <string>
+#include <string_view>
 
 #include "core/model/model.hpp"
 
 namespace skinlab {
 
 enum class CylinderWeights { rigid, linear, smooth };
+inline constexpr CylinderWeights kCylinderWeights[] = {CylinderWeights::rigid, CylinderWeights::linear,
+                                                       CylinderWeights::smooth};
 // "rigid" | "linear" | "smooth"; throws Error for anything else.
 CylinderWeights parse_cylinder_weights(const std::string& name);
 const char* to_string(CylinderWeights w);
+// "rigid, linear or smooth", or joined by `separator` ("rigid|linear|smooth").
+std::string cylinder_weights_names(std::string_view separator = {});
 
 struct CylinderParams {
   float radius = 4.0f;

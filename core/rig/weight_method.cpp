@@ -19,7 +19,7 @@ std::optional<WeightMethod> parse_weight_method(std::string_view name) {
   return value_named(kWeightMethodNames, name);
 }
 
-std::string weight_method_names() { return "heat or geodesic"; }
+std::string weight_method_names(std::string_view separator) { return joined_names(kWeightMethodNames, separator); }
 
 ComputedWeights compute_weights(const Mesh& mesh, std::span<const int> parents,
                                 std::span<const RigidFrame> bind_global, WeightMethod method, int threads) {

@@ -21,7 +21,7 @@ inline constexpr WeightMethod kWeightMethods[] = {WeightMethod::heat, WeightMeth
 
 const char* weight_method_name(WeightMethod m);  // "heat", "geodesic"
 std::optional<WeightMethod> parse_weight_method(std::string_view name);
-std::string weight_method_names();  // "heat or geodesic"
+std::string weight_method_names(std::string_view separator = {});  // "heat or geodesic", or "heat|geodesic"
 
 // How the points (distinct positions) of a mesh got their weights.
 struct WeightsReport {

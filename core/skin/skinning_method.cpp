@@ -1,6 +1,7 @@
 #include "core/skin/skinning_method.hpp"
 
 #include "core/anim/pose.hpp"
+#include "core/names.hpp"
 #include "core/model/skin_weights.hpp"
 #include "core/skin/centres_of_rotation_skinning.hpp"
 #include "core/skin/dual_quaternion_skinning.hpp"
@@ -95,14 +96,10 @@ std::optional<SkinningMethod> parse_skinning_method(std::string_view name) {
   return std::nullopt;
 }
 
-std::string skinning_method_names() {
-  std::string names;
-  const std::size_t n = std::size(kTable);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) names += i + 1 == n ? " or " : ", ";
-    names += kTable[i].name;
-  }
-  return names;
+std::string skinning_method_names(std::string_view separator) {
+  std::vector<std::string_view> names;
+  for (const SkinningMethodInfo& row : kTable) names.push_back(row.name);
+  return joined_names(names, separator);
 }
 
 std::optional<std::string> method_refusal(const Model& model, const Pose& pose, SkinningMethod method) {

@@ -70,8 +70,9 @@ const char* skinning_method_name(SkinningMethod method);
 const char* skinning_method_title(SkinningMethod method);
 // The method named `name` (as skinning_method_name gives it), or nothing.
 std::optional<SkinningMethod> parse_skinning_method(std::string_view name);
-// "lbs, dqs or cor": the accepted names, for messages.
-std::string skinning_method_names();
+// "lbs, dqs or cor": the accepted names, for messages; or joined by `separator`
+// ("lbs|dqs|cor"), for usage lines.
+std::string skinning_method_names(std::string_view separator = {});
 
 // Why `method` cannot skin `model` in `pose`, on either processor, or nothing: for
 // a method that needs the palette, rotation_blend_refusal worded with its
