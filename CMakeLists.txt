@@ -11,6 +11,18 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# The programs' layout, under the build tree as under an installed prefix
+# (core/io/program_files.hpp): bin/ the programs, SKINLAB_HELPER_DIR the importer's
+# helper, SKINLAB_DATA_DIR/assets the project's cat, share/man/man1 the manual pages.
+# The programs find their files relative to their own bin/, so the build tree mirrors
+# it: the helper is built into build/libexec/skinlab, and build/share/skinlab/assets
+# is a link to the source's assets/.
+set(SKINLAB_HELPER_DIR libexec/skinlab)
+set(SKINLAB_DATA_DIR share/skinlab)
+set(SKINLAB_MAN_DIR share/man/man1)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${SKINLAB_DATA_DIR})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${CMAKE_BINARY_DIR}/${SKINLAB_DATA_DIR}/assets SYMBOLIC)
+
 # Warnings for the project's own targets (third-party glue is compiled without them).
 set(SKINLAB_WARNINGS -Wall -Wextra -Wpedantic)
 

@@ -2,11 +2,13 @@
 file(GLOB SKINLAB_APP_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 add_library(skinlab_app_common STATIC ${SKINLAB_APP_COMMON_SOURCES})
 target_compile_options(skinlab_app_common PRIVATE ${SKINLAB_WARNINGS})
+target_compile_definitions(skinlab_app_common PRIVATE SKINLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skinlab_app_common PUBLIC skinlab_io skinlab_gpu skinlab_rig)
 
 # skinlab-import: the isolated importer's helper (core/io/importer_process.hpp), which
 # import_with_assimp starts for each assimp file: built with every program that loads models.
 add_executable(skinlab-import ${CMAKE_CURRENT_SOURCE_DIR}/importer/main.cpp)
+set_target_properties(skinlab-import PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SKINLAB_HELPER_DIR})
 target_compile_options(skinlab-import PRIVATE ${SKINLAB_WARNINGS})
 target_link_libraries(skinlab-import PRIVATE skinlab_io)
 add_dependencies(skinlab_app_common skinlab-import)
@@ -46,3 +48,17 @@ target_link_libraries(skinlab PRIVATE skinlab_viewer_logic skinlab::imgui glfw)
 # context, for the CLI), which would load LLVM before main and keep the start-up's
 # worker thread (startup_models.hpp) from reading the model while the window opens.
 target_link_options(skinlab PRIVATE "LINKER:--as-needed")
+
+# The manual pages, written at build time by the programs themselves from their option
+# table (app/common/man_page.hpp): build/share/man/man1/skinlab.1 and skinlab-cli.1.
+set(SKINLAB_MAN_PAGES)
+foreach(program skinlab skinlab-cli)
+  set(page ${CMAKE_BINARY_DIR}/${SKINLAB_MAN_DIR}/${program}.1)
+  add_custom_command(OUTPUT ${page}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${program}> -DOUT=${page}
+            -P ${PROJECT_SOURCE_DIR}/cmake/write_man_page.cmake
+    DEPENDS ${program} ${PROJECT_SOURCE_DIR}/cmake/write_man_page.cmake
+    COMMENT "Writing the manual page ${program}.1" VERBATIM)
+  list(APPEND SKINLAB_MAN_PAGES ${page})
+endforeach()
+add_custom_target(skinlab_man_pages ALL DEPENDS ${SKINLAB_MAN_PAGES})

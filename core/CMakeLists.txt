@@ -15,10 +15,10 @@ target_link_libraries(skinlab_runtime PUBLIC glm::glm Threads::Threads)
 file(GLOB SKINLAB_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(skinlab_io STATIC ${SKINLAB_IO_SOURCES})
 target_compile_options(skinlab_io PRIVATE ${SKINLAB_WARNINGS})
-# The project's own cat (model "cat"), found here unless the executable has one beside it.
-target_compile_definitions(skinlab_io PRIVATE SKINLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-# The isolated importer's helper (app/importer), found here by a program that has none beside it.
-target_compile_definitions(skinlab_io PRIVATE SKINLAB_IMPORTER_PATH="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/skinlab-import")
+# The programs' own files, relative to the program's bin/ folder's parent, in the build
+# tree as once installed (io/program_files.hpp): no path of the source or build tree.
+target_compile_definitions(skinlab_io PRIVATE SKINLAB_HELPER_DIR="${SKINLAB_HELPER_DIR}"
+                                              SKINLAB_DATA_DIR="${SKINLAB_DATA_DIR}")
 # stb is compiled in from its headers (io/stb_image_impl.cpp says why).
 target_link_libraries(skinlab_io PUBLIC skinlab_runtime
   PRIVATE skinlab::stb tinyobjloader::tinyobjloader assimp::assimp TinyGLTF::TinyGLTF)

@@ -11,7 +11,7 @@ target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
 # skinlab_course_cat: where the build found the course's cat (CMakeLists.txt's generated header).
 target_link_libraries(skinlab_core_tests PRIVATE skinlab_io skinlab_course_cat skinlab_rig assimp::assimp TinyGLTF::TinyGLTF
                       Catch2::Catch2WithMain)
-add_dependencies(skinlab_core_tests skinlab-import)  # the isolated importer's helper, beside it in bin/
+add_dependencies(skinlab_core_tests skinlab-import)  # the isolated importer's helper, in libexec/skinlab/
 target_compile_definitions(skinlab_core_tests PRIVATE
   SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
 # The tests of the course's cat ([course_cat]) need its files: configured without them,

@@ -420,7 +420,7 @@ void print_skin_table(const Workload& w, const SkinFigures& f) {
 int bench_skin(const Options& o, const std::string& model) {
   ModelRequest request;
   request.model = model;
-  const int min_vertices = o.integer("--vertices", 1000000);
+  const int min_vertices = o.integer("--vertices");
   if (min_vertices < 1) throw UsageError("--vertices expects a positive count");
   const Workload w = make_workload(load_model(request), static_cast<std::size_t>(min_vertices));
   const int cores = ThreadPool::hardware_threads();

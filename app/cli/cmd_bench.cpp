@@ -1,8 +1,5 @@
-// skinlab-cli bench skin|gpu|load|pose|startup|cor [--large] [--model M] [--vertices N]
-// [--out FRAME.png] [--json]: how fast the inner loops run on this machine, one
-// benchmark a subcommand (each in its bench_*.cpp; --vertices: bench skin's size;
-// --out: bench gpu's last GPU-skinned frame of 64 cats, to look at; --large: bench cor's
-// subdivided cats). A benchmark, never a test: figures are medians of several runs
+// skinlab-cli bench BENCHMARK: how fast the inner loops run on this machine, one
+// benchmark a subcommand (each in its bench_*.cpp). A benchmark, never a test: figures are medians of several runs
 // after a warm-up, and the ratios inside one run are what to compare.
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +14,7 @@
 #include "app/cli/bench_weights.hpp"
 #include "app/cli/command.hpp"
 #include "core/error.hpp"
+#include "core/names.hpp"
 #include "skinlab/course_cat_dir.hpp"
 
 namespace skinlab::cli {
@@ -59,13 +57,9 @@ const Benchmark kBenchmarks[] = {
 
 // The benchmarks' names joined: by `separator`, or (empty) as "a, b or c".
 std::string benchmark_names(const std::string& separator) {
-  std::string names;
-  const std::size_t n = std::size(kBenchmarks);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) names += !separator.empty() ? separator : i + 1 == n ? " or " : ", ";
-    names += kBenchmarks[i].name;
-  }
-  return names;
+  std::vector<std::string_view> names;
+  for (const Benchmark& b : kBenchmarks) names.push_back(b.name);
+  return joined_names(names, separator);
 }
 
 int run(const Options& o) {
@@ -80,9 +74,16 @@ int run(const Options& o) {
 }  // namespace
 
 const Command& bench_command() {
-  static const std::string usage =
-      "bench " + benchmark_names("|") + " [--large] [--candidates] [--model M] [--vertices N] [--out FRAME.png] [--json]";
-  static const Command c{"bench", usage.c_str(), {"--json", "--model", "--vertices", "--out", "--large", "--candidates"}, 1, run};
+  static const Command c{
+      "bench", benchmark_names("|"),
+      "how fast the inner loops run on this machine: medians of several runs, never a test",
+      {"--model",
+       OptionUse("--vertices").with_meaning("bench skin: the model tiled to at least N vertices").with_default("1000000"),
+       OptionUse("--out").with_value("FRAME.png").with_meaning("bench gpu: its last GPU-skinned frame, to look at"),
+       OptionUse("--large").with_meaning("bench cor and bench weights: also the project's cat subdivided, larger models"),
+       OptionUse("--candidates").with_meaning("bench weights: also the candidate methods that --weights does not offer"),
+       "--json"},
+      1, run, {{benchmark_names("|"), "the benchmark (docs/performance.md says what each measures)"}}};
   return c;
 }
 

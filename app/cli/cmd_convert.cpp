@@ -1,5 +1,4 @@
-// skinlab-cli convert [MODEL] [--clip C ...] [--quiet] --out FILE.glb|FILE.gltf: the model
-// as glTF 2.0 (core/io/gltf_writer.hpp), for Blender, three.js or any glTF player.
+// skinlab-cli convert: the model as glTF 2.0 (core/io/gltf_writer.hpp), for Blender, three.js or any glTF player.
 #include <algorithm>
 
 #include "app/cli/command.hpp"
@@ -38,8 +37,14 @@ int run(const Options& o) {
 
 const Command& convert_command() {
   static const Command c{
-      "convert", "convert [MODEL] [--clip C ...] [--weights own|heat|geodesic|rigid|linear|smooth] [--quiet] --out FILE.glb|FILE.gltf",
-      with_model_options({"--clip...", "--out", "--quiet"}),
+      "convert", "[MODEL]",
+      "the model as glTF 2.0 (docs/formats.md), for Blender, three.js or any glTF player",
+      with_model_options({OptionUse("--clip...").with_meaning("a clip written, by name (default: every clip)"),
+                          "--quiet",
+                          OptionUse("--out")
+                              .with_value("FILE.glb|FILE.gltf")
+                              .with_meaning("the glTF file written: binary (.glb) or text (.gltf)")
+                              .as_required()}),
       1, run};
   return c;
 }

@@ -1,5 +1,4 @@
-// skinlab-cli export MODEL [--frame F (default 0)|--time T|--bind] [--clip C] [--weights W] --out FILE.obj:
-// the skinned mesh as OBJ, vertices in the mesh's own order.
+// skinlab-cli export: the skinned mesh as OBJ, vertices in the mesh's own order.
 
 #include "app/cli/command.hpp"
 #include "app/cli/deform.hpp"
@@ -15,7 +14,7 @@ namespace {
 int run(const Options& o) {
   const std::string out = o.required("--out");
   check_output_name(o, "--out", out, {".obj"}, "mesh");  // export writes OBJ text only
-  const DeformChoice deform_choice = choose_deform(o, "cpu");
+  const DeformChoice deform_choice = choose_deform(o);
   if (o.has("--script") && !o.has("--time")) throw UsageError("export: --script needs --time T, the moment to export");
   const Model model = load_model(o.model_request());
   const PoseChoice choice = choose_pose(model, o);
@@ -48,9 +47,12 @@ int run(const Options& o) {
 
 const Command& export_command() {
   static const Command c{
-      "export", "export [MODEL] [--frame F (default 0)|--time T [--clip-end loop|clamp]|--bind|--script FILE --time T] [--clip C] [--weights own|heat|geodesic|rigid|linear|smooth] [--method lbs|dqs|cor] [--cor-sigma S] [--blink AMOUNT] [--quiet] --out FILE.obj",
-      with_model_options({"--frame", "--time", "--clip-end", "--clip", "--bind", "--out", "--skinning", "--method", "--cor-sigma", "--blink",
-                          "--script", "--quiet"}),
+      "export", "[MODEL]",
+      "the skinned mesh of one pose as OBJ, one v line per vertex in the mesh's own order",
+      with_model_options(option_list(
+          {pose_options({"--frame", "--time", "--bind", "--script"}),
+           {"--clip", "--clip-end", "--blink", "--method", "--cor-sigma", OptionUse("--skinning").with_default("cpu"),
+            "--quiet", OptionUse("--out").with_value("FILE.obj").with_meaning("the OBJ file written").as_required()}})),
       1, run};
   return c;
 }

@@ -1,4 +1,4 @@
-// skinlab-cli info MODEL [--json]: what a model holds.
+// skinlab-cli info: what a model holds.
 #include <cstdio>
 
 #include "app/cli/command.hpp"
@@ -111,9 +111,9 @@ int run(const Options& o) {
 }  // namespace
 
 const Command& info_command() {
-  static const Command c{"info", "info [MODEL] [--json]",
-                         with_model_options({"--json"}),
-                         1, run};
+  static const Command c{"info", "[MODEL]",
+                         "what a model holds: counts, joints and parents, clips, weights, materials, import warnings",
+                         with_model_options({"--json"}), 1, run};
   return c;
 }
 

@@ -1,6 +1,5 @@
-// skinlab-cli inspect MODEL [--clip C] --frame F --joint NAME|INDEX --json
-// skinlab-cli inspect MODEL [--clip C] --frame F --vertex INDEX --json
-// The numbers behind the deformation: a joint's frames, or a vertex's influences.
+// skinlab-cli inspect: the numbers behind the deformation, a joint's frames or a
+// vertex's influences.
 #include <cstdio>
 #include <utility>
 
@@ -92,7 +91,7 @@ void write_vertex(JsonWriter& j, const Model& model, const Pose& pose, const Def
 
 int run(const Options& o) {
   if (o.has("--joint") == o.has("--vertex")) throw UsageError("inspect: give one of --joint or --vertex");
-  const DeformChoice deform_choice = choose_deform(o, "cpu");
+  const DeformChoice deform_choice = choose_deform(o);
   const Model model = load_model(o.model_request());
   const PoseChoice choice = choose_pose(model, o);
   Pose pose;
@@ -124,8 +123,14 @@ int run(const Options& o) {
 
 const Command& inspect_command() {
   static const Command c{
-      "inspect", "inspect [MODEL] [--clip C] [--frame F (default 0)|--bind] (--joint NAME|INDEX | --vertex INDEX) --json",
-      with_model_options({"--frame", "--clip", "--bind", "--joint", "--vertex", "--json", "--method", "--cor-sigma", "--skinning"}),
+      "inspect", "[MODEL]",
+      "the numbers behind a pose as JSON, the viewer's inspector: a joint's frames, or a vertex's influences",
+      with_model_options(option_list(
+          {pose_options({"--frame", "--bind"}),
+           {"--clip", "--method", "--cor-sigma", OptionUse("--skinning").with_default("cpu"),
+            OptionUse("--json").with_meaning("accepted: the report is always one JSON object"),
+            OptionUse("--joint").in_group("subject").as_required(),
+            OptionUse("--vertex").in_group("subject").as_required()}})),
       1, run};
   return c;
 }

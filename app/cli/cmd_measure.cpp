@@ -1,5 +1,4 @@
-// skinlab-cli measure MODEL [--clip C] [--frame F (default 0)|--time T] --method lbs|dqs|cor [--json]: what
-// the skinning method costs in that pose, against the rest pose (see
+// skinlab-cli measure: what the skinning method costs in that pose, against the rest pose (see
 // core/analysis/deformation_measures.hpp for the definitions). With --over-clip,
 // every frame by several methods (measure_over_clip.hpp).
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include "app/cli/json_writer.hpp"
 #include "app/cli/measure_over_clip.hpp"
 #include "app/cli/pose_options.hpp"
+#include "app/common/computed_weights.hpp"
 #include "core/analysis/deformation_measures.hpp"
 #include "core/io/model_loader.hpp"
 
@@ -20,7 +20,7 @@ int run(const Options& o) {
   if (o.has("--over-clip")) return measure_over_clip(o);
   if (o.has("--csv") || o.has("--plot")) throw UsageError("--csv and --plot go with --over-clip");
   o.required("--method");
-  const DeformChoice deform_choice = choose_deform(o, "cpu");
+  const DeformChoice deform_choice = choose_deform(o);
   const ModelRequest request = o.model_request();
   const Model model = load_model(request);
   const PoseChoice choice = choose_pose(model, o);
@@ -64,12 +64,23 @@ int run(const Options& o) {
 }  // namespace
 
 const Command& measure_command() {
-  static const Command c{
-      "measure", "measure [MODEL] [--clip C] [--frame F (default 0)|--time T [--clip-end loop|clamp]] --method lbs|dqs|cor [--weights own|heat|geodesic|rigid|linear|smooth] [--json]\n"
-      "  measure [MODEL] --clip C --method lbs,dqs,cor [--weights own,heat,geodesic] --over-clip [--csv FILE.csv] [--plot FILE.png] [--quiet]",
-      with_model_options({"--frame", "--time", "--clip-end", "--clip", "--method", "--cor-sigma", "--json", "--over-clip", "--csv",
-                          "--plot", "--quiet"}),
-      1, run};
+  static const Command c = [] {
+    Command m{"measure", "[MODEL]",
+              "what a skinning method costs against the rest pose, in one pose or over a clip: edges, volume, radius",
+              with_model_options(option_list(
+                  {pose_options({"--frame", "--time"}),
+                   {"--clip", "--clip-end", "--cor-sigma", "--json", "--over-clip", "--csv", "--plot", "--quiet",
+                    OptionUse("--method")
+                        .with_value(skinning_method_names("|") + "[,...]")
+                        .with_meaning("the skinning method; with --over-clip, a comma-separated list of them")
+                        .with_default("")
+                        .as_required()}})),
+              1, run};
+    OptionUse& weights = use_in(m.options, "--weights");
+    weights.value = weights_choice_names("|") + "[,...]";
+    weights.meaning = weights.row().meaning + "; with --over-clip, a comma-separated list of them";
+    return m;
+  }();
   return c;
 }
 

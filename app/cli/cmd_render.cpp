@@ -1,7 +1,4 @@
-// skinlab-cli render MODEL [--frame F (default 0)|--time T|--bind] [--size 800x600] [--show mesh,skeleton,weights,ground,bind,wireframe]
-//   [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs|cor] [--cor-sigma S] [--view V] [--focus JOINT] [--zoom Z] --out FILE.png|.jpg
-// skinlab-cli render MODEL --script FILE [--fps 30] [...] --out DIR/: one PNG per frame.
-// A headless picture through OSMesa: the model in a pose, framed from a
+// skinlab-cli render: a headless picture through OSMesa (with --script, one PNG per frame): the model in a pose, framed from a
 // three-quarter view (or --view's). Deterministic pixels for the same inputs on the same machine.
 #include <chrono>
 #include <cstdio>
@@ -63,7 +60,7 @@ class Progress {
 // How many frames a script renders at --fps (refused past kMaxTimelineFrames); 1 without a script.
 long frame_count(const Timeline* timeline, const Options& o, double& fps) {
   if (!timeline && o.has("--fps")) throw UsageError("render: --fps needs --script (and no --time)");
-  fps = timeline ? parse_fps(o.get("--fps", "30")) : 0.0;
+  fps = timeline ? parse_fps(o.get("--fps")) : 0.0;
   const long frames = timeline ? timeline_frame_count(timeline->duration(), fps) : 1;
   if (frames > kMaxTimelineFrames) {
     char why[160];
@@ -93,10 +90,10 @@ void place_camera(const Model& model, const Options& o, const gpu::RenderModel& 
 
 int run(const Options& o) {
   const std::string out = o.required("--out");
-  const DeformChoice deform_choice = choose_deform(o, "gpu");
-  const glm::ivec2 size = parse_size(o.get("--size", "800x600"));
+  const DeformChoice deform_choice = choose_deform(o);
+  const glm::ivec2 size = parse_size(o.get("--size"));
   gpu::DisplayOptions display;
-  read_show_list(o.get("--show", "mesh,ground"), kCommonShowItems, display);
+  read_show_list(o.get("--show"), kCommonShowItems, display);
   display.skinning = deform_choice.skinning == "gpu" ? gpu::Skinning::gpu : gpu::Skinning::cpu;
   display.method = deform_choice.method;
   const Model model = load_model(o.model_request());
@@ -145,15 +142,25 @@ int run(const Options& o) {
 }  // namespace
 
 const Command& render_command() {
-  static const Command c{
-      "render",
-      "render [MODEL] [--frame F (default 0)|--time T [--clip-end loop|clamp]|--bind|--script FILE [--fps 30]] [--clip C] [--size 800x600] "
-      "[--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,untextured] [--heat JOINT] [--blink AMOUNT] "
-      "[--skinning gpu|cpu] [--method lbs|dqs|cor] [--cor-sigma S] [--weights own|heat|geodesic|rigid|linear|smooth] "
-      "[--view front|side|top|three-quarter] [--focus JOINT] [--zoom FACTOR] [--quiet] --out FILE.png|FILE.jpg|DIR/",
-      with_model_options({"--frame", "--clip", "--script", "--fps", "--time", "--clip-end", "--bind", "--out", "--skinning",
-                          "--method", "--cor-sigma", "--size", "--show", "--heat", "--blink", "--view", "--focus", "--zoom", "--quiet"}),
-      1, run};
+  static const Command c = [] {
+    Command r{
+        "render", "[MODEL]",
+        "a picture drawn headless (OSMesa, no display): one pose as PNG or JPEG, or a script's frames",
+        with_model_options(option_list(
+            {pose_options({"--frame", "--time", "--bind", "--script"}),
+             {"--clip", "--clip-end", OptionUse("--fps").with_meaning("with --script: the frames rendered per second").with_default("30"),
+              "--blink", OptionUse("--size").with_default("800x600"), OptionUse("--show").with_default("mesh,ground"),
+              "--heat", OptionUse("--skinning").with_default("gpu"), "--method", "--cor-sigma", "--view", "--focus",
+              "--zoom", "--quiet",
+              OptionUse("--out")
+                  .with_value("FILE.png|FILE.jpg|DIR/")
+                  .with_meaning("the picture written, PNG or JPEG by its name; with --script, a directory for one PNG a frame")
+                  .as_required()}})),
+        1, run};
+    use_in(r.options, "--script").meaning =
+        "the frames of a timeline script (docs/formats.md), into --out DIR/; with --time T, the one at T";
+    return r;
+  }();
   return c;
 }
 

@@ -35,11 +35,12 @@ CorChoice choose_cor(const Options& options) {
   return c;
 }
 
-DeformChoice choose_deform(const Options& options, const std::string& default_skinning) {
+DeformChoice choose_deform(const Options& options) {
   DeformChoice c;
-  c.skinning = options.get("--skinning", default_skinning);
+  c.skinning = options.get("--skinning");
+  if (c.skinning.empty()) c.skinning = "cpu";
   parse_skinning(c.skinning);  // gpu or cpu
-  c.method = parse_method(options.get("--method", skinning_method_name(SkinningMethod::linear_blend)));
+  c.method = parse_method(options.get("--method"));
   c.cor = choose_cor(options);
   return c;
 }

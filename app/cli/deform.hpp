@@ -29,9 +29,9 @@ struct DeformChoice {
   CorChoice cor;  // --cor-sigma, for cor
 };
 
-// Reads --skinning (default `default_skinning`), --method and --cor-sigma;
-// UsageError for values that are not offered.
-DeformChoice choose_deform(const Options& options, const std::string& default_skinning);
+// Reads --skinning (the command's default; cpu for a command that takes none),
+// --method and --cor-sigma; UsageError for values that are not offered.
+DeformChoice choose_deform(const Options& options);
 
 // Skinned positions and normals, in the mesh's vertex order.
 void deform(const Model& model, const Pose& pose, const DeformChoice& choice, std::vector<glm::vec3>& positions,

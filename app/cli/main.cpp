@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "app/cli/command.hpp"
+#include "app/cli/manual.hpp"
 #include "core/error.hpp"
-#include "core/io/assimp_import.hpp"
 
 using namespace skinlab;
 using namespace skinlab::cli;
@@ -27,14 +27,7 @@ const std::vector<const Command*>& commands() {
   return list;
 }
 
-void print_usage(std::FILE* to) {
-  std::fprintf(to, "usage: skinlab-cli COMMAND [MODEL] [OPTIONS]\n\ncommands:\n");
-  for (const Command* c : commands()) std::fprintf(to, "  %s\n", c->usage);
-  std::fprintf(to, "\nMODEL: cat (default: the project's own, assets/cat), cylinder, a directory or file in the course's formats,\n"
-                  "       or a skinned file assimp imports: %s\n", imported_format_list());
-}
-
-// `skinlab-cli COMMAND ... --help` (or -h), wherever it stands: the command's usage, exit 0.
+// `skinlab-cli COMMAND ... --help` (or -h), wherever it stands: the command's help, exit 0.
 bool asks_for_help(const std::vector<std::string>& args) {
   for (const std::string& a : args)
     if (a == "--help" || a == "-h") return true;
@@ -45,19 +38,23 @@ bool asks_for_help(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    print_usage(stderr);
+    std::fputs(program_help(commands()).c_str(), stderr);
     return 2;
   }
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
-    print_usage(stdout);
+    std::fputs(program_help(commands()).c_str(), stdout);
+    return 0;
+  }
+  if (name == "--man") {
+    std::fputs(program_manual(commands()).c_str(), stdout);
     return 0;
   }
   for (const Command* c : commands()) {
     if (name != c->name) continue;
     const std::vector<std::string> args(argv + 2, argv + argc);
     if (asks_for_help(args)) {
-      std::printf("usage: skinlab-cli %s\n", c->usage);
+      std::fputs(help_text(command_help(*c)).c_str(), stdout);
       return 0;
     }
     try {

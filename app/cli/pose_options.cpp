@@ -8,7 +8,7 @@ namespace skinlab::cli {
 
 // --clip-end loop|clamp: what a --time past the clip's end shows (default loop).
 static ClipEnd past_end(const Options& options) {
-  const std::string end = options.get("--clip-end", "loop");
+  const std::string end = options.get("--clip-end");
   if (end == "loop") return ClipEnd::loop;
   if (end == "clamp") return ClipEnd::clamp;
   throw UsageError("--clip-end: '" + end + "' is not offered (expected loop or clamp)");
@@ -50,6 +50,12 @@ static void choose_script(const Model& model, const Options& options, PoseChoice
   c.script = std::move(script);
 }
 
+std::vector<OptionUse> pose_options(std::initializer_list<const char*> names) {
+  std::vector<OptionUse> uses;
+  for (const char* n : names) uses.push_back(OptionUse(n).in_group("pose"));
+  return uses;
+}
+
 std::unique_ptr<Timeline> make_timeline(const Model& model, const PoseChoice& choice) {
   if (!choice.script) return nullptr;
   return std::make_unique<Timeline>(model, *choice.script, choice.blink_rig.get());
@@ -78,7 +84,7 @@ PoseChoice choose_pose(const Model& model, const Options& options) {
     return c;
   }
   if (options.has("--clip-end")) throw UsageError("--clip-end goes with --time (a --frame is always inside the clip)");
-  c.frame = options.number("--frame", 0.0);
+  c.frame = options.number("--frame");
   const int last = clip.key_count() - 1;
   if (c.frame < 0.0 || c.frame > last)
     throw UsageError("--frame " + options.get("--frame") + " is outside clip '" + clip.name + "' (0 to " +

@@ -4,7 +4,9 @@
 // --time SECONDS (instead of --frame: that time of the clip, wrapping around at
 // its end with the clip's one loop period, clip.hpp's loop_period), --bind (the
 // undeformed bind pose). One rule for all: none of the three is frame 0.
+#include <initializer_list>
 #include <memory>
+#include <vector>
 
 #include "app/common/option_values.hpp"
 #include "core/anim/blink.hpp"
@@ -33,6 +35,11 @@ struct PoseChoice {
 // for a command that evaluates many times (render's frames). `model` and
 // `choice` must outlive it.
 std::unique_ptr<Timeline> make_timeline(const Model& model, const PoseChoice& choice);
+
+// The options among --frame, --time, --bind and --script that a command takes
+// (`names`, in that order) as one group of alternatives: its usage line shows
+// "[--frame F (default 0)|--time T|...]", frame 0 being what none of them gives.
+std::vector<OptionUse> pose_options(std::initializer_list<const char*> names);
 
 // Throws UsageError for an unknown clip or a frame outside [0, keys - 1].
 PoseChoice choose_pose(const Model& model, const Options& options);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/io/assimp_import.hpp"
 
 namespace skinlab {
 
@@ -153,10 +154,18 @@ std::string& file_field(ModelRequest& r, std::string_view option) {
   return r.names;
 }
 
-std::vector<std::string> with_model_options(std::vector<std::string> options) {
-  options.insert(options.end(), std::begin(kFileOptions), std::end(kFileOptions));
-  options.insert(options.end(), {"--weights", "--band"});
+std::vector<OptionUse> with_model_options(std::vector<OptionUse> options) {
+  std::vector<OptionUse> model(std::begin(kFileOptions), std::end(kFileOptions));
+  model.insert(model.end(), {"--weights", "--band"});
+  options.insert(options.begin(), model.begin(), model.end());
   return options;
+}
+
+std::string model_argument_meaning() {
+  return std::string(default_model_name()) +
+         " (the default: the project's own), cylinder (the lab sheet's), a directory or files in the course's "
+         "formats, or a skinned file assimp imports: " +
+         imported_format_list();
 }
 
 CylinderParams cylinder_params(const Options& options) {

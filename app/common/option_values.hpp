@@ -72,9 +72,11 @@ inline constexpr const char* kFileOptions[] = {"--mesh", "--skeleton", "--animat
 bool is_file_option(std::string_view name);
 // The request's field for one of kFileOptions.
 std::string& file_field(ModelRequest& request, std::string_view option);
-// `options` followed by every option that says what the model is (the file
-// options, --weights and --band), for a command's table.
-std::vector<std::string> with_model_options(std::vector<std::string> options);
+// Every option that says what the model is (the file options, --weights and
+// --band) followed by `options`, for a command's list.
+std::vector<OptionUse> with_model_options(std::vector<OptionUse> options);
+// What MODEL may be, for the help of the programs that take one.
+std::string model_argument_meaning();
 // The cylinder's parameters from --weights and --band (defaults otherwise).
 CylinderParams cylinder_params(const Options& options);
 

@@ -4,48 +4,11 @@
 
 #include "app/common/computed_weights.hpp"
 #include "app/common/option_values.hpp"
+#include "core/names.hpp"
 
 namespace skinlab {
 
 namespace {
-
-struct OptionSpec {
-  const char* name;
-  bool takes_value;
-};
-
-// Every option of skinlab-cli and of the viewer, with one meaning each.
-constexpr OptionSpec kOptions[] = {
-    // The model: MODEL's files one by one, the cylinder's weights.
-    {"--mesh", true}, {"--skeleton", true}, {"--animation", true}, {"--texture", true}, {"--names", true},
-    {"--weights", true}, {"--band", true},
-    // The pose.
-    {"--frame", true}, {"--clip", true}, {"--time", true}, {"--clip-end", true}, {"--bind", false}, {"--blink", true},
-    {"--script", true}, {"--fps", true},
-    // How it is drawn.
-    {"--skinning", true}, {"--method", true}, {"--cor-sigma", true}, {"--size", true}, {"--show", true}, {"--heat", true},
-    // skinlab-cli's outputs and subjects.
-    {"--out", true}, {"--json", false}, {"--joint", true}, {"--vertex", true}, {"--model", true},
-    {"--vertices", true}, {"--over-clip", false}, {"--large", false}, {"--candidates", false}, {"--csv", true}, {"--plot", true},
-    // The viewer's own.
-    {"--frames", true}, {"--screenshot", true}, {"--lesson", true}, {"--select", true},
-    {"--auto-blink", true}, {"--split", false}, {"--split-methods", true}, {"--print-frames", false}, {"--min-frame-ms", true}, {"--help", false},
-    // skinlab-cli render's camera, and the outputs' report.
-    {"--view", true}, {"--focus", true}, {"--zoom", true}, {"--quiet", false},
-};
-
-const OptionSpec* find_spec(const std::string& name) {
-  for (const OptionSpec& s : kOptions)
-    if (name == s.name) return &s;
-  return nullptr;
-}
-
-// `name` is in `allowed`, plainly or as "NAME..." (an option that may be repeated).
-bool allows(const std::vector<std::string>& allowed, const std::string& name) {
-  for (const std::string& n : allowed)
-    if (n == name || n == name + "...") return true;
-  return false;
-}
 
 // The Levenshtein distance between two option names (insertions, deletions and
 // substitutions of one character each).
@@ -66,30 +29,23 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 // " (did you mean --show?)" for the allowed option nearest `name`, when it is
 // near enough to be a slip (at most a third of its letters, and at least 2, away).
-std::string nearest_hint(const std::string& name, const std::vector<std::string>& allowed) {
+std::string nearest_hint(const std::string& name, std::span<const OptionUse> allowed) {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
-  for (const OptionSpec& s : kOptions) {
-    if (!allows(allowed, s.name)) continue;
-    const std::size_t d = edit_distance(name, s.name);
+  for (const OptionUse& u : allowed) {
+    const std::size_t d = edit_distance(name, u.name);
     if (d < best_distance) {
       best_distance = d;
-      best = s.name;
+      best = u.name;
     }
   }
   return best.empty() ? std::string() : " (did you mean " + best + "?)";
 }
 
-bool repeatable(const std::vector<std::string>& allowed, const std::string& name) {
-  for (const std::string& n : allowed)
-    if (n == name + "...") return true;
-  return false;
-}
-
 }  // namespace
 
 std::vector<Argument> split_arguments(const std::string& context, const std::vector<std::string>& args,
-                                      const std::vector<std::string>& allowed, const std::string& help) {
+                                      std::span<const OptionUse> allowed, const std::string& help) {
   std::vector<Argument> out;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -100,18 +56,24 @@ std::vector<Argument> split_arguments(const std::string& context, const std::vec
     const auto eq = a.find('=');
     const bool inline_value = eq != std::string::npos;
     Argument arg{inline_value ? a.substr(0, eq) : a, inline_value ? a.substr(eq + 1) : ""};
-    const OptionSpec* spec = find_spec(arg.name);
-    if (!spec || !allows(allowed, arg.name))
-      throw UsageError(context + "unknown option " + arg.name + nearest_hint(arg.name, allowed) + help);
-    if (spec->takes_value && !inline_value) {
+    const OptionUse* use = find_use(allowed, arg.name);
+    if (!use) throw UsageError(context + "unknown option " + arg.name + nearest_hint(arg.name, allowed) + help);
+    const bool takes_value = use->row().takes_value();
+    if (takes_value && !inline_value) {
       if (i + 1 >= args.size()) throw UsageError(context + arg.name + " needs a value");
       arg.value = args[++i];
-    } else if (!spec->takes_value && inline_value) {
+    } else if (!takes_value && inline_value) {
       throw UsageError(context + arg.name + " takes no value");
     }
     out.push_back(std::move(arg));
   }
   return out;
+}
+
+std::string Options::get(const std::string& name) const {
+  if (const auto it = values.find(name); it != values.end()) return it->second;
+  const auto d = defaults.find(name);
+  return d == defaults.end() ? std::string() : d->second;
 }
 
 std::string Options::get(const std::string& name, const std::string& fallback) const {
@@ -133,11 +95,15 @@ double Options::number(const std::string& name, double fallback) const {
   return has(name) ? parse_number(name, get(name)) : fallback;
 }
 
+double Options::number(const std::string& name) const { return parse_number(name, get(name)); }
+
 double Options::required_number(const std::string& name) const { return parse_number(name, required(name)); }
 
 int Options::integer(const std::string& name, int fallback) const {
   return has(name) ? parse_integer(name, get(name)) : fallback;
 }
+
+int Options::integer(const std::string& name) const { return parse_integer(name, get(name)); }
 
 ModelRequest Options::model_request() const {
   ModelRequest r;
@@ -153,11 +119,13 @@ ModelRequest Options::model_request() const {
 }
 
 Options parse_options(const std::string& command, const std::vector<std::string>& args,
-                      const std::vector<std::string>& allowed, std::size_t max_positional) {
+                      std::span<const OptionUse> allowed, std::size_t max_positional) {
   Options o;
   o.context = command + ": ";
+  for (const OptionUse& u : allowed)
+    if (const std::string& d = u.shown_default(); !d.empty()) o.defaults.emplace(u.name, d);
   for (Argument& a : split_arguments(o.context, args, allowed)) {
-    if (!a.positional() && repeatable(allowed, a.name)) {
+    if (!a.positional() && find_use(allowed, a.name)->repeated) {
       o.values.emplace(a.name, a.value);  // the first, for has() and get()
       o.repeated[a.name].push_back(a.value);
     } else if (!a.positional()) {
@@ -166,6 +134,23 @@ Options parse_options(const std::string& command, const std::vector<std::string>
       if (o.positional.size() >= max_positional) throw UsageError(o.context + "unexpected argument '" + a.value + "'");
       o.positional.push_back(std::move(a.value));
     }
+  }
+  // A required option must be given; of a required group, one of its options at least.
+  for (std::size_t i = 0; i < allowed.size(); ++i) {
+    const OptionUse& u = allowed[i];
+    if (!u.required) continue;
+    if (u.group.empty()) {
+      o.required(u.name);
+      continue;
+    }
+    if (i > 0 && allowed[i - 1].group == u.group) continue;  // the group's first says it
+    std::vector<std::string_view> names;
+    bool given = false;
+    for (std::size_t k = i; k < allowed.size() && allowed[k].group == u.group; ++k) {
+      names.push_back(allowed[k].name);
+      given = given || o.has(allowed[k].name);
+    }
+    if (!given) throw UsageError(o.context + "give one of " + joined_names(names));
   }
   return o;
 }

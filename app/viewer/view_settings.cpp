@@ -11,7 +11,7 @@ void apply_show_list(const std::string& list, ViewSettings& s) {
   out.show_comparison = false;
   // skinlab-cli render's reading (option_values.hpp), plus the viewer's panel, split and
   // compare (the panel with its "methods compared" section open).
-  read_show_list(list, std::string(kCommonShowItems) + ", panel, split, compare", out.display, [&](std::string_view item) {
+  read_show_list(list, viewer_show_items(), out.display, [&](std::string_view item) {
     if (item == "panel") out.show_panel = true;
     else if (item == "split") out.split = true;
     else if (item == "compare") out.show_comparison = out.show_panel = true;
@@ -20,5 +20,7 @@ void apply_show_list(const std::string& list, ViewSettings& s) {
   });
   s = out;
 }
+
+std::string viewer_show_items() { return std::string(kCommonShowItems) + ", panel, split, compare"; }
 
 }  // namespace skinlab::viewer

@@ -38,5 +38,7 @@ struct ViewSettings {
 // "compare" (the panel with its methods compared section open).
 // An unknown item is refused (UsageError naming it), leaving `s` unchanged.
 void apply_show_list(const std::string& list, ViewSettings& s);
+// Every item apply_show_list takes, for messages and the help.
+std::string viewer_show_items();
 
 }  // namespace skinlab::viewer

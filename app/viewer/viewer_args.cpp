@@ -16,9 +16,10 @@ struct ViewerOption {
 };
 
 // The viewer's options beside MODEL, the file options, --weights and --band,
-// applied in this order (so --split and --heat win over --show's reset).
+// applied in this order (so --split and --heat win over --show's reset). What each
+// means is its row of the option table (app/common/option_table.hpp), or what
+// viewer_options() says of it.
 constexpr ViewerOption kViewerOptions[] = {
-    {"--help", [](const std::string&, ViewerArgs& a) { a.help = true; }},
     {"--clip", [](const std::string& v, ViewerArgs& a) { a.clip = v; }},
     {"--frame",
      [](const std::string& v, ViewerArgs& a) {
@@ -69,13 +70,10 @@ constexpr ViewerOption kViewerOptions[] = {
        if (a.auto_blink < kMinAutoBlinkInterval)
          throw UsageError("--auto-blink expects an interval of at least 0.25 seconds, not '" + v + "'");
      }},
+    {"--help", [](const std::string&, ViewerArgs& a) { a.help = true; }},
+    {"--man", [](const std::string&, ViewerArgs& a) { a.man = true; }},
 };
 
-std::vector<std::string> viewer_option_names() {
-  std::vector<std::string> names = with_model_options({});
-  for (const ViewerOption& o : kViewerOptions) names.push_back(o.name);
-  return names;
-}
 
 // A file option for `target`, once per MODEL.
 void set_file(ModelRequest& target, const std::string& option, const std::string& value) {
@@ -93,7 +91,7 @@ std::vector<ModelRequest> split_models(const std::vector<std::string>& args, Opt
   std::vector<ModelRequest> models;
   ModelRequest early;
   bool have_early = false;
-  for (const Argument& arg : split_arguments("", words, viewer_option_names(), " (try skinlab --help)")) {
+  for (const Argument& arg : split_arguments("", words, viewer_options(), " (try skinlab --help)")) {
     if (arg.positional()) {
       models.emplace_back().model = arg.value;
     } else if (is_file_option(arg.name)) {
@@ -112,17 +110,46 @@ std::vector<ModelRequest> split_models(const std::vector<std::string>& args, Opt
 
 }  // namespace
 
-const char* viewer_usage() {
-  return "usage: skinlab [MODEL ...] [--mesh F] [--skeleton F] [--animation F] [--texture F] [--names F]\n"
-         "               [--weights rigid|linear|smooth] [--band W] [--clip C] [--frame F] [--bind] [--blink AMOUNT]\n"
-         "               [--show mesh,skeleton,weights,ground,bind,wireframe,axes,texture,untextured,panel,split,compare]\n"
-         "               [--heat JOINT] [--skinning gpu|cpu] [--method lbs|dqs|cor] [--size WxH] [--frames N]\n"
-         "               [--screenshot FILE] [--script FILE] [--fps N] [--auto-blink SECONDS] [--split]\n"
-         "               [--split-methods lbs,dqs|dqs,cor|lbs,cor] [--cor-sigma S]\n"
-         "               [--lesson N] [--select joint:NAME|INDEX|vertex:INDEX] [--print-frames]\n"
-         "               [--min-frame-ms N]\n"
-         "MODEL: cylinder, cat, a directory or a file (default: cat, or the cylinder when it cannot load)\n"
-         "Without a display, use `skinlab-cli render` to draw headless.\n";
+std::vector<OptionUse> viewer_options() {
+  static const std::vector<OptionUse> uses = [] {
+    std::vector<OptionUse> u = with_model_options({});
+    for (const ViewerOption& o : kViewerOptions) u.emplace_back(o.name);
+    // What the viewer says differently of the table's options: its first view.
+    const ViewerArgs defaults;
+    OptionUse& weights = use_in(u, "--weights");
+    weights.value = cylinder_weights_names("|");
+    weights.meaning = "the cylinder's weights";
+    weights.default_value = to_string(defaults.cylinder.weights);
+    use_in(u, "--clip").meaning = "the clip played, by name (default: the model's first)";
+    OptionUse& frame = use_in(u, "--frame");
+    frame.meaning = "start paused at frame F of the clip (without it: playing from frame 0)";
+    frame.default_value = "";
+    use_in(u, "--bind").meaning = "start in the bind pose";
+    use_in(u, "--blink").meaning = "the eyelids held that far shut: 0 open to 1 closed";
+    OptionUse& show = use_in(u, "--show");
+    show.meaning = "what is drawn at the start, a comma-separated list of " + viewer_show_items();
+    show.default_value = "mesh,skeleton,ground,panel";
+    OptionUse& size = use_in(u, "--size");
+    size.meaning = "the window's width and height in screen units";
+    size.default_value = std::to_string(defaults.width) + "x" + std::to_string(defaults.height);
+    use_in(u, "--skinning").default_value = "gpu";
+    use_in(u, "--script").meaning =
+        "a timeline script plays on the first model, over and over (docs/formats.md); not with --frame, --clip or "
+        "--bind";
+    use_in(u, "--fps").meaning = "a fixed time step: each frame moves the animation on by 1/N s (without it: the clock)";
+    return u;
+  }();
+  return uses;
+}
+
+CommandHelp viewer_help() {
+  return {"skinlab",
+          "[MODEL ...]",
+          "the interactive viewer: models skinned live on the GPU, their skeleton and weights, the lesson, the "
+          "methods side by side; without a display, skinlab-cli render draws headless",
+          {{"MODEL", "each one opened into the model list: " + model_argument_meaning() +
+                         " (without one: cat, or the cylinder when it cannot load)"}},
+          viewer_options()};
 }
 
 ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {

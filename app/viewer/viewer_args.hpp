@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/common/help_text.hpp"
 #include "app/common/usage_error.hpp"
 #include "app/viewer/view_settings.hpp"
 #include "core/io/model_loader.hpp"
@@ -44,7 +45,8 @@ struct ViewerArgs {
   // --min-frame-ms N (for tests): each frame lasts at least N ms, holding the frame
   // rate low as software rendering does, so input handling is tested at 3 fps.
   int min_frame_ms = 0;
-  bool help = false;
+  bool help = false;  // --help: print the help
+  bool man = false;   // --man: print the manual page
 };
 
 // Throws UsageError with a one-line message naming the option at fault. The
@@ -52,6 +54,10 @@ struct ViewerArgs {
 // same rules (app/common/option_values.hpp).
 ViewerArgs parse_viewer_args(const std::vector<std::string>& args);
 
-const char* viewer_usage();
+// The viewer's options (rows of the option table, with what the viewer says
+// differently of them): what parse_viewer_args accepts and --help explains.
+std::vector<OptionUse> viewer_options();
+// The usage, the summary, MODEL and the options, for --help and the manual page.
+CommandHelp viewer_help();
 
 }  // namespace skinlab::viewer

@@ -13,10 +13,8 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/io/program_files.hpp"
 
-#ifndef SKINLAB_IMPORTER_PATH
-#define SKINLAB_IMPORTER_PATH "skinlab-import"
-#endif
 
 namespace skinlab {
 
@@ -67,18 +65,12 @@ struct SpawnSetup {
 
 }  // namespace
 
-long import_memory_limit_mb() { return limit_from_env("SKINLAB_IMPORT_MEMORY_MB", 2048); }
-long import_cpu_limit_s() { return limit_from_env("SKINLAB_IMPORT_CPU_SECONDS", 30); }
+long import_memory_limit_mb() { return limit_from_env("SKINLAB_IMPORT_MEMORY_MB", kImportMemoryLimitMb); }
+long import_cpu_limit_s() { return limit_from_env("SKINLAB_IMPORT_CPU_SECONDS", kImportCpuLimitS); }
 
 std::string importer_program() {
   if (const char* env = std::getenv("SKINLAB_IMPORTER"); env && *env) return env;
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::string beside = (self.parent_path() / "skinlab-import").string();
-    if (access(beside.c_str(), X_OK) == 0) return beside;
-  }
-  return SKINLAB_IMPORTER_PATH;  // a program outside the build's bin directory (a test driver, say)
+  return program_file(std::string(helper_directory()) + "/skinlab-import");
 }
 
 pid_t start_importer(const std::string& path, int& read_fd) {

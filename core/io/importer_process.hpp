@@ -21,11 +21,12 @@ constexpr int kImportExitOther = 4;
 
 // The limits (for tests, SKINLAB_IMPORT_MEMORY_MB and SKINLAB_IMPORT_CPU_SECONDS
 // override them): address space beyond what the helper maps at its start, CPU time.
+inline constexpr long kImportMemoryLimitMb = 2048, kImportCpuLimitS = 30;  // without them
 long import_memory_limit_mb();
 long import_cpu_limit_s();
 
-// The helper: $SKINLAB_IMPORTER, else skinlab-import beside this program
-// (/proc/self/exe), else the build's bin directory.
+// The helper: $SKINLAB_IMPORTER, else libexec/skinlab/skinlab-import in this
+// program's layout (program_files.hpp).
 std::string importer_program();
 
 // Starts the helper on `path`; its pid, and in `read_fd` the pipe's end to read

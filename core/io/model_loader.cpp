@@ -7,6 +7,7 @@
 
 #include "core/io/assimp_import.hpp"
 #include "core/io/course_model.hpp"
+#include "core/io/program_files.hpp"
 #include "core/error.hpp"
 
 namespace skinlab {
@@ -90,20 +91,10 @@ static Model with_requested_weights(Model model, const ModelRequest& request) {
   return model;
 }
 
-// The project's own cat (tools/catgen writes it): assets/cat beside the executable's
-// tree (build/bin/.. /../assets, or an installed bin/../share/skinlab/assets), else
-// the source tree's, so that any working directory finds it.
-static std::string own_cat_directory() {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path bin = exe.parent_path();
-    for (const fs::path& dir : {bin / ".." / ".." / "assets" / "cat", bin / ".." / "share" / "skinlab" / "assets" / "cat"})
-      if (fs::is_regular_file(dir / "cat.obj", ec)) return dir.lexically_normal().string();
-  }
-  return std::string(SKINLAB_ASSET_DIR) + "/cat";
-}
+// The project's own cat (tools/catgen writes it), where the program's layout puts
+// it (program_files.hpp: the build tree's link to assets/, or the installed copy),
+// so that any working directory finds it.
+static std::string own_cat_directory() { return program_file(std::string(data_directory()) + "/assets/cat"); }
 
 Model load_model(const ModelRequest& request) {
   if (request.model == "cat") {

@@ -1,11 +1,14 @@
-"""Every subcommand takes --help (its usage on stdout, exit 0); an unknown option names
-the nearest one the command takes; every command that writes a file (export, render,
+"""Every subcommand takes --help (its usage on stdout, exit 0), which explains every
+option it takes, one a line, from the table its parser reads: each option listed is
+accepted, with a value exactly when the help shows one, and options that only other
+commands take are refused; an unknown option names the nearest one the command takes; every command that writes a file (export, render,
 convert, measure --csv/--plot) refuses a name whose extension is not its format's
 (exit 2, nothing written) and prints the path it wrote, one line, which --quiet
 silences. export, render and measure share one rule for the pose: without --frame,
 --time or --bind, frame 0 of the clip, as their usage says."""
 import json
 import os
+import re
 
 from clitest import check, fails, run, tmpdir
 
@@ -13,12 +16,64 @@ def json_value(text, key):
     return json.loads(text)[key]
 
 
-COMMANDS = ("info", "export", "render", "inspect", "measure", "bench", "convert")
+COMMANDS = ("info", "export", "render", "inspect", "measure", "bench", "convert", "weights")
+helps = {}
 for command in COMMANDS:
     for flag in ("--help", "-h"):
         out, err = run(command, flag)
         check(out.startswith(f"usage: skinlab-cli {command}"), f"{command} {flag}: stdout {out!r}")
         check(err == "", f"{command} {flag}: stderr {err!r}")
+    helps[command] = out
+top, _ = run("--help")
+check(re.findall(r"^  (\w+) ", top.split("\ncommands:\n", 1)[1], re.M) == list(COMMANDS),
+      f"skinlab-cli --help lists {top!r}")
+
+
+def explained(help_text):
+    """{option: its placeholder, "" for a flag} from the help's lines "  --name VALUE  meaning"."""
+    found = {}
+    for m in re.finditer(r"^  (?:-h, )?(--[a-z-]+)(?: (\S+))?  ", help_text, re.M):
+        found[m.group(1)] = m.group(2) or ""
+    return found
+
+
+def synopsis(help_text):
+    """The options named in the usage line (the text up to the first blank line)."""
+    return set(re.findall(r"(?<![\w-])(--[a-z-]+)", help_text.split("\n\n", 1)[0]))
+
+
+everything = set()
+for command, text in helps.items():
+    options = explained(text)
+    everything |= set(options)
+    check("--help" in options, f"{command} --help has no line for --help")
+    listed = synopsis(text)
+    check(listed == set(options) - {"--help"},
+          f"{command}: the usage line and the help's lines differ: {sorted(listed ^ (set(options) - {'--help'}))}")
+# Each option the help lists is one the parser takes: all of them on one command line get
+# past the parser (the command then fails on the model that is not there, or on a value).
+missing_model = os.path.join(tmpdir(), "no-such-model")
+valued = set()
+for command, text in helps.items():
+    options = explained(text)
+    line = [command, missing_model if command != "bench" else "no-such-benchmark"]
+    for name, value in options.items():
+        if name != "--help":
+            line += [name] + (["1"] if value else [])
+    err = fails(*line)
+    check("unknown option" not in err and "takes no value" not in err and "needs a value" not in err,
+          f"{command} refused an option its help lists: {err!r}")
+    # A value is taken exactly where the help shows one (each option once, by its first command).
+    for name, value in options.items():
+        if name == "--help" or name in valued:
+            continue
+        valued.add(name)
+        err = fails(command, f"{name}=1") if not value else fails(command, name)
+        wanted = "takes no value" if not value else "needs a value"
+        check(wanted in err, f"{command} {name}: {err!r}, expected '{wanted}'")
+    # The options only other commands take are refused.
+    for name in sorted(everything - set(options)):
+        check("unknown option " + name in fails(command, name, "1"), f"{command} took {name}, which its help omits")
 # --help wins over anything else on the line, even a bad option.
 out, _ = run("render", "cylinder", "--bogus", "--help")
 check(out.startswith("usage: skinlab-cli render"), f"render ... --help: {out!r}")

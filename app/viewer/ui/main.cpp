@@ -19,6 +19,7 @@
 #include "app/viewer/ui/allocation_counter.hpp"
 #include "app/viewer/ui/drop_target.hpp"
 #include "app/viewer/ui/help_overlay.hpp"
+#include "app/viewer/viewer_manual.hpp"
 #include "app/viewer/ui/input.hpp"
 #include "app/viewer/ui/model_slots_panel.hpp"
 #include "app/viewer/ui/panel.hpp"
@@ -261,8 +262,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "skinlab: %s\n", e.what());
     return 2;
   }
-  if (args.help) {
-    std::fputs(viewer_usage(), stdout);
+  if (args.help || args.man) {
+    std::fputs((args.man ? viewer_manual() : help_text(viewer_help())).c_str(), stdout);
     return 0;
   }
   try {

@@ -1,0 +1,58 @@
+#include "app/common/manual_sections.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/io/font_file.hpp"
+#include "core/io/importer_process.hpp"
+#include "core/io/program_files.hpp"
+
+namespace skinlab {
+
+namespace {
+
+struct Variable {
+  const char* name;
+  std::string meaning;
+};
+
+std::string helper_file() { return std::string("ROOT/") + helper_directory() + "/skinlab-import"; }
+
+std::vector<Variable> variables() {
+  return {
+      {"SKINLAB_FONT", std::string("the TrueType file of the text drawn in pictures (default ") + kDefaultFontPath + ")"},
+      {"SKINLAB_TP_CAT", "bench: the course's cat's directory (default: where the build found it)"},
+      {"SKINLAB_IMPORTER", "the importer's helper program, in place of " + helper_file()},
+      {"SKINLAB_IMPORT_MEMORY_MB",
+       "the importer's memory limit in MB (default " + std::to_string(kImportMemoryLimitMb) + ")"},
+      {"SKINLAB_IMPORT_CPU_SECONDS",
+       "the importer's limit of processor time in seconds (default " + std::to_string(kImportCpuLimitS) + ")"},
+      {"SKINLAB_TRACE_START", "1: print on stderr when each step of the start-up ended"},
+  };
+}
+
+}  // namespace
+
+void describe_environment(ManPage& page, std::initializer_list<std::string_view> names) {
+  page.heading("ENVIRONMENT");
+  const std::vector<Variable> all = variables();
+  for (const std::string_view name : names) {
+    const Variable* v = nullptr;
+    for (const Variable& candidate : all)
+      if (name == candidate.name) v = &candidate;
+    if (!v) throw std::logic_error("no such variable: " + std::string(name));
+    page.item(v->name, v->meaning);
+  }
+}
+
+void describe_files(ManPage& page) {
+  page.heading("FILES");
+  page.paragraph("ROOT is the folder above the program's own bin/: the prefix it was installed into (make install "
+                 "PREFIX=DIR), or the build tree.");
+  page.item(std::string("ROOT/") + data_directory() + "/assets/cat/",
+            "the project's own cat, the model called cat (in the course's formats)");
+  page.item(helper_file(), "the isolated importer's helper, started for each file that assimp reads");
+}
+
+}  // namespace skinlab

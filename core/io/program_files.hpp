@@ -1,0 +1,25 @@
+#pragma once
+// Where Skinlab's programs find their own files: relative to the running program,
+// the same way in the build tree and in an installed prefix. The program is in
+// ROOT/bin (ROOT is build/, or the PREFIX of `make install`), and the rest is
+//   ROOT/libexec/skinlab/skinlab-import   the isolated importer's helper
+//   ROOT/share/skinlab/assets/cat         the project's own cat (a link to the
+//                                         source's assets/ in the build tree)
+//   ROOT/share/man/man1/*.1               the manual pages (written at build time)
+// (CMakeLists.txt's SKINLAB_HELPER_DIR and SKINLAB_DATA_DIR, which the build tree
+// mirrors). No path of the source or build tree is compiled into the programs, so
+// an installed one reads nothing from them, and a prefix can be moved whole.
+#include <string>
+#include <string_view>
+
+namespace skinlab {
+
+// ROOT/`relative`, ROOT being the running program's directory's parent; `relative`
+// alone when /proc/self/exe cannot be read.
+std::string program_file(std::string_view relative);
+
+// "libexec/skinlab", "share/skinlab": the layout's folders under ROOT.
+const char* helper_directory();
+const char* data_directory();
+
+}  // namespace skinlab
