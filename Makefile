@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all bootstrap configure build run test clean fuzz asan test-asan
+.PHONY: all bootstrap configure build run test install clean fuzz asan test-asan
 
 all: build
 
@@ -22,6 +22,12 @@ run: configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+# make install [PREFIX=DIR]: the programs, the importer's helper, the project's cat and the
+# manual pages under DIR (core/io/program_files.hpp's layout; the programs find them there).
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 clean:
 	rm -rf $(BUILD)

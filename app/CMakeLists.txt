@@ -62,3 +62,11 @@ foreach(program skinlab skinlab-cli)
   list(APPEND SKINLAB_MAN_PAGES ${page})
 endforeach()
 add_custom_target(skinlab_man_pages ALL DEPENDS ${SKINLAB_MAN_PAGES})
+
+# make install [PREFIX=...] (cmake --install build --prefix DIR): the programs in bin/, the
+# importer's helper, the project's cat and the manual pages where the programs look for
+# them (core/io/program_files.hpp). The shaders are compiled into the programs.
+install(TARGETS skinlab skinlab-cli RUNTIME DESTINATION bin)
+install(TARGETS skinlab-import RUNTIME DESTINATION ${SKINLAB_HELPER_DIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/cat DESTINATION ${SKINLAB_DATA_DIR}/assets)
+install(FILES ${SKINLAB_MAN_PAGES} DESTINATION ${SKINLAB_MAN_DIR})

@@ -22,6 +22,8 @@ packages=(
   clang libclang-rt-14-dev llvm
   # scripts/check-format.sh: clang-format 14
   clang-format
+  # tests: the installed manual pages rendered by man -l (tests/install)
+  man-db
 )
 
 if [[ ${1:-} == --list ]]; then

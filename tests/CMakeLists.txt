@@ -127,5 +127,12 @@ add_test(NAME packages.installed_by_bootstrap
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packages/test_packages.py ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 
+# make install's layout, installed into build/test-scratch and run from there with the
+# source and build trees out of reach; its manual pages rendered by man.
+add_test(NAME install.prefix
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.py ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND})
+set_tests_properties(install.prefix PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT} ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT}")
+
 # The fuzz targets (tests/fuzz): their replay drivers here, libFuzzer binaries in `make fuzz`.
 add_subdirectory(fuzz)
