@@ -138,6 +138,20 @@ set_tests_properties(install.prefix PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT}
 # comments at docs sections that exist (tests/docs/test_docs_links.py): files only, fast.
 add_test(NAME docs.links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_links.py
                                  ${PROJECT_SOURCE_DIR})
+# The figures quoted in README.md and docs/ (blocks marked `<!-- figures: ... -->`,
+# scripts/doc-figures.sh regenerates them) are what the commands print now; those of
+# the course's cat in a test of their own, skipped without it.
+add_test(NAME docs.figures COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_doc_figures.py
+                                   $<TARGET_FILE_DIR:skinlab-cli> ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.figures.course_cat
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_doc_figures.py
+                 $<TARGET_FILE_DIR:skinlab-cli> ${PROJECT_SOURCE_DIR} --course-cat)
+set_tests_properties(docs.figures docs.figures.course_cat PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT}
+                     ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT}")
+set_tests_properties(docs.figures.course_cat PROPERTIES LABELS course_cat)
+if(SKINLAB_TP_CAT STREQUAL "")
+  set_tests_properties(docs.figures.course_cat PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # The fuzz targets (tests/fuzz): their replay drivers here, libFuzzer binaries in `make fuzz`.
 add_subdirectory(fuzz)

@@ -171,6 +171,8 @@ for directory, _, names in os.walk(tests_dir):
             local_modules.add(name[:-3])
         if name.endswith((".py", ".cpp", ".hpp")):
             sources.append(os.path.join(directory, name))
+# The project's own Python beside the tests (scripts/doc_figures.py), which they import.
+local_modules.update(n[:-3] for n in os.listdir(os.path.join(SOURCE, "scripts")) if n.endswith(".py"))
 
 ldconfig = {}
 for line in subprocess.run(["/sbin/ldconfig", "-p"], capture_output=True, text=True).stdout.splitlines()[1:]:
