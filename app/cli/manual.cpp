@@ -9,8 +9,9 @@ namespace skinlab::cli {
 
 namespace {
 
-constexpr const char* kSummary = "Skinlab from the command line: a model's numbers, skinned meshes, pictures, "
-                                 "measures, benchmarks, glTF and weights";
+constexpr const char* kSummary =
+    "Skinlab from the command line: a model's numbers, skinned meshes, pictures, "
+    "measures, benchmarks, glTF and weights";
 
 CommandHelp program_line() {
   return {"skinlab-cli", "COMMAND [MODEL] [OPTIONS]", kSummary, {{"MODEL", model_argument_meaning()}}, {}};
@@ -40,9 +41,10 @@ std::string program_manual(std::span<const Command* const> commands) {
   page.synopsis(program_line());
   for (const Command* c : commands) page.synopsis(command_help(*c));
   page.heading("DESCRIPTION");
-  page.paragraph("The headless face of Skinlab: every picture and number of the viewer, skinlab(1), without a "
-                 "window. Each command reads MODEL, the project's own cat when none is named. An option takes its "
-                 "value as the next word or after '=' (--frame=2).");
+  page.paragraph(
+      "The headless face of Skinlab: every picture and number of the viewer, skinlab(1), without a "
+      "window. Each command reads MODEL, the project's own cat when none is named. An option takes its "
+      "value as the next word or after '=' (--frame=2).");
   page.item("MODEL", model_argument_meaning());
   page.heading("COMMANDS");
   for (const Command* c : commands) {
@@ -53,14 +55,12 @@ std::string program_manual(std::span<const Command* const> commands) {
     page.paragraph(as_sentence(c->summary));
     page.options(help);
   }
-  describe_environment(page, {"SKINLAB_FONT", "SKINLAB_TP_CAT", "SKINLAB_IMPORTER", "SKINLAB_IMPORT_MEMORY_MB",
-                              "SKINLAB_IMPORT_CPU_SECONDS"});
-  page.heading("EXIT STATUS");
-  page.paragraph("0 on success; 2 for bad usage or bad input, with one line on stderr naming the file and the line "
-                 "where there is one, and no output file left behind.");
-  describe_files(page);
-  page.heading("SEE ALSO");
-  page.paragraph("skinlab(1); docs/cli.md in the source.");
+  closing_sections(
+      page,
+      {"SKINLAB_FONT", "SKINLAB_TP_CAT", "SKINLAB_IMPORTER", "SKINLAB_IMPORT_MEMORY_MB", "SKINLAB_IMPORT_CPU_SECONDS"},
+      "0 on success; 2 for bad usage or bad input, with one line on stderr naming the file and the line "
+      "where there is one, and no output file left behind.",
+      "skinlab(1); docs/cli.md in the source.");
   return page.text();
 }
 

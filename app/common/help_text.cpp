@@ -47,8 +47,7 @@ std::vector<SynopsisWord> synopsis_words(const CommandHelp& c) {
     const OptionUse* previous = i > 0 ? &c.options[i - 1] : nullptr;
     if (!u.group.empty() && previous && previous->group == u.group && previous->required == u.required)
       into.back().alternatives.push_back(&u);
-    else
-      into.push_back({{&u}, u.required});
+    else into.push_back({{&u}, u.required});
   }
   optional.insert(optional.end(), required.begin(), required.end());
   return optional;

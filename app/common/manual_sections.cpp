@@ -21,7 +21,8 @@ std::string helper_file() { return std::string("ROOT/") + helper_directory() + "
 
 std::vector<Variable> variables() {
   return {
-      {"SKINLAB_FONT", std::string("the TrueType file of the text drawn in pictures (default ") + kDefaultFontPath + ")"},
+      {"SKINLAB_FONT",
+       std::string("the TrueType file of the text drawn in pictures (default ") + kDefaultFontPath + ")"},
       {"SKINLAB_TP_CAT", "bench: the course's cat's directory (default: where the build found it)"},
       {"SKINLAB_IMPORTER", "the importer's helper program, in place of " + helper_file()},
       {"SKINLAB_IMPORT_MEMORY_MB",
@@ -34,7 +35,8 @@ std::vector<Variable> variables() {
 
 }  // namespace
 
-void describe_environment(ManPage& page, std::initializer_list<std::string_view> names) {
+void closing_sections(ManPage& page, std::initializer_list<std::string_view> names, std::string_view exit_status,
+                      std::string_view see_also) {
   page.heading("ENVIRONMENT");
   const std::vector<Variable> all = variables();
   for (const std::string_view name : names) {
@@ -44,15 +46,17 @@ void describe_environment(ManPage& page, std::initializer_list<std::string_view>
     if (!v) throw std::logic_error("no such variable: " + std::string(name));
     page.item(v->name, v->meaning);
   }
-}
-
-void describe_files(ManPage& page) {
+  page.heading("EXIT STATUS");
+  page.paragraph(exit_status);
   page.heading("FILES");
-  page.paragraph("ROOT is the folder above the program's own bin/: the prefix it was installed into (make install "
-                 "PREFIX=DIR), or the build tree.");
+  page.paragraph(
+      "ROOT is the folder above the program's own bin/: the prefix it was installed into (make install "
+      "PREFIX=DIR), or the build tree.");
   page.item(std::string("ROOT/") + data_directory() + "/assets/cat/",
             "the project's own cat, the model called cat (in the course's formats)");
   page.item(helper_file(), "the isolated importer's helper, started for each file that assimp reads");
+  page.heading("SEE ALSO");
+  page.paragraph(see_also);
 }
 
 }  // namespace skinlab

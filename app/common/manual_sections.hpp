@@ -9,12 +9,11 @@
 
 namespace skinlab {
 
-// ENVIRONMENT: the variables named (of SKINLAB_FONT, SKINLAB_TP_CAT, SKINLAB_IMPORTER,
-// SKINLAB_IMPORT_MEMORY_MB, SKINLAB_IMPORT_CPU_SECONDS, SKINLAB_TRACE_START), each
-// with what it changes.
-void describe_environment(ManPage& page, std::initializer_list<std::string_view> names);
-
-// FILES: the project's cat and the importer's helper, where the program finds them.
-void describe_files(ManPage& page);
+// A page's last sections: ENVIRONMENT, the variables named (of SKINLAB_FONT,
+// SKINLAB_TP_CAT, SKINLAB_IMPORTER, SKINLAB_IMPORT_MEMORY_MB, SKINLAB_IMPORT_CPU_SECONDS,
+// SKINLAB_TRACE_START) with what each changes; EXIT STATUS; FILES, the project's cat
+// and the importer's helper where the program finds them; SEE ALSO.
+void closing_sections(ManPage& page, std::initializer_list<std::string_view> variables, std::string_view exit_status,
+                      std::string_view see_also);
 
 }  // namespace skinlab

@@ -16,13 +16,13 @@
 namespace skinlab {
 
 struct OptionUse {
-  std::string name;           // "--out"
-  std::string value;          // this command's placeholder ("FILE.obj"); empty: the table's
-  std::string meaning;        // this command's meaning; empty: the table's
+  std::string name;     // "--out"
+  std::string value;    // this command's placeholder ("FILE.obj"); empty: the table's
+  std::string meaning;  // this command's meaning; empty: the table's
   // This command's default ("gpu"), "" for none; nothing: the table's.
   std::optional<std::string> default_value;
-  bool required = false;      // the command refuses to run without it
-  bool repeated = false;      // may be given any number of times
+  bool required = false;  // the command refuses to run without it
+  bool repeated = false;  // may be given any number of times
   // Options of one group, listed one after the other, are alternatives: one bracket
   // in the usage line, "[--frame F (default 0)|--time T|--bind]" ("(A|B)" when
   // required), the group's first default shown as what none of them gives.

@@ -20,14 +20,11 @@ std::string viewer_manual() {
   page.paragraph("As the help overlay (F1 or ?) lists them:");
   for (const Shortcut& s : shortcuts())
     if (*s.keys != '\0') page.item(s.keys, s.does);
-  describe_environment(page, {"SKINLAB_IMPORTER", "SKINLAB_TRACE_START"});
-  page.heading("EXIT STATUS");
-  page.paragraph("0 when the window is closed (or after --frames N); 2 for bad usage or a model that cannot be read, "
-                 "with one line on stderr naming the file and the line where there is one, or when there is no "
-                 "display.");
-  describe_files(page);
-  page.heading("SEE ALSO");
-  page.paragraph("skinlab-cli(1); docs/viewer.md in the source.");
+  closing_sections(page, {"SKINLAB_IMPORTER", "SKINLAB_TRACE_START"},
+                   "0 when the window is closed (or after --frames N); 2 for bad usage or a model that cannot be "
+                   "read, with one line on stderr naming the file and the line where there is one, or when there "
+                   "is no display.",
+                   "skinlab-cli(1); docs/viewer.md in the source.");
   return page.text();
 }
 

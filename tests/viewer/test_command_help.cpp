@@ -39,9 +39,13 @@ std::vector<std::string> lines_of(const std::string& text) {
 // A command line of three options: a group of two (one with a default), a
 // required option, and a repeated one.
 CommandHelp example() {
-  return {"prog run", "[MODEL]", "runs the model", {{"MODEL", "the model"}},
+  return {"prog run",
+          "[MODEL]",
+          "runs the model",
+          {{"MODEL", "the model"}},
           {OptionUse("--frame").in_group("pose"), OptionUse("--bind").in_group("pose"),
-           OptionUse("--out").with_value("FILE.obj").as_required(), "--clip...", OptionUse("--size").with_default("64x48")}};
+           OptionUse("--out").with_value("FILE.obj").as_required(), "--clip...",
+           OptionUse("--size").with_default("64x48")}};
 }
 
 }  // namespace
@@ -61,8 +65,12 @@ TEST_CASE("help: a group is one bracket, its default said, required options last
   CHECK(lines[9].find("(default: 64x48)") != std::string::npos);
   CHECK(lines[10] == "  -h, --help                this help");
   // A required group: parentheses, and each line names the others.
-  const CommandHelp r{"prog", "", "x", {},
-                      {OptionUse("--joint").in_group("s").as_required(), OptionUse("--vertex").in_group("s").as_required()}};
+  const CommandHelp r{
+      "prog",
+      "",
+      "x",
+      {},
+      {OptionUse("--joint").in_group("s").as_required(), OptionUse("--vertex").in_group("s").as_required()}};
   CHECK(usage_text(r) == "usage: prog (--joint JOINT|--vertex INDEX)\n");
   CHECK(help_text(r).find("(required, or --vertex)") != std::string::npos);
 }
@@ -75,15 +83,16 @@ TEST_CASE("help: the usage wraps between words at 100 columns, under the first a
   for (std::size_t i = 1; i < lines.size(); ++i) CHECK(lines[i].rfind(std::string(15, ' ') + "[", 0) == 0);
   // The words, unwrapped, are the usage on one line.
   std::string joined;
-  for (const std::string& line : lines) joined.append(joined.empty() ? "" : " ").append(line.substr(line.find_first_not_of(' ')));
+  for (const std::string& line : lines)
+    joined.append(joined.empty() ? "" : " ").append(line.substr(line.find_first_not_of(' ')));
   CHECK(joined + "\n" == usage_text(v, 100000));
 }
 
 TEST_CASE("parser: what a command's list says of its options", "[help][args]") {
   const std::vector<OptionUse> uses = example().options;
   const Options o = parse_options("run", {"m", "--out", "x.obj", "--clip", "a", "--clip=b"}, uses, 1);
-  CHECK(o.get("--size") == "64x48");              // the list's default
-  CHECK(o.get("--frame") == "0");                 // the table's
+  CHECK(o.get("--size") == "64x48");                 // the list's default
+  CHECK(o.get("--frame") == "0");                    // the table's
   CHECK(o.get("--size", "fallback") == "fallback");  // one given by the code wins
   CHECK_FALSE(o.has("--size"));
   CHECK(o.repeated.at("--clip") == std::vector<std::string>{"a", "b"});
