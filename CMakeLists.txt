@@ -16,12 +16,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # helper, SKINLAB_DATA_DIR/assets the project's cat, share/man/man1 the manual pages.
 # The programs find their files relative to their own bin/, so the build tree mirrors
 # it: the helper is built into build/libexec/skinlab, and build/share/skinlab/assets
-# is a link to the source's assets/.
+# and build/share/skinlab/lab are links to the source's assets/ and lab/.
 set(SKINLAB_HELPER_DIR libexec/skinlab)
 set(SKINLAB_DATA_DIR share/skinlab)
 set(SKINLAB_MAN_DIR share/man/man1)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${SKINLAB_DATA_DIR})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${CMAKE_BINARY_DIR}/${SKINLAB_DATA_DIR}/assets SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/lab ${CMAKE_BINARY_DIR}/${SKINLAB_DATA_DIR}/lab SYMBOLIC)
 
 # Warnings for the project's own targets (third-party glue is compiled without them).
 set(SKINLAB_WARNINGS -Wall -Wextra -Wpedantic)
@@ -75,6 +76,7 @@ endif()
 include(third_party/dependencies.cmake)
 add_subdirectory(core)
 add_subdirectory(gpu)
+add_subdirectory(lab)
 add_subdirectory(tools/catgen)
 add_subdirectory(tools/bare_viewer)
 add_subdirectory(app)

@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all bootstrap configure build run test install clean fuzz asan test-asan
+.PHONY: all bootstrap configure build run test install clean grade fuzz asan test-asan
 
 all: build
 
@@ -28,6 +28,12 @@ test: build
 PREFIX ?= /usr/local
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# The lab (docs/lab.md): builds and grades lab/student, or LAB=DIR (any copy of it).
+LAB ?= lab/student
+grade: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target skinlab-cli
+	@$(BUILD)/bin/skinlab-cli grade --lab $(LAB)
 
 clean:
 	rm -rf $(BUILD)

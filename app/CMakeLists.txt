@@ -26,7 +26,7 @@ add_executable(skinlab-cli ${SKINLAB_CLI_SOURCES})
 target_compile_options(skinlab-cli PRIVATE ${SKINLAB_WARNINGS})
 # skinlab_course_cat: bench's default model, where the build found the course's cat.
 target_link_libraries(skinlab-cli PRIVATE skinlab_app_common skinlab_io skinlab_gpu skinlab_packed_skinning skinlab_course_cat
-                      skinlab_rig)
+                      skinlab_rig skinlab_lab_grader)
 
 # skinlab_viewer_logic: the viewer's window-free state and logic (app/viewer/*.cpp:
 # models, playback, camera, picking, selection, lesson steps, command line), linked by
@@ -69,4 +69,10 @@ add_custom_target(skinlab_man_pages ALL DEPENDS ${SKINLAB_MAN_PAGES})
 install(TARGETS skinlab skinlab-cli RUNTIME DESTINATION bin)
 install(TARGETS skinlab-import RUNTIME DESTINATION ${SKINLAB_HELPER_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/cat DESTINATION ${SKINLAB_DATA_DIR}/assets)
+# skinlab-cli grade's lab project (docs/lab.md): the student's API, the lab library's
+# CMake project and the stubs to copy; not the teaching solution (as the student
+# edition hands none out). It builds a lab folder with the system's cmake and compiler.
+install(FILES ${PROJECT_SOURCE_DIR}/lab/lab.hpp DESTINATION ${SKINLAB_DATA_DIR}/lab)
+install(FILES ${PROJECT_SOURCE_DIR}/lab/library/CMakeLists.txt DESTINATION ${SKINLAB_DATA_DIR}/lab/library)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lab/student DESTINATION ${SKINLAB_DATA_DIR}/lab)
 install(FILES ${SKINLAB_MAN_PAGES} DESTINATION ${SKINLAB_MAN_DIR})

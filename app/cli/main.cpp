@@ -23,6 +23,7 @@ const std::vector<const Command*>& commands() {
       &bench_command(),
       &convert_command(),
       &weights_command(),
+      &grade_command(),
   };
   return list;
 }

@@ -11,7 +11,7 @@ namespace {
 
 constexpr const char* kSummary =
     "Skinlab from the command line: a model's numbers, skinned meshes, pictures, "
-    "measures, benchmarks, glTF and weights";
+    "measures, benchmarks, glTF, weights and the lab's grades";
 
 CommandHelp program_line() {
   return {"skinlab-cli", "COMMAND [MODEL] [OPTIONS]", kSummary, {{"MODEL", model_argument_meaning()}}, {}};
@@ -57,10 +57,13 @@ std::string program_manual(std::span<const Command* const> commands) {
   }
   closing_sections(
       page,
-      {"SKINLAB_FONT", "SKINLAB_TP_CAT", "SKINLAB_IMPORTER", "SKINLAB_IMPORT_MEMORY_MB", "SKINLAB_IMPORT_CPU_SECONDS"},
+      {"SKINLAB_FONT", "SKINLAB_TP_CAT", "SKINLAB_IMPORTER", "SKINLAB_IMPORT_MEMORY_MB", "SKINLAB_IMPORT_CPU_SECONDS",
+       "SKINLAB_LAB_PROJECT", "SKINLAB_LAB_BUILD_ROOT", "SKINLAB_LAB_CPU_SECONDS"},
       "0 on success; 2 for bad usage or bad input, with one line on stderr naming the file and the line "
-      "where there is one, and no output file left behind.",
-      "skinlab(1); docs/cli.md in the source.");
+      "where there is one, and no output file left behind (for grade, a lab folder that does not build); "
+      "1 from grade when a question does not pass.",
+      "skinlab(1); docs/cli.md and docs/lab.md in the source.",
+      true);
   return page.text();
 }
 

@@ -17,7 +17,7 @@ std::string alternative(const OptionUse& u, bool in_group, const TextStyle& styl
   std::string s = style.name(u.name);
   if (u.row().takes_value()) s += style.plain(" ") + style.value(u.shown_value());
   if (in_group && !u.shown_default().empty()) s += style.plain(" (default " + u.shown_default() + ")");
-  if (u.repeated) s += style.plain(" ...");
+  if (u.repeated) s += style.plain("...");
   return s;
 }
 

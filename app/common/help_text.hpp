@@ -41,7 +41,7 @@ struct TextStyle {
 };
 extern const TextStyle kPlainText;
 
-// A word as the usage line shows it: "[--clip C ...]", "--out FILE.obj", a group
+// A word as the usage line shows it: "[--clip C...]", "--out FILE.obj", a group
 // "[--frame F (default 0)|--time T]" (its defaults say what none of them gives).
 std::string synopsis_word(const SynopsisWord& w, const TextStyle& style);
 

@@ -19,6 +19,11 @@ struct Variable {
 
 std::string helper_file() { return std::string("ROOT/") + helper_directory() + "/skinlab-import"; }
 
+std::string lab_project() { return std::string("ROOT/") + data_directory() + "/lab/library"; }
+std::string lab_build_root() {
+  return "ROOT/lab in the build tree, $XDG_CACHE_HOME/skinlab/lab (or ~/.cache/skinlab/lab) once installed";
+}
+
 std::vector<Variable> variables() {
   return {
       {"SKINLAB_FONT",
@@ -30,13 +35,16 @@ std::vector<Variable> variables() {
       {"SKINLAB_IMPORT_CPU_SECONDS",
        "the importer's limit of processor time in seconds (default " + std::to_string(kImportCpuLimitS) + ")"},
       {"SKINLAB_TRACE_START", "1: print on stderr when each step of the start-up ended"},
+      {"SKINLAB_LAB_PROJECT", "grade: the lab library's CMake project, in place of " + lab_project()},
+      {"SKINLAB_LAB_BUILD_ROOT", "grade: where lab folders are built, in place of " + lab_build_root()},
+      {"SKINLAB_LAB_CPU_SECONDS", "grade: each question's limit of processor time in seconds"},
   };
 }
 
 }  // namespace
 
 void closing_sections(ManPage& page, std::initializer_list<std::string_view> names, std::string_view exit_status,
-                      std::string_view see_also) {
+                      std::string_view see_also, bool lab_files) {
   page.heading("ENVIRONMENT");
   const std::vector<Variable> all = variables();
   for (const std::string_view name : names) {
@@ -55,6 +63,15 @@ void closing_sections(ManPage& page, std::initializer_list<std::string_view> nam
   page.item(std::string("ROOT/") + data_directory() + "/assets/cat/",
             "the project's own cat, the model called cat (in the course's formats)");
   page.item(helper_file(), "the isolated importer's helper, started for each file that assimp reads");
+  if (lab_files) {
+    page.item(std::string("ROOT/") + data_directory() + "/lab/",
+              "grade's lab: lab.hpp (the functions' contracts), library/ (the CMake project that builds a lab "
+              "folder with the system's cmake and compiler) and student/ (the stubs, the default --lab: copy it "
+              "to work in)");
+    page.item("ROOT/lab/NAME-HASH/",
+              "where grade builds the lab folder NAME, incrementally, in the build tree; once installed, "
+              "$XDG_CACHE_HOME/skinlab/lab/NAME-HASH/ (~/.cache/skinlab/lab/... without XDG_CACHE_HOME)");
+  }
   page.heading("SEE ALSO");
   page.paragraph(see_also);
 }

@@ -16,7 +16,7 @@ def json_value(text, key):
     return json.loads(text)[key]
 
 
-COMMANDS = ("info", "export", "render", "inspect", "measure", "bench", "convert", "weights")
+COMMANDS = ("info", "export", "render", "inspect", "measure", "bench", "convert", "weights", "grade")
 helps = {}
 for command in COMMANDS:
     for flag in ("--help", "-h"):

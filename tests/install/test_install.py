@@ -1,7 +1,8 @@
 """`make install PREFIX=DIR` (cmake --install BUILD --prefix DIR) gives a layout that
 works on its own: the programs in DIR/bin, the importer's helper in
-DIR/libexec/skinlab, the project's cat in DIR/share/skinlab/assets/cat and the manual
-pages in DIR/share/man/man1, and nothing else. The installed programs read nothing of
+DIR/libexec/skinlab, the project's cat in DIR/share/skinlab/assets/cat, grade's lab
+project (lab.hpp, library/CMakeLists.txt, the stubs in student/; not the solution) in
+DIR/share/skinlab/lab and the manual pages in DIR/share/man/man1, and nothing else. The installed programs read nothing of
 the source or build tree:
 - none of the paths of either is in what the programs load (the ELF sections mapped at
   run time: code, strings, data; debugging information is not loaded);
@@ -9,13 +10,16 @@ the source or build tree:
   the source tree and the build tree hidden under empty folders and the prefix moved to
   another path: `skinlab-cli info cat` (the installed cat: its counts are the source's
   files' own), `export cylinder --out x.obj` (the build's bytes), `convert` then `info`
-  of the glTF (an assimp import, through the installed helper), `skinlab --help`;
+  of the glTF (an assimp import, through the installed helper), `skinlab --help`, and
+  `grade` of the installed stubs (every question not started, exit 1) and of a copy of
+  lab/solution (Q10 and Q17 pass, exit 0), built in the user's cache ($XDG_CACHE_HOME);
   elsewhere the same commands run from a folder outside both trees, and the test says
   that it could not hide them.
 The installed manual pages render with `man -l`, without a warning, and name every
 command and every option that the programs' --help lists.
 Usage: test_install.py BUILD_DIR SOURCE_DIR CMAKE"""
 import filecmp
+import json
 import os
 import re
 import shutil
@@ -28,7 +32,7 @@ CMAKE = sys.argv[3]
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tests/: scratch.py
 from scratch import scratch_dir  # noqa: E402
 
-COMMANDS = ("info", "export", "render", "inspect", "measure", "bench", "convert", "weights")
+COMMANDS = ("info", "export", "render", "inspect", "measure", "bench", "convert", "weights", "grade")
 
 
 def check(condition, message):
@@ -48,15 +52,21 @@ run([CMAKE, "--install", BUILD, "--prefix", prefix])
 
 # --- The layout, whole: every file where the programs look for it, and no other.
 assets = sorted(os.listdir(os.path.join(SOURCE, "assets", "cat")))
+stubs = sorted(os.listdir(os.path.join(SOURCE, "lab", "student")))
+lab_files = ["lab.hpp", "library/CMakeLists.txt"] + [f"student/{name}" for name in stubs]
 expected = {"bin/skinlab", "bin/skinlab-cli", "libexec/skinlab/skinlab-import",
             "share/man/man1/skinlab.1", "share/man/man1/skinlab-cli.1"} | \
-           {f"share/skinlab/assets/cat/{name}" for name in assets}
+           {f"share/skinlab/assets/cat/{name}" for name in assets} | \
+           {f"share/skinlab/lab/{name}" for name in lab_files}
 installed = {os.path.relpath(os.path.join(d, n), prefix) for d, _, names in os.walk(prefix) for n in names}
 check(installed == expected, f"installed {sorted(installed - expected)} beyond the layout, "
                              f"missing {sorted(expected - installed)}")
 for name in assets:
     check(filecmp.cmp(os.path.join(SOURCE, "assets", "cat", name),
                       os.path.join(prefix, "share/skinlab/assets/cat", name), shallow=False), f"{name} differs")
+for name in lab_files:
+    check(filecmp.cmp(os.path.join(SOURCE, "lab", name), os.path.join(prefix, "share/skinlab/lab", name),
+                      shallow=False), f"lab/{name} differs")
 for program in ("bin/skinlab", "bin/skinlab-cli", "libexec/skinlab/skinlab-import"):
     check(os.access(os.path.join(prefix, program), os.X_OK), f"{program} is not executable")
 
@@ -101,6 +111,11 @@ def counts_of_own_cat():
 
 work = os.path.join(root, "work")
 os.makedirs(work)
+# A student's folder: a copy of the solution, outside both trees once they are hidden.
+solution = os.path.join(SOURCE, "lab", "solution")
+has_solution = os.path.isdir(solution)  # not in the student edition (scripts/student-edition.sh)
+if has_solution:
+    shutil.copytree(solution, os.path.join(work, "my-lab"))
 reference_obj = os.path.join(root, "reference.obj")
 run([os.path.join(BUILD, "bin", "skinlab-cli"), "export", "cylinder", "--quiet", "--out", reference_obj])
 
@@ -111,6 +126,9 @@ session = """set -e
 "$BIN/skinlab-cli" convert cylinder --out c.glb > convert.txt
 "$BIN/skinlab-cli" info c.glb > info-glb.txt
 "$BIN/skinlab" --help > viewer-help.txt
+export XDG_CACHE_HOME="$PWD/cache"
+status=0; "$BIN/skinlab-cli" grade --json > grade-stubs.json || status=$?; test $status = 1
+if [ -d my-lab ]; then "$BIN/skinlab-cli" grade --lab my-lab --question Q10,Q17 --json > grade-mine.json; fi
 """
 hide = """set -e
 mount -t tmpfs tmpfs /tmp
@@ -124,7 +142,8 @@ cd /tmp/work
 BIN=/tmp/prefix/bin
 """ + session
 env = dict(os.environ, PREFIX=prefix, WORK=work, SOURCE=SOURCE, BUILD=BUILD)
-env.pop("SKINLAB_IMPORTER", None)
+for variable in ("SKINLAB_IMPORTER", "SKINLAB_LAB_PROJECT", "SKINLAB_LAB_BUILD_ROOT"):
+    env.pop(variable, None)
 namespaces = subprocess.run(["unshare", "--user", "--map-root-user", "--mount", "true"],
                             capture_output=True).returncode == 0
 if namespaces:
@@ -147,6 +166,21 @@ check(re.search(r"^vertices +1640$", glb, re.M) and re.search(r"^joints +3$", gl
       f"info of the converted cylinder (40 x 41 vertices, 3 joints), through the installed helper:\n{glb}")
 with open(os.path.join(work, "viewer-help.txt")) as f:
     check(f.read().startswith("usage: skinlab "), "skinlab --help")
+# grade: the installed project, the installed stubs by default, built in the user's cache.
+with open(os.path.join(work, "grade-stubs.json")) as f:
+    stubs_report = json.load(f)
+statuses = {q["status"] for q in stubs_report["questions"]}
+check(stubs_report["passed"] == 0 and stubs_report["total"] >= 10 and statuses == {"not_started"},
+      f"grade of the installed stubs: {stubs_report['passed']} of {stubs_report['total']}, {statuses}")
+built = os.listdir(os.path.join(work, "cache", "skinlab", "lab"))
+check(any(name.startswith("student-") for name in built), f"grade built the stubs in {built}, not in the cache")
+if has_solution:
+    with open(os.path.join(work, "grade-mine.json")) as f:
+        mine = json.load(f)
+    check([(q["id"], q["status"]) for q in mine["questions"]] == [("Q10", "pass"), ("Q17", "pass")],
+          f"grade of a copy of the solution: {mine}")
+else:
+    print("no lab/solution here (the student edition): the installed grade ran on the stubs only")
 
 
 # --- The manual pages render without a warning and name what --help lists.

@@ -132,7 +132,11 @@ for key, value in cache.items():
     elif key.startswith("pkgcfg_lib_"):
         use(value, f"pkg-config library {key}")
 
-for directory, _, names in os.walk(BUILD):
+for directory, subdirectories, names in os.walk(BUILD):
+    # Not the tests' own outputs: a build there (install.prefix grades a lab in a private
+    # mount) names paths that exist only while that test runs.
+    if directory == BUILD and "test-scratch" in subdirectories:
+        subdirectories.remove("test-scratch")
     for name in names:
         path = os.path.join(directory, name)
         target = os.path.relpath(directory, BUILD)

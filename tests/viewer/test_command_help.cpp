@@ -53,7 +53,7 @@ CommandHelp example() {
 TEST_CASE("help: a group is one bracket, its default said, required options last", "[help]") {
   const CommandHelp c = example();
   CHECK(usage_text(c) ==
-        "usage: prog run [MODEL] [--frame F (default 0)|--bind] [--clip C ...] [--size WxH] --out FILE.obj\n");
+        "usage: prog run [MODEL] [--frame F (default 0)|--bind] [--clip C...] [--size WxH] --out FILE.obj\n");
   const std::vector<std::string> lines = lines_of(help_text(c));
   REQUIRE(lines.size() == 11);
   CHECK(lines[2] == "Runs the model.");
