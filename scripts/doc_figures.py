@@ -16,8 +16,9 @@ stands for the course's cat ($SKINLAB_TP_CAT when set). What the block holds:
 - `measure ... --over-clip`: a table, one row per method (and weight set, model, clip:
   a column for each that differs between the rows), each measure's worst and mean as
   the command prints them. The same on any machine: the test compares them exactly.
-- `bench ...`: the command's output as it printed it. Timings: the test checks the
-  form only (the stamp with its date and machine, an output from that benchmark).
+- `bench ...` (not `bench --help`): the command's output as it printed it. Timings:
+  the test checks the form only (the stamp with its date and machine, an output from
+  that benchmark).
 - anything else: the command's output as it printed it, compared exactly.
 The stamp says when and where the block was made."""
 import datetime
@@ -50,7 +51,7 @@ class Block:
 
     @property
     def timing(self):
-        return any(argv[1:2] == ["bench"] for argv in self.commands)
+        return any(argv[1:2] == ["bench"] and "--help" not in argv for argv in self.commands)  # not its help
 
     @property
     def needs_course_cat(self):
