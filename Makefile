@@ -25,8 +25,10 @@ test: build
 
 # make install [PREFIX=DIR]: the programs, the importer's helper, the project's cat and the
 # manual pages under DIR (core/io/program_files.hpp's layout; the programs find them there).
+# Only what it installs is built (no test program).
 PREFIX ?= /usr/local
-install: build
+install: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target skinlab skinlab-cli skinlab-import skinlab_man_pages
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The lab (docs/lab.md): builds and grades lab/student, or LAB=DIR (any copy of it).

@@ -81,10 +81,14 @@ std::vector<OptionRow> make_table() {
       {"--plot", "FILE.png", "with --over-clip: the measures' curves, one colour per method", ""},
       {"--quiet", "", "print nothing on success (not the paths written)", ""},
       // skinlab-cli grade's (docs/lab.md).
-      {"--lab", "DIR", "the lab folder built and graded: lab/student, lab/solution, or a copy of either, anywhere",
-       "the lab's own lab/student"},
+      {"--lab", "DIR",
+       "the lab folder built and graded: lab/student, lab/solution, or a copy of either, anywhere (default: the "
+       "lab's own lab/student)",
+       ""},
       {"--question", "Q",
-       "a question graded, Q10 or 10, or a comma-separated list (Q10,Q17); also as words after grade", "every one"},
+       "a question graded, Q10 or 10, or a comma-separated list (Q10,Q17); also as words after grade (default: "
+       "every graded question)",
+       ""},
       // The viewer's own.
       {"--frames", "N", "run N frames, then exit 0 (for scripts and tests)", ""},
       {"--screenshot", "FILE", "with --frames: the last frame saved as a PNG", ""},
