@@ -62,8 +62,7 @@ std::string program_manual(std::span<const Command* const> commands) {
       "0 on success; 2 for bad usage or bad input, with one line on stderr naming the file and the line "
       "where there is one, and no output file left behind (for grade, a lab folder that does not build); "
       "1 from grade when a question does not pass.",
-      "skinlab(1); docs/cli.md and docs/lab.md in the source.",
-      true);
+      "skinlab(1); docs/cli.md and docs/lab.md in the source.", true);
   return page.text();
 }
 
