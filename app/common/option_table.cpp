@@ -92,15 +92,19 @@ std::vector<OptionRow> make_table() {
       // The viewer's own.
       {"--frames", "N", "run N frames, then exit 0 (for scripts and tests)", ""},
       {"--screenshot", "FILE", "with --frames: the last frame saved as a PNG", ""},
-      {"--lesson", "N", "start the lesson at its step N", ""},
+      {"--lesson", "NAME|N", "start the lesson at the step named NAME, or at its step N (from 1)", ""},
       {"--select", "joint:JOINT|vertex:INDEX", "start with that joint or vertex in the inspector, as a click would",
        ""},
       {"--auto-blink", "SECONDS", "blink every SECONDS, at least 0.25 apart", ""},
-      {"--split", "", "the split view: one model drawn twice, by two methods side by side", ""},
+      {"--split", "", "the split view: one model drawn twice side by side, by two methods (or weight sets)", ""},
       {"--split-methods", "A,B",
        "the split view's two methods, two of " + skinning_method_names() + " (implies --split)",
        std::string(skinning_method_name(SkinningMethod::linear_blend)) + "," +
            skinning_method_name(SkinningMethod::dual_quaternion)},
+      {"--split-weights", "A,B",
+       "the split view's two weight sets, left then right, two of own, " + weight_method_names() +
+           " (implies --split; not with --split-methods)",
+       ""},
       {"--print-frames", "", "print a line after each frame (docs/viewer.md), for scripts that send input", ""},
       {"--min-frame-ms", "N", "each frame lasts at least N ms, as slow software rendering does (for tests)", ""},
       // Every program's.

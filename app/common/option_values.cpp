@@ -168,17 +168,4 @@ std::string model_argument_meaning() {
          imported_format_list();
 }
 
-CylinderParams cylinder_params(const Options& options) {
-  CylinderParams c;
-  if (options.has("--weights")) {
-    try {
-      c.weights = parse_cylinder_weights(options.get("--weights"));
-    } catch (const std::exception& e) {
-      throw UsageError(std::string("--weights: ") + e.what());
-    }
-  }
-  c.band = static_cast<float>(options.number("--band", c.band));
-  return c;
-}
-
 }  // namespace skinlab

@@ -77,7 +77,5 @@ std::string& file_field(ModelRequest& request, std::string_view option);
 std::vector<OptionUse> with_model_options(std::vector<OptionUse> options);
 // What MODEL may be, for the help of the programs that take one.
 std::string model_argument_meaning();
-// The cylinder's parameters from --weights and --band (defaults otherwise).
-CylinderParams cylinder_params(const Options& options);
 
 }  // namespace skinlab

@@ -1,9 +1,11 @@
 #include "app/viewer/viewer_args.hpp"
 
+#include "app/common/computed_weights.hpp"
 #include "app/common/option_values.hpp"
 #include "app/common/options.hpp"
 #include "app/viewer/animation_controls.hpp"
-#include "app/viewer/method_comparison.hpp"
+#include "app/viewer/lesson.hpp"
+#include "app/viewer/split_view.hpp"
 
 namespace skinlab::viewer {
 
@@ -34,8 +36,16 @@ constexpr ViewerOption kViewerOptions[] = {
      [](const std::string& v, ViewerArgs& a) {
        const MethodPair pair = parse_split_methods(v);  // implies --split
        a.view.split = true;
+       a.view.split_differs = SplitSetting::method;
        a.view.split_left = pair.left;
        a.view.split_right = pair.right;
+     }},
+    {"--split-weights",
+     [](const std::string& v, ViewerArgs& a) {
+       const WeightSetPair pair = parse_split_weights(v);  // implies --split
+       a.view.split = true;
+       a.view.split_differs = SplitSetting::weights;
+       a.view.split_weights = {pair.left, pair.right};
      }},
     {"--cor-sigma", [](const std::string& v, ViewerArgs& a) { a.view.cor_sigma = parse_cor_sigma(v); }},
     {"--print-frames", [](const std::string&, ViewerArgs& a) { a.print_frames = true; }},
@@ -55,7 +65,7 @@ constexpr ViewerOption kViewerOptions[] = {
      }},
     {"--frames", [](const std::string& v, ViewerArgs& a) { a.frames = parse_integer("--frames", v, 1); }},
     {"--screenshot", [](const std::string& v, ViewerArgs& a) { a.screenshot = v; }},
-    {"--lesson", [](const std::string& v, ViewerArgs& a) { a.lesson = parse_integer("--lesson", v, 1); }},
+    {"--lesson", [](const std::string& v, ViewerArgs& a) { a.lesson = parse_lesson_step(v) + 1; }},
     {"--select",
      [](const std::string& v, ViewerArgs& a) {
        if (v.rfind("joint:", 0) != 0 && v.rfind("vertex:", 0) != 0)
@@ -117,9 +127,9 @@ std::vector<OptionUse> viewer_options() {
     // What the viewer says differently of the table's options: its first view.
     const ViewerArgs defaults;
     OptionUse& weights = use_in(u, "--weights");
-    weights.value = cylinder_weights_names("|");
-    weights.meaning = "the cylinder's weights";
-    weights.default_value = to_string(defaults.cylinder.weights);
+    weights.meaning = weights.row().meaning +
+                      "; every model's weight set at the start (a mesh without weights of its own takes the "
+                      "computed ones)";
     use_in(u, "--clip").meaning = "the clip played, by name (default: the model's first)";
     OptionUse& frame = use_in(u, "--frame");
     frame.meaning = "start paused at frame F of the clip (without it: playing from frame 0)";
@@ -136,6 +146,10 @@ std::vector<OptionUse> viewer_options() {
     use_in(u, "--script").meaning =
         "a timeline script plays on the first model, over and over (docs/formats.md); not with --frame, --clip or "
         "--bind";
+    OptionUse& lesson = use_in(u, "--lesson");
+    lesson.meaning = "start the lesson at the step named NAME (" + std::string(lesson_step(0).name) + " to " +
+                     lesson_step(lesson_step_count() - 1).name + ", " + std::to_string(lesson_step_count()) +
+                     " steps: docs/viewer.md), or at its step N (from 1)";
     use_in(u, "--fps").meaning = "a fixed time step: each frame moves the animation on by 1/N s (without it: the clock)";
     return u;
   }();
@@ -156,8 +170,18 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
   ViewerArgs a;
   Options options;
   a.models = split_models(args, options);
-  a.cylinder = cylinder_params(options);
-  for (ModelRequest& r : a.models) r.cylinder = a.cylinder;
+  // --weights: the cylinder's mode, or every model's weight set; --band: the cylinder's.
+  const WeightsChoice weights = parse_weights_choice(options.get("--weights", "own"));
+  if (weights.cylinder) a.cylinder.weights = *weights.cylinder;
+  a.view.weights = {weights.computed};
+  a.cylinder.band = static_cast<float>(options.number("--band", a.cylinder.band));
+  a.weights_cache = std::make_shared<const WeightsCache>();
+  for (ModelRequest& r : a.models) {
+    r.cylinder = a.cylinder;
+    if (weights.computed && r.model != "cylinder") r.weights = own_weights_or(*weights.computed, a.weights_cache);
+  }
+  if (options.has("--split-methods") && options.has("--split-weights"))
+    throw UsageError("--split-methods and --split-weights both choose what the split view's halves differ in: give one");
   refuse_with_script(options);  // as in skinlab-cli: the script chooses the pose
   for (const ViewerOption& o : kViewerOptions)
     if (options.has(o.name)) o.apply(options.get(o.name), a);
