@@ -14,11 +14,13 @@ target_link_libraries(skinlab_lab_reference PUBLIC skinlab_runtime)
 file(GLOB SKINLAB_LAB_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
 add_library(skinlab_lab_host STATIC ${SKINLAB_LAB_HOST_SOURCES})
 target_compile_options(skinlab_lab_host PRIVATE ${SKINLAB_WARNINGS})
-target_link_libraries(skinlab_lab_host PUBLIC skinlab_lab_reference skinlab_gpu ${CMAKE_DL_LIBS})
-# Where and how lab folders are built: this build's own tools, into this build's lab/.
+target_link_libraries(skinlab_lab_host PUBLIC skinlab_lab_reference skinlab_gpu skinlab_io ${CMAKE_DL_LIBS})
+# How lab folders are built: this build's own tools (the system's, no path of the
+# source or build tree). Where: the lab's project is found as the programs find their
+# files, ROOT/share/skinlab/lab (a link to this folder in the build tree, installed by
+# app/CMakeLists.txt), and built into build/lab, or the user's cache once installed
+# (core/io/program_files.hpp).
 target_compile_definitions(skinlab_lab_host PRIVATE
-  SKINLAB_LAB_PROJECT="${CMAKE_CURRENT_SOURCE_DIR}/library"
-  SKINLAB_LAB_BUILD_ROOT="${CMAKE_BINARY_DIR}/lab"
   SKINLAB_CMAKE="${CMAKE_COMMAND}"
   SKINLAB_LAB_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   SKINLAB_LAB_CXX_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER}")

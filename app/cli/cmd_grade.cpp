@@ -148,8 +148,13 @@ int run(const Options& o) {
 }  // namespace
 
 const Command& grade_command() {
-  static const Command c{"grade", "grade [--lab DIR] [--question Q...] [--json]",
-                         {"--lab", "--question...", "--json"}, 16, run};
+  // Questions may also be named as plain words, "grade Q10 Q17" (not in the usage line,
+  // which is issue 29's; --question's line says so).
+  static const Command c{"grade", "",
+                         "a lab folder built, and its functions graded question by question against the reference, "
+                         "the known mistake named where a check fails (docs/lab.md); exit 1 when a question does not "
+                         "pass",
+                         {"--lab", "--question...", "--json"}, 16, run, {}};
   return c;
 }
 
