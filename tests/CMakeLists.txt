@@ -11,7 +11,7 @@ target_compile_options(skinlab_core_tests PRIVATE ${SKINLAB_WARNINGS})
 # skinlab_course_cat: where the build found the course's cat (CMakeLists.txt's generated header).
 target_link_libraries(skinlab_core_tests PRIVATE skinlab_io skinlab_course_cat skinlab_rig assimp::assimp TinyGLTF::TinyGLTF
                       Catch2::Catch2WithMain)
-add_dependencies(skinlab_core_tests skinlab-import)  # the isolated importer's helper, beside it in bin/
+add_dependencies(skinlab_core_tests skinlab-import)  # the isolated importer's helper, in libexec/skinlab/
 target_compile_definitions(skinlab_core_tests PRIVATE
   SKINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKINLAB_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
 # The tests of the course's cat ([course_cat]) need its files: configured without them,
@@ -127,10 +127,31 @@ add_test(NAME packages.installed_by_bootstrap
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packages/test_packages.py ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 
+# make install's layout, installed into build/test-scratch and run from there with the
+# source and build trees out of reach; its manual pages rendered by man.
+add_test(NAME install.prefix
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.py ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND})
+set_tests_properties(install.prefix PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT} ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT}")
+
 # README.md and docs/ point at what exists (links, anchors, paths), and the code's
 # comments at docs sections that exist (tests/docs/test_docs_links.py): files only, fast.
 add_test(NAME docs.links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_links.py
                                  ${PROJECT_SOURCE_DIR})
+# The figures quoted in README.md and docs/ (blocks marked `<!-- figures: ... -->`,
+# scripts/doc-figures.sh regenerates them) are what the commands print now; those of
+# the course's cat in a test of their own, skipped without it.
+add_test(NAME docs.figures COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_doc_figures.py
+                                   $<TARGET_FILE_DIR:skinlab-cli> ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.figures.course_cat
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_doc_figures.py
+                 $<TARGET_FILE_DIR:skinlab-cli> ${PROJECT_SOURCE_DIR} --course-cat)
+set_tests_properties(docs.figures docs.figures.course_cat PROPERTIES TIMEOUT ${SKINLAB_SCRIPT_TIMEOUT}
+                     ENVIRONMENT "SKINLAB_TP_CAT=${SKINLAB_TP_CAT}")
+set_tests_properties(docs.figures.course_cat PROPERTIES LABELS course_cat)
+if(SKINLAB_TP_CAT STREQUAL "")
+  set_tests_properties(docs.figures.course_cat PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # The fuzz targets (tests/fuzz): their replay drivers here, libFuzzer binaries in `make fuzz`.
 add_subdirectory(fuzz)

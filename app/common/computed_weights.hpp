@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/io/model_loader.hpp"
@@ -26,8 +27,9 @@ struct WeightsChoice {
 WeightsChoice parse_weights_choice(const std::string& text);
 // A comma-separated list of them, each once, in the order given.
 std::vector<WeightsChoice> parse_weights_list(const std::string& text);
-// "own, heat, geodesic (the cylinder also rigid, linear, smooth)": for usage lines and messages.
-std::string weights_choice_names();
+// "own, heat, geodesic (the cylinder also rigid, linear, smooth)", for messages; or
+// joined by `separator` ("own|heat|geodesic|rigid|linear|smooth"), for usage lines.
+std::string weights_choice_names(std::string_view separator = {});
 
 // Weights computed for models, kept by what they come from: the mesh's positions and
 // triangles, the skeleton's parents and bind frames, and the method (the thread count

@@ -132,7 +132,11 @@ for key, value in cache.items():
     elif key.startswith("pkgcfg_lib_"):
         use(value, f"pkg-config library {key}")
 
-for directory, _, names in os.walk(BUILD):
+for directory, subdirectories, names in os.walk(BUILD):
+    # Not the tests' own outputs: a build there (install.prefix grades a lab in a private
+    # mount) names paths that exist only while that test runs.
+    if directory == BUILD and "test-scratch" in subdirectories:
+        subdirectories.remove("test-scratch")
     for name in names:
         path = os.path.join(directory, name)
         target = os.path.relpath(directory, BUILD)
@@ -171,6 +175,8 @@ for directory, _, names in os.walk(tests_dir):
             local_modules.add(name[:-3])
         if name.endswith((".py", ".cpp", ".hpp")):
             sources.append(os.path.join(directory, name))
+# The project's own Python beside the tests (scripts/doc_figures.py), which they import.
+local_modules.update(n[:-3] for n in os.listdir(os.path.join(SOURCE, "scripts")) if n.endswith(".py"))
 
 ldconfig = {}
 for line in subprocess.run(["/sbin/ldconfig", "-p"], capture_output=True, text=True).stdout.splitlines()[1:]:
