@@ -22,7 +22,7 @@ WeightsChoice parse_weights_choice(const std::string& text) {
   c.name = text;
   if (text == "own") return c;
   if ((c.computed = parse_weight_method(text))) return c;
-  for (const CylinderWeights w : {CylinderWeights::rigid, CylinderWeights::linear, CylinderWeights::smooth})
+  for (const CylinderWeights w : kCylinderWeights)
     if (text == to_string(w)) {
       c.cylinder = w;
       return c;
@@ -44,8 +44,11 @@ std::vector<WeightsChoice> parse_weights_list(const std::string& text) {
   return list;
 }
 
-std::string weights_choice_names() {
-  return "own, heat, geodesic (the cylinder also rigid, linear, smooth)";
+std::string weights_choice_names(std::string_view separator) {
+  if (!separator.empty())
+    return "own" + std::string(separator) + weight_method_names(separator) + std::string(separator) +
+           cylinder_weights_names(separator);
+  return "own, " + weight_method_names(", ") + " (the cylinder also " + cylinder_weights_names(", ") + ")";
 }
 
 void apply_weights_choice(ModelRequest& request, const WeightsChoice& choice, const WeightsCache* cache) {
@@ -54,7 +57,7 @@ void apply_weights_choice(ModelRequest& request, const WeightsChoice& choice, co
     if (request.model != "cylinder")
       throw UsageError("--weights " + choice.name + " is one of the cylinder's modes: " +
                        (request.model.empty() ? std::string("this model") : request.model) +
-                       " takes own, heat or geodesic");
+                       " takes own, " + weight_method_names());
     request.cylinder.weights = *choice.cylinder;
   }
   if (choice.computed) {
@@ -75,13 +78,15 @@ std::shared_ptr<const ComputedWeights> WeightsCache::find(const Model& model, We
 }
 
 std::shared_ptr<const ComputedWeights> computed_weights(const Model& model, WeightMethod method,
-                                                        const WeightsCache* cache) {
+                                                        const WeightsCache* cache, WeightsProgress* progress) {
   const auto compute = [&] {
     return compute_weights(model.mesh, model.skeleton.parents, model.bind_global, method,
-                           ThreadPool::hardware_threads());
+                           ThreadPool::hardware_threads(), progress);
   };
   if (!cache) return std::make_shared<const ComputedWeights>(compute());
-  return cache->cache_.get(weights_key(model, method), compute);
+  auto weights = cache->cache_.get(weights_key(model, method), compute);
+  if (progress) progress->finish();  // found in the cache: nothing left to do
+  return weights;
 }
 
 }  // namespace skinlab

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/io/model_loader.hpp"
@@ -26,8 +27,9 @@ struct WeightsChoice {
 WeightsChoice parse_weights_choice(const std::string& text);
 // A comma-separated list of them, each once, in the order given.
 std::vector<WeightsChoice> parse_weights_list(const std::string& text);
-// "own, heat, geodesic (the cylinder also rigid, linear, smooth)": for usage lines and messages.
-std::string weights_choice_names();
+// "own, heat, geodesic (the cylinder also rigid, linear, smooth)", for messages; or
+// joined by `separator` ("own|heat|geodesic|rigid|linear|smooth"), for usage lines.
+std::string weights_choice_names(std::string_view separator = {});
 
 // Weights computed for models, kept by what they come from: the mesh's positions and
 // triangles, the skeleton's parents and bind frames, and the method (the thread count
@@ -43,15 +45,18 @@ class WeightsCache {
   std::size_t lookups() const { return cache_.lookups(); }
 
  private:
-  friend std::shared_ptr<const ComputedWeights> computed_weights(const Model&, WeightMethod, const WeightsCache*);
+  friend std::shared_ptr<const ComputedWeights> computed_weights(const Model&, WeightMethod, const WeightsCache*,
+                                                                 WeightsProgress*);
   DerivedCache<ComputedWeights> cache_;
 };
 
 // The weights of `model` by `method`: those `cache` keeps (when given), else computed
 // now on the machine's threads (and kept there). Every command and the viewer
-// compute weights here. Throws Error as core/rig does.
+// compute weights here. Throws Error as core/rig does. `progress`, when given, is
+// told how far the computation has come (finished at once when `cache` had them).
 std::shared_ptr<const ComputedWeights> computed_weights(const Model& model, WeightMethod method,
-                                                        const WeightsCache* cache = nullptr);
+                                                        const WeightsCache* cache = nullptr,
+                                                        WeightsProgress* progress = nullptr);
 
 // The model's own weights where it has them (a row per vertex), else `method`'s,
 // computed and kept in `cache`: a mesh without weights of its own (an OBJ without sk

@@ -10,6 +10,7 @@
 #include "core/math/rigid_frame.hpp"
 #include "core/model/mesh.hpp"
 #include "core/model/skin_weights.hpp"
+#include "core/rig/weights_progress.hpp"
 
 namespace skinlab {
 
@@ -21,7 +22,7 @@ inline constexpr WeightMethod kWeightMethods[] = {WeightMethod::heat, WeightMeth
 
 const char* weight_method_name(WeightMethod m);  // "heat", "geodesic"
 std::optional<WeightMethod> parse_weight_method(std::string_view name);
-std::string weight_method_names();  // "heat or geodesic"
+std::string weight_method_names(std::string_view separator = {});  // "heat or geodesic", or "heat|geodesic"
 
 // How the points (distinct positions) of a mesh got their weights.
 struct WeightsReport {
@@ -42,8 +43,10 @@ struct ComputedWeights {
 };
 
 // The weights of `mesh` for the skeleton `parents` in its bind pose by `method`, on
-// `threads` threads (the same weights, bit for bit, on any number).
+// `threads` threads (the same weights, bit for bit, on any number), reporting how
+// far it has come to `progress` when given (the same weights with or without it).
 ComputedWeights compute_weights(const Mesh& mesh, std::span<const int> parents,
-                                std::span<const RigidFrame> bind_global, WeightMethod method, int threads);
+                                std::span<const RigidFrame> bind_global, WeightMethod method, int threads,
+                                WeightsProgress* progress = nullptr);
 
 }  // namespace skinlab

@@ -18,8 +18,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#ifndef SKINLAB_LAB_PROJECT
-#error "SKINLAB_LAB_PROJECT: lab/library, given by lab/CMakeLists.txt"
+#include "core/io/program_files.hpp"
+
+#ifndef SKINLAB_CMAKE
+#error "SKINLAB_CMAKE: the cmake program, given by lab/CMakeLists.txt"
 #endif
 
 namespace fs = std::filesystem;
@@ -109,9 +111,15 @@ std::string read_text(const fs::path& path) {
 
 LabBuildSettings default_lab_build_settings() {
   LabBuildSettings s;
-  s.lab_project = SKINLAB_LAB_PROJECT;
+  // Found as the programs find their files (core/io/program_files.hpp), so that an
+  // installed grade reads no source tree; the build tree's link resolved, so that its
+  // path (which names the configured build folders) is the source's own.
+  std::error_code ec;
+  const fs::path project = fs::path(program_file(data_directory())) / "lab" / "library";
+  const fs::path resolved = fs::weakly_canonical(project, ec);
+  s.lab_project = (ec ? project : resolved).string();
   if (const char* project = std::getenv("SKINLAB_LAB_PROJECT"); project && *project) s.lab_project = project;
-  s.build_root = SKINLAB_LAB_BUILD_ROOT;
+  s.build_root = program_cache_file("lab");
   if (const char* root = std::getenv("SKINLAB_LAB_BUILD_ROOT"); root && *root) s.build_root = root;
   s.cmake = SKINLAB_CMAKE;
   s.cxx_compiler = SKINLAB_LAB_CXX_COMPILER;
