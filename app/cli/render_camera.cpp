@@ -29,15 +29,7 @@ CameraChoice choose_camera(const Model& model, const Options& options) {
 
 std::vector<glm::vec3> focus_points(const Model& model, int joint, SkinningMethod method, long pose_count,
                                     const std::function<void(long, Pose&)>& pose_at, const CentresSource& centres) {
-  std::vector<std::size_t> driven;
-  const SkinWeights& w = model.weights;
-  constexpr auto row = static_cast<std::size_t>(kMaxInfluences);
-  for (std::size_t v = 0; v < w.vertex_count(); ++v)
-    for (std::size_t i = 0; i < row; ++i)
-      if (w.joints[v * row + i] == joint && w.weights[v * row + i] > 0.0f) {
-        driven.push_back(v);
-        break;
-      }
+  const std::vector<std::size_t> driven = vertices_weighted_to(model.weights, std::span<const int>(&joint, 1));
   std::vector<glm::vec3> points;
   if (driven.empty()) return points;
   // A script's frames can be thousands: 25 of them, spread evenly, say where the joint goes.

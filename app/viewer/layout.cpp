@@ -25,21 +25,40 @@ Layout dock_windows(const LayoutInput& in) {
     out.lesson = {{panel_w, bottom - lh}, {right_w, lh}};
     bottom -= lh;
   }
-  float left = panel_w, right = w;
+  out.free = {{panel_w, 0.0f}, {std::max(right_w, 0.0f), std::max(bottom, 0.0f)}};
   if (in.inspector) {
-    const float iw = std::min(kInspectorWidth, 0.32f * w);
-    out.inspector = {{in.inspector_left ? panel_w : w - iw, 0.0f}, {iw, bottom}};
-    (in.inspector_left ? left : right) += in.inspector_left ? iw : -iw;
+    // At the column's top or bottom end, towards the column's outer side, sized to
+    // what was drawn last (within the bounds: beyond them it scrolls).
+    const Rect b = inspector_bounds(in, in.inspector_dock);
+    out.inspector_bounds = b;
+    const glm::vec2 size = in.inspector_size.x > 0.0f && in.inspector_size.y > 0.0f
+                               ? glm::min(in.inspector_size, b.size)
+                               : b.size;
+    glm::vec2 at = b.min;
+    if (in.inspector_dock.column == InspectorDock::Column::right_edge) at.x = b.max().x - size.x;
+    if (in.inspector_dock.bottom) at.y = b.max().y - size.y;
+    out.inspector = {at, size};
+    if (in.inspector_dock.column == InspectorDock::Column::panel) out.panel.size.y = at.y;  // the panel above it
   }
-  out.free = {{left, 0.0f}, {std::max(right - left, 0.0f), std::max(bottom, 0.0f)}};
   return out;
 }
 
-bool inspector_on_left(const LayoutInput& in, float click_x) {
+Rect inspector_bounds(const LayoutInput& in, InspectorDock dock) {
+  if (!in.panel) return {};
   LayoutInput closed = in;
   closed.inspector = false;
-  const Rect free = dock_windows(closed).free;
-  return click_x > free.min.x + 0.5f * free.size.x;
+  const Layout l = dock_windows(closed);
+  const float width = std::min({kInspectorMaxWidth, 0.45f * in.window.x, l.free.size.x});
+  switch (dock.column) {
+    case InspectorDock::Column::right_edge:
+      return {{l.free.max().x - width, 0.0f}, {width, l.free.size.y}};
+    case InspectorDock::Column::beside_panel:
+      return {l.free.min, {width, l.free.size.y}};
+    case InspectorDock::Column::panel:
+      return {{0.0f, (1.0f - kInspectorPanelShare) * l.panel.size.y},
+              {l.panel.size.x, kInspectorPanelShare * l.panel.size.y}};
+  }
+  return {};
 }
 
 gpu::ViewRegion region_of(const Rect& inner, const Rect& view) {

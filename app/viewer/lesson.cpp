@@ -1,13 +1,17 @@
 #include "app/viewer/lesson.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <span>
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
 
 #include "app/viewer/script_output.hpp"
+#include "core/analysis/framing.hpp"
 #include "core/error.hpp"
+#include "core/skin/skin.hpp"
 
 namespace skinlab::viewer {
 
@@ -19,6 +23,7 @@ enum class Subject { cylinder, cat };
 struct StepSetup {
   Subject subject = Subject::cylinder;
   CylinderWeights weights = CylinderWeights::linear;
+  float band = CylinderParams{}.band;  // the smooth weights' band width
   const char* clip = nullptr;  // null: the model's first clip
   bool bind = false;
   double frame = 0.0;
@@ -31,10 +36,16 @@ struct StepSetup {
   // The split view and its two methods (off: one view by show.method).
   bool split = false;
   SkinningMethod split_left = SkinningMethod::linear_blend, split_right = SkinningMethod::dual_quaternion;
+  bool split_outlines = false;  // each half outlines the other's surface
   // A close-up of one joint instead of the whole model (-1): the cube of this many
-  // tube radii about it framed, from `direction`.
+  // tube radii about it framed, from `direction`; its centre moved this many radii
+  // out of the bend (away from both bones: the outer elbow).
   int close_up_joint = -1;
   float close_up_radii = 0.0f;
+  float close_up_outward = 0.0f;
+  // The eyelids' skin framed close instead (the blink), the face seen from its front
+  // three-quarter rather than from `direction`.
+  bool close_up_eyelids = false;
   gpu::ViewDirection direction;
 };
 
@@ -86,10 +97,22 @@ const std::vector<Step>& steps() {
       {{"Skinning", "Q17-Q19",
         "To move a vertex with its joint, first undo the joint's bind frame (bring the vertex into the joint's own "
         "frame), then apply the joint's current frame. B_j is joint j's bind (rest) global frame, G_j its current "
-        "one, p0 the vertex at rest. With rigid weights the two halves turn apart and the tube tears open at the "
-        "joint. Click a vertex to see S_j p0.",
+        "one, p0 the vertex at rest. With rigid weights the two halves turn apart as solid pieces: seen along the "
+        "axis the joint turns about, each half in its joint's colour, the band of triangles joining them tears open "
+        "into a wedge on the outside of the bend, and the halves cut into each other inside. Click a vertex to see "
+        "S_j p0.",
         "S_j = G_j B_j^-1,   p = S_j p0"},
-       with([](StepSetup& s) { s.weights = CylinderWeights::rigid; s.frame = 2.0; s.show.skeleton = true; s.show.bind_ghost = true; })},
+       with([](StepSetup& s) {
+         s.weights = CylinderWeights::rigid;
+         s.frame = 2.0;
+         s.show.skeleton = true;
+         s.show.colouring = gpu::Colouring::weights;  // each half in its joint's colour, the torn band between
+         // Along the axis joint 1 turns about (x), close: the wedge where the halves part.
+         s.close_up_joint = 1;
+         s.close_up_radii = 2.0f;
+         s.close_up_outward = 1.2f;
+         s.direction = {90.0f, 0.0f};
+       })},
       {{"Linear weights", "Q20",
         "Let joint 0's weight fall from 1 to 0 along the tube while joint 1's rises from 0 to 1: each vertex moves "
         "to the weighted average of where its joints would take it, and the tube bends smoothly.",
@@ -130,7 +153,12 @@ const std::vector<Step>& steps() {
         "the clip's local frames before the global ones are built: the lid's frame from the clip, L_clip, is "
         "composed with the blink's turn D_blink scaled by a. B blinks; the panel's slider holds them shut.",
         "L_lid = L_clip D_blink(a),   a from 0 (open) to 1 (shut)"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.blink = 1.0f; s.needs_eyelids = true; })},
+       with([](StepSetup& s) {
+         s.subject = Subject::cat;
+         s.blink = 1.0f;
+         s.needs_eyelids = true;
+         s.close_up_eyelids = true;  // the head, close: the lids shut over the eyes
+       })},
       {{"GPU against CPU", "Q28",
         "On the GPU the vertex shader does the blend: the J skinning matrices go up as a uniform array S, the "
         "joints j_i and weights w_i ride with each vertex. The CPU path computes the same sum and uploads the vertices. Click a "
@@ -150,21 +178,26 @@ const std::vector<Step>& steps() {
         "give each vertex a centre p*, computed once from the rest mesh: the mean of the rest triangles' centres "
         "v_t, each counted by its area a_t and by s(w, w_t), how much its weights w_t resemble the vertex's w. The "
         "vertex turns about p* by the blended quaternion q while p* moves by the linear blend: "
-        "no candy wrapper, no bulge. Left DQS, right CoR, the bend at 90 degrees, the elbow close up from the side: "
-        "the knob on the outer corner is the DQS bulge.",
+        "no candy wrapper, no bulge. Left DQS, right CoR, the bend at 90 degrees, the outer elbow close up from the "
+        "side, each half outlined by the other method in its colour: the knob on the outer corner is the DQS bulge, "
+        "beyond CoR's round.",
         "CoR: p = R(q) (p0 - p*) + sum w_j S_j p*,   q = normalize(sum s_j w_j q_j),   "
         "p* = sum_t s(w, w_t) a_t v_t / sum_t s(w, w_t) a_t"},
        with([](StepSetup& s) {
          s.weights = CylinderWeights::smooth;
+         s.band = 20.0f;  // a wide blend: DQS's knob stands out from CoR's round
          s.clip = "bend";
          s.frame = 3.0;
          s.split = true;
          s.split_left = SkinningMethod::dual_quaternion;
          s.split_right = SkinningMethod::centres_of_rotation;
+         s.split_outlines = true;  // the two silhouettes over each other
          s.show.skeleton = true;
-         // The elbow from the side, across the bend (about x): the outer outline is where DQS bulges.
+         // The outer elbow from the side, across the bend (about x), large: its outline is
+         // where DQS bulges into a knob and CoR stays round.
          s.close_up_joint = 1;
-         s.close_up_radii = 1.6f;
+         s.close_up_radii = 1.2f;
+         s.close_up_outward = 0.8f;
          s.direction = {90.0f, 0.0f};
        })},
   };
@@ -220,6 +253,7 @@ std::string select_subject(ViewerApp& app, const StepSetup& s, int index, float 
   if (s.subject == Subject::cylinder) {
     CylinderParams wanted;
     wanted.weights = s.weights;
+    wanted.band = s.band;
     if (!same(app.cylinder_params(), wanted) || !app.slot(slot).model)
       app.rebuild_cylinder(wanted, aspect);  // reloads the slot, and re-uploads it when current
   }
@@ -234,20 +268,69 @@ std::string select_subject(ViewerApp& app, const StepSetup& s, int index, float 
 
 }  // namespace
 
-// The camera framing the cube of half-side `reach` about `centre` in the part of
-// the view the panels leave free, from `direction`.
-void close_up(ViewerApp& app, const glm::vec3& centre, float reach, const gpu::ViewDirection& direction,
-              float aspect) {
-  std::vector<glm::vec3> corners;
-  for (int i = 0; i < 8; ++i)
-    corners.push_back(centre + reach * glm::vec3(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f));
+namespace {
+
+// The camera framing `points` in the part of the view the panels leave free, from
+// `direction`, each side of it `margin` of the region's width and height kept clear.
+void frame_close_up(ViewerApp& app, std::span<const glm::vec3> points, const gpu::ViewDirection& direction,
+                    float margin, float aspect) {
+  gpu::ViewRegion r = app.framing_region();
+  const float dx = margin * (r.right - r.left), dy = margin * (r.top - r.bottom);
+  r = {r.left + dx, r.right - dx, r.bottom + dy, r.top - dy};
   const float fov = app.camera().fov_y_degrees;
-  app.camera() = gpu::frame_points(corners, app.view_aspect(aspect), app.framing_region(), direction);
+  app.camera() = gpu::frame_points(points, app.view_aspect(aspect), r, direction);
   app.camera().fov_y_degrees = fov;
 }
 
-int lesson_close_up_joint(int index) {
-  return steps()[static_cast<std::size_t>(std::clamp(index, 0, lesson_step_count() - 1))].setup.close_up_joint;
+// The cube of half side `radii` tube radii about joint `joint`, moved `outward`
+// radii out of its bend (away from its parent's and its child's bones), framed.
+void close_up_on_joint(ViewerApp& app, int joint, float radii, float outward, const gpu::ViewDirection& direction,
+                       float aspect) {
+  const Pose& pose = app.pose();
+  const std::vector<int>& parents = app.model()->skeleton.parents;
+  const glm::vec3 at = pose.global[static_cast<std::size_t>(joint)].translation;
+  glm::vec3 bones(0.0f);  // the two bones' directions from the joint, summed
+  for (std::size_t j = 0; j < parents.size(); ++j)
+    if (parents[j] == joint || static_cast<int>(j) == parents[static_cast<std::size_t>(joint)]) {
+      const glm::vec3 d = pose.global[j].translation - at;
+      if (glm::length(d) > 0.0f) bones += glm::normalize(d);
+    }
+  const float r = app.cylinder_params().radius;
+  const glm::vec3 centre = glm::length(bones) > 1e-4f ? at - outward * r * glm::normalize(bones) : at;
+  std::vector<glm::vec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.push_back(centre + radii * r * glm::vec3(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f));
+  frame_close_up(app, corners, direction, 0.0f, aspect);
+}
+
+// The skin the eyelids move (skinned as the pose shows it) and a head's breadth
+// around it, as `skinlab-cli render --focus` frames a joint (core/analysis/framing.hpp),
+// seen from the front three-quarter of the face: the face's forward, from the head
+// (the lids' parent) to the lids, turned 30 degrees to the side and 10 up.
+void close_up_on_eyelids(ViewerApp& app, float aspect) {
+  const Model& m = *app.model();
+  const std::vector<int>& lids = app.blink_rig().joints;
+  if (lids.empty()) return;
+  std::vector<glm::vec3> positions, normals;
+  skin(m, app.pose(), SkinningMethod::linear_blend, positions, normals);
+  std::vector<glm::vec3> skin_points;
+  for (const std::size_t v : vertices_weighted_to(m.weights, lids)) skin_points.push_back(positions[v]);
+  if (skin_points.empty()) return;
+  const glm::vec3 lids_at = compute_bounds(skin_points).center();
+  const int head = m.skeleton.parents[static_cast<std::size_t>(lids[0])];
+  const glm::vec3 forward = head >= 0 ? lids_at - app.pose().global[static_cast<std::size_t>(head)].translation
+                                      : glm::vec3(0.0f, 0.0f, 1.0f);
+  const float yaw = glm::degrees(std::atan2(forward.x, forward.z)) + 30.0f;
+  frame_close_up(app, joint_focus_points(m, std::move(skin_points)), {yaw, 10.0f}, kFocusMargin, aspect);
+}
+
+}  // namespace
+
+std::vector<int> lesson_close_up_joints(const ViewerApp& app, int index) {
+  const StepSetup& s = steps()[static_cast<std::size_t>(std::clamp(index, 0, lesson_step_count() - 1))].setup;
+  if (s.close_up_eyelids) return app.blink_rig().joints;
+  if (s.close_up_joint >= 0) return {s.close_up_joint};
+  return {};
 }
 
 void apply_lesson_step(ViewerApp& app, int index, float aspect) {
@@ -264,6 +347,7 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   app.settings().split = s.split;
   app.settings().split_left = s.split_left;
   app.settings().split_right = s.split_right;
+  app.settings().split_outlines = s.split_outlines;
   app.animation().held_blink = app.can_blink() ? s.blink : 0.0f;
   if (Player* p = app.player()) {
     const Model& m = p->model();
@@ -279,8 +363,8 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   app.look_from(direction, aspect);
   app.update(0.0);
   if (s.close_up_joint >= 0 && s.close_up_joint < static_cast<int>(app.pose().global.size()))
-    close_up(app, app.pose().global[static_cast<std::size_t>(s.close_up_joint)].translation,
-             s.close_up_radii * app.cylinder_params().radius, direction, aspect);
+    close_up_on_joint(app, s.close_up_joint, s.close_up_radii, s.close_up_outward, direction, aspect);
+  if (s.close_up_eyelids && app.can_blink()) close_up_on_eyelids(app, aspect);
   report_lesson_step(index + 1, lesson_step_count(), lesson_step(index).title);
 }
 

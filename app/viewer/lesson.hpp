@@ -9,6 +9,7 @@
 // is not the cylinder (so `skinlab ../shared/tp-cat` teaches on the course's
 // cat), else the project's own cat, added to the model list when missing.
 #include <string_view>
+#include <vector>
 
 #include "app/viewer/viewer_app.hpp"
 
@@ -37,9 +38,10 @@ void for_each_formula_piece(std::string_view formula, F&& f) {
   }
 }
 const LessonStep& lesson_step(int index);  // 0 <= index < lesson_step_count()
-// The joint step `index` frames close up (the DQS | CoR step's elbow) instead of
-// the whole model over its clip, or -1.
-int lesson_close_up_joint(int index);
+// The joints step `index` frames close up on `app`'s model instead of the whole
+// model over its clip (the torn joint of rigid skinning, the DQS | CoR step's elbow,
+// the blink's eyelids), or none.
+std::vector<int> lesson_close_up_joints(const ViewerApp& app, int index);
 
 // Sets up step `index` (clamped to the steps) and makes it app.lesson_step().
 // Prints "skinlab: lesson step N of M: TITLE" on stdout (for scripts).

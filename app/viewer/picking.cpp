@@ -87,10 +87,20 @@ std::int64_t pick_vertex(std::span<const glm::vec3> positions, std::span<const s
   return best;
 }
 
-Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
-  app.selection() = Selection{};
+SkinningMethod skin_as_drawn(const ViewerApp& app, SkinningMethod method, std::vector<glm::vec3>& positions,
+                             std::vector<glm::vec3>& normals) {
+  const Model& m = *app.model();
+  const Pose& pose = app.pose();
+  const SkinningMethod shown = pose.dual_quaternions_valid ? method : SkinningMethod::linear_blend;
+  skin(m, pose, shown, positions, normals, nullptr, skinning_centres(app.centres_precompute().source(), m, pose, shown).get());
+  return shown;
+}
+
+namespace {
+
+Selection pick_in_view(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   const Model* m = app.model();
-  if (!m) return app.selection();
+  if (!m) return {};
   // The view under the cursor (in split view, the half it is over), in its own pixels.
   int count = 0;
   const auto views = app.views(glm::ivec2(window), count);
@@ -104,21 +114,26 @@ Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   const gpu::DisplayOptions& d = view->display;
   if (d.skeleton || d.joint_axes) {
     const int j = pick_joint(pose.global, vp, viewport, cursor);
-    if (j >= 0) {
-      app.selection() = {Selection::Kind::joint, j, app.current()};
-      return app.selection();
-    }
+    if (j >= 0) return {Selection::Kind::joint, j, app.current()};
   }
-  if (!d.mesh && !d.wireframe) return app.selection();
+  if (!d.mesh && !d.wireframe) return {};
   // The surface as the view shows it; only on a click, so the buffers are local.
   std::vector<glm::vec3> positions, normals;
-  // A pose whose rotations cannot be blended (dqs, cor) is drawn (and so picked) by linear blend.
-  const SkinningMethod shown = pose.dual_quaternions_valid ? d.method : SkinningMethod::linear_blend;
-  skin(*m, pose, shown, positions, normals, nullptr,
-       skinning_centres(app.centres_precompute().source(), *m, pose, shown).get());
+  const SkinningMethod shown = skin_as_drawn(app, d.method, positions, normals);
   const std::int64_t v = pick_vertex(positions, m->mesh.indices, vp, viewport, cursor);
-  if (v >= 0) app.selection() = {Selection::Kind::vertex, static_cast<int>(v), app.current(), shown};
-  return app.selection();
+  if (v >= 0) return {Selection::Kind::vertex, static_cast<int>(v), app.current(), shown};
+  return {};
+}
+
+}  // namespace
+
+Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
+  app.selection() = pick_in_view(app, cursor, window);
+  const Selection& s = app.selection();
+  gpu::DisplayOptions& d = app.settings().display;
+  if (s.kind == Selection::Kind::joint && d.colouring == gpu::Colouring::heatmap) d.heat_joint = s.index;
+  if (s.kind != Selection::Kind::none) app.place_inspector(cursor);
+  return s;
 }
 
 void print_selection(const ViewerApp& app) {

@@ -6,6 +6,7 @@
 // reports the mouse; `viewport` is the window's size in the same units.
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -29,11 +30,18 @@ int pick_joint(std::span<const RigidFrame> global, const glm::mat4& view_project
 std::int64_t pick_vertex(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
                          const glm::mat4& view_projection, glm::vec2 viewport, glm::vec2 cursor);
 
+// The current model's surface as a view drawing `method` shows it: CPU skinning of
+// the current pose (a pose whose rotations cannot be blended is drawn by linear
+// blend). Returns the method it skinned by.
+SkinningMethod skin_as_drawn(const ViewerApp& app, SkinningMethod method, std::vector<glm::vec3>& positions,
+                             std::vector<glm::vec3>& normals);
+
 // A click at `cursor` in a window of size `window`: joints first when the
 // skeleton or the axes are drawn, then the surface as the view under the cursor
-// deforms it (CPU skinning of the current pose by that view's method: in split
-// view, the method of the half under the cursor). Sets app.selection() (none on
-// a miss) and returns it.
+// deforms it (skin_as_drawn by that view's method: in split view, the method of
+// the half under the cursor). Sets app.selection() (none on a miss) and returns
+// it; a joint picked while one joint's weights show becomes the heat map's joint;
+// the inspector opens where it hides least of the model (ViewerApp::place_inspector).
 Selection pick(ViewerApp& app, glm::vec2 cursor, glm::vec2 window);
 
 // The selection's line of the script output (script_output.hpp), so scripts can

@@ -43,6 +43,13 @@ void report_lesson_step(int step, int count, const char* title) {
 void report_left_lesson() { line("left the lesson"); }
 void report_closed_popup() { line("closed the popup"); }
 
+void report_inspector(const glm::vec2& at, const glm::vec2& size) {
+  line("inspector %.0f %.0f %.0f %.0f", static_cast<double>(at.x), static_cast<double>(at.y),
+       static_cast<double>(size.x), static_cast<double>(size.y));
+}
+
+void report_cut_off(const char* what) { line("cut off %s", what); }
+
 void report_view(const glm::mat4& view) {
   char numbers[16 * 16];  // " %.6g" is at most 14 characters a number
   int used = 0;

@@ -16,6 +16,10 @@
 //   skinlab: lesson step N of M: TITLE          a lesson step was set up (1-based)
 //   skinlab: left the lesson                    Esc left the lesson
 //   skinlab: closed the popup                   Esc closed a popup (a combo's list, a menu)
+//   skinlab: inspector X Y W H                  the inspector window's place and size as
+//                                               drawn (%.0f, window units), when they change
+//   skinlab: cut off WHAT                       a text did not fit where it is drawn, three
+//                                               frames running (ui/text_fit.hpp); once per WHAT
 //   skinlab: view V0 ... V15                    --print-frames: the view matrix, column by
 //                                               column (%.6g), whenever it changed
 //   skinlab: frame N at T                       --print-frames: frame N (from 0) read its
@@ -46,6 +50,8 @@ void report_centres_ready(const std::string& label);
 void report_lesson_step(int step, int count, const char* title);  // step from 1
 void report_left_lesson();
 void report_closed_popup();
+void report_inspector(const glm::vec2& at, const glm::vec2& size);
+void report_cut_off(const char* what);
 void report_view(const glm::mat4& view);
 void report_frame(int frame, double input_seconds);
 void report_first_frame(double seconds_since_start);

@@ -49,12 +49,12 @@ void apply_pose_options(ViewerApp& app, const ViewerArgs& args, const Model& m, 
   }
 }
 
-// The inspector docks on the free area's side away from the selection, as after a
-// click on it: where the selected joint or vertex projects in the window (one view;
-// the split view's inspector keeps its default side).
+// The inspector opens as after a click on the selection: where it hides least of
+// the model, and not over the selected joint or vertex (where it projects in the
+// window; the split view's halves: not known here, then only the model counts).
 void place_inspector_beside(ViewerApp& app, const Selection& s) {
   const glm::vec2 window = app.window_units();
-  if (app.settings().split || window.x <= 0.0f || window.y <= 0.0f) return;
+  if (window.x <= 0.0f || window.y <= 0.0f) return;
   const Model& m = *app.model();
   const Pose& pose = app.pose();
   glm::vec3 p;
@@ -65,8 +65,9 @@ void place_inspector_beside(ViewerApp& app, const Selection& s) {
     p = reported_position(inspect_vertex(m, pose, static_cast<std::size_t>(s.index)), SkinningMethod::linear_blend);
   }
   glm::vec2 at;
-  if (!project_to_screen(gpu::view_projection_matrix(app.camera(), window.x / window.y), p, window, at)) return;
-  app.dock_inspector_away_from(at.x);
+  const bool seen = !app.settings().split &&
+                    project_to_screen(gpu::view_projection_matrix(app.camera(), window.x / window.y), p, window, at);
+  app.place_inspector(seen ? std::optional<glm::vec2>(at) : std::nullopt);
 }
 
 // --select joint:NAME|INDEX or vertex:INDEX on the current model.

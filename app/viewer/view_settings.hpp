@@ -21,6 +21,8 @@ struct ViewSettings {
   // A,B); the panel offers LBS | DQS, DQS | CoR and LBS | CoR (kSplitPairs).
   SkinningMethod split_left = SkinningMethod::linear_blend;
   SkinningMethod split_right = SkinningMethod::dual_quaternion;
+  // Each half also outlines the other half's surface (ui/split_outlines.hpp).
+  bool split_outlines = false;
   // The panel's "methods compared" section opens at start (--show ...,compare).
   bool show_comparison = false;
   // --cor-sigma: the sigma of cor's centres, taken by the ViewerApp when it is made

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/viewer/inspector_placement.hpp"
 #include "app/viewer/script_output.hpp"
 #include "core/error.hpp"
 #include "core/io/image_file.hpp"
@@ -332,7 +333,8 @@ LayoutInput ViewerApp::layout_input() const {
           .timeline = player_.has_value(),
           .lesson = lesson_step_ >= 0,
           .inspector = selection_.kind != Selection::Kind::none,
-          .inspector_left = inspector_left_};
+          .inspector_dock = inspector_dock_,
+          .inspector_size = inspector_sizes_[static_cast<std::size_t>(selection_.kind)]};
 }
 
 void ViewerApp::place_in_window(glm::vec2 units) {
@@ -340,7 +342,22 @@ void ViewerApp::place_in_window(glm::vec2 units) {
   panel_cover_ = units.x > 0.0f ? layout().panel.size.x / units.x : 0.0f;
 }
 
-void ViewerApp::dock_inspector_away_from(float x) { inspector_left_ = inspector_on_left(layout_input(), x); }
+void ViewerApp::place_inspector(std::optional<glm::vec2> at) {
+  inspector_at_ = at;
+  LayoutInput in = layout_input();
+  in.inspector = true;
+  inspector_dock_ = choose_inspector_dock(in, model_footprint(*this), at);
+}
+
+void ViewerApp::set_inspector_size(glm::vec2 size) {
+  if (selection_.kind == Selection::Kind::none) return;
+  glm::vec2& kept = inspector_sizes_[static_cast<std::size_t>(selection_.kind)];
+  const bool first = kept.x <= 0.0f || kept.y <= 0.0f;
+  kept = size;
+  // Placed at its largest before its first drawing (ImGui sizes a window in a
+  // first frame it does not show): placed again at the size it took.
+  if (first) place_inspector(inspector_at_);
+}
 
 void ViewerApp::set_lesson_step(int step, std::string note) {
   lesson_step_ = step;

@@ -153,11 +153,14 @@ class ViewerApp {
   // Where the windows dock (layout.hpp): which are open, and their rectangles.
   LayoutInput layout_input() const;
   Layout layout() const { return dock_windows(layout_input()); }
-  // Whether the inspector docks beside the panel, on the left (else at the right edge).
-  bool inspector_left() const { return inspector_left_; }
-  // A selection at window x `x` (a click, --select): the inspector docks on the
-  // side of the free area away from it (inspector_on_left).
-  void dock_inspector_away_from(float x);
+  // Where the inspector opens (layout.hpp): chosen when something is selected (a
+  // click at window point `at`, --select), where it hides least of the model as the
+  // view shows it then (inspector_placement.hpp); it stays there while open.
+  void place_inspector(std::optional<glm::vec2> at);
+  InspectorDock inspector_dock() const { return inspector_dock_; }
+  // The inspector's size as drawn last (the UI's, each frame), kept per kind of
+  // selection: the next placement of a joint or a vertex uses it.
+  void set_inspector_size(glm::vec2 size);
   // The part of a view (normalized device coordinates) that framings keep the model
   // in: the free area of layout(), or, in split view, its height over each half.
   gpu::ViewRegion framing_region() const;
@@ -227,7 +230,9 @@ class ViewerApp {
   BackgroundLoading background_loading_ = BackgroundLoading::imports;
   glm::vec2 window_units_{0.0f};
   float panel_cover_ = 0.0f;
-  bool inspector_left_ = false;
+  InspectorDock inspector_dock_;
+  std::optional<glm::vec2> inspector_at_;  // the selection's window point when it was placed
+  std::array<glm::vec2, 3> inspector_sizes_{};  // by Selection::Kind; 0 x 0 until drawn
   PathTiming gpu_timing_, cpu_timing_;
   double skinning_seconds_last_render_ = 0.0;
   MethodComparison comparison_;

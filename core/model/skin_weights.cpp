@@ -1,5 +1,6 @@
 #include "core/model/skin_weights.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace skinlab {
@@ -43,6 +44,18 @@ int max_influences(const SkinWeights& w) {
     if (count > best) best = count;
   }
   return best;
+}
+
+std::vector<std::size_t> vertices_weighted_to(const SkinWeights& w, std::span<const int> joints) {
+  std::vector<std::size_t> out;
+  constexpr auto row = static_cast<std::size_t>(kMaxInfluences);
+  for (std::size_t v = 0; v < w.vertex_count(); ++v)
+    for (std::size_t i = 0; i < row; ++i)
+      if (w.weights[v * row + i] > 0.0f && std::find(joints.begin(), joints.end(), w.joints[v * row + i]) != joints.end()) {
+        out.push_back(v);
+        break;
+      }
+  return out;
 }
 
 }  // namespace skinlab

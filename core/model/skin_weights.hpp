@@ -3,6 +3,7 @@
 // that the skinning loop streams through. Unused pairs are (0, 0).
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,9 @@ std::optional<std::string> validate_and_normalize(SkinWeights& w, int joint_coun
 
 // The largest number of non-zero weights on one vertex.
 int max_influences(const SkinWeights& w);
+
+// The vertices with a weight > 0 on any of `joints` (the skin those joints move),
+// in increasing order.
+std::vector<std::size_t> vertices_weighted_to(const SkinWeights& w, std::span<const int> joints);
 
 }  // namespace skinlab

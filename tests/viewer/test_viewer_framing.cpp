@@ -97,11 +97,14 @@ TEST_CASE("framing: every lesson step shows its model over the clip inside the f
       }
       CHECK(free.bottom == Approx(1.0f - 2.0f * l.lesson.min.y / window.y));
       const double step = app.model()->joint_count() > 3 ? 2.0 : 0.25;  // the cat: 299 frames
-      if (const int joint = lesson_close_up_joint(i); joint >= 0) {
-        // A close-up (the elbow of the DQS | CoR step): the joint in the free area, the tube beyond it.
-        const glm::vec4 c = gpu::view_projection_matrix(app.camera(), app.view_aspect(aspect)) *
-                            glm::vec4(app.pose().global[static_cast<std::size_t>(joint)].translation, 1.0f);
-        check_inside({c.x / c.w, c.x / c.w, c.y / c.w, c.y / c.w}, free);
+      if (const std::vector<int> joints = lesson_close_up_joints(app, i); !joints.empty()) {
+        // A close-up (a joint of the cylinder, the cat's eyelids): the joints in the
+        // free area, the model beyond it.
+        for (const int joint : joints) {
+          const glm::vec4 c = gpu::view_projection_matrix(app.camera(), app.view_aspect(aspect)) *
+                              glm::vec4(app.pose().global[static_cast<std::size_t>(joint)].translation, 1.0f);
+          check_inside({c.x / c.w, c.x / c.w, c.y / c.w, c.y / c.w}, free);
+        }
         const Extent whole = projected_over_clip(app, app.view_aspect(aspect), step);
         CHECK(whole.top - whole.bottom > free.top - free.bottom);
         continue;

@@ -133,45 +133,67 @@ TEST_CASE("shortcuts: presses count once, arrows repeat, Ctrl+Q quits, Esc is no
 
 TEST_CASE("layout: the windows dock to the edges and the free area is what they leave", "[layout]") {
   // 1280 x 800, everything open: panel 380 (< 40 % = 512), timeline 64 at y 736,
-  // lesson 28 % of 800 = 224 -> 220 (its maximum) at y 516, inspector 400 (< 32 % =
-  // 409.6) at x 880; free from x 380 to 880, y 0 to 516.
+  // lesson 28 % of 800 = 224 -> 220 (its maximum) at y 516; free from x 380 to
+  // 1280, y 0 to 516 (the inspector floats over it). The inspector at most 480
+  // wide (< 45 % = 576), as high as the free area: at the right edge from x 800.
   Layout l = dock_windows({.window = {1280, 800}, .panel = true, .timeline = true, .lesson = true, .inspector = true});
   CHECK(l.panel.size == glm::vec2(380, 800));
   CHECK(l.timeline.min == glm::vec2(380, 736));
   CHECK(l.timeline.size == glm::vec2(900, 64));
   CHECK(l.lesson.min == glm::vec2(380, 516));
-  CHECK(l.inspector.min == glm::vec2(880, 0));
-  CHECK(l.inspector.size == glm::vec2(400, 516));
+  CHECK(l.inspector.min == glm::vec2(800, 0));
+  CHECK(l.inspector.size == glm::vec2(480, 516));
+  CHECK(l.inspector_bounds.min == l.inspector.min);
+  CHECK(l.inspector_bounds.size == l.inspector.size);
   CHECK(l.free.min == glm::vec2(380, 0));
-  CHECK(l.free.size == glm::vec2(500, 516));
+  CHECK(l.free.size == glm::vec2(900, 516));
   const gpu::ViewRegion r = region_of(l.free, {{0, 0}, {1280, 800}});
   CHECK(r.left == Approx(-1.0 + 2.0 * 380 / 1280));  // -0.40625
-  CHECK(r.right == Approx(-1.0 + 2.0 * 880 / 1280));  // 0.375
+  CHECK(r.right == Approx(1.0));
   CHECK(r.top == Approx(1.0));
   CHECK(r.bottom == Approx(1.0 - 2.0 * 516 / 800));  // -0.29
-  // 800 x 500: panel 40 % = 320, timeline 64 at 436, lesson 28 % = 140 at 296,
-  // inspector 32 % = 256 at 544: free 224 x 296 at x 320.
+  // 800 x 500: panel 40 % = 320, timeline 64 at 436, lesson 28 % = 140 at 296:
+  // free 480 x 296 at x 320; the inspector at most 45 % = 360 wide.
   l = dock_windows({.window = {800, 500}, .panel = true, .timeline = true, .lesson = true, .inspector = true});
   CHECK(l.panel.size.x == Approx(320));
   CHECK(l.lesson.min.y == Approx(296));
-  CHECK(l.inspector.min.x == Approx(544));
-  CHECK(l.free.size == glm::vec2(224, 296));
-  // A selection on the right of the free area: the inspector docks beside the panel.
-  LayoutInput in{.window = {1280, 800}, .panel = true, .timeline = true, .lesson = false, .inspector = true};
-  // Free with the inspector closed: x 380 to 1280, middle 830.
-  CHECK(!inspector_on_left(in, 820));
-  CHECK(inspector_on_left(in, 840));
-  in.inspector_left = true;
-  l = dock_windows(in);
-  CHECK(l.inspector.min == glm::vec2(380, 0));
-  CHECK(l.inspector.size == glm::vec2(400, 736));
-  CHECK(l.free.min == glm::vec2(780, 0));
-  CHECK(l.free.size == glm::vec2(500, 736));
+  CHECK(l.inspector.min.x == Approx(440));
+  CHECK(l.inspector.size == glm::vec2(360, 296));
+  CHECK(l.free.size == glm::vec2(480, 296));
+  // Sized to its content (300 x 200), at each dock: the top or bottom of the free
+  // area's right or left edge, or the bottom of the panel's column (at most 60 %
+  // of the height there, the panel above it).
+  using C = InspectorDock::Column;
+  LayoutInput in{.window = {1280, 800}, .panel = true, .timeline = true, .lesson = false, .inspector = true,
+                 .inspector_size = {300, 200}};
+  const auto at = [&](C column, bool bottom) {
+    in.inspector_dock = {column, bottom};
+    return dock_windows(in);
+  };
+  CHECK(at(C::right_edge, false).inspector.min == glm::vec2(980, 0));
+  CHECK(at(C::right_edge, true).inspector.min == glm::vec2(980, 536));  // above the timeline at 736
+  CHECK(at(C::beside_panel, false).inspector.min == glm::vec2(380, 0));
+  CHECK(at(C::beside_panel, true).inspector.min == glm::vec2(380, 536));
+  l = at(C::panel, true);
+  CHECK(l.inspector.min == glm::vec2(0, 600));
+  CHECK(l.inspector.size == glm::vec2(300, 200));
+  CHECK(l.panel.size == glm::vec2(380, 600));
+  CHECK(l.free.min == glm::vec2(380, 0));  // the view keeps its room
+  CHECK(l.free.size == glm::vec2(900, 736));
+  // Content taller than the panel's column allows (0.6 x 800 = 480): 480, scrolling.
+  in.inspector_size = {300, 700};
+  l = at(C::panel, true);
+  CHECK(l.inspector.min.x == 0);
+  CHECK(l.inspector.min.y == Approx(320));
+  CHECK(l.inspector.size.x == 300);
+  CHECK(l.inspector.size.y == Approx(480));
+  CHECK(l.panel.size.y == Approx(320));
   // Panel hidden (H): the whole window is free, nothing docked.
   l = dock_windows({.window = {800, 500}, .panel = false, .timeline = true, .lesson = true, .inspector = true});
   CHECK(l.free.size == glm::vec2(800, 500));
   CHECK(l.lesson.empty());
   CHECK(l.timeline.empty());
+  CHECK(l.inspector.empty());
 }
 
 TEST_CASE("zoom toward the cursor: the point under it stays under it", "[camera]") {

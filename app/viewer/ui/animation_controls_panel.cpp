@@ -86,6 +86,11 @@ void split_controls(ViewerApp& app, float aspect) {
   if (ImGui::Checkbox("split view", &split)) app.set_split(split, aspect);
   ImGui::SameLine();
   split_pair_controls(app.settings());
+  if (app.settings().split) {
+    ImGui::SameLine();
+    ImGui::Checkbox("outlines", &app.settings().split_outlines);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("each half outlines the other half's surface, in its method's colour");
+  }
   if (!app.draw_refusal().empty())
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "not drawn: %s", app.draw_refusal().c_str());
 }

@@ -82,8 +82,6 @@ void wheel_zoom(ViewerApp& app, glm::vec2 cursor, float notches, glm::vec2 windo
 void apply_pointer_action(ViewerApp& app, const PointerAction& a, glm::vec2 window) {
   using K = PointerAction::Kind;
   if (a.kind == K::click && a.button == GLFW_MOUSE_BUTTON_LEFT) {
-    // The inspector opens beside the selection, on the other side of the free area.
-    app.dock_inspector_away_from(a.position.x);
     pick(app, a.position, window);
     print_selection(app);
   } else if (a.kind == K::drag && a.button == GLFW_MOUSE_BUTTON_LEFT) {

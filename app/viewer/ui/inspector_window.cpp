@@ -8,11 +8,14 @@
 #include <vector>
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the size the window's content asks for
 
 #include "core/analysis/inspection.hpp"
 #include "core/skin/centres_cache.hpp"
 #include "app/viewer/picking.hpp"
 #include "app/viewer/readout.hpp"
+#include "app/viewer/script_output.hpp"
+#include "app/viewer/ui/text_fit.hpp"
 
 namespace skinlab::viewer {
 
@@ -31,18 +34,55 @@ InspectorState& state() {
   return s;
 }
 
+constexpr const char* kCut = "inspector";  // what a cut-off cell is reported as (text_fit.hpp)
+constexpr ImGuiTableFlags kTable = ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX;
+
+void text_cell(const char* text) {
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(text);
+  check_text_fits(kCut);
+}
+
+// A number right-aligned in the next cell, with `decimals` decimals and no "-0"
+// (a proportional font does not line up padded numbers: the columns do).
+void number_cell(double value, int decimals = 4) {
+  ImGui::TableNextColumn();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, shown(value, decimals));
+  const float room = ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(text).x;
+  if (room > 0.0f) ImGui::SetCursorPosX(ImGui::GetCursorPosX() + room);
+  ImGui::TextUnformatted(text);
+  check_text_fits(kCut);
+}
+
+// A row of a label and three or four numbers.
+void vector_row(const char* label, const glm::vec3& v) {
+  ImGui::TableNextRow();
+  text_cell(label);
+  for (int i = 0; i < 3; ++i) number_cell(v[i]);
+}
+
+// One frame: its quaternion, translation and 4x4 matrix in a table, its rotation as
+// an angle about a unit axis below.
 void frame_rows(const char* title, const FrameNumbers& f) {
   if (!ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const glm::quat& q = f.rotation;
-  // Four decimals, as printed: no "-0.0000"; the axis shown as a unit vector.
-  auto v = [](float x) { return shown(x, 4); };
-  ImGui::Text("q (x y z w) %8.4f %8.4f %8.4f %8.4f", v(q.x), v(q.y), v(q.z), v(q.w));
+  if (ImGui::BeginTable("##frame", 5, kTable)) {
+    const glm::quat& q = f.rotation;
+    ImGui::TableNextRow();
+    text_cell("q (x y z w)");
+    for (const float c : {q.x, q.y, q.z, q.w}) number_cell(c);
+    vector_row("t", f.translation);
+    for (int r = 0; r < 4; ++r) {
+      ImGui::TableNextRow();
+      text_cell(r == 0 ? "matrix" : "");
+      for (int c = 0; c < 4; ++c) number_cell(f.matrix[c][r]);
+    }
+    ImGui::EndTable();
+  }
   const glm::vec3 axis = shown_axis(f.axis);
-  ImGui::Text("%.3f deg about (%.4f, %.4f, %.4f)", shown(f.angle_degrees, 3), v(axis.x), v(axis.y), v(axis.z));
-  ImGui::Text("t %9.4f %9.4f %9.4f", v(f.translation.x), v(f.translation.y), v(f.translation.z));
-  for (int r = 0; r < 4; ++r)
-    ImGui::Text("| %9.4f %9.4f %9.4f %9.4f |", v(f.matrix[0][r]), v(f.matrix[1][r]), v(f.matrix[2][r]),
-                v(f.matrix[3][r]));
+  ImGui::Text("%.3f° about (%.4f, %.4f, %.4f)", shown(f.angle_degrees, 3), shown(axis.x, 4), shown(axis.y, 4),
+              shown(axis.z, 4));
+  check_text_fits(kCut);
   ImGui::TreePop();
 }
 
@@ -109,13 +149,19 @@ void joint_body(ViewerApp& app, const Model& m) {
   frame_rows("local L_j (in the parent's frame)", r.local);
   frame_rows("global G_j = G_parent L_j", r.global);
   frame_rows("bind B_j", r.bind);
-  frame_rows("inverse bind B_j^-1", r.inverse_bind);
-  frame_rows("skinning S_j = G_j B_j^-1", r.skinning);
+  frame_rows("inverse bind B_j⁻¹", r.inverse_bind);
+  frame_rows("skinning S_j = G_j B_j⁻¹", r.skinning);
   const DualQuaternion& d = r.skinning_dual_quaternion;
-  ImGui::Text("S_j as a dual quaternion:");
-  ImGui::Text("  real %8.4f %8.4f %8.4f %8.4f", shown(d.real.x, 4), shown(d.real.y, 4), shown(d.real.z, 4), shown(d.real.w, 4));
-  ImGui::Text("  dual %8.4f %8.4f %8.4f %8.4f", shown(d.dual.x, 4), shown(d.dual.y, 4), shown(d.dual.z, 4), shown(d.dual.w, 4));
-  if (std::fabs(r.skinning_scale - 1.0f) > 1e-6f) ImGui::Text("  uniform scale %.6g", r.skinning_scale);
+  ImGui::TextUnformatted("S_j as a dual quaternion (x y z w):");
+  if (ImGui::BeginTable("##dual quaternion", 5, kTable)) {
+    for (const auto& [label, part] : {std::pair{"real", d.real}, std::pair{"dual", d.dual}}) {
+      ImGui::TableNextRow();
+      text_cell(label);
+      for (const float c : {part.x, part.y, part.z, part.w}) number_cell(c);
+    }
+    ImGui::EndTable();
+  }
+  if (std::fabs(r.skinning_scale - 1.0f) > 1e-6f) ImGui::Text("uniform scale %.6g", r.skinning_scale);
 }
 
 void vertex_body(ViewerApp& app, const Model& m) {
@@ -147,50 +193,68 @@ void vertex_body(ViewerApp& app, const Model& m) {
   mark_vertex(app, r);
   ImGui::Text("vertex %zu", v);
   if (ImGui::Button("copy to clipboard")) ImGui::SetClipboardText(format_vertex(r).c_str());
-  ImGui::Text("rest p0 %9.4f %9.4f %9.4f", shown(r.rest.x, 4), shown(r.rest.y, 4), shown(r.rest.z, 4));
-  if (ImGui::BeginTable("influences", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-    ImGui::TableSetupColumn("joint");
-    ImGui::TableSetupColumn("weight");
-    ImGui::TableSetupColumn("S_j p0");
+  if (ImGui::BeginTable("##rest", 4, kTable)) {
+    vector_row("rest p0", r.rest);
+    ImGui::EndTable();
+  }
+  if (ImGui::BeginTable("##influences", 5, kTable | ImGuiTableFlags_Borders)) {
+    for (const char* name : {"joint", "weight", "S_j p0: x", "y", "z"}) ImGui::TableSetupColumn(name);
     ImGui::TableHeadersRow();
+    char joint[96];
     for (const InfluenceNumbers& n : r.influences) {
       ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::Text("%d %s", n.joint, n.name.c_str());
-      ImGui::TableNextColumn();
-      ImGui::Text("%.4f", n.weight);
-      ImGui::TableNextColumn();
-      ImGui::Text("%9.4f %9.4f %9.4f", shown(n.transformed.x, 4), shown(n.transformed.y, 4), shown(n.transformed.z, 4));
+      std::snprintf(joint, sizeof joint, "%d %s", n.joint, n.name.c_str());
+      text_cell(joint);
+      number_cell(n.weight);
+      for (int i = 0; i < 3; ++i) number_cell(n.transformed[i]);
     }
     ImGui::EndTable();
   }
-  auto row = [](const char* label, const glm::vec3& p) { ImGui::Text("%-20s %9.4f %9.4f %9.4f", label, shown(p.x, 4), shown(p.y, 4), shown(p.z, 4));
-  };
   char label[64];
-  for (const SkinningMethod method : kSkinningMethods) {
-    const SkinningMethodInfo& info = skinning_method_info(method);
-    const MethodPosition& p = r.methods[method];
-    if (!p.valid) {
-      // A method short of its centre (not computed yet) says nothing.
-      if (info.needs.palette() && !r.palette_valid)
-        ImGui::Text("%s: not available, the joints are not rigid", info.abbreviation);
-      continue;
+  bool unavailable = false;
+  if (ImGui::BeginTable("##methods", 4, kTable)) {
+    for (const SkinningMethod method : kSkinningMethods) {
+      const SkinningMethodInfo& info = skinning_method_info(method);
+      const MethodPosition& p = r.methods[method];
+      if (!p.valid) {
+        // A method short of its centre (not computed yet) says nothing.
+        unavailable |= info.needs.palette() && !r.palette_valid;
+        continue;
+      }
+      if (info.needs.centres) {
+        std::snprintf(label, sizeof label, "%s centre p*", info.abbreviation);
+        vector_row(label, r.centre);
+      }
+      // The linear blend's by the lab sheet's formula.
+      std::snprintf(label, sizeof label, "%s %s", info.abbreviation,
+                    method == SkinningMethod::linear_blend ? "Σ w_j S_j p0" : "on the CPU");
+      vector_row(label, p.cpu);
+      if (p.has_gpu) {
+        std::snprintf(label, sizeof label, "%s the GPU drew", info.abbreviation);
+        vector_row(label, p.gpu);
+        ImGui::TableNextRow();
+        std::snprintf(label, sizeof label, "%s |GPU − CPU|", info.abbreviation);
+        text_cell(label);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3g", glm::length(p.gpu - p.cpu));
+        check_text_fits(kCut);
+      }
     }
-    if (info.needs.centres) {
-      std::snprintf(label, sizeof label, "%s centre p*", info.abbreviation);
-      row(label, r.centre);
-    }
-    // The linear blend's by the lab sheet's formula.
-    std::snprintf(label, sizeof label, "%s %s", info.abbreviation,
-                  method == SkinningMethod::linear_blend ? "sum w_j S_j p0" : "on the CPU");
-    row(label, p.cpu);
-    if (p.has_gpu) {
-      std::snprintf(label, sizeof label, "%s the GPU drew", info.abbreviation);
-      row(label, p.gpu);
-      ImGui::Text("%s |GPU - CPU| %.3g", info.abbreviation, glm::length(p.gpu - p.cpu));
-    }
+    ImGui::EndTable();
   }
+  if (unavailable) ImGui::TextUnformatted("dqs, cor: not available, the joints are not rigid");
   if (!gpu_error.empty()) ImGui::TextWrapped("GPU read-back: %s", gpu_error.c_str());
+}
+
+// The window's place and size as drawn, in a line for scripts when they changed
+// (script_output.hpp).
+void report_placed(ImVec2 at, ImVec2 size) {
+  static glm::vec4 reported(-1.0f);
+  if (ImGui::IsWindowAppearing()) return;  // ImGui's first, hidden frame: not placed yet
+  const glm::vec4 now(at.x, at.y, size.x, size.y);
+  if (now == reported) return;
+  reported = now;
+  report_inspector({at.x, at.y}, {size.x, size.y});
 }
 
 }  // namespace
@@ -202,17 +266,33 @@ void draw_inspector(ViewerApp& app) {
   if (s.kind == Selection::Kind::joint && s.index >= m->joint_count()) s = Selection{};
   if (s.kind == Selection::Kind::vertex && static_cast<std::size_t>(s.index) >= m->mesh.vertex_count()) s = Selection{};
   if (s.kind == Selection::Kind::none) return;  // nothing to show: no window
-  // Docked along the right edge (layout.hpp), beside the free area the selection is in.
-  const Rect docked = app.layout().inspector;
-  ImGui::SetNextWindowPos(ImVec2(docked.min.x, docked.min.y), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(docked.size.x, docked.size.y), ImGuiCond_Always);
+  // At its dock (layout.hpp: where it hid least of the model when it opened), sized
+  // to its content within the dock's bounds, scrolling beyond them; collapsible.
+  const Layout layout = app.layout();
+  const Rect& b = layout.inspector_bounds;
+  const InspectorDock dock = app.inspector_dock();
+  const bool right = dock.column == InspectorDock::Column::right_edge;
+  ImGui::SetNextWindowPos(ImVec2(right ? b.max().x : b.min.x, dock.bottom ? b.max().y : b.min.y), ImGuiCond_Always,
+                          ImVec2(right ? 1.0f : 0.0f, dock.bottom ? 1.0f : 0.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(160.0f, b.size.x), 0.0f), ImVec2(b.size.x, b.size.y));
   bool open = true;
-  ImGui::Begin("Inspector", &open, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Begin("Inspector", &open,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_HorizontalScrollbar |
+                   ImGuiWindowFlags_NoSavedSettings);
+  report_placed(ImGui::GetWindowPos(), ImGui::GetWindowSize());
+  ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(5.0f, 1.0f));  // numbers apart, rows close
   if (s.kind == Selection::Kind::joint)
     joint_body(app, *m);
   else
     vertex_body(app, *m);
+  ImGui::PopStyleVar();
   ImGui::End();
+  // The size its content asks for (within the bounds of the dock it goes to: layout.hpp),
+  // known after the first, hidden frame: the layout's, and the placement's.
+  if (ImGuiWindow* w = ImGui::FindWindowByName("Inspector"); w && !w->Collapsed) {
+    const ImVec2 wanted = ImGui::CalcWindowNextAutoFitSize(w);
+    app.set_inspector_size({wanted.x, wanted.y});
+  }
   if (!open) app.selection() = Selection{};  // its close button
 }
 

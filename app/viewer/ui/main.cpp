@@ -22,6 +22,7 @@
 #include "app/viewer/ui/input.hpp"
 #include "app/viewer/ui/model_slots_panel.hpp"
 #include "app/viewer/ui/panel.hpp"
+#include "app/viewer/ui/ui_font.hpp"
 #include "app/viewer/frame_probe.hpp"
 #include "app/viewer/screenshot.hpp"
 #include "app/viewer/script_output.hpp"
@@ -44,6 +45,7 @@ struct ImGuiBackends {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
     ImGui::StyleColorsDark();
+    use_ui_font();  // DejaVu Sans, else ImGui's built-in font
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330");
   }

@@ -10,6 +10,7 @@
 #include "app/viewer/ui/model_loading_panel.hpp"
 #include "app/viewer/ui/method_comparison_panel.hpp"
 #include "app/viewer/ui/model_slots_panel.hpp"
+#include "app/viewer/ui/split_outlines.hpp"
 #include "app/viewer/ui/timeline.hpp"
 #include "app/viewer/ui/controls_panel.hpp"
 #include "gpu/palette.hpp"
@@ -233,6 +234,7 @@ void draw_panel(ViewerApp& app, const FrameProbe& probe, const StatusLine& statu
   ImGui::PopItemWidth();
   ImGui::End();
   split_labels(app);
+  draw_split_outlines(app);
   draw_open_window(app, aspect);
   draw_inspector(app);
   draw_lesson_window(app, aspect);
