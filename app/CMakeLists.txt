@@ -24,7 +24,7 @@ add_executable(skinlab-cli ${SKINLAB_CLI_SOURCES})
 target_compile_options(skinlab-cli PRIVATE ${SKINLAB_WARNINGS})
 # skinlab_course_cat: bench's default model, where the build found the course's cat.
 target_link_libraries(skinlab-cli PRIVATE skinlab_app_common skinlab_io skinlab_gpu skinlab_packed_skinning skinlab_course_cat
-                      skinlab_rig)
+                      skinlab_rig skinlab_lab_grader)
 
 # skinlab_viewer_logic: the viewer's window-free state and logic (app/viewer/*.cpp:
 # models, playback, camera, picking, selection, lesson steps, command line), linked by

@@ -25,5 +25,6 @@ const Command& measure_command();
 const Command& bench_command();
 const Command& convert_command();
 const Command& weights_command();
+const Command& grade_command();
 
 }  // namespace skinlab::cli

@@ -2,7 +2,7 @@
 // File → Open…: a Dear ImGui window that walks folders and lists what Skinlab
 // opens (directory_listing.hpp): folders, folders in the course's formats (opened
 // as one model) and model files. Double-click a folder to enter it, a model to open
-// it; a path can also be typed.
+// it; a path can also be typed (typed_path.hpp: from /, from ~, or in the folder).
 #include <string>
 #include <vector>
 
@@ -17,6 +17,10 @@ class FileBrowser {
   // Draws the window when shown (between ImGui::NewFrame and ImGui::Render); the
   // path chosen this frame, else "".
   std::string draw();
+  bool visible() const { return visible_; }
+  // Closes the window without opening anything (Esc, its close button), printing
+  // "skinlab: closed the Open window" when it was shown.
+  void hide();
 
  private:
   void enter(const std::string& dir);
