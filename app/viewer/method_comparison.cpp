@@ -65,6 +65,13 @@ std::array<float, 2> MethodComparison::range(Measure measure) const {
   return ranges_[static_cast<std::size_t>(measure)];
 }
 
+std::array<float, 2> MethodComparison::extent(SkinningMethod method, Measure measure) const {
+  const std::vector<float>& c = curve(method, measure);
+  if (c.empty()) return {0.0f, 0.0f};
+  const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
+  return {*lo, *hi};
+}
+
 const DeformationMeasures& MethodComparison::current(const Model& model, const Pose& pose, SkinningMethod method,
                                                      int clip, double frame, std::optional<float> section_height,
                                                      const CentresSource& centres, double now, double min_interval) {

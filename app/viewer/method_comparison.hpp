@@ -51,9 +51,14 @@ class MethodComparison {
   const ClipComparison& over_clip(const Model& model, int clip, std::optional<float> section_height,
                                   const CentresSource& centres);
   // The curve of `measure` for `method` out of the last over_clip, as floats (ImGui's
-  // PlotLines), with the range of that measure over all methods; empty when not taken.
+  // PlotLines), with the plots' shared scale: the range of that measure over all
+  // methods, padded by 8 % (at least 1e-4) so no curve runs along the frame's edge;
+  // empty when not taken.
   const std::vector<float>& curve(SkinningMethod method, Measure measure) const;
   std::array<float, 2> range(Measure measure) const;
+  // The smallest and largest value of that curve, unpadded (the plot's label); 0, 0
+  // for an empty one.
+  std::array<float, 2> extent(SkinningMethod method, Measure measure) const;
 
   // The measures of `pose` (at `frame` of `clip`) by `method`: recomputed when the
   // pose moved on and at least `min_interval` seconds of `now` passed since the

@@ -55,10 +55,18 @@ void format_timeline(const Player& player, char* out, std::size_t size) {
     std::snprintf(out, size, "bind pose");
     return;
   }
-  const double frame = player.frame();
+  const Clip& c = m.clips[static_cast<std::size_t>(clip)];
+  const double frame = player.frame(), last = last_frame(player);
+  const char* name = c.name.c_str();
+  const double seconds = frame / static_cast<double>(c.fps);
+  if (frame > last && last > 0.0) {  // a loop's wrap: from the last key back to the first
+    std::snprintf(out, size, "%s   %.2f s   frame %.0f → 0 (wrap %.0f %%) / %.0f", name, seconds, last,
+                  std::min(99.0, std::round(100.0 * (frame - last))), last);
+    return;
+  }
   const bool on_key = std::abs(frame - std::round(frame)) < 0.05;
-  std::snprintf(out, size, on_key ? "%s   %.2f s   frame %.0f / %.0f" : "%s   %.2f s   frame %.1f / %.0f",
-                m.clips[static_cast<std::size_t>(clip)].name.c_str(), player.time(), frame, last_frame(player));
+  std::snprintf(out, size, on_key ? "%s   %.2f s   frame %.0f / %.0f" : "%s   %.2f s   frame %.1f / %.0f", name,
+                seconds, frame, last);
 }
 
 }  // namespace skinlab::viewer

@@ -27,8 +27,10 @@ void toggle_play(Player& player);
 namespace skinlab::viewer {
 
 // The timeline's readout into `out` (no allocation): "CLIP   T.TT s   frame n / N",
-// n the frame shown (one decimal between keys), N the last frame (key_count - 1);
-// "bind pose" without a clip.
+// T the clip time shown (frame / fps: in ping-pong it runs back with the frame), n
+// the frame shown (one decimal between keys) and N the last key (key_count - 1);
+// in a loop's wrap, where the last key eases back into the first (frames past N:
+// clip.hpp's loop_period), "frame N → 0 (wrap P %)". "bind pose" without a clip.
 void format_timeline(const Player& player, char* out, std::size_t size);
 
 }  // namespace skinlab::viewer

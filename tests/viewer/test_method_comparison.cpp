@@ -53,6 +53,15 @@ TEST_CASE("the clip's curves are computed once per model and clip, as core compu
         CHECK(curve[f] == static_cast<float>(*measure_value(want.methods[m].frames[f], measure)));
       CHECK(c.range(measure)[0] <= *std::min_element(curve.begin(), curve.end()));
       CHECK(c.range(measure)[1] >= *std::max_element(curve.begin(), curve.end()));
+      // The label's numbers: the data's own least and greatest, core's frames' values.
+      double lo = 1e300, hi = -1e300;
+      for (const DeformationMeasures& d : want.methods[m].frames) {
+        lo = std::min(lo, *measure_value(d, measure));
+        hi = std::max(hi, *measure_value(d, measure));
+      }
+      CHECK(c.extent(kSkinningMethods[m], measure)[0] == static_cast<float>(lo));
+      CHECK(c.extent(kSkinningMethods[m], measure)[1] == static_cast<float>(hi));
+      CHECK(c.range(measure)[0] < c.extent(kSkinningMethods[m], measure)[0]);  // the plot's scale is padded
     }
   // LBS at 180 degrees: the joint's ring on its axis (radius ratio 0).
   CHECK(c.curve(SkinningMethod::linear_blend, Measure::radius_ratio)[3] == Approx(0.0).margin(1e-5));

@@ -81,3 +81,45 @@ TEST_CASE("toggle_play pauses and resumes, at the end of a clamped clip it start
   p.advance(0.5);
   CHECK(p.frame() == Approx(0.5));
 }
+
+TEST_CASE("the timeline reads the clip time shown and a frame within the clip", "[playback]") {
+  char text[128];
+  // The cylinder's bend: keys 0 to 3 at 1 key per second. Looping, the last key
+  // eases back into the first over one more second: 3.4 s is 40 % of that wrap.
+  const Model cylinder = make_cylinder({});
+  Player p(cylinder);
+  p.set_playing(false);
+  p.seek(3.4);
+  format_timeline(p, text, sizeof text);
+  CHECK(std::string(text) == "bend   3.40 s   frame 3 → 0 (wrap 40 %) / 3");
+  p.seek(4.25);  // one loop (4 s) on: 0.25 s
+  format_timeline(p, text, sizeof text);
+  CHECK(std::string(text) == "bend   0.25 s   frame 0.2 / 3");
+  // Ping-pong: up to key 3 in 3 s, back down: at 4.6 s of play, frame 3 - 1.6 = 1.4,
+  // shown at 1.40 s (not the 4.6 s the player has run).
+  p.set_loop_mode(LoopMode::ping_pong);
+  p.seek(0.0);
+  p.set_playing(true);
+  p.advance(4.6);
+  format_timeline(p, text, sizeof text);
+  CHECK(std::string(text) == "bend   1.40 s   frame 1.4 / 3");
+
+  // A closed cycle (its last key repeats the first, as the project's cat's walk):
+  // it wraps at the last key, so the frame stays below N and no wrap shows. Five keys
+  // at 2 a second, key 4 = key 0: a loop of 2 s.
+  Model cycle = make_cylinder({});
+  Clip& c = cycle.clips[0];
+  c.fps = 2.0f;
+  const std::vector<RigidFrame> first(c.key(0).begin(), c.key(0).end());
+  c.keys.insert(c.keys.end(), first.begin(), first.end());
+  REQUIRE(c.key_count() == 5);
+  REQUIRE(repeats_first_key(c));
+  Player q(cycle);
+  q.set_playing(false);
+  q.seek(1.9);
+  format_timeline(q, text, sizeof text);
+  CHECK(std::string(text) == "bend   1.90 s   frame 3.8 / 4");
+  q.seek(2.1);
+  format_timeline(q, text, sizeof text);
+  CHECK(std::string(text) == "bend   0.10 s   frame 0.2 / 4");
+}

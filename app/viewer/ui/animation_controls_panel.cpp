@@ -2,7 +2,10 @@
 
 #include <imgui.h>
 
+#include <cfloat>
 #include <cstdio>
+
+#include "app/viewer/ui/text_fit.hpp"
 
 #include "app/viewer/ui/method_comparison_panel.hpp"
 
@@ -64,9 +67,10 @@ void clip_controls(Player& p, ClipTransition& t) {
     ImGui::EndDisabled();
   }
   if (p.in_transition()) {
-    ImGui::ProgressBar(p.transition_weight(), ImVec2(-1.0f, 0.0f), "");
-    ImGui::SameLine(0.0f, 4.0f);
-    ImGui::Text("%s fading in", clip_label(m, p.clip()));
+    // The words above the bar, wrapped: beside it they ran past the panel's edge.
+    ImGui::TextWrapped("%s fading in: %.0f %%", clip_label(m, p.clip()), 100.0f * p.transition_weight());
+    check_text_fits("crossfade progress");
+    ImGui::ProgressBar(p.transition_weight(), ImVec2(-FLT_MIN, 0.0f), "");
   }
 }
 

@@ -3,9 +3,12 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cstdio>
 #include <exception>
 #include <string>
+
+#include "app/viewer/ui/text_fit.hpp"
 
 namespace skinlab::viewer {
 
@@ -65,20 +68,28 @@ void clip_plots(ViewerApp& app, const Model& model, int clip, double frame) {
   for (const SkinningMethod m : methods_on_screen(app.settings())) {
     const std::vector<float>& values = app.comparison().curve(m, measure);
     if (values.empty()) continue;
+    // The data's least and greatest (the plot's scale, shared by the methods, is padded).
+    const std::array<float, 2> extent = app.comparison().extent(m, measure);
     char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "%s  %.4g .. %.4g", skinning_method_name(m), range[0], range[1]);
+    std::snprintf(overlay, sizeof overlay, "%s  %.4g .. %.4g", skinning_method_name(m), extent[0], extent[1]);
+    // The panel's width, the method named in the label over the plot (a label beside
+    // it would take the plot's room); ImGui centres that label and clips it to the plot.
     ImGui::PushStyleColor(ImGuiCol_PlotLines, method_colour(m));
-    ImGui::PlotLines(skinning_method_name(m), values.data(), static_cast<int>(values.size()), 0, overlay, range[0],
-                     range[1], ImVec2(0.0f, 60.0f));
+    ImGui::PushID(static_cast<int>(m));
+    ImGui::PlotLines("##over the clip", values.data(), static_cast<int>(values.size()), 0, overlay, range[0], range[1],
+                     ImVec2(-FLT_MIN, 60.0f));
+    ImGui::PopID();
     ImGui::PopStyleColor();
-    // The marker: where the current frame falls along the plot.
     const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-    const float width = hi.x - lo.x - ImGui::CalcTextSize(skinning_method_name(m)).x - ImGui::GetStyle().ItemInnerSpacing.x;
+    const ImVec2 pad = ImGui::GetStyle().FramePadding;
+    check_fits("methods compared plot label", ImGui::CalcTextSize(overlay).x > hi.x - lo.x - 2.0f * pad.x);
+    // The marker: where the current frame falls along the plot (its inner width).
     const float t = c.frame_count > 1 ? static_cast<float>(frame / (c.frame_count - 1)) : 0.0f;
-    const float x = lo.x + std::clamp(t, 0.0f, 1.0f) * width;
+    const float x = lo.x + pad.x + std::clamp(t, 0.0f, 1.0f) * (hi.x - lo.x - 2.0f * pad.x);
     ImGui::GetWindowDrawList()->AddLine(ImVec2(x, lo.y), ImVec2(x, hi.y), IM_COL32(255, 255, 255, 200), 1.5f);
   }
-  ImGui::Text("%s, %d frames; marker: frame %.2f", measure_axis_label(measure), c.frame_count, frame);
+  ImGui::TextWrapped("%s, %d frames; marker: frame %.2f", measure_axis_label(measure), c.frame_count, frame);
+  check_text_fits("methods compared caption");
 }
 
 }  // namespace

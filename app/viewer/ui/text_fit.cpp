@@ -38,10 +38,11 @@ float reachable_right() {
 
 }  // namespace
 
-void check_text_fits(const char* what) {
+void check_text_fits(const char* what) { check_fits(what, ImGui::GetItemRectMax().x > reachable_right() + 0.5f); }
+
+void check_fits(const char* what, bool cut) {
   const ImGuiWindow* window = ImGui::GetCurrentWindow();
   if (window->Appearing || window->Hidden || window->Collapsed || window->SkipItems) return;
-  const bool cut = ImGui::GetItemRectMax().x > reachable_right() + 0.5f;
   Watched* slot = nullptr;
   for (Watched& w : watched())
     if (w.what == what || (!slot && !w.what)) slot = &w;

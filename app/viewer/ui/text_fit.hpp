@@ -10,5 +10,8 @@ namespace skinlab::viewer {
 // After the item; `what` is a string literal naming it (its address identifies it).
 // Allocates nothing.
 void check_text_fits(const char* what);
+// The same where the caller knows whether a text is cut (one drawn inside an item,
+// as ImGui draws a plot's label, clipped to the plot's frame).
+void check_fits(const char* what, bool cut);
 
 }  // namespace skinlab::viewer
