@@ -4,6 +4,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gpu/palette.hpp"
 #include "gpu/shader_interface.hpp"
 
 namespace skinlab::gpu {
@@ -13,10 +14,6 @@ namespace {
 // Overlay vertex: position xyz, colour rgba.
 constexpr int kOverlayFloats = 7;
 
-const glm::vec4 kBindGrey(0.62f, 0.66f, 0.74f, 1.0f);
-const glm::vec4 kBone(1.0f, 0.86f, 0.32f, 1.0f);
-const glm::vec4 kRootJoint(1.0f, 0.45f, 0.3f, 1.0f);
-const glm::vec4 kJoint(0.97f, 0.97f, 0.97f, 1.0f);
 
 // Writes the overlay's vertices, lines first, then points.
 class OverlayWriter {
@@ -110,14 +107,14 @@ void SkeletonOverlay::draw(const Model& model, const Pose& pose, const glm::mat4
                            const glm::mat4& view_projection, glm::ivec2 viewport) {
   const std::vector<int>& parents = model.skeleton.parents;
   OverlayWriter out(scratch.data(), placement);
-  if (d.bind_ghost) out.bones(model.bind_global, parents, kBindGrey);
-  if (d.skeleton) out.bones(pose.global, parents, kBone);
+  if (d.bind_ghost) out.bones(model.bind_global, parents, kBindGhostColour);
+  if (d.skeleton) out.bones(pose.global, parents, kBoneColour);
   if (d.joint_axes) out.axes(pose.global, axis_length);
   const std::size_t line_floats = out.floats();
   if (d.skeleton || d.bind_ghost)
     for (std::size_t j = 0; j < parents.size(); ++j) {
-      if (d.bind_ghost) out.vertex(out.world(model.bind_global[j]), kBindGrey);
-      if (d.skeleton) out.vertex(out.world(pose.global[j]), parents[j] < 0 ? kRootJoint : kJoint);
+      if (d.bind_ghost) out.vertex(out.world(model.bind_global[j]), kBindGhostColour);
+      if (d.skeleton) out.vertex(out.world(pose.global[j]), parents[j] < 0 ? kRootJointColour : kJointColour);
     }
   const std::size_t total_floats = out.floats();
   upload(scratch, total_floats);

@@ -17,6 +17,8 @@ packages=(
   # tests: the assimp sample files, and a virtual X server for the viewer test
   # (libxtst6: synthetic key and mouse input for the viewer's input test)
   assimp-testmodels xvfb xauth libxtst6
+  # tests: xdg-user-dir, the pictures folder S saves into (the viewer reads user-dirs.dirs itself)
+  xdg-user-dirs
   # make fuzz / make test-asan (and .ci/run): clang 14, its sanitizer and libFuzzer
   # runtimes (libclang-rt-14-dev, only recommended by clang), llvm-symbolizer (llvm)
   clang libclang-rt-14-dev llvm

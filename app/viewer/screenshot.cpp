@@ -37,12 +37,14 @@ std::optional<std::pair<bool, std::string>> ScreenshotWriter::finished() {
   return job_.get();
 }
 
-std::string next_screenshot_path() {
+std::string next_screenshot_path(const std::string& folder) {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  std::string path = std::string("skinlab-") + stamp + ".png";
-  for (int n = 2; std::filesystem::exists(path); ++n) path = std::string("skinlab-") + stamp + "-" + std::to_string(n) + ".png";
+  const std::filesystem::path dir(folder);
+  std::string path = (dir / (std::string("skinlab-") + stamp + ".png")).string();
+  for (int n = 2; std::filesystem::exists(path); ++n)
+    path = (dir / (std::string("skinlab-") + stamp + "-" + std::to_string(n) + ".png")).string();
   return path;
 }
 

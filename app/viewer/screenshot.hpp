@@ -37,7 +37,8 @@ class ScreenshotWriter {
   std::future<std::pair<bool, std::string>> job_;
 };
 
-// "skinlab-YYYYMMDD-HHMMSS.png" in the working directory (with -2, -3... when taken).
-std::string next_screenshot_path();
+// FOLDER/skinlab-YYYYMMDD-HHMMSS.png (with -2, -3... when taken); S passes
+// screenshot_folder() (pictures_folder.hpp), so the path is absolute.
+std::string next_screenshot_path(const std::string& folder);
 
 }  // namespace skinlab::viewer

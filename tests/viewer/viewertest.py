@@ -148,9 +148,16 @@ class Xvfb:
         self.process.wait(timeout=WAIT)
 
     def env(self):
+        """The environment for a viewer on this display. $XDG_CONFIG_HOME is a scratch
+        folder of the test's (empty unless the test writes there), so the recent files
+        and user-dirs.dirs (S's pictures folder: there is none, S saves in the working
+        directory) are the test's, never the user's."""
         e = dict(os.environ)
         e["DISPLAY"] = self.display
         e.pop("WAYLAND_DISPLAY", None)
+        if not hasattr(self, "config"):
+            self.config = tmpdir()
+        e["XDG_CONFIG_HOME"] = self.config
         return e
 
 

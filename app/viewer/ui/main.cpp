@@ -24,6 +24,7 @@
 #include "app/viewer/ui/panel.hpp"
 #include "app/viewer/ui/ui_font.hpp"
 #include "app/viewer/frame_probe.hpp"
+#include "app/viewer/pictures_folder.hpp"
 #include "app/viewer/screenshot.hpp"
 #include "app/viewer/script_output.hpp"
 #include "app/viewer/start.hpp"
@@ -139,7 +140,7 @@ class Screenshots {
   // stderr, when --screenshot has no frame to save (the window is minimized).
   bool take(bool key_pressed, glm::ivec2 size, bool last, StatusLine& status) {
     const bool drawable = size.x > 0 && size.y > 0;
-    if (drawable && key_pressed) writer_.start(next_screenshot_path(), size);
+    if (drawable && key_pressed) writer_.start(next_screenshot_path(screenshot_folder()), size);
     report_finished(status);
     if (!last || at_exit_.empty()) return true;
     if (!drawable) {
