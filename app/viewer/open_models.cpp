@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/viewer/lesson.hpp"
 #include "app/viewer/model_names.hpp"
 #include "app/viewer/script_output.hpp"
 
@@ -93,24 +94,36 @@ void OpenQueue::finish(ViewerApp& app, int index, const Entry& entry, RecentFile
   }
   ++opened;
   report_opened(entry.path);
+  leave_lesson(app);  // the step's words were about the model it set up, not this one
   if (recent) recent->add(entry.path);
 }
 
-void close_model(ViewerApp& app, int index, float aspect) {
-  if (index < 0 || index >= app.slot_count()) return;
+void close_model(ViewerApp& app, int index, float aspect) { remove_model(app, index, aspect, 0.0); }
+
+RemovedModel remove_model(ViewerApp& app, int index, float aspect, double now) {
+  if (index < 0 || index >= app.slot_count()) return {};
   const bool was_current = index == app.current();
   if (app.selection().slot == index) app.selection() = Selection{};
   else if (app.selection().slot > index) --app.selection().slot;
-  app.remove_slot(index);
-  if (!was_current) return;
+  RemovedModel removed{app.remove_slot(index), index, was_current, now};
+  if (!was_current) return removed;
   // The slot after it, else the one before, else any that loads (slots are read
   // when first shown: one not tried yet is read now).
   for (int d = 0; d < app.slot_count(); ++d)
     for (const int i : {index + d, index - 1 - d})
       if (i >= 0 && i < app.slot_count() && (app.slot(i).model || !app.slot(i).tried)) {
         app.select(i, aspect);
-        if (app.model()) return;
+        if (app.model()) return removed;
       }
+  return removed;
+}
+
+void undo_remove(ViewerApp& app, RemovedModel& removed, float aspect) {
+  if (!removed.slot) return;
+  const int index = app.insert_slot(removed.index, std::move(removed.slot));
+  if (app.selection().slot >= index) ++app.selection().slot;
+  if (removed.was_current || app.current() < 0) app.select(index, aspect);
+  removed = RemovedModel{};
 }
 
 }  // namespace skinlab::viewer

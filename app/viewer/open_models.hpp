@@ -3,6 +3,7 @@
 // of the recent-files list, or dropped on the window (GLFW's drop callback hands
 // its paths here). Window-free, so the tests call it as the window would.
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,8 @@ class OpenQueue {
   int add(ViewerApp& app, const std::vector<std::string>& paths);
   // Once a frame, after ViewerApp::poll_loading. An open whose load has ended is
   // finished: a model is selected and framed for `aspect`, goes first in `recent`
-  // (when given) and prints `skinlab: opened PATH` on stdout; a failure keeps the
+  // (when given) and prints `skinlab: opened PATH` on stdout, and the lesson is left
+  // (its step was about another model); a failure keeps the
   // current model, its message in the slot (the panel) and on stderr; a cancelled
   // load (the panel's Cancel, another model chosen) opens nothing. Then the next
   // path's load starts, once no load is under way.
@@ -50,5 +52,21 @@ class OpenQueue {
 // nearest slot with a model becomes current (none when no model is left); a
 // selection made on it is dropped.
 void close_model(ViewerApp& app, int index, float aspect);
+
+// The panel's "remove": asks nothing, and offers "undo" for kUndoRemoveSeconds.
+inline constexpr double kUndoRemoveSeconds = 10.0;
+struct RemovedModel {
+  std::unique_ptr<ModelSlot> slot;  // as it was, its model kept (undo reads nothing again)
+  int index = -1;                   // its place in the list
+  bool was_current = false;
+  double removed_at = 0.0;  // the caller's clock, seconds
+  // Whether "undo" is still offered at `now`.
+  bool undoable(double now) const { return slot && now - removed_at < kUndoRemoveSeconds; }
+};
+// close_model, keeping the slot for undo_remove (an empty RemovedModel for no such slot).
+RemovedModel remove_model(ViewerApp& app, int index, float aspect, double now);
+// Puts `removed` back at its place in the list, current again if it was (the one
+// current meanwhile stays current otherwise); empties it.
+void undo_remove(ViewerApp& app, RemovedModel& removed, float aspect);
 
 }  // namespace skinlab::viewer

@@ -35,15 +35,24 @@ int ViewerApp::add_slot(ModelSlot slot) {
   return slot_count() - 1;
 }
 
-void ViewerApp::remove_slot(int index) {
-  if (index < 0 || index >= slot_count()) return;
+std::unique_ptr<ModelSlot> ViewerApp::remove_slot(int index) {
+  if (index < 0 || index >= slot_count()) return nullptr;
   if (loading_ && loading_->slot() == slots_[static_cast<std::size_t>(index)].get()) cancel_loading();
   if (index == current_) {
     select(-1, 1.0f);  // lets go of the model before its slot goes
   } else if (index < current_) {
     --current_;
   }
+  std::unique_ptr<ModelSlot> removed = std::move(slots_[static_cast<std::size_t>(index)]);
   slots_.erase(slots_.begin() + index);
+  return removed;
+}
+
+int ViewerApp::insert_slot(int index, std::unique_ptr<ModelSlot> slot) {
+  index = std::clamp(index, 0, slot_count());
+  slots_.insert(slots_.begin() + index, std::move(slot));
+  if (current_ >= index) ++current_;
+  return index;
 }
 
 ViewerApp::~ViewerApp() {

@@ -49,9 +49,13 @@ class ViewerApp {
   const ModelSlot& slot(int index) const { return *slots_[static_cast<std::size_t>(index)]; }
   // Adds a slot at the end (loaded or not) and returns its index; the others stay where they are.
   int add_slot(ModelSlot slot);
-  // Removes slot `index`; the one after takes its index. Removing the current
-  // slot leaves no model current (current() == -1) until select().
-  void remove_slot(int index);
+  // Removes slot `index` and hands it over (null for no such slot); the one after
+  // takes its index. Removing the current slot leaves no model current
+  // (current() == -1) until select().
+  std::unique_ptr<ModelSlot> remove_slot(int index);
+  // Puts a removed slot back at `index` (clamped to the list); the slots from there
+  // on move one up, the current one with them. Returns its index.
+  int insert_slot(int index, std::unique_ptr<ModelSlot> slot);
   // Loads slot `index` if it has not been tried yet (model_slots.hpp).
   void load_slot(int index);
   // Makes slot `index` current (-1: none): loads it if not tried yet, uploads it,

@@ -10,6 +10,7 @@
 
 #include "app/common/option_values.hpp"
 #include "app/viewer/directory_listing.hpp"
+#include "app/viewer/lesson.hpp"
 #include "app/viewer/model_names.hpp"
 #include "app/viewer/open_models.hpp"
 #include "app/viewer/recent_files.hpp"
@@ -217,6 +218,56 @@ TEST_CASE("removing a model, current or failed, keeps a model current", "[app][f
   CHECK(app.slot_count() == 1);
   CHECK(app.current() == 0);
   CHECK(app.model());
+}
+
+TEST_CASE("remove offers undo for a while: the model back in its place, current again, not read again",
+          "[app][files]") {
+  make_current();
+  ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
+  OpenQueue queue;
+  open_all(app, queue, {kOwnCat}, nullptr, 1.0f);  // [cylinder, cat], the cat current
+  REQUIRE(app.slot_count() == 2);
+  REQUIRE(app.current() == 1);
+  const Model* cat = app.model();
+  app.selection() = Selection{Selection::Kind::joint, 3, 1};  // joint 3 of the cat (slot 1)
+  RemovedModel removed = remove_model(app, 1, 1.0f, 100.0);  // at 100 s
+  CHECK(app.slot_count() == 1);
+  CHECK(app.current() == 0);  // the cylinder took over
+  CHECK(app.selection().kind == Selection::Kind::none);
+  REQUIRE(removed.slot);
+  CHECK(removed.slot->label == "cat");
+  CHECK(removed.undoable(100.0 + kUndoRemoveSeconds - 0.01));
+  CHECK_FALSE(removed.undoable(100.0 + kUndoRemoveSeconds));
+  undo_remove(app, removed, 1.0f);
+  CHECK_FALSE(removed.slot);
+  REQUIRE(app.slot_count() == 2);
+  CHECK(app.current() == 1);
+  CHECK(app.slot(1).label == "cat");
+  CHECK(app.model() == cat);  // the same model, at the same address: nothing read again
+  CHECK(app.model()->joint_count() == 37);
+  // A slot not current goes back before the current one, which moves up and stays current.
+  RemovedModel first = remove_model(app, 0, 1.0f, 0.0);
+  CHECK(app.current() == 0);
+  CHECK(app.model() == cat);
+  undo_remove(app, first, 1.0f);
+  CHECK(app.slot(0).is_cylinder());
+  CHECK(app.current() == 1);
+  CHECK(app.model() == cat);
+  // No such slot: nothing to undo.
+  CHECK_FALSE(remove_model(app, 5, 1.0f, 0.0).slot);
+}
+
+TEST_CASE("opening a model during the lesson leaves it, at the step it was at", "[app][files]") {
+  make_current();
+  ViewerApp app(make_slots(cylinder_only(), {}), ViewSettings{});
+  app.select(0, 1.0f);
+  apply_lesson_step(app, 2, 1.0f);
+  REQUIRE(app.lesson_step() == 2);
+  OpenQueue queue;
+  open_all(app, queue, {kOwnCat}, nullptr, 1.0f);
+  REQUIRE(queue.opened == 1);
+  CHECK(app.lesson_step() == -1);  // no step's words beside the new model
+  CHECK(app.lesson_left_at() == 2);  // PageDown resumes there
 }
 
 TEST_CASE("model names: the file's name, the special names as they are", "[app][files]") {

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "app/viewer/ui/file_browser_window.hpp"
+#include "app/viewer/lesson.hpp"
 #include "app/viewer/model_names.hpp"
 #include "app/viewer/open_models.hpp"
 
@@ -20,6 +21,12 @@ std::vector<std::string>& pending_open() {
 OpenQueue& open_queue() {
   static OpenQueue queue;
   return queue;
+}
+
+// The model "remove" took last, while "undo" is offered.
+RemovedModel& last_removed() {
+  static RemovedModel removed;
+  return removed;
 }
 
 FileBrowser& browser() {
@@ -106,7 +113,10 @@ void model_picker(ViewerApp& app, float aspect) {
     for (int i = 0; i < app.slot_count(); ++i) {
       const ModelSlot& s = app.slot(i);
       ImGui::PushID(i);
-      if (ImGui::Selectable(s.label.c_str(), i == current) && i != current) app.select_in_background(i, aspect);
+      if (ImGui::Selectable(s.label.c_str(), i == current) && i != current) {
+        leave_lesson(app);  // another model than the step's: its words no longer apply
+        app.select_in_background(i, aspect);
+      }
       ImGui::PopID();
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.request.model.c_str());
     }
@@ -115,8 +125,16 @@ void model_picker(ViewerApp& app, float aspect) {
   if (current >= 0 && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", app.slot(current).request.model.c_str());
   ImGui::SameLine();
   ImGui::BeginDisabled(current < 0 || app.slot_count() <= 1);
-  if (ImGui::SmallButton("remove")) close_model(app, current, aspect);
+  RemovedModel& removed = last_removed();
+  if (ImGui::SmallButton("remove")) removed = remove_model(app, current, aspect, ImGui::GetTime());
   ImGui::EndDisabled();
+  if (removed.undoable(ImGui::GetTime())) {
+    ImGui::TextDisabled("removed %s", removed.slot->label.c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("undo")) undo_remove(app, removed, aspect);
+  } else if (removed.slot) {
+    removed = RemovedModel{};  // the offer is over: the model goes
+  }
   errors_section(app, aspect);
 }
 

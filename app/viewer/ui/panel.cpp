@@ -1,5 +1,6 @@
 #include "app/viewer/ui/panel.hpp"
 
+#include <cfloat>
 #include <cstdio>
 
 #include <imgui.h>
@@ -7,6 +8,7 @@
 #include "app/viewer/ui/animation_controls_panel.hpp"
 #include "app/viewer/ui/frame_breakdown_panel.hpp"
 #include "app/viewer/ui/inspector_window.hpp"
+#include "app/viewer/joint_filter.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/ui/lesson_window.hpp"
 #include "app/viewer/ui/model_loading_panel.hpp"
@@ -66,6 +68,25 @@ void model_section(ViewerApp& app, float aspect) {
   if (current >= 0 && app.slot(current).is_cylinder()) cylinder_section(app, aspect);
 }
 
+// What the skeleton overlay's colours mean, in its colours (gpu/palette.hpp).
+void skeleton_legend(const gpu::DisplayOptions& d) {
+  const auto swatch = [](const glm::vec4& c, const char* what) {
+    ImGui::ColorButton(what, ImVec4(c.r, c.g, c.b, c.a), ImGuiColorEditFlags_NoTooltip,
+                       ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
+    ImGui::SameLine(0.0f, 4.0f);
+    ImGui::TextUnformatted(what);
+  };
+  if (d.skeleton) {
+    swatch(gpu::kRootJointColour, "root joint");
+    ImGui::SameLine();
+    swatch(gpu::kJointColour, "joint");
+    ImGui::SameLine();
+    swatch(gpu::kBoneColour, "bone");
+    if (d.bind_ghost) ImGui::SameLine();
+  }
+  if (d.bind_ghost) swatch(gpu::kBindGhostColour, "bind pose");
+}
+
 // The display toggles and the weight colouring, for the model `m` as uploaded (`rm`).
 void display_section(ViewSettings& settings, const Model* m, const gpu::RenderModel* rm) {
   gpu::DisplayOptions& d = settings.display;
@@ -87,6 +108,7 @@ void display_section(ViewSettings& settings, const Model* m, const gpu::RenderMo
   ImGui::Checkbox("texture", &d.texture);
   ImGui::EndDisabled();
   ImGui::Checkbox("bind pose ghost", &d.bind_ghost);
+  if (d.skeleton || d.bind_ghost) skeleton_legend(d);
 
   int colouring = static_cast<int>(d.colouring);
   ImGui::RadioButton("shaded", &colouring, static_cast<int>(gpu::Colouring::shaded));
@@ -97,8 +119,12 @@ void display_section(ViewSettings& settings, const Model* m, const gpu::RenderMo
   d.colouring = static_cast<gpu::Colouring>(colouring);
   if (m && d.colouring != gpu::Colouring::shaded) {
     // The joints as a list: the heatmap's choice, each with its weight colour.
-    if (ImGui::BeginListBox("##joints", ImVec2(-1.0f, 6.0f * ImGui::GetTextLineHeightWithSpacing()))) {
+    static char filter[64] = "";  // the list's filter box, kept between frames
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    ImGui::InputTextWithHint("##joint filter", "filter joints (name or index)", filter, sizeof filter);
+    if (ImGui::BeginListBox("##joints", ImVec2(-FLT_MIN, kJointListRows * ImGui::GetTextLineHeightWithSpacing()))) {
       for (int j = 0; j < m->joint_count(); ++j) {
+        if (!joint_matches(m->skeleton.names[static_cast<std::size_t>(j)], j, filter)) continue;
         const glm::vec3 c = gpu::joint_colour(j);
         ImGui::ColorButton("##c", ImVec4(c.r, c.g, c.b, 1.0f), ImGuiColorEditFlags_NoTooltip,
                            ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
