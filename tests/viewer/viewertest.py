@@ -35,7 +35,7 @@ PREFIX = "skinlab: "
 EVENTS = ("selected joint", "selected vertex", "selected nothing", "cancelled loading", "loading", "loaded",
           "opened", "saved", "centres of rotation ready", "lesson step", "left the lesson", "closed the popup",
           "showed the help", "closed the help", "closed the Open window", "text field active",
-          "text field inactive", "view", "frame", "first frame after")
+          "text field inactive", "inspector", "cut off", "view", "frame", "first frame after")
 SELECTION_EVENTS = ("selected joint", "selected vertex", "selected nothing")
 # The events whose line ends in one PATH (a model or file as given) or model LABEL.
 PATH_EVENTS = ("cancelled loading", "loading", "loaded", "opened", "saved", "centres of rotation ready")
@@ -89,6 +89,19 @@ def parse_view(line):
 
 
 FRAME = re.compile(r"skinlab: frame (\d+) at ([0-9.]+)$")
+
+
+def parse_inspector(line):
+    """(x, y, w, h) of a `skinlab: inspector X Y W H` line: the inspector's window as drawn."""
+    check(event_of(line) == "inspector", f"not an inspector line: {line!r}")
+    v = [float(t) for t in line.split()[2:]]
+    check(len(v) == 4, f"inspector line {line!r}")
+    return tuple(v)
+
+
+def cut_off(out):
+    """The WHATs of a run's `skinlab: cut off WHAT` lines: texts that did not fit where drawn."""
+    return [l.strip()[len(PREFIX + "cut off "):] for l in out.splitlines() if event_of(l) == "cut off"]
 
 
 def parse_frame(line):

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include <imgui.h>
-#include <imgui_internal.h>  // the size the window's content asks for
+#include <imgui_internal.h>  // the size the window's content asks for, a table's columns' width
 
 #include "core/analysis/inspection.hpp"
 #include "core/skin/centres_cache.hpp"
@@ -36,6 +36,14 @@ InspectorState& state() {
 
 constexpr const char* kCut = "inspector";  // what a cut-off cell is reported as (text_fit.hpp)
 constexpr ImGuiTableFlags kTable = ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX;
+
+// A table as wide as its columns' content asks (ImGui's measure of the frame before):
+// in a window narrower than that the window scrolls sideways, where a table of the
+// window's width would shrink its last columns and clip their numbers.
+bool begin_table(const char* id, int columns, ImGuiTableFlags flags = kTable) {
+  const ImGuiTable* before = ImGui::TableFindByID(ImGui::GetID(id));
+  return ImGui::BeginTable(id, columns, flags, ImVec2(before ? before->ColumnsAutoFitWidth : 0.0f, 0.0f));
+}
 
 void text_cell(const char* text) {
   ImGui::TableNextColumn();
@@ -66,7 +74,7 @@ void vector_row(const char* label, const glm::vec3& v) {
 // an angle about a unit axis below.
 void frame_rows(const char* title, const FrameNumbers& f) {
   if (!ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
-  if (ImGui::BeginTable("##frame", 5, kTable)) {
+  if (begin_table("##frame", 5)) {
     const glm::quat& q = f.rotation;
     ImGui::TableNextRow();
     text_cell("q (x y z w)");
@@ -153,7 +161,7 @@ void joint_body(ViewerApp& app, const Model& m) {
   frame_rows("skinning S_j = G_j B_j⁻¹", r.skinning);
   const DualQuaternion& d = r.skinning_dual_quaternion;
   ImGui::TextUnformatted("S_j as a dual quaternion (x y z w):");
-  if (ImGui::BeginTable("##dual quaternion", 5, kTable)) {
+  if (begin_table("##dual quaternion", 5)) {
     for (const auto& [label, part] : {std::pair{"real", d.real}, std::pair{"dual", d.dual}}) {
       ImGui::TableNextRow();
       text_cell(label);
@@ -193,11 +201,11 @@ void vertex_body(ViewerApp& app, const Model& m) {
   mark_vertex(app, r);
   ImGui::Text("vertex %zu", v);
   if (ImGui::Button("copy to clipboard")) ImGui::SetClipboardText(format_vertex(r).c_str());
-  if (ImGui::BeginTable("##rest", 4, kTable)) {
+  if (begin_table("##rest", 4)) {
     vector_row("rest p0", r.rest);
     ImGui::EndTable();
   }
-  if (ImGui::BeginTable("##influences", 5, kTable | ImGuiTableFlags_Borders)) {
+  if (begin_table("##influences", 5, kTable | ImGuiTableFlags_Borders)) {
     for (const char* name : {"joint", "weight", "S_j p0: x", "y", "z"}) ImGui::TableSetupColumn(name);
     ImGui::TableHeadersRow();
     char joint[96];
@@ -212,7 +220,7 @@ void vertex_body(ViewerApp& app, const Model& m) {
   }
   char label[64];
   bool unavailable = false;
-  if (ImGui::BeginTable("##methods", 4, kTable)) {
+  if (begin_table("##methods", 4)) {
     for (const SkinningMethod method : kSkinningMethods) {
       const SkinningMethodInfo& info = skinning_method_info(method);
       const MethodPosition& p = r.methods[method];

@@ -3,7 +3,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -76,8 +75,9 @@ void clip_plots(ViewerApp& app, const Model& model, int clip, double frame) {
     // it would take the plot's room); ImGui centres that label and clips it to the plot.
     ImGui::PushStyleColor(ImGuiCol_PlotLines, method_colour(m));
     ImGui::PushID(static_cast<int>(m));
+    // The width given, not -FLT_MIN: PlotLines (1.86) takes a negative width as none.
     ImGui::PlotLines("##over the clip", values.data(), static_cast<int>(values.size()), 0, overlay, range[0], range[1],
-                     ImVec2(-FLT_MIN, 60.0f));
+                     ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
     ImGui::PopID();
     ImGui::PopStyleColor();
     const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
