@@ -11,7 +11,8 @@
 //   skinlab: cancelled loading PATH             ... was cancelled (Cancel, another model)
 //   skinlab: loaded PATH                        ... ended with the model shown
 //   skinlab: opened PATH                        File → Open, a recent file or a drop opened it
-//   skinlab: saved PATH                         S: the screenshot's file is written
+//   skinlab: saved PATH                         S: the screenshot's file is written (its
+//                                               full path: pictures_folder.hpp)
 //   skinlab: centres of rotation ready LABEL    cor can draw the current model
 //   skinlab: lesson step N of M: TITLE          a lesson step was set up (1-based)
 //   skinlab: left the lesson                    Esc (with nothing else open) or the lesson
