@@ -203,7 +203,8 @@ TEST_CASE("picking: projection, the nearest joint within a few pixels, the front
   CHECK(pick_vertex(positions, indices, vp, viewport, glm::vec2(10.0f, 10.0f)) == -1);
 }
 
-TEST_CASE("picking in the viewer: joint 1 of the bent cylinder, a surface vertex, nothing", "[inspector]") {
+TEST_CASE("picking in the viewer: joint 1 of the bent cylinder, a surface vertex, nothing; the heat map's joint",
+          "[inspector]") {
   inspector_context();
   ViewerApp app(cylinder_slots(), ViewSettings{});
   at_frame(app, 2.0);
@@ -226,30 +227,21 @@ TEST_CASE("picking in the viewer: joint 1 of the bent cylinder, a surface vertex
   CHECK(glm::length(positions[static_cast<std::size_t>(s.index)] - glm::vec3(0, 0, 25)) < 4.0f + 1.5f);
   s = pick(app, glm::vec2(2.0f, 2.0f), viewport);  // the corner: background
   CHECK(s.kind == Selection::Kind::none);
-}
 
-TEST_CASE("a joint clicked while one joint's weights show becomes the heat map's joint", "[inspector]") {
-  inspector_context();
-  ViewerApp app(cylinder_slots(), ViewSettings{});
-  at_frame(app, 2.0);
+  // A joint picked while one joint's weights show becomes the heat map's joint; under
+  // the other colourings, or a vertex or nothing picked, it stays.
   app.settings().display.skeleton = true;
-  const glm::vec2 viewport(800.0f, 600.0f);
-  const glm::mat4 vp = gpu::projection_matrix(app.camera(), viewport.x / viewport.y) * gpu::view_matrix(app.camera());
-  glm::vec2 j0, j1;
-  REQUIRE(project_to_screen(vp, glm::vec3(0.0f), viewport, j0));                   // joint 0, the root
-  REQUIRE(project_to_screen(vp, glm::vec3(0.0f, 0.0f, 25.0f), viewport, j1));  // joint 1, by hand
-  // Shaded or all joints' colours: a click selects, the heat map's joint stays.
+  glm::vec2 j0;
+  REQUIRE(project_to_screen(vp, glm::vec3(0.0f), viewport, j0));  // joint 0, the root
   app.settings().display.heat_joint = 0;
   app.settings().display.colouring = gpu::Colouring::weights;
   REQUIRE(pick(app, j1, viewport).index == 1);
   CHECK(app.settings().display.heat_joint == 0);
-  // One joint: the click sets it, and a click on the other sets that one.
   app.settings().display.colouring = gpu::Colouring::heatmap;
   REQUIRE(pick(app, j1, viewport).index == 1);
   CHECK(app.settings().display.heat_joint == 1);
   REQUIRE(pick(app, j0, viewport).index == 0);
   CHECK(app.settings().display.heat_joint == 0);
-  // A vertex or nothing leaves it.
   app.settings().display.skeleton = false;
   app.settings().display.heat_joint = 1;
   REQUIRE(pick(app, j1, viewport).kind == Selection::Kind::vertex);

@@ -16,6 +16,7 @@
 #include "app/viewer/viewer_app.hpp"
 #include "core/skin/skin.hpp"
 #include "gpu/framebuffer.hpp"
+#include "tests/viewer/app_pictures.hpp"
 #include "tests/viewer/headless_context.hpp"
 
 using namespace skinlab;
@@ -33,13 +34,6 @@ ScreenFootprint square_footprint(glm::vec2 window, glm::vec2 ndc_min, glm::vec2 
   return f;
 }
 
-int lesson_step_titled(const char* title) {
-  for (int i = 0; i < lesson_step_count(); ++i)
-    if (std::strcmp(lesson_step(i).title, title) == 0) return i;
-  FAIL("no lesson step titled " << title);
-  return -1;
-}
-
 struct Coverage {
   int model = 0, covered = 0;
 };
@@ -50,11 +44,7 @@ Coverage drawn_coverage(ViewerApp& app, glm::vec2 window, const Rect& r) {
   const gpu::DisplayOptions kept = app.settings().display;
   app.settings().display = gpu::DisplayOptions{.method = kept.method};  // the mesh, shaded
   const glm::ivec2 size(window);
-  gpu::Framebuffer fb(size.x, size.y, 1);
-  fb.bind();
-  app.render(size);
-  gpu::Image image;
-  fb.read_back(image);
+  const gpu::Image image = test::draw_app(app, window);
   app.settings().display = kept;
   const glm::vec3 bg = gpu::FrameSettings{}.background * 255.0f;
   Coverage c;
@@ -141,7 +131,7 @@ TEST_CASE("the inspector's dock: where it hides least of the model, never over t
 
 TEST_CASE("the inspector covers at most a quarter of the model as drawn, at any size", "[inspector][lesson]") {
   test::viewer_context();
-  const int step = lesson_step_titled("Local and global frames");
+  const int step = test::lesson_step_titled("Local and global frames");
   for (const glm::vec2 window : {glm::vec2(1280, 800), glm::vec2(800, 500)}) {
     const float aspect = window.x / window.y;
     struct Case {

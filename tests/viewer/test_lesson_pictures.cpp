@@ -20,6 +20,7 @@
 #include "core/skin/skin.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu/palette.hpp"
+#include "tests/viewer/app_pictures.hpp"
 #include "tests/viewer/headless_context.hpp"
 
 using namespace skinlab;
@@ -27,32 +28,10 @@ using namespace skinlab::viewer;
 
 namespace {
 
-int step_titled(const char* title) {
-  for (int i = 0; i < lesson_step_count(); ++i)
-    if (std::strcmp(lesson_step(i).title, title) == 0) return i;
-  FAIL("no lesson step titled " << title);
-  return -1;
-}
-
 std::vector<ModelSlot> cylinder_slot() {
   ModelRequest r;
   r.model = "cylinder";
   return make_slots({r}, {});
-}
-
-gpu::Image draw(ViewerApp& app, glm::vec2 window) {
-  const glm::ivec2 size(window);
-  gpu::Framebuffer fb(size.x, size.y, 1);
-  fb.bind();
-  app.render(size);
-  gpu::Image image;
-  fb.read_back(image);
-  return image;
-}
-
-glm::vec3 pixel(const gpu::Image& image, int x, int y) {
-  const std::uint8_t* p = &image.rgba[4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + x)];
-  return glm::vec3(p[0], p[1], p[2]) / 255.0f;
 }
 
 bool background(const glm::vec3& p) {
@@ -82,19 +61,19 @@ TEST_CASE("lesson, rigid skinning: the torn band between the halves, seen along 
     INFO(window.x << "x" << window.y);
     ViewerApp app(cylinder_slot(), ViewSettings{});
     app.place_in_window(window);
-    apply_lesson_step(app, step_titled("Skinning"), window.x / window.y);
+    apply_lesson_step(app, test::lesson_step_titled("Skinning"), window.x / window.y);
     REQUIRE(app.cylinder_params().weights == CylinderWeights::rigid);
     CHECK_FALSE(app.settings().display.bind_ghost);
     // Looking along the axis joint 1 turns about (x): the camera's direction is +-x.
     const glm::vec3 eye = app.camera().target - gpu::eye_position(app.camera());
     CHECK(std::abs(glm::normalize(eye).x) > 0.98f);
-    const gpu::Image image = draw(app, window);
+    const gpu::Image image = test::draw_app(app, window);
     const Rect free = app.layout().free;
     const glm::vec3 c0 = gpu::joint_colour(0), c1 = gpu::joint_colour(1);
     int band = 0;
     for (int y = static_cast<int>(free.min.y); y < static_cast<int>(free.max().y); ++y)
       for (int x = static_cast<int>(free.min.x); x < static_cast<int>(free.max().x); ++x) {
-        const float t = colour_mix(pixel(image, x, y), c0, c1);
+        const float t = colour_mix(test::pixel_of(image, x, y), c0, c1);
         band += t > 0.2f && t < 0.8f;
       }
     INFO(band << " pixels of the band, free area " << free.size.x * free.size.y);
@@ -108,13 +87,13 @@ TEST_CASE("lesson, the blink: the eyes large, and shut and open differ there", "
     INFO(window.x << "x" << window.y);
     ViewerApp app(cylinder_slot(), ViewSettings{});
     app.place_in_window(window);
-    apply_lesson_step(app, step_titled("The blink"), window.x / window.y);
+    apply_lesson_step(app, test::lesson_step_titled("The blink"), window.x / window.y);
     REQUIRE(app.can_blink());
     REQUIRE(app.animation().held_blink == 1.0f);
-    const gpu::Image shut = draw(app, window);
+    const gpu::Image shut = test::draw_app(app, window);
     app.animation().held_blink = 0.0f;
     app.update(0.0);
-    const gpu::Image open = draw(app, window);
+    const gpu::Image open = test::draw_app(app, window);
     // The eyes: the skin of the joints named eye_L and eye_R, projected as drawn (open).
     const Model& m = *app.model();
     std::vector<int> eyes;
@@ -139,7 +118,7 @@ TEST_CASE("lesson, the blink: the eyes large, and shut and open differ there", "
       for (int x = 0; x < shut.width; ++x) {
         if (eye_area.covered({{static_cast<float>(x), static_cast<float>(y)}, {1.0f, 1.0f}}) == 0) continue;
         ++area;
-        const glm::vec3 d = glm::abs(pixel(shut, x, y) - pixel(open, x, y));
+        const glm::vec3 d = glm::abs(test::pixel_of(shut, x, y) - test::pixel_of(open, x, y));
         differ += std::max({d.r, d.g, d.b}) > 24.0f / 255.0f;
       }
     const Rect free = app.layout().free;
@@ -155,12 +134,12 @@ TEST_CASE("lesson, DQS against CoR: the elbow's silhouettes differ", "[lesson][p
     INFO(window.x << "x" << window.y);
     ViewerApp app(cylinder_slot(), ViewSettings{});
     app.place_in_window(window);
-    apply_lesson_step(app, step_titled("DQS against CoR"), window.x / window.y);
+    apply_lesson_step(app, test::lesson_step_titled("DQS against CoR"), window.x / window.y);
     REQUIRE(app.settings().split);
     REQUIRE(app.settings().split_left == SkinningMethod::dual_quaternion);
     REQUIRE(app.settings().split_right == SkinningMethod::centres_of_rotation);
     app.settings().display.skeleton = false;  // the surfaces' silhouettes only
-    const gpu::Image image = draw(app, window);
+    const gpu::Image image = test::draw_app(app, window);
     REQUIRE(app.cor_drawable());
     int count = 0;
     const auto views = app.views(glm::ivec2(window), count);
@@ -173,7 +152,7 @@ TEST_CASE("lesson, DQS against CoR: the elbow's silhouettes differ", "[lesson][p
     for (int y = 0; y < top_rows; ++y)
       for (int x = 0; x < size.x; ++x) {
         ++pixels;
-        differ += background(pixel(image, left.x + x, y)) != background(pixel(image, right.x + x, y));
+        differ += background(test::pixel_of(image, left.x + x, y)) != background(test::pixel_of(image, right.x + x, y));
       }
     INFO(differ << " of " << pixels << " pixels differ between the silhouettes");
     CHECK(differ >= 0.02 * pixels);
