@@ -2,7 +2,8 @@
 inspector, opened on a joint or a vertex (lesson step 3 on the cylinder; the project's
 cat), covers at most a quarter of the model's pixels and lies inside the window; no text
 the viewer measures is cut (the inspector's table cells, the methods compared plot
-labels and caption: `skinlab: cut off WHAT`, ui/text_fit.hpp)."""
+labels and caption: `skinlab: cut off WHAT`, ui/text_fit.hpp), and the panel writes in
+DejaVu Sans (no word on stderr of ImGui's built-in font)."""
 import os
 
 from viewertest import Xvfb, check, cut_off, differ, event_of, parse_inspector, read_png, run, tmpdir
@@ -12,7 +13,8 @@ work = tmpdir()
 
 def shot(env, name, args, size):
     path = os.path.join(work, name + ".png")
-    out, _ = run([*args, "--size", f"{size[0]}x{size[1]}", "--frames", "12", "--screenshot", path], env)
+    out, err = run([*args, "--size", f"{size[0]}x{size[1]}", "--frames", "12", "--screenshot", path], env)
+    check("built-in font" not in err, f"{name}: the panel is not in DejaVu Sans: {err}")
     cut = cut_off(out)
     check(not cut, f"{name}: text cut off: {cut}")
     return read_png(path), out
