@@ -203,7 +203,7 @@ TEST_CASE("picking: projection, the nearest joint within a few pixels, the front
   CHECK(pick_vertex(positions, indices, vp, viewport, glm::vec2(10.0f, 10.0f)) == -1);
 }
 
-TEST_CASE("picking in the viewer: joint 1 of the bent cylinder, a surface vertex, nothing; the heat map's joint",
+TEST_CASE("picking in the viewer: joint 1 of the bent cylinder, a surface vertex, nothing, the heat map's joint",
           "[inspector]") {
   inspector_context();
   ViewerApp app(cylinder_slots(), ViewSettings{});
