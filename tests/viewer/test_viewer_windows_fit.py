@@ -35,7 +35,7 @@ with Xvfb() as x:
         tag = f"{size[0]}x{size[1]}"
         # Lesson step 3 ("click joint 1 or 2"): its toggles are the step's.
         for what in ("joint:1", "vertex:812"):
-            _, out = shot(env, f"lesson3_{what.replace(':', '')}_{tag}", ["cylinder", "--lesson", "3", "--select", what],
+            _, out = shot(env, f"lesson3_{what.replace(':', '')}_{tag}", ["cylinder", "--lesson", "local-global", "--select", what],
                           size)
             print(tag, "lesson 3", what, "inspector at", inspector_of(what, out, size))
         # The project's cat: the model's pixels are those the mesh changes (the same
