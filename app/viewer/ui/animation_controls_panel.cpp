@@ -90,7 +90,7 @@ void split_controls(ViewerApp& app, float aspect) {
   if (ImGui::Checkbox("split view", &split)) app.set_split(split, aspect);
   ImGui::SameLine();
   split_pair_controls(app.settings());
-  if (app.settings().split) {
+  if (app.settings().split && app.settings().split_differs == SplitSetting::method) {  // outlines by method
     ImGui::SameLine();
     ImGui::Checkbox("outlines", &app.settings().split_outlines);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("each half outlines the other half's surface, in its method's colour");
