@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all bootstrap configure build run test clean grade fuzz asan test-asan
+.PHONY: all bootstrap configure build run test install clean grade fuzz asan test-asan
 
 all: build
 
@@ -22,6 +22,14 @@ run: configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+# make install [PREFIX=DIR]: the programs, the importer's helper, the project's cat and the
+# manual pages under DIR (core/io/program_files.hpp's layout; the programs find them there).
+# Only what it installs is built (no test program).
+PREFIX ?= /usr/local
+install: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target skinlab skinlab-cli skinlab-import skinlab_man_pages
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The lab (docs/lab.md): builds and grades lab/student, or LAB=DIR (any copy of it).
 LAB ?= lab/student
