@@ -27,6 +27,8 @@ struct ViewSettings {
   // ones (--split-methods A,B); the panel offers LBS | DQS, DQS | CoR and LBS | CoR (kSplitPairs).
   SkinningMethod split_left = SkinningMethod::linear_blend;
   SkinningMethod split_right = SkinningMethod::dual_quaternion;
+  // Each half also outlines the other half's surface (ui/split_outlines.hpp).
+  bool split_outlines = false;
   // The two weight sets, left | right, when they differ in weights (--split-weights A,B).
   std::array<WeightSet, 2> split_weights{WeightSet{}, WeightSet{WeightMethod::heat}};
   // The panel's "methods compared" section opens at start (--show ...,compare).
