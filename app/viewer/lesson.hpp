@@ -14,6 +14,7 @@
 // cat), else the project's own cat, added to the model list when missing.
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "app/viewer/viewer_app.hpp"
 
@@ -48,9 +49,10 @@ int lesson_step_named(std::string_view name);
 // --lesson NAME|N: the index of the step named, or numbered from 1; UsageError
 // naming --lesson otherwise (a number outside the steps, or no step's name).
 int parse_lesson_step(const std::string& text);
-// The joint step `index` frames close up (the DQS | CoR step's elbow) instead of
-// the whole model over its clip, or -1.
-int lesson_close_up_joint(int index);
+// The joints step `index` frames close up on `app`'s model instead of the whole
+// model over its clip (the torn joint of rigid skinning, the DQS | CoR step's elbow,
+// the blink's eyelids), or none.
+std::vector<int> lesson_close_up_joints(const ViewerApp& app, int index);
 
 // Sets up step `index` (clamped to the steps) and makes it app.lesson_step().
 // Prints "skinlab: lesson step N of M NAME: TITLE" on stdout (for scripts).

@@ -59,6 +59,13 @@ void report_closed_help() { line("closed the help"); }
 void report_closed_open_window() { line("closed the Open window"); }
 void report_text_field(bool active) { line(active ? "text field active" : "text field inactive"); }
 
+void report_inspector(const glm::vec2& at, const glm::vec2& size) {
+  line("inspector %.0f %.0f %.0f %.0f", static_cast<double>(at.x), static_cast<double>(at.y),
+       static_cast<double>(size.x), static_cast<double>(size.y));
+}
+
+void report_cut_off(const char* what) { line("cut off %s", what); }
+
 void report_view(const glm::mat4& view) {
   char numbers[16 * 16];  // " %.6g" is at most 14 characters a number
   int used = 0;

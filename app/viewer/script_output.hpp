@@ -11,7 +11,8 @@
 //   skinlab: cancelled loading PATH             ... was cancelled (Cancel, another model)
 //   skinlab: loaded PATH                        ... ended with the model shown
 //   skinlab: opened PATH                        File → Open, a recent file or a drop opened it
-//   skinlab: saved PATH                         S: the screenshot's file is written
+//   skinlab: saved PATH                         S: the screenshot's file is written (its
+//                                               full path: pictures_folder.hpp)
 //   skinlab: centres of rotation ready LABEL    cor can draw the current model
 //   skinlab: computing weights METHOD PATH      METHOD's weights (heat, geodesic) for a view,
 //                                               started on a worker (20k vertices and more)
@@ -27,6 +28,10 @@
 //   skinlab: left the lesson                    Esc (with nothing else open) or the lesson
 //                                               window's button left the lesson
 //   skinlab: closed the popup                   Esc closed a popup (a combo's list, a menu)
+//   skinlab: inspector X Y W H                  the inspector window's place and size as
+//                                               drawn (%.0f, window units), when they change
+//   skinlab: cut off WHAT                       a text did not fit where it is drawn, three
+//                                               frames running (ui/text_fit.hpp); once per WHAT
 //   skinlab: showed the help                    F1 or ? opened the help overlay
 //   skinlab: closed the help                    ... it closed (F1, ?, Esc, its close button)
 //   skinlab: closed the Open window             File → Open's window closed with nothing
@@ -91,6 +96,8 @@ void report_weights_ready(const char* method, const std::string& path);
 void report_lesson_step(int step, int count, const char* name, const char* title);  // step from 1
 void report_left_lesson();
 void report_closed_popup();
+void report_inspector(const glm::vec2& at, const glm::vec2& size);
+void report_cut_off(const char* what);
 void report_showed_help();
 void report_closed_help();
 void report_closed_open_window();

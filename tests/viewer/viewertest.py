@@ -34,7 +34,8 @@ PREFIX = "skinlab: "
 # The events, longest first where one begins another ("cancelled loading" / "loading").
 EVENTS = ("selected joint", "selected vertex", "selected nothing", "cancelled loading", "loading", "loaded",
           "opened", "saved", "centres of rotation ready", "computing weights", "weights progress", "weights ready",
-          "lesson step", "left the lesson", "closed the popup", "showed the help", "closed the help",
+          "lesson step", "left the lesson", "closed the popup", "inspector", "cut off", "showed the help",
+          "closed the help",
           "closed the Open window", "text field active", "text field inactive", "view", "frame", "first frame after",
           "lab built", "lab build failed", "lab fault", "lab worker", "lab error", "lab graded", "lab grade failed",
           "lab shader ready", "lab shader failed")
@@ -93,6 +94,19 @@ def parse_view(line):
 
 
 FRAME = re.compile(r"skinlab: frame (\d+) at ([0-9.]+)$")
+
+
+def parse_inspector(line):
+    """(x, y, w, h) of a `skinlab: inspector X Y W H` line: the inspector's window as drawn."""
+    check(event_of(line) == "inspector", f"not an inspector line: {line!r}")
+    v = [float(t) for t in line.split()[2:]]
+    check(len(v) == 4, f"inspector line {line!r}")
+    return tuple(v)
+
+
+def cut_off(out):
+    """The WHATs of a run's `skinlab: cut off WHAT` lines: texts that did not fit where drawn."""
+    return [l.strip()[len(PREFIX + "cut off "):] for l in out.splitlines() if event_of(l) == "cut off"]
 
 
 def parse_frame(line):
@@ -178,9 +192,16 @@ class Xvfb:
         self.process.wait(timeout=WAIT)
 
     def env(self):
+        """The environment for a viewer on this display. $XDG_CONFIG_HOME is a scratch
+        folder of the test's (empty unless the test writes there), so the recent files
+        and user-dirs.dirs (S's pictures folder: there is none, S saves in the working
+        directory) are the test's, never the user's."""
         e = dict(os.environ)
         e["DISPLAY"] = self.display
         e.pop("WAYLAND_DISPLAY", None)
+        if not hasattr(self, "config"):
+            self.config = tmpdir()
+        e["XDG_CONFIG_HOME"] = self.config
         return e
 
 

@@ -23,7 +23,9 @@
 #include "app/viewer/ui/input.hpp"
 #include "app/viewer/ui/model_slots_panel.hpp"
 #include "app/viewer/ui/panel.hpp"
+#include "app/viewer/ui/ui_font.hpp"
 #include "app/viewer/frame_probe.hpp"
+#include "app/viewer/pictures_folder.hpp"
 #include "app/viewer/screenshot.hpp"
 #include "app/viewer/script_output.hpp"
 #include "app/viewer/start.hpp"
@@ -45,6 +47,7 @@ struct ImGuiBackends {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
     ImGui::StyleColorsDark();
+    use_ui_font();  // DejaVu Sans, else ImGui's built-in font
     ImGui_ImplGlfw_InitForOpenGL(window, false);  // its input through the viewer's queue (input.hpp)
     ImGui_ImplOpenGL3_Init("#version 330");
   }
@@ -138,7 +141,7 @@ class Screenshots {
   // stderr, when --screenshot has no frame to save (the window is minimized).
   bool take(bool key_pressed, glm::ivec2 size, bool last, StatusLine& status) {
     const bool drawable = size.x > 0 && size.y > 0;
-    if (drawable && key_pressed) writer_.start(next_screenshot_path(), size);
+    if (drawable && key_pressed) writer_.start(next_screenshot_path(screenshot_folder()), size);
     report_finished(status);
     if (!last || at_exit_.empty()) return true;
     if (!drawable) {
