@@ -109,8 +109,7 @@ with Xvfb() as x:
     # A lesson step in lab mode: the student's result for it beside the reference's.
     image, lines = lab_run("solution-lesson", labtest.SOLUTION, "--lesson", "skinning", "--show", "mesh")
     check(any(line.startswith("skinlab: lesson step 6 of") for line in run_lines), "no lesson step line")
-    w, h, rows = image
-    left, right = halves((w, h * 2 // 5, rows[:h * 2 // 5]))  # above the lesson's window
+    left, right = halves(image)  # --show mesh: the panel and the lesson's window hidden
     check(count_differing(left, right) == 0, "the lesson's step: the solution's half and the reference's differ")
     check(count_differing(left, (left[0], left[1], [[left[2][0][0]] * left[0]] * left[1])) > 0.02 * W * H / 2,
           "the lesson's step shows no split view of the model")
