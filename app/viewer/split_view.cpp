@@ -44,6 +44,9 @@ void split_half_label(SplitSetting differs, const ViewHalf& drawn, const ViewHal
         std::snprintf(out, size, "%s weights, until %s is ready", weight_set_name(drawn.weights),
                       weight_set_name(wanted.weights));
       return;
+    case SplitSetting::lab:
+      std::snprintf(out, size, "%s", drawn.lab_side == 0 ? "yours" : "reference");
+      return;
   }
 }
 

@@ -20,7 +20,7 @@
 
 namespace skinlab::viewer {
 
-enum class SplitSetting { method, weights };
+enum class SplitSetting { method, weights, lab };
 
 struct SplitSettingInfo {
   SplitSetting setting;
@@ -30,6 +30,7 @@ struct SplitSettingInfo {
 inline constexpr SplitSettingInfo kSplitSettings[] = {
     {SplitSetting::method, "method", "--split-methods"},
     {SplitSetting::weights, "weights", "--split-weights"},
+    {SplitSetting::lab, "code", "--lab"},  // yours | reference, in lab mode only
 };
 const SplitSettingInfo& split_setting_info(SplitSetting setting);
 
@@ -37,6 +38,7 @@ const SplitSettingInfo& split_setting_info(SplitSetting setting);
 struct ViewHalf {
   SkinningMethod method = SkinningMethod::linear_blend;
   WeightSet weights;
+  int lab_side = -1;  // --lab: 0 the student's pipeline, 1 the reference's; -1 not the lab's
 };
 
 // A half's label over the split view, in the setting the halves differ in: what it

@@ -6,6 +6,7 @@
 
 #include "app/common/option_values.hpp"
 #include "app/viewer/layout.hpp"
+#include "app/viewer/lab_questions.hpp"
 #include "app/viewer/lesson.hpp"
 #include "app/viewer/picking.hpp"
 #include "core/analysis/inspection.hpp"
@@ -138,6 +139,8 @@ void apply_start(ViewerApp& app, const ViewerArgs& args, float aspect) {
   app.update(0.0);
   // The lesson's step sets model, pose and toggles over the options above.
   if (args.lesson > 0) apply_lesson_step(app, args.lesson - 1, aspect);
+  if (!args.lab_question.empty() && !apply_lab_question(app, args.lab_question, aspect))
+    throw UsageError("--question " + args.lab_question + ": the lab has no scene for it (Q3 to Q28)");
   // After the lesson, whose steps clear the selection (and may have chosen another model).
   if (!args.select.empty()) apply_select(app, args.select);
 }

@@ -31,6 +31,11 @@ struct ViewSettings {
   bool split_outlines = false;
   // The two weight sets, left | right, when they differ in weights (--split-weights A,B).
   std::array<WeightSet, 2> split_weights{WeightSet{}, WeightSet{WeightMethod::heat}};
+  // --lab (lab_session.hpp): the one view draws the student's pipeline, and a split
+  // may differ in the code (SplitSetting::lab: yours | the reference's); the error
+  // view colours the student's surface by its distance to the reference's.
+  bool lab = false;
+  bool lab_error_view = false;
   // The panel's "methods compared" section opens at start (--show ...,compare).
   bool show_comparison = false;
   // --cor-sigma: the sigma of cor's centres, taken by the ViewerApp when it is made

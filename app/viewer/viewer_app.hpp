@@ -9,6 +9,7 @@
 // camera(), animation() and selection(), each read again every frame; every other
 // change goes through a function that keeps what depends on it in step.
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "app/viewer/model_loading.hpp"
 #include "app/viewer/model_slots.hpp"
 #include "app/viewer/camera_controls.hpp"
+#include "app/viewer/lab_session.hpp"
 #include "app/viewer/layout.hpp"
 #include "app/viewer/centres_precompute.hpp"
 #include "app/viewer/method_comparison.hpp"
@@ -225,6 +227,26 @@ class ViewerApp {
   }
   int lesson_left_at() const { return lesson_left_at_; }
 
+  // ---- The lab (skinlab --lab DIR) ----
+  // Starts the lab mode on `dir` (lab_session.hpp): the cylinder's views then
+  // draw the student's pipeline (and, split, the reference's beside it).
+  void start_lab(std::string dir, lab_host::LabBuildSettings settings);
+  LabSession* lab() { return lab_.get(); }
+  const LabSession* lab() const { return lab_.get(); }
+  // Once a frame: the lab's answers; a new scene replaces the cylinder's model,
+  // keeping the camera, the clip, the frame and the playback; the time shown is asked.
+  void poll_lab(float aspect);
+  // The milliseconds since the animation's start that the lab is asked for (the
+  // player's frame at one key a second), or -1 without a player.
+  int lab_elapsed_ms() const;
+  // Whether the view drawing the student's (or the reference's) side has a lab
+  // answer to draw this frame.
+  bool lab_drawable() const;
+  // The student's skinning.vert on this context (Q28): whether the GPU path draws
+  // with it, and its last error (the last good program drawing on), or "".
+  bool lab_shader_in_use() const { return lab_program_.has_value(); }
+  const std::string& lab_shader_error() const { return lab_shader_error_; }
+
   // ---- The weights ----
   // The current model's computed weight sets (weight_set.hpp), computed when a view
   // first shows one (settings().weights, or a weights split's pair), on a worker past
@@ -290,7 +312,33 @@ class ViewerApp {
   BlinkRig blink_rig_;
   std::unique_ptr<ScriptPlayback> script_;
   std::string draw_refusal_;
-  void draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* model);
+  void draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* model, int lab_side);
+  // Reselects current slot `index` after `replace` changed its model: the camera,
+  // clip, frame and playback stay (a live edit: the cylinder's sliders, the lab's code).
+  void replace_current_model(int index, float aspect, const std::function<void(ModelSlot&)>& replace);
+  std::unique_ptr<LabSession> lab_;
+  int lab_scene_shown_ = 0, lab_pose_shown_ = 0;
+  // Each side's pose for the skeleton overlay and its normals, from the last answer.
+  struct LabSide {
+    Pose pose;
+    std::vector<glm::vec3> normals;
+  };
+  std::array<LabSide, 2> lab_sides_;  // [0] the student's, [1] the reference's
+  std::optional<gpu::RenderModel> lab_error_model_;  // the model again, its weights the errors' colours
+  SkinWeights lab_heat_;
+  // The GPU path's: the student's program, the student's mesh and weights, the
+  // positions and normals its transform feedback read back for the last pose.
+  std::optional<gpu::ShaderProgram> lab_program_;
+  std::string lab_shader_error_;
+  std::optional<gpu::MeshBuffers> lab_student_buffers_;
+  gpu::FeedbackBuffers lab_feedback_;
+  std::vector<glm::vec3> lab_gpu_positions_, lab_gpu_normals_;
+  std::vector<glm::mat4> lab_matrices_;
+  bool lab_gpu_drawn_ = false;  // lab_gpu_* hold the last pose's
+  bool lab_skeletons_differ_ = false;  // a joint of the student's is not where the reference's is
+  void take_lab_shader();
+  void take_lab_scene(float aspect);
+  void take_lab_pose();
   void update_centres();  // render()'s: cor_drawable_, and the line printed when the centres are ready
   SkinningMethod drawn(SkinningMethod method) const {
     return skinning_method_info(method).needs.centres && !cor_drawable_ ? method_before_cor_ : method;

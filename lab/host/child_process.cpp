@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "lab/host/lab_worker_protocol.hpp"
 #include "lab/lab.hpp"
 
 namespace skinlab::lab_host {
@@ -37,6 +38,17 @@ std::string demangled(const char* name) {
 }
 
 }  // namespace
+
+std::string describe_current_exception() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return demangled(typeid(e).name()) + " (" + e.what() + ")";
+  } catch (...) {
+    const std::type_info* t = abi::__cxa_current_exception_type();
+    return t ? demangled(t->name()) : std::string("an exception of unknown type");
+  }
+}
 
 // The child, after fork: its stdio, signals and limits, then the body; the
 // frame that says how the body ended.
@@ -64,11 +76,8 @@ class ChildRunner {
       body(channel);
     } catch (const ::lab::not_started& e) {
       channel.send(kNotStarted, e.what());
-    } catch (const std::exception& e) {
-      channel.send(kException, demangled(typeid(e).name()) + " (" + e.what() + ")");
     } catch (...) {
-      const std::type_info* t = abi::__cxa_current_exception_type();
-      channel.send(kException, t ? demangled(t->name()) : std::string("an exception of unknown type"));
+      channel.send(kException, describe_current_exception());
     }
     std::fflush(stdout);
     std::_Exit(0);  // no atexit handlers, no leak report: the parent's process is not this one's
@@ -80,15 +89,7 @@ void ChildChannel::send(char tag, std::string_view bytes) {
   std::string frame(1, tag);
   frame.append(reinterpret_cast<const char*>(&n), sizeof n);
   frame.append(bytes);
-  const char* p = frame.data();
-  std::size_t left = frame.size();
-  while (left > 0) {
-    const ssize_t w = write(fd_, p, left);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) std::_Exit(111);  // the parent is gone
-    p += w;
-    left -= static_cast<std::size_t>(w);
-  }
+  if (!write_all(fd_, frame)) std::_Exit(111);  // the parent is gone
 }
 
 void ChildChannel::entering(std::string_view function) { send(kEntering, function); }

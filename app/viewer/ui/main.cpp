@@ -181,6 +181,10 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
   AnimationStep step(args.fps);
   Screenshots screenshots(args);
   StatusLine status;
+  // --lab with --frames N: the N frames count from the lab's first answer drawn
+  // and its first grade (or its first build's failure), so a scripted run shows
+  // the student's code and the panel's questions.
+  int frames_before_lab = 0;
   for (int frame = 0; !glfwWindowShouldClose(window.window()); ++frame) {
     probe.begin_frame(frame);
     glfwPollEvents();
@@ -190,6 +194,7 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
     open_arrivals(app, dropped, aspect);
     const double dt = step.next(frame);
     app.poll_loading(aspect);  // a model read in the background, uploaded once ready
+    app.poll_lab(aspect);      // --lab: builds finished, the worker's answers
     probe.lap(FramePart::other);
 
     new_imgui_frame();
@@ -209,7 +214,10 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
       probe.lap(FramePart::interface, "panel drawn");
     }
     probe.frame_work_done();
-    const bool last = glfwWindowShouldClose(window.window()) || probe.ends_run(frame);
+    if (const LabSession* lab = app.lab();
+        lab && (!app.lab_drawable() || lab->grading()) && lab->build_error().empty() && lab->worker_error().empty())
+      frames_before_lab = frame + 1;
+    const bool last = glfwWindowShouldClose(window.window()) || probe.ends_run(frame - frames_before_lab);
     if (!screenshots.take(keys.screenshot, size, last, status)) return 2;
     probe.lap(FramePart::other);
     window.swap_buffers();
@@ -243,7 +251,8 @@ int run(const ViewerArgs& args) {
   if (models.textures) app.use_decoded_textures(std::move(*models.textures));
   app.place_in_window(window_units_of(window->window()));
   app.set_background_loading(loading);
-  apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError
+  if (!args.lab.empty()) app.start_lab(args.lab, lab_host::default_lab_build_settings());
+  apply_start(app, args, aspect_of(window->framebuffer_size()));  // throws UsageError, after start_lab
   trace_start("first view");
   install_drop_target(window->window());
   return run_frames(app, *window, args);

@@ -131,11 +131,15 @@ void split_pair_controls(ViewSettings& settings) {
                                   pairs[static_cast<std::size_t>(current)].right};
       break;
     }
+    case SplitSetting::lab:
+      ImGui::TextUnformatted("yours | reference");
+      break;
   }
   // The one setting the halves differ in; every other they share.
   ImGui::PushID("split differs");
   ImGui::TextUnformatted("halves differ in:");
   for (const SplitSettingInfo& info : kSplitSettings) {
+    if (info.setting == SplitSetting::lab && !settings.lab) continue;  // --lab only
     ImGui::SameLine();
     if (ImGui::RadioButton(info.name, settings.split_differs == info.setting)) settings.split_differs = info.setting;
   }
