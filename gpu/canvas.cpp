@@ -35,13 +35,18 @@ Canvas::Canvas(glm::ivec2 size, const glm::vec3& paper) {
 void Canvas::blend(int x, int y, float coverage, const glm::vec3& colour) {
   if (x < 0 || y < 0 || x >= image_.width || y >= image_.height || !(coverage > 0.0f)) return;
   const float a = std::min(coverage, 1.0f);
-  std::uint8_t* p = &image_.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(image_.width) + static_cast<std::size_t>(x)) * 4];
+  std::uint8_t* p =
+      &image_
+           .rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(image_.width) + static_cast<std::size_t>(x)) *
+                 4];
   for (int c = 0; c < 3; ++c) p[c] = to_byte((p[c] / 255.0f) * (1.0f - a) + colour[c] * a);
 }
 
 void Canvas::fill_rect(glm::vec2 min, glm::vec2 max, const glm::vec3& colour) {
-  const int x0 = std::max(0, static_cast<int>(std::floor(min.x))), x1 = std::min(image_.width, static_cast<int>(std::ceil(max.x)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(min.y))), y1 = std::min(image_.height, static_cast<int>(std::ceil(max.y)));
+  const int x0 = std::max(0, static_cast<int>(std::floor(min.x))),
+            x1 = std::min(image_.width, static_cast<int>(std::ceil(max.x)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(min.y))),
+            y1 = std::min(image_.height, static_cast<int>(std::ceil(max.y)));
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) blend(x, y, overlap(min.x, max.x, x) * overlap(min.y, max.y, y), colour);
 }
@@ -81,8 +86,10 @@ void Canvas::stroke_pieces(const std::vector<Piece>& pieces, float width, const 
     lo = glm::min(lo, glm::min(p.a, p.b));
     hi = glm::max(hi, glm::max(p.a, p.b));
   }
-  const int x0 = std::max(0, static_cast<int>(std::floor(lo.x - reach))), x1 = std::min(image_.width, static_cast<int>(std::ceil(hi.x + reach)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(lo.y - reach))), y1 = std::min(image_.height, static_cast<int>(std::ceil(hi.y + reach)));
+  const int x0 = std::max(0, static_cast<int>(std::floor(lo.x - reach))),
+            x1 = std::min(image_.width, static_cast<int>(std::ceil(hi.x + reach)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(lo.y - reach))),
+            y1 = std::min(image_.height, static_cast<int>(std::ceil(hi.y + reach)));
   if (x0 >= x1 || y0 >= y1) return;
   const int w = x1 - x0;
   coverage_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(y1 - y0), 0.0f);
@@ -94,13 +101,17 @@ void Canvas::stroke_pieces(const std::vector<Piece>& pieces, float width, const 
     for (int y = py0; y < py1; ++y)
       for (int x = px0; x < px1; ++x) {
         const float d = distance_to_segment({x + 0.5f, y + 0.5f}, p.a, p.b);
-        float& c = coverage_[static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x - x0)];
+        float& c = coverage_[static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(w) +
+                             static_cast<std::size_t>(x - x0)];
         c = std::max(c, std::clamp(reach - d, 0.0f, 1.0f));
       }
   }
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x)
-      blend(x, y, coverage_[static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x - x0)], colour);
+      blend(
+          x, y,
+          coverage_[static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x - x0)],
+          colour);
 }
 
 void Canvas::text(const GlyphRasterizer& font, std::string_view text, glm::vec2 origin, float pixel_height,
@@ -113,8 +124,11 @@ void Canvas::text(const GlyphRasterizer& font, std::string_view text, glm::vec2 
     const int left = static_cast<int>(pixel) + g.offset.x, top = baseline + g.offset.y;
     for (int y = 0; y < g.height; ++y)
       for (int x = 0; x < g.width; ++x)
-        blend(left + x, top + y, g.coverage[static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(x)] / 255.0f,
-              colour);
+        blend(
+            left + x, top + y,
+            g.coverage[static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(x)] /
+                255.0f,
+            colour);
   }
 }
 

@@ -11,7 +11,6 @@ namespace skinlab::gpu {
 // sheet's way: skin() by the method, update the vertex buffer, draw unskinned).
 enum class Skinning { gpu, cpu };
 
-
 enum class Colouring {
   shaded,   // lit; textured when `texture` is on and the model has a texture
   weights,  // each joint's colour (palette.hpp) blended by the vertex's weights

@@ -20,13 +20,14 @@ const char* error_name(GLenum e) {
   }
 }
 
-void GLAD_API_PTR on_debug_message(GLenum /*source*/, GLenum type, GLuint /*id*/, GLenum severity,
-                                   GLsizei length, const GLchar* message, const void* /*user*/) {
+void GLAD_API_PTR on_debug_message(GLenum /*source*/, GLenum type, GLuint /*id*/, GLenum severity, GLsizei length,
+                                   const GLchar* message, const void* /*user*/) {
   // Errors and undefined behaviour count; performance notes and the like do not.
-  const bool bad = type == GL_DEBUG_TYPE_ERROR || type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR ||
-                   severity == GL_DEBUG_SEVERITY_HIGH;
+  const bool bad =
+      type == GL_DEBUG_TYPE_ERROR || type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR || severity == GL_DEBUG_SEVERITY_HIGH;
   if (!bad || g_debug_errors.size() >= 16) return;
-  g_debug_errors.emplace_back(message, length >= 0 ? static_cast<std::size_t>(length) : std::string::traits_type::length(message));
+  g_debug_errors.emplace_back(
+      message, length >= 0 ? static_cast<std::size_t>(length) : std::string::traits_type::length(message));
 }
 
 }  // namespace

@@ -30,7 +30,6 @@ class GlfwContext : public GlContext {
 // interval (1 with vsync, else 0). Throws Error when there is no display or no
 // 3.3 core context (the message says which); the viewer then points at
 // `skinlab-cli render`.
-std::unique_ptr<GlfwContext> create_window_context(const std::string& title, int width, int height,
-                                                   bool vsync = true);
+std::unique_ptr<GlfwContext> create_window_context(const std::string& title, int width, int height, bool vsync = true);
 
 }  // namespace skinlab::gpu

@@ -38,7 +38,9 @@ char32_t next_code_point(std::string_view s, std::size_t& i) {
 // Whether `b` starts with a TrueType table directory whose tables all lie inside it:
 // stb_truetype trusts the offsets it reads, so a file that is no font is refused here.
 bool plausible_font(const std::string& b) {
-  const auto u16 = [&](std::size_t at) { return (static_cast<unsigned>(static_cast<unsigned char>(b[at])) << 8) | static_cast<unsigned char>(b[at + 1]); };
+  const auto u16 = [&](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(b[at])) << 8) | static_cast<unsigned char>(b[at + 1]);
+  };
   const auto u32 = [&](std::size_t at) { return (static_cast<std::uint64_t>(u16(at)) << 16) | u16(at + 2); };
   if (b.size() < 12) return false;
   const std::uint64_t tag = u32(0);
@@ -54,7 +56,8 @@ bool plausible_font(const std::string& b) {
 
 }  // namespace
 
-GlyphRasterizer::GlyphRasterizer(std::string ttf, std::string name) : name_(std::move(name)), face_(std::make_unique<Face>()) {
+GlyphRasterizer::GlyphRasterizer(std::string ttf, std::string name)
+    : name_(std::move(name)), face_(std::make_unique<Face>()) {
   face_->bytes = std::move(ttf);
   const auto* data = reinterpret_cast<const unsigned char*>(face_->bytes.data());
   if (!plausible_font(face_->bytes) || !stbtt_InitFont(&face_->info, data, 0))
@@ -82,7 +85,8 @@ TextLine GlyphRasterizer::lay_out(std::string_view utf8, float px) const {
   char32_t previous = 0;
   for (std::size_t i = 0; i < utf8.size();) {
     const char32_t c = next_code_point(utf8, i);
-    if (previous) pen += scale * stbtt_GetCodepointKernAdvance(&face_->info, static_cast<int>(previous), static_cast<int>(c));
+    if (previous)
+      pen += scale * stbtt_GetCodepointKernAdvance(&face_->info, static_cast<int>(previous), static_cast<int>(c));
     line.glyphs.push_back({c, pen});
     int advance = 0, left_bearing = 0;
     stbtt_GetCodepointHMetrics(&face_->info, static_cast<int>(c), &advance, &left_bearing);
@@ -99,15 +103,15 @@ GlyphBitmap GlyphRasterizer::rasterize(char32_t code, float px, float subpixel_x
   const float scale = stbtt_ScaleForPixelHeight(&face_->info, px);
   GlyphBitmap g;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  stbtt_GetCodepointBitmapBoxSubpixel(&face_->info, static_cast<int>(code), scale, scale, subpixel_x, 0.0f, &x0, &y0, &x1,
-                                      &y1);
+  stbtt_GetCodepointBitmapBoxSubpixel(&face_->info, static_cast<int>(code), scale, scale, subpixel_x, 0.0f, &x0, &y0,
+                                      &x1, &y1);
   g.width = std::max(0, x1 - x0);
   g.height = std::max(0, y1 - y0);
   g.offset = {x0, y0};
   g.coverage.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
   if (!g.coverage.empty())
-    stbtt_MakeCodepointBitmapSubpixel(&face_->info, g.coverage.data(), g.width, g.height, g.width, scale, scale, subpixel_x,
-                                      0.0f, static_cast<int>(code));
+    stbtt_MakeCodepointBitmapSubpixel(&face_->info, g.coverage.data(), g.width, g.height, g.width, scale, scale,
+                                      subpixel_x, 0.0f, static_cast<int>(code));
   return g;
 }
 

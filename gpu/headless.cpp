@@ -38,8 +38,7 @@ void HeadlessRenderer::render(RenderModel& model, const Pose& pose, const FrameS
 }
 
 void HeadlessRenderer::render_deformed(RenderModel& model, const Pose& pose, std::span<const glm::vec3> positions,
-                                       std::span<const glm::vec3> normals, const FrameSettings& settings,
-                                       Image& out) {
+                                       std::span<const glm::vec3> normals, const FrameSettings& settings, Image& out) {
   Impl& m = *impl_;
   if (m.target.width() != settings.size.x || m.target.height() != settings.size.y)
     m.target = Framebuffer(settings.size.x, settings.size.y, 4);

@@ -17,9 +17,13 @@ constexpr float kTextPx = 16.0f, kTitlePx = 18.0f;
 std::vector<double> ticks(double lo, double hi) {
   const double raw = (hi - lo) / 5.0;
   const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  const double step = raw / power < 1.5 ? power : raw / power < 3.5 ? 2 * power : raw / power < 7.5 ? 5 * power : 10 * power;
+  const double step = raw / power < 1.5   ? power
+                      : raw / power < 3.5 ? 2 * power
+                      : raw / power < 7.5 ? 5 * power
+                                          : 10 * power;
   std::vector<double> t;
-  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) t.push_back(std::fabs(v) < 1e-12 * step ? 0.0 : v);
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step)
+    t.push_back(std::fabs(v) < 1e-12 * step ? 0.0 : v);
   return t;
 }
 
@@ -49,7 +53,8 @@ void draw_panel(Painter& p, const LinePlot& plot, const PlotPanel& panel, glm::v
   double lo = 1e300, hi = -1e300;
   for (const PlotCurve& curve : panel.curves)
     for (const double y : curve.y) lo = std::min(lo, y), hi = std::max(hi, y);
-  if (hi - lo < 1e-6 * std::max(1.0, std::fabs(hi))) lo -= 0.05 * std::max(1e-3, std::fabs(lo)), hi += 0.05 * std::max(1e-3, std::fabs(hi));
+  if (hi - lo < 1e-6 * std::max(1.0, std::fabs(hi)))
+    lo -= 0.05 * std::max(1e-3, std::fabs(lo)), hi += 0.05 * std::max(1e-3, std::fabs(hi));
   const double pad = 0.06 * (hi - lo);
   lo -= pad, hi += pad;
   const double x0 = plot.x.front(), x1 = plot.x.back() > plot.x.front() ? plot.x.back() : plot.x.front() + 1.0;
@@ -97,8 +102,9 @@ void check_plot(const LinePlot& plot, glm::ivec2 size) {
   if (plot.x.empty() || plot.panels.empty()) throw Error("plot: nothing to draw");
   for (const PlotPanel& p : plot.panels)
     for (const PlotCurve& c : p.curves)
-      if (c.y.size() != plot.x.size()) throw Error("plot: curve '" + c.label + "' has " + std::to_string(c.y.size()) +
-                                                   " values for " + std::to_string(plot.x.size()) + " x");
+      if (c.y.size() != plot.x.size())
+        throw Error("plot: curve '" + c.label + "' has " + std::to_string(c.y.size()) + " values for " +
+                    std::to_string(plot.x.size()) + " x");
   if (size.x < 200 || size.y < 100 * static_cast<int>(plot.panels.size())) throw Error("plot: the image is too small");
 }
 

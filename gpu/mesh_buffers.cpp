@@ -78,8 +78,7 @@ MeshBuffers::MeshBuffers(const Mesh& mesh, const SkinWeights& weights) {
   glBufferData(GL_ARRAY_BUFFER, bytes(weights.joints.size(), sizeof(std::int32_t)), weights.joints.data(),
                GL_STATIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, weight_vbo_.get());
-  glBufferData(GL_ARRAY_BUFFER, bytes(weights.weights.size(), sizeof(float)), weights.weights.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, bytes(weights.weights.size(), sizeof(float)), weights.weights.data(), GL_STATIC_DRAW);
 
   for (const GLuint vao : {rest_vao_.get(), deformed_vao_.get()}) {
     glBindVertexArray(vao);

@@ -12,8 +12,10 @@ Image half_size(const Image& level) {
   // Columns and rows of the block: two, or one where that side is already 1.
   const int dx = level.width > 1 ? 1 : 0, dy = level.height > 1 ? 1 : 0;
   auto at = [&](int x, int y, int c) {
-    return static_cast<unsigned>(level.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(level.width) +
-                                             static_cast<std::size_t>(x)) * 4 + static_cast<std::size_t>(c)]);
+    return static_cast<unsigned>(
+        level.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(x)) *
+                       4 +
+                   static_cast<std::size_t>(c)]);
   };
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x)

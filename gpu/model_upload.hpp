@@ -84,8 +84,8 @@ class RenderModel {
   std::unique_ptr<CentresCache> own_centres_;  // when the uploader gave no cache
   CentresSource centres_source_;
   std::shared_ptr<const CentresOfRotation> centres_;  // cor's, held from their first use (renderer.cpp)
-  FeedbackBuffers feedback_;            // skin_on_gpu's targets, created on first use
-  std::vector<float> overlay_vertices_;  // SkeletonOverlay::floats_for(joint count)
+  FeedbackBuffers feedback_;                          // skin_on_gpu's targets, created on first use
+  std::vector<float> overlay_vertices_;               // SkeletonOverlay::floats_for(joint count)
 };
 
 }  // namespace skinlab::gpu

@@ -15,7 +15,9 @@ namespace {
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext(int width, int height)
-      : width_(width), height_(height), buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
+      : width_(width),
+        height_(height),
+        buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,

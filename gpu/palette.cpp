@@ -14,8 +14,11 @@ glm::vec3 joint_colour(int joint) {
 }
 
 glm::vec3 heat_colour(float w) {
-  const glm::vec3 c[5] = {{0.05f, 0.08f, 0.40f}, {0.10f, 0.45f, 0.90f}, {0.20f, 0.80f, 0.30f},
-                          {0.95f, 0.85f, 0.20f}, {0.85f, 0.10f, 0.10f}};
+  const glm::vec3 c[5] = {{0.05f, 0.08f, 0.40f},
+                          {0.10f, 0.45f, 0.90f},
+                          {0.20f, 0.80f, 0.30f},
+                          {0.95f, 0.85f, 0.20f},
+                          {0.85f, 0.10f, 0.10f}};
   const float t = std::clamp(w, 0.0f, 1.0f) * 4.0f;
   const int i = std::min(static_cast<int>(t), 3);
   return glm::mix(c[i], c[i + 1], t - static_cast<float>(i));

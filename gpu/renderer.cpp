@@ -243,7 +243,8 @@ void Renderer::draw_surface(const RenderModel& rm, const MeshUniformLocations& u
   }
   for (const RenderModel::Material& mat : rm.materials_) {
     const bool shown = d.texture && mat.texture >= 0;
-    set_material_uniforms(u, {mat.colour, mat.tint}, shown ? &rm.textures_[static_cast<std::size_t>(mat.texture)] : nullptr);
+    set_material_uniforms(u, {mat.colour, mat.tint},
+                          shown ? &rm.textures_[static_cast<std::size_t>(mat.texture)] : nullptr);
     rm.buffers_.draw_triangles(mat.first_index, mat.index_count);
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
@@ -252,7 +253,8 @@ void Renderer::draw_surface(const RenderModel& rm, const MeshUniformLocations& u
 // The triangle edges, dark over the surface, light alone.
 void Renderer::draw_wireframe(const RenderModel& rm, const MeshUniformLocations& u) {
   const AlphaBlend blend;
-  set_flat_colour(u, impl_->frame.display.mesh ? glm::vec4(0.05f, 0.05f, 0.08f, 0.45f) : glm::vec4(0.85f, 0.87f, 0.9f, 0.9f));
+  set_flat_colour(
+      u, impl_->frame.display.mesh ? glm::vec4(0.05f, 0.05f, 0.08f, 0.45f) : glm::vec4(0.85f, 0.87f, 0.9f, 0.9f));
   glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   rm.buffers_.draw_triangles();
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
@@ -285,7 +287,7 @@ void Renderer::draw(RenderModel& rm, const Pose& pose, const glm::vec3* deformed
   if (d.bind_ghost) draw_bind_ghost(rm, placement);
   if (d.skeleton || d.joint_axes || d.bind_ghost)
     m.overlay().draw(*rm.model_, pose, placement, d, 0.06f * rm.motion_bounds().diagonal(), rm.overlay_vertices_,
-                   m.scene.view_projection, m.frame.size);
+                     m.scene.view_projection, m.frame.size);
   glBindVertexArray(0);
   timings_.submit_ms = ms_since(submit_start);
 }

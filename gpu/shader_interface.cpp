@@ -19,9 +19,8 @@ struct ConstantGroup {
 };
 
 std::string make_defines() {
-  const ConstantGroup groups[] = {{"A_", attribute::kNames},
-                                  {"A_OVERLAY_", overlay_attribute::kNames},
-                                  {"COLOURING_", colouring_mode::kNames}};
+  const ConstantGroup groups[] = {
+      {"A_", attribute::kNames}, {"A_OVERLAY_", overlay_attribute::kNames}, {"COLOURING_", colouring_mode::kNames}};
   std::string text;
   for (const ConstantGroup& group : groups)
     for (std::size_t i = 0; i < group.names.size(); ++i)

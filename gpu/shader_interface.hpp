@@ -63,9 +63,12 @@ inline constexpr const char* kNames[] = {SKINLAB_COLOURING_MODES(SKINLAB_NAME)};
 
 // The mesh programs' uniforms other than the skinning arrays, by index into
 // tables of locations (MeshUniformLocations): u_placement, ...
+// (Left as written: clang-format 14 reflows an X-macro list differently on each pass.)
+// clang-format off
 #define SKINLAB_MESH_UNIFORMS(X)                                                                               \
   X(placement) X(view_projection) X(heat_joint) X(colouring) X(textured) X(texture) X(flat_colour) X(eye) \
       X(light_direction) X(base_colour) X(texture_tint)
+// clang-format on
 enum MeshUniform { SKINLAB_MESH_UNIFORMS(SKINLAB_UNIFORM_ENUMERATOR) kMeshUniformCount };
 inline constexpr const char* kMeshUniformNames[kMeshUniformCount] = {SKINLAB_MESH_UNIFORMS(SKINLAB_UNIFORM_NAME)};
 

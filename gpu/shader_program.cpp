@@ -89,8 +89,8 @@ ShaderProgram::ShaderProgram(const ProgramDesc& desc) {
     shaders.push_back(glCreateShader(s.type));
     if (const std::optional<std::string> log = compile(shaders.back(), prefix, *s.source)) {
       cleanup();
-      throw Error("shaders/" + std::string(s.source->name) + ": " + stage_name(s.type) +
-                  " shader does not compile" + (defines.empty() ? "" : " (with " + defines + ")") + ": " + *log);
+      throw Error("shaders/" + std::string(s.source->name) + ": " + stage_name(s.type) + " shader does not compile" +
+                  (defines.empty() ? "" : " (with " + defines + ")") + ": " + *log);
     }
   }
   id_.reset(glCreateProgram());

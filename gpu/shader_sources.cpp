@@ -47,7 +47,8 @@ void expand(const ShaderSource& source, int number, std::string_view root, std::
     }
     const std::string where = "shaders/" + std::string(source.name) + ":" + std::to_string(line_number);
     const std::string_view name = included_name(directive.substr(kInclude.size()), where);
-    const auto chunk = std::find_if(library.begin(), library.end(), [&](const ShaderSource& s) { return s.name == name; });
+    const auto chunk =
+        std::find_if(library.begin(), library.end(), [&](const ShaderSource& s) { return s.name == name; });
     if (chunk == library.end())
       throw Error(where + ": #include \"" + std::string(name) + "\": no such file in shaders/");
     const bool seen = std::find(out.included.begin(), out.included.end(), name) != out.included.end();

@@ -14,7 +14,6 @@ namespace {
 // Overlay vertex: position xyz, colour rgba.
 constexpr int kOverlayFloats = 7;
 
-
 // Writes the overlay's vertices, lines first, then points.
 class OverlayWriter {
  public:
@@ -102,9 +101,9 @@ void SkeletonOverlay::upload(const std::vector<float>& scratch, std::size_t floa
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void SkeletonOverlay::draw(const Model& model, const Pose& pose, const glm::mat4& placement,
-                           const DisplayOptions& d, float axis_length, std::vector<float>& scratch,
-                           const glm::mat4& view_projection, glm::ivec2 viewport) {
+void SkeletonOverlay::draw(const Model& model, const Pose& pose, const glm::mat4& placement, const DisplayOptions& d,
+                           float axis_length, std::vector<float>& scratch, const glm::mat4& view_projection,
+                           glm::ivec2 viewport) {
   const std::vector<int>& parents = model.skeleton.parents;
   OverlayWriter out(scratch.data(), placement);
   if (d.bind_ghost) out.bones(model.bind_global, parents, kBindGhostColour);
@@ -125,7 +124,8 @@ void SkeletonOverlay::draw(const Model& model, const Pose& pose, const glm::mat4
   if (line_floats > 0) {
     lines_.use();
     glUniformMatrix4fv(lines_view_projection_, 1, GL_FALSE, glm::value_ptr(view_projection));
-    glUniform2f(lines_viewport_, static_cast<float>(std::max(viewport.x, 1)), static_cast<float>(std::max(viewport.y, 1)));
+    glUniform2f(lines_viewport_, static_cast<float>(std::max(viewport.x, 1)),
+                static_cast<float>(std::max(viewport.y, 1)));
     glUniform1f(lines_width_, 2.5f * scale);
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(line_floats / kOverlayFloats));
   }

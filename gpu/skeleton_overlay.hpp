@@ -32,7 +32,7 @@ class SkeletonOverlay {
 
  private:
   void upload(const std::vector<float>& scratch, std::size_t floats);
-  ShaderProgram lines_;   // overlay.vert + overlay_line.geom + overlay_line.frag
+  ShaderProgram lines_;  // overlay.vert + overlay_line.geom + overlay_line.frag
   GLint lines_view_projection_ = -1, lines_viewport_ = -1, lines_width_ = -1;
   ShaderProgram points_;  // overlay.vert + overlay_point.frag
   GLint points_view_projection_ = -1, points_size_ = -1;

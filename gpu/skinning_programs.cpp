@@ -109,10 +109,8 @@ SkinningPrograms::SkinningPrograms(const Model& model) : joint_count_(model.join
   for (const SkinningMethod method : kSkinningMethods) {
     MethodProgram& p = programs_[method];
     p.available = joint_count_ <= max_skinning_joints(method);
-    if (!p.available)
-      p.too_many_joints = too_many_joints(model, method);
-    else if (skinning_method_info(method).needs.rotations)
-      rotations_.resize(static_cast<std::size_t>(joint_count_));
+    if (!p.available) p.too_many_joints = too_many_joints(model, method);
+    else if (skinning_method_info(method).needs.rotations) rotations_.resize(static_cast<std::size_t>(joint_count_));
   }
 }
 

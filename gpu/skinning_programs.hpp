@@ -65,9 +65,9 @@ class SkinningPrograms {
  private:
   // One method's program, its arrays' locations and its mesh uniforms.
   struct MethodProgram {
-    bool available = false;        // the joints fit: the program can be built
-    std::string too_many_joints;   // why it is not available, or empty
-    ShaderProgram program;         // built on first use
+    bool available = false;                                         // the joints fit: the program can be built
+    std::string too_many_joints;                                    // why it is not available, or empty
+    ShaderProgram program;                                          // built on first use
     std::array<GLint, std::size(skinning_uniform::kAll)> arrays{};  // by kJointArrays (.cpp), where needed
     MeshUniformLocations uniforms{};
   };

@@ -32,7 +32,8 @@ Texture2D::Texture2D(const Image& image) : id_(generate<Texture>(glGenTextures))
   // The levels from the CPU (mipmaps.hpp: glGenerateMipmap is slow to start on llvmpipe).
   Image level{image.width, image.height, std::move(flipped)};
   for (GLint i = 0;; ++i) {
-    glTexImage2D(GL_TEXTURE_2D, i, GL_RGBA8, level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, level.rgba.data());
+    glTexImage2D(GL_TEXTURE_2D, i, GL_RGBA8, level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 level.rgba.data());
     if (level.width == 1 && level.height == 1) break;
     level = half_size(level);
   }

@@ -21,7 +21,7 @@ namespace {
 
 constexpr int kRuns = 5;
 constexpr float kSigma = kDefaultCorSigma;  // the paper's: bench takes no --cor-sigma
-constexpr double kTargetMs = 1000.0;  // the course's and the project's cat, on 2 cores
+constexpr double kTargetMs = 1000.0;        // the course's and the project's cat, on 2 cores
 
 constexpr std::size_t kLarge = 50000;  // vertices: timed once, without a warm-up
 struct CorTiming {
@@ -51,9 +51,7 @@ CorTiming time_model(const std::string& name, const ModelRequest& request) {
   return time_loaded(name, load_model(request));
 }
 
-double cpu_ms_since(std::clock_t start) {
-  return 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
-}
+double cpu_ms_since(std::clock_t start) { return 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC; }
 
 CorTiming time_loaded(const std::string& name, const Model& m) {
   const auto start = std::chrono::steady_clock::now();
@@ -61,8 +59,16 @@ CorTiming time_loaded(const std::string& name, const Model& m) {
   const CentresOfRotation c = compute_centres_of_rotation(m.mesh.positions, m.weights, m.mesh, m.weights, kSigma, 2);
   const double cpu_ms = cpu_ms_since(cpu_start);
   const double first_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  CorTiming t{name, m.mesh.vertex_count(), m.mesh.indices.size() / 3, c.distinct_weights, c.single_joint,
-              c.fallbacks, c.weight_grid, 0.0, 0.0, cpu_ms};
+  CorTiming t{name,
+              m.mesh.vertex_count(),
+              m.mesh.indices.size() / 3,
+              c.distinct_weights,
+              c.single_joint,
+              c.fallbacks,
+              c.weight_grid,
+              0.0,
+              0.0,
+              cpu_ms};
   const bool large = m.mesh.vertex_count() > kLarge;
   t.ms_two = large ? first_ms : time_centres(m, 2);
   t.ms_all = large && ThreadPool::hardware_threads() == 2 ? first_ms : time_centres(m, ThreadPool::hardware_threads());
@@ -92,10 +98,12 @@ constexpr double kLargeTargetMs = 5000.0;  // 100k vertices and more, on 2 quiet
 void print_large_verdict(const std::vector<CorTiming>& timings, double reference) {
   for (const CorTiming& t : timings) {
     if (t.vertices < 100000) continue;
-    std::printf("\n%s: %.0f ms on 2 threads, %.0f ms of processor time on all threads (a quiet 2-core run: between half of it and all of it); the "
-                "reference loop (2 threads, 2 x 2e7 std::exp) %.0f ms, %s = %.2f references; target <= %.0f ms on "
-                "2 quiet cores\n",
-                t.name.c_str(), t.ms_two, t.cpu_ms, reference, t.name.c_str(), t.ms_two / reference, kLargeTargetMs);
+    std::printf(
+        "\n%s: %.0f ms on 2 threads, %.0f ms of processor time on all threads (a quiet 2-core run: between half of it "
+        "and all of it); the "
+        "reference loop (2 threads, 2 x 2e7 std::exp) %.0f ms, %s = %.2f references; target <= %.0f ms on "
+        "2 quiet cores\n",
+        t.name.c_str(), t.ms_two, t.cpu_ms, reference, t.name.c_str(), t.ms_two / reference, kLargeTargetMs);
   }
 }
 
@@ -142,9 +150,10 @@ int bench_cor(const Options& o, const std::string& course_cat) {
     std::printf("%s\n", j.str().c_str());
     return 0;
   }
-  std::printf("bench cor: centres of rotation precomputed, sigma %g, median of %d after a warm-up (over %zu vertices: "
-              "one run); %d cores here; grid 0: exact\n\n",
-              static_cast<double>(kSigma), kRuns, kLarge, ThreadPool::hardware_threads());
+  std::printf(
+      "bench cor: centres of rotation precomputed, sigma %g, median of %d after a warm-up (over %zu vertices: "
+      "one run); %d cores here; grid 0: exact\n\n",
+      static_cast<double>(kSigma), kRuns, kLarge, ThreadPool::hardware_threads());
   std::printf("%-10s %9s %9s %9s %9s %9s %5s %11s %11s %11s\n", "model", "vertices", "triangles", "rows", "1-joint",
               "fallback", "grid", "2 threads", "all", "cpu");
   for (const CorTiming& t : timings) {

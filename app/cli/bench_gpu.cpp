@@ -175,7 +175,8 @@ class Bench {
     for (int cat = 0; cat < cats; ++cat) {
       const auto c = static_cast<std::size_t>(cat);
       if (way == kGpu) renderer.draw_model(render_model_, poses_[c], placements[c]);
-      else if (way == kCpu) renderer.draw_model_deformed(render_model_, poses_[c], positions_[c], normals_[c], placements[c]);
+      else if (way == kCpu)
+        renderer.draw_model_deformed(render_model_, poses_[c], positions_[c], normals_[c], placements[c]);
       else renderer.draw_mesh(*static_cats_[c], placements[c]);
     }
     renderer.end_frame();
@@ -225,10 +226,11 @@ void print_json(const std::vector<Figures>& figures, int cores) {
 }
 
 void print_table(const Model& model, const std::vector<Figures>& figures, int cores) {
-  std::printf("bench gpu: %s (%zu vertices, %zu triangles) at %d x %d, OSMesa, 4x multisampled, read back each frame;\n"
-              "machine: %d cores; median of %d frames after %d warm-up frames\n\n",
-              model.name.c_str(), model.mesh.vertex_count(), model.mesh.triangle_count(), kWidth, kHeight, cores,
-              kTimedFrames, kWarmupFrames);
+  std::printf(
+      "bench gpu: %s (%zu vertices, %zu triangles) at %d x %d, OSMesa, 4x multisampled, read back each frame;\n"
+      "machine: %d cores; median of %d frames after %d warm-up frames\n\n",
+      model.name.c_str(), model.mesh.vertex_count(), model.mesh.triangle_count(), kWidth, kHeight, cores, kTimedFrames,
+      kWarmupFrames);
   std::printf("%6s %12s %12s %12s   %s\n", "cats", "gpu fps", "cpu fps", "static fps", "gpu / static");
   for (std::size_t i = 0; i < figures.size(); ++i) {
     const Figures& f = figures[i];

@@ -22,7 +22,7 @@ constexpr int kLoadRuns = 9;
 struct LoadResult {
   std::string name;
   double ms = 0.0, target_ms = 0.0;  // target 0: none
-  std::string skipped;  // why it did not load
+  std::string skipped;               // why it did not load
 };
 
 // The median time of kLoadRuns loads, after a warm-up, of the cylinder, the
@@ -85,8 +85,7 @@ int bench_load(const Options& o, const std::string& course_cat) {
       continue;
     }
     std::printf("%-10s %7.2f ms", r.name.c_str(), r.ms);
-    if (r.target_ms > 0.0)
-      std::printf("   target < %.0f ms: %s", r.target_ms, r.ms < r.target_ms ? "met" : "NOT met");
+    if (r.target_ms > 0.0) std::printf("   target < %.0f ms: %s", r.target_ms, r.ms < r.target_ms ? "met" : "NOT met");
     std::printf("\n");
   }
   return 0;

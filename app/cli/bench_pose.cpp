@@ -98,14 +98,15 @@ void print_pose_json(const std::vector<PoseFigures>& figures) {
 }
 
 void print_pose_table(const std::vector<PoseFigures>& figures) {
-  std::printf("bench pose: one frame's pose on the GPU path, CPU side, median of %d evaluations (us)\n"
-              "sample: the clip at the frame; global: local to global, S_j and their dual quaternions;\n"
-              "upload: glUniformMatrix4fv of the S_j (OSMesa, the skinning program in use)\n\n",
-              kEvaluations);
+  std::printf(
+      "bench pose: one frame's pose on the GPU path, CPU side, median of %d evaluations (us)\n"
+      "sample: the clip at the frame; global: local to global, S_j and their dual quaternions;\n"
+      "upload: glUniformMatrix4fv of the S_j (OSMesa, the skinning program in use)\n\n",
+      kEvaluations);
   std::printf("%-36s %6s %9s %9s %9s %9s\n", "", "joints", "sample", "global", "upload", "total");
   for (const PoseFigures& f : figures)
-    std::printf("%-36s %6d %9.2f %9.2f %9.2f %9.2f\n", f.name.c_str(), f.joints, f.sample_us, f.finish_us,
-                f.upload_us, f.total_us);
+    std::printf("%-36s %6d %9.2f %9.2f %9.2f %9.2f\n", f.name.c_str(), f.joints, f.sample_us, f.finish_us, f.upload_us,
+                f.total_us);
   std::printf("\ntarget: the cat's pose <= %.0f us a frame: %s\n", kTargetUs,
               figures[0].total_us <= kTargetUs ? "met" : "NOT met");
 }

@@ -81,7 +81,8 @@ Workload make_workload(const Model& model, std::size_t min_vertices) {
 // normal renormalized.
 void skin_scalar(const Workload& w, std::span<glm::vec3> out_p, std::span<glm::vec3> out_n) {
   for (std::size_t v = 0; v < w.vertex_count(); ++v) {
-    const glm::mat4 b = blend_skinning_matrix(&w.weights.joints[v * kMaxInfluences], &w.weights.weights[v * kMaxInfluences], w.matrices);
+    const glm::mat4 b = blend_skinning_matrix(&w.weights.joints[v * kMaxInfluences],
+                                              &w.weights.weights[v * kMaxInfluences], w.matrices);
     out_p[v] = glm::vec3(b * glm::vec4(w.rest_positions[v], 1.0f));
     const glm::vec3 bn = glm::mat3(b) * w.rest_normals[v];
     const float length = glm::length(bn);
@@ -159,7 +160,19 @@ struct PackedDifference {
   double model = 0.0, tiled = 0.0, normal = 0.0;
 };
 
-enum SkinKind { kScalar, kFast1, kFastMt, kPortable1, kCopy1, kCopyMt, kPacked1, kPackedMt, kPackedCopy1, kPackedCopyMt, kKinds };
+enum SkinKind {
+  kScalar,
+  kFast1,
+  kFastMt,
+  kPortable1,
+  kCopy1,
+  kCopyMt,
+  kPacked1,
+  kPackedMt,
+  kPackedCopy1,
+  kPackedCopyMt,
+  kKinds
+};
 constexpr int kRounds = 15;
 
 // What bench skin measures and prints.
@@ -167,15 +180,15 @@ struct SkinFigures {
   std::size_t vertices = 0, copy_bytes = 0;
   int cores = 1;
   double mvps[kKinds] = {}, ms[kKinds] = {};
-  double bound = 0.0;     // the faster memcpy, in Mvertices/s
-  double packed_bound = 0.0;  // the same for the bytes the packed job moves
-  std::string packed_skipped;  // why the packed job did not run, or empty
+  double bound = 0.0;                            // the faster memcpy, in Mvertices/s
+  double packed_bound = 0.0;                     // the same for the bytes the packed job moves
+  std::string packed_skipped;                    // why the packed job did not run, or empty
   double packed_read = 0.0, packed_slots = 0.0;  // bytes read a vertex, influences blended a vertex
-  double packed_palettes = 0.0;                   // the share of its vertices in palette groups
-  PackedDifference packed_worst;  // of the packed outputs from the scalar loop's
-  double model_size = 0.0;  // the model's bounding-box diagonal
-  double split_s = 0.0;   // the pool's wake-up and wait for an empty task
-  Difference worst;       // of the optimized outputs from the scalar loop's
+  double packed_palettes = 0.0;                  // the share of its vertices in palette groups
+  PackedDifference packed_worst;                 // of the packed outputs from the scalar loop's
+  double model_size = 0.0;                       // the model's bounding-box diagonal
+  double split_s = 0.0;                          // the pool's wake-up and wait for an empty task
+  Difference worst;                              // of the optimized outputs from the scalar loop's
 };
 
 // The pool's own cost: waking the workers for an empty task and waiting for them.
@@ -227,7 +240,9 @@ PackedDifference check_packed(const Workload& w, const Outputs& packed, const Ou
   const bool model_ok = d.model <= 1e-4, tiled_ok = d.tiled <= 1e-4;
   if (!model_ok || !tiled_ok || !(d.normal <= 1e-3))
     throw Error("bench skin: the packed job differs from the scalar loop at vertex " +
-                std::to_string(!model_ok ? worst[0] : !tiled_ok ? worst[1] : worst[2]) +
+                std::to_string(!model_ok   ? worst[0]
+                               : !tiled_ok ? worst[1]
+                                           : worst[2]) +
                 " (position " + std::to_string(d.model) + " of the size on the model, " + std::to_string(d.tiled) +
                 " over the copies; normal " + std::to_string(d.normal) + ")");
   return d;
@@ -244,7 +259,8 @@ PackedSkinResult packed_workload(const Workload& w) {
 double packed_slots(const PackedSkin& skin) {
   double slots = 0.0;
   for (std::size_t g = 0; g < skin.group_count(); ++g)
-    slots += static_cast<double>(skin.shapes[g].count) * static_cast<double>(std::min(PackedSkin::kGroup, skin.vertex_count - g * PackedSkin::kGroup));
+    slots += static_cast<double>(skin.shapes[g].count) *
+             static_cast<double>(std::min(PackedSkin::kGroup, skin.vertex_count - g * PackedSkin::kGroup));
   return slots / static_cast<double>(skin.vertex_count);
 }
 
@@ -252,7 +268,8 @@ double packed_slots(const PackedSkin& skin) {
 double packed_palettes(const PackedSkin& skin) {
   double vertices = 0.0;
   for (std::size_t g = 0; g < skin.group_count(); ++g)
-    if (skin.shapes[g].palette) vertices += static_cast<double>(std::min(PackedSkin::kGroup, skin.vertex_count - g * PackedSkin::kGroup));
+    if (skin.shapes[g].palette)
+      vertices += static_cast<double>(std::min(PackedSkin::kGroup, skin.vertex_count - g * PackedSkin::kGroup));
   return vertices / static_cast<double>(skin.vertex_count);
 }
 
@@ -269,7 +286,8 @@ SkinFigures measure_skinning(const Workload& w, ThreadPool& pool, int cores) {
   const PackedSkin& skin = packed.skin;
   const bool with_packed = packed.error.empty();
   const PackedSkinningJob packed1{SimdJob{&pool, 1}, &skin, w.matrices, packed1_out.positions, packed1_out.normals};
-  const PackedSkinningJob packedmt{SimdJob{&pool, cores}, &skin, w.matrices, packedmt_out.positions, packedmt_out.normals};
+  const PackedSkinningJob packedmt{SimdJob{&pool, cores}, &skin, w.matrices, packedmt_out.positions,
+                                   packedmt_out.normals};
   if (with_packed && !packed1.validate()) throw Error("bench skin: " + w.model + ": the packed job does not validate");
   MemoryCopy copy(n * (kBytesRead + kBytesWritten));
   MemoryCopy packed_copy(with_packed ? skin.bytes() + n * kBytesWritten : 0);
@@ -359,21 +377,24 @@ void print_packed_rows(const SkinFigures& f) {
 void print_packed_notes_and_targets(const SkinFigures& f) {
   const bool packed = f.packed_skipped.empty();
   if (packed) {
-    std::printf("packed memory bound: %.1f bytes a vertex (%.1f read: %.1f%% of the vertices in palette groups, with\n"
-                "16-bit positions and normals, the others in slot groups, with floats; %.2f influences blended a vertex,\n"
-                "the groups' padding included; %zu written) against a memcpy of %.1f bytes a vertex: %.1f Mvertices/s\n",
-                f.packed_read + kBytesWritten, f.packed_read, 100.0 * f.packed_palettes, f.packed_slots, kBytesWritten,
-                (f.packed_read + kBytesWritten) / 2, f.packed_bound);
-    std::printf("packed outputs (16-bit weights and rest data): largest position difference %.2g of the model's size "
-                "(%.3g) on the model,\n%.2g of the size plus the rest position's distance from the origin over the tiled "
-                "copies; normal %.2g\n",
-                f.packed_worst.model, f.model_size, f.packed_worst.tiled, f.packed_worst.normal);
+    std::printf(
+        "packed memory bound: %.1f bytes a vertex (%.1f read: %.1f%% of the vertices in palette groups, with\n"
+        "16-bit positions and normals, the others in slot groups, with floats; %.2f influences blended a vertex,\n"
+        "the groups' padding included; %zu written) against a memcpy of %.1f bytes a vertex: %.1f Mvertices/s\n",
+        f.packed_read + kBytesWritten, f.packed_read, 100.0 * f.packed_palettes, f.packed_slots, kBytesWritten,
+        (f.packed_read + kBytesWritten) / 2, f.packed_bound);
+    std::printf(
+        "packed outputs (16-bit weights and rest data): largest position difference %.2g of the model's size "
+        "(%.3g) on the model,\n%.2g of the size plus the rest position's distance from the origin over the tiled "
+        "copies; normal %.2g\n",
+        f.packed_worst.model, f.model_size, f.packed_worst.tiled, f.packed_worst.normal);
   }
   const auto met = [](bool yes) { return yes ? "met" : "NOT met"; };
-  std::printf("targets: 1 thread >= 4x scalar: optimized %s (%.2fx); all cores >= 85%% of the memory bound: "
-              "optimized %s (%.0f%% of 96 bytes a vertex)\n",
-              met(f.mvps[kFast1] >= 4.0 * f.mvps[kScalar]), f.mvps[kFast1] / f.mvps[kScalar],
-              met(f.mvps[kFastMt] >= 0.85 * f.bound), 100.0 * f.mvps[kFastMt] / f.bound);
+  std::printf(
+      "targets: 1 thread >= 4x scalar: optimized %s (%.2fx); all cores >= 85%% of the memory bound: "
+      "optimized %s (%.0f%% of 96 bytes a vertex)\n",
+      met(f.mvps[kFast1] >= 4.0 * f.mvps[kScalar]), f.mvps[kFast1] / f.mvps[kScalar],
+      met(f.mvps[kFastMt] >= 0.85 * f.bound), 100.0 * f.mvps[kFastMt] / f.bound);
   if (!packed) return;
   std::printf("         packed: 1 thread %s (%.2fx); all cores %s (%.0f%% of its %.1f bytes a vertex)\n",
               met(f.mvps[kPacked1] >= 4.0 * f.mvps[kScalar]), f.mvps[kPacked1] / f.mvps[kScalar],
@@ -382,9 +403,10 @@ void print_packed_notes_and_targets(const SkinFigures& f) {
 }
 
 void print_skin_table(const Workload& w, const SkinFigures& f) {
-  std::printf("bench skin: %s (%zu vertices) tiled %zu times = %zu vertices, %d influences blended per vertex,\n"
-              "positions and normals, %zu random rigid joint matrices (fixed seed)\n",
-              w.model.c_str(), w.model_vertices, w.copies, f.vertices, kMaxInfluences, w.matrices.size());
+  std::printf(
+      "bench skin: %s (%zu vertices) tiled %zu times = %zu vertices, %d influences blended per vertex,\n"
+      "positions and normals, %zu random rigid joint matrices (fixed seed)\n",
+      w.model.c_str(), w.model_vertices, w.copies, f.vertices, kMaxInfluences, w.matrices.size());
   std::printf("machine: %d cores, %s; optimized kernel %s; median of %d runs after a warm-up\n\n", f.cores,
               cpu_model().c_str(), simd_kernels_name(), kRounds);
   std::printf("%-34s %12s %9s   %s\n", "", "Mvertices/s", "ms/run", "ratio");
@@ -403,15 +425,18 @@ void print_skin_table(const Workload& w, const SkinFigures& f) {
   std::printf("%-34s %12.1f %9.2f   memcpy, %d threads: %.2f GB/s\n", label, f.mvps[kCopyMt], f.ms[kCopyMt], f.cores,
               2.0 * static_cast<double>(f.copy_bytes) / (f.ms[kCopyMt] * 1e6));
   print_packed_rows(f);
-  std::printf("\nmemory bound: %zu bytes a vertex (%zu read, %zu written) against a memcpy of %zu bytes a vertex\n"
-              "(it reads and writes as many), the faster of 1 and %d threads: %.1f Mvertices/s\n",
-              kBytesRead + kBytesWritten, kBytesRead, kBytesWritten, (kBytesRead + kBytesWritten) / 2, f.cores, f.bound);
-  std::printf("thread split: %.1f us a run (the pool's %d other thread(s) woken for an empty task, median of "
-              "2000)\n",
-              1e6 * f.split_s, f.cores - 1);
-  std::printf("outputs match the scalar loop: largest position difference %.2g (relative to 1 + |p|), "
-              "normal %.2g\n",
-              f.worst.position, f.worst.normal);
+  std::printf(
+      "\nmemory bound: %zu bytes a vertex (%zu read, %zu written) against a memcpy of %zu bytes a vertex\n"
+      "(it reads and writes as many), the faster of 1 and %d threads: %.1f Mvertices/s\n",
+      kBytesRead + kBytesWritten, kBytesRead, kBytesWritten, (kBytesRead + kBytesWritten) / 2, f.cores, f.bound);
+  std::printf(
+      "thread split: %.1f us a run (the pool's %d other thread(s) woken for an empty task, median of "
+      "2000)\n",
+      1e6 * f.split_s, f.cores - 1);
+  std::printf(
+      "outputs match the scalar loop: largest position difference %.2g (relative to 1 + |p|), "
+      "normal %.2g\n",
+      f.worst.position, f.worst.normal);
   print_packed_notes_and_targets(f);
 }
 

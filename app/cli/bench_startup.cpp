@@ -34,7 +34,8 @@ std::string sibling(const char* name) {
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::filesystem::path path = exe.parent_path() / name;
   if (ec || !std::filesystem::exists(path, ec))
-    throw Error(std::string("bench startup: no ") + name + " beside skinlab-cli (build it: it is a target of the build)");
+    throw Error(std::string("bench startup: no ") + name +
+                " beside skinlab-cli (build it: it is a target of the build)");
   return path.string();
 }
 
@@ -138,16 +139,18 @@ void print_startup_json(const std::string& model, const Comparison& c, double lo
 }
 
 void print_startup_table(const std::string& model, const char* display, const Comparison& c, double load) {
-  std::printf("bench startup: `skinlab %s--frames 1` on DISPLAY=%s, median of %d starts after a warm-up,\n"
-              "each after one of the floor;\n"
-              "time from the process's start to its first frame swapped; load average %.2f\n\n",
-              model.empty() ? "" : (model + " ").c_str(), display, kRuns, load);
+  std::printf(
+      "bench startup: `skinlab %s--frames 1` on DISPLAY=%s, median of %d starts after a warm-up,\n"
+      "each after one of the floor;\n"
+      "time from the process's start to its first frame swapped; load average %.2f\n\n",
+      model.empty() ? "" : (model + " ").c_str(), display, kRuns, load);
   std::printf("%-40s %12s %10s\n", "", "first frame", "peak RSS");
   std::printf("%-40s %10.3f s %7.1f MB\n", "skinlab", c.app.first_frame_s, c.app.peak_mb);
-  std::printf("%-40s %10.3f s %7.1f MB\n", "bare GLFW + glad + ImGui (the floor)", c.bare.first_frame_s, c.bare.peak_mb);
+  std::printf("%-40s %10.3f s %7.1f MB\n", "bare GLFW + glad + ImGui (the floor)", c.bare.first_frame_s,
+              c.bare.peak_mb);
   std::printf("%-40s %10.3f s\n", "skinlab - floor (median of the pairs)", c.gap_s);
-  std::printf("\ntargets: first frame <= 0.5 s: %s; peak <= 130 MB: %s\n", c.app.first_frame_s <= 0.5 ? "met" : "NOT met",
-              c.app.peak_mb <= 130.0 ? "met" : "NOT met");
+  std::printf("\ntargets: first frame <= 0.5 s: %s; peak <= 130 MB: %s\n",
+              c.app.first_frame_s <= 0.5 ? "met" : "NOT met", c.app.peak_mb <= 130.0 ? "met" : "NOT met");
 }
 
 }  // namespace
@@ -155,8 +158,9 @@ void print_startup_table(const std::string& model, const char* display, const Co
 int bench_startup(const Options& o) {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
-    throw UsageError("bench startup: needs a display (DISPLAY is not set); run it under one, e.g. "
-                     "xvfb-run -a -s \"-screen 0 1280x800x24\" skinlab-cli bench startup");
+    throw UsageError(
+        "bench startup: needs a display (DISPLAY is not set); run it under one, e.g. "
+        "xvfb-run -a -s \"-screen 0 1280x800x24\" skinlab-cli bench startup");
   std::vector<std::string> viewer{sibling("skinlab")};
   const std::string model = o.get("--model", "");
   if (!model.empty()) viewer.push_back(model);

@@ -72,15 +72,21 @@ int bench_weights(const Options& o, const std::string& course_cat) {
   for (const Subject& s : subjects) {
     for (const WeightMethod m : kWeightMethods) {
       const double target = m == WeightMethod::heat ? s.heat_target_s : 2.0 * s.heat_target_s;
-      rows.push_back(time_method(s, weight_method_name(m), [m](const Model& model) {
-        return compute_weights(model.mesh, model.skeleton.parents, model.bind_global, m, kThreads);
-      }, target));
+      rows.push_back(time_method(
+          s, weight_method_name(m),
+          [m](const Model& model) {
+            return compute_weights(model.mesh, model.skeleton.parents, model.bind_global, m, kThreads);
+          },
+          target));
     }
     if (o.has("--candidates"))
-      rows.push_back(time_method(s, "heat-geo", [](const Model& model) {
-        WeightsProgress unread;
-        return heat_with_geodesic_sources(model.mesh, model.skeleton.parents, model.bind_global, kThreads, unread);
-      }, 2.0 * s.heat_target_s));
+      rows.push_back(time_method(
+          s, "heat-geo",
+          [](const Model& model) {
+            WeightsProgress unread;
+            return heat_with_geodesic_sources(model.mesh, model.skeleton.parents, model.bind_global, kThreads, unread);
+          },
+          2.0 * s.heat_target_s));
   }
   if (o.has("--json")) {
     JsonWriter j;
@@ -90,11 +96,12 @@ int bench_weights(const Options& o, const std::string& course_cat) {
     std::printf("%s\n", j.str().c_str());
     return 0;
   }
-  std::printf("bench weights: automatic weights on %d threads, median of %d after a warm-up (over %zu vertices: one "
-              "run); %d cores here\n\n",
-              kThreads, kRuns, kLarge, ThreadPool::hardware_threads());
-  std::printf("%-9s %-9s %8s %8s %8s %8s %8s %5s %10s\n", "model", "method", "vertices", "points", "direct",
-              "indirect", "fallback", "max", "time");
+  std::printf(
+      "bench weights: automatic weights on %d threads, median of %d after a warm-up (over %zu vertices: one "
+      "run); %d cores here\n\n",
+      kThreads, kRuns, kLarge, ThreadPool::hardware_threads());
+  std::printf("%-9s %-9s %8s %8s %8s %8s %8s %5s %10s\n", "model", "method", "vertices", "points", "direct", "indirect",
+              "fallback", "max", "time");
   for (const Row& r : rows) {
     std::printf("%-9s %-9s %8zu %8zu %8zu %8zu %8zu %5d %8.3f s", r.model.c_str(), r.method.c_str(), r.report.vertices,
                 r.report.points, r.report.direct, r.report.indirect, r.report.fallback, r.report.max_influences,
@@ -103,9 +110,10 @@ int bench_weights(const Options& o, const std::string& course_cat) {
       std::printf("   target <= %.2f s: %s", r.target_s, r.median_s <= r.target_s ? "met" : "NOT met");
     std::printf("\n");
   }
-  std::printf("\ndirect: heat, a bone visible from the point; geodesic, a bone reached through the solid. indirect: "
-              "heat, heated through the surface only; geodesic, reached across empty space. fallback: the nearest "
-              "bone in a straight line (heat: a piece that sees no bone). max: the most influences on a vertex.\n");
+  std::printf(
+      "\ndirect: heat, a bone visible from the point; geodesic, a bone reached through the solid. indirect: "
+      "heat, heated through the surface only; geodesic, reached across empty space. fallback: the nearest "
+      "bone in a straight line (heat: a piece that sees no bone). max: the most influences on a vertex.\n");
   return 0;
 }
 

@@ -75,15 +75,22 @@ int run(const Options& o) {
 
 const Command& bench_command() {
   static const Command c{
-      "bench", benchmark_names("|"),
+      "bench",
+      benchmark_names("|"),
       "how fast the inner loops run on this machine: medians of several runs, never a test",
       {"--model",
-       OptionUse("--vertices").with_meaning("bench skin: the model tiled to at least N vertices").with_default("1000000"),
+       OptionUse("--vertices")
+           .with_meaning("bench skin: the model tiled to at least N vertices")
+           .with_default("1000000"),
        OptionUse("--out").with_value("FRAME.png").with_meaning("bench gpu: its last GPU-skinned frame, to look at"),
-       OptionUse("--large").with_meaning("bench cor and bench weights: also the project's cat subdivided, larger models"),
-       OptionUse("--candidates").with_meaning("bench weights: also the candidate methods that --weights does not offer"),
+       OptionUse("--large").with_meaning(
+           "bench cor and bench weights: also the project's cat subdivided, larger models"),
+       OptionUse("--candidates")
+           .with_meaning("bench weights: also the candidate methods that --weights does not offer"),
        "--json"},
-      1, run, {{benchmark_names("|"), "the benchmark (docs/performance.md says what each measures)"}}};
+      1,
+      run,
+      {{benchmark_names("|"), "the benchmark (docs/performance.md says what each measures)"}}};
   return c;
 }
 

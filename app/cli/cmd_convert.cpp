@@ -37,7 +37,8 @@ int run(const Options& o) {
 
 const Command& convert_command() {
   static const Command c{
-      "convert", "[MODEL]",
+      "convert",
+      "[MODEL]",
       "the model as glTF 2.0 (docs/formats.md), for Blender, three.js or any glTF player",
       with_model_options({OptionUse("--clip...").with_meaning("a clip written, by name (default: every clip)"),
                           "--quiet",
@@ -45,7 +46,8 @@ const Command& convert_command() {
                               .with_value("FILE.glb|FILE.gltf")
                               .with_meaning("the glTF file written: binary (.glb) or text (.gltf)")
                               .as_required()}),
-      1, run};
+      1,
+      run};
   return c;
 }
 

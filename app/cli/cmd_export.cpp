@@ -32,12 +32,13 @@ int run(const Options& o) {
   content.normals = &normals;
   content.uvs = &model.mesh.uvs;
   content.indices = &model.mesh.indices;
-  content.comment = "skinlab " + model.name +
-                    (choice.script ? " script " + o.get("--script") + " time " + o.get("--time")
-                     : choice.bind ? std::string(" bind pose")
-                                 : " clip " + model.clips[static_cast<std::size_t>(choice.clip)].name +
-                                       (o.has("--time") ? " time " + o.get("--time") : " frame " + o.get("--frame", "0"))) +
-                    (choice.blink > 0.0f ? " blink " + o.get("--blink") : std::string());
+  content.comment =
+      "skinlab " + model.name +
+      (choice.script ? " script " + o.get("--script") + " time " + o.get("--time")
+       : choice.bind ? std::string(" bind pose")
+                     : " clip " + model.clips[static_cast<std::size_t>(choice.clip)].name +
+                           (o.has("--time") ? " time " + o.get("--time") : " frame " + o.get("--frame", "0"))) +
+      (choice.blink > 0.0f ? " blink " + o.get("--blink") : std::string());
   write_obj(out, content);
   report_written(o, out);
   return 0;
@@ -47,13 +48,15 @@ int run(const Options& o) {
 
 const Command& export_command() {
   static const Command c{
-      "export", "[MODEL]",
+      "export",
+      "[MODEL]",
       "the skinned mesh of one pose as OBJ, one v line per vertex in the mesh's own order",
       with_model_options(option_list(
           {pose_options({"--frame", "--time", "--bind", "--script"}),
            {"--clip", "--clip-end", "--blink", "--method", "--cor-sigma", OptionUse("--skinning").with_default("cpu"),
             "--quiet", OptionUse("--out").with_value("FILE.obj").with_meaning("the OBJ file written").as_required()}})),
-      1, run};
+      1,
+      run};
   return c;
 }
 

@@ -39,7 +39,8 @@ std::vector<std::string> chosen_questions(const Options& o) {
       if (!grader::find_question(id)) {
         std::string known;
         for (const grader::Question& q : grader::questions()) known += (known.empty() ? "" : ", ") + std::string(q.id);
-        throw UsageError("grade: --question: no question " + value.substr(0, comma) + " is graded (the graded ones: " + known + ")");
+        throw UsageError("grade: --question: no question " + value.substr(0, comma) +
+                         " is graded (the graded ones: " + known + ")");
       }
       ids.push_back(id);
     }
@@ -92,10 +93,12 @@ void print_json(const grader::GradeReport& report) {
   for (const QuestionResult& r : report.questions) {
     j.begin_object().field("id", r.id).field("status", grader::status_name(r.status));
     j.key("case");
-    if (r.has_case()) j.begin_object().field("name", r.case_name).field("input", r.case_input).field("at", r.at).end_object();
+    if (r.has_case())
+      j.begin_object().field("name", r.case_name).field("input", r.case_input).field("at", r.at).end_object();
     else j.null();
     for (const auto& [key, value] : {std::pair<const char*, const std::string*>{"expected", &r.expected},
-                                     {"got", &r.got}, {"mistake", &r.mistake}}) {
+                                     {"got", &r.got},
+                                     {"mistake", &r.mistake}}) {
       j.key(key);
       if (value->empty()) j.null();
       else j.value(*value);
@@ -150,11 +153,15 @@ int run(const Options& o) {
 const Command& grade_command() {
   // Questions may also be named as plain words, "grade Q10 Q17" (not in the usage line,
   // which is issue 29's; --question's line says so).
-  static const Command c{"grade", "",
+  static const Command c{"grade",
+                         "",
                          "a lab folder built, and its functions graded question by question against the reference, "
                          "the known mistake named where a check fails (docs/lab.md); exit 1 when a question does not "
                          "pass",
-                         {"--lab", "--question...", "--json"}, 16, run, {}};
+                         {"--lab", "--question...", "--json"},
+                         16,
+                         run,
+                         {}};
   return c;
 }
 

@@ -111,9 +111,12 @@ int run(const Options& o) {
 }  // namespace
 
 const Command& info_command() {
-  static const Command c{"info", "[MODEL]",
+  static const Command c{"info",
+                         "[MODEL]",
                          "what a model holds: counts, joints and parents, clips, weights, materials, import warnings",
-                         with_model_options({"--json"}), 1, run};
+                         with_model_options({"--json"}),
+                         1,
+                         run};
   return c;
 }
 

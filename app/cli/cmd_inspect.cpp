@@ -15,9 +15,7 @@ namespace skinlab::cli {
 
 namespace {
 
-void write_vec3(JsonWriter& j, const glm::vec3& v) {
-  j.begin_array().value(v.x).value(v.y).value(v.z).end_array();
-}
+void write_vec3(JsonWriter& j, const glm::vec3& v) { j.begin_array().value(v.x).value(v.y).value(v.z).end_array(); }
 
 void write_quat(JsonWriter& j, const glm::quat& q) {
   j.begin_array().value(q.x).value(q.y).value(q.z).value(q.w).end_array();
@@ -44,9 +42,11 @@ void write_joint(JsonWriter& j, const JointReport& r) {
   j.field("joint", r.joint);
   j.field("name", r.name);
   j.field("parent", r.parent);
-  const std::pair<const char*, const FrameNumbers*> frames[] = {
-      {"local", &r.local}, {"global", &r.global}, {"bind", &r.bind}, {"inverse_bind", &r.inverse_bind},
-      {"skinning", &r.skinning}};
+  const std::pair<const char*, const FrameNumbers*> frames[] = {{"local", &r.local},
+                                                                {"global", &r.global},
+                                                                {"bind", &r.bind},
+                                                                {"inverse_bind", &r.inverse_bind},
+                                                                {"skinning", &r.skinning}};
   for (const auto& [key, frame] : frames) {
     j.key(key);
     write_frame(j, *frame);
@@ -123,15 +123,17 @@ int run(const Options& o) {
 
 const Command& inspect_command() {
   static const Command c{
-      "inspect", "[MODEL]",
+      "inspect",
+      "[MODEL]",
       "the numbers behind a pose as JSON, the viewer's inspector: a joint's frames, or a vertex's influences",
-      with_model_options(option_list(
-          {pose_options({"--frame", "--bind"}),
-           {"--clip", "--method", "--cor-sigma", OptionUse("--skinning").with_default("cpu"),
-            OptionUse("--json").with_meaning("accepted: the report is always one JSON object"),
-            OptionUse("--joint").in_group("subject").as_required(),
-            OptionUse("--vertex").in_group("subject").as_required()}})),
-      1, run};
+      with_model_options(
+          option_list({pose_options({"--frame", "--bind"}),
+                       {"--clip", "--method", "--cor-sigma", OptionUse("--skinning").with_default("cpu"),
+                        OptionUse("--json").with_meaning("accepted: the report is always one JSON object"),
+                        OptionUse("--joint").in_group("subject").as_required(),
+                        OptionUse("--vertex").in_group("subject").as_required()}})),
+      1,
+      run};
   return c;
 }
 

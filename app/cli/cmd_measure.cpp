@@ -29,8 +29,7 @@ int run(const Options& o) {
   evaluate(model, choice, pose);
   // The cylinder's cross-section at its middle joint, z = L / 2.
   const bool cylinder = request.model == "cylinder";
-  const std::optional<float> height =
-      cylinder ? std::optional<float>(0.5f * request.cylinder.length) : std::nullopt;
+  const std::optional<float> height = cylinder ? std::optional<float>(0.5f * request.cylinder.length) : std::nullopt;
   const DeformationMeasures m =
       measure_deformation(model, pose, deform_choice.method, height, deform_choice.cor.centres());
   const std::string& clip = model.clips[static_cast<std::size_t>(choice.clip)].name;
@@ -55,9 +54,10 @@ int run(const Options& o) {
   std::printf("edge_change   %.6f   mean |l / l0 - 1| over the mesh's edges\n", m.edge_change);
   std::printf("volume_ratio  %.6f   enclosed volume (open ends capped) over the rest volume\n", m.volume_ratio);
   if (m.radius_ratio)
-    std::printf("radius_ratio  %.6f   cross-section z = %g (%zu points): mean distance from its centroid over "
-                "the rest value\n",
-                *m.radius_ratio, static_cast<double>(*height), m.section_points);
+    std::printf(
+        "radius_ratio  %.6f   cross-section z = %g (%zu points): mean distance from its centroid over "
+        "the rest value\n",
+        *m.radius_ratio, static_cast<double>(*height), m.section_points);
   return 0;
 }
 
@@ -65,7 +65,8 @@ int run(const Options& o) {
 
 const Command& measure_command() {
   static const Command c = [] {
-    Command m{"measure", "[MODEL]",
+    Command m{"measure",
+              "[MODEL]",
               "what a skinning method costs against the rest pose, in one pose or over a clip: edges, volume, radius",
               with_model_options(option_list(
                   {pose_options({"--frame", "--time"}),
@@ -75,7 +76,8 @@ const Command& measure_command() {
                         .with_meaning("the skinning method; with --over-clip, a comma-separated list of them")
                         .with_default("")
                         .as_required()}})),
-              1, run};
+              1,
+              run};
     OptionUse& weights = use_in(m.options, "--weights");
     weights.value = weights_choice_names("|") + "[,...]";
     weights.meaning = weights.row().meaning + "; with --over-clip, a comma-separated list of them";

@@ -1,5 +1,5 @@
-// skinlab-cli render: a headless picture through OSMesa (with --script, one PNG per frame): the model in a pose, framed from a
-// three-quarter view (or --view's). Deterministic pixels for the same inputs on the same machine.
+// skinlab-cli render: a headless picture through OSMesa (with --script, one PNG per frame): the model in a pose, framed
+// from a three-quarter view (or --view's). Deterministic pixels for the same inputs on the same machine.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -26,7 +26,8 @@ void make_frame_directory(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(dir, ec)) return;
-  if (fs::exists(dir, ec)) throw UsageError("--out " + dir + " is not a directory (a script renders one PNG per frame)");
+  if (fs::exists(dir, ec))
+    throw UsageError("--out " + dir + " is not a directory (a script renders one PNG per frame)");
   if (!fs::create_directory(dir, ec) || ec)
     throw Error(dir + ": cannot create the frame directory" + (ec ? " (" + ec.message() + ")" : std::string()));
 }
@@ -85,7 +86,8 @@ void place_camera(const Model& model, const Options& o, const gpu::RenderModel& 
   } else {
     points = gpu_model.framing_points();
   }
-  settings.camera = choose_orbit(camera, points, static_cast<float>(settings.size.x) / static_cast<float>(settings.size.y));
+  settings.camera =
+      choose_orbit(camera, points, static_cast<float>(settings.size.x) / static_cast<float>(settings.size.y));
 }
 
 int run(const Options& o) {
@@ -118,7 +120,8 @@ int run(const Options& o) {
   {
     gpu::RenderModel gpu_model =
         headless.renderer().upload(model, load_model_textures(model), deform_choice.cor.centres());
-    for (const std::string& w : gpu_model.warnings()) std::fprintf(stderr, "skinlab-cli: render: warning: %s\n", w.c_str());
+    for (const std::string& w : gpu_model.warnings())
+      std::fprintf(stderr, "skinlab-cli: render: warning: %s\n", w.c_str());
     gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, display, size);
     place_camera(model, o, gpu_model, deform_choice.method, deform_choice.cor.centres(), frames, pose_at, settings);
     if (timeline) make_frame_directory(out);
@@ -144,19 +147,23 @@ int run(const Options& o) {
 const Command& render_command() {
   static const Command c = [] {
     Command r{
-        "render", "[MODEL]",
+        "render",
+        "[MODEL]",
         "a picture drawn headless (OSMesa, no display): one pose as PNG or JPEG, or a script's frames",
         with_model_options(option_list(
             {pose_options({"--frame", "--time", "--bind", "--script"}),
-             {"--clip", "--clip-end", OptionUse("--fps").with_meaning("with --script: the frames rendered per second").with_default("30"),
+             {"--clip", "--clip-end",
+              OptionUse("--fps").with_meaning("with --script: the frames rendered per second").with_default("30"),
               "--blink", OptionUse("--size").with_default("800x600"), OptionUse("--show").with_default("mesh,ground"),
               "--heat", OptionUse("--skinning").with_default("gpu"), "--method", "--cor-sigma", "--view", "--focus",
               "--zoom", "--quiet",
               OptionUse("--out")
                   .with_value("FILE.png|FILE.jpg|DIR/")
-                  .with_meaning("the picture written, PNG or JPEG by its name; with --script, a directory for one PNG a frame")
+                  .with_meaning(
+                      "the picture written, PNG or JPEG by its name; with --script, a directory for one PNG a frame")
                   .as_required()}})),
-        1, run};
+        1,
+        run};
     use_in(r.options, "--script").meaning =
         "the frames of a timeline script (docs/formats.md), into --out DIR/; with --time T, the one at T";
     return r;

@@ -74,14 +74,16 @@ int run(const Options& o) {
 
 const Command& weights_command() {
   static const Command c = [] {
-    Command w{"weights", "[MODEL]",
+    Command w{"weights",
+              "[MODEL]",
               "automatic weights for MODEL (an OBJ without sk lines with --skeleton FILE), written with it in the "
               "course's formats",
               with_model_options({OptionUse("--out")
                                       .with_value("DIR")
                                       .with_meaning("the directory written: mesh, skeleton, clips and names")
                                       .as_required()}),
-              1, run};
+              1,
+              run};
     OptionUse& weights = use_in(w.options, "--weights");
     weights.value = weight_method_names("|");
     weights.meaning = "the method: bone heat, or geodesic voxel binding (docs/methods.md)";

@@ -24,9 +24,9 @@ struct CorChoice {
 CorChoice choose_cor(const Options& options);
 
 struct DeformChoice {
-  std::string skinning = "cpu";  // --skinning cpu|gpu
+  std::string skinning = "cpu";                          // --skinning cpu|gpu
   SkinningMethod method = SkinningMethod::linear_blend;  // --method
-  CorChoice cor;  // --cor-sigma, for cor
+  CorChoice cor;                                         // --cor-sigma, for cor
 };
 
 // Reads --skinning (the command's default; cpu for a command that takes none),

@@ -9,10 +9,28 @@ namespace skinlab::cli {
 
 class JsonWriter {
  public:
-  JsonWriter& begin_object() { value_prefix(); out_ += '{'; first_.push_back(true); return *this; }
-  JsonWriter& end_object() { out_ += '}'; first_.pop_back(); return *this; }
-  JsonWriter& begin_array() { value_prefix(); out_ += '['; first_.push_back(true); return *this; }
-  JsonWriter& end_array() { out_ += ']'; first_.pop_back(); return *this; }
+  JsonWriter& begin_object() {
+    value_prefix();
+    out_ += '{';
+    first_.push_back(true);
+    return *this;
+  }
+  JsonWriter& end_object() {
+    out_ += '}';
+    first_.pop_back();
+    return *this;
+  }
+  JsonWriter& begin_array() {
+    value_prefix();
+    out_ += '[';
+    first_.push_back(true);
+    return *this;
+  }
+  JsonWriter& end_array() {
+    out_ += ']';
+    first_.pop_back();
+    return *this;
+  }
   JsonWriter& key(const std::string& k) {
     comma();
     write_string(k);
@@ -20,11 +38,27 @@ class JsonWriter {
     after_key_ = true;
     return *this;
   }
-  JsonWriter& value(const std::string& s) { value_prefix(); write_string(s); return *this; }
+  JsonWriter& value(const std::string& s) {
+    value_prefix();
+    write_string(s);
+    return *this;
+  }
   JsonWriter& value(const char* s) { return value(std::string(s)); }
-  JsonWriter& value(bool b) { value_prefix(); out_ += b ? "true" : "false"; return *this; }
-  JsonWriter& null() { value_prefix(); out_ += "null"; return *this; }
-  JsonWriter& value(long long i) { value_prefix(); out_ += std::to_string(i); return *this; }
+  JsonWriter& value(bool b) {
+    value_prefix();
+    out_ += b ? "true" : "false";
+    return *this;
+  }
+  JsonWriter& null() {
+    value_prefix();
+    out_ += "null";
+    return *this;
+  }
+  JsonWriter& value(long long i) {
+    value_prefix();
+    out_ += std::to_string(i);
+    return *this;
+  }
   JsonWriter& value(int i) { return value(static_cast<long long>(i)); }
   JsonWriter& value(std::size_t i) { return value(static_cast<long long>(i)); }
   JsonWriter& value(double d) {
@@ -36,7 +70,10 @@ class JsonWriter {
   }
   JsonWriter& value(float f) { return value(static_cast<double>(f)); }
   template <class T>
-  JsonWriter& field(const std::string& k, const T& v) { key(k); return value(v); }
+  JsonWriter& field(const std::string& k, const T& v) {
+    key(k);
+    return value(v);
+  }
 
   const std::string& str() const { return out_; }
 

@@ -15,15 +15,8 @@ namespace {
 
 const std::vector<const Command*>& commands() {
   static const std::vector<const Command*> list = {
-      &info_command(),
-      &export_command(),
-      &render_command(),
-      &inspect_command(),
-      &measure_command(),
-      &bench_command(),
-      &convert_command(),
-      &weights_command(),
-      &grade_command(),
+      &info_command(),  &export_command(),  &render_command(),  &inspect_command(), &measure_command(),
+      &bench_command(), &convert_command(), &weights_command(), &grade_command(),
   };
   return list;
 }

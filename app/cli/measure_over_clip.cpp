@@ -57,8 +57,8 @@ void print_summary(const Model& model, const ClipComparison& c) {
   for (const MethodOverClip& m : c.methods)
     for (const Measure measure : taken_measures(c)) {
       const MeasureSummary s = *summarize(m, measure);
-      std::printf("%-*s %-14s %12.6f %8d %12.6f\n", w, m.label.c_str(), measure_name(measure), s.worst,
-                  s.worst_frame, s.mean);
+      std::printf("%-*s %-14s %12.6f %8d %12.6f\n", w, m.label.c_str(), measure_name(measure), s.worst, s.worst_frame,
+                  s.mean);
     }
   std::printf("\nworst: the value farthest from the rest pose's (edge_change 0, the ratios 1)\n");
 }
@@ -84,7 +84,8 @@ void write_csv(const std::string& path, const ClipComparison& c) {
   if (!out) throw Error(path + ": writing the CSV file failed");
 }
 
-void write_plot(const std::string& path, const Model& model, const ClipComparison& c, const gpu::GlyphRasterizer& font) {
+void write_plot(const std::string& path, const Model& model, const ClipComparison& c,
+                const gpu::GlyphRasterizer& font) {
   gpu::LinePlot plot;
   plot.title = model.name + ", clip " + c.clip;
   plot.x_label = "time, s";
@@ -112,7 +113,8 @@ void write_plot(const std::string& path, const Model& model, const ClipCompariso
 }  // namespace
 
 int measure_over_clip(const Options& o) {
-  if (o.has("--frame") || o.has("--time")) throw UsageError("--over-clip measures every frame: give --clip, not --frame or --time");
+  if (o.has("--frame") || o.has("--time"))
+    throw UsageError("--over-clip measures every frame: give --clip, not --frame or --time");
   if (o.has("--csv")) check_output_name(o, "--csv", o.get("--csv"), {".csv"}, "table");
   if (o.has("--plot")) check_output_name(o, "--plot", o.get("--plot"), {".png"}, "plot");
   // The plot's font before any work, so that a missing one fails with nothing written.

@@ -19,7 +19,8 @@ void check_output_name(const Options& o, const std::string& option, const std::s
                        std::initializer_list<const char*> extensions, const char* what) {
   if (is_stream_target(path)) return;
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   std::string list;
   std::size_t i = 0;
   for (const char* e : extensions) {

@@ -56,8 +56,8 @@ void apply_weights_choice(ModelRequest& request, const WeightsChoice& choice, co
   if (choice.cylinder) {
     if (request.model != "cylinder")
       throw UsageError("--weights " + choice.name + " is one of the cylinder's modes: " +
-                       (request.model.empty() ? std::string("this model") : request.model) +
-                       " takes own, " + weight_method_names());
+                       (request.model.empty() ? std::string("this model") : request.model) + " takes own, " +
+                       weight_method_names());
     request.cylinder.weights = *choice.cylinder;
   }
   if (choice.computed) {

@@ -39,7 +39,8 @@ void for_each_show_item(const std::string& list, const char* known, const std::f
 // model's mesh is drawn textured unless the list says `untextured`; `texture` is
 // taken and changes nothing. Items beyond these go to `extra` (the viewer's panel
 // and split); `known` lists every item for the message refusing another.
-inline constexpr const char* kCommonShowItems = "mesh, skeleton, weights, ground, bind, wireframe, axes, texture, untextured";
+inline constexpr const char* kCommonShowItems =
+    "mesh, skeleton, weights, ground, bind, wireframe, axes, texture, untextured";
 void read_show_list(const std::string& list, const std::string& known, gpu::DisplayOptions& d,
                     const std::function<bool(std::string_view)>& extra = {});
 

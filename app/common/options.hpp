@@ -31,8 +31,8 @@ std::vector<Argument> split_arguments(const std::string& context, const std::vec
                                       std::span<const OptionUse> allowed, const std::string& help = "");
 
 struct Options {
-  std::string context;                  // the start of every message, "render: " or ""
-  std::vector<std::string> positional;  // MODEL (and bench's target)
+  std::string context;                                  // the start of every message, "render: " or ""
+  std::vector<std::string> positional;                  // MODEL (and bench's target)
   std::unordered_map<std::string, std::string> values;  // "--frame" -> "2" (the first, if repeated)
   // Every value of an option the command takes more than once ("--clip..." in its list).
   std::unordered_map<std::string, std::vector<std::string>> repeated;

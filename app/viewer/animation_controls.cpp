@@ -6,10 +6,8 @@ namespace skinlab::viewer {
 
 void change_clip(Player& player, int clip, const ClipTransition& transition) {
   // Paused, a fade would never run: the new clip shows at once.
-  if (transition.seconds > 0.0f && player.playing())
-    player.crossfade(clip, transition.seconds, transition.easing);
-  else
-    player.play(clip);
+  if (transition.seconds > 0.0f && player.playing()) player.crossfade(clip, transition.seconds, transition.easing);
+  else player.play(clip);
 }
 
 void advance_with_auto_blink(Player& player, AutoBlink& blink, const BlinkRig& rig, double seconds) {

@@ -31,8 +31,8 @@ void zoom_toward(gpu::OrbitCamera& c, float notches, glm::vec2 cursor_ndc, float
   // Distance over `factor`: offsets on that plane shrink by it, so moving the
   // target that share of the way keeps `under` where it projects.
   gpu::zoom(c, factor);
-  const float shrink = half_height > 0.0f ? c.distance * std::tan(0.5f * glm::radians(c.fov_y_degrees)) / half_height
-                                          : 1.0f;
+  const float shrink =
+      half_height > 0.0f ? c.distance * std::tan(0.5f * glm::radians(c.fov_y_degrees)) / half_height : 1.0f;
   c.target = under + (c.target - under) * shrink;
 }
 

@@ -2,11 +2,10 @@
 // Where a frame's time goes, for the panel: the pose (player and pose
 // evaluation), the skinning (the CPU path's skinning and buffer upload, or the GPU
 // path's joint upload), drawing (the rest of the scene's draw calls and the buffer
-// swap, where llvmpipe rasterizes and, with vsync, the wait for the display), the interface (events, ImGui's frame, the panel, its draw) and what is
-// left (other). The parts of a frame add up to its time by construction: `other`
-// is the frame's time less the parts measured. Each part is smoothed the same way
-// (an exponential moving average), so the smoothed parts add up to the smoothed
-// frame time too.
+// swap, where llvmpipe rasterizes and, with vsync, the wait for the display), the interface (events, ImGui's frame, the
+// panel, its draw) and what is left (other). The parts of a frame add up to its time by construction: `other` is the
+// frame's time less the parts measured. Each part is smoothed the same way (an exponential moving average), so the
+// smoothed parts add up to the smoothed frame time too.
 #include <array>
 
 namespace skinlab::viewer {

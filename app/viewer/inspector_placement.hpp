@@ -15,8 +15,8 @@ class ViewerApp;
 
 // The dock whose inspector rectangle (dock_windows of `in` at that dock: its last
 // size, or its bounds) covers the fewest cells of `model`. The panel's column costs
-// a tenth of the model's cells more (it takes room from the panel's controls); a dock whose rectangle holds `selection` (the picked joint's or vertex's
-// window point) is taken only when every dock's does; ties go to the first of
+// a tenth of the model's cells more (it takes room from the panel's controls); a dock whose rectangle holds `selection`
+// (the picked joint's or vertex's window point) is taken only when every dock's does; ties go to the first of
 // kInspectorDocks.
 InspectorDock choose_inspector_dock(const LayoutInput& in, const ScreenFootprint& model,
                                     std::optional<glm::vec2> selection);

@@ -21,7 +21,9 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void fail(const char* what) const { throw Error("JSON: " + std::string(what) + " at byte " + std::to_string(i_)); }
+  [[noreturn]] void fail(const char* what) const {
+    throw Error("JSON: " + std::string(what) + " at byte " + std::to_string(i_));
+  }
   void space() {
     while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\r' || s_[i_] == '\t')) ++i_;
   }

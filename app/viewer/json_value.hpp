@@ -13,7 +13,7 @@ struct JsonValue {
   bool boolean = false;
   double number = 0.0;
   std::string string;
-  std::vector<JsonValue> items;                        // array
+  std::vector<JsonValue> items;                            // array
   std::vector<std::pair<std::string, JsonValue>> members;  // object
 
   // The member called `key` of an object, or a null value.

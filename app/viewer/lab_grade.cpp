@@ -118,8 +118,8 @@ int run_capturing(const std::vector<std::string>& args, std::string& out, std::s
 void LabGrade::run() {
   try {
     std::string out, err;
-    const int status = run_capturing({program_beside_self("skinlab-cli", "SKINLAB_CLI"), "grade", "--lab", dir_, "--json"},
-                                     out, err, child_);
+    const int status = run_capturing(
+        {program_beside_self("skinlab-cli", "SKINLAB_CLI"), "grade", "--lab", dir_, "--json"}, out, err, child_);
     if (status == 0 || status == 1) {
       report_ = parse_grade_report(out);
     } else {
@@ -152,7 +152,8 @@ LabGradeReport parse_grade_report(const std::string& json) {
     g.got = q["got"].text();
     r.questions.push_back(std::move(g));
   }
-  if (doc["questions"].kind != JsonValue::Kind::array) throw Error("skinlab-cli grade --json: no questions in its report");
+  if (doc["questions"].kind != JsonValue::Kind::array)
+    throw Error("skinlab-cli grade --json: no questions in its report");
   return r;
 }
 

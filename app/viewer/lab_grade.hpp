@@ -13,9 +13,9 @@
 namespace skinlab::viewer {
 
 struct GradedQuestion {
-  std::string id;      // "Q18"
-  std::string status;  // pass | fail | not_started | crashed | timeout
-  std::string mistake, hint;  // the diagnosis, when the grader named one
+  std::string id;                                   // "Q18"
+  std::string status;                               // pass | fail | not_started | crashed | timeout
+  std::string mistake, hint;                        // the diagnosis, when the grader named one
   std::string case_name, input, at, expected, got;  // the smallest failing case
 };
 

@@ -41,7 +41,8 @@ constexpr QuestionScene kScenes[] = {
 }  // namespace
 
 bool apply_lab_question(ViewerApp& app, const std::string& id, float aspect) {
-  const auto* s = std::find_if(std::begin(kScenes), std::end(kScenes), [&](const QuestionScene& q) { return id == q.id; });
+  const auto* s =
+      std::find_if(std::begin(kScenes), std::end(kScenes), [&](const QuestionScene& q) { return id == q.id; });
   if (s == std::end(kScenes) || !app.lab()) return false;
   app.lab()->selected_question = id;
   CylinderParams params = app.cylinder_params();

@@ -122,9 +122,7 @@ void LabSession::poll() {
         others += (others.empty() ? "" : ", ") + q.id + " " + (q.mistake.empty() ? q.status : q.mistake);
       }
       report_lab_graded(last_grade_->passed, last_grade_->total, others);
-    }
-    else
-      report_lab_grade_failed(last_grade_error_);
+    } else report_lab_grade_failed(last_grade_error_);
   }
   if (!worker_) return;
   std::string answer;

@@ -31,9 +31,8 @@ Layout dock_windows(const LayoutInput& in) {
     // what was drawn last (within the bounds: beyond them it scrolls).
     const Rect b = inspector_bounds(in, in.inspector_dock);
     out.inspector_bounds = b;
-    const glm::vec2 size = in.inspector_size.x > 0.0f && in.inspector_size.y > 0.0f
-                               ? glm::min(in.inspector_size, b.size)
-                               : b.size;
+    const glm::vec2 size =
+        in.inspector_size.x > 0.0f && in.inspector_size.y > 0.0f ? glm::min(in.inspector_size, b.size) : b.size;
     glm::vec2 at = b.min;
     if (in.inspector_dock.column == InspectorDock::Column::right_edge) at.x = b.max().x - size.x;
     if (in.inspector_dock.bottom) at.y = b.max().y - size.y;
@@ -50,10 +49,8 @@ Rect inspector_bounds(const LayoutInput& in, InspectorDock dock) {
   const Layout l = dock_windows(closed);
   const float width = std::min({kInspectorMaxWidth, 0.45f * in.window.x, l.free.size.x});
   switch (dock.column) {
-    case InspectorDock::Column::right_edge:
-      return {{l.free.max().x - width, 0.0f}, {width, l.free.size.y}};
-    case InspectorDock::Column::beside_panel:
-      return {l.free.min, {width, l.free.size.y}};
+    case InspectorDock::Column::right_edge: return {{l.free.max().x - width, 0.0f}, {width, l.free.size.y}};
+    case InspectorDock::Column::beside_panel: return {l.free.min, {width, l.free.size.y}};
     case InspectorDock::Column::panel:
       return {{0.0f, (1.0f - kInspectorPanelShare) * l.panel.size.y},
               {l.panel.size.x, kInspectorPanelShare * l.panel.size.y}};

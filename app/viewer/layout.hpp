@@ -37,10 +37,10 @@ inline constexpr InspectorDock kInspectorDocks[] = {
 // Which windows are open, in a window of `window` units.
 struct LayoutInput {
   glm::vec2 window{0.0f};
-  bool panel = true;      // the panel (with it the timeline, lesson and inspector: H hides them all)
-  bool timeline = true;   // a model with a player
-  bool lesson = false;    // a lesson step is shown
-  bool inspector = false; // something is selected
+  bool panel = true;       // the panel (with it the timeline, lesson and inspector: H hides them all)
+  bool timeline = true;    // a model with a player
+  bool lesson = false;     // a lesson step is shown
+  bool inspector = false;  // something is selected
   InspectorDock inspector_dock{};
   glm::vec2 inspector_size{0.0f};  // as last drawn (its content's size); 0 x 0: as large as it may be
 };

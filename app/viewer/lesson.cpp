@@ -26,7 +26,7 @@ struct StepSetup {
   Subject subject = Subject::cylinder;
   CylinderWeights weights = CylinderWeights::linear;
   float band = CylinderParams{}.band;  // the smooth weights' band width
-  const char* clip = nullptr;  // null: the model's first clip
+  const char* clip = nullptr;          // null: the model's first clip
   bool bind = false;
   double frame = 0.0;
   bool playing = false;
@@ -74,13 +74,22 @@ const std::vector<Step>& steps() {
         "are what will let the tube bend later; a tube with only its two end rings could not. Vertex k of ring i, "
         "with radius r and length L:",
         "p(i, k) = (r cos(2 pi k / n),  r sin(2 pi k / n),  L i / (m - 1)),   r = 4,   L = 50"},
-       with([](StepSetup& s) { s.bind = true; s.show.wireframe = true; })},
+       with([](StepSetup& s) {
+         s.bind = true;
+         s.show.wireframe = true;
+       })},
       {{"bind-skeleton", "The bind skeleton", "Q7-Q8, Q11-Q12",
         "Three joints on the axis, at z = 0, 25 and 50, none rotated. Each joint's frame is stored relative to its "
         "parent: joint 1 sits 25 along z from joint 0, joint 2 another 25 from joint 1. Bones join each joint to "
         "its parent. L_j: joint j's local frame, a rotation q (a unit quaternion, 1 for none) and a translation t.",
         "L_1 = (q = 1, t = (0, 0, 25)),  L_2 = (q = 1, t = (0, 0, 25))"},
-       with([](StepSetup& s) { s.bind = true; s.show.mesh = false; s.show.wireframe = true; s.show.skeleton = true; s.show.joint_axes = true; })},
+       with([](StepSetup& s) {
+         s.bind = true;
+         s.show.mesh = false;
+         s.show.wireframe = true;
+         s.show.skeleton = true;
+         s.show.joint_axes = true;
+       })},
       {{"local-global", "Local and global frames", "Q9-Q10",
         "A local frame says where a joint is seen from its parent; the global frame says where it is in the world. "
         "Walking from the root down, each global frame G_j is the global frame of its parent p(j) composed with the "
@@ -88,17 +97,33 @@ const std::vector<Step>& steps() {
         "Click joint 1 or 2 to read L_j and G_j side by side: at key 2 joint 1 turns 60 degrees, and joint 2, "
         "unrotated locally, is carried along.",
         "G_j = G_p(j) L_j:   q_j = q_p q_l,   t_j = t_p + q_p t_l q_p*   (q_l, t_l: L_j's)"},
-       with([](StepSetup& s) { s.frame = 2.0; s.show.mesh = false; s.show.skeleton = true; s.show.joint_axes = true; s.show.bind_ghost = true; })},
+       with([](StepSetup& s) {
+         s.frame = 2.0;
+         s.show.mesh = false;
+         s.show.skeleton = true;
+         s.show.joint_axes = true;
+         s.show.bind_ghost = true;
+       })},
       {{"animated-skeleton", "The animated skeleton", "Q13-Q15",
         "The bend clip: four key poses k = 0 to 3, joint 1 turned by 0, 30, 60 and 90 degrees about x. The arrow "
         "keys step from key to key, Space plays them in a loop.",
         "L_1(k) = (rotation of 30 k degrees about x, (0, 0, 25)),  k = 0, 1, 2, 3"},
-       with([](StepSetup& s) { s.frame = 1.0; s.show.mesh = false; s.show.skeleton = true; s.show.joint_axes = true; })},
+       with([](StepSetup& s) {
+         s.frame = 1.0;
+         s.show.mesh = false;
+         s.show.skeleton = true;
+         s.show.joint_axes = true;
+       })},
       {{"rigid-weights", "Rigid weights", "Q16",
         "Each vertex p follows one joint: its weight w_j(p) is 1 for joint 0 below z = 25, 1 for joint 1 above. "
         "The colours show which joint owns each vertex.",
         "w_0(p) = 1 if z < L/2, else 0;   w_1 = 1 - w_0"},
-       with([](StepSetup& s) { s.weights = CylinderWeights::rigid; s.bind = true; s.show.colouring = C::weights; s.show.skeleton = true; })},
+       with([](StepSetup& s) {
+         s.weights = CylinderWeights::rigid;
+         s.bind = true;
+         s.show.colouring = C::weights;
+         s.show.skeleton = true;
+       })},
       {{"skinning", "Skinning", "Q17-Q19",
         "To move a vertex with its joint, first undo the joint's bind frame (bring the vertex into the joint's own "
         "frame), then apply the joint's current frame. B_j is joint j's bind (rest) global frame, G_j its current "
@@ -122,7 +147,11 @@ const std::vector<Step>& steps() {
         "Let joint 0's weight fall from 1 to 0 along the tube while joint 1's rises from 0 to 1: each vertex moves "
         "to the weighted average of where its joints would take it, and the tube bends smoothly.",
         "p = sum_j w_j S_j p0,   w_1 = z / L,  w_0 = 1 - w_1"},
-       with([](StepSetup& s) { s.frame = 2.0; s.show.colouring = C::weights; s.show.skeleton = true; })},
+       with([](StepSetup& s) {
+         s.frame = 2.0;
+         s.show.colouring = C::weights;
+         s.show.skeleton = true;
+       })},
       {{"heat-weights", "Weights without painting", "after Q20",
         "The cylinder's weights follow a rule; a cat's come with its files (left: the course's cat's were painted "
         "by an artist). Bone heat (Baran and Popovic 2007) computes them from the mesh and the skeleton alone "
@@ -147,31 +176,58 @@ const std::vector<Step>& steps() {
         "rotations by slerp along the shorter arc, so the animation runs continuously instead of jumping from key "
         "to key.",
         "t = (1 - a) t_k + a t_k+1,   q = slerp(q_k, q_k+1, a),   a = frame - k"},
-       with([](StepSetup& s) { s.frame = 1.5; s.playing = true; s.show.skeleton = true; })},
+       with([](StepSetup& s) {
+         s.frame = 1.5;
+         s.playing = true;
+         s.show.skeleton = true;
+       })},
       {{"cat-rest", "The cat at rest", "Q24",
         "The cat's mesh as modelled, undeformed: the rest (bind) geometry that every pose starts from.",
         "p = p0   (S_j = identity in the bind pose)"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.bind = true; })},
+       with([](StepSetup& s) {
+         s.subject = Subject::cat;
+         s.bind = true;
+       })},
       {{"cat-skeleton", "The cat's skeleton", "Q24",
         "The bind skeleton inside the rest mesh: each joint's bind frame B_j, read from the .skeleton file. Click "
         "a joint to see its frames.",
         "B_j = G_j in the bind pose"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.bind = true; s.show.mesh = false; s.show.wireframe = true; s.show.skeleton = true; })},
+       with([](StepSetup& s) {
+         s.subject = Subject::cat;
+         s.bind = true;
+         s.show.mesh = false;
+         s.show.wireframe = true;
+         s.show.skeleton = true;
+       })},
       {{"cat-animation", "The cat's animation", "Q24",
         "The skeleton alone, played from the clip's local frames: every joint's global frame is rebuilt from the "
         "root each frame.",
         "G_j(t) = G_p(j)(t) L_j(t)"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.playing = true; s.show.mesh = false; s.show.skeleton = true; s.show.bind_ghost = true; })},
+       with([](StepSetup& s) {
+         s.subject = Subject::cat;
+         s.playing = true;
+         s.show.mesh = false;
+         s.show.skeleton = true;
+         s.show.bind_ghost = true;
+       })},
       {{"cat-surface", "The cat's deformed surface", "Q24",
         "Now the surface follows the skeleton: each vertex blends the skinning frames of up to six joints, each "
         "with its weight w_j (the weights of a vertex add up to 1).",
         "p = sum_j w_j G_j B_j^-1 p0"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.playing = true; })},
+       with([](StepSetup& s) {
+         s.subject = Subject::cat;
+         s.playing = true;
+       })},
       {{"cat-weights", "The cat's weights", "Q25",
         "Each joint j has its colour colour_j; a vertex shows its joints' colours mixed by its weights w_j. Pick one "
         "joint in the panel's list to see its weight alone as a heat map.",
         "colour(p) = sum_j w_j colour_j"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.frame = 8.0; s.show.colouring = C::weights; s.show.skeleton = true; })},
+       with([](StepSetup& s) {
+         s.subject = Subject::cat;
+         s.frame = 8.0;
+         s.show.colouring = C::weights;
+         s.show.skeleton = true;
+       })},
       {{"blink", "The blink", "Q27",
         "The eyelids turn shut on top of whatever the cat plays: an additive layer on the eyelid joints, added to "
         "the clip's local frames before the global ones are built: the lid's frame from the clip, L_clip, is "
@@ -185,17 +241,27 @@ const std::vector<Step>& steps() {
        })},
       {{"gpu-cpu", "GPU against CPU", "Q28",
         "On the GPU the vertex shader does the blend: the J skinning matrices go up as a uniform array S, the "
-        "joints j_i and weights w_i ride with each vertex. The CPU path computes the same sum and uploads the vertices. Click a "
+        "joints j_i and weights w_i ride with each vertex. The CPU path computes the same sum and uploads the "
+        "vertices. Click a "
         "vertex: the inspector reads back what the GPU drew and shows its difference from the CPU's.",
         "uniform mat4 S[J];   p = sum_i w_i S[j_i] p0   (per vertex, in the shader)"},
-       with([](StepSetup& s) { s.subject = Subject::cat; s.frame = 8.0; s.show.skeleton = true; })},
+       with([](StepSetup& s) {
+         s.subject = Subject::cat;
+         s.frame = 8.0;
+         s.show.skeleton = true;
+       })},
       {{"lbs-dqs", "LBS against DQS", "beyond the sheet",
         "Averaging matrices is not a rotation: where joints twist apart, the linear blend pinches the surface into "
         "a candy wrapper (left: the twist clip at 180 degrees). Dual quaternion skinning (right) blends the frames "
         "as unit dual quaternions D_j and stays rigid, so the tube keeps its thickness. s_j = +1 or -1 puts every "
         "D_j on the same side as the first (their real parts' dot product >= 0), so the blend takes the short way.",
         "LBS: p = (sum w_j S_j) p0     DQS: p = normalize(sum s_j w_j D_j) p0"},
-       with([](StepSetup& s) { s.clip = "twist"; s.frame = 3.0; s.split = true; s.show.skeleton = true; })},
+       with([](StepSetup& s) {
+         s.clip = "twist";
+         s.frame = 3.0;
+         s.split = true;
+         s.show.skeleton = true;
+       })},
       {{"dqs-cor", "DQS against CoR", "beyond the sheet",
         "Dual quaternions turn a vertex rigidly about the joint, so at a bend the outer side keeps its rest "
         "distance from the joint and bulges out of the elbow. Optimized centres of rotation (Le and Hodgins 2016) "
@@ -280,8 +346,8 @@ int parse_lesson_step(const std::string& text) {
     if (number >= 1 && number <= lesson_step_count()) return number - 1;
     throw UsageError("--lesson " + text + ": the lesson has steps 1 to " + std::to_string(lesson_step_count()));
   }
-  throw UsageError("--lesson expects a step's number (1 to " + std::to_string(lesson_step_count()) +
-                   ") or name (" + lesson_step_names() + "), not '" + text + "'");
+  throw UsageError("--lesson expects a step's number (1 to " + std::to_string(lesson_step_count()) + ") or name (" +
+                   lesson_step_names() + "), not '" + text + "'");
 }
 
 namespace {
@@ -370,8 +436,8 @@ void close_up_on_eyelids(ViewerApp& app, float aspect) {
   if (skin_points.empty()) return;
   const glm::vec3 lids_at = compute_bounds(skin_points).center();
   const int head = m.skeleton.parents[static_cast<std::size_t>(lids[0])];
-  const glm::vec3 forward = head >= 0 ? lids_at - app.pose().global[static_cast<std::size_t>(head)].translation
-                                      : glm::vec3(0.0f, 0.0f, 1.0f);
+  const glm::vec3 forward =
+      head >= 0 ? lids_at - app.pose().global[static_cast<std::size_t>(head)].translation : glm::vec3(0.0f, 0.0f, 1.0f);
   const float yaw = glm::degrees(std::atan2(forward.x, forward.z)) + 30.0f;
   frame_close_up(app, joint_focus_points(m, std::move(skin_points)), {yaw, 10.0f}, kFocusMargin, aspect);
 }

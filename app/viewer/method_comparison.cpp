@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-
 namespace skinlab::viewer {
 
 ScreenMethods methods_on_screen(const ViewSettings& settings) {

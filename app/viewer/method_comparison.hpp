@@ -52,8 +52,8 @@ class MethodComparison {
   // last computation, so a playing clip costs a few computations a second; none
   // allocates once the model's first has (DeformationMeter).
   const DeformationMeasures& current(const Model& model, const Pose& pose, SkinningMethod method, int clip,
-                                     double frame, std::optional<float> section_height,
-                                     const CentresSource& centres, double now, double min_interval = 0.25);
+                                     double frame, std::optional<float> section_height, const CentresSource& centres,
+                                     double now, double min_interval = 0.25);
   // How many times over_clip computed (for the tests: once per model and clip).
   int computations() const { return computations_; }
 

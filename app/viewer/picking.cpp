@@ -92,7 +92,8 @@ SkinningMethod skin_as_drawn(const ViewerApp& app, SkinningMethod method, std::v
   const Model& m = *app.model();
   const Pose& pose = app.pose();
   const SkinningMethod shown = pose.dual_quaternions_valid ? method : SkinningMethod::linear_blend;
-  skin(m, pose, shown, positions, normals, nullptr, skinning_centres(app.centres_precompute().source(), m, pose, shown).get());
+  skin(m, pose, shown, positions, normals, nullptr,
+       skinning_centres(app.centres_precompute().source(), m, pose, shown).get());
   return shown;
 }
 
@@ -106,7 +107,8 @@ Selection pick_in_view(ViewerApp& app, glm::vec2 cursor, glm::vec2 window) {
   const auto views = app.views(glm::ivec2(window), count);
   const gpu::FrameSettings* view = &views[0];
   for (int i = 1; i < count; ++i)
-    if (cursor.x >= static_cast<float>(views[static_cast<std::size_t>(i)].origin.x)) view = &views[static_cast<std::size_t>(i)];
+    if (cursor.x >= static_cast<float>(views[static_cast<std::size_t>(i)].origin.x))
+      view = &views[static_cast<std::size_t>(i)];
   cursor.x -= static_cast<float>(view->origin.x);
   const glm::vec2 viewport(view->size);
   const Pose& pose = app.pose();
@@ -148,9 +150,7 @@ void print_selection(const ViewerApp& app) {
     inspect_vertex(*m, app.pose(), static_cast<std::size_t>(s.index), r,
                    centres ? std::span<const glm::vec3>(centres->centres) : std::span<const glm::vec3>());
     report_selected_vertex(s.index, reported_position(r, s.view_method));
-  }
-  else
-    report_selected_nothing();
+  } else report_selected_nothing();
 }
 
 }  // namespace skinlab::viewer

@@ -19,7 +19,8 @@ void ScreenFootprint::add_triangles(std::span<const glm::vec3> positions, std::s
     const glm::vec4 c = view_projection * glm::vec4(positions[i], 1.0f);
     in_front[i] = c.w > 1e-6f;
     if (!in_front[i]) continue;
-    screen[i] = view_origin + glm::vec2((c.x / c.w * 0.5f + 0.5f) * view_size.x, (0.5f - c.y / c.w * 0.5f) * view_size.y);
+    screen[i] =
+        view_origin + glm::vec2((c.x / c.w * 0.5f + 0.5f) * view_size.x, (0.5f - c.y / c.w * 0.5f) * view_size.y);
   }
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const std::uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
@@ -30,7 +31,9 @@ void ScreenFootprint::add_triangles(std::span<const glm::vec3> positions, std::s
 void ScreenFootprint::cover_triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
   // Cells (i, j) have centres ((i + 0.5) cell, (j + 0.5) cell): those inside the
   // triangle (either winding; on an edge counts) are covered.
-  const auto edge = [](glm::vec2 p, glm::vec2 q, glm::vec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
+  const auto edge = [](glm::vec2 p, glm::vec2 q, glm::vec2 r) {
+    return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+  };
   const float area = edge(a, b, c);
   if (area == 0.0f || !std::isfinite(area)) return;
   const float lo_x = std::min({a.x, b.x, c.x}), hi_x = std::max({a.x, b.x, c.x});
@@ -44,7 +47,8 @@ void ScreenFootprint::cover_triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
     for (int i = i0; i <= i1; ++i) {
       const glm::vec2 p((static_cast<float>(i) + 0.5f) * cell_, (static_cast<float>(j) + 0.5f) * cell_);
       if (sign * edge(a, b, p) < 0.0f || sign * edge(b, c, p) < 0.0f || sign * edge(c, a, p) < 0.0f) continue;
-      std::uint8_t& covered = cells_[static_cast<std::size_t>(j) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(i)];
+      std::uint8_t& covered =
+          cells_[static_cast<std::size_t>(j) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(i)];
       total_ += covered == 0;
       covered = 1;
     }
@@ -58,7 +62,8 @@ int ScreenFootprint::covered(const Rect& r) const {
   const int j1 = std::min(rows_ - 1, static_cast<int>(std::floor(r.max().y / cell_ - 0.5f)));
   int n = 0;
   for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) n += cells_[static_cast<std::size_t>(j) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(i)];
+    for (int i = i0; i <= i1; ++i)
+      n += cells_[static_cast<std::size_t>(j) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(i)];
   return n;
 }
 

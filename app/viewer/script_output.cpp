@@ -86,7 +86,9 @@ void report_allocations(int frames, std::uint64_t since_start, std::uint64_t las
 
 void report_lab_built(const std::string& dir, double seconds) { line("lab built %s in %.1f s", dir.c_str(), seconds); }
 void report_lab_build_failed(const std::string& first_error) { line("lab build failed: %s", first_error.c_str()); }
-void report_lab_fault(const char* function, const std::string& what) { line("lab fault %s: %s", function, what.c_str()); }
+void report_lab_fault(const char* function, const std::string& what) {
+  line("lab fault %s: %s", function, what.c_str());
+}
 void report_lab_worker(const std::string& what) { line("lab worker %s", what.c_str()); }
 void report_lab_error(int key, float alpha, double max_error, int above, int vertices) {
   line("lab error at key %d alpha %.3f: max %.6g on %d of %d vertices", key, static_cast<double>(alpha), max_error,

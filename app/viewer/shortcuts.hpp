@@ -7,8 +7,24 @@
 namespace skinlab::viewer {
 
 enum class Action {
-  none, play_pause, step_back, step_forward, blink, frame_model, reset_camera, screenshot, toggle_panel,
-  lesson_next, lesson_previous, escape, quit, help, view_front, view_side, view_top, view_three_quarter,
+  none,
+  play_pause,
+  step_back,
+  step_forward,
+  blink,
+  frame_model,
+  reset_camera,
+  screenshot,
+  toggle_panel,
+  lesson_next,
+  lesson_previous,
+  escape,
+  quit,
+  help,
+  view_front,
+  view_side,
+  view_top,
+  view_three_quarter,
 };
 
 // One key event as GLFW's key callback reports it.
@@ -19,11 +35,11 @@ struct KeyEvent {
 };
 
 struct Shortcut {
-  int key;             // GLFW_KEY_*; 0 for a mouse row (help text only)
-  int mods;            // GLFW_MOD_* that must be held (Shift, Control)
-  bool repeats;        // also on the system's key-repeat events
+  int key;       // GLFW_KEY_*; 0 for a mouse row (help text only)
+  int mods;      // GLFW_MOD_* that must be held (Shift, Control)
+  bool repeats;  // also on the system's key-repeat events
   Action action;
-  const char* keys;    // as the help shows it
+  const char* keys;  // as the help shows it
   const char* does;
 };
 

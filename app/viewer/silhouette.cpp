@@ -21,13 +21,15 @@ Silhouette::Silhouette(std::span<const glm::vec3> rest, std::span<const std::uin
   sides.reserve(triangles_.size());
   for (std::size_t t = 0; t + 2 < triangles_.size(); t += 3)
     for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = triangles_[t + static_cast<std::size_t>(k)], b = triangles_[t + static_cast<std::size_t>((k + 1) % 3)];
+      const std::uint32_t a = triangles_[t + static_cast<std::size_t>(k)],
+                          b = triangles_[t + static_cast<std::size_t>((k + 1) % 3)];
       const std::uint32_t wa = weld[a], wb = weld[b];
       if (wa == wb) continue;  // a degenerate edge
       sides.push_back({std::min(wa, wb), std::max(wa, wb), a, b, static_cast<std::int32_t>(t / 3)});
     }
-  std::sort(sides.begin(), sides.end(),
-            [](const Side& x, const Side& y) { return std::tie(x.lo, x.hi, x.triangle) < std::tie(y.lo, y.hi, y.triangle); });
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
+    return std::tie(x.lo, x.hi, x.triangle) < std::tie(y.lo, y.hi, y.triangle);
+  });
   for (std::size_t i = 0; i < sides.size();) {
     std::size_t j = i + 1;
     while (j < sides.size() && sides[j].lo == sides[i].lo && sides[j].hi == sides[i].hi) ++j;

@@ -30,8 +30,8 @@ class Silhouette {
 
  private:
   struct Edge {
-    std::uint32_t a, b;    // vertex indices (as given: the positions read are theirs)
-    std::int32_t t0, t1;   // the triangles on either side; t1 = -1 on a hole's edge
+    std::uint32_t a, b;   // vertex indices (as given: the positions read are theirs)
+    std::int32_t t0, t1;  // the triangles on either side; t1 = -1 on a hole's edge
   };
   std::vector<std::uint32_t> triangles_;
   std::vector<Edge> edges_;

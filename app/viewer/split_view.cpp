@@ -32,7 +32,8 @@ const SplitSettingInfo& split_setting_info(SplitSetting setting) {
   return kSplitSettings[0];
 }
 
-void split_half_label(SplitSetting differs, const ViewHalf& drawn, const ViewHalf& wanted, char* out, std::size_t size) {
+void split_half_label(SplitSetting differs, const ViewHalf& drawn, const ViewHalf& wanted, char* out,
+                      std::size_t size) {
   switch (differs) {
     case SplitSetting::method:
       std::snprintf(out, size, "%s (%s)%s", skinning_method_title(drawn.method), skinning_method_name(drawn.method),
@@ -44,9 +45,7 @@ void split_half_label(SplitSetting differs, const ViewHalf& drawn, const ViewHal
         std::snprintf(out, size, "%s weights, until %s is ready", weight_set_name(drawn.weights),
                       weight_set_name(wanted.weights));
       return;
-    case SplitSetting::lab:
-      std::snprintf(out, size, "%s", drawn.lab_side == 0 ? "yours" : "reference");
-      return;
+    case SplitSetting::lab: std::snprintf(out, size, "%s", drawn.lab_side == 0 ? "yours" : "reference"); return;
   }
 }
 

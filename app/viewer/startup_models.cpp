@@ -13,7 +13,7 @@ namespace {
 std::optional<ModelTextures> read_first_model(std::vector<ModelSlot>& slots, ViewerApp::BackgroundLoading loading) {
   for (ModelSlot& slot : slots) {
     if (load_cancelled() || ViewerApp::reads_in_background(slot, loading)) return std::nullopt;
-    load_if_untried(slot);  // make_slots read the project's cat already
+    load_if_untried(slot);      // make_slots read the project's cat already
     if (!slot.model) continue;  // apply_start says why, and goes on to the next
     try {
       return load_model_textures(*slot.model);

@@ -29,7 +29,7 @@ class StartupModels {
   StartupModels& operator=(const StartupModels&) = delete;
 
   struct Ready {
-    std::vector<ModelSlot> slots;          // for ViewerApp's constructor
+    std::vector<ModelSlot> slots;           // for ViewerApp's constructor
     std::optional<ModelTextures> textures;  // the first loaded slot's, for ViewerApp::use_decoded_textures
   };
   // Waits for the worker; once. Rethrows what escaped it.

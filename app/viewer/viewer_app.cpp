@@ -66,9 +66,9 @@ int ViewerApp::insert_slot(int index, std::unique_ptr<ModelSlot> slot) {
 }
 
 ViewerApp::~ViewerApp() {
-  weighted_ = {};         // before the renderer, while the context is current
+  weighted_ = {};  // before the renderer, while the context is current
   render_model_.reset();
-  loading_.reset();       // cancels, and waits for the workers before the slots go
+  loading_.reset();  // cancels, and waits for the workers before the slots go
   cancelled_loads_.clear();
 }
 
@@ -77,9 +77,7 @@ const Model* ViewerApp::model() const {
   return rm ? &rm->model() : nullptr;
 }
 
-const gpu::RenderModel* ViewerApp::render_model() const {
-  return drawn_render_model(drawn_halves().halves[0].weights);
-}
+const gpu::RenderModel* ViewerApp::render_model() const { return drawn_render_model(drawn_halves().halves[0].weights); }
 
 gpu::RenderModel* ViewerApp::render_model() { return drawn_render_model(drawn_halves().halves[0].weights); }
 
@@ -194,8 +192,9 @@ void ViewerApp::cancel_loading() {
 }
 
 std::size_t ViewerApp::cancelled_loads_running() const {
-  return static_cast<std::size_t>(std::count_if(cancelled_loads_.begin(), cancelled_loads_.end(),
-                                                [](const std::unique_ptr<BackgroundLoad>& l) { return !l->finished(); }));
+  return static_cast<std::size_t>(
+      std::count_if(cancelled_loads_.begin(), cancelled_loads_.end(),
+                    [](const std::unique_ptr<BackgroundLoad>& l) { return !l->finished(); }));
 }
 
 void ViewerApp::poll_loading(float aspect) {
@@ -215,7 +214,8 @@ void ViewerApp::poll_loading(float aspect) {
   if (!slot.model) {  // the panel lists the error; the current model stays
     std::fprintf(stderr, "skinlab: %s\n", slot.error.c_str());
     for (int next = index + 1; current_ < 0 && next < slot_count(); ++next)
-      if (!slots_[static_cast<std::size_t>(next)]->tried) return select_in_background(next, aspect);  // the start-up: the first model that loads
+      if (!slots_[static_cast<std::size_t>(next)]->tried)
+        return select_in_background(next, aspect);  // the start-up: the first model that loads
     return;
   }
   loaded_textures_ = std::move(result.textures);
@@ -271,10 +271,8 @@ void ViewerApp::replace_current_model(int index, float aspect, const std::functi
 
 void ViewerApp::update(double seconds) {
   if (!player_) return;
-  if (script_)
-    script_->advance(seconds);
-  else
-    advance_with_auto_blink(*player_, animation_.auto_blink, blink_rig_, seconds);
+  if (script_) script_->advance(seconds);
+  else advance_with_auto_blink(*player_, animation_.auto_blink, blink_rig_, seconds);
   if (settings_.bind_pose) {
     evaluate_bind_pose(player_->model(), pose_);
   } else if (script_) {
@@ -397,8 +395,9 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* mod
     const lab_host::LabPose& answer = *lab_->pose();
     // The student's half on the GPU path: what the student's shader computed, when there is one.
     const bool gpu_path = lab_side == 0 && lab_gpu_drawn_ && frame.display.skinning == gpu::Skinning::gpu;
-    const std::vector<glm::vec3>& positions =
-        gpu_path ? lab_gpu_positions_ : lab_side == 0 ? answer.student.positions : answer.reference.positions;
+    const std::vector<glm::vec3>& positions = gpu_path        ? lab_gpu_positions_
+                                              : lab_side == 0 ? answer.student.positions
+                                                              : answer.reference.positions;
     const std::vector<glm::vec3>& normals = gpu_path ? lab_gpu_normals_ : side.normals;
     const bool error_view = lab_side == 0 && settings_.lab_error_view && lab_error_model_;
     renderer_->draw_model_deformed(error_view ? *lab_error_model_ : *render_model_, side.pose, positions, normals);
@@ -522,7 +521,8 @@ void ViewerApp::take_lab_pose() {
     const lab_host::LabPose::Side& answer = s == 0 ? p.student : p.reference;
     LabSide& side = lab_sides_[static_cast<std::size_t>(s)];
     side.pose.resize(m.joint_count());
-    for (std::size_t j = 0; j < answer.global.size(); ++j) side.pose.global[j] = {answer.global[j].rotation, answer.global[j].translation};
+    for (std::size_t j = 0; j < answer.global.size(); ++j)
+      side.pose.global[j] = {answer.global[j].rotation, answer.global[j].translation};
     side.normals = compute_vertex_normals(answer.positions, m.mesh.indices);  // the sheet's fill_normal after skinning
   }
   lab_skeletons_differ_ = false;

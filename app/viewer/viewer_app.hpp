@@ -285,7 +285,7 @@ class ViewerApp {
   glm::vec2 window_units_{0.0f};
   float panel_cover_ = 0.0f;
   InspectorDock inspector_dock_;
-  std::optional<glm::vec2> inspector_at_;  // the selection's window point when it was placed
+  std::optional<glm::vec2> inspector_at_;       // the selection's window point when it was placed
   std::array<glm::vec2, 3> inspector_sizes_{};  // by Selection::Kind; 0 x 0 until drawn
   PathTiming gpu_timing_, cpu_timing_;
   double skinning_seconds_last_render_ = 0.0;
@@ -295,10 +295,10 @@ class ViewerApp {
   std::unique_ptr<gpu::Renderer> renderer_;
   std::unique_ptr<BackgroundLoad> loading_;
   std::vector<std::unique_ptr<BackgroundLoad>> cancelled_loads_;  // dropped once their workers finish
-  std::optional<ModelTextures> loaded_textures_;  // a finished load's, for the select() that uploads it
-  std::optional<gpu::RenderModel> render_model_;  // the slot's model, with its own weights
+  std::optional<ModelTextures> loaded_textures_;                  // a finished load's, for the select() that uploads it
+  std::optional<gpu::RenderModel> render_model_;                  // the slot's model, with its own weights
   ModelTextures textures_;  // render_model_'s, decoded: the weighted copies' uploads
-  struct WeightedModel {     // the current model with one computed weight set
+  struct WeightedModel {    // the current model with one computed weight set
     std::unique_ptr<Model> model;
     std::optional<gpu::RenderModel> render;
     bool failed = false;  // its upload threw (said on stderr once)
@@ -323,7 +323,7 @@ class ViewerApp {
     Pose pose;
     std::vector<glm::vec3> normals;
   };
-  std::array<LabSide, 2> lab_sides_;  // [0] the student's, [1] the reference's
+  std::array<LabSide, 2> lab_sides_;                 // [0] the student's, [1] the reference's
   std::optional<gpu::RenderModel> lab_error_model_;  // the model again, its weights the errors' colours
   SkinWeights lab_heat_;
   // The GPU path's: the student's program, the student's mesh and weights, the
@@ -334,7 +334,7 @@ class ViewerApp {
   gpu::FeedbackBuffers lab_feedback_;
   std::vector<glm::vec3> lab_gpu_positions_, lab_gpu_normals_;
   std::vector<glm::mat4> lab_matrices_;
-  bool lab_gpu_drawn_ = false;  // lab_gpu_* hold the last pose's
+  bool lab_gpu_drawn_ = false;         // lab_gpu_* hold the last pose's
   bool lab_skeletons_differ_ = false;  // a joint of the student's is not where the reference's is
   void take_lab_shader();
   void take_lab_scene(float aspect);

@@ -49,7 +49,8 @@ constexpr ViewerOption kViewerOptions[] = {
      }},
     {"--cor-sigma", [](const std::string& v, ViewerArgs& a) { a.view.cor_sigma = parse_cor_sigma(v); }},
     {"--print-frames", [](const std::string&, ViewerArgs& a) { a.print_frames = true; }},
-    {"--min-frame-ms", [](const std::string& v, ViewerArgs& a) { a.min_frame_ms = parse_integer("--min-frame-ms", v, 0); }},
+    {"--min-frame-ms",
+     [](const std::string& v, ViewerArgs& a) { a.min_frame_ms = parse_integer("--min-frame-ms", v, 0); }},
     {"--heat",
      [](const std::string& v, ViewerArgs& a) {
        a.heat_joint = v;  // resolved once the model is loaded
@@ -85,7 +86,6 @@ constexpr ViewerOption kViewerOptions[] = {
     {"--help", [](const std::string&, ViewerArgs& a) { a.help = true; }},
     {"--man", [](const std::string&, ViewerArgs& a) { a.man = true; }},
 };
-
 
 // A file option for `target`, once per MODEL.
 void set_file(ModelRequest& target, const std::string& option, const std::string& value) {
@@ -156,7 +156,8 @@ std::vector<OptionUse> viewer_options() {
         "the lab mode: the cylinder drawn by the student's own functions in DIR beside the reference's, "
         "rebuilt as its files are saved (docs/lab.md)";
     use_in(u, "--question").meaning = "with --lab: start on question Q's scene (Q3 to Q28) and its diagnosis";
-    use_in(u, "--fps").meaning = "a fixed time step: each frame moves the animation on by 1/N s (without it: the clock)";
+    use_in(u, "--fps").meaning =
+        "a fixed time step: each frame moves the animation on by 1/N s (without it: the clock)";
     return u;
   }();
   return uses;
@@ -187,7 +188,8 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
     if (weights.computed && r.model != "cylinder") r.weights = own_weights_or(*weights.computed, a.weights_cache);
   }
   if (options.has("--split-methods") && options.has("--split-weights"))
-    throw UsageError("--split-methods and --split-weights both choose what the split view's halves differ in: give one");
+    throw UsageError(
+        "--split-methods and --split-weights both choose what the split view's halves differ in: give one");
   refuse_with_script(options);  // as in skinlab-cli: the script chooses the pose
   for (const ViewerOption& o : kViewerOptions)
     if (options.has(o.name)) o.apply(options.get(o.name), a);

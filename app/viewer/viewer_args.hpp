@@ -32,9 +32,9 @@ struct ViewerArgs {
   float blink = 0.0f;      // --blink AMOUNT: eyelids held that far shut, 0 open to 1 closed
   // --bind: start in the bind pose (in `view`).
   int width = 1280, height = 800;  // --size WxH, in screen units
-  int frames = -1;          // --frames N: run N frames, then exit 0 (< 0: until closed)
-  std::string screenshot;   // --screenshot FILE: the last frame as PNG
-  int lesson = 0;           // --lesson NAME|N: start at that step of the lesson (1-based; 0: no lesson)
+  int frames = -1;                 // --frames N: run N frames, then exit 0 (< 0: until closed)
+  std::string screenshot;          // --screenshot FILE: the last frame as PNG
+  int lesson = 0;                  // --lesson NAME|N: start at that step of the lesson (1-based; 0: no lesson)
   // --select joint:NAME|INDEX or vertex:INDEX: start with it in the inspector, as a click would.
   std::string select;
   // --script FILE: a timeline script (skinlab-cli's format) plays on the first model.

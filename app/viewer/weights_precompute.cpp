@@ -28,8 +28,8 @@ const WeightsPrecompute::Result* WeightsPrecompute::find(const Known& known) con
 
 void WeightsPrecompute::keep(Result result, const std::string& label) {
   if (results_.size() == kResultsKept) results_.erase(results_.begin());
-  events_.push_back({result.weights ? Event::Kind::ready : Event::Kind::failed, result.known.method, label,
-                     result.error});
+  events_.push_back(
+      {result.weights ? Event::Kind::ready : Event::Kind::failed, result.known.method, label, result.error});
   results_.push_back(std::move(result));
 }
 
@@ -52,7 +52,7 @@ std::shared_ptr<const ComputedWeights> WeightsPrecompute::ready(const Model& mod
                                                                 const std::string& label) {
   const Known known = known_of(model, method);
   if (const Result* r = find(known)) return r->weights;
-  if (worker_.joinable()) return nullptr;  // under way (for this model or another: then this one next)
+  if (worker_.joinable()) return nullptr;          // under way (for this model or another: then this one next)
   if (auto found = cache_->find(model, method)) {  // computed on load (a mesh without weights of its own)
     keep({known, found, {}}, label);
     return found;

@@ -92,7 +92,7 @@ class DeformationMeter {
   std::vector<std::uint32_t> weld_;
   std::vector<LengthEdge> edges_;  // distinct, of non-zero rest length, in mean_relative_edge_change's order
   std::vector<std::pair<std::uint32_t, std::uint32_t>> loop_vertices_;  // (vertex, loop), as first met
-  std::vector<CapEdge> caps_;      // the boundary edges, in enclosed_volume's order
+  std::vector<CapEdge> caps_;  // the boundary edges, in enclosed_volume's order
   std::vector<glm::dvec3> loop_sum_;
   std::vector<double> loop_count_;
   double rest_volume_ = 0.0;

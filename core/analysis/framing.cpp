@@ -50,7 +50,8 @@ class FramingBuilder {
       : stride_(std::max<std::size_t>(1, model.mesh.vertex_count() / 1500)), boxes_(joint_boxes(model)) {
     framing_.rest = compute_bounds(model.mesh.positions);
     framing_.motion = framing_.rest;
-    for (std::size_t v = 0; v < model.mesh.positions.size(); v += stride_) framing_.points.push_back(model.mesh.positions[v]);
+    for (std::size_t v = 0; v < model.mesh.positions.size(); v += stride_)
+      framing_.points.push_back(model.mesh.positions[v]);
     keep_joints(model.bind_global);
   }
   // The skeleton is drawn too (and is all there is to see of a motion capture):

@@ -72,10 +72,10 @@ struct MethodPosition {
 
 struct VertexReport {
   std::size_t vertex = 0;
-  glm::vec3 rest{0.0f};  // p0
+  glm::vec3 rest{0.0f};                      // p0
   std::vector<InfluenceNumbers> influences;  // the non-zero weights, in slot order
-  bool palette_valid = false;  // the pose's dual quaternion palette is (Pose::dual_quaternions_valid)
-  bool has_centre = false;     // the vertex's centre of rotation p* was given
+  bool palette_valid = false;                // the pose's dual quaternion palette is (Pose::dual_quaternions_valid)
+  bool has_centre = false;                   // the vertex's centre of rotation p* was given
   glm::vec3 centre{0.0f};
   // Each method's position of p0 (skinning_method.hpp's skin_point): linear
   // blend's, sum_j w_j S_j p0 (skin_vertex), always; a method that needs the

@@ -287,8 +287,7 @@ void Player::add_clip_layer(int clip, float weight) {
   layer.order = layer_count_++;
 }
 
-void Player::add_delta_layer(std::span<const RigidFrame> delta, double seconds, LayerCurve curve,
-                             const void* context) {
+void Player::add_delta_layer(std::span<const RigidFrame> delta, double seconds, LayerCurve curve, const void* context) {
   assert(delta.size() == bind_local_.size() && curve != nullptr);
   Layer& layer = free_layer();
   layer.active = seconds > 0.0;

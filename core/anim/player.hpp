@@ -87,8 +87,7 @@ class Player {
   // Delta layer: pose_j * scale(delta_j, curve(context, t)) for t in
   // [0, seconds); `delta` has one frame per joint and is copied. Joints whose
   // delta is exactly the identity are left alone.
-  void add_delta_layer(std::span<const RigidFrame> delta, double seconds, LayerCurve curve,
-                       const void* context);
+  void add_delta_layer(std::span<const RigidFrame> delta, double seconds, LayerCurve curve, const void* context);
   // The blink (core/anim/blink.hpp) as a delta layer: rig.closed scaled by
   // blink_weight over kBlinkSeconds. False, and nothing started, for an empty
   // rig. The rig is copied: it need not outlive the call.
@@ -162,11 +161,11 @@ class Player {
   Fade fade_;
   std::array<Layer, kMaxLayers> layers_;
   long layer_count_ = 0;
-  std::vector<RigidFrame> bind_local_;  // shown when no clip plays
-  std::vector<RigidFrame> scratch_;     // a fade's outgoing pose
-  std::vector<RigidFrame> snapshot_;    // the held pose a fade-during-a-fade starts from
-  std::vector<RigidFrame> layer_key_;   // a clip layer's sample
-  std::vector<RigidFrame> layer_ref_;   // and its first frame, the reference
+  std::vector<RigidFrame> bind_local_;                     // shown when no clip plays
+  std::vector<RigidFrame> scratch_;                        // a fade's outgoing pose
+  std::vector<RigidFrame> snapshot_;                       // the held pose a fade-during-a-fade starts from
+  std::vector<RigidFrame> layer_key_;                      // a clip layer's sample
+  std::vector<RigidFrame> layer_ref_;                      // and its first frame, the reference
   std::vector<glm::vec3> scratch_scale_, snapshot_scale_;  // scaled models only
 };
 

@@ -10,9 +10,9 @@ namespace skinlab {
 
 struct Pose {
   std::vector<RigidFrame> local;
-  std::vector<RigidFrame> global;   // T_j (for a scaled model: its rotation and position)
-  std::vector<glm::mat4> skinning;  // S_j = T_j B_j^-1
-  std::vector<glm::vec3> scale;     // local scales, used when the model has_scale
+  std::vector<RigidFrame> global;        // T_j (for a scaled model: its rotation and position)
+  std::vector<glm::mat4> skinning;       // S_j = T_j B_j^-1
+  std::vector<glm::vec3> scale;          // local scales, used when the model has_scale
   std::vector<glm::mat4> global_matrix;  // T_j with scale, used when the model has_scale
   // S_j as dual quaternions (with their uniform scale), computed once per pose by
   // finish_pose / evaluate_bind_pose; valid only where the model in this pose can

@@ -18,7 +18,8 @@ Model make_synthetic_skeleton(int joints, int keys) {
     m.skeleton.parents[u] = j == 0 ? -1 : (j - 1) / 2;
     m.skeleton.names[u] = "joint" + std::to_string(j);
     const glm::vec3 up(0.0f, 1.0f, 0.0f);
-    m.bind_global[u].translation = j == 0 ? glm::vec3(0.0f) : m.bind_global[static_cast<std::size_t>((j - 1) / 2)].translation + up;
+    m.bind_global[u].translation =
+        j == 0 ? glm::vec3(0.0f) : m.bind_global[static_cast<std::size_t>((j - 1) / 2)].translation + up;
   }
   compute_inverse_bind(m);
   Clip clip;

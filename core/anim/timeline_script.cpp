@@ -41,9 +41,7 @@ double timeline_duration(const TimelineScript& script, const Model& model) {
         clip = e.clip_index;
         if (playing && speed != 0.0) busy_until = std::max(busy_until, e.time + e.value / std::abs(speed));
         break;
-      case TimelineCommand::blink:
-        busy_until = std::max(busy_until, e.time + kBlinkSeconds);
-        break;
+      case TimelineCommand::blink: busy_until = std::max(busy_until, e.time + kBlinkSeconds); break;
       case TimelineCommand::layer:
         if (e.clip_index >= 0)
           busy_until = std::max(busy_until, e.time + model.clips[static_cast<std::size_t>(e.clip_index)].duration());
@@ -76,7 +74,10 @@ std::string timeline_frame_name(long index, long count) {
 }
 
 Timeline::Timeline(const Model& model, const TimelineScript& script, const BlinkRig* blink)
-    : script_(&script), blink_(blink ? *blink : BlinkRig{}), player_(model), duration_(timeline_duration(script, model)) {}
+    : script_(&script),
+      blink_(blink ? *blink : BlinkRig{}),
+      player_(model),
+      duration_(timeline_duration(script, model)) {}
 
 void Timeline::apply(const TimelineEvent& e) {
   switch (e.command) {

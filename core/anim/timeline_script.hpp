@@ -27,7 +27,7 @@ struct TimelineEvent {
   double time = 0.0;  // seconds on the script's clock
   int line = 0;       // 1-based, for messages
   TimelineCommand command = TimelineCommand::play;
-  std::string clip;   // play, crossfade, layer
+  std::string clip;     // play, crossfade, layer
   int clip_index = -1;  // filled by bind_timeline
   double value = 0.0;   // crossfade seconds, layer weight, speed, seek seconds or frame
   Easing easing = Easing::linear;

@@ -23,17 +23,18 @@ namespace {
 
 std::string lowercase_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
 // Formats that hold meshes (or heights) and never bones: named in their refusal.
 const char* format_without_skeleton(const std::string& ext) {
   static const std::pair<const char*, const char*> kFormats[] = {
-      {".off", "OFF"},   {".ply", "PLY"},      {".stl", "STL"},   {".nff", "NFF"},   {".enff", "NFF"},
-      {".raw", "RAW"},   {".ac", "AC3D"},      {".acc", "AC3D"},  {".ac3d", "AC3D"}, {".dxf", "DXF"},
-      {".ifc", "IFC"},   {".ifczip", "IFC"},   {".3mf", "3MF"},   {".amf", "AMF"},   {".xgl", "XGL"},
-      {".zgl", "XGL"},   {".stp", "STEP"},     {".step", "STEP"}, {".ter", "Terragen"}, {".hmp", "HMP"}};
+      {".off", "OFF"}, {".ply", "PLY"},    {".stl", "STL"},   {".nff", "NFF"},      {".enff", "NFF"},
+      {".raw", "RAW"}, {".ac", "AC3D"},    {".acc", "AC3D"},  {".ac3d", "AC3D"},    {".dxf", "DXF"},
+      {".ifc", "IFC"}, {".ifczip", "IFC"}, {".3mf", "3MF"},   {".amf", "AMF"},      {".xgl", "XGL"},
+      {".zgl", "XGL"}, {".stp", "STEP"},   {".step", "STEP"}, {".ter", "Terragen"}, {".hmp", "HMP"}};
   for (const auto& [e, name] : kFormats)
     if (ext == e) return name;
   return nullptr;
@@ -41,14 +42,15 @@ const char* format_without_skeleton(const std::string& ext) {
 
 // The formats handed to assimp: those that carry skinned meshes (each has a sample
 // in Debian's assimp models). Anything else is refused before assimp reads it.
-constexpr const char* kSkinnedFormats[] = {".gltf", ".glb", ".fbx", ".dae", ".x",    ".md5mesh",
-                                           ".smd",  ".ms3d", ".b3d", ".iqm"};
+constexpr const char* kSkinnedFormats[] = {".gltf",    ".glb", ".fbx",  ".dae", ".x",
+                                           ".md5mesh", ".smd", ".ms3d", ".b3d", ".iqm"};
 bool skinned_format(const std::string& ext) {
   for (const char* e : kSkinnedFormats)
     if (ext == e) return true;
   return false;
 }
-constexpr const char* kFormatList = "glTF (.gltf, .glb), FBX, Collada (.dae), DirectX .x, .md5mesh, .smd, .ms3d, .b3d, .iqm";
+constexpr const char* kFormatList =
+    "glTF (.gltf, .glb), FBX, Collada (.dae), DirectX .x, .md5mesh, .smd, .ms3d, .b3d, .iqm";
 
 }  // namespace
 
@@ -65,18 +67,18 @@ void check_importable(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
   const std::string ext = lowercase_extension(path);
   if (const char* format = format_without_skeleton(ext))
-    throw Error(path + ": the " + format + " format holds no skeleton (a skinned model needs bones: " + kFormatList + ")");
-  if (!skinned_format(ext))
-    throw Error(path + ": not a format Skinlab imports (" + kFormatList + ")");
+    throw Error(path + ": the " + format + " format holds no skeleton (a skinned model needs bones: " + kFormatList +
+                ")");
+  if (!skinned_format(ext)) throw Error(path + ": not a format Skinlab imports (" + kFormatList + ")");
 }
 
 struct ChildReply {
-  std::string bytes;           // the progress frames, then the reply
+  std::string bytes;            // the progress frames, then the reply
   std::size_t reply_start = 0;  // past the progress frames read so far
   bool in_reply = false;        // a byte that is no progress frame has come
   bool timed_out = false;
   bool cancelled = false;  // by this thread's LoadControl (load_control.hpp)
-  int status = 0;  // waitpid's
+  int status = 0;          // waitpid's
 };
 
 // The child's progress frames at the head of what it sent so far, to this
@@ -96,7 +98,8 @@ ChildReply await_child(pid_t pid, int fd) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2 * import_cpu_limit_s() + 5);
   char buffer[1 << 16];
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0 || load_cancelled()) {
       (left.count() <= 0 ? r.timed_out : r.cancelled) = true;
       kill(pid, SIGKILL);

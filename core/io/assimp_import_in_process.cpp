@@ -88,7 +88,7 @@ struct Nodes {
   std::vector<int> parent;
   std::vector<glm::mat4> world;
   std::unordered_map<std::string, std::vector<int>> by_name;  // every node of each name, depth-first
-  std::unordered_map<const aiNode*, int> index;                // by identity
+  std::unordered_map<const aiNode*, int> index;               // by identity
 };
 
 Nodes flatten(const aiNode* root) {
@@ -117,7 +117,8 @@ std::string join(const std::vector<std::string>& names) {
 
 class Importer {
  public:
-  Importer(const std::string& path, const aiScene& scene) : path_(path), scene_(scene), nodes_(flatten(scene.mRootNode)) {}
+  Importer(const std::string& path, const aiScene& scene)
+      : path_(path), scene_(scene), nodes_(flatten(scene.mRootNode)) {}
 
   Model run() {
     model_.name = path_;
@@ -194,7 +195,8 @@ class Importer {
         int best = named.front();
         float best_err = INFINITY;
         for (const int c : named) {
-          const float err = matrix_distance(nodes_.world[static_cast<std::size_t>(c)] * to_glm(bone->mOffsetMatrix), target);
+          const float err =
+              matrix_distance(nodes_.world[static_cast<std::size_t>(c)] * to_glm(bone->mOffsetMatrix), target);
           if (err < best_err) best_err = err, best = c;
         }
         bind(*bone, best, named, "by its bind pose");
@@ -255,7 +257,8 @@ class Importer {
         const int i = node_of(*scene_.mMeshes[m]->mBones[b]);
         if (i < 0) continue;  // reported with its weights
         lca = lca < 0 ? i : common_ancestor(lca, i);
-        for (int k = i; k >= 0 && !included[static_cast<std::size_t>(k)]; k = nodes_.parent[static_cast<std::size_t>(k)])
+        for (int k = i; k >= 0 && !included[static_cast<std::size_t>(k)];
+             k = nodes_.parent[static_cast<std::size_t>(k)])
           included[static_cast<std::size_t>(k)] = 1;
       }
     if (lca < 0) fail("no bones (a skinned model needs a mesh with bone weights on nodes of its hierarchy)");
@@ -289,7 +292,8 @@ class Importer {
     joint_of_node_.assign(n, -1);
     const auto place = [&](int i) {
       std::vector<int> chain;  // i and its ancestors not yet placed, up to the root joint
-      for (int k = i; k >= 0 && included[static_cast<std::size_t>(k)] && joint_of_node_[static_cast<std::size_t>(k)] < 0;
+      for (int k = i;
+           k >= 0 && included[static_cast<std::size_t>(k)] && joint_of_node_[static_cast<std::size_t>(k)] < 0;
            k = nodes_.parent[static_cast<std::size_t>(k)])
         chain.push_back(k);
       for (auto it = chain.rbegin(); it != chain.rend(); ++it) add_joint(*it);
@@ -303,7 +307,8 @@ class Importer {
     const auto k = static_cast<std::size_t>(i);
     joint_of_node_[k] = static_cast<int>(joint_node_.size());
     joint_node_.push_back(i);
-    model_.skeleton.parents.push_back(i == root_node_ ? -1 : joint_of_node_[static_cast<std::size_t>(nodes_.parent[k])]);
+    model_.skeleton.parents.push_back(i == root_node_ ? -1
+                                                      : joint_of_node_[static_cast<std::size_t>(nodes_.parent[k])]);
     model_.skeleton.names.push_back(nodes_.node[k]->mName.C_Str());
   }
 
@@ -428,7 +433,8 @@ class Importer {
     std::vector<std::vector<int>> placed(scene_.mNumMeshes);
     for (std::size_t i = 0; i < nodes_.node.size(); ++i)
       for (unsigned k = 0; k < nodes_.node[i]->mNumMeshes; ++k)
-        if (nodes_.node[i]->mMeshes[k] < scene_.mNumMeshes) placed[nodes_.node[i]->mMeshes[k]].push_back(static_cast<int>(i));
+        if (nodes_.node[i]->mMeshes[k] < scene_.mNumMeshes)
+          placed[nodes_.node[i]->mMeshes[k]].push_back(static_cast<int>(i));
     bool any_uvs = false;
     for (unsigned m = 0; m < scene_.mNumMeshes; ++m) any_uvs = any_uvs || scene_.mMeshes[m]->HasTextureCoords(0);
 
@@ -449,8 +455,10 @@ class Importer {
       warn(std::to_string(missing.size()) + " bones name no node of the hierarchy, so nothing can move them; " +
            "their weights were left out: " + join(missing));
     if (!placed_by_skin_.empty())
-      warn("meshes placed by their skin in the rest pose, not by their node's transform (which the skin leaves "
-           "out): " + join(placed_by_skin_));
+      warn(
+          "meshes placed by their skin in the rest pose, not by their node's transform (which the skin leaves "
+          "out): " +
+          join(placed_by_skin_));
     if (!mismatched.empty())
       warn("bones whose inverse bind matrix differs from one mesh to another (the first mesh's is used): " +
            join(mismatched));
@@ -528,7 +536,8 @@ class Importer {
             err = std::max(err, std::fabs(ib[c][r] - inverse_bind_[j][c][r]));
             size = std::max(size, std::fabs(ib[c][r]));
           }
-        if (err > 1e-4f * size && std::find(mismatched.begin(), mismatched.end(), bone.mName.C_Str()) == mismatched.end())
+        if (err > 1e-4f * size &&
+            std::find(mismatched.begin(), mismatched.end(), bone.mName.C_Str()) == mismatched.end())
           mismatched.push_back(bone.mName.C_Str());
       }
       for (unsigned w = 0; w < bone.mNumWeights; ++w) {
@@ -652,13 +661,15 @@ class Importer {
         auto tr = [&](const aiVector3D& v) { return root ? fold_translation(to_glm(v)) : to_glm(v); };
         auto ro = [&](const aiQuaternion& q) { return root ? fold_rotation(to_glm(q)) : to_glm(q); };
         auto sc = [&](const aiVector3D& v) { return root ? fold_scale(to_glm(v)) : to_glm(v); };
-        track.translation = keys(ch ? ch->mPositionKeys : nullptr, ch ? ch->mNumPositionKeys : 0u, tps, rest_[j].t, tr, where);
-        track.rotation = keys(ch ? ch->mRotationKeys : nullptr, ch ? ch->mNumRotationKeys : 0u, tps, rest_[j].r, ro, where);
+        track.translation =
+            keys(ch ? ch->mPositionKeys : nullptr, ch ? ch->mNumPositionKeys : 0u, tps, rest_[j].t, tr, where);
+        track.rotation =
+            keys(ch ? ch->mRotationKeys : nullptr, ch ? ch->mNumRotationKeys : 0u, tps, rest_[j].r, ro, where);
         track.scale = keys(ch ? ch->mScalingKeys : nullptr, ch ? ch->mNumScalingKeys : 0u, tps, rest_[j].s, sc, where);
         for (const glm::vec3& s : track.scale.values)
           if (!near_one(s)) has_scale_ = true;
-        last_key = std::max({last_key, track.translation.times.back(), track.rotation.times.back(),
-                             track.scale.times.back()});
+        last_key =
+            std::max({last_key, track.translation.times.back(), track.rotation.times.back(), track.scale.times.back()});
       }
       clip.track_duration = anim.mDuration > 0.0 ? static_cast<float>(anim.mDuration / tps) : last_key;
       if (anim.mNumMeshChannels + anim.mNumMorphMeshChannels > 0)
@@ -692,7 +703,6 @@ class Importer {
 }  // namespace
 
 namespace {
-
 
 // assimp's message as one printable line of at most 200 characters.
 std::string one_line(const std::string& message) {
@@ -733,8 +743,8 @@ Model import_with_assimp_in_process(const std::string& path, const ImportProgres
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   // Triangulation only splits faces; no step that joins or reorders vertices. The armature
   // data gives each bone its node by identity (aiBone::mNode).
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure |
-                                                     aiProcess_PopulateArmatureData);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure | aiProcess_PopulateArmatureData);
   if (!scene) {
     const std::string why = importer.GetErrorString();
     if (why.find("bad_alloc") != std::string::npos) throw std::bad_alloc();  // the memory limit, in the child

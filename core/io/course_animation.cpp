@@ -71,11 +71,12 @@ Clip read_course_animation(const std::string& path, int joint_count, const std::
   if (clip.keys.empty()) throw file_error(path, r.number(), "no frames");
   if (clip.keys.size() % joints != 0) {
     if (block_line)
-      throw file_error(path, block_line, "this frame has " + std::to_string(clip.keys.size() % joints) +
-                                             " lines, not one per joint (" + std::to_string(joint_count) + ")");
-    throw file_error(path, last_data_line, std::to_string(clip.keys.size()) +
-                                               " frame lines are not a multiple of the skeleton's " +
-                                               std::to_string(joint_count) + " joints");
+      throw file_error(path, block_line,
+                       "this frame has " + std::to_string(clip.keys.size() % joints) + " lines, not one per joint (" +
+                           std::to_string(joint_count) + ")");
+    throw file_error(path, last_data_line,
+                     std::to_string(clip.keys.size()) + " frame lines are not a multiple of the skeleton's " +
+                         std::to_string(joint_count) + " joints");
   }
   return clip;
 }

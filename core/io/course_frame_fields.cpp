@@ -13,8 +13,9 @@ XyzQuaternion read_xyz_quaternion(const LineReader& reader, Fields& fields, cons
   const float x = fields.real("qx"), y = fields.real("qy"), z = fields.real("qz"), w = fields.real("qw");
   fields.expect_end(form);
   const double norm = std::sqrt(double(x) * x + double(y) * y + double(z) * z + double(w) * w);
-  if (!(norm > 1e-6)) throw reader.error("the quaternion (" + std::to_string(x) + ", " + std::to_string(y) + ", " +
-                                         std::to_string(z) + ", " + std::to_string(w) + ") has zero length");
+  if (!(norm > 1e-6))
+    throw reader.error("the quaternion (" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) +
+                       ", " + std::to_string(w) + ") has zero length");
   const auto s = static_cast<float>(1.0 / norm);
   out.rotation = glm::quat(w * s, x * s, y * s, z * s);
   return out;

@@ -28,7 +28,8 @@ std::vector<std::string> files_with(const fs::path& dir, const std::string& exte
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     if (!e.is_regular_file(ec)) continue;
     std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext == extension) found.push_back(e.path().string());
   }
   if (ec) throw Error(dir.string() + ": cannot list: " + ec.message());
@@ -88,7 +89,8 @@ CourseFiles find_course_files(const std::string& directory, const CourseFiles& g
   if (files.mesh.empty()) files.mesh = one_of(dir, ".obj", "--mesh", true);
   const std::string stem = fs::path(files.mesh).stem().string();
   if (files.skeleton.empty()) files.skeleton = one_of(dir, ".skeleton", "--skeleton", true, stem);
-  if (files.names.empty()) files.names = one_of(dir, ".names", "--names", false, fs::path(files.skeleton).stem().string());
+  if (files.names.empty())
+    files.names = one_of(dir, ".names", "--names", false, fs::path(files.skeleton).stem().string());
   if (files.texture.empty()) files.texture = one_of(dir, ".png", "--texture", false, stem);
   if (files.animations.empty()) files.animations = files_with(dir, ".animations");
   return files;

@@ -26,8 +26,9 @@ std::vector<std::string> read_course_names(const std::string& path, int joint_co
     names.emplace_back(name);
   }
   if (static_cast<int>(names.size()) != joint_count)
-    throw file_error(path, r.number(), std::to_string(names.size()) + " names for the skeleton's " +
-                                           std::to_string(joint_count) + " joints");
+    throw file_error(
+        path, r.number(),
+        std::to_string(names.size()) + " names for the skeleton's " + std::to_string(joint_count) + " joints");
   return names;
 }
 

@@ -28,10 +28,10 @@ struct ForwardIndex {
 
 struct ObjScan {
   std::size_t v = 0, vt = 0, vn = 0;
-  std::vector<long> face_lines;  // line of each f, in file order
+  std::vector<long> face_lines;       // line of each f, in file order
   std::vector<ForwardIndex> forward;  // usually none
   long last_line = 0;
-  std::vector<long> sk_lines;  // line of each sk, in file order
+  std::vector<long> sk_lines;   // line of each sk, in file order
   std::vector<float> raw_sums;  // per sk line, before normalization
 };
 
@@ -175,16 +175,18 @@ void check_line_counts(const std::string& path, const ObjScan& s, bool sk_option
   if (sk != 0 && sk != s.v) {
     // At the first sk too many, or at the last one when they fall short.
     const long line = sk > s.v ? s.sk_lines[s.v] : s.sk_lines.back();
-    throw file_error(path, line, std::to_string(sk) + " sk lines for " + std::to_string(s.v) +
-                                     " v lines: the course's OBJ gives one per v, in v order");
+    throw file_error(path, line,
+                     std::to_string(sk) + " sk lines for " + std::to_string(s.v) +
+                         " v lines: the course's OBJ gives one per v, in v order");
   }
   if (s.face_lines.empty()) throw file_error(path, s.last_line, "no f lines (truncated?)");
   const std::size_t totals[3] = {s.v, s.vt, s.vn};
   for (const ForwardIndex& f : s.forward)
     if (static_cast<std::size_t>(f.index) > totals[f.kind])
-      throw file_error(path, f.line, "corner " + std::to_string(f.corner + 1) + " refers to " + kIndexKinds[f.kind] +
-                                         " " + std::to_string(f.index) + " but the file has " +
-                                         std::to_string(totals[f.kind]) + " " + kIndexKinds[f.kind] + " lines");
+      throw file_error(path, f.line,
+                       "corner " + std::to_string(f.corner + 1) + " refers to " + kIndexKinds[f.kind] + " " +
+                           std::to_string(f.index) + " but the file has " + std::to_string(totals[f.kind]) + " " +
+                           kIndexKinds[f.kind] + " lines");
 }
 
 // tinyobjloader's reading of `text`, which must find the v, vt and vn the scan counted.
@@ -221,8 +223,8 @@ std::size_t checked_vertex(const CornerAt& at, const tinyobj::index_t& i, const 
     throw at.error("refers to vt " + std::to_string(i.texcoord_index + 1) + " but the file has " +
                    std::to_string(s.vt) + " vt lines");
   if (i.normal_index >= 0 && static_cast<std::size_t>(i.normal_index) >= s.vn)
-    throw at.error("refers to vn " + std::to_string(i.normal_index + 1) + " but the file has " +
-                   std::to_string(s.vn) + " vn lines");
+    throw at.error("refers to vn " + std::to_string(i.normal_index + 1) + " but the file has " + std::to_string(s.vn) +
+                   " vn lines");
   if (i.texcoord_index < -1 || i.normal_index < -1)
     throw at.error("has a relative vt or vn index before the start of the file");
   return static_cast<std::size_t>(i.vertex_index);
@@ -326,7 +328,8 @@ CourseMesh read_course_obj(const std::string& path, int joint_count, bool sk_opt
   const std::size_t n = s.v;
   Mesh& mesh = out.mesh;
   mesh.positions.resize(n);
-  for (std::size_t v = 0; v < n; ++v) mesh.positions[v] = {a.vertices[3 * v], a.vertices[3 * v + 1], a.vertices[3 * v + 2]};
+  for (std::size_t v = 0; v < n; ++v)
+    mesh.positions[v] = {a.vertices[3 * v], a.vertices[3 * v + 1], a.vertices[3 * v + 2]};
   std::vector<int> uv_of(n, -1), normal_of(n, -1);
   read_faces(path, s, reader, mesh, uv_of, normal_of);
   // Anything else it noticed is an error too (the course's files give it nothing to

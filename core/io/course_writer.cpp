@@ -146,7 +146,8 @@ std::vector<std::string> write_course_model(const std::string& directory, const 
   for (int j = 0; j < m.joint_count(); ++j) {
     const RigidFrame& b = m.bind_global[static_cast<std::size_t>(j)];
     const glm::dquat q(b.rotation);
-    lines.push_back({m.skeleton.parents[static_cast<std::size_t>(j)], glm::conjugate(q) * glm::dvec3(b.translation), q});
+    lines.push_back(
+        {m.skeleton.parents[static_cast<std::size_t>(j)], glm::conjugate(q) * glm::dvec3(b.translation), q});
   }
   write(stem + ".skeleton", course_skeleton_text(lines, "# " + comment + " (bind pose)", kExactFloat, kExactFloat));
   write(stem + ".names", course_names_text(m.skeleton.names));
@@ -160,7 +161,8 @@ std::vector<std::string> write_course_model(const std::string& directory, const 
         frames[static_cast<std::size_t>(k)].push_back({glm::dvec3(f.translation), glm::dquat(f.rotation)});
     }
     write(clip.name + ".animations",
-          course_animation_text(frames, clip.fps, "# " + comment + " (clip " + clip.name + ")", kExactFloat, kExactFloat));
+          course_animation_text(frames, clip.fps, "# " + comment + " (clip " + clip.name + ")", kExactFloat,
+                                kExactFloat));
   }
   if (!m.texture_path.empty() && fs::path(m.texture_path).extension() == ".png")
     write(stem + ".png", read_file(m.texture_path, "texture"));

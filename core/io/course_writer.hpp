@@ -28,7 +28,7 @@ struct CourseObjDecimals {
   int position = kExactFloat, normal = kExactFloat, uv = kExactFloat, weight = kExactFloat;
 };
 struct CourseObjContent {
-  std::string comment;  // the first line, after "# " (none when empty)
+  std::string comment;                         // the first line, after "# " (none when empty)
   std::vector<glm::dvec3> positions, normals;  // one normal per position
   std::vector<glm::dvec2> uvs;                 // one per position, or none
   // One row of kMaxInfluences (joint, weight) pairs per position.

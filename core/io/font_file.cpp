@@ -18,10 +18,11 @@ std::string read_font_file() {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     const bool ours = path == kDefaultFontPath;
-    throw Error("font " + path + ": no such file (" +
-                (ours ? "install Debian's fonts-dejavu-core, as scripts/bootstrap.sh does, or set SKINLAB_FONT to a .ttf file"
-                      : "SKINLAB_FONT names it; unset it for " + std::string(kDefaultFontPath)) +
-                ")");
+    throw Error(
+        "font " + path + ": no such file (" +
+        (ours ? "install Debian's fonts-dejavu-core, as scripts/bootstrap.sh does, or set SKINLAB_FONT to a .ttf file"
+              : "SKINLAB_FONT names it; unset it for " + std::string(kDefaultFontPath)) +
+        ")");
   }
   return read_file(path, "font", std::size_t(64) << 20);
 }

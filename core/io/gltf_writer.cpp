@@ -119,7 +119,8 @@ Trs decompose(const glm::mat4& m) {
   d.t = glm::vec3(m[3]);
   d.s = {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))};
   if (glm::determinant(glm::mat3(m)) < 0.0f) d.s.x = -d.s.x;
-  d.r = glm::normalize(glm::quat_cast(glm::mat3(glm::vec3(m[0]) / d.s.x, glm::vec3(m[1]) / d.s.y, glm::vec3(m[2]) / d.s.z)));
+  d.r = glm::normalize(
+      glm::quat_cast(glm::mat3(glm::vec3(m[0]) / d.s.x, glm::vec3(m[1]) / d.s.y, glm::vec3(m[2]) / d.s.z)));
   return d;
 }
 
@@ -165,14 +166,17 @@ class Writer {
     tinygltf::Model& g = doc_.gltf();
     const int joints = model_.joint_count();
     std::vector<glm::mat4> bind(static_cast<std::size_t>(joints));
-    for (int j = 0; j < joints; ++j) bind[static_cast<std::size_t>(j)] = glm::inverse(model_.inverse_bind[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < joints; ++j)
+      bind[static_cast<std::size_t>(j)] = glm::inverse(model_.inverse_bind[static_cast<std::size_t>(j)]);
     g.nodes.resize(static_cast<std::size_t>(joints) + 1);
     tinygltf::Scene scene;
     for (int j = 0; j < joints; ++j) {
       tinygltf::Node& n = g.nodes[static_cast<std::size_t>(j)];
       n.name = model_.skeleton.names[static_cast<std::size_t>(j)];
       const int p = model_.skeleton.parents[static_cast<std::size_t>(j)];
-      const glm::mat4 local = p < 0 ? bind[static_cast<std::size_t>(j)] : glm::inverse(bind[static_cast<std::size_t>(p)]) * bind[static_cast<std::size_t>(j)];
+      const glm::mat4 local = p < 0
+                                  ? bind[static_cast<std::size_t>(j)]
+                                  : glm::inverse(bind[static_cast<std::size_t>(p)]) * bind[static_cast<std::size_t>(j)];
       const Trs trs = decompose(local);
       n.translation = to_doubles(trs.t);
       n.rotation = to_doubles(trs.r);
@@ -234,7 +238,8 @@ class Writer {
       if (!mesh.uvs.empty()) uvs.insert(uvs.end(), {mesh.uvs[v].x, 1.0f - mesh.uvs[v].y});
       static_assert(kMaxInfluences <= 8, "glTF's two sets, JOINTS_0/1 and WEIGHTS_0/1, hold eight influences");
       for (int i = 0; i < 8; ++i) {
-        const bool used = i < kMaxInfluences && model_.weights.weights[v * kMaxInfluences + static_cast<std::size_t>(i)] > 0.0f;
+        const bool used =
+            i < kMaxInfluences && model_.weights.weights[v * kMaxInfluences + static_cast<std::size_t>(i)] > 0.0f;
         const float w = used ? model_.weights.weights[v * kMaxInfluences + static_cast<std::size_t>(i)] : 0.0f;
         const int j = used ? model_.weights.joints[v * kMaxInfluences + static_cast<std::size_t>(i)] : 0;
         weights[i / 4].push_back(w);
@@ -272,7 +277,7 @@ class Writer {
     m.pbrMetallicRoughness.baseColorFactor = {sub.base_color.r, sub.base_color.g, sub.base_color.b, sub.base_color.a};
     m.pbrMetallicRoughness.metallicFactor = 0.0;  // Skinlab shades as a matte dielectric
     m.pbrMetallicRoughness.roughnessFactor = 1.0;
-    const int texture = sub.embedded_texture >= 0 ? embedded_texture(sub.embedded_texture)
+    const int texture = sub.embedded_texture >= 0  ? embedded_texture(sub.embedded_texture)
                         : sub.texture_path.empty() ? -1
                                                    : texture_file(sub.texture_path);
     m.pbrMetallicRoughness.baseColorTexture.index = texture;
@@ -294,7 +299,8 @@ class Writer {
     if (it != textures_.end()) return it->second;
     const EmbeddedTexture& t = model_.embedded_textures.at(static_cast<std::size_t>(index));
     std::vector<unsigned char> bytes = t.width > 0 ? encode_png(t) : t.data;
-    if (!image_mime_type(bytes)) throw Error("embedded texture " + t.name + " is neither PNG nor JPEG, which glTF requires");
+    if (!image_mime_type(bytes))
+      throw Error("embedded texture " + t.name + " is neither PNG nor JPEG, which glTF requires");
     return textures_[key] = texture(bytes, t.name);
   }
 
@@ -367,12 +373,12 @@ class Writer {
     for (int j = 0; j < clip.joint_count; ++j) {
       const JointTrack& track = clip.tracks[static_cast<std::size_t>(j)];
       auto times = [&](const std::vector<float>& t) { return doc_.floats(t, 1, TINYGLTF_TYPE_SCALAR, true); };
-      channel(a, times(track.translation.times), doc_.floats(vector_floats(track.translation.values), 3, TINYGLTF_TYPE_VEC3, false),
-              j, "translation");
-      channel(a, times(track.rotation.times), doc_.floats(quaternion_floats(track.rotation.values), 4, TINYGLTF_TYPE_VEC4, false),
-              j, "rotation");
-      channel(a, times(track.scale.times), doc_.floats(vector_floats(track.scale.values), 3, TINYGLTF_TYPE_VEC3, false), j,
-              "scale");
+      channel(a, times(track.translation.times),
+              doc_.floats(vector_floats(track.translation.values), 3, TINYGLTF_TYPE_VEC3, false), j, "translation");
+      channel(a, times(track.rotation.times),
+              doc_.floats(quaternion_floats(track.rotation.values), 4, TINYGLTF_TYPE_VEC4, false), j, "rotation");
+      channel(a, times(track.scale.times), doc_.floats(vector_floats(track.scale.values), 3, TINYGLTF_TYPE_VEC3, false),
+              j, "scale");
     }
   }
 
@@ -385,7 +391,8 @@ class Writer {
 
 void write_gltf(const std::string& path, const Model& model, const std::vector<int>& clips) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".glb" && ext != ".gltf") throw Error(path + ": a glTF file is named .glb (binary) or .gltf (JSON)");
   std::vector<int> chosen = clips;
   if (chosen.empty())

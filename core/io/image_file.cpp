@@ -139,7 +139,7 @@ void check_jpeg_huffman_tables(const unsigned char* data, std::size_t size, cons
     const std::size_t length = std::size_t{data[at + 2]} << 8 | data[at + 3];
     const std::size_t end = std::min(size, at + 2 + length);
     if (marker == 0xc4) {
-      for (std::size_t t = at + 4; t < end; ) {  // tables: class/id, 16 counts, the values
+      for (std::size_t t = at + 4; t < end;) {  // tables: class/id, 16 counts, the values
         // stb reads a table's 16 counts whole, past the segment's length when it ends
         // inside them (found by tests/fuzz/texture): so are they counted here.
         std::size_t codes = 0;

@@ -15,7 +15,6 @@
 #include "core/error.hpp"
 #include "core/io/program_files.hpp"
 
-
 namespace skinlab {
 
 namespace {

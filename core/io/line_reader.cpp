@@ -114,8 +114,7 @@ long Fields::integer(const char* what) {
 }
 
 void Fields::expect_end(const char* expected) {
-  if (!at_end())
-    throw reader_.error("unexpected '" + std::string(token()) + "': the line should hold " + expected);
+  if (!at_end()) throw reader_.error("unexpected '" + std::string(token()) + "': the line should hold " + expected);
 }
 
 bool parse_float(std::string_view text, float& out) {
@@ -130,12 +129,12 @@ bool parse_float(std::string_view text, float& out) {
   if (ec == std::errc::result_out_of_range) {
     const bool tiny = text.find("e-") != std::string_view::npos || text.find("E-") != std::string_view::npos;
     x = tiny ? 0.0 : std::numeric_limits<double>::infinity();
-  }
-  else if (ec != std::errc()) return false;
+  } else if (ec != std::errc()) return false;
   // Beyond float's range becomes infinite too (a plain cast would be undefined).
   const double top = std::numeric_limits<float>::max();
-  out = x > top ? std::numeric_limits<float>::infinity()
-      : x < -top ? -std::numeric_limits<float>::infinity() : static_cast<float>(x);
+  out = x > top    ? std::numeric_limits<float>::infinity()
+        : x < -top ? -std::numeric_limits<float>::infinity()
+                   : static_cast<float>(x);
   return true;
 }
 

@@ -14,8 +14,9 @@ namespace skinlab {
 
 // What a MODEL that names a file may be, for the message refusing one that does not exist.
 static const std::string kAcceptedModelFiles =
-    std::string("a directory in the course's formats (a .obj mesh, its .skeleton, .animations, .names and .png) or "
-                "one of its files, or a skinned file assimp imports: ") +
+    std::string(
+        "a directory in the course's formats (a .obj mesh, its .skeleton, .animations, .names and .png) or "
+        "one of its files, or a skinned file assimp imports: ") +
     imported_format_list();
 
 bool is_assimp_file(const std::string& path) {

@@ -153,11 +153,10 @@ class Reader {
 };
 
 // Smallest wire sizes, bounding counts before allocation.
-constexpr std::size_t kMinClip = 8 + 4 + 4 + 8 + 8 + 4;             // name, fps, joints, keys, tracks, duration
-constexpr std::size_t kMinTrack = 6 * 8;                             // three channels of two arrays
+constexpr std::size_t kMinClip = 8 + 4 + 4 + 8 + 8 + 4;  // name, fps, joints, keys, tracks, duration
+constexpr std::size_t kMinTrack = 6 * 8;                 // three channels of two arrays
 constexpr std::size_t kMinSubmesh = 8 + 4 * 4 + sizeof(glm::vec4) + 8 + 4;
 constexpr std::size_t kMinTexture = 8 + 8 + 4 + 4;
-
 
 // Each part of a Model written and read in the same order, one function pair a part.
 void write_clip(Writer& w, const Clip& c) {
@@ -212,7 +211,8 @@ void write_submesh(Writer& w, const Submesh& s) {
 Submesh read_submesh(Reader& r) {
   Submesh s;
   s.name = r.string();
-  for (std::uint32_t* x : {&s.first_vertex, &s.vertex_count, &s.first_index, &s.index_count}) *x = r.pod<std::uint32_t>();
+  for (std::uint32_t* x : {&s.first_vertex, &s.vertex_count, &s.first_index, &s.index_count})
+    *x = r.pod<std::uint32_t>();
   s.base_color = r.pod<glm::vec4>();
   s.texture_path = r.string();
   s.embedded_texture = r.pod<std::int32_t>();
@@ -234,7 +234,8 @@ EmbeddedTexture read_texture(Reader& r) {
   r.array(e.data, "texture bytes");
   e.width = r.pod<std::int32_t>();
   e.height = r.pod<std::int32_t>();
-  const std::size_t texels = static_cast<std::size_t>(std::max(e.width, 0)) * static_cast<std::size_t>(std::max(e.height, 0));
+  const std::size_t texels =
+      static_cast<std::size_t>(std::max(e.width, 0)) * static_cast<std::size_t>(std::max(e.height, 0));
   if (!r.error() && (e.width < 0 || e.height < 0 || (e.width > 0 && e.data.size() != 4 * texels)))
     r.fail("embedded texture '" + e.name + "' has " + std::to_string(e.data.size()) + " bytes for " +
            std::to_string(e.width) + " x " + std::to_string(e.height) + " texels");
@@ -303,7 +304,8 @@ std::string serialize_model(const Model& m) {
 std::optional<std::string> deserialize_model(std::string_view bytes, Model& m) {
   Reader r(bytes);
   const auto tag = r.pod<std::array<char, 4>>();
-  if (r.error() || std::memcmp(tag.data(), kTag.data(), kTag.size()) != 0) return std::string("the reply is not a model");
+  if (r.error() || std::memcmp(tag.data(), kTag.data(), kTag.size()) != 0)
+    return std::string("the reply is not a model");
   const auto version = r.pod<std::uint32_t>();
   if (!r.error() && version != kVersion)
     return "the reply is version " + std::to_string(version) + ", not " + std::to_string(kVersion);

@@ -31,10 +31,8 @@ void write_obj(const std::string& path, const ObjContent& c) {
   const std::vector<std::uint32_t>& idx = *c.indices;
   for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
     const unsigned a = idx[i] + 1, b = idx[i + 1] + 1, d = idx[i + 2] + 1;
-    if (with_uv)
-      std::snprintf(line, sizeof line, "f %u/%u/%u %u/%u/%u %u/%u/%u\n", a, a, a, b, b, b, d, d, d);
-    else
-      std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", a, a, b, b, d, d);
+    if (with_uv) std::snprintf(line, sizeof line, "f %u/%u/%u %u/%u/%u %u/%u/%u\n", a, a, a, b, b, b, d, d, d);
+    else std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", a, a, b, b, d, d);
     out += line;
   }
   write_file_atomically(path, out);

@@ -80,7 +80,8 @@ void read_crossfade(const Numbers& n, const std::vector<std::string_view>& args,
   e.value = n.non_negative(args[1], "crossfade duration");
   if (args.size() == 3) {
     const auto easing = parse_easing(args[2]);
-    if (!easing) throw n.reader.error("unknown easing '" + std::string(args[2]) + "' (expected " + easing_names() + ")");
+    if (!easing)
+      throw n.reader.error("unknown easing '" + std::string(args[2]) + "' (expected " + easing_names() + ")");
     e.easing = *easing;
   }
 }
@@ -100,7 +101,8 @@ void read_layer(const Numbers& n, const std::vector<std::string_view>& args, Tim
 void read_loop(const Numbers& n, const std::vector<std::string_view>& args, TimelineEvent& e) {
   n.arity(args, 1, 1, "loop loop|ping-pong|clamp");
   const auto mode = parse_loop_mode(args[0]);
-  if (!mode) throw n.reader.error("unknown loop mode '" + std::string(args[0]) + "' (expected loop, ping-pong or clamp)");
+  if (!mode)
+    throw n.reader.error("unknown loop mode '" + std::string(args[0]) + "' (expected loop, ping-pong or clamp)");
   e.command = TimelineCommand::loop;
   e.mode = *mode;
 }
@@ -193,8 +195,8 @@ TimelineScript parse_timeline_text(std::string_view text, const std::string& fil
   if (script.end) {
     for (const TimelineEvent& e : script.events)
       if (e.time > *script.end)
-        throw file_error(file, e.line, "this event comes after the script's end (line " +
-                                           std::to_string(script.end_line) + ")");
+        throw file_error(file, e.line,
+                         "this event comes after the script's end (line " + std::to_string(script.end_line) + ")");
   }
   return script;
 }

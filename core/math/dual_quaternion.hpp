@@ -50,9 +50,7 @@ inline DualQuaternion operator+(const DualQuaternion& a, const DualQuaternion& b
 inline DualQuaternion operator*(float s, const DualQuaternion& d) { return {s * d.real, s * d.dual}; }
 
 // The quaternion conjugate of both parts: for a unit dual quaternion, its inverse.
-inline DualQuaternion conjugate(const DualQuaternion& d) {
-  return {glm::conjugate(d.real), glm::conjugate(d.dual)};
-}
+inline DualQuaternion conjugate(const DualQuaternion& d) { return {glm::conjugate(d.real), glm::conjugate(d.dual)}; }
 
 // The nearest unit dual quaternion: both parts divided by |real|, then the dual's
 // component along the real removed (a unit one has real . dual = 0). |real| > 0.
@@ -64,9 +62,7 @@ inline DualQuaternion normalize(const DualQuaternion& d) {
 }
 
 // For a unit dual quaternion.
-inline glm::vec3 transform_point(const DualQuaternion& d, const glm::vec3& p) {
-  return d.real * p + translation(d);
-}
+inline glm::vec3 transform_point(const DualQuaternion& d, const glm::vec3& p) { return d.real * p + translation(d); }
 
 inline glm::vec3 transform_vector(const DualQuaternion& d, const glm::vec3& v) { return d.real * v; }
 

@@ -41,23 +41,19 @@ float ease(Easing e, float t) {
 float max_slope(Easing e) {
   switch (e) {
     case Easing::linear: return 1.0f;
-    case Easing::ease_in: return 2.0f;           // 2t at t = 1
-    case Easing::ease_out: return 2.0f;          // 2(1 - t) at t = 0
-    case Easing::ease_in_out: return 1.5f;       // 6t(1 - t) at t = 1/2
-    case Easing::ease_in_cubic: return 3.0f;     // 3t^2 at t = 1
-    case Easing::ease_out_cubic: return 3.0f;    // 3(1 - t)^2 at t = 0
-    case Easing::ease_in_out_cubic: return 3.0f; // 12t^2 at t = 1/2
+    case Easing::ease_in: return 2.0f;            // 2t at t = 1
+    case Easing::ease_out: return 2.0f;           // 2(1 - t) at t = 0
+    case Easing::ease_in_out: return 1.5f;        // 6t(1 - t) at t = 1/2
+    case Easing::ease_in_cubic: return 3.0f;      // 3t^2 at t = 1
+    case Easing::ease_out_cubic: return 3.0f;     // 3(1 - t)^2 at t = 0
+    case Easing::ease_in_out_cubic: return 3.0f;  // 12t^2 at t = 1/2
   }
   return 1.0f;
 }
 
-std::optional<Easing> parse_easing(std::string_view name) {
-  return value_named(kNames, name);
-}
+std::optional<Easing> parse_easing(std::string_view name) { return value_named(kNames, name); }
 
-const char* to_string(Easing e) {
-  return name_of(kNames, e);
-}
+const char* to_string(Easing e) { return name_of(kNames, e); }
 
 const char* easing_names() {
   return "linear, ease-in, ease-out, ease-in-out, ease-in-cubic, ease-out-cubic, ease-in-out-cubic";

@@ -27,8 +27,7 @@ RigidFrame interpolate(const RigidFrame& a, const RigidFrame& b, float t) {
   return {slerp_shortest(a.rotation, b.rotation, t), glm::mix(a.translation, b.translation, t)};
 }
 
-void interpolate(std::span<const RigidFrame> a, std::span<const RigidFrame> b, float t,
-                 std::span<RigidFrame> out) {
+void interpolate(std::span<const RigidFrame> a, std::span<const RigidFrame> b, float t, std::span<RigidFrame> out) {
   assert(a.size() == b.size() && a.size() == out.size());
   for (std::size_t j = 0; j < out.size(); ++j) out[j] = interpolate(a[j], b[j], t);
 }

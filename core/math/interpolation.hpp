@@ -14,7 +14,6 @@ glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b, float t);
 RigidFrame interpolate(const RigidFrame& a, const RigidFrame& b, float t);
 
 // out[j] = interpolate(a[j], b[j], t); all three spans the same size.
-void interpolate(std::span<const RigidFrame> a, std::span<const RigidFrame> b, float t,
-                 std::span<RigidFrame> out);
+void interpolate(std::span<const RigidFrame> a, std::span<const RigidFrame> b, float t, std::span<RigidFrame> out);
 
 }  // namespace skinlab

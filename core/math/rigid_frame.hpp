@@ -23,13 +23,9 @@ inline RigidFrame inverse(const RigidFrame& f) {
   return {qi, -(qi * f.translation)};
 }
 
-inline glm::vec3 transform_point(const RigidFrame& f, const glm::vec3& p) {
-  return f.rotation * p + f.translation;
-}
+inline glm::vec3 transform_point(const RigidFrame& f, const glm::vec3& p) { return f.rotation * p + f.translation; }
 
-inline glm::vec3 transform_vector(const RigidFrame& f, const glm::vec3& v) {
-  return f.rotation * v;
-}
+inline glm::vec3 transform_vector(const RigidFrame& f, const glm::vec3& v) { return f.rotation * v; }
 
 glm::mat4 to_mat4(const RigidFrame& f);
 

@@ -19,7 +19,7 @@ struct Clip {
   std::string name;
   float fps = 30.0f;
   int joint_count = 0;
-  std::vector<RigidFrame> keys;  // key-major: keys[k * joint_count + j]
+  std::vector<RigidFrame> keys;    // key-major: keys[k * joint_count + j]
   std::vector<JointTrack> tracks;  // tracked clips only: one per joint
   float track_duration = 0.0f;     // tracked clips only: seconds
 

@@ -23,7 +23,7 @@ struct CylinderParams {
   int samples_around = 40;  // vertices per ring (plus one seam copy for the texture)
   int samples_along = 40;   // rings from z = 0 to z = length
   CylinderWeights weights = CylinderWeights::linear;
-  float band = 10.0f;       // width of the smooth blend, centred on z = length / 2
+  float band = 10.0f;  // width of the smooth blend, centred on z = length / 2
 };
 
 // Why the parameters cannot build a cylinder, or nothing.

@@ -19,7 +19,7 @@ struct Submesh {
   std::uint32_t first_index = 0, index_count = 0;    // into Mesh::indices
   glm::vec4 base_color{1.0f};                        // the material's diffuse / base colour
   std::string texture_path;                          // its diffuse texture file, empty when none
-  int embedded_texture = -1;  // or its texture inside the file: into Model::embedded_textures
+  int embedded_texture = -1;                         // or its texture inside the file: into Model::embedded_textures
 };
 
 // A texture stored inside a model file (a glTF buffer or data URI, an FBX's
@@ -32,14 +32,14 @@ struct EmbeddedTexture {
 };
 
 struct Model {
-  std::string name;    // what the user called it: "cylinder", "cat", a path
-  Mesh mesh;           // rest (bind-pose) geometry
+  std::string name;     // what the user called it: "cylinder", "cat", a path
+  Mesh mesh;            // rest (bind-pose) geometry
   SkinWeights weights;  // one row per mesh vertex, normalized
   Skeleton skeleton;
-  std::vector<RigidFrame> bind_global;   // B_j
-  std::vector<glm::mat4> inverse_bind;   // B_j^-1
-  std::vector<Clip> clips;               // the first is the default
-  std::string texture_path;              // empty when untextured
+  std::vector<RigidFrame> bind_global;  // B_j
+  std::vector<glm::mat4> inverse_bind;  // B_j^-1
+  std::vector<Clip> clips;              // the first is the default
+  std::string texture_path;             // empty when untextured
   // Joint transforms carry scale (imported models): poses then go through
   // matrices, and Pose::scale holds each joint's local scale.
   bool has_scale = false;

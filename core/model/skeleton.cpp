@@ -22,13 +22,12 @@ std::optional<std::string> validate_parents(std::span<const int> parents) {
 
 std::optional<std::string> validate(const Skeleton& skeleton) {
   if (skeleton.names.size() != skeleton.parents.size())
-    return std::to_string(skeleton.names.size()) + " joint names for " +
-           std::to_string(skeleton.parents.size()) + " joints";
+    return std::to_string(skeleton.names.size()) + " joint names for " + std::to_string(skeleton.parents.size()) +
+           " joints";
   return validate_parents(skeleton.parents);
 }
 
-void local_to_global(std::span<const int> parents, std::span<const RigidFrame> local,
-                     std::span<RigidFrame> global) {
+void local_to_global(std::span<const int> parents, std::span<const RigidFrame> local, std::span<RigidFrame> global) {
   assert(parents.size() == local.size() && local.size() == global.size());
   for (std::size_t j = 0; j < local.size(); ++j) {
     const int p = parents[j];
@@ -36,15 +35,13 @@ void local_to_global(std::span<const int> parents, std::span<const RigidFrame> l
   }
 }
 
-std::vector<RigidFrame> local_to_global(std::span<const int> parents,
-                                        std::span<const RigidFrame> local) {
+std::vector<RigidFrame> local_to_global(std::span<const int> parents, std::span<const RigidFrame> local) {
   std::vector<RigidFrame> global(local.size());
   local_to_global(parents, local, global);
   return global;
 }
 
-void global_to_local(std::span<const int> parents, std::span<const RigidFrame> global,
-                     std::span<RigidFrame> local) {
+void global_to_local(std::span<const int> parents, std::span<const RigidFrame> global, std::span<RigidFrame> local) {
   assert(parents.size() == global.size() && global.size() == local.size());
   for (std::size_t j = 0; j < global.size(); ++j) {
     const int p = parents[j];
@@ -63,8 +60,7 @@ std::vector<RigidFrame> inverse(std::span<const RigidFrame> in) {
   return out;
 }
 
-void multiply(std::span<const RigidFrame> a, std::span<const RigidFrame> b,
-              std::span<RigidFrame> out) {
+void multiply(std::span<const RigidFrame> a, std::span<const RigidFrame> b, std::span<RigidFrame> out) {
   assert(a.size() == b.size() && a.size() == out.size());
   for (std::size_t j = 0; j < a.size(); ++j) out[j] = a[j] * b[j];
 }
@@ -80,8 +76,7 @@ std::vector<Bone> extract_bones(std::span<const int> parents, std::span<const Ri
   for (std::size_t j = 0; j < parents.size(); ++j) {
     const int p = parents[j];
     if (p < 0) continue;
-    bones.push_back({static_cast<int>(j), global[static_cast<std::size_t>(p)].translation,
-                     global[j].translation});
+    bones.push_back({static_cast<int>(j), global[static_cast<std::size_t>(p)].translation, global[j].translation});
   }
   return bones;
 }

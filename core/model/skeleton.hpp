@@ -27,23 +27,19 @@ std::optional<std::string> validate_parents(std::span<const int> parents);
 std::optional<std::string> validate(const Skeleton& skeleton);
 
 // G_j = G_parent(j) L_j, in one pass since parents come before their children.
-void local_to_global(std::span<const int> parents, std::span<const RigidFrame> local,
-                     std::span<RigidFrame> global);
-std::vector<RigidFrame> local_to_global(std::span<const int> parents,
-                                        std::span<const RigidFrame> local);
+void local_to_global(std::span<const int> parents, std::span<const RigidFrame> local, std::span<RigidFrame> global);
+std::vector<RigidFrame> local_to_global(std::span<const int> parents, std::span<const RigidFrame> local);
 
 // The other way: L_j = G_parent(j)^-1 G_j (L_j = G_j for a root), as the bind
 // pose's local frames are recovered from B_j.
-void global_to_local(std::span<const int> parents, std::span<const RigidFrame> global,
-                     std::span<RigidFrame> local);
+void global_to_local(std::span<const int> parents, std::span<const RigidFrame> global, std::span<RigidFrame> local);
 
 // out[j] = inverse(in[j]).
 void inverse(std::span<const RigidFrame> in, std::span<RigidFrame> out);
 std::vector<RigidFrame> inverse(std::span<const RigidFrame> in);
 
 // out[j] = a[j] * b[j].
-void multiply(std::span<const RigidFrame> a, std::span<const RigidFrame> b,
-              std::span<RigidFrame> out);
+void multiply(std::span<const RigidFrame> a, std::span<const RigidFrame> b, std::span<RigidFrame> out);
 std::vector<RigidFrame> multiply(std::span<const RigidFrame> a, std::span<const RigidFrame> b);
 
 // A bone: the segment from a joint's parent to the joint, in global space.

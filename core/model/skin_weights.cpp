@@ -14,8 +14,7 @@ std::optional<std::string> validate_row(const SkinWeights& w, std::size_t v, int
     if (!std::isfinite(x)) return "weight " + std::to_string(i) + " is not a finite number";
     if (x < 0.0f) return "weight " + std::to_string(i) + " is negative (" + std::to_string(x) + ")";
     if (j < 0 || j >= joint_count)
-      return "joint " + std::to_string(j) + " is outside the skeleton's " +
-               std::to_string(joint_count) + " joints";
+      return "joint " + std::to_string(j) + " is outside the skeleton's " + std::to_string(joint_count) + " joints";
     sum += x;
   }
   if (!(sum > 0.0)) return "the weights sum to " + std::to_string(sum) + ", not more than 0";
@@ -40,7 +39,8 @@ int max_influences(const SkinWeights& w) {
   int best = 0;
   for (std::size_t v = 0; v < w.vertex_count(); ++v) {
     int count = 0;
-    for (int i = 0; i < kMaxInfluences; ++i) count += w.weights[v * kMaxInfluences + static_cast<std::size_t>(i)] > 0.0f;
+    for (int i = 0; i < kMaxInfluences; ++i)
+      count += w.weights[v * kMaxInfluences + static_cast<std::size_t>(i)] > 0.0f;
     if (count > best) best = count;
   }
   return best;
@@ -51,7 +51,8 @@ std::vector<std::size_t> vertices_weighted_to(const SkinWeights& w, std::span<co
   constexpr auto row = static_cast<std::size_t>(kMaxInfluences);
   for (std::size_t v = 0; v < w.vertex_count(); ++v)
     for (std::size_t i = 0; i < row; ++i)
-      if (w.weights[v * row + i] > 0.0f && std::find(joints.begin(), joints.end(), w.joints[v * row + i]) != joints.end()) {
+      if (w.weights[v * row + i] > 0.0f &&
+          std::find(joints.begin(), joints.end(), w.joints[v * row + i]) != joints.end()) {
         out.push_back(v);
         break;
       }

@@ -13,9 +13,9 @@
 namespace skinlab {
 
 struct BoneSegment {
-  int joint = 0;           // the joint whose frame moves it
-  glm::dvec3 from{0.0};    // the joint's position
-  glm::dvec3 to{0.0};      // a child's position, or `from` for a leaf's point
+  int joint = 0;         // the joint whose frame moves it
+  glm::dvec3 from{0.0};  // the joint's position
+  glm::dvec3 to{0.0};    // a child's position, or `from` for a leaf's point
 };
 
 // In joint order, each joint's segments in its children's order.

@@ -306,8 +306,8 @@ ComputedWeights with_voxel_distances(const Mesh& mesh, std::span<const int> pare
 }  // namespace
 
 ComputedWeights geodesic_voxel_weights(const Mesh& mesh, std::span<const int> parents,
-                                       std::span<const RigidFrame> bind_global, int threads,
-                                       WeightsProgress& progress, int grid) {
+                                       std::span<const RigidFrame> bind_global, int threads, WeightsProgress& progress,
+                                       int grid) {
   return with_voxel_distances(mesh, parents, bind_global, threads, grid, progress, kGeodesicProgress,
                               [&progress](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
                                 const auto joints = static_cast<std::size_t>(s.joint_count);
@@ -335,29 +335,28 @@ ComputedWeights geodesic_voxel_weights(const Mesh& mesh, std::span<const int> pa
 ComputedWeights heat_with_geodesic_sources(const Mesh& mesh, std::span<const int> parents,
                                            std::span<const RigidFrame> bind_global, int threads,
                                            WeightsProgress& progress, int grid) {
-  return with_voxel_distances(mesh, parents, bind_global, threads, grid, progress, kGeodesicSourcesProgress,
-                              [threads, &progress](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
-                                const auto joints = static_cast<std::size_t>(s.joint_count);
-                                HeatSources sources;
-                                for (std::size_t i = 0; i < s.points.size(); ++i) {
-                                  double nearest = HUGE_VAL;
-                                  std::vector<int> chosen;
-                                  if (pd.reach[i] == Reach::none) {
-                                    chosen = nearest_joints(s, s.points[i], nearest);
-                                  } else {
-                                    for (std::size_t j = 0; j < joints; ++j)
-                                      nearest = std::min(nearest, static_cast<double>(pd.distance[i * joints + j]));
-                                    for (std::size_t j = 0; j < joints; ++j)
-                                      if (pd.distance[i * joints + j] <= nearest * (1.0 + kTie))
-                                        chosen.push_back(static_cast<int>(j));
-                                  }
-                                  sources.add_point(std::max(nearest, kMinDistance));
-                                  for (const int j : chosen)
-                                    sources.add_share(j, 1.0 / static_cast<double>(chosen.size()));
-                                }
-                                out.weights = rows_to_vertices(s, diffuse_heat(s, sources, threads, progress, kGeodesicSourcesHeatProgress));
-                                out.report.max_influences = max_influences(out.weights);
-                              });
+  return with_voxel_distances(
+      mesh, parents, bind_global, threads, grid, progress, kGeodesicSourcesProgress,
+      [threads, &progress](const RigSurface& s, const PointDistances& pd, ComputedWeights& out) {
+        const auto joints = static_cast<std::size_t>(s.joint_count);
+        HeatSources sources;
+        for (std::size_t i = 0; i < s.points.size(); ++i) {
+          double nearest = HUGE_VAL;
+          std::vector<int> chosen;
+          if (pd.reach[i] == Reach::none) {
+            chosen = nearest_joints(s, s.points[i], nearest);
+          } else {
+            for (std::size_t j = 0; j < joints; ++j)
+              nearest = std::min(nearest, static_cast<double>(pd.distance[i * joints + j]));
+            for (std::size_t j = 0; j < joints; ++j)
+              if (pd.distance[i * joints + j] <= nearest * (1.0 + kTie)) chosen.push_back(static_cast<int>(j));
+          }
+          sources.add_point(std::max(nearest, kMinDistance));
+          for (const int j : chosen) sources.add_share(j, 1.0 / static_cast<double>(chosen.size()));
+        }
+        out.weights = rows_to_vertices(s, diffuse_heat(s, sources, threads, progress, kGeodesicSourcesHeatProgress));
+        out.report.max_influences = max_influences(out.weights);
+      });
 }
 
 }  // namespace skinlab

@@ -20,8 +20,8 @@
 //     it (continuous in the point: the same weights at any scale); its weights
 //       w_j  proportional to  ((1 - a) d_j + a d_j^2)^-p,   d_j in cells (at least 1/2), a = kFalloff,
 //     p = kFalloffPower (the paper's falloff form; p = 3 and 56 cells measured best of
-//     p 2-4 and 40-128 cells for the course cat's volume over its clip), then keep_largest. A point no joint reaches at all takes the nearest bone in a
-//     straight line (counted as `fallback`).
+//     p 2-4 and 40-128 cells for the course cat's volume over its clip), then keep_largest. A point no joint reaches at
+//     all takes the nearest bone in a straight line (counted as `fallback`).
 // Vertices sharing a position are one point: seams get one row.
 #include <span>
 
@@ -48,8 +48,8 @@ struct GeodesicProgressShares {
 inline constexpr GeodesicProgressShares kGeodesicProgress{0.03f, 0.06f, 0.4f, 0.99f};
 
 ComputedWeights geodesic_voxel_weights(const Mesh& mesh, std::span<const int> parents,
-                                       std::span<const RigidFrame> bind_global, int threads,
-                                       WeightsProgress& progress, int grid = kGeodesicGrid);
+                                       std::span<const RigidFrame> bind_global, int threads, WeightsProgress& progress,
+                                       int grid = kGeodesicGrid);
 
 // The same voxel distances turned into bone heat's sources instead (the candidate
 // compared with it, bench weights --candidates): each point heated by the joint

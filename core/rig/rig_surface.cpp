@@ -65,7 +65,9 @@ void keep_largest(std::vector<JointWeight>& row) {
     for (JointWeight& w : row) {
       const double x = w.weight / sum0;
       if (x < kWeightFadeEnd)
-        w.weight = x <= kWeightFadeStart ? 0.0 : kWeightFadeEnd * (x - kWeightFadeStart) / (kWeightFadeEnd - kWeightFadeStart) * sum0;
+        w.weight = x <= kWeightFadeStart
+                       ? 0.0
+                       : kWeightFadeEnd * (x - kWeightFadeStart) / (kWeightFadeEnd - kWeightFadeStart) * sum0;
     }
   std::erase_if(row, [&](const JointWeight& w) { return !(w.weight > 0.0); });
   std::sort(row.begin(), row.end(), [](const JointWeight& a, const JointWeight& b) {

@@ -17,10 +17,10 @@
 namespace skinlab {
 
 struct RigSurface {
-  std::vector<glm::dvec3> points;                     // one per distinct position, normalized
+  std::vector<glm::dvec3> points;                       // one per distinct position, normalized
   std::vector<std::array<std::uint32_t, 3>> triangles;  // into points; those with a repeated point dropped
-  std::vector<std::uint32_t> point_of;                // per mesh vertex, its point
-  std::vector<BoneSegment> bones;                     // normalized like the points
+  std::vector<std::uint32_t> point_of;                  // per mesh vertex, its point
+  std::vector<BoneSegment> bones;                       // normalized like the points
   int joint_count = 0;
   glm::dvec3 centre{0.0};  // normalized = (position - centre) * scale
   double scale = 1.0;

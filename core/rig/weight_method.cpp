@@ -15,15 +15,12 @@ constexpr Named<WeightMethod> kWeightMethodNames[] = {
 
 const char* weight_method_name(WeightMethod m) { return name_of(kWeightMethodNames, m); }
 
-std::optional<WeightMethod> parse_weight_method(std::string_view name) {
-  return value_named(kWeightMethodNames, name);
-}
+std::optional<WeightMethod> parse_weight_method(std::string_view name) { return value_named(kWeightMethodNames, name); }
 
 std::string weight_method_names(std::string_view separator) { return joined_names(kWeightMethodNames, separator); }
 
-ComputedWeights compute_weights(const Mesh& mesh, std::span<const int> parents,
-                                std::span<const RigidFrame> bind_global, WeightMethod method, int threads,
-                                WeightsProgress* progress) {
+ComputedWeights compute_weights(const Mesh& mesh, std::span<const int> parents, std::span<const RigidFrame> bind_global,
+                                WeightMethod method, int threads, WeightsProgress* progress) {
   const auto start = std::chrono::steady_clock::now();
   WeightsProgress unread;  // when no one reads it
   WeightsProgress& p = progress ? *progress : unread;

@@ -33,7 +33,7 @@ struct WeightsReport {
   std::size_t fallback = 0;  // heat: in a piece of surface that sees no bone, heated by the nearest bone unseen;
                              // geodesic: reached by no bone, bound to the nearest bone in a straight line
   int max_influences = 0;
-  int grid = 0;              // geodesic: voxels along the longest side
+  int grid = 0;  // geodesic: voxels along the longest side
   double seconds = 0.0;
 };
 
@@ -45,8 +45,7 @@ struct ComputedWeights {
 // The weights of `mesh` for the skeleton `parents` in its bind pose by `method`, on
 // `threads` threads (the same weights, bit for bit, on any number), reporting how
 // far it has come to `progress` when given (the same weights with or without it).
-ComputedWeights compute_weights(const Mesh& mesh, std::span<const int> parents,
-                                std::span<const RigidFrame> bind_global, WeightMethod method, int threads,
-                                WeightsProgress* progress = nullptr);
+ComputedWeights compute_weights(const Mesh& mesh, std::span<const int> parents, std::span<const RigidFrame> bind_global,
+                                WeightMethod method, int threads, WeightsProgress* progress = nullptr);
 
 }  // namespace skinlab

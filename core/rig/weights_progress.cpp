@@ -10,10 +10,14 @@ namespace skinlab {
 namespace {
 
 constexpr Named<WeightsPhase> kPhaseNames[] = {
-    {WeightsPhase::surface, "surface"},     {WeightsPhase::visibility, "visibility"},
-    {WeightsPhase::factorization, "factorization"}, {WeightsPhase::solve, "solve"},
-    {WeightsPhase::voxels, "voxels"},       {WeightsPhase::distances, "distances"},
-    {WeightsPhase::weighting, "weighting"}, {WeightsPhase::done, "done"},
+    {WeightsPhase::surface, "surface"},
+    {WeightsPhase::visibility, "visibility"},
+    {WeightsPhase::factorization, "factorization"},
+    {WeightsPhase::solve, "solve"},
+    {WeightsPhase::voxels, "voxels"},
+    {WeightsPhase::distances, "distances"},
+    {WeightsPhase::weighting, "weighting"},
+    {WeightsPhase::done, "done"},
 };
 
 std::uint64_t pack(WeightsPhase phase, float fraction) {

@@ -298,7 +298,9 @@ struct QueryCell {
 };
 
 std::vector<QueryCell> query_cells(const std::vector<Slot>& slots, int grid, std::vector<std::uint32_t>& order) {
-  const auto cell_of = [grid](double w) { return static_cast<std::uint64_t>(std::min(grid - 1, static_cast<int>(w * grid))); };
+  const auto cell_of = [grid](double w) {
+    return static_cast<std::uint64_t>(std::min(grid - 1, static_cast<int>(w * grid)));
+  };
   std::vector<std::uint64_t> key(slots.size());
   for (std::size_t i = 0; i < slots.size(); ++i)
     key[i] = grid > 0 ? (static_cast<std::uint64_t>(slots[i].pair) << 32) |
@@ -395,8 +397,7 @@ CentresOfRotation compute_centres_of_rotation(std::span<const glm::vec3> points,
   std::vector<Slot> slots = row_slots(rows, table, first_slot);
   // A large model: the pairs' weights binned, which bounds the terms.
   int grid = weight_grid > 0 ? weight_grid : 0;
-  if (weight_grid == kCorAutoGrid && exact_work(slots, table) > kCorExactWork)
-    grid = kCorGrid;
+  if (weight_grid == kCorAutoGrid && exact_work(slots, table) > kCorExactWork) grid = kCorGrid;
   bin_pairs(table, entries, groups, grid);
   result.weight_grid = grid;
   result.distinct_weights = rows.size();

@@ -46,8 +46,8 @@ struct CentresOfRotation {
   // similar weights) gets itself as its centre, which makes the skinned position
   // exactly linear blend skinning's.
   std::vector<glm::vec3> centres;
-  std::size_t single_joint = 0;  // points on one joint
-  std::size_t fallbacks = 0;     // points with two joints or more and no similar triangle: LBS
+  std::size_t single_joint = 0;      // points on one joint
+  std::size_t fallbacks = 0;         // points with two joints or more and no similar triangle: LBS
   std::size_t distinct_weights = 0;  // weight rows evaluated (points sharing a row share a centre)
   int weight_grid = 0;               // the pair weight grid used (0: exact), see kCorGrid
   float sigma = kDefaultCorSigma;

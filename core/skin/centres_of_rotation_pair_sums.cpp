@@ -110,7 +110,7 @@ PairSumGradient sum_portable(const PairBins& bins, double a, double b, double in
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define SKINLAB_PAIR_SUMS_AVX2 1
 __attribute__((target("avx2,fma"))) PairSumGradient sum_avx2(const PairBins& bins, double a, double b,
-                                                              double inv_sigma2, bool gradient) {
+                                                             double inv_sigma2, bool gradient) {
   return gradient ? sum_any<true>(bins, a, b, inv_sigma2) : sum_any<false>(bins, a, b, inv_sigma2);
 }
 

@@ -15,9 +15,9 @@ namespace skinlab {
 
 struct PairBins {
   // Structure of arrays, one entry per bin.
-  std::vector<double> x, y;            // the pair's two weights (a bin: their P-weighted means)
-  std::vector<double> p;               // sum of P_g
-  std::vector<double> mx, my, mz;      // sum of M_g
+  std::vector<double> x, y;        // the pair's two weights (a bin: their P-weighted means)
+  std::vector<double> p;           // sum of P_g
+  std::vector<double> mx, my, mz;  // sum of M_g
   // sum_g (x_g - x) M_g and sum_g (y_g - y) M_g: what num's first-order term needs
   // (both 0 for a bin of one group, and then left empty).
   std::vector<double> gxx, gxy, gxz, gyx, gyy, gyz;

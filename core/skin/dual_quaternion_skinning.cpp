@@ -13,8 +13,7 @@ namespace skinlab {
 void skinning_dual_quaternions(std::span<const RigidFrame> global, std::span<const RigidFrame> bind_global,
                                std::span<DualQuaternion> out) {
   assert(global.size() == bind_global.size() && global.size() == out.size());
-  for (std::size_t j = 0; j < global.size(); ++j)
-    out[j] = to_dual_quaternion(global[j] * inverse(bind_global[j]));
+  for (std::size_t j = 0; j < global.size(); ++j) out[j] = to_dual_quaternion(global[j] * inverse(bind_global[j]));
 }
 
 DualQuaternion similarity_dual_quaternion(const glm::mat4& m) {
@@ -55,9 +54,7 @@ DualQuaternion blend_dual_quaternions(const std::int32_t* joints, const float* w
   return normalize(b);
 }
 
-bool DualQuaternionSkinningJob::validate() const {
-  return skinning_job_valid(*this, dual_quaternions.size());
-}
+bool DualQuaternionSkinningJob::validate() const { return skinning_job_valid(*this, dual_quaternions.size()); }
 
 bool DualQuaternionSkinningJob::run() const {
   const bool with_normals = !normals.empty();
@@ -85,8 +82,8 @@ Defect scaled_rotation_defect(const glm::mat4& m, float tolerance, bool unit_axe
   const float unit = unit_axes ? 1.0f : hi;  // what the tolerance is relative to
   if (hi - lo > tolerance * unit) return Defect::non_uniform_scale;
   if (unit_axes && (std::fabs(hi - 1.0f) > tolerance || std::fabs(lo - 1.0f) > tolerance)) return Defect::scale;
-  const float shear = std::fmax(std::fabs(glm::dot(c0, c1)), std::fmax(std::fabs(glm::dot(c1, c2)),
-                                                                         std::fabs(glm::dot(c2, c0))));
+  const float shear =
+      std::fmax(std::fabs(glm::dot(c0, c1)), std::fmax(std::fabs(glm::dot(c1, c2)), std::fabs(glm::dot(c2, c0))));
   if (shear > tolerance * unit * unit) return Defect::shear;
   if (glm::dot(glm::cross(c0, c1), c2) < 0.0f) return Defect::reflection;
   if (std::fabs(m[0][3]) + std::fabs(m[1][3]) + std::fabs(m[2][3]) > tolerance || std::fabs(m[3][3] - 1.0f) > tolerance)

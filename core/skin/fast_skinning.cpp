@@ -78,7 +78,9 @@ struct Wide8 {
 struct Split4 {
   v4 c[4];
   static constexpr bool kApproxRsqrt = false;
-  static SKINLAB_ALWAYS_INLINE Split4 load(const float* p) { return {{load4(p), load4(p + 4), load4(p + 8), load4(p + 12)}}; }
+  static SKINLAB_ALWAYS_INLINE Split4 load(const float* p) {
+    return {{load4(p), load4(p + 4), load4(p + 8), load4(p + 12)}};
+  }
   SKINLAB_ALWAYS_INLINE Split4 operator*(float w) const { return {{c[0] * w, c[1] * w, c[2] * w, c[3] * w}}; }
   SKINLAB_ALWAYS_INLINE void add_scaled(float w, const Split4& m) {
     for (int k = 0; k < 4; ++k) c[k] += w * m.c[k];
@@ -215,7 +217,7 @@ template <bool kApprox>
 SKINLAB_ALWAYS_INLINE void store_normalized(const Arrays& a, std::size_t v, const v4 (&n)[4]) {
   const v4 xy01 = __builtin_shufflevector(n[0], n[1], 0, 4, 1, 5);  // x0 x1 y0 y1
   const v4 xy23 = __builtin_shufflevector(n[2], n[3], 0, 4, 1, 5);
-  const v4 z01 = __builtin_shufflevector(n[0], n[1], 2, 6, 2, 6);   // z0 z1 - -
+  const v4 z01 = __builtin_shufflevector(n[0], n[1], 2, 6, 2, 6);  // z0 z1 - -
   const v4 z23 = __builtin_shufflevector(n[2], n[3], 2, 6, 2, 6);
   v4 x = __builtin_shufflevector(xy01, xy23, 0, 1, 4, 5);
   v4 y = __builtin_shufflevector(xy01, xy23, 2, 3, 6, 7);
@@ -234,9 +236,9 @@ SKINLAB_ALWAYS_INLINE void store_normalized(const Arrays& a, std::size_t v, cons
     z /= length;
   }
 
-  const v4 xy = __builtin_shufflevector(x, y, 0, 4, 1, 5);  // x0 y0 x1 y1
-  const v4 yz = __builtin_shufflevector(y, z, 1, 5, 2, 6);  // y1 z1 y2 z2
-  const v4 xy3 = __builtin_shufflevector(x, y, 3, 7, 3, 7);  // x3 y3 - -
+  const v4 xy = __builtin_shufflevector(x, y, 0, 4, 1, 5);       // x0 y0 x1 y1
+  const v4 yz = __builtin_shufflevector(y, z, 1, 5, 2, 6);       // y1 z1 y2 z2
+  const v4 xy3 = __builtin_shufflevector(x, y, 3, 7, 3, 7);      // x3 y3 - -
   store4(out, __builtin_shufflevector(xy, z, 0, 1, 4, 2));       // x0 y0 z0 x1
   store4(out + 4, __builtin_shufflevector(yz, x, 0, 1, 6, 2));   // y1 z1 x2 y2
   store4(out + 8, __builtin_shufflevector(z, xy3, 2, 4, 5, 3));  // z2 x3 y3 z3
@@ -317,8 +319,8 @@ SKINLAB_ALWAYS_INLINE void skin4_with(const Arrays& a, std::size_t v) {
     v4 p[4], n[4];
     for (std::size_t k = 0; k < 4; ++k) {
       const Eight m = blend<Eight, kClamp, kSlots>(a, v + k);
-      apply<Eight, kNormals>(m, a.rest_positions + 3 * (v + k), kNormals ? a.rest_normals + 3 * (v + k) : nullptr,
-                             p[k], n[k]);
+      apply<Eight, kNormals>(m, a.rest_positions + 3 * (v + k), kNormals ? a.rest_normals + 3 * (v + k) : nullptr, p[k],
+                             n[k]);
     }
     store_packed(a.positions + 3 * v, p[0], p[1], p[2], p[3]);
     if constexpr (kNormals) store_normalized<Eight::kApproxRsqrt>(a, v, n);
@@ -526,9 +528,7 @@ SKINLAB_ALWAYS_INLINE void skin16_with(const Arrays& a, std::size_t v) {
 }
 
 template <bool kNormals>
-SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE void skin_range_in_blocks(const Arrays a,
-                                                                                            std::size_t begin,
-                                                                                            std::size_t end) {
+SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE void skin_range_in_blocks(const Arrays a, std::size_t begin, std::size_t end) {
   std::size_t v = begin;
   constexpr std::size_t kBlock = 64;
   for (; v + kBlock <= end; v += kBlock) {
@@ -605,9 +605,7 @@ bool FastSkinningJob::validate_sizes() const {
          (rest_positions.empty() || !skinning_matrices.empty());
 }
 
-bool FastSkinningJob::validate() const {
-  return validate_sizes() && joints_in_range(joints, skinning_matrices.size());
-}
+bool FastSkinningJob::validate() const { return validate_sizes() && joints_in_range(joints, skinning_matrices.size()); }
 
 bool FastSkinningJob::run() const {
   if (!validate_sizes()) return false;
@@ -615,13 +613,13 @@ bool FastSkinningJob::run() const {
   if (n == 0) return true;
   const bool with_normals = !normals.empty();
   const Arrays arrays{&rest_positions[0].x,
-                 with_normals ? &rest_normals[0].x : nullptr,
-                 joints.data(),
-                 weights.data(),
-                 &skinning_matrices[0][0][0],
-                 static_cast<std::uint32_t>(skinning_matrices.size() - 1),
-                 &positions[0].x,
-                 with_normals ? &normals[0].x : nullptr};
+                      with_normals ? &rest_normals[0].x : nullptr,
+                      joints.data(),
+                      weights.data(),
+                      &skinning_matrices[0][0][0],
+                      static_cast<std::uint32_t>(skinning_matrices.size() - 1),
+                      &positions[0].x,
+                      with_normals ? &normals[0].x : nullptr};
   const Kernel skin = choose_kernel(*this, with_normals);
   // The kernels load each matrix whole (64 bytes): from a copy on a cache-line
   // boundary where there is room, since the caller's (16-byte aligned) matrices
@@ -635,7 +633,9 @@ bool FastSkinningJob::run() const {
 
   // About eight chunks a thread, of at least kMinVerticesPerPart / 2 vertices, a
   // multiple of four so only the last chunk has a tail.
-  const auto chunk = [n](std::size_t parts) { return std::max(kMinVerticesPerPart / 2, (n / (8 * parts) + 3) / 4 * 4); };
+  const auto chunk = [n](std::size_t parts) {
+    return std::max(kMinVerticesPerPart / 2, (n / (8 * parts) + 3) / 4 * 4);
+  };
   split(n, n, chunk, [&](std::size_t begin, std::size_t end) { skin(a, begin, end); });
   return true;
 }

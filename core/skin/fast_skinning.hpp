@@ -30,9 +30,9 @@ namespace skinlab {
 
 struct FastSkinningJob : SimdJob {  // pool, max_threads, portable_only
   std::span<const glm::vec3> rest_positions;
-  std::span<const glm::vec3> rest_normals;  // empty (with normals) for positions only
-  std::span<const std::int32_t> joints;     // kMaxInfluences per vertex
-  std::span<const float> weights;           // kMaxInfluences per vertex, summing to 1
+  std::span<const glm::vec3> rest_normals;       // empty (with normals) for positions only
+  std::span<const std::int32_t> joints;          // kMaxInfluences per vertex
+  std::span<const float> weights;                // kMaxInfluences per vertex, summing to 1
   std::span<const glm::mat4> skinning_matrices;  // affine: the bottom row is not read
   std::span<glm::vec3> positions;
   std::span<glm::vec3> normals;

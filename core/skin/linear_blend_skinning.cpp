@@ -12,9 +12,7 @@ void skinning_matrices(std::span<const RigidFrame> global, std::span<const glm::
   for (std::size_t j = 0; j < global.size(); ++j) out[j] = to_mat4(global[j]) * inverse_bind[j];
 }
 
-bool LinearBlendSkinningJob::validate() const {
-  return skinning_job_valid(*this, skinning_matrices.size());
-}
+bool LinearBlendSkinningJob::validate() const { return skinning_job_valid(*this, skinning_matrices.size()); }
 
 bool LinearBlendSkinningJob::run() const {
   const bool with_normals = !normals.empty();

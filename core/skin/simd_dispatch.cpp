@@ -28,8 +28,7 @@ bool cpu_has_x86_64_v3() {
 // x86-64-v4: v3 and the AVX-512 subsets F, BW, CD, DQ and VL.
 bool cpu_has_x86_64_v4() {
   return cpu_has_x86_64_v3() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
-         __builtin_cpu_supports("avx512vl");
+         __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
 }
 
 int level_of_this_cpu() {

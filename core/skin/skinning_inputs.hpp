@@ -17,9 +17,9 @@ class ThreadPool;  // core/skin/thread_pool.hpp
 
 struct SkinningInputs {
   std::span<const glm::vec3> rest_positions;
-  std::span<const glm::vec3> rest_normals;  // empty (with normals) for positions only
-  std::span<const std::int32_t> joints;     // kMaxInfluences per point
-  std::span<const float> weights;           // kMaxInfluences per point, summing to 1
+  std::span<const glm::vec3> rest_normals;           // empty (with normals) for positions only
+  std::span<const std::int32_t> joints;              // kMaxInfluences per point
+  std::span<const float> weights;                    // kMaxInfluences per point, summing to 1
   std::span<const glm::mat4> skinning_matrices;      // the pose's S_j (always given)
   std::span<const DualQuaternion> dual_quaternions;  // the pose's palette, where the method needs it
   std::span<const glm::vec3> centres;                // one per point, where the method needs them

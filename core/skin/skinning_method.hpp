@@ -21,8 +21,8 @@ struct Pose;            // core/anim/pose.hpp
 struct SkinningInputs;  // core/skin/skinning_inputs.hpp
 
 enum class SkinningMethod {
-  linear_blend,     // "lbs": the lab sheet's blend of skinning matrices, the reference
-  dual_quaternion,  // "dqs": a blend of unit dual quaternions (rigid, keeps volume at twists)
+  linear_blend,         // "lbs": the lab sheet's blend of skinning matrices, the reference
+  dual_quaternion,      // "dqs": a blend of unit dual quaternions (rigid, keeps volume at twists)
   centres_of_rotation,  // "cor": quaternions blended about a per-vertex centre (Le and Hodgins 2016)
 };
 

@@ -18,9 +18,7 @@ ThreadPool::~ThreadPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-int ThreadPool::hardware_threads() {
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
+int ThreadPool::hardware_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
 void ThreadPool::run_erased(int parts, Erased call, const void* task) {
   parts = std::clamp(parts, 1, size_);

@@ -30,7 +30,8 @@ class ThreadPool {
   // not to be called concurrently, nor from inside a task.
   template <class Task>
   void run(int parts, const Task& task) {
-    run_erased(parts, [](const void* t, int part) { (*static_cast<const Task*>(t))(part); }, &task);
+    run_erased(
+        parts, [](const void* t, int part) { (*static_cast<const Task*>(t))(part); }, &task);
   }
 
   // Calls task(begin, end) over [0, count) in chunks of `chunk` (at least 1), which

@@ -62,7 +62,8 @@ std::string describe(const ::lab::skeleton_parent_id& parents) {
 std::string describe(const ::lab::vertex_weight_parameter& w) {
   std::string text;
   for (const ::lab::joint_weight& i : w.influences)
-    if (i.weight != 0.0f) text += (text.empty() ? "" : ", ") + ("joint " + std::to_string(i.joint) + " " + describe_number(i.weight));
+    if (i.weight != 0.0f)
+      text += (text.empty() ? "" : ", ") + ("joint " + std::to_string(i.joint) + " " + describe_number(i.weight));
   return "{" + text + "}";
 }
 

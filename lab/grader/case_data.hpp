@@ -29,7 +29,7 @@ class CaseRandom {
   explicit CaseRandom(std::uint32_t seed) : engine_(seed) {}
   // Uniform in [lo, hi), from mt19937's raw output (the same everywhere).
   float uniform(float lo, float hi);
-  int integer(int lo, int hi);  // [lo, hi]
+  int integer(int lo, int hi);     // [lo, hi]
   glm::vec3 vector(float extent);  // each coordinate in [-extent, extent)
   glm::quat rotation();            // a unit quaternion, w of either sign
   ::lab::joint_frame frame(float extent);

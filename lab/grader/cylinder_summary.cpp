@@ -69,7 +69,9 @@ struct Range {
     min = std::min(min, v);
     max = std::max(max, v);
   }
-  std::vector<double> values() const { return min <= max ? std::vector<double>{min, max} : std::vector<double>{kNaN, kNaN}; }
+  std::vector<double> values() const {
+    return min <= max ? std::vector<double>{min, max} : std::vector<double>{kNaN, kNaN};
+  }
 };
 
 }  // namespace
@@ -136,7 +138,8 @@ Output cylinder_summary(const ::lab::mesh_skinned& mesh, float radius, float len
     area += 0.5 * twice_area;
     const glm::dvec3 centre = (pa + pb + pc) / 3.0;
     if (glm::dot(normal, glm::dvec3(centre.x, centre.y, 0.0)) < 0.0) ++inward;
-    for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) ++edges[{std::min(u, v), std::max(u, v)}];
+    for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}})
+      ++edges[{std::min(u, v), std::max(u, v)}];
   }
   std::size_t single = 0, crowded = 0;
   for (const auto& [edge, count] : edges) {

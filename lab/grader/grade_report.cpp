@@ -45,7 +45,8 @@ std::string take(std::string_view& in) {
 
 std::string serialize(const QuestionResult& r) {
   std::string out;
-  for (const std::string* f : {&r.id, &r.checks, &r.case_name, &r.case_input, &r.at, &r.expected, &r.got, &r.mistake, &r.hint})
+  for (const std::string* f :
+       {&r.id, &r.checks, &r.case_name, &r.case_input, &r.at, &r.expected, &r.got, &r.mistake, &r.hint})
     put(out, *f);
   put(out, status_name(r.status));
   return out;
@@ -53,7 +54,8 @@ std::string serialize(const QuestionResult& r) {
 
 QuestionResult deserialize(std::string_view bytes) {
   QuestionResult r;
-  for (std::string* f : {&r.id, &r.checks, &r.case_name, &r.case_input, &r.at, &r.expected, &r.got, &r.mistake, &r.hint})
+  for (std::string* f :
+       {&r.id, &r.checks, &r.case_name, &r.case_input, &r.at, &r.expected, &r.got, &r.mistake, &r.hint})
     *f = take(bytes);
   const std::string status = take(bytes);
   for (const QuestionStatus s : {QuestionStatus::pass, QuestionStatus::fail, QuestionStatus::not_started,

@@ -35,7 +35,7 @@ QuestionResult failure(const Question& q, const Case& c, const Output& expected,
     r.at = e.label + (e.input.empty() ? "" : " (" + e.input + ")");
     r.expected = format_values(e.values, e.tolerance);
     r.got = i < got.items.size() && got.items[i].label == e.label ? format_values(got.items[i].values, e.tolerance)
-                                                                   : std::string("nothing (the output is shorter)");
+                                                                  : std::string("nothing (the output is shorter)");
     if (e.tolerance > 0.0) r.expected += " (within " + format_values({e.tolerance}) + ")";
   } else {
     r.at = got.items[i].label;
@@ -52,7 +52,6 @@ QuestionResult failure(const Question& q, const Case& c, const Output& expected,
 }
 
 }  // namespace
-
 
 const Mistake* diagnose(const Question& question, const Case& c, const Output& expected, const Output& got) {
   for (const Mistake& m : question.mistakes) {
@@ -151,16 +150,17 @@ GradeReport grade(const TableSource& student, const GradeOptions& options,
         r.status = outcome.end == lab_host::ChildEnd::timed_out ? QuestionStatus::timeout : QuestionStatus::crashed;
         r.case_name = outcome.step;
         r.got = outcome.describe();
-        r.hint = outcome.end == lab_host::ChildEnd::timed_out
-                     ? (outcome.function.empty() ? std::string("the check never ended")
-                                                 : outcome.function + " never returned: a loop whose end is never reached?")
-                     : outcome.end == lab_host::ChildEnd::exception
-                           ? "an exception left " + (outcome.function.empty() ? std::string("the code") : outcome.function) +
-                                 ": an index past the end of a vector (with .at())?"
-                           : (outcome.function.empty() ? std::string("the check stopped")
-                                                       : outcome.function + " stopped the program") +
-                                 ": an index outside a vector (a parent of -1, a joint past the last), a null or "
-                                 "dangling pointer, a division by zero?";
+        r.hint =
+            outcome.end == lab_host::ChildEnd::timed_out
+                ? (outcome.function.empty() ? std::string("the check never ended")
+                                            : outcome.function + " never returned: a loop whose end is never reached?")
+            : outcome.end == lab_host::ChildEnd::exception
+                ? "an exception left " + (outcome.function.empty() ? std::string("the code") : outcome.function) +
+                      ": an index past the end of a vector (with .at())?"
+                : (outcome.function.empty() ? std::string("the check stopped")
+                                            : outcome.function + " stopped the program") +
+                      ": an index outside a vector (a parent of -1, a joint past the last), a null or "
+                      "dangling pointer, a division by zero?";
         break;
     }
     r.id = q->id;
@@ -182,8 +182,8 @@ std::vector<NamedMistake> all_mistakes() {
 const std::vector<Question>& questions() {
   static const std::vector<Question> list = [] {
     std::vector<Question> all;
-    for (auto part : {cylinder_questions, skeleton_questions, interpolation_questions, skinning_questions,
-                      shader_questions}) {
+    for (auto part :
+         {cylinder_questions, skeleton_questions, interpolation_questions, skinning_questions, shader_questions}) {
       std::vector<Question> qs = part();
       all.insert(all.end(), std::make_move_iterator(qs.begin()), std::make_move_iterator(qs.end()));
     }

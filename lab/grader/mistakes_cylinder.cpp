@@ -27,7 +27,9 @@ struct TubeRecipe {
   bool inward = false;
 };
 
-float z_spread(int i, int along, float length) { return length * static_cast<float>(i) / static_cast<float>(along - 1); }
+float z_spread(int i, int along, float length) {
+  return length * static_cast<float>(i) / static_cast<float>(along - 1);
+}
 float angle_radians(int k, int around) { return 2.0f * kPi * static_cast<float>(k) / static_cast<float>(around); }
 
 mesh_skinned tube(float radius, float length, int around, int along, const TubeRecipe& recipe) {
@@ -40,7 +42,8 @@ mesh_skinned tube(float radius, float length, int around, int along, const TubeR
     }
   for (int i = 0; i + 1 < recipe.rings; ++i)
     for (int k = 0; k < around; ++k) {
-      const unsigned a = static_cast<unsigned>(i * around + k), b = static_cast<unsigned>(i * around + (k + 1) % around);
+      const unsigned a = static_cast<unsigned>(i * around + k),
+                     b = static_cast<unsigned>(i * around + (k + 1) % around);
       const unsigned c = a + static_cast<unsigned>(around), d = b + static_cast<unsigned>(around);
       if (recipe.inward) {
         mesh.triangles.push_back({a, d, b});
@@ -67,8 +70,9 @@ mesh_skinned cylinder_last_ring_short(float r, float l, int around, int along) {
 }
 // Angle 2 pi k / (samples_around - 1): the last vertex lands on the first.
 mesh_skinned cylinder_seam_counted_twice(float r, float l, int around, int along) {
-  return tube(r, l, around, along,
-              {along, z_spread, [](int k, int n) { return 2.0f * kPi * static_cast<float>(k) / static_cast<float>(n - 1); }});
+  return tube(r, l, around, along, {along, z_spread, [](int k, int n) {
+                                      return 2.0f * kPi * static_cast<float>(k) / static_cast<float>(n - 1);
+                                    }});
 }
 mesh_skinned cylinder_along_y(float r, float l, int around, int along) {
   return tube(r, l, around, along, {along, z_spread, angle_radians, true});
@@ -83,8 +87,8 @@ mesh_skinned cylinder_angle_in_degrees(float r, float l, int around, int along) 
 }
 // z from -length / 2 to length / 2.
 mesh_skinned cylinder_centred(float r, float l, int around, int along) {
-  return tube(r, l, around, along, {along, [](int i, int n, float len) { return z_spread(i, n, len) - 0.5f * len; },
-                                    angle_radians});
+  return tube(r, l, around, along,
+              {along, [](int i, int n, float len) { return z_spread(i, n, len) - 0.5f * len; }, angle_radians});
 }
 
 // Q8 -----------------------------------------------------------------------------
@@ -112,7 +116,8 @@ skeleton_animation animation_with(float length, glm::quat (*rotation)(int key)) 
   return keys;
 }
 skeleton_animation animation_degrees_as_radians(float length) {
-  return animation_with(length, [](int k) { return glm::angleAxis(30.0f * static_cast<float>(k), glm::vec3(1, 0, 0)); });
+  return animation_with(length,
+                        [](int k) { return glm::angleAxis(30.0f * static_cast<float>(k), glm::vec3(1, 0, 0)); });
 }
 // (cos a, sin a x): the quaternion of a turn by a has the half angle, (cos a/2, sin a/2 x).
 skeleton_animation animation_full_angle(float length) {
@@ -122,8 +127,8 @@ skeleton_animation animation_full_angle(float length) {
   });
 }
 skeleton_animation animation_about_y(float length) {
-  return animation_with(length,
-                        [](int k) { return glm::angleAxis(glm::radians(30.0f * static_cast<float>(k)), glm::vec3(0, 1, 0)); });
+  return animation_with(
+      length, [](int k) { return glm::angleAxis(glm::radians(30.0f * static_cast<float>(k)), glm::vec3(0, 1, 0)); });
 }
 // Joint 2 turned as well as joint 1.
 skeleton_animation animation_joint_2_turned(float length) {
@@ -202,18 +207,21 @@ bool shows_sum_not_one(const Output&, const Output& got) {
 
 std::vector<Mistake> build_cylinder_mistakes() {
   return {
-      {"samples_as_segments", "samples_along + 1 rings: samples_along counts the rings (vertices along the axis), "
-                              "not the segments between them",
+      {"samples_as_segments",
+       "samples_along + 1 rings: samples_along counts the rings (vertices along the axis), "
+       "not the segments between them",
        swap_in<&LabFunctions::build_cylinder, &cylinder_rings_plus_one>},
       {"last_ring_short", "the last ring short of z = length: ring i is at length i / (samples_along - 1)",
        swap_in<&LabFunctions::build_cylinder, &cylinder_last_ring_short>},
-      {"seam_counted_twice", "angle 2 pi k / (samples_around - 1): the last vertex lands on the first; the angle step "
-                             "is 2 pi / samples_around",
+      {"seam_counted_twice",
+       "angle 2 pi k / (samples_around - 1): the last vertex lands on the first; the angle step "
+       "is 2 pi / samples_around",
        swap_in<&LabFunctions::build_cylinder, &cylinder_seam_counted_twice>},
       {"axis_along_y", "the tube along y: the sheet's cylinder lies along z (Q3), from z = 0 to z = length",
        swap_in<&LabFunctions::build_cylinder, &cylinder_along_y>},
-      {"triangles_wound_inward", "the triangles are clockwise seen from outside (normals inward): swap two indices "
-                                 "of each",
+      {"triangles_wound_inward",
+       "the triangles are clockwise seen from outside (normals inward): swap two indices "
+       "of each",
        swap_in<&LabFunctions::build_cylinder, &cylinder_inward>},
       {"angle_in_degrees", "cos and sin given degrees: std::cos takes radians, angle = 2 pi k / samples_around",
        swap_in<&LabFunctions::build_cylinder, &cylinder_angle_in_degrees>},
@@ -224,10 +232,12 @@ std::vector<Mistake> build_cylinder_mistakes() {
 
 std::vector<Mistake> bind_pose_mistakes() {
   return {
-      {"quaternion_xyzw_order", "glm::quat(0, 0, 0, 1) is w = 0, z = 1, a half turn about z: glm takes w first, the "
-                                "identity is glm::quat(1, 0, 0, 0) (the sheet's quaternion(0, 0, 0, 1) lists x, y, z, w)",
+      {"quaternion_xyzw_order",
+       "glm::quat(0, 0, 0, 1) is w = 0, z = 1, a half turn about z: glm takes w first, the "
+       "identity is glm::quat(1, 0, 0, 0) (the sheet's quaternion(0, 0, 0, 1) lists x, y, z, w)",
        swap_in<&LabFunctions::cylinder_bind_pose, &bind_pose_xyzw>},
-      {"global_position_as_local", "joint 2 at (0, 0, length): its frame is local to joint 1, so (0, 0, length / 2) (Q7)",
+      {"global_position_as_local",
+       "joint 2 at (0, 0, length): its frame is local to joint 1, so (0, 0, length / 2) (Q7)",
        swap_in<&LabFunctions::cylinder_bind_pose, &bind_pose_global_positions>},
       {"joint_2_child_of_root", "parent(2) = 0: the bones are end to end, parent(2) = 1",
        swap_in<&LabFunctions::cylinder_parent_id, &parents_from_root>},
@@ -238,8 +248,9 @@ std::vector<Mistake> cylinder_animation_mistakes() {
   return {
       {"degrees_as_radians", "angleAxis given 30 k: glm takes radians, glm::radians(30.0f * k)",
        swap_in<&LabFunctions::cylinder_animation, &animation_degrees_as_radians>},
-      {"full_angle_in_quaternion", "(cos a, sin a x): a turn by a is the quaternion (cos a/2, sin a/2 x); "
-                                   "glm::angleAxis does it",
+      {"full_angle_in_quaternion",
+       "(cos a, sin a x): a turn by a is the quaternion (cos a/2, sin a/2 x); "
+       "glm::angleAxis does it",
        swap_in<&LabFunctions::cylinder_animation, &animation_full_angle>},
       {"joint_2_turned", "joint 2 turned too: only joint 1 turns; joint 2 follows it as its child (Q13, figure 3)",
        swap_in<&LabFunctions::cylinder_animation, &animation_joint_2_turned>},

@@ -21,7 +21,9 @@ int key_rounded(int elapsed, int duration, int count) { return ((elapsed + durat
 
 // Q21 ----------------------------------------------------------------------------
 
-glm::vec3 lerp_reversed(const glm::vec3& p1, const glm::vec3& p2, float alpha) { return alpha * p1 + (1.0f - alpha) * p2; }
+glm::vec3 lerp_reversed(const glm::vec3& p1, const glm::vec3& p2, float alpha) {
+  return alpha * p1 + (1.0f - alpha) * p2;
+}
 
 glm::quat slerp_reversed(const glm::quat& q1, const glm::quat& q2, float alpha) {
   return lab_reference::slerp(q1, q2, 1.0f - alpha);
@@ -96,8 +98,9 @@ std::vector<Mistake> current_key_mistakes() {
        swap_in<&LabFunctions::current_key, &key_wraps_early>},
       {"wraps_one_key_late", "% (key_count + 1): a key past the last; the keys are 0 to key_count - 1",
        swap_in<&LabFunctions::current_key, &key_wraps_late>},
-      {"rounded_not_floored", "the key rounded to the nearest: key k is shown from k key_duration_ms to (k + 1) "
-                              "key_duration_ms, integer division",
+      {"rounded_not_floored",
+       "the key rounded to the nearest: key k is shown from k key_duration_ms to (k + 1) "
+       "key_duration_ms, integer division",
        swap_in<&LabFunctions::current_key, &key_rounded>},
   };
 }
@@ -108,14 +111,17 @@ std::vector<Mistake> lerp_slerp_mistakes() {
        swap_in<&LabFunctions::lerp, &lerp_reversed>},
       {"slerp_alpha_reversed", "slerp's alpha the other way: alpha = 0 gives q1, alpha = 1 gives q2",
        swap_in<&LabFunctions::slerp, &slerp_reversed>},
-      {"quaternions_lerped", "(1 - alpha) q1 + alpha q2 is not a unit quaternion: a rotation is interpolated by slerp "
-                             "(Q21), which stays on the unit sphere",
+      {"quaternions_lerped",
+       "(1 - alpha) q1 + alpha q2 is not a unit quaternion: a rotation is interpolated by slerp "
+       "(Q21), which stays on the unit sphere",
        swap_in<&LabFunctions::slerp, &quaternions_lerped>},
-      {"nlerp_instead_of_slerp", "normalized lerp: a unit quaternion, but not at the constant angular speed of slerp: "
-                                 "theta = acos(q1.q2), weights sin((1 - alpha) theta) and sin(alpha theta) over sin(theta)",
+      {"nlerp_instead_of_slerp",
+       "normalized lerp: a unit quaternion, but not at the constant angular speed of slerp: "
+       "theta = acos(q1.q2), weights sin((1 - alpha) theta) and sin(alpha theta) over sin(theta)",
        swap_in<&LabFunctions::slerp, &quaternions_nlerped>},
-      {"no_shortest_path", "when q1.q2 < 0, q2 and -q2 are the same rotation: flip q2 first, or slerp turns the long "
-                           "way round",
+      {"no_shortest_path",
+       "when q1.q2 < 0, q2 and -q2 are the same rotation: flip q2 first, or slerp turns the long "
+       "way round",
        swap_in<&LabFunctions::slerp, &slerp_long_way>},
   };
 }
@@ -133,12 +139,14 @@ std::vector<Mistake> interpolated_mistakes() {
 
 std::vector<Mistake> pose_at_mistakes() {
   return {
-      {"next_key_not_wrapping", "at the last key, the next one is key 0 (the animation loops): (k + 1) % number of keys",
+      {"next_key_not_wrapping",
+       "at the last key, the next one is key 0 (the animation loops): (k + 1) % number of keys",
        swap_in<&LabFunctions::pose_at, &pose_next_not_wrapping>},
       {"previous_key_pair", "keys k - 1 and k: the pose between key k and key k + 1 starts at key k (alpha = 0)",
        swap_in<&LabFunctions::pose_at, &pose_previous_pair>},
-      {"global_frames_interpolated", "the global frames interpolated: interpolate the local frames, then "
-                                     "local_to_global, so each joint turns about its parent",
+      {"global_frames_interpolated",
+       "the global frames interpolated: interpolate the local frames, then "
+       "local_to_global, so each joint turns about its parent",
        swap_in<&LabFunctions::pose_at, &pose_global_interpolated>},
       {"alpha_reversed", "alpha = 0 is key k and alpha = 1 the next key: interpolated(key k, key k + 1, alpha)",
        swap_in<&LabFunctions::pose_at, &pose_alpha_reversed>},

@@ -54,16 +54,19 @@ void use_shader(LabFunctions& t) {
 
 std::vector<Mistake> shader_mistakes() {
   return {
-      {"matrices_transposed", "each S_j transposed: GLSL's mat4 is column-major as glm's, so u_skinning[j] is S_j "
-                              "as uploaded, and S_j * vec4(p0, 1) applies it",
+      {"matrices_transposed",
+       "each S_j transposed: GLSL's mat4 is column-major as glm's, so u_skinning[j] is S_j "
+       "as uploaded, and S_j * vec4(p0, 1) applies it",
        use_shader<transposed>},
-      {"only_four_influences", "influences 4 and 5 left out: a vertex has six, a_joints_b and a_weights_b hold the "
-                               "last two",
+      {"only_four_influences",
+       "influences 4 and 5 left out: a vertex has six, a_joints_b and a_weights_b hold the "
+       "last two",
        use_shader<four_influences>},
       {"point_as_direction", "vec4(a_position, 0.0): a point has w = 1, or the translations t_j are lost",
        use_shader<point_as_direction>},
-      {"normal_not_skinned", "tf_normal left as the rest normal: it turns with the blended matrix, "
-                             "normalize(mat3(blended) * a_normal) (the sheet's fill_normal, on the GPU)",
+      {"normal_not_skinned",
+       "tf_normal left as the rest normal: it turns with the blended matrix, "
+       "normalize(mat3(blended) * a_normal) (the sheet's fill_normal, on the GPU)",
        use_shader<normal_not_skinned>},
   };
 }

@@ -14,13 +14,14 @@ using ::lab::skeleton_parent_id;
 
 // local_to_global's loop with a wrong step: G_j from the parent's global and local
 // frames and the joint's local one (a root's G is its L).
-template <joint_frame (*Step)(const joint_frame& parent_global, const joint_frame& parent_local, const joint_frame& local)>
+template <joint_frame (*Step)(const joint_frame& parent_global, const joint_frame& parent_local,
+                              const joint_frame& local)>
 skeleton_geometry chain(const skeleton_geometry& local, const skeleton_parent_id& parent_id) {
   skeleton_geometry global(local.size());
   for (std::size_t j = 0; j < local.size(); ++j) {
     const int p = parent_id[j];
-    global[j] = p < 0 ? local[j]
-                      : Step(global[static_cast<std::size_t>(p)], local[static_cast<std::size_t>(p)], local[j]);
+    global[j] =
+        p < 0 ? local[j] : Step(global[static_cast<std::size_t>(p)], local[static_cast<std::size_t>(p)], local[j]);
   }
   return global;
 }
@@ -48,7 +49,8 @@ joint_frame rotated_by_joint(const joint_frame& g, const joint_frame&, const joi
 // Joint j - 1 taken for j's parent: right on a chain, wrong on a tree.
 std::vector<glm::vec3> bones_previous_joint(const skeleton_geometry& global, const skeleton_parent_id&) {
   std::vector<glm::vec3> bones;
-  for (std::size_t j = 1; j < global.size(); ++j) bones.insert(bones.end(), {global[j - 1].translation, global[j].translation});
+  for (std::size_t j = 1; j < global.size(); ++j)
+    bones.insert(bones.end(), {global[j - 1].translation, global[j].translation});
   return bones;
 }
 
@@ -56,7 +58,8 @@ std::vector<glm::vec3> bones_previous_joint(const skeleton_geometry& global, con
 std::vector<glm::vec3> bones_root_included(const skeleton_geometry& global, const skeleton_parent_id& parent_id) {
   std::vector<glm::vec3> bones;
   for (std::size_t j = 0; j < global.size(); ++j) {
-    const glm::vec3 from = parent_id[j] < 0 ? glm::vec3(0.0f) : global[static_cast<std::size_t>(parent_id[j])].translation;
+    const glm::vec3 from =
+        parent_id[j] < 0 ? glm::vec3(0.0f) : global[static_cast<std::size_t>(parent_id[j])].translation;
     bones.insert(bones.end(), {from, global[j].translation});
   }
   return bones;
@@ -83,7 +86,9 @@ skeleton_geometry each_joint(const skeleton_geometry& s) {
 joint_frame minus_t(const joint_frame& f) { return {-f.translation, glm::conjugate(f.rotation)}; }
 joint_frame rotation_kept(const joint_frame& f) { return {-(glm::conjugate(f.rotation) * f.translation), f.rotation}; }
 joint_frame rotated_by_q(const joint_frame& f) { return {-(f.rotation * f.translation), glm::conjugate(f.rotation)}; }
-joint_frame not_negated(const joint_frame& f) { return {glm::conjugate(f.rotation) * f.translation, glm::conjugate(f.rotation)}; }
+joint_frame not_negated(const joint_frame& f) {
+  return {glm::conjugate(f.rotation) * f.translation, glm::conjugate(f.rotation)};
+}
 
 // Q18 ---------------------------------------------------------------------------
 
@@ -112,13 +117,15 @@ joint_frame rotated_by_b(const joint_frame& a, const joint_frame& b) {
 std::vector<Mistake> local_to_global_mistakes() {
   constexpr auto field = &LabFunctions::local_to_global;
   return {
-      {"product_order", "G_j = L_j G_p(j) instead of G_j = G_p(j) L_j: the local frame applies first, then the parent's",
+      {"product_order",
+       "G_j = L_j G_p(j) instead of G_j = G_p(j) L_j: the local frame applies first, then the parent's",
        swap_in<field, &chain<product_order>>},
       {"translation_not_rotated",
        "t_j = t_p + t_l: the local translation is in the parent's frame, so it turns with it: t_j = t_p + q_p t_l",
        swap_in<field, &chain<translation_not_rotated>>},
       {"parent_local_frame",
-       "the parent's local frame L_p(j) used where its global frame G_p(j) is meant: keep the global frames computed so "
+       "the parent's local frame L_p(j) used where its global frame G_p(j) is meant: keep the global frames computed "
+       "so "
        "far and read the parent's there",
        swap_in<field, &chain<parent_local>>},
       {"translation_rotated_by_joint",

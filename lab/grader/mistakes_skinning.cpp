@@ -60,8 +60,9 @@ glm::vec3 colour_first(const ::lab::vertex_weight_parameter& w, const std::vecto
   return palette[static_cast<std::size_t>(w.influences[0].joint)];
 }
 glm::vec3 colour_largest(const ::lab::vertex_weight_parameter& w, const std::vector<glm::vec3>& palette) {
-  const auto largest = std::max_element(w.influences.begin(), w.influences.end(),
-                                        [](const joint_weight& a, const joint_weight& b) { return a.weight < b.weight; });
+  const auto largest =
+      std::max_element(w.influences.begin(), w.influences.end(),
+                       [](const joint_weight& a, const joint_weight& b) { return a.weight < b.weight; });
   return palette[static_cast<std::size_t>(largest->joint)];
 }
 glm::vec3 colour_unweighted(const ::lab::vertex_weight_parameter& w, const std::vector<glm::vec3>& palette) {
@@ -75,16 +76,19 @@ glm::vec3 colour_unweighted(const ::lab::vertex_weight_parameter& w, const std::
 
 std::vector<Mistake> skinning_mistakes() {
   return {
-      {"inverse_bind_first", "S = B^-1 T: S_j = T_j B_j^-1 takes the vertex from the bind pose first, "
-                             "multiply(T, inversed(B))",
+      {"inverse_bind_first",
+       "S = B^-1 T: S_j = T_j B_j^-1 takes the vertex from the bind pose first, "
+       "multiply(T, inversed(B))",
        swap_in<&LabFunctions::binded_skeleton, &binded_inverse_first>},
-      {"bind_pose_used_for_T", "S = B B^-1, the identity: T is the animated skeleton's global frames, B the bind pose's",
+      {"bind_pose_used_for_T",
+       "S = B B^-1, the identity: T is the animated skeleton's global frames, B the bind pose's",
        swap_in<&LabFunctions::binded_skeleton, &binded_bind_as_t>},
       {"inverse_bind_forgotten", "S = T: the vertices are in the bind pose, so B^-1 first: S_j = T_j B_j^-1",
        swap_in<&LabFunctions::binded_skeleton, &binded_inverse_forgotten>},
       {"bind_not_inverted", "S = T B: the bind pose is undone, S_j = T_j B_j^-1, inversed(B) (Q17)",
        swap_in<&LabFunctions::binded_skeleton, &binded_bind_not_inverted>},
-      {"first_influence_only", "only the first (joint, weight) pair used: p = sum over all six influences of w_i S_j p0",
+      {"first_influence_only",
+       "only the first (joint, weight) pair used: p = sum over all six influences of w_i S_j p0",
        swap_in<&LabFunctions::apply_skinning, &skinned_by<first_only>>},
       {"weights_ignored", "the influences added without their weights: p = sum of w_i S_j p0",
        swap_in<&LabFunctions::apply_skinning, &skinned_by<unweighted>>},

@@ -81,8 +81,8 @@ struct Question {
   std::vector<Case> (*cases)(const GradeContext& context);
   std::vector<Mistake> mistakes;
   // A question graded otherwise than by cases on tables (Q28 on the GPU); null for the others.
-  QuestionResult (*grade)(const Question& question, const GradeContext& context, lab_host::ChildChannel* channel) =
-      nullptr;
+  QuestionResult (*grade)(const Question& question, const GradeContext& context,
+                          lab_host::ChildChannel* channel) = nullptr;
 };
 
 // Every graded question in the sheet's order.

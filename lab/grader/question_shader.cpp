@@ -85,8 +85,9 @@ Case shader_case(std::string name, std::string input, ShaderInput in) {
   return {std::move(name), std::move(input), [in](const LabFunctions& t, const Calls& call) {
             std::vector<glm::vec3> positions(in.mesh.vertex_count()), normals(in.mesh.vertex_count());
             if (t.skinning_vert.empty()) {
-              LinearBlendSkinningJob job{in.mesh.positions, in.mesh.normals, in.weights.joints, in.weights.weights,
-                                         in.matrices,       positions,         normals};
+              LinearBlendSkinningJob job{
+                  in.mesh.positions, in.mesh.normals, in.weights.joints, in.weights.weights, in.matrices,
+                  positions,         normals};
               job.run();
             } else {
               const std::string path = t.skinning_vert_path.empty() ? "skinning.vert" : t.skinning_vert_path;
@@ -106,7 +107,8 @@ std::vector<glm::mat4> matrices_of(const ::lab::skeleton_geometry& s) {
   return m;
 }
 
-ShaderInput cylinder_input(const std::vector<::lab::vertex_weight_parameter>* weights, const ::lab::skeleton_geometry& s) {
+ShaderInput cylinder_input(const std::vector<::lab::vertex_weight_parameter>* weights,
+                           const ::lab::skeleton_geometry& s) {
   ShaderInput in;
   in.mesh = build_cylinder_mesh(4, 50, 12, 10);
   const ::lab::mesh_skinned lab_mesh = lab_reference::to_lab(in.mesh);
@@ -118,9 +120,11 @@ ShaderInput cylinder_input(const std::vector<::lab::vertex_weight_parameter>* we
 std::vector<Case> shader_cases() {
   std::vector<Case> cases;
   cases.push_back(shader_case("the sheet's figure 4 (rigid weights, joint 1 at 60 degrees)",
-                              "the cylinder of radius 4, length 50, 12 around, 10 rings", cylinder_input(nullptr, sheet_bend(2).binded)));
+                              "the cylinder of radius 4, length 50, 12 around, 10 rings",
+                              cylinder_input(nullptr, sheet_bend(2).binded)));
   CaseRandom random(28);
-  const RandomSkin skin = random_skin(random, static_cast<int>(build_cylinder_mesh(4, 50, 12, 10).vertex_count()), kJoints);
+  const RandomSkin skin =
+      random_skin(random, static_cast<int>(build_cylinder_mesh(4, 50, 12, 10).vertex_count()), kJoints);
   cases.push_back(shader_case("random weights over six joints, random rigid frames",
                               "the same cylinder, six random influences a vertex, S " + describe(skin.binded),
                               cylinder_input(&skin.mesh.weights, skin.binded)));
@@ -159,7 +163,8 @@ QuestionResult grade_shader(const Question& question, const GradeContext& contex
 std::vector<Question> shader_questions() {
   return {{"Q28", "skinning.vert on the GPU (OSMesa, transform feedback) against the CPU reference, six influences",
            "skinning.vert", "skinning.vert",
-           "blended = sum of the six weights[i] * u_skinning[joints[i]]; tf_position = (blended * vec4(a_position, 1)).xyz, "
+           "blended = sum of the six weights[i] * u_skinning[joints[i]]; tf_position = (blended * vec4(a_position, "
+           "1)).xyz, "
            "tf_normal = normalize(mat3(blended) * a_normal)",
            nullptr, nullptr, shader_mistakes(), grade_shader}};
 }

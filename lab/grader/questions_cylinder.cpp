@@ -63,7 +63,8 @@ std::vector<Case> bind_pose_cases(const GradeContext&) {
 std::vector<Case> animation_cases(const GradeContext&) {
   std::vector<Case> cases;
   for (const float length : {50.0f, 20.0f})
-    cases.push_back({"the bend, length " + describe_number(length), "cylinder_animation(" + describe_number(length) + ")",
+    cases.push_back({"the bend, length " + describe_number(length),
+                     "cylinder_animation(" + describe_number(length) + ")",
                      [length](const LabFunctions& t, const Calls& call) {
                        const ::lab::skeleton_animation keys = call("cylinder_animation", t.cylinder_animation, length);
                        Output out;
@@ -106,8 +107,9 @@ std::vector<Case> weight_cases(const GradeContext& context, bool linear) {
     const char* name = linear ? "linear_weights" : "rigid_weights";
     cases.push_back({m.name, std::string(name) + " of " + m.input, [=](const LabFunctions& t, const Calls& call) {
                        Output out;
-                       add_weights(out, linear ? call(name, t.linear_weights, mesh, length)
-                                               : call(name, t.rigid_weights, mesh, length),
+                       add_weights(out,
+                                   linear ? call(name, t.linear_weights, mesh, length)
+                                          : call(name, t.rigid_weights, mesh, length),
                                    mesh.positions);
                        return out;
                      }});
@@ -137,7 +139,8 @@ std::vector<Question> cylinder_questions() {
        "key k: the bind pose with joint 1's rotation glm::angleAxis(glm::radians(30.0f * k), glm::vec3(1, 0, 0))",
        "cylinder_bind_pose (Q8)", animation_cases, cylinder_animation_mistakes()},
       {"Q16", "rigid_weights: joint 0 below length / 2, joint 1 above, weight 1", "rigid_weights", "cylinder.cpp",
-       "a vertex with z < length / 2 gets (joint 0, weight 1), the others (joint 1, weight 1); the other slots weight 0",
+       "a vertex with z < length / 2 gets (joint 0, weight 1), the others (joint 1, weight 1); the other slots weight "
+       "0",
        nullptr, rigid_weight_cases, rigid_weights_mistakes()},
       {"Q20", "linear_weights: joint 1's weight z / length, joint 0's the rest", "linear_weights", "cylinder.cpp",
        "w1 = z / length (clamped to [0, 1]) on joint 1 and w0 = 1 - w1 on joint 0: they sum to 1", nullptr,

@@ -53,8 +53,8 @@ Case lerp_case(std::string name, glm::vec3 p1, glm::vec3 p2, std::vector<float> 
 }
 
 Case slerp_case(std::string name, glm::quat q1, glm::quat q2, std::vector<float> alphas) {
-  std::string input = "q1 " + format(q1) + ", q2 " + format(q2) + " (w, x, y, z), q1.q2 = " +
-                      describe_number(glm::dot(q1, q2));
+  std::string input =
+      "q1 " + format(q1) + ", q2 " + format(q2) + " (w, x, y, z), q1.q2 = " + describe_number(glm::dot(q1, q2));
   return {std::move(name), std::move(input), [=](const LabFunctions& t, const Calls& call) {
             Output out;
             for (const float a : alphas)
@@ -72,7 +72,8 @@ std::vector<Case> lerp_slerp_cases(const GradeContext&) {
       lerp_case("lerp, random points", a, b, {0.7f}),
       // By hand: 15 degrees about x at alpha = 0.25.
       slerp_case("slerp, 60 degrees apart about x", {1, 0, 0, 0}, turn(kX, 60), {0.0f, 0.25f, 1.0f}),
-      slerp_case("slerp, rotations 150 degrees apart", turn(kZ, 10), turn(kZ, 10) * turn(kY, 150), {0.25f, 0.5f, 0.75f}),
+      slerp_case("slerp, rotations 150 degrees apart", turn(kZ, 10), turn(kZ, 10) * turn(kY, 150),
+                 {0.25f, 0.5f, 0.75f}),
       // q2 = -Rx(70) is Rx(70) on the other hemisphere: the short way is Rx(10 + 60 alpha).
       slerp_case("slerp, quaternions on opposite hemispheres (q1.q2 < 0)", turn(kX, 10), -turn(kX, 70), {0.25f, 0.5f}),
   };
@@ -101,7 +102,8 @@ Case pose_at_case(std::string name, skeleton_animation animation, ::lab::skeleto
                   float alpha) {
   std::string input = "parent_id " + describe(parents) + ", key " + std::to_string(key) + ", alpha " +
                       describe_number(alpha) + ", " + std::to_string(animation.size()) + " keys:";
-  for (std::size_t k = 0; k < animation.size(); ++k) input += " key " + std::to_string(k) + " " + describe(animation[k]);
+  for (std::size_t k = 0; k < animation.size(); ++k)
+    input += " key " + std::to_string(k) + " " + describe(animation[k]);
   return skeleton_case(std::move(name), std::move(input), [=](const LabFunctions& t, const Calls& call) {
     return call("pose_at", t.pose_at, animation, parents, key, alpha);
   });
@@ -126,19 +128,21 @@ std::vector<Case> pose_at_cases(const GradeContext&) {
 std::vector<Question> interpolation_questions() {
   return {
       {"Q15", "current_key: the key shown after elapsed_ms, looping back to 0 after the last", "current_key",
-       "interpolation.cpp", "(elapsed_ms / key_duration_ms) % key_count: the key advances every key_duration_ms and "
-                            "wraps after key_count - 1",
+       "interpolation.cpp",
+       "(elapsed_ms / key_duration_ms) % key_count: the key advances every key_duration_ms and "
+       "wraps after key_count - 1",
        nullptr, current_key_cases, current_key_mistakes()},
-      {"Q21", "lerp and slerp: points, rotations 60 and 150 degrees apart, on opposite hemispheres",
-       "lerp and slerp", "interpolation.cpp",
+      {"Q21", "lerp and slerp: points, rotations 60 and 150 degrees apart, on opposite hemispheres", "lerp and slerp",
+       "interpolation.cpp",
        "p = (1 - alpha) p1 + alpha p2; slerp: theta = acos(q1.q2) after flipping q2 when q1.q2 < 0, then "
        "(sin((1 - alpha) theta) q1 + sin(alpha theta) q2) / sin(theta)",
        nullptr, lerp_slerp_cases, lerp_slerp_mistakes()},
       {"Q22", "interpolated: each joint's translation by lerp and rotation by slerp", "interpolated",
-       "interpolation.cpp", "joint by joint: translation lerp(a_j.t, b_j.t, alpha), rotation slerp(a_j.q, b_j.q, alpha)",
+       "interpolation.cpp",
+       "joint by joint: translation lerp(a_j.t, b_j.t, alpha), rotation slerp(a_j.q, b_j.q, alpha)",
        "lerp and slerp (Q21)", interpolated_cases, interpolated_mistakes()},
-      {"Q23", "pose_at: global frames between key k and the next (looping), local frames interpolated",
-       "pose_at", "interpolation.cpp",
+      {"Q23", "pose_at: global frames between key k and the next (looping), local frames interpolated", "pose_at",
+       "interpolation.cpp",
        "local_to_global(interpolated(animation[k], animation[(k + 1) % number of keys], alpha), parent_id)",
        "interpolated (Q22) and local_to_global (Q10)", pose_at_cases, pose_at_mistakes()},
   };

@@ -30,8 +30,9 @@ std::vector<Case> local_to_global_cases(const GradeContext&) {
   cases.push_back(local_to_global_case("chain of 5 joints", {-1, 0, 1, 2, 3}, random.skeleton(5, 5)));
   cases.push_back(local_to_global_case("branching tree of 6 joints", {-1, 0, 0, 1, 1, 3}, random.skeleton(6, 5)));
   // The sheet's check (Q10): joints at z = 0, 25, 50.
-  cases.push_back(local_to_global_case("the cylinder's bind pose (length 50)", {-1, 0, 1},
-                                       {{{0, 0, 0}, {1, 0, 0, 0}}, {{0, 0, 25}, {1, 0, 0, 0}}, {{0, 0, 25}, {1, 0, 0, 0}}}));
+  cases.push_back(
+      local_to_global_case("the cylinder's bind pose (length 50)", {-1, 0, 1},
+                           {{{0, 0, 0}, {1, 0, 0, 0}}, {{0, 0, 25}, {1, 0, 0, 0}}, {{0, 0, 25}, {1, 0, 0, 0}}}));
   return cases;
 }
 
@@ -46,7 +47,8 @@ Case extract_bones_case(std::string name, skeleton_parent_id parents, skeleton_g
     }
   return {std::move(name), std::move(input), [parents, global, ends](const LabFunctions& t, const Calls& call) {
             Output out;
-            add_points(out, "point", call("extract_bones", t.extract_bones, global, parents), kTranslationTolerance, ends);
+            add_points(out, "point", call("extract_bones", t.extract_bones, global, parents), kTranslationTolerance,
+                       ends);
             return out;
           }};
 }
@@ -54,8 +56,9 @@ Case extract_bones_case(std::string name, skeleton_parent_id parents, skeleton_g
 std::vector<Case> extract_bones_cases(const GradeContext&) {
   CaseRandom random(11);
   std::vector<Case> cases;
-  cases.push_back(extract_bones_case("the cylinder's bind pose (global, length 50)", {-1, 0, 1},
-                                     {{{0, 0, 0}, {1, 0, 0, 0}}, {{0, 0, 25}, {1, 0, 0, 0}}, {{0, 0, 50}, {1, 0, 0, 0}}}));
+  cases.push_back(
+      extract_bones_case("the cylinder's bind pose (global, length 50)", {-1, 0, 1},
+                         {{{0, 0, 0}, {1, 0, 0, 0}}, {{0, 0, 25}, {1, 0, 0, 0}}, {{0, 0, 50}, {1, 0, 0, 0}}}));
   cases.push_back(extract_bones_case("branching tree of 5 joints", {-1, 0, 0, 1, 2}, random.skeleton(5, 5)));
   return cases;
 }
@@ -69,7 +72,8 @@ Case inversed_case(std::string name, skeleton_geometry s) {
 std::vector<Case> inversed_cases(const GradeContext&) {
   CaseRandom random(17);
   std::vector<Case> cases;
-  cases.push_back(inversed_case("identity, then a translation", {{{0, 0, 0}, {1, 0, 0, 0}}, {{1, 2, 3}, {1, 0, 0, 0}}}));
+  cases.push_back(
+      inversed_case("identity, then a translation", {{{0, 0, 0}, {1, 0, 0, 0}}, {{1, 2, 3}, {1, 0, 0, 0}}}));
   // By hand: q^-1 = Rz(-90), -(q^-1 t) = -Rz(-90) (1, 0, 1) = (0, 1, -1).
   cases.push_back(inversed_case("a quarter turn about z and a translation", {{{1, 0, 1}, turn(kZ, 90)}}));
   cases.push_back(inversed_case("5 random frames", random.skeleton(5, 5)));
@@ -98,13 +102,14 @@ std::vector<Case> multiply_cases(const GradeContext&) {
 
 std::vector<Question> skeleton_questions() {
   return {
-      {"Q10", "local_to_global: G_j = G_p(j) L_j on chains of 1-5 joints, a tree, the cylinder",
-       "local_to_global", "skeleton.cpp",
+      {"Q10", "local_to_global: G_j = G_p(j) L_j on chains of 1-5 joints, a tree, the cylinder", "local_to_global",
+       "skeleton.cpp",
        "G_j = G_p(j) L_j (Q9): q_j = q_p q_l and t_j = t_p + q_p t_l, with the parent's global frame, computed first",
        nullptr, local_to_global_cases, local_to_global_mistakes()},
       {"Q11", "extract_bones: a (parent, joint) pair of global positions per non-root joint", "extract_bones",
-       "skeleton.cpp", "for each joint j with a parent p (parent_id[j] >= 0), in joint order: the positions of p, then of j",
-       nullptr, extract_bones_cases, extract_bones_mistakes()},
+       "skeleton.cpp",
+       "for each joint j with a parent p (parent_id[j] >= 0), in joint order: the positions of p, then of j", nullptr,
+       extract_bones_cases, extract_bones_mistakes()},
       {"Q17", "inversed: q^-1 and -(q^-1 t) for each joint", "inversed", "skeleton.cpp",
        "the inverse of x -> q x + t is x -> q^-1 x - q^-1 t: rotation conjugate(q), translation -(conjugate(q) * t)",
        nullptr, inversed_cases, inversed_mistakes()},

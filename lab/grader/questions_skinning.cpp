@@ -27,7 +27,8 @@ Case skinning_case(std::string name, std::string input, mesh_skinned rest, skele
     vertices.push_back("rest " + format(rest.positions[v]) + ", weights " + describe(rest.weights[v]));
   return {std::move(name), std::move(input), [=](const LabFunctions& t, const Calls& call) {
             Output out;
-            add_points(out, "vertex", call("apply_skinning", t.apply_skinning, rest, binded), kPositionTolerance, vertices);
+            add_points(out, "vertex", call("apply_skinning", t.apply_skinning, rest, binded), kPositionTolerance,
+                       vertices);
             return out;
           }};
 }
@@ -38,7 +39,8 @@ std::vector<Case> skinning_cases(const GradeContext& context) {
   std::vector<Case> cases;
   cases.push_back(binded_case("binded_skeleton with the identity for bind pose", random.skeleton(3, 5), identity));
   const SheetBend bend = sheet_bend(2);
-  cases.push_back(binded_case("binded_skeleton of the sheet's 60 degrees (figure 4)", bend.animated_global, bend.bind_global));
+  cases.push_back(
+      binded_case("binded_skeleton of the sheet's 60 degrees (figure 4)", bend.animated_global, bend.bind_global));
   cases.push_back(binded_case("binded_skeleton of random frames", random.skeleton(4, 5), random.skeleton(4, 5)));
 
   mesh_skinned one;
@@ -52,8 +54,8 @@ std::vector<Case> skinning_cases(const GradeContext& context) {
   cases.push_back(skinning_case("apply_skinning: the sheet's figure 4 (rigid weights, joint 1 at 60 degrees)",
                                 "the sheet's cylinder, rigid weights", cylinder, bend.binded));
   const RandomSkin skin = random_skin(random, 20, 6);
-  cases.push_back(skinning_case("apply_skinning: random weights over six joints", "20 random vertices", skin.mesh,
-                                skin.binded));
+  cases.push_back(
+      skinning_case("apply_skinning: random weights over six joints", "20 random vertices", skin.mesh, skin.binded));
   if (context.student_mesh_ok && context.student && context.student->build_cylinder) {
     mesh_skinned own = context.student->build_cylinder(4, 50, 12, 10);
     own.weights = lab_reference::linear_weights(own, 50);
@@ -71,8 +73,9 @@ Case colour_case(std::string name, std::vector<::lab::vertex_weight_parameter> w
   return {std::move(name), std::move(input), [=](const LabFunctions& t, const Calls& call) {
             Output out;
             for (std::size_t v = 0; v < weights.size(); ++v)
-              out.add("colour of vertex " + std::to_string(v), call("weight_colour", t.weight_colour, weights[v], palette),
-                      kUnitTolerance, describe(weights[v]).insert(0, "weights "));
+              out.add("colour of vertex " + std::to_string(v),
+                      call("weight_colour", t.weight_colour, weights[v], palette), kUnitTolerance,
+                      describe(weights[v]).insert(0, "weights "));
             return out;
           }};
 }

@@ -123,9 +123,20 @@ struct FrameReader {
         case kEntering: outcome.function = std::move(text); break;
         case kLeft: outcome.function.clear(); break;
         case kStep: outcome.step = std::move(text); break;
-        case kReply: outcome.payload = std::move(text); replied = true; break;
-        case kNotStarted: outcome.end = ChildEnd::not_started; outcome.message = std::move(text); ended = true; break;
-        case kException: outcome.end = ChildEnd::exception; outcome.message = std::move(text); ended = true; break;
+        case kReply:
+          outcome.payload = std::move(text);
+          replied = true;
+          break;
+        case kNotStarted:
+          outcome.end = ChildEnd::not_started;
+          outcome.message = std::move(text);
+          ended = true;
+          break;
+        case kException:
+          outcome.end = ChildEnd::exception;
+          outcome.message = std::move(text);
+          ended = true;
+          break;
         default: break;
       }
     }
@@ -146,8 +157,7 @@ std::string ChildOutcome::describe() const {
     case ChildEnd::replied: return "answered";
     case ChildEnd::not_started: return "not started" + (function.empty() ? std::string() : " (" + function + ")");
     case ChildEnd::exception: return "threw " + message + where;
-    case ChildEnd::crashed:
-      return "crashed (" + message + ")" + where;
+    case ChildEnd::crashed: return "crashed (" + message + ")" + where;
     case ChildEnd::timed_out:
       return "timed out after " + seconds_text(limit_seconds) + " s" + (wall_clock ? " (waiting)" : "") + where;
   }
@@ -175,7 +185,8 @@ ChildOutcome run_in_child(const std::function<void(ChildChannel&)>& body, const 
   bool killed = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.wall_seconds);
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       kill(pid, SIGKILL);
       killed = true;
@@ -213,7 +224,7 @@ ChildOutcome run_in_child(const std::function<void(ChildChannel&)>& body, const 
   } else {
     out.end = ChildEnd::crashed;
     out.message = WIFEXITED(status) && WEXITSTATUS(status) != 0 ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                                                 : std::string("exited before answering");
+                                                                : std::string("exited before answering");
   }
   return out;
 }

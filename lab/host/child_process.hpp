@@ -49,11 +49,11 @@ enum class ChildEnd {
 
 struct ChildOutcome {
   ChildEnd end = ChildEnd::crashed;
-  std::string payload;   // replied: the last reply
-  std::string function;  // the lab function running when it ended, "" when none
-  std::string step;      // the last step announced, "" when none
-  std::string message;   // exception: "TYPE (what())"; not_started: what(); crashed: "signal 11", "exit status 3"
-  int signal = 0;        // crashed by a signal
+  std::string payload;         // replied: the last reply
+  std::string function;        // the lab function running when it ended, "" when none
+  std::string step;            // the last step announced, "" when none
+  std::string message;         // exception: "TYPE (what())"; not_started: what(); crashed: "signal 11", "exit status 3"
+  int signal = 0;              // crashed by a signal
   double limit_seconds = 0.0;  // timed_out: the limit passed
   bool wall_clock = false;     // timed_out: the wall-clock limit (else CPU time)
 

@@ -15,9 +15,9 @@ const LabSymbols& lab_symbols() {
   static const LabSymbols symbols = [] {
     LabSymbols s{};
     Dl_info info{};
-#define SKINLAB_LAB_LOOKUP(name, question)                                                                   \
-  if (dladdr(reinterpret_cast<void*>(&::lab::name), &info) == 0 || info.dli_sname == nullptr)               \
-    throw Error("this program does not export lab::" #name " (link it with lab/host/exports.list)");        \
+#define SKINLAB_LAB_LOOKUP(name, question)                                                           \
+  if (dladdr(reinterpret_cast<void*>(&::lab::name), &info) == 0 || info.dli_sname == nullptr)        \
+    throw Error("this program does not export lab::" #name " (link it with lab/host/exports.list)"); \
   s.name = info.dli_sname;
     SKINLAB_LAB_FUNCTIONS(SKINLAB_LAB_LOOKUP)
 #undef SKINLAB_LAB_LOOKUP

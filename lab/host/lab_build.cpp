@@ -182,7 +182,8 @@ std::string first_build_error(std::string_view output) {
     if (std::regex_match(line, m, compiler))
       return relative_to_cwd(m[1]) + ":" + m[2].str() + ":" + m[3].str() + ": error: " + m[4].str();
     if (std::regex_match(line, m, linker)) return relative_to_cwd(m[1]) + ":" + m[2].str() + ": error: " + m[3].str();
-    if (after_cmake_error && cmake_error.find('\n') == std::string::npos && line.find_first_not_of(' ') != std::string::npos) {
+    if (after_cmake_error && cmake_error.find('\n') == std::string::npos &&
+        line.find_first_not_of(' ') != std::string::npos) {
       cmake_error += ": " + line.substr(line.find_first_not_of(' '));
       after_cmake_error = false;
     }
@@ -190,8 +191,8 @@ std::string first_build_error(std::string_view output) {
       cmake_error = line;
       after_cmake_error = true;
     }
-    if (any_error.empty() && (line.find("error:") != std::string::npos ||
-                              line.find("undefined reference to") != std::string::npos))
+    if (any_error.empty() &&
+        (line.find("error:") != std::string::npos || line.find("undefined reference to") != std::string::npos))
       any_error = line;
   }
   return !cmake_error.empty() ? cmake_error : any_error;
@@ -206,8 +207,9 @@ BuiltLab build_lab(const std::string& dir, const LabBuildSettings& settings,
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
     has_source = has_source || e.path().extension() == ".cpp";
   if (!has_source)
-    throw Error(dir + ": no .cpp file: a lab folder holds cylinder.cpp, skeleton.cpp, interpolation.cpp, skinning.cpp "
-                      "(copy lab/student)");
+    throw Error(dir +
+                ": no .cpp file: a lab folder holds cylinder.cpp, skeleton.cpp, interpolation.cpp, skinning.cpp "
+                "(copy lab/student)");
 
   BuiltLab built;
   built.dir = absolute_folder(dir).string();
@@ -226,8 +228,13 @@ BuiltLab build_lab(const std::string& dir, const LabBuildSettings& settings,
   };
 
   // Configured once; again when this build's settings changed (a stamp of the command).
-  std::vector<std::string> configure = {settings.cmake, "-S", settings.lab_project, "-B", built.build_dir,
-                                        "-DLAB_DIR=" + built.dir, "-DCMAKE_BUILD_TYPE=Debug"};
+  std::vector<std::string> configure = {settings.cmake,
+                                        "-S",
+                                        settings.lab_project,
+                                        "-B",
+                                        built.build_dir,
+                                        "-DLAB_DIR=" + built.dir,
+                                        "-DCMAKE_BUILD_TYPE=Debug"};
   if (!settings.cxx_compiler.empty()) configure.push_back("-DCMAKE_CXX_COMPILER=" + settings.cxx_compiler);
   if (!settings.launcher.empty()) configure.push_back("-DCMAKE_CXX_COMPILER_LAUNCHER=" + settings.launcher);
   std::string stamp;

@@ -15,9 +15,9 @@
 namespace skinlab::lab_host {
 
 struct LabBuildSettings {
-  std::string lab_project;  // lab/library, the CMake project
-  std::string build_root;   // build/lab: one folder per lab folder below it
-  std::string cmake;        // the cmake program
+  std::string lab_project;   // lab/library, the CMake project
+  std::string build_root;    // build/lab: one folder per lab folder below it
+  std::string cmake;         // the cmake program
   std::string cxx_compiler;  // the compiler the project was built with ("" for CMake's choice)
   std::string launcher;      // its launcher (ccache), or ""
   int jobs = 2;
@@ -32,10 +32,10 @@ LabBuildSettings default_lab_build_settings();
 std::string default_lab_dir();
 
 struct BuiltLab {
-  std::string dir;        // the lab folder, absolute
-  std::string build_dir;  // its build folder
-  std::string library;    // the built liblab.so
-  std::string shader;     // dir/skinning.vert, "" when the folder has none
+  std::string dir;          // the lab folder, absolute
+  std::string build_dir;    // its build folder
+  std::string library;      // the built liblab.so
+  std::string shader;       // dir/skinning.vert, "" when the folder has none
   bool configured = false;  // this build ran CMake's configure step
   double seconds = 0.0;     // how long it took, waiting for the lock included
 };

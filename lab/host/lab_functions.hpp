@@ -10,12 +10,15 @@
 namespace skinlab::lab_host {
 
 // Every function of lab.hpp, in the sheet's order, each with its question.
+// (Left as written: clang-format 14 reflows an X-macro list differently on each pass.)
+// clang-format off
 #define SKINLAB_LAB_FUNCTIONS(X)                                                                          \
   X(build_cylinder, "Q3") X(cylinder_bind_pose, "Q8") X(cylinder_parent_id, "Q8") X(local_to_global, "Q10") \
   X(extract_bones, "Q11") X(cylinder_animation, "Q13") X(current_key, "Q15") X(rigid_weights, "Q16")       \
   X(inversed, "Q17") X(multiply, "Q18") X(binded_skeleton, "Q19") X(apply_skinning, "Q19")                  \
   X(linear_weights, "Q20") X(lerp, "Q21") X(slerp, "Q21") X(interpolated, "Q22") X(pose_at, "Q23")          \
   X(weight_colour, "Q25")
+// clang-format on
 
 struct LabFunctions {
 #define SKINLAB_LAB_FIELD(name, question) decltype(&::lab::name) name = nullptr;

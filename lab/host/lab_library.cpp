@@ -19,8 +19,8 @@ LabLibrary::LabLibrary(const BuiltLab& built) {
   // A copy of its own for each load: dlopen of a path already loaded returns the
   // old code, and the copy outlives a rebuild of liblab.so.
   static std::atomic<int> loads{0};
-  const fs::path copy = fs::path(built.build_dir) /
-                        ("liblab.loaded-" + std::to_string(getpid()) + "-" + std::to_string(loads++) + ".so");
+  const fs::path copy =
+      fs::path(built.build_dir) / ("liblab.loaded-" + std::to_string(getpid()) + "-" + std::to_string(loads++) + ".so");
   {
     const BuildFolderLock lock(built.build_dir, false);
     std::error_code ec;

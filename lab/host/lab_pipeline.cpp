@@ -38,10 +38,8 @@ void enter(Guard& g, const char* name) {
 void leave(Guard& g) {
   g.running.pop_back();
   if (!g.channel) return;
-  if (g.running.empty())
-    g.channel->left();
-  else
-    g.channel->entering(g.running.back());  // back in the caller
+  if (g.running.empty()) g.channel->left();
+  else g.channel->entering(g.running.back());  // back in the caller
 }
 
 // One lab function, guarded: the student's while it works, else the reference's.
@@ -149,8 +147,8 @@ LabScene::Side scene_side(const LabFunctions& f, const SceneRequest& r, const ::
     s.mesh.weights.clear();
   }
   s.parents = f.cylinder_parent_id();
-  if (!check.ok(LabFunctionId::cylinder_parent_id, s.parents.size() == kCylinderJoints &&
-                                                         s.parents[0] == -1 && s.parents[1] == 0 && s.parents[2] == 1,
+  if (!check.ok(LabFunctionId::cylinder_parent_id,
+                s.parents.size() == kCylinderJoints && s.parents[0] == -1 && s.parents[1] == 0 && s.parents[2] == 1,
                 "returned parents other than -1, 0, 1"))
     s.parents = ref.cylinder_parent_id();
   s.bind_local = f.cylinder_bind_pose(r.length);
@@ -164,9 +162,9 @@ LabScene::Side scene_side(const LabFunctions& f, const SceneRequest& r, const ::
   const LabFunctionId weights_id = r.rigid_weights ? LabFunctionId::rigid_weights : LabFunctionId::linear_weights;
   const auto weights = r.rigid_weights ? f.rigid_weights : f.linear_weights;
   s.mesh.weights = weights(s.mesh, r.length);
-  if (!check.ok(weights_id, weights_fit(s.mesh.weights, s.mesh.positions.size(), kCylinderJoints),
-                count_text(s.mesh.weights.size(), "weights", s.mesh.positions.size()) +
-                    " vertices, or a joint out of 0..2"))
+  if (!check.ok(
+          weights_id, weights_fit(s.mesh.weights, s.mesh.positions.size(), kCylinderJoints),
+          count_text(s.mesh.weights.size(), "weights", s.mesh.positions.size()) + " vertices, or a joint out of 0..2"))
     s.mesh.weights = (r.rigid_weights ? ref.rigid_weights : ref.linear_weights)(s.mesh, r.length);
   return s;
 }
@@ -237,8 +235,8 @@ LabScene LabPipeline::scene(const SceneRequest& request) {
   LabScene s;
   s.length = request.length;
   s.student = scene_side(g_guarded, request, nullptr, ShapeCheck(g_the_guard.states));
-  const bool own_mesh = (*g_the_guard.states)[static_cast<int>(LabFunctionId::build_cylinder)].provenance ==
-                        Provenance::student;
+  const bool own_mesh =
+      (*g_the_guard.states)[static_cast<int>(LabFunctionId::build_cylinder)].provenance == Provenance::student;
   s.reference = reference_scene(request, own_mesh ? &s.student.mesh : nullptr);
   return s;
 }

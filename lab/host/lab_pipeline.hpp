@@ -81,10 +81,10 @@ struct LabPose {
   struct Side {
     std::int32_t key = 0;
     float alpha = 0.0f;
-    ::lab::skeleton_geometry global;     // pose_at: T_j
-    ::lab::skeleton_geometry binded;     // binded_skeleton: S_j = T_j B_j^-1 (the shader's matrices)
-    std::vector<glm::vec3> bones;         // extract_bones
-    std::vector<glm::vec3> positions;     // apply_skinning(binded_skeleton(T, B))
+    ::lab::skeleton_geometry global;   // pose_at: T_j
+    ::lab::skeleton_geometry binded;   // binded_skeleton: S_j = T_j B_j^-1 (the shader's matrices)
+    std::vector<glm::vec3> bones;      // extract_bones
+    std::vector<glm::vec3> positions;  // apply_skinning(binded_skeleton(T, B))
   };
   std::int32_t elapsed_ms = 0;
   Side student, reference;

@@ -45,11 +45,13 @@ std::vector<::lab::vertex_weight_parameter> linear_weights(const ::lab::mesh_ski
   return weights_of(mesh, CylinderWeights::linear, length);
 }
 
-::lab::skeleton_geometry local_to_global(const ::lab::skeleton_geometry& local, const ::lab::skeleton_parent_id& parent_id) {
+::lab::skeleton_geometry local_to_global(const ::lab::skeleton_geometry& local,
+                                         const ::lab::skeleton_parent_id& parent_id) {
   return to_lab(skinlab::local_to_global(parent_id, to_core(local)));
 }
 
-std::vector<glm::vec3> extract_bones(const ::lab::skeleton_geometry& global, const ::lab::skeleton_parent_id& parent_id) {
+std::vector<glm::vec3> extract_bones(const ::lab::skeleton_geometry& global,
+                                     const ::lab::skeleton_parent_id& parent_id) {
   std::vector<glm::vec3> points;
   for (const Bone& b : skinlab::extract_bones(parent_id, to_core(global))) points.insert(points.end(), {b.from, b.to});
   return points;
@@ -74,7 +76,8 @@ glm::vec3 lerp(const glm::vec3& p1, const glm::vec3& p2, float alpha) {
 
 glm::quat slerp(const glm::quat& q1, const glm::quat& q2, float alpha) { return slerp_shortest(q1, q2, alpha); }
 
-::lab::skeleton_geometry interpolated(const ::lab::skeleton_geometry& a, const ::lab::skeleton_geometry& b, float alpha) {
+::lab::skeleton_geometry interpolated(const ::lab::skeleton_geometry& a, const ::lab::skeleton_geometry& b,
+                                      float alpha) {
   std::vector<RigidFrame> out(a.size());
   interpolate(to_core(a), to_core(b), alpha, out);
   return to_lab(out);

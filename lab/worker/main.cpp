@@ -40,8 +40,8 @@ std::string tagged(char kind, std::string_view rest) {
 }
 
 // One request answered: [states][scene or pose] from a child, faults retried.
-std::string answer(const LabFunctions& student, FunctionStates& states, LabScene& scene, char kind,
-                   WireReader& request, const ChildLimits& limits) {
+std::string answer(const LabFunctions& student, FunctionStates& states, LabScene& scene, char kind, WireReader& request,
+                   const ChildLimits& limits) {
   SceneRequest scene_request;
   PoseRequest pose_request;
   if (kind == kSceneRequest) scene_request = request.pod<SceneRequest>();
@@ -104,10 +104,8 @@ std::string try_shader(WireReader& request, const ChildLimits& limits) {
       },
       limits);
   out.pod(outcome.end == ChildEnd::replied && outcome.payload.empty());
-  if (outcome.end == ChildEnd::replied)
-    out.string(outcome.payload);
-  else
-    out.string(path + ": refused: " + outcome.describe());
+  if (outcome.end == ChildEnd::replied) out.string(outcome.payload);
+  else out.string(path + ": refused: " + outcome.describe());
   return tagged(kShaderRequest, out.take());
 }
 
@@ -152,8 +150,9 @@ int main(int argc, char** argv) {
   while (read_frame(0, request)) {
     if (request.empty()) continue;
     WireReader in(std::string_view(request).substr(1));
-    const std::string reply = request[0] == kShaderRequest ? try_shader(in, limits)
-                                                           : answer(library->functions(), states, scene, request[0], in, limits);
+    const std::string reply = request[0] == kShaderRequest
+                                  ? try_shader(in, limits)
+                                  : answer(library->functions(), states, scene, request[0], in, limits);
     if (!write_frame(answers, reply)) return 1;
   }
   return 0;

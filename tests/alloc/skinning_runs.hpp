@@ -21,7 +21,8 @@ struct SkinningInputs {
     weights.resize(n);
     for (std::size_t v = 0; v < n; ++v)
       for (int i = 0; i < kMaxInfluences; ++i)
-        weights.set(v, i, static_cast<int>((v * kMaxInfluences + static_cast<std::size_t>(i)) % 7), 1.0f / kMaxInfluences);
+        weights.set(v, i, static_cast<int>((v * kMaxInfluences + static_cast<std::size_t>(i)) % 7),
+                    1.0f / kMaxInfluences);
   }
   std::vector<glm::vec3> rest_p, rest_n, p, nn;
   SkinWeights weights;

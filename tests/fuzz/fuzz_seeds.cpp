@@ -46,7 +46,8 @@ std::string course_obj(const Model& m) {
   }
   for (std::size_t t = 0; t + 2 < m.mesh.indices.size(); t += 3) {
     s << 'f';
-    for (int c = 0; c < 3; ++c) s << ' ' << m.mesh.indices[t + c] + 1 << '/' << m.mesh.indices[t + c] + 1 << '/' << m.mesh.indices[t + c] + 1;
+    for (int c = 0; c < 3; ++c)
+      s << ' ' << m.mesh.indices[t + c] + 1 << '/' << m.mesh.indices[t + c] + 1 << '/' << m.mesh.indices[t + c] + 1;
     s << '\n';
   }
   return s.str();

@@ -100,9 +100,9 @@ Model many_joint_model(int joints) {
   m.clips.clear();
   for (std::size_t v = 0; v < m.mesh.vertex_count(); ++v)
     for (int i = 0; i < kMaxInfluences; ++i) {
-      const int joint = i == 0 ? joints - 1
-                               : static_cast<int>((v * 7919 + static_cast<std::size_t>(i) * 131) %
-                                                  static_cast<std::size_t>(joints));
+      const int joint =
+          i == 0 ? joints - 1
+                 : static_cast<int>((v * 7919 + static_cast<std::size_t>(i) * 131) % static_cast<std::size_t>(joints));
       m.weights.set(v, i, joint, static_cast<float>(i + 1) / 21.0f);  // 1 + ... + 6 = 21
     }
   return m;

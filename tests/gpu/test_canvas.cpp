@@ -15,7 +15,10 @@ const glm::vec3 kWhite(1.0f), kBlack(0.0f);
 
 // How much black covers pixel (x, y) of a picture drawn in black on white.
 float ink(const gpu::Canvas& c, int x, int y) {
-  return 1.0f - c.image().rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(c.size().x) + static_cast<std::size_t>(x)) * 4] / 255.0f;
+  return 1.0f - c.image().rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(c.size().x) +
+                                static_cast<std::size_t>(x)) *
+                               4] /
+                    255.0f;
 }
 
 float column_ink(const gpu::Canvas& c, int x) {
@@ -106,7 +109,7 @@ TEST_CASE("canvas: text sits on its baseline, from its pen position", "[gpu][can
   for (int y = 0; y < 40; ++y)
     for (int x = 0; x < 120; ++x)
       if (ink(c, x, y) > 0.5f) top = std::min(top, y), bottom = std::max(bottom, y), left = std::min(left, x);
-  CHECK(bottom == 29);  // the last row above the baseline
+  CHECK(bottom == 29);                                               // the last row above the baseline
   CHECK(top == Approx(30.0f - font.cap_height(20.0f)).margin(1.5));  // "l" a little above H's top
   CHECK(left >= 10);
   CHECK(left <= 13);  // H's left bearing

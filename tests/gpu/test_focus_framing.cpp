@@ -42,7 +42,8 @@ std::vector<glm::vec3> skinned_vertices_of(const Model& model, const Pose& pose,
   skin_linear_blend(model, pose, positions, normals);
   for (std::size_t v = 0; v < positions.size(); ++v)
     for (std::size_t i = 0; i < kMaxInfluences; ++i)
-      if (model.weights.joints[v * kMaxInfluences + i] == joint && model.weights.weights[v * kMaxInfluences + i] > 0.0f) {
+      if (model.weights.joints[v * kMaxInfluences + i] == joint &&
+          model.weights.weights[v * kMaxInfluences + i] > 0.0f) {
         out.push_back(positions[v]);
         break;
       }

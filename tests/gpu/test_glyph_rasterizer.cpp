@@ -25,10 +25,12 @@ const gpu::GlyphRasterizer& font() {
 int differing_pixels(const gpu::GlyphBitmap& a, const gpu::GlyphBitmap& b) {
   const auto at = [](const gpu::GlyphBitmap& g, int x, int y) {
     const int u = x - g.offset.x, v = y - g.offset.y;
-    return u < 0 || v < 0 || u >= g.width || v >= g.height ? 0 : int(g.coverage[static_cast<std::size_t>(v * g.width + u)]);
+    return u < 0 || v < 0 || u >= g.width || v >= g.height ? 0
+                                                           : int(g.coverage[static_cast<std::size_t>(v * g.width + u)]);
   };
   const int x0 = std::min(a.offset.x, b.offset.x), y0 = std::min(a.offset.y, b.offset.y);
-  const int x1 = std::max(a.offset.x + a.width, b.offset.x + b.width), y1 = std::max(a.offset.y + a.height, b.offset.y + b.height);
+  const int x1 = std::max(a.offset.x + a.width, b.offset.x + b.width),
+            y1 = std::max(a.offset.y + a.height, b.offset.y + b.height);
   int n = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) n += std::abs(at(a, x, y) - at(b, x, y)) > 128;
@@ -73,7 +75,8 @@ TEST_CASE("glyphs: l and 1, g and 9, I and l differ by many pixels at the plot's
 TEST_CASE("glyphs: coverage is anti-aliased, not on or off", "[gpu][glyphs]") {
   // An "o": its round edges cross pixels in part.
   const gpu::GlyphBitmap o = font().rasterize('o', 16.0f);
-  const auto partial = std::count_if(o.coverage.begin(), o.coverage.end(), [](std::uint8_t c) { return c > 40 && c < 215; });
+  const auto partial =
+      std::count_if(o.coverage.begin(), o.coverage.end(), [](std::uint8_t c) { return c > 40 && c < 215; });
   CHECK(partial >= 8);
   // A pen shifted by half a pixel moves the ink: the masks differ.
   const gpu::GlyphBitmap shifted = font().rasterize('o', 16.0f, 0.5f);

@@ -34,32 +34,32 @@ TEST_CASE("drawing a frame allocates nothing", "[gpu][allocations]") {
   REQUIRE(alloc_test::allocations == 2);
 
   for (const SkinningMethod method : kSkinningMethods)
-  for (const gpu::Skinning skinning : {gpu::Skinning::gpu, gpu::Skinning::cpu}) {
-    gpu::DisplayOptions d;
-    d.method = method;
-    d.skeleton = d.joint_axes = d.wireframe = d.ground = d.bind_ghost = true;
-    d.colouring = gpu::Colouring::weights;
-    d.skinning = skinning;
-    gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, d, {320, 240});
-    auto frame = [&] {
-      target.bind();
-      renderer.begin_frame(settings);
-      renderer.draw_model(gpu_model, pose);
-      renderer.end_frame();
-    };
-    frame();  // the first frame may size the shared overlay buffer, and finds cor's centres
-    const std::size_t lookups = centres.lookups();
-    alloc_test::allocations = 0;
-    alloc_test::counting = true;
-    for (int i = 0; i < 5; ++i) {
-      settings.camera.yaw_degrees += 10.0f;
-      frame();
+    for (const gpu::Skinning skinning : {gpu::Skinning::gpu, gpu::Skinning::cpu}) {
+      gpu::DisplayOptions d;
+      d.method = method;
+      d.skeleton = d.joint_axes = d.wireframe = d.ground = d.bind_ghost = true;
+      d.colouring = gpu::Colouring::weights;
+      d.skinning = skinning;
+      gpu::FrameSettings settings = gpu::default_frame_settings(gpu_model, d, {320, 240});
+      auto frame = [&] {
+        target.bind();
+        renderer.begin_frame(settings);
+        renderer.draw_model(gpu_model, pose);
+        renderer.end_frame();
+      };
+      frame();  // the first frame may size the shared overlay buffer, and finds cor's centres
+      const std::size_t lookups = centres.lookups();
+      alloc_test::allocations = 0;
+      alloc_test::counting = true;
+      for (int i = 0; i < 5; ++i) {
+        settings.camera.yaw_degrees += 10.0f;
+        frame();
+      }
+      alloc_test::counting = false;
+      INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning, " << skinning_method_name(method));
+      CHECK(alloc_test::allocations == 0);
+      CHECK(centres.lookups() == lookups);
     }
-    alloc_test::counting = false;
-    INFO((skinning == gpu::Skinning::gpu ? "GPU" : "CPU") << " skinning, " << skinning_method_name(method));
-    CHECK(alloc_test::allocations == 0);
-    CHECK(centres.lookups() == lookups);
-  }
   CHECK(centres.lookups() == 1);  // cor's first frame found its centres in the cache the model was uploaded with
 
   // The split view: two passes with a different method each.

@@ -35,8 +35,8 @@ TEST_CASE("GPU skinning with centres of rotation equals the CPU's on every model
     std::vector<glm::vec3> gpu_p, gpu_n, cpu_p, cpu_n;
     auto check_pose = [&](const Pose& pose, const std::string& where) {
       INFO(where);
-      const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu,
-                                                       SkinningMethod::centres_of_rotation);
+      const auto why =
+          gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, SkinningMethod::centres_of_rotation);
       if (why) {
         const auto cpu_why = centres_of_rotation_refusal(model, pose);
         REQUIRE(cpu_why.has_value());

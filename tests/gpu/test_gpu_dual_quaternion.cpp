@@ -83,7 +83,8 @@ TEST_CASE("GPU dual quaternion skinning equals the CPU's on every model the proj
     bool refused = false, compared = false;
     auto check_pose = [&](const Pose& pose, const std::string& where) {
       INFO(where);
-      const auto why = gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, SkinningMethod::dual_quaternion);
+      const auto why =
+          gpu::Renderer::skinning_refusal(gpu_model, pose, gpu::Skinning::gpu, SkinningMethod::dual_quaternion);
       CHECK(why.has_value() == refused_by_hand(model, pose));
       if (why) {
         // Refused on the GPU with the CPU's message: never skipped in silence.
@@ -141,7 +142,8 @@ TEST_CASE("GPU DQS carries each joint's uniform scale as the CPU does", "[gpu][d
     INFO("twist frame " << frame);
     Pose pose;
     evaluate_pose(model, model.find_clip("twist"), frame, ClipEnd::clamp, pose);
-    for (std::size_t j = 0; j < 3; ++j) pose.skinning[j] = glm::scale(glm::mat4(1.0f), glm::vec3(factors[j])) * pose.skinning[j];
+    for (std::size_t j = 0; j < 3; ++j)
+      pose.skinning[j] = glm::scale(glm::mat4(1.0f), glm::vec3(factors[j])) * pose.skinning[j];
     REQUIRE_FALSE(dual_quaternion_refusal(model, pose));
     const Agreement a = compare_dqs(gpu_model, model, pose);
     INFO("max position error " << a.max_position_error << ", normal error " << a.max_normal_error);
@@ -274,9 +276,8 @@ TEST_CASE("GPU DQS and the CPU DQS path draw the same picture", "[gpu][dqs][rend
     if (const auto why = dual_quaternion_refusal(model, pose)) {
       // Both paths refuse to draw it, with the message, and draw nothing half-way.
       for (const gpu::Skinning s : {gpu::Skinning::gpu, gpu::Skinning::cpu})
-        CHECK(error_of([&] {
-                (void)render_picture(gpu_model, pose, shaded, s, SkinningMethod::dual_quaternion);
-              }) == *why);
+        CHECK(error_of([&] { (void)render_picture(gpu_model, pose, shaded, s, SkinningMethod::dual_quaternion); }) ==
+              *why);
       gpu::check_gl("after a refused draw");
       continue;
     }
@@ -322,7 +323,11 @@ TEST_CASE("split view: LBS on the left half, DQS on the right, each as drawn alo
   CHECK(halves[1].origin == glm::ivec2(240, 0));
   CHECK(halves[1].size == glm::ivec2(240, 300));
   CHECK(halves[1].display.method == SkinningMethod::dual_quaternion);
-  const auto odd = gpu::split_view([&] { gpu::FrameSettings s = whole; s.size.x = 481; return s; }());
+  const auto odd = gpu::split_view([&] {
+    gpu::FrameSettings s = whole;
+    s.size.x = 481;
+    return s;
+  }());
   CHECK(odd[0].size.x + odd[1].size.x == 481);
   CHECK(odd[1].origin.x == odd[0].size.x);
 
@@ -348,8 +353,8 @@ TEST_CASE("split view: LBS on the left half, DQS on the right, each as drawn alo
     test::headless().render(gpu_model, pose, s, alone[i]);
   }
   const gpu::Image left = crop_columns(split, 0, 240), right = crop_columns(split, 240, 240);
-  INFO("left half vs LBS alone: " << gpu::count_differing_pixels(left, alone[0], 8) << ", right half vs DQS alone: "
-                                  << gpu::count_differing_pixels(right, alone[1], 8));
+  INFO("left half vs LBS alone: " << gpu::count_differing_pixels(left, alone[0], 8)
+                                  << ", right half vs DQS alone: " << gpu::count_differing_pixels(right, alone[1], 8));
   CHECK(gpu::count_differing_pixels(left, alone[0], 8) <= 0.001 * 240 * 300);
   CHECK(gpu::count_differing_pixels(right, alone[1], 8) <= 0.001 * 240 * 300);
   // The control: the halves are not the same picture.

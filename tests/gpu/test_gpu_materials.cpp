@@ -59,8 +59,8 @@ Model three_quads(const std::string& texture_png, const std::string& unreadable_
 }
 
 glm::ivec3 pixel(const gpu::Image& image, glm::ivec2 p) {
-  const std::size_t i = (static_cast<std::size_t>(p.y) * static_cast<std::size_t>(image.width) +
-                         static_cast<std::size_t>(p.x)) * 4;
+  const std::size_t i =
+      (static_cast<std::size_t>(p.y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(p.x)) * 4;
   return {image.rgba[i], image.rgba[i + 1], image.rgba[i + 2]};
 }
 
@@ -116,8 +116,8 @@ TEST_CASE("each mesh is drawn with its own material colour or texture", "[gpu][m
     const glm::ivec3 middle = pixel(image, test::project(s, {0.0f, 1.0f, 0.0f}));
     const glm::ivec3 right = pixel(image, test::project(s, {3.0f, 1.0f, 0.0f}));
     INFO("skinning " << (skinning == gpu::Skinning::gpu ? "gpu" : "cpu") << "; centres: (" << left.r << ", " << left.g
-                     << ", " << left.b << ") (" << middle.r << ", " << middle.g << ", " << middle.b << ") ("
-                     << right.r << ", " << right.g << ", " << right.b << ")");
+                     << ", " << left.b << ") (" << middle.r << ", " << middle.g << ", " << middle.b << ") (" << right.r
+                     << ", " << right.g << ", " << right.b << ")");
     CHECK(dominated_by(left, 0));    // its colour, red
     CHECK(dominated_by(middle, 0));  // its magenta texture tinted yellow: red
     CHECK(dominated_by(right, 2));   // its colour, blue (the texture could not be read)

@@ -120,8 +120,8 @@ TEST_CASE("the overlay programs' attribute locations and uniforms are shader_int
   d.stages = {{GL_VERTEX_SHADER, &gpu::shader_source("overlay.vert")},
               {GL_FRAGMENT_SHADER, &gpu::shader_source("overlay_point.frag")}};
   const gpu::ShaderProgram points(d);
-  check_attributes(points, {{"a_position", gpu::overlay_attribute::position},
-                            {"a_colour", gpu::overlay_attribute::colour}});
+  check_attributes(points,
+                   {{"a_position", gpu::overlay_attribute::position}, {"a_colour", gpu::overlay_attribute::colour}});
   check_uniforms(points, {gpu::overlay_uniform::view_projection, gpu::overlay_uniform::point_size});
   gpu::ProgramDesc l;
   l.stages = {{GL_VERTEX_SHADER, &gpu::shader_source("overlay.vert")},
@@ -149,7 +149,8 @@ TEST_CASE("the defines carry the C++ constants", "[gpu][shader_interface]") {
   CHECK(defines.find("#define A_JOINTS_A " + std::to_string(gpu::attribute::joints_a) + "\n") != std::string::npos);
   CHECK(defines.find("#define COLOURING_WEIGHTS " + std::to_string(gpu::colouring_mode::weights) + "\n") !=
         std::string::npos);
-  CHECK(defines.find("#define COLOURING_FLAT " + std::to_string(gpu::colouring_mode::flat) + "\n") != std::string::npos);
+  CHECK(defines.find("#define COLOURING_FLAT " + std::to_string(gpu::colouring_mode::flat) + "\n") !=
+        std::string::npos);
   CHECK(defines.find("#define A_CENTRE 7\n") != std::string::npos);
   CHECK(defines.find("#define A_OVERLAY_COLOUR " + std::to_string(gpu::overlay_attribute::colour) + "\n") !=
         std::string::npos);

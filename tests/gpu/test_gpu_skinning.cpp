@@ -91,9 +91,8 @@ TEST_CASE("GPU skinning equals the CPU reference on every model the project load
         const double frame = (keys - 1) * s / 6.0;
         evaluate_pose(model, static_cast<int>(clip), frame, ClipEnd::clamp, pose);
         a = compare_gpu_cpu(gpu_model, model, pose);
-        INFO("clip " << model.clips[clip].name << " frame " << frame << ": max position error "
-                     << a.max_position_error << " (tolerance " << tolerance << "), normal error "
-                     << a.max_normal_error);
+        INFO("clip " << model.clips[clip].name << " frame " << frame << ": max position error " << a.max_position_error
+                     << " (tolerance " << tolerance << "), normal error " << a.max_normal_error);
         CHECK(a.max_position_error < tolerance);
         CHECK(a.max_normal_error < 1e-3f);
       }

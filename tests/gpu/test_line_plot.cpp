@@ -18,7 +18,8 @@ struct Rgb {
   int r, g, b;
 };
 Rgb pixel(const Image& im, int x, int y) {
-  const std::uint8_t* p = &im.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 4];
+  const std::uint8_t* p =
+      &im.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 4];
   return {p[0], p[1], p[2]};
 }
 

@@ -21,7 +21,9 @@ Image grey(int width, int height, const std::vector<int>& values) {
   return image;
 }
 
-int grey_at(const Image& image, int x, int y) { return image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4]; }
+int grey_at(const Image& image, int x, int y) {
+  return image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4];
+}
 
 }  // namespace
 
@@ -52,10 +54,10 @@ TEST_CASE("half_size: each pixel the rounded mean of its 2 x 2 block", "[gpu][mi
 
 TEST_CASE("the mipmap chain's length counts the halvings of the longer side", "[gpu][mipmaps]") {
   CHECK(gpu::mip_level_count(1, 1) == 1);
-  CHECK(gpu::mip_level_count(4, 2) == 3);       // 4x2, 2x1, 1x1
-  CHECK(gpu::mip_level_count(5, 3) == 3);       // 5x3, 2x1, 1x1
-  CHECK(gpu::mip_level_count(1, 7) == 3);       // 1x7, 1x3, 1x1
-  CHECK(gpu::mip_level_count(512, 512) == 10);  // the course's cat: 2^9
+  CHECK(gpu::mip_level_count(4, 2) == 3);        // 4x2, 2x1, 1x1
+  CHECK(gpu::mip_level_count(5, 3) == 3);        // 5x3, 2x1, 1x1
+  CHECK(gpu::mip_level_count(1, 7) == 3);        // 1x7, 1x3, 1x1
+  CHECK(gpu::mip_level_count(512, 512) == 10);   // the course's cat: 2^9
   CHECK(gpu::mip_level_count(1024, 512) == 11);  // the project's cat
 }
 

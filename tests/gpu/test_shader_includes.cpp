@@ -37,7 +37,8 @@ TEST_CASE("#include puts each chunk in place once, with #line for the files' own
       {"a.glsl", "float a() { return 1.0; }\n"},
       {"b.glsl", "#include \"a.glsl\"\nfloat b() { return a(); }\n"},
   };
-  const gpu::ShaderSource main{"main.vert", "// top\n#include \"b.glsl\"\n  #include \"a.glsl\"  // again\nvoid main() {}\n"};
+  const gpu::ShaderSource main{"main.vert",
+                               "// top\n#include \"b.glsl\"\n  #include \"a.glsl\"  // again\nvoid main() {}\n"};
   const gpu::ExpandedSource e = gpu::expand_includes(main, library);
   // b is source string 1 and pulls in a as 2; main's second #include of a is an empty line.
   CHECK(e.text ==

@@ -47,16 +47,17 @@ inline const skinlab::lab_host::LabFunctions& solution_functions() {
 }
 
 // `table` graded (each question in a child of this process), on `questions` (all when empty).
-inline skinlab::grader::GradeReport grade_table(const skinlab::lab_host::LabFunctions& table,
-                                                std::vector<std::string> questions = {},
-                                                double cpu_seconds = skinlab::lab_host::lab_child_limits().cpu_seconds) {
+inline skinlab::grader::GradeReport grade_table(
+    const skinlab::lab_host::LabFunctions& table, std::vector<std::string> questions = {},
+    double cpu_seconds = skinlab::lab_host::lab_child_limits().cpu_seconds) {
   skinlab::grader::GradeOptions options;
   options.questions = std::move(questions);
   options.limits.cpu_seconds = cpu_seconds;
   return skinlab::grader::grade([&table](skinlab::lab_host::ChildChannel&) { return table; }, options);
 }
 
-inline const skinlab::grader::QuestionResult& result_of(const skinlab::grader::GradeReport& report, const std::string& id) {
+inline const skinlab::grader::QuestionResult& result_of(const skinlab::grader::GradeReport& report,
+                                                        const std::string& id) {
   for (const skinlab::grader::QuestionResult& r : report.questions)
     if (r.id == id) return r;
   FAIL("no result for " << id);

@@ -167,8 +167,7 @@ TEST_CASE("framing points into part of the view keeps near and far points inside
   }
 }
 
-TEST_CASE("framing from every preset direction keeps the points inside a region on all four sides",
-          "[camera]") {
+TEST_CASE("framing from every preset direction keeps the points inside a region on all four sides", "[camera]") {
   std::vector<glm::vec3> box;
   for (int i = 0; i < 8; ++i) box.push_back({(i & 1) ? 2.0f : -1.0f, (i & 2) ? 3.0f : 0.0f, (i & 4) ? 0.5f : -0.5f});
   const gpu::ViewRegion region{.left = -0.5f, .right = 0.8f, .bottom = -0.6f, .top = 0.4f};
@@ -182,7 +181,8 @@ TEST_CASE("framing from every preset direction keeps the points inside a region 
     CHECK(lo.y > region.bottom);
     CHECK(hi.y < region.top);
     // Tight on one side at least: the 8% margin of the narrower extent.
-    const float used = std::max((hi.x - lo.x) / (region.right - region.left), (hi.y - lo.y) / (region.top - region.bottom));
+    const float used =
+        std::max((hi.x - lo.x) / (region.right - region.left), (hi.y - lo.y) / (region.top - region.bottom));
     CHECK(used == Approx(1.0f / 1.08f).margin(0.01));
   }
 }

@@ -58,8 +58,8 @@ TEST_CASE("the centres are computed on a worker, announced once, and kept in its
   REQUIRE(cached);
   CHECK(pre.source().cache->find_model_centres(model, 0.3f) == cached);  // for the sigma it was given
   CHECK_FALSE(pre.source().cache->find_model_centres(model, kDefaultCorSigma));
-  const CentresOfRotation direct = compute_centres_of_rotation(model.mesh.positions, model.weights, model.mesh,
-                                                               model.weights, 0.3f, 1);
+  const CentresOfRotation direct =
+      compute_centres_of_rotation(model.mesh.positions, model.weights, model.mesh, model.weights, 0.3f, 1);
   CHECK(cached->centres == direct.centres);
 }
 
@@ -111,7 +111,8 @@ TEST_CASE("cor draws the method shown before until its centres are ready", "[vie
     CHECK(app.draw_refusal().empty());
     // Drawn about the precompute's centres, for the app's sigma.
     REQUIRE(app.render_model()->held_centres());
-    CHECK(app.render_model()->held_centres() == app.centres_precompute().source().find_model_centres(*app.model()).get());
+    CHECK(app.render_model()->held_centres() ==
+          app.centres_precompute().source().find_model_centres(*app.model()).get());
     CHECK(app.render_model()->held_centres()->sigma == 0.3f);
   }
 }

@@ -26,12 +26,12 @@ TEST_CASE("frame breakdown: the parts add up to the frame's time, smoothed too",
   // A 20 ms frame with 3 ms of pose: each figure moves a tenth of the way.
   b.add(FramePart::pose, 0.003);
   b.next_frame(10.030);
-  CHECK(b.frame_ms() == Approx(11.0));                 // 0.9 * 10 + 0.1 * 20
-  CHECK(b.ms(FramePart::pose) == Approx(1.2));         // 0.9 * 1 + 0.1 * 3
-  CHECK(b.ms(FramePart::skinning) == Approx(1.8));     // 0.9 * 2
-  CHECK(b.ms(FramePart::drawing) == Approx(3.6));      // 0.9 * 4
-  CHECK(b.ms(FramePart::interface) == Approx(0.45));   // 0.9 * 0.5
-  CHECK(b.ms(FramePart::other) == Approx(3.95));       // 0.9 * 2.5 + 0.1 * 17
+  CHECK(b.frame_ms() == Approx(11.0));                // 0.9 * 10 + 0.1 * 20
+  CHECK(b.ms(FramePart::pose) == Approx(1.2));        // 0.9 * 1 + 0.1 * 3
+  CHECK(b.ms(FramePart::skinning) == Approx(1.8));    // 0.9 * 2
+  CHECK(b.ms(FramePart::drawing) == Approx(3.6));     // 0.9 * 4
+  CHECK(b.ms(FramePart::interface) == Approx(0.45));  // 0.9 * 0.5
+  CHECK(b.ms(FramePart::other) == Approx(3.95));      // 0.9 * 2.5 + 0.1 * 17
   double sum = 0.0;
   for (int p = 0; p < kFramePartCount; ++p) sum += b.ms(static_cast<FramePart>(p));
   CHECK(sum == Approx(b.frame_ms()));

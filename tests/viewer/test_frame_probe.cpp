@@ -35,13 +35,13 @@ TEST_CASE("frame probe: each lap gives the time since the one before to its part
   g_now = 10.001;
   probe.lap(FramePart::interface);  // 1 ms of events
   g_now = 10.003;
-  probe.lap(FramePart::other);      // 2 ms measured as nothing: left to other
+  probe.lap(FramePart::other);  // 2 ms measured as nothing: left to other
   g_now = 10.006;
-  probe.lap(FramePart::pose);       // 3 ms
+  probe.lap(FramePart::pose);  // 3 ms
   g_now = 10.010;
-  probe.lap_scene(0.001);           // 4 ms of scene, 1 of them skinning
+  probe.lap_scene(0.001);  // 4 ms of scene, 1 of them skinning
   g_now = 10.012;
-  probe.lap(FramePart::drawing);    // 2 ms of swap
+  probe.lap(FramePart::drawing);  // 2 ms of swap
   g_now = 10.020;
   probe.begin_frame(1);  // the first frame ends: 20 ms, the smoothed figures are its own
   const FrameBreakdown& b = probe.breakdown();
@@ -90,8 +90,8 @@ TEST_CASE("frame probe: --print-frames prints the view when it changed and every
   }
   CHECK(frames == "skinlab: frame 0 at 100.250000\nskinlab: frame 1 at 101.250000\nskinlab: frame 2 at 102.250000\n");
   CHECK(std::count(views.begin(), views.end(), '\n') == 2);
-  CHECK(out.find("skinlab: view ") == 0);                               // frame 0's view, then its frame line
-  CHECK(out.find("skinlab: view ", 1) > out.find("skinlab: frame 1 ")); // frame 2's, after frame 1's line
+  CHECK(out.find("skinlab: view ") == 0);                                // frame 0's view, then its frame line
+  CHECK(out.find("skinlab: view ", 1) > out.find("skinlab: frame 1 "));  // frame 2's, after frame 1's line
 }
 
 TEST_CASE("frame probe: --min-frame-ms holds a frame to its length", "[app][probe]") {

@@ -152,9 +152,8 @@ TEST_CASE("inspector: a vertex's influences, blend, and what the GPU drew", "[in
   glm::vec3 sum(0.0f);
   for (const InfluenceNumbers& n : h.influences) {
     const glm::vec3 q = h.rest;
-    const glm::vec3 moved = n.joint == 0 ? q
-                                         : glm::vec3(q.x, q.y * kC60 - (q.z - 25.0f) * kS60,
-                                                     25.0f + q.y * kS60 + (q.z - 25.0f) * kC60);
+    const glm::vec3 moved =
+        n.joint == 0 ? q : glm::vec3(q.x, q.y * kC60 - (q.z - 25.0f) * kS60, 25.0f + q.y * kS60 + (q.z - 25.0f) * kC60);
     check_vec(n.transformed, moved.x, moved.y, moved.z);
     sum += n.weight * moved;
   }
@@ -191,14 +190,16 @@ TEST_CASE("picking: projection, the nearest joint within a few pixels, the front
 
   const std::vector<RigidFrame> joints = {{glm::quat(1, 0, 0, 0), glm::vec3(0.0f)},
                                           {glm::quat(1, 0, 0, 0), glm::vec3(0.0f, top / 2.0f, 0.0f)}};
-  CHECK(pick_joint(joints, vp, viewport, glm::vec2(400.0f, 150.0f)) == 1);       // top / 2: a quarter down
+  CHECK(pick_joint(joints, vp, viewport, glm::vec2(400.0f, 150.0f)) == 1);  // top / 2: a quarter down
   CHECK(pick_joint(joints, vp, viewport, glm::vec2(405.0f, 303.0f)) == 0);
   CHECK(pick_joint(joints, vp, viewport, glm::vec2(400.0f, 200.0f)) == -1);  // 50 pixels from both
 
   // Two triangles under the centre, one at z = 1 (nearer the eye) in front of one at z = -1.
-  const std::vector<glm::vec3> positions = {{-1, -1, -1}, {1, -1, -1}, {0, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {0, 1.2f, 1}};
+  const std::vector<glm::vec3> positions = {{-1, -1, -1}, {1, -1, -1}, {0, 1, -1},
+                                            {-1, -1, 1},  {1, -1, 1},  {0, 1.2f, 1}};
   const std::vector<std::uint32_t> indices = {0, 1, 2, 3, 4, 5};
-  CHECK(pick_vertex(positions, indices, vp, viewport, glm::vec2(400.0f, 300.0f)) == 5);  // the front one; its apex is nearest
+  CHECK(pick_vertex(positions, indices, vp, viewport, glm::vec2(400.0f, 300.0f)) ==
+        5);  // the front one; its apex is nearest
   CHECK(pick_vertex(positions, std::span(indices).first(3), vp, viewport, glm::vec2(400.0f, 300.0f)) == 2);
   CHECK(pick_vertex(positions, indices, vp, viewport, glm::vec2(10.0f, 10.0f)) == -1);
 }
@@ -292,7 +293,7 @@ TEST_CASE("lesson: every step sets up its model and toggles", "[inspector]") {
   CHECK(app.player()->frame() == Approx(3.0));
   CHECK(glm::degrees(glm::angle(app.pose().local[1].rotation)) == Approx(180.0f).margin(0.01));
   const float whole_tube_distance = app.camera().distance;  // LBS | DQS frames the whole tube
-  apply_lesson_step(app, cor_step, 1.0f);  // DQS | CoR on the bend
+  apply_lesson_step(app, cor_step, 1.0f);                   // DQS | CoR on the bend
   // A close-up of the elbow from the side (+x, across the bend about x): the cube of
   // 1.6 radii about joint 1 framed, where the DQS bulge shows in the outline.
   CHECK(app.camera().yaw_degrees == Approx(90.0f));
@@ -478,9 +479,11 @@ TEST_CASE("inspector: the report's text shows skinlab-cli inspect's numbers, hue
     const std::string json = cli_output("inspect " + path + " --frame 5 --joint " + std::to_string(j) + " --json");
     const std::string text = format_joint(inspect_joint(model, pose, j));
     // The CLI's numbers, printed as the inspector prints them, are the inspector's text.
-    const std::pair<const char*, const char*> frames[] = {
-        {"local", "local L_j (in the parent's frame)"}, {"global", "global G_j = G_parent L_j"},
-        {"bind", "bind B_j"}, {"inverse_bind", "inverse bind B_j^-1"}, {"skinning", "skinning S_j = G_j B_j^-1"}};
+    const std::pair<const char*, const char*> frames[] = {{"local", "local L_j (in the parent's frame)"},
+                                                          {"global", "global G_j = G_parent L_j"},
+                                                          {"bind", "bind B_j"},
+                                                          {"inverse_bind", "inverse bind B_j^-1"},
+                                                          {"skinning", "skinning S_j = G_j B_j^-1"}};
     for (const auto& [key, title] : frames) {
       const std::string block = format_frame(title, cli_frame(json, key));
       INFO(key << ":\n" << block << "in\n" << text);

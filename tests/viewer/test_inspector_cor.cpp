@@ -74,7 +74,8 @@ TEST_CASE("a vertex picked in the cor half is reported at cor's position", "[ins
   REQUIRE(report.has_centre);
   CHECK(report.centre == centres->centres[v]);
   // The DQS half: DQS's position; a report without centres falls back to LBS's.
-  CHECK(reported_position(report, SkinningMethod::dual_quaternion) == report.methods[SkinningMethod::dual_quaternion].cpu);
+  CHECK(reported_position(report, SkinningMethod::dual_quaternion) ==
+        report.methods[SkinningMethod::dual_quaternion].cpu);
   VertexReport without;
   inspect_vertex(model, app.pose(), v, without);
   CHECK_FALSE(without.methods[SkinningMethod::centres_of_rotation].valid);

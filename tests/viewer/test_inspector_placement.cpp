@@ -27,8 +27,8 @@ namespace {
 // Two triangles of a square in normalized device coordinates (identity projection).
 ScreenFootprint square_footprint(glm::vec2 window, glm::vec2 ndc_min, glm::vec2 ndc_max) {
   ScreenFootprint f(window);
-  const glm::vec3 p[] = {{ndc_min.x, ndc_min.y, 0}, {ndc_max.x, ndc_min.y, 0}, {ndc_max.x, ndc_max.y, 0},
-                         {ndc_min.x, ndc_max.y, 0}};
+  const glm::vec3 p[] = {
+      {ndc_min.x, ndc_min.y, 0}, {ndc_max.x, ndc_min.y, 0}, {ndc_max.x, ndc_max.y, 0}, {ndc_min.x, ndc_max.y, 0}};
   const std::uint32_t i[] = {0, 1, 2, 0, 2, 3};
   f.add_triangles(p, i, glm::mat4(1.0f), {0, 0}, window);
   return f;
@@ -87,8 +87,8 @@ TEST_CASE("footprint: the cells whose centres a projected triangle covers", "[in
   const ScreenFootprint f = square_footprint({40, 40}, {-0.6f, -0.2f}, {0.2f, 0.6f});
   CHECK(f.total() == 16);
   CHECK(f.covered({{0, 0}, {40, 40}}) == 16);
-  CHECK(f.covered({{0, 0}, {16, 40}}) == 8);   // centres 10 and 14 across
-  CHECK(f.covered({{12, 12}, {4, 4}}) == 1);   // the centre (14, 14)
+  CHECK(f.covered({{0, 0}, {16, 40}}) == 8);  // centres 10 and 14 across
+  CHECK(f.covered({{12, 12}, {4, 4}}) == 1);  // the centre (14, 14)
   CHECK(f.covered({{24, 0}, {16, 40}}) == 0);
   // In a view at (20, 0) of 20 x 40 (a split view's right half): x 24 to 32.
   ScreenFootprint half({40, 40});
@@ -99,11 +99,10 @@ TEST_CASE("footprint: the cells whose centres a projected triangle covers", "[in
   CHECK(half.covered({{24, 0}, {16, 40}}) == 8);
 }
 
-TEST_CASE("the inspector's dock: where it hides least of the model, never over the selection",
-          "[inspector][layout]") {
+TEST_CASE("the inspector's dock: where it hides least of the model, never over the selection", "[inspector][layout]") {
   // 1280 x 800, no lesson: free x 380 to 1280, y 0 to 736; an inspector of 300 x 200.
-  const LayoutInput in{.window = {1280, 800}, .panel = true, .timeline = true, .inspector = true,
-                       .inspector_size = {300, 200}};
+  const LayoutInput in{
+      .window = {1280, 800}, .panel = true, .timeline = true, .inspector = true, .inspector_size = {300, 200}};
   using C = InspectorDock::Column;
   // A model over the right half of the window (NDC x 0 to 1, all the height): the
   // left of the free area is clear.

@@ -111,8 +111,8 @@ TEST_CASE("lesson, the blink: the eyes large, and shut and open differ there", "
         triangles.insert(triangles.end(), m.mesh.indices.begin() + static_cast<long>(t),
                          m.mesh.indices.begin() + static_cast<long>(t) + 3);
     ScreenFootprint eye_area(window, 1.0f);
-    eye_area.add_triangles(positions, triangles, gpu::view_projection_matrix(app.camera(), window.x / window.y),
-                           {0, 0}, window);
+    eye_area.add_triangles(positions, triangles, gpu::view_projection_matrix(app.camera(), window.x / window.y), {0, 0},
+                           window);
     int differ = 0, area = 0;
     for (int y = 0; y < shut.height; ++y)
       for (int x = 0; x < shut.width; ++x) {

@@ -27,8 +27,8 @@ TEST_CASE("the split view takes any two methods", "[method_comparison]") {
   s.split = true;
   s.split_left = SkinningMethod::linear_blend;
   s.split_right = SkinningMethod::centres_of_rotation;
-  CHECK(list(methods_on_screen(s)) == std::vector<SkinningMethod>{SkinningMethod::linear_blend,
-                                                                  SkinningMethod::centres_of_rotation});
+  CHECK(list(methods_on_screen(s)) ==
+        std::vector<SkinningMethod>{SkinningMethod::linear_blend, SkinningMethod::centres_of_rotation});
   const ViewerArgs a = parse_viewer_args({"cylinder", "--split-methods", "lbs,cor"});
   CHECK(a.view.split);
   CHECK(a.view.split_left == SkinningMethod::linear_blend);

@@ -24,7 +24,7 @@ TEST_CASE("user-dirs.dirs: XDG_PICTURES_DIR as the shell reads it", "[screenshot
   CHECK(pictures("XDG_PICTURES_DIR=\"/data/photos\"\n") == "/data/photos");
   CHECK(pictures("XDG_PICTURES_DIR=\"${HOME}/Images\"\n") == "/home/ana/Images");
   CHECK(pictures("XDG_PICTURES_DIR=\"$HOME/My \\\"best\\\" \\$pics\"\n") == "/home/ana/My \"best\" $pics");
-  CHECK(pictures("XDG_PICTURES_DIR=$HOME/Bilder\n") == "/home/ana/Bilder");  // unquoted
+  CHECK(pictures("XDG_PICTURES_DIR=$HOME/Bilder\n") == "/home/ana/Bilder");                            // unquoted
   CHECK(pictures("  XDG_PICTURES_DIR=\"$HOME/a\"\nXDG_PICTURES_DIR=\"$HOME/b\"\n") == "/home/ana/b");  // the last
   // Not set: a comment, another folder, a relative path.
   CHECK(!pictures("# XDG_PICTURES_DIR=\"$HOME/Pictures\"\n"));

@@ -217,8 +217,8 @@ TEST_CASE("a script whose clip the model lacks is refused, naming the line", "[a
 }
 
 TEST_CASE("the animation options of the command line", "[args][animation]") {
-  const ViewerArgs a = parse_viewer_args({"cat", "--script", "s.txt", "--fps", "30", "--auto-blink", "3.5", "--split",
-                                          "--show", "mesh"});
+  const ViewerArgs a = parse_viewer_args(
+      {"cat", "--script", "s.txt", "--fps", "30", "--auto-blink", "3.5", "--split", "--show", "mesh"});
   CHECK(a.script == "s.txt");
   CHECK(a.fps == 30.0);
   CHECK(a.auto_blink == 3.5);

@@ -3,7 +3,6 @@
 // start options are checked here; the window itself is tested under Xvfb.
 #include <catch2/catch.hpp>
 
-
 #include "app/viewer/start.hpp"
 #include "app/viewer/viewer_app.hpp"
 #include "core/skin/skin.hpp"
@@ -164,7 +163,8 @@ TEST_CASE("the cat blinks, the cylinder cannot", "[app]") {
   app.animation().held_blink = 1.0f;
   app.update(0.0);
   float moved = 0.0f;
-  for (std::size_t j = 0; j < open.size(); ++j) moved = std::max(moved, max_difference(open[j], app.pose().skinning[j]));
+  for (std::size_t j = 0; j < open.size(); ++j)
+    moved = std::max(moved, max_difference(open[j], app.pose().skinning[j]));
   CHECK(moved > 1e-3f);
   app.animation().held_blink = 0.0f;
   CHECK(app.blink());
@@ -222,8 +222,7 @@ TEST_CASE("the home view is the renderer's framing, R goes back to it", "[app][c
   CHECK(app.camera().distance < home.distance * 2.0f);
 }
 
-TEST_CASE("with the panel covering the left of the window, the home view frames the model beside it",
-          "[app][camera]") {
+TEST_CASE("with the panel covering the left of the window, the home view frames the model beside it", "[app][camera]") {
   context();
   ViewerApp app(make_slots(requests({"cylinder"}), {}), ViewSettings{});
   app.set_panel_cover(0.3f);  // the left 30% of the width

@@ -35,10 +35,26 @@ TEST_CASE("no argument: no model named, defaults everywhere", "[args]") {
 }
 
 TEST_CASE("view options", "[args]") {
-  const ViewerArgs a = parse_viewer_args({"cylinder", "--show", "skeleton,wireframe,axes", "--skinning", "cpu",
-                                          "--frames", "5", "--screenshot", "out.png", "--size", "640x480",
-                                          "--weights", "smooth", "--band", "6", "--frame", "2", "--bind",
-                                          "--blink", "0.75"});
+  const ViewerArgs a = parse_viewer_args({"cylinder",
+                                          "--show",
+                                          "skeleton,wireframe,axes",
+                                          "--skinning",
+                                          "cpu",
+                                          "--frames",
+                                          "5",
+                                          "--screenshot",
+                                          "out.png",
+                                          "--size",
+                                          "640x480",
+                                          "--weights",
+                                          "smooth",
+                                          "--band",
+                                          "6",
+                                          "--frame",
+                                          "2",
+                                          "--bind",
+                                          "--blink",
+                                          "0.75"});
   CHECK_FALSE(a.view.display.mesh);
   CHECK(a.view.display.skeleton);
   CHECK(a.view.display.wireframe);

@@ -118,7 +118,7 @@ TEST_CASE("a drop opens each path as a model: named by its file, the last that l
   CHECK(app.current() == 1);  // the cat: the last path that loaded
   REQUIRE(app.model());
   CHECK(app.model()->joint_count() == 37);
-  CHECK(app.slot(1).label == "cat");          // assets/cat: the folder's name
+  CHECK(app.slot(1).label == "cat");            // assets/cat: the folder's name
   CHECK(app.slot(1).request.model == kOwnCat);  // the full path, for the tooltip
   CHECK(app.slot(2).label == "garbage.fbx");
   CHECK_FALSE(app.slot(2).model);
@@ -179,7 +179,7 @@ TEST_CASE("opening a slow import keeps the current model, a cancel opens nothing
   app.select(0, 1.0f);
   const Model* cylinder = app.model();
   OpenQueue queue;
-  ::setenv("SKINLAB_TEST_IMPORTER", "spin", 1);  // the importer never answers ...
+  ::setenv("SKINLAB_TEST_IMPORTER", "spin", 1);      // the importer never answers ...
   ::setenv("SKINLAB_IMPORT_CPU_SECONDS", "600", 1);  // ... for ten minutes
   CHECK(queue.add(app, {slow, kOwnCat}) == 2);
   for (int frame = 0; frame < 3; ++frame) {  // frames go by: the load is still under way
@@ -230,7 +230,7 @@ TEST_CASE("remove offers undo for a while: the model back in its place, current 
   REQUIRE(app.current() == 1);
   const Model* cat = app.model();
   app.selection() = Selection{Selection::Kind::joint, 3, 1};  // joint 3 of the cat (slot 1)
-  RemovedModel removed = remove_model(app, 1, 1.0f, 100.0);  // at 100 s
+  RemovedModel removed = remove_model(app, 1, 1.0f, 100.0);   // at 100 s
   CHECK(app.slot_count() == 1);
   CHECK(app.current() == 0);  // the cylinder took over
   CHECK(app.selection().kind == Selection::Kind::none);
@@ -266,7 +266,7 @@ TEST_CASE("opening a model during the lesson leaves it, at the step it was at", 
   OpenQueue queue;
   open_all(app, queue, {kOwnCat}, nullptr, 1.0f);
   REQUIRE(queue.opened == 1);
-  CHECK(app.lesson_step() == -1);  // no step's words beside the new model
+  CHECK(app.lesson_step() == -1);    // no step's words beside the new model
   CHECK(app.lesson_left_at() == 2);  // PageDown resumes there
 }
 

@@ -47,10 +47,8 @@ Extent projected_over_clip(ViewerApp& app, float aspect, double step) {
   const bool has_clip = clip >= 0 && clip < static_cast<int>(m.clips.size()) && !app.settings().bind_pose;
   const double last = has_clip ? m.clips[static_cast<std::size_t>(clip)].key_count() - 1 : 0.0;
   for (double f = 0.0; f <= last + 1e-9; f += step) {
-    if (has_clip)
-      evaluate_pose(m, clip, f, ClipEnd::clamp, pose);
-    else
-      evaluate_bind_pose(m, pose);
+    if (has_clip) evaluate_pose(m, clip, f, ClipEnd::clamp, pose);
+    else evaluate_bind_pose(m, pose);
     skin(m, pose, SkinningMethod::linear_blend, positions, normals);
     for (const glm::vec3& p : positions) add(p);
   }

@@ -35,7 +35,9 @@ namespace {
 using PK = PointerEvent::Kind;
 using AK = PointerAction::Kind;
 
-PointerEvent ev(PK kind, float x, float y, int button = 0) { return {.kind = kind, .button = button, .position = {x, y}}; }
+PointerEvent ev(PK kind, float x, float y, int button = 0) {
+  return {.kind = kind, .button = button, .position = {x, y}};
+}
 
 }  // namespace
 
@@ -55,7 +57,7 @@ TEST_CASE("gesture: a drag starts only past the threshold, with the motion from 
   PointerGesture g;
   g.feed(ev(PK::press, 10, 10), false);
   CHECK(g.feed(ev(PK::move, 13, 10), false).kind == AK::none);  // 3 px
-  PointerAction a = g.feed(ev(PK::move, 15, 10), false);         // 5 px: a drag of 5
+  PointerAction a = g.feed(ev(PK::move, 15, 10), false);        // 5 px: a drag of 5
   CHECK(a.kind == AK::drag);
   CHECK(a.delta == glm::vec2(5, 0));
   a = g.feed(ev(PK::move, 16, 8), false);  // once dragging, every move counts
@@ -77,7 +79,7 @@ TEST_CASE("gesture: a press the interface owns does nothing in the view, other b
   CHECK(g.feed(ev(PK::move, 50, 10), false).kind == AK::none);
   CHECK(g.feed(ev(PK::release, 50, 10), false).kind == AK::none);
   g.feed(ev(PK::press, 10, 10), false);
-  CHECK(g.feed(ev(PK::press, 10, 10, 1), false).kind == AK::none);   // right while left held
+  CHECK(g.feed(ev(PK::press, 10, 10, 1), false).kind == AK::none);    // right while left held
   CHECK(g.feed(ev(PK::release, 10, 10, 1), false).kind == AK::none);  // not the held button
   CHECK(g.feed(ev(PK::release, 10, 10), false).kind == AK::click);
   PointerEvent wheel = ev(PK::wheel, 5, 5);
@@ -167,7 +169,11 @@ TEST_CASE("layout: the windows dock to the edges and the free area is what they 
   // area's right or left edge, or the bottom of the panel's column (at most 60 %
   // of the height there, the panel above it).
   using C = InspectorDock::Column;
-  LayoutInput in{.window = {1280, 800}, .panel = true, .timeline = true, .lesson = false, .inspector = true,
+  LayoutInput in{.window = {1280, 800},
+                 .panel = true,
+                 .timeline = true,
+                 .lesson = false,
+                 .inspector = true,
                  .inspector_size = {300, 200}};
   const auto at = [&](C column, bool bottom) {
     in.inspector_dock = {column, bottom};
@@ -259,9 +265,8 @@ TEST_CASE("timeline: clip, seconds and frame n / N, and a clip chosen while paus
 
 TEST_CASE("lesson: formulas break only between whole pieces", "[lesson]") {
   std::vector<std::string> pieces;
-  for_each_formula_piece("G_j = G_p(j) L_j:   q_j = q_p q_l,   t_j = t_p + q_p t_l q_p*", [&](std::string_view p) {
-    pieces.emplace_back(p);
-  });
+  for_each_formula_piece("G_j = G_p(j) L_j:   q_j = q_p q_l,   t_j = t_p + q_p t_l q_p*",
+                         [&](std::string_view p) { pieces.emplace_back(p); });
   REQUIRE(pieces.size() == 3);
   CHECK(pieces[0] == "G_j = G_p(j) L_j:");
   CHECK(pieces[1] == "q_j = q_p q_l,");

@@ -84,7 +84,11 @@ TEST_CASE("background load: a failure keeps the current model and the slot's one
   context();
   test::ScratchDir dir("loading");
   const std::string bad = (dir.path() / "broken.gltf").string();
-  { std::FILE* f = std::fopen(bad.c_str(), "w"); std::fputs("{ not json", f); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(bad.c_str(), "w");
+    std::fputs("{ not json", f);
+    std::fclose(f);
+  }
   ViewerApp app = cylinder_then(bad);
   app.select(0, 1.0f);
   const Model* cylinder = app.model();
@@ -107,7 +111,7 @@ TEST_CASE("background load: cancel stops a spinning importer and keeps the curre
   const Model* cylinder = app.model();
   app.select_in_background(1, 1.0f);
   REQUIRE(app.loading());
-  CHECK_FALSE(app.loading()->finished());  // the child spins until its 30 s CPU limit
+  CHECK_FALSE(app.loading()->finished());                    // the child spins until its 30 s CPU limit
   while (child_processes() == 0) std::this_thread::yield();  // the importer has started
   app.poll_loading(1.0f);
   CHECK(app.model() == cylinder);
@@ -121,15 +125,18 @@ TEST_CASE("background load: cancel stops a spinning importer and keeps the curre
 
 TEST_CASE("start-up: the first model loads in the background unless the command line needs it at once",
           "[app][loading]") {
-  auto mode = [](std::vector<std::string> words) {
-    return startup_background_loading(parse_viewer_args(words));
-  };
+  auto mode = [](std::vector<std::string> words) { return startup_background_loading(parse_viewer_args(words)); };
   using Mode = ViewerApp::BackgroundLoading;
   CHECK(mode({"cylinder"}) == Mode::all);
   CHECK(mode({"cylinder", "--print-frames"}) == Mode::imports);  // a test's first frames show its model
-  for (const std::vector<std::string>& scripted :
-       {std::vector<std::string>{"--frames", "3"}, {"--screenshot", "x.png"}, {"--clip", "bend"}, {"--frame", "2"},
-        {"--heat", "0"}, {"--lesson", "2"}, {"--select", "joint:0"}, {"--auto-blink", "3"}}) {
+  for (const std::vector<std::string>& scripted : {std::vector<std::string>{"--frames", "3"},
+                                                   {"--screenshot", "x.png"},
+                                                   {"--clip", "bend"},
+                                                   {"--frame", "2"},
+                                                   {"--heat", "0"},
+                                                   {"--lesson", "2"},
+                                                   {"--select", "joint:0"},
+                                                   {"--auto-blink", "3"}}) {
     std::vector<std::string> words{"cylinder", "--print-frames"};
     words.insert(words.end(), scripted.begin(), scripted.end());
     INFO(scripted[0]);

@@ -261,8 +261,7 @@ TEST_CASE("the views draw the chosen weight set: one view, or a weights split's 
   CHECK(gpu::count_differing_pixels(columns(joint, 0, 96), left, 8) > 100);  // not the weight colours
 }
 
-TEST_CASE("past the threshold the views draw the own weights until the computed ones are there",
-          "[weights][viewer]") {
+TEST_CASE("past the threshold the views draw the own weights until the computed ones are there", "[weights][viewer]") {
   test::viewer_context();
   ModelRequest r;
   r.model = "cylinder";
@@ -283,11 +282,13 @@ TEST_CASE("past the threshold the views draw the own weights until the computed 
   CHECK(app.drawn_halves().halves[0].weights == kGeodesic);
   CHECK(same_weights(app.model()->weights, direct(*app.slot(0).model, WeightMethod::geodesic)));
   // Another model: its own copy again (the weights kept in the cache are found there).
-  app.rebuild_cylinder([&] {
-    CylinderParams p = r.cylinder;
-    p.weights = CylinderWeights::rigid;  // the same mesh: the same computed weights
-    return p;
-  }(), 1.0f);
+  app.rebuild_cylinder(
+      [&] {
+        CylinderParams p = r.cylinder;
+        p.weights = CylinderWeights::rigid;  // the same mesh: the same computed weights
+        return p;
+      }(),
+      1.0f);
   app.render({32, 32});
   CHECK(app.weights_drawable(kGeodesic));
   CHECK(same_weights(app.model()->weights, direct(*app.slot(0).model, WeightMethod::geodesic)));

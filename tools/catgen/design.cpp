@@ -33,10 +33,10 @@ namespace {
 struct Rig {
   int root, pelvis, spine_mid, chest, neck, head, jaw, ear_l, ear_r;
   int tail[6];
-  dvec3 tail_points[7];  // the last is the tip, not a joint
+  dvec3 tail_points[7];                     // the last is the tip, not a joint
   int hind_joint[2][4], front_joint[2][4];  // hip (shoulder) to paw, left then right
-  dvec3 hind_toe, front_toe;  // left
-  dvec3 ear_base, ear_tip;    // left
+  dvec3 hind_toe, front_toe;                // left
+  dvec3 ear_base, ear_tip;                  // left
 };
 
 int add_joint(Design& d, const std::string& name, const std::string& parent, dvec3 p) {
@@ -61,9 +61,8 @@ Rig add_skeleton(Design& d) {
   Rig r;
   r.root = add_joint(d, "spine_root", "", {0.0, 19.5, -3.0});
   r.pelvis = add_joint(d, "pelvis", "spine_root", {0.0, 19.0, -10.0});
-  const dvec3 tail_points[] = {
-      {0.0, 20.2, -15.5}, {0.0, 21.0, -20.0}, {0.0, 22.4, -24.4}, {0.0, 24.8, -28.2},
-      {0.0, 28.2, -31.0}, {0.0, 32.2, -32.4}, {0.0, 36.0, -32.0}};
+  const dvec3 tail_points[] = {{0.0, 20.2, -15.5}, {0.0, 21.0, -20.0}, {0.0, 22.4, -24.4}, {0.0, 24.8, -28.2},
+                               {0.0, 28.2, -31.0}, {0.0, 32.2, -32.4}, {0.0, 36.0, -32.0}};
   std::copy(std::begin(tail_points), std::end(tail_points), r.tail_points);
   for (int i = 0; i < 6; ++i)
     r.tail[i] =

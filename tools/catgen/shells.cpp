@@ -70,7 +70,8 @@ void orient_and_shade(Asset& asset, std::size_t first, std::uint32_t first_verte
                                asset.positions[tri[2]] - asset.positions[tri[0]]);
     for (std::uint32_t v : tri) asset.normals[v] += n;
   }
-  for (std::size_t v = first_vertex; v < asset.positions.size(); ++v) asset.normals[v] = glm::normalize(asset.normals[v]);
+  for (std::size_t v = first_vertex; v < asset.positions.size(); ++v)
+    asset.normals[v] = glm::normalize(asset.normals[v]);
 }
 
 // The surface of an nu x nv x 1 grid box, mapped through `place`: a closed shell.
@@ -161,8 +162,9 @@ void add_pole_cap(Asset& asset, const Eye& eye, double side, int joint) {
   for (const double radius : {1.21, 1.25}) {  // inner layer, then outer: centre, then the ring
     for (int k = -1; k < kRing; ++k) {
       const double a = 2.0 * std::numbers::pi * k / kRing;
-      const dvec3 local = k < 0 ? dvec3(side, 0.0, 0.0)
-                                : dvec3(side * std::cos(polar), std::sin(polar) * std::sin(a), std::sin(polar) * std::cos(a));
+      const dvec3 local =
+          k < 0 ? dvec3(side, 0.0, 0.0)
+                : dvec3(side * std::cos(polar), std::sin(polar) * std::sin(a), std::sin(polar) * std::cos(a));
       asset.positions.push_back(eye.center + eye.radius * radius * (frame * local));
       asset.normals.push_back(dvec3(0.0));
       asset.uvs.push_back({kLidU0 + 0.5 * kSquareU, 0.5 * kSquareV});  // the lid's fur

@@ -185,8 +185,14 @@ struct Decimator {
   std::size_t alive_count;
 
   Decimator(TriMesh& mesh, const Field& f)
-      : field(f), P(mesh.positions), T(mesh.triangles), adj(mesh), VT(adj.vertex_triangles), alive(T.size(), 1),
-        vertex_alive(P.size(), 1), alive_count(T.size()) {}
+      : field(f),
+        P(mesh.positions),
+        T(mesh.triangles),
+        adj(mesh),
+        VT(adj.vertex_triangles),
+        alive(T.size(), 1),
+        vertex_alive(P.size(), 1),
+        alive_count(T.size()) {}
 
   void clean(std::uint32_t v) {
     auto& list = VT[v];

@@ -21,9 +21,12 @@ std::string packing_problem(std::span<const glm::vec3> rest_positions, std::span
   if (joints.size() != n * kMaxInfluences || weights.size() != n * kMaxInfluences)
     return "joints or weights are not six per vertex";
   for (std::size_t v = 0; v < n; ++v) {
-    const auto finite = [](const glm::vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); };
+    const auto finite = [](const glm::vec3& a) {
+      return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+    };
     if (!finite(rest_positions[v])) return "vertex " + std::to_string(v) + ": its position is not finite";
-    if (!rest_normals.empty() && !finite(rest_normals[v])) return "vertex " + std::to_string(v) + ": its normal is not finite";
+    if (!rest_normals.empty() && !finite(rest_normals[v]))
+      return "vertex " + std::to_string(v) + ": its normal is not finite";
   }
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const std::size_t v = k / kMaxInfluences;
@@ -68,13 +71,15 @@ void quantize(Row& row, std::span<const float> weights, std::size_t v) {
   long quantized_sum = 0;
   int largest = 0;
   for (int i = 0; i < row.count; ++i) {
-    row.quantized[i] = static_cast<std::uint16_t>(std::min(65535L, std::lround(double{row.weights[i]} * PackedSkin::kWeightScale)));
+    row.quantized[i] =
+        static_cast<std::uint16_t>(std::min(65535L, std::lround(double{row.weights[i]} * PackedSkin::kWeightScale)));
     quantized_sum += row.quantized[i];
     if (row.quantized[i] > row.quantized[largest]) largest = i;
   }
   if (row.count == 0) return;
   const long target = std::min<long>(std::lround(sum * PackedSkin::kWeightScale), 65535L * row.count);
-  row.quantized[largest] = static_cast<std::uint16_t>(std::clamp<long>(long{row.quantized[largest]} + target - quantized_sum, 0, 65535));
+  row.quantized[largest] =
+      static_cast<std::uint16_t>(std::clamp<long>(long{row.quantized[largest]} + target - quantized_sum, 0, 65535));
 }
 
 // Group g's vertices (a palette's weights per joint added), and the group's distinct joints, sorted.
@@ -152,8 +157,10 @@ void write_record(PackedSkin::Unit* record, std::size_t g, const GroupRows& grou
                   std::span<const glm::vec3> rest_positions, std::span<const glm::vec3> rest_normals) {
   auto* bytes = reinterpret_cast<std::uint8_t*>(record);
   auto* floats = reinterpret_cast<float*>(record);
-  std::uint8_t* joint_bytes = shape.palette ? bytes + PackedSkin::kPaletteJointsAt : reinterpret_cast<std::uint8_t*>(floats + PackedSkin::kInfluencesAt);
-  auto* weight_bits = reinterpret_cast<std::uint16_t*>(shape.palette ? bytes + PackedSkin::kPaletteWeightsAt : joint_bytes + kGroup * shape.count);
+  std::uint8_t* joint_bytes = shape.palette ? bytes + PackedSkin::kPaletteJointsAt
+                                            : reinterpret_cast<std::uint8_t*>(floats + PackedSkin::kInfluencesAt);
+  auto* weight_bits = reinterpret_cast<std::uint16_t*>(shape.palette ? bytes + PackedSkin::kPaletteWeightsAt
+                                                                     : joint_bytes + kGroup * shape.count);
   auto* position_codes = reinterpret_cast<std::uint16_t*>(bytes + PackedSkin::kPalettePositionsAt);
   auto* normal_codes = reinterpret_cast<std::int16_t*>(bytes + PackedSkin::kPaletteNormalsAt);
   PackedSkin::PaletteHeader h{};
@@ -181,7 +188,8 @@ void write_record(PackedSkin::Unit* record, std::size_t g, const GroupRows& grou
         weight_bits[static_cast<std::size_t>(i) * kGroup + k] = row.quantized[i];
         continue;
       }
-      const auto at = std::lower_bound(group.distinct.begin(), group.distinct.end(), row.joints[i]) - group.distinct.begin();
+      const auto at =
+          std::lower_bound(group.distinct.begin(), group.distinct.end(), row.joints[i]) - group.distinct.begin();
       weight_bits[static_cast<std::size_t>(at) * kGroup + k] = row.quantized[i];
     }
   }
@@ -233,8 +241,11 @@ PackedVertex packed_vertex(const PackedSkin& skin, std::size_t v) {
   const PackedSkin::GroupShape shape = skin.shapes[g];
   const auto* bytes = reinterpret_cast<const std::uint8_t*>(&skin.data[skin.offsets[g]]);
   const auto* floats = reinterpret_cast<const float*>(bytes);
-  const std::uint8_t* joint_bytes = shape.palette ? bytes + PackedSkin::kPaletteJointsAt : reinterpret_cast<const std::uint8_t*>(floats + PackedSkin::kInfluencesAt);
-  const auto* weight_bits = reinterpret_cast<const std::uint16_t*>(shape.palette ? bytes + PackedSkin::kPaletteWeightsAt : joint_bytes + kGroup * shape.count);
+  const std::uint8_t* joint_bytes = shape.palette
+                                        ? bytes + PackedSkin::kPaletteJointsAt
+                                        : reinterpret_cast<const std::uint8_t*>(floats + PackedSkin::kInfluencesAt);
+  const auto* weight_bits = reinterpret_cast<const std::uint16_t*>(shape.palette ? bytes + PackedSkin::kPaletteWeightsAt
+                                                                                 : joint_bytes + kGroup * shape.count);
   PackedVertex p{};
   p.blended = shape.count;
   p.palette = shape.palette;
@@ -256,7 +267,8 @@ PackedVertex packed_vertex(const PackedSkin& skin, std::size_t v) {
   std::memcpy(position_q, bytes + PackedSkin::kPalettePositionsAt, sizeof position_q);
   std::memcpy(normal_q, bytes + PackedSkin::kPaletteNormalsAt, sizeof normal_q);
   for (int c = 0; c < 3; ++c) {  // as the kernels decode: one FMA, one product
-    p.position[c] = std::fma(static_cast<float>(position_q[kGroup * static_cast<std::size_t>(c) + k]), h.step[c], h.origin[c]);
+    p.position[c] =
+        std::fma(static_cast<float>(position_q[kGroup * static_cast<std::size_t>(c) + k]), h.step[c], h.origin[c]);
     p.normal[c] = static_cast<float>(normal_q[kGroup * static_cast<std::size_t>(c) + k]) * h.normal_step;
   }
   return p;

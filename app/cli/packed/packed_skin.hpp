@@ -58,9 +58,9 @@ struct PackedSkin {
   };
 
   std::size_t vertex_count = 0;
-  std::size_t joints_needed = 0;  // the largest joint index used, plus 1
-  std::vector<GroupShape> shapes;       // per group
-  std::vector<std::uint32_t> offsets;   // per group: where its record starts in data, in units
+  std::size_t joints_needed = 0;       // the largest joint index used, plus 1
+  std::vector<GroupShape> shapes;      // per group
+  std::vector<std::uint32_t> offsets;  // per group: where its record starts in data, in units
   std::vector<Unit> data;
 
   std::size_t group_count() const { return shapes.size(); }
@@ -76,7 +76,7 @@ struct PackedSkin {
   // (unorm16) and of the normals (snorm16), its joints in one unit, then per joint the
   // 16 vertices' weights.
   struct PaletteHeader {
-    float origin[3];    // a position is origin + q step, axis by axis (one FMA)
+    float origin[3];  // a position is origin + q step, axis by axis (one FMA)
     float step[3];
     float normal_step;  // a normal coordinate is q normal_step
     float unused;

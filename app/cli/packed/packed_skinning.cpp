@@ -200,7 +200,8 @@ SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE void group_v4(const Group& g) {
   alignas(64) float weights[kSlots][kGroup];
   for (int i = 0; i < kSlots; ++i) {
     const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bits + kGroup * i));
-    _mm512_store_ps(weights[i], _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(q)), _mm512_set1_ps(kWeightUnit)));
+    _mm512_store_ps(weights[i],
+                    _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(q)), _mm512_set1_ps(kWeightUnit)));
   }
   __m512 p[4], n[4];
   for (int s = 0; s < 4; ++s) {
@@ -212,7 +213,8 @@ SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE void group_v4(const Group& g) {
     for (int i = 1; i < kSlots; ++i)
       for (int q = 0; q < 4; ++q) {
         const int v = 4 * s + q;
-        m[q] = _mm512_fmadd_ps(_mm512_load_ps(g.matrices + 16 * std::size_t{joints[kGroup * i + v]}), _mm512_set1_ps(weights[i][v]), m[q]);
+        m[q] = _mm512_fmadd_ps(_mm512_load_ps(g.matrices + 16 * std::size_t{joints[kGroup * i + v]}),
+                               _mm512_set1_ps(weights[i][v]), m[q]);
       }
     const __m512 t0 = _mm512_shuffle_f32x4(m[0], m[1], 0x44), t1 = _mm512_shuffle_f32x4(m[0], m[1], 0xee);
     const __m512 t2 = _mm512_shuffle_f32x4(m[2], m[3], 0x44), t3 = _mm512_shuffle_f32x4(m[2], m[3], 0xee);
@@ -221,14 +223,15 @@ SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE void group_v4(const Group& g) {
     const __m512i x = _mm512_set_epi32(9, 9, 9, 9, 6, 6, 6, 6, 3, 3, 3, 3, 0, 0, 0, 0);
     const __m512i y = _mm512_add_epi32(x, _mm512_set1_epi32(1)), z = _mm512_add_epi32(x, _mm512_set1_epi32(2));
     const __m512 rp = _mm512_maskz_loadu_ps(0x0fff, g.record + 12 * s);
-    p[s] = _mm512_fmadd_ps(c2, _mm512_permutexvar_ps(z, rp),
-                           _mm512_fmadd_ps(c1, _mm512_permutexvar_ps(y, rp), _mm512_fmadd_ps(c0, _mm512_permutexvar_ps(x, rp), c3)));
+    p[s] = _mm512_fmadd_ps(
+        c2, _mm512_permutexvar_ps(z, rp),
+        _mm512_fmadd_ps(c1, _mm512_permutexvar_ps(y, rp), _mm512_fmadd_ps(c0, _mm512_permutexvar_ps(x, rp), c3)));
     if (!g.normals) continue;
     const float* rest = g.record + PackedSkin::kNormalsAt + 12 * s;
     const __m512 rn = _mm512_maskz_loadu_ps(0x0fff, rest);
-    const __m512 blended = _mm512_fmadd_ps(c2, _mm512_permutexvar_ps(z, rn),
-                                           _mm512_fmadd_ps(c1, _mm512_permutexvar_ps(y, rn),
-                                                           _mm512_mul_ps(c0, _mm512_permutexvar_ps(x, rn))));
+    const __m512 blended = _mm512_fmadd_ps(
+        c2, _mm512_permutexvar_ps(z, rn),
+        _mm512_fmadd_ps(c1, _mm512_permutexvar_ps(y, rn), _mm512_mul_ps(c0, _mm512_permutexvar_ps(x, rn))));
     n[s] = normalized4(blended, rest);
   }
   store48(g.positions, p);
@@ -271,11 +274,14 @@ SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE __m512 palette_weights(const std::uint16
 }
 
 // Coordinate c of a palette's 16 rest positions, or normals, decoded as packed_vertex does.
-SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE __m512 decoded_position(const std::uint16_t* codes, const PackedSkin::PaletteHeader& h, int c) {
+SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE __m512 decoded_position(const std::uint16_t* codes,
+                                                                const PackedSkin::PaletteHeader& h, int c) {
   const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(codes + kGroup * static_cast<std::size_t>(c)));
-  return _mm512_fmadd_ps(_mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(q)), _mm512_set1_ps(h.step[c]), _mm512_set1_ps(h.origin[c]));
+  return _mm512_fmadd_ps(_mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(q)), _mm512_set1_ps(h.step[c]),
+                         _mm512_set1_ps(h.origin[c]));
 }
-SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE __m512 decoded_normal(const std::int16_t* codes, const PackedSkin::PaletteHeader& h, int c) {
+SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE __m512 decoded_normal(const std::int16_t* codes,
+                                                              const PackedSkin::PaletteHeader& h, int c) {
   const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(codes + kGroup * static_cast<std::size_t>(c)));
   return _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(q)), _mm512_set1_ps(h.normal_step));
 }
@@ -303,13 +309,15 @@ SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE void palette_v4(const Group& g, std::siz
   const __m512 x = decoded_position(pr.positions, h, 0), y = decoded_position(pr.positions, h, 1),
                z = decoded_position(pr.positions, h, 2);
   __m512 p[3];
-  for (int r = 0; r < 3; ++r) p[r] = _mm512_fmadd_ps(m[6 + r], z, _mm512_fmadd_ps(m[3 + r], y, _mm512_fmadd_ps(m[r], x, m[9 + r])));
+  for (int r = 0; r < 3; ++r)
+    p[r] = _mm512_fmadd_ps(m[6 + r], z, _mm512_fmadd_ps(m[3 + r], y, _mm512_fmadd_ps(m[r], x, m[9 + r])));
   store_interleaved(g.positions, p[0], p[1], p[2]);
   if (!g.normals) return;
   const __m512 nx = decoded_normal(pr.normals, h, 0), ny = decoded_normal(pr.normals, h, 1),
                nz = decoded_normal(pr.normals, h, 2);
   __m512 n[3];
-  for (int r = 0; r < 3; ++r) n[r] = _mm512_fmadd_ps(m[6 + r], nz, _mm512_fmadd_ps(m[3 + r], ny, _mm512_mul_ps(m[r], nx)));
+  for (int r = 0; r < 3; ++r)
+    n[r] = _mm512_fmadd_ps(m[6 + r], nz, _mm512_fmadd_ps(m[3 + r], ny, _mm512_mul_ps(m[r], nx)));
   // 1 / |n|: rsqrt14 and a Newton step where the squared length is a normal float;
   // exactly elsewhere, and the rest normal for length 0 (as normalized4).
   const __m512 sum = _mm512_fmadd_ps(n[2], n[2], _mm512_fmadd_ps(n[1], n[1], _mm512_mul_ps(n[0], n[0])));
@@ -318,7 +326,8 @@ SKINLAB_TARGET_V4 SKINLAB_ALWAYS_INLINE void palette_v4(const Group& g, std::siz
   const __mmask16 ok = _mm512_cmp_ps_mask(sum, _mm512_set1_ps(FLT_MIN), _CMP_GE_OQ) &
                        _mm512_cmp_ps_mask(sum, _mm512_set1_ps(FLT_MAX), _CMP_LE_OQ);
   if (ok == 0xffff) {
-    store_interleaved(g.normals, _mm512_mul_ps(n[0], inverse), _mm512_mul_ps(n[1], inverse), _mm512_mul_ps(n[2], inverse));
+    store_interleaved(g.normals, _mm512_mul_ps(n[0], inverse), _mm512_mul_ps(n[1], inverse),
+                      _mm512_mul_ps(n[2], inverse));
     return;
   }
   const __mmask16 positive = _mm512_cmp_ps_mask(sum, _mm512_setzero_ps(), _CMP_GT_OQ) & ~ok;
@@ -344,7 +353,8 @@ SKINLAB_TARGET_V3 SKINLAB_ALWAYS_INLINE void store_normalized4(const __m128 (&n)
   x = _mm_mul_ps(x, inverse), y = _mm_mul_ps(y, inverse), z = _mm_mul_ps(z, inverse);
   _MM_TRANSPOSE4_PS(x, y, z, w);
   const __m128 unit[4] = {x, y, z, w};
-  const int ok = _mm_movemask_ps(_mm_and_ps(_mm_cmpge_ps(sum, _mm_set1_ps(FLT_MIN)), _mm_cmple_ps(sum, _mm_set1_ps(FLT_MAX))));
+  const int ok =
+      _mm_movemask_ps(_mm_and_ps(_mm_cmpge_ps(sum, _mm_set1_ps(FLT_MIN)), _mm_cmple_ps(sum, _mm_set1_ps(FLT_MAX))));
   for (int q = 0; q < 4; ++q) {
     if (ok & (1 << q)) {
       _mm_storeu_ps(out + 3 * q, unit[q]);
@@ -367,7 +377,8 @@ SKINLAB_TARGET_V3 SKINLAB_ALWAYS_INLINE void group_v3(const Group& g) {
   for (int i = 0; i < kSlots; ++i)
     for (int h = 0; h < 2; ++h) {
       const __m128i q = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bits + kGroup * i + 8 * h));
-      _mm256_store_ps(weights[i] + 8 * h, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(q)), _mm256_set1_ps(kWeightUnit)));
+      _mm256_store_ps(weights[i] + 8 * h,
+                      _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(q)), _mm256_set1_ps(kWeightUnit)));
     }
   alignas(16) float positions[3 * kGroup + 4], normals[3 * kGroup + 4];
   const float* rest_normals = g.record + PackedSkin::kNormalsAt;
@@ -386,9 +397,12 @@ SKINLAB_TARGET_V3 SKINLAB_ALWAYS_INLINE void group_v3(const Group& g) {
       const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
       const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
       const float* rp = g.record + 3 * v;
-      _mm_storeu_ps(positions + 3 * v, _mm_fmadd_ps(c2, _mm_set1_ps(rp[2]), _mm_fmadd_ps(c1, _mm_set1_ps(rp[1]), _mm_fmadd_ps(c0, _mm_set1_ps(rp[0]), c3))));
+      _mm_storeu_ps(positions + 3 * v,
+                    _mm_fmadd_ps(c2, _mm_set1_ps(rp[2]),
+                                 _mm_fmadd_ps(c1, _mm_set1_ps(rp[1]), _mm_fmadd_ps(c0, _mm_set1_ps(rp[0]), c3))));
       const float* rn = rest_normals + 3 * v;
-      n[q] = _mm_fmadd_ps(c2, _mm_set1_ps(rn[2]), _mm_fmadd_ps(c1, _mm_set1_ps(rn[1]), _mm_mul_ps(c0, _mm_set1_ps(rn[0]))));
+      n[q] = _mm_fmadd_ps(c2, _mm_set1_ps(rn[2]),
+                          _mm_fmadd_ps(c1, _mm_set1_ps(rn[1]), _mm_mul_ps(c0, _mm_set1_ps(rn[0]))));
     }
     if (g.normals) store_normalized4(n, rest_normals + 12 * s, normals + 12 * s);
   }
@@ -401,10 +415,11 @@ SKINLAB_TARGET_V3 SKINLAB_ALWAYS_INLINE void group_v3(const Group& g) {
 // overwritten by the next; `out` has room for one float more).
 SKINLAB_TARGET_V3 SKINLAB_ALWAYS_INLINE void store_interleaved8(float* out, __m256 x, __m256 y, __m256 z) {
   const __m256 zero = _mm256_setzero_ps();
-  const __m256 xy_lo = _mm256_unpacklo_ps(x, y), xy_hi = _mm256_unpackhi_ps(x, y);  // x0 y0 x1 y1, x2 y2 x3 y3
+  const __m256 xy_lo = _mm256_unpacklo_ps(x, y), xy_hi = _mm256_unpackhi_ps(x, y);      // x0 y0 x1 y1, x2 y2 x3 y3
   const __m256 z_lo = _mm256_unpacklo_ps(z, zero), z_hi = _mm256_unpackhi_ps(z, zero);  // z0 0 z1 0, z2 0 z3 0
-  const __m256 v[4] = {_mm256_shuffle_ps(xy_lo, z_lo, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(xy_lo, z_lo, _MM_SHUFFLE(3, 2, 3, 2)),
-                       _mm256_shuffle_ps(xy_hi, z_hi, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(xy_hi, z_hi, _MM_SHUFFLE(3, 2, 3, 2))};
+  const __m256 v[4] = {
+      _mm256_shuffle_ps(xy_lo, z_lo, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(xy_lo, z_lo, _MM_SHUFFLE(3, 2, 3, 2)),
+      _mm256_shuffle_ps(xy_hi, z_hi, _MM_SHUFFLE(1, 0, 1, 0)), _mm256_shuffle_ps(xy_hi, z_hi, _MM_SHUFFLE(3, 2, 3, 2))};
   for (int q = 0; q < 4; ++q) _mm_storeu_ps(out + 3 * q, _mm256_castps256_ps128(v[q]));
   for (int q = 0; q < 4; ++q) _mm_storeu_ps(out + 12 + 3 * q, _mm256_extractf128_ps(v[q], 1));
 }
@@ -429,7 +444,8 @@ SKINLAB_TARGET_V3 SKINLAB_ALWAYS_INLINE void palette_v3(const Group& g, std::siz
     for (std::size_t c = 0; c < 3; ++c) {  // decoded as packed_vertex decodes
       const __m128i pq = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pr.positions + kGroup * c + first));
       const __m128i nq = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pr.normals + kGroup * c + first));
-      rp[c] = _mm256_fmadd_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(pq)), _mm256_set1_ps(h.step[c]), _mm256_set1_ps(h.origin[c]));
+      rp[c] = _mm256_fmadd_ps(_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(pq)), _mm256_set1_ps(h.step[c]),
+                              _mm256_set1_ps(h.origin[c]));
       rn[c] = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(nq)), _mm256_set1_ps(h.normal_step));
     }
     __m256 p[3], n[3];
@@ -447,10 +463,12 @@ SKINLAB_TARGET_V3 SKINLAB_ALWAYS_INLINE void palette_v3(const Group& g, std::siz
                                                     _mm256_cmp_ps(sum, _mm256_set1_ps(FLT_MAX), _CMP_LE_OQ)));
     if (ok != 0xff) {  // exactly, or the rest normal for length 0, lane by lane
       alignas(32) float blended[3][8], fixed[3][8], rest[3][8];
-      for (int c = 0; c < 3; ++c) _mm256_store_ps(blended[c], n[c]), _mm256_store_ps(fixed[c], unit[c]), _mm256_store_ps(rest[c], rn[c]);
+      for (int c = 0; c < 3; ++c)
+        _mm256_store_ps(blended[c], n[c]), _mm256_store_ps(fixed[c], unit[c]), _mm256_store_ps(rest[c], rn[c]);
       for (int l = 0; l < 8; ++l) {
         if (ok & (1 << l)) continue;
-        const float length = std::sqrt(blended[0][l] * blended[0][l] + blended[1][l] * blended[1][l] + blended[2][l] * blended[2][l]);
+        const float length =
+            std::sqrt(blended[0][l] * blended[0][l] + blended[1][l] * blended[1][l] + blended[2][l] * blended[2][l]);
         for (int c = 0; c < 3; ++c) fixed[c][l] = length > 0.0f ? blended[c][l] / length : rest[c][l];
       }
       for (int c = 0; c < 3; ++c) unit[c] = _mm256_load_ps(fixed[c]);

@@ -25,7 +25,7 @@ bool easing_name(void*, int i, const char** out) {
 }
 const char* clip_label(const Model& m, int clip) {
   return clip >= 0 && clip < static_cast<int>(m.clips.size()) ? m.clips[static_cast<std::size_t>(clip)].name.c_str()
-                                                               : "bind pose";
+                                                              : "bind pose";
 }
 
 }  // namespace
@@ -39,8 +39,7 @@ bool script_controls(ViewerApp& app) {
   ImGui::Text("%.2f s of %.2f s (then it starts over)", s->time(), s->duration());
   if (p.in_transition())
     ImGui::Text("%s, fading in: %.0f %%", clip_label(p.model(), p.clip()), 100.0f * p.transition_weight());
-  else
-    ImGui::Text("%s, frame %.2f", clip_label(p.model(), p.clip()), p.frame());
+  else ImGui::Text("%s, frame %.2f", clip_label(p.model(), p.clip()), p.frame());
   ImGui::Text("speed %.2f, %s%s, %d layer(s)", p.speed(), to_string(p.loop_mode()), p.playing() ? "" : ", paused",
               p.active_layers());
   if (ImGui::Button("restart")) s->seek(0.0);
@@ -93,7 +92,8 @@ void split_controls(ViewerApp& app, float aspect) {
   if (app.settings().split && app.settings().split_differs == SplitSetting::method) {  // outlines by method
     ImGui::SameLine();
     ImGui::Checkbox("outlines", &app.settings().split_outlines);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("each half outlines the other half's surface, in its method's colour");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("each half outlines the other half's surface, in its method's colour");
   }
   if (!app.draw_refusal().empty())
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "not drawn: %s", app.draw_refusal().c_str());

@@ -168,9 +168,15 @@ void look_from(ViewerApp& app, gpu::ViewPreset preset, float aspect) {
 void run_action(ViewerApp& app, Action a, float aspect, KeyRequests& r) {
   Player* player = app.player();
   switch (a) {
-    case Action::play_pause: if (player) toggle_play(*player); break;
-    case Action::step_back: if (player) step_key(*player, -1); break;
-    case Action::step_forward: if (player) step_key(*player, +1); break;
+    case Action::play_pause:
+      if (player) toggle_play(*player);
+      break;
+    case Action::step_back:
+      if (player) step_key(*player, -1);
+      break;
+    case Action::step_forward:
+      if (player) step_key(*player, +1);
+      break;
     case Action::blink: app.blink(); break;
     case Action::frame_model: app.frame_model(aspect); break;
     case Action::reset_camera: app.reset_camera(); break;

@@ -106,7 +106,8 @@ template <class Draw>
 void for_each_view(const ViewerApp& app, Draw draw) {
   const ImGuiIO& io = ImGui::GetIO();
   int count = 0;
-  const auto views = app.views(glm::ivec2(static_cast<int>(io.DisplaySize.x), static_cast<int>(io.DisplaySize.y)), count);
+  const auto views =
+      app.views(glm::ivec2(static_cast<int>(io.DisplaySize.x), static_cast<int>(io.DisplaySize.y)), count);
   for (int i = 0; i < count; ++i) {
     const gpu::FrameSettings& view = views[static_cast<std::size_t>(i)];
     const glm::vec2 viewport(view.size);
@@ -149,10 +150,8 @@ void joint_body(ViewerApp& app, const Model& m) {
   inspect_joint(m, app.pose(), app.selection().index, r);
   mark_joint(app, app.pose().global[static_cast<std::size_t>(r.joint)]);
   ImGui::Text("joint %d  %s", r.joint, r.name.c_str());
-  if (r.parent >= 0)
-    ImGui::Text("parent %d  %s", r.parent, r.parent_name.c_str());
-  else
-    ImGui::TextUnformatted("root (no parent)");
+  if (r.parent >= 0) ImGui::Text("parent %d  %s", r.parent, r.parent_name.c_str());
+  else ImGui::TextUnformatted("root (no parent)");
   if (ImGui::Button("copy to clipboard")) ImGui::SetClipboardText(format_joint(r).c_str());
   frame_rows("local L_j (in the parent's frame)", r.local);
   frame_rows("global G_j = G_parent L_j", r.global);
@@ -182,7 +181,8 @@ void vertex_body(ViewerApp& app, const Model& m) {
   const CentresOfRotation* held = rm ? rm->held_centres() : nullptr;
   const auto found = held ? nullptr : app.centres_precompute().source().find_model_centres(m);
   const CentresOfRotation* centres = held ? held : found.get();
-  inspect_vertex(m, app.pose(), v, r, centres ? std::span<const glm::vec3>(centres->centres) : std::span<const glm::vec3>());
+  inspect_vertex(m, app.pose(), v, r,
+                 centres ? std::span<const glm::vec3>(centres->centres) : std::span<const glm::vec3>());
   std::string gpu_error;
   if (rm) {
     try {
@@ -289,10 +289,8 @@ void draw_inspector(ViewerApp& app) {
                    ImGuiWindowFlags_NoSavedSettings);
   report_placed(ImGui::GetWindowPos(), ImGui::GetWindowSize());
   ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(5.0f, 1.0f));  // numbers apart, rows close
-  if (s.kind == Selection::Kind::joint)
-    joint_body(app, *m);
-  else
-    vertex_body(app, *m);
+  if (s.kind == Selection::Kind::joint) joint_body(app, *m);
+  else vertex_body(app, *m);
   ImGui::PopStyleVar();
   ImGui::End();
   // The size its content asks for (within the bounds of the dock it goes to: layout.hpp),

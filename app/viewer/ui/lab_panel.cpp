@@ -59,10 +59,8 @@ void shader_line(const ViewerApp& app) {
   ImGui::SameLine();
   if (app.lab()->shader_not_started())
     ImGui::TextColored(kGrey, "not started (GPU path: your apply_skinning stands in)");
-  else if (app.lab_shader_in_use())
-    ImGui::TextColored(kGreen, "yours, on the GPU path");
-  else
-    ImGui::TextColored(kGrey, "not in use yet");
+  else if (app.lab_shader_in_use()) ImGui::TextColored(kGreen, "yours, on the GPU path");
+  else ImGui::TextColored(kGrey, "not in use yet");
   if (!app.lab_shader_error().empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kRed);
     ImGui::TextWrapped("%s%s", app.lab_shader_error().c_str(),
@@ -170,7 +168,6 @@ void question_list(ViewerApp& app, float aspect) {
     ImGui::PopStyleColor();
   }
 }
-
 
 }  // namespace
 

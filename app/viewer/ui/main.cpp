@@ -47,7 +47,7 @@ struct ImGuiBackends {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
     ImGui::StyleColorsDark();
-    use_ui_font();  // DejaVu Sans, else ImGui's built-in font
+    use_ui_font();                                // DejaVu Sans, else ImGui's built-in font
     ImGui_ImplGlfw_InitForOpenGL(window, false);  // its input through the viewer's queue (input.hpp)
     ImGui_ImplOpenGL3_Init("#version 330");
   }
@@ -124,8 +124,7 @@ KeyRequests apply_input(ViewerApp& app, GLFWwindow* window, float aspect) {
 
 // The panel and the windows it opens (H hides them all), docked in the window as
 // it is now (layout.hpp), and the help overlay.
-void draw_windows(ViewerApp& app, const FrameProbe& probe, const StatusLine& status, GLFWwindow* window,
-                  float aspect) {
+void draw_windows(ViewerApp& app, const FrameProbe& probe, const StatusLine& status, GLFWwindow* window, float aspect) {
   app.place_in_window(window_units_of(window));
   if (app.settings().show_panel) draw_panel(app, probe, status, aspect);
   draw_help_overlay(!app.settings().show_panel);
@@ -176,7 +175,7 @@ class Screenshots {
 // (input, windows), update the pose, render the scene and the windows, swap; the
 // probe's laps between the steps give each its part of the frame breakdown.
 int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args) {
-  std::vector<std::string> dropped;  // files and folders dropped on the window, opened as models
+  std::vector<std::string> dropped;          // files and folders dropped on the window, opened as models
   FrameProbe probe(args, allocation_count);  // the breakdown, allocations, --print-frames, --frames
   AnimationStep step(args.fps);
   Screenshots screenshots(args);

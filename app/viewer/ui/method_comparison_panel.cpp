@@ -40,8 +40,8 @@ void current_table(ViewerApp& app, const Model& model, int clip, double frame, d
     for (const SkinningMethod m : shown) {
       ImGui::TableNextColumn();
       try {
-        const DeformationMeasures& d = app.comparison().current(model, app.pose(), m, clip, frame, height,
-                                                                  app.centres_precompute().source(), now);
+        const DeformationMeasures& d =
+            app.comparison().current(model, app.pose(), m, clip, frame, height, app.centres_precompute().source(), now);
         if (const auto v = measure_value(d, measure)) ImGui::Text("%.4f", *v);
       } catch (const std::exception&) {
         ImGui::TextUnformatted("refused");
@@ -131,9 +131,7 @@ void split_pair_controls(ViewSettings& settings) {
                                   pairs[static_cast<std::size_t>(current)].right};
       break;
     }
-    case SplitSetting::lab:
-      ImGui::TextUnformatted("yours | reference");
-      break;
+    case SplitSetting::lab: ImGui::TextUnformatted("yours | reference"); break;
   }
   // The one setting the halves differ in; every other they share.
   ImGui::PushID("split differs");

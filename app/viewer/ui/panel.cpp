@@ -169,12 +169,9 @@ void method_choice(gpu::DisplayOptions& d, bool split) {
 // Each skinning path's cost per frame.
 void path_timing_rows(const PathTiming& gpu_path, const PathTiming& cpu_path) {
   auto row = [](const char* name, const PathTiming& t) {
-    if (t.cpu_ms < 0.0)
-      ImGui::Text("%s: not measured yet", name);
-    else if (t.gpu_ms < 0.0)
-      ImGui::Text("%s: %.3f ms CPU / frame", name, t.cpu_ms);
-    else
-      ImGui::Text("%s: %.3f ms CPU, %.3f ms GPU / frame", name, t.cpu_ms, t.gpu_ms);
+    if (t.cpu_ms < 0.0) ImGui::Text("%s: not measured yet", name);
+    else if (t.gpu_ms < 0.0) ImGui::Text("%s: %.3f ms CPU / frame", name, t.cpu_ms);
+    else ImGui::Text("%s: %.3f ms CPU, %.3f ms GPU / frame", name, t.cpu_ms, t.gpu_ms);
   };
   row("GPU path", gpu_path);
   row("CPU path", cpu_path);
@@ -244,14 +241,15 @@ void draw_panel(ViewerApp& app, const FrameProbe& probe, const StatusLine& statu
   const Rect docked = app.layout().panel;
   ImGui::SetNextWindowPos(ImVec2(docked.min.x, docked.min.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(docked.size.x, docked.size.y), ImGuiCond_Always);
-  ImGui::Begin("Skinlab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                         ImGuiWindowFlags_MenuBar);
+  ImGui::Begin(
+      "Skinlab", nullptr,
+      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_MenuBar);
   if (ImGui::BeginMenuBar()) {
     file_menu();
     ImGui::EndMenuBar();
   }
   ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.55f);  // room for the labels in a narrow panel
-  lab_section(app, aspect);  // --lab only
+  lab_section(app, aspect);                               // --lab only
   model_section(app, aspect);
   if (ImGui::CollapsingHeader("display", ImGuiTreeNodeFlags_DefaultOpen))
     display_section(app.settings(), app.model(), app.render_model());
@@ -277,7 +275,8 @@ void draw_panel(ViewerApp& app, const FrameProbe& probe, const StatusLine& statu
   draw_open_window(app, aspect);
   draw_inspector(app);
   draw_lesson_window(app, aspect);
-  if (Player* p = app.player(); p && !app.script()) draw_timeline(app.layout().timeline, *p);  // a script shows its clock in the panel
+  if (Player* p = app.player(); p && !app.script())
+    draw_timeline(app.layout().timeline, *p);  // a script shows its clock in the panel
 }
 
 }  // namespace skinlab::viewer

@@ -35,7 +35,8 @@ void draw_split_outlines(ViewerApp& app) {
   const Model* m = app.model();
   gpu::RenderModel* rm = app.render_model();
   // Outlined by the other half's method on the model's own weights: only a split by method.
-  if (!settings.split || settings.split_differs != SplitSetting::method || !settings.split_outlines || !m || !rm) return;
+  if (!settings.split || settings.split_differs != SplitSetting::method || !settings.split_outlines || !m || !rm)
+    return;
   OutlineState& s = state();
   if (s.model != m || s.vertices != m->mesh.vertex_count()) {  // another model, or the cylinder rebuilt
     s.silhouette = Silhouette(m->mesh.positions, m->mesh.indices);

@@ -17,8 +17,8 @@ namespace {
 // What the viewer writes beyond ASCII: Latin-1 (°, ×), Greek (Σ), punctuation (…, –),
 // super- and subscripts (⁻¹, ₀), arrows (→) and mathematical operators (·, ≤).
 // ImGui keeps the pointer until the atlas is built: static.
-const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F,
-                                0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070,
+                                0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0};
 
 }  // namespace
 

@@ -14,9 +14,10 @@ void weights_choice(ViewerApp& app) {
   ImGui::PushID("weight sets");
   ImGui::TextUnformatted("weights:");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("own: the model's (the cylinder's: its mode below); computed from its mesh and skeleton: "
-                      "heat, bone heat (Baran and Popovic 2007); geodesic, geodesic voxel binding (Dionne and de Lasa "
-                      "2013)");
+    ImGui::SetTooltip(
+        "own: the model's (the cylinder's: its mode below); computed from its mesh and skeleton: "
+        "heat, bone heat (Baran and Popovic 2007); geodesic, geodesic voxel binding (Dionne and de Lasa "
+        "2013)");
   for (const WeightSet set : kWeightSets) {
     ImGui::SameLine();
     if (ImGui::RadioButton(weight_set_name(set), s.weights == set)) s.weights = set;

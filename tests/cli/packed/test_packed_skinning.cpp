@@ -39,7 +39,8 @@ Data random_skin(std::size_t n, int joint_count, bool affine, unsigned seed, boo
     const std::size_t g = v / PackedSkin::kGroup;
     if (g % 3 == 2) continue;
     for (std::size_t i = 0; i < kMaxInfluences; ++i)
-      d.joints[kMaxInfluences * v + i] = static_cast<std::int32_t>((3 * g + (v + i) % 3) % static_cast<std::size_t>(joint_count));
+      d.joints[kMaxInfluences * v + i] =
+          static_cast<std::int32_t>((3 * g + (v + i) % 3) % static_cast<std::size_t>(joint_count));
   }
   return d;
 }
@@ -188,7 +189,8 @@ TEST_CASE("packed skin: palette groups worked out by hand", "[packed]") {
   std::vector<glm::vec3> positions(n), normals(n, glm::vec3(0, 0, 1));
   // Group 0's box: x from 0 to 15 and z from -3 to 4.5 in 65535 steps (15 / 65535 and
   // 7.5 / 65535: vertex k's codes are 4369 k), y 2 throughout (step 0, code 0).
-  for (std::size_t k = 0; k < n; ++k) positions[k] = glm::vec3(static_cast<float>(k), 2.0f, -3.0f + 0.5f * static_cast<float>(k));
+  for (std::size_t k = 0; k < n; ++k)
+    positions[k] = glm::vec3(static_cast<float>(k), 2.0f, -3.0f + 0.5f * static_cast<float>(k));
   normals[1] = glm::vec3(0.6f, 0.0f, -0.8f);  // largest coordinate 1: steps of 1 / 32767
   SkinWeights w;
   w.resize(n);

@@ -54,7 +54,8 @@ TEST_CASE("the prepared meter gives measure_deformation's numbers, bit for bit",
         std::vector<glm::vec3> p, n;
         skin(*model, pose, method, p, n, nullptr, skinning_centres(centres, *model, pose, method).get());
         CHECK(got.edge_change == mean_relative_edge_change(model->mesh, p));
-        CHECK(got.volume_ratio == enclosed_volume(model->mesh, p) / enclosed_volume(model->mesh, model->mesh.positions));
+        CHECK(got.volume_ratio ==
+              enclosed_volume(model->mesh, p) / enclosed_volume(model->mesh, model->mesh.positions));
       }
     }
   }

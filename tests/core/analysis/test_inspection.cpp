@@ -65,8 +65,7 @@ TEST_CASE("inspection of a scaled model: G_j = G_parent L_j and S_j = G_j B_j^-1
     const float size = std::max(1.0f, largest_entry(r.skinning.matrix));
     for (const glm::vec3 p : {glm::vec3(0.0f), glm::vec3(100, 0, 0), glm::vec3(0, -50, 200)}) {
       const glm::vec3 by_matrix(r.skinning.matrix * glm::vec4(p, 1.0f));
-      const glm::vec3 by_dq =
-          transform_point(without_scale(r.skinning_dual_quaternion), r.skinning_scale * p);
+      const glm::vec3 by_dq = transform_point(without_scale(r.skinning_dual_quaternion), r.skinning_scale * p);
       CHECK(glm::length(by_matrix - by_dq) <= 1e-4f * size * std::max(1.0f, glm::length(p)));
     }
   }
@@ -92,7 +91,8 @@ TEST_CASE("a vertex's report: one position per method, and its text a block per 
   REQUIRE(r.has_centre);
   // What the GPU drew, as the viewer's inspector fills it in: 0.5 off along x for lbs.
   r.methods[SkinningMethod::linear_blend].has_gpu = true;
-  r.methods[SkinningMethod::linear_blend].gpu = r.methods[SkinningMethod::linear_blend].cpu + glm::vec3(0.5f, 0.0f, 0.0f);
+  r.methods[SkinningMethod::linear_blend].gpu =
+      r.methods[SkinningMethod::linear_blend].cpu + glm::vec3(0.5f, 0.0f, 0.0f);
   // The text prints the report's values, four decimals each.
   const auto text_of = [](const glm::vec3& x) {
     char out[64];
@@ -123,6 +123,7 @@ TEST_CASE("a vertex's report: one position per method, and its text a block per 
   inspect_vertex(model, pose, v, r);
   CHECK_FALSE(r.has_centre);
   const std::string no_centres = format_vertex(r);
-  CHECK(no_centres.substr(no_centres.find("LBS")) ==
-        "LBS  sum w_j S_j p0 " + lbs + "\n" + "DQS  CPU " + text_of(r.methods[SkinningMethod::dual_quaternion].cpu) + "\n");
+  CHECK(no_centres.substr(no_centres.find("LBS")) == "LBS  sum w_j S_j p0 " + lbs + "\n" + "DQS  CPU " +
+                                                         text_of(r.methods[SkinningMethod::dual_quaternion].cpu) +
+                                                         "\n");
 }

@@ -53,7 +53,7 @@ TEST_CASE("weld_by_position joins the cylinder's seam copies", "[measures]") {
   std::size_t distinct = 0;
   for (std::size_t v = 0; v < weld.size(); ++v) distinct += weld[v] == v;
   REQUIRE(distinct == 40 * 40);
-  REQUIRE(weld[40] == 0);            // ring 0's seam copy
+  REQUIRE(weld[40] == 0);  // ring 0's seam copy
   REQUIRE(weld[41 * 7 + 40] == 41 * 7);
 }
 

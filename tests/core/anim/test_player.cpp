@@ -71,8 +71,8 @@ TEST_CASE("a clip whose last key repeats its first loops without a stall", "[pla
 }
 
 TEST_CASE("easing curves run from 0 to 1 within their stated slopes", "[player][easing]") {
-  for (const char* name : {"linear", "ease-in", "ease-out", "ease-in-out", "ease-in-cubic", "ease-out-cubic",
-                           "ease-in-out-cubic"}) {
+  for (const char* name :
+       {"linear", "ease-in", "ease-out", "ease-in-out", "ease-in-cubic", "ease-out-cubic", "ease-in-out-cubic"}) {
     const auto e = parse_easing(name);
     REQUIRE(e);
     REQUIRE(std::string(to_string(*e)) == name);

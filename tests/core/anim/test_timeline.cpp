@@ -137,8 +137,8 @@ TEST_CASE("a script file that cannot be opened names the file", "[timeline]") {
 TEST_CASE("a script's duration", "[timeline]") {
   const Model model = cylinder();
   // Without `end`: the last event's time plus one period of the clip then playing.
-  REQUIRE(timeline_duration(bound("play bend\n", model), model) == 4.0);      // loop: 4 keys / 1 fps
-  REQUIRE(timeline_duration(bound("", model), model) == 4.0);                 // the first clip
+  REQUIRE(timeline_duration(bound("play bend\n", model), model) == 4.0);  // loop: 4 keys / 1 fps
+  REQUIRE(timeline_duration(bound("", model), model) == 4.0);             // the first clip
   REQUIRE(timeline_duration(bound("loop clamp\nat 1 crossfade twist 0.5\n", model), model) == 4.0);
   REQUIRE(timeline_duration(bound("loop ping-pong\nat 1 play twist\n", model), model) == 7.0);
   REQUIRE(timeline_duration(bound("at 1 speed 2\n", model), model) == 3.0);
@@ -155,7 +155,7 @@ TEST_CASE("the pose at T follows the script's events", "[timeline]") {
   const Model model = cylinder();
   const TimelineScript s = bound(
       "play bend\n"
-      "at 1 speed 2\n"      // from 1 s on, two keys per second
+      "at 1 speed 2\n"  // from 1 s on, two keys per second
       "at 1.5 loop clamp\n"
       "at 2 speed -1\n"
       "at 2.5 pause\n"

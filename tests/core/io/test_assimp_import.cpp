@@ -108,7 +108,8 @@ struct Reference {
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
       const aiNode* node = placing_node(scene->mRootNode, m);
       const aiMatrix4x4 w = node ? world(node, nullptr, 0.0) : aiMatrix4x4();
-      for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) out.push_back(to_vec(w * scene->mMeshes[m]->mVertices[v]));
+      for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v)
+        out.push_back(to_vec(w * scene->mMeshes[m]->mVertices[v]));
     }
     return out;
   }
@@ -207,7 +208,9 @@ const std::filesystem::path& scratch_dir() {
 std::string write_chain_gltf(int joints, const Wrapper& wrapper = {}, const std::string& tag = "") {
   std::string buf;
   auto put = [&](const void* p, std::size_t n) { buf.append(static_cast<const char*>(p), n); };
-  auto align = [&] { while (buf.size() % 4) buf += '\0'; };
+  auto align = [&] {
+    while (buf.size() % 4) buf += '\0';
+  };
   std::vector<std::string> views;
   std::string accessors;
   int accessor = 0;
@@ -217,8 +220,9 @@ std::string write_chain_gltf(int joints, const Wrapper& wrapper = {}, const std:
                     ",\"byteLength\":" + std::to_string(buf.size() - begin) + "}");
     align();
     if (!accessors.empty()) accessors += ',';
-    accessors += "{\"bufferView\":" + std::to_string(views.size() - 1) + ",\"componentType\":" +
-                 std::to_string(component) + ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"";
+    accessors += "{\"bufferView\":" + std::to_string(views.size() - 1) +
+                 ",\"componentType\":" + std::to_string(component) + ",\"count\":" + std::to_string(count) +
+                 ",\"type\":\"" + type + "\"";
     if (std::string(type) == "VEC3" && count == 3) accessors += ",\"min\":[0,0,0],\"max\":[1,1,0]";
     if (std::string(type) == "SCALAR" && component == 5126) accessors += ",\"min\":[0],\"max\":[1]";
     accessors += "}";
@@ -250,8 +254,8 @@ std::string write_chain_gltf(int joints, const Wrapper& wrapper = {}, const std:
       }
     attributes += ",\"WEIGHTS_" + std::to_string(s) + "\":" + std::to_string(add(at, 5126, 3, "VEC4"));
   }
-  glm::mat4 w = glm::translate(glm::mat4(1.0f), wrapper.t) * glm::mat4_cast(wrapper.r) *
-                glm::scale(glm::mat4(1.0f), wrapper.s);
+  glm::mat4 w =
+      glm::translate(glm::mat4(1.0f), wrapper.t) * glm::mat4_cast(wrapper.r) * glm::scale(glm::mat4(1.0f), wrapper.s);
   at = buf.size();
   for (int j = 0; j < joints; ++j) {
     const glm::mat4 ib =
@@ -287,9 +291,9 @@ std::string write_chain_gltf(int joints, const Wrapper& wrapper = {}, const std:
     return "[" + out + "]";
   };
   std::string nodes = "{\"name\":\"mesh\",\"mesh\":0,\"skin\":0},{\"name\":\"wrapper\",\"translation\":" +
-                      list({wrapper.t.x, wrapper.t.y, wrapper.t.z}) + ",\"rotation\":" +
-                      list({wrapper.r.x, wrapper.r.y, wrapper.r.z, wrapper.r.w}) + ",\"scale\":" +
-                      list({wrapper.s.x, wrapper.s.y, wrapper.s.z}) + ",\"children\":[2]}";
+                      list({wrapper.t.x, wrapper.t.y, wrapper.t.z}) +
+                      ",\"rotation\":" + list({wrapper.r.x, wrapper.r.y, wrapper.r.z, wrapper.r.w}) +
+                      ",\"scale\":" + list({wrapper.s.x, wrapper.s.y, wrapper.s.z}) + ",\"children\":[2]}";
   std::string joint_list;
   for (int j = 0; j < joints; ++j) {
     nodes += ",{\"name\":\"j" + std::to_string(j) + "\",\"translation\":[0,";
@@ -301,8 +305,8 @@ std::string write_chain_gltf(int joints, const Wrapper& wrapper = {}, const std:
     joint_list += std::to_string(j + 2);
   }
   std::string samplers = "{\"input\":" + std::to_string(key_times) + ",\"output\":" + std::to_string(j0_rotation) +
-                         "},{\"input\":" + std::to_string(key_times) + ",\"output\":" +
-                         std::to_string(j0_translation) + "}";
+                         "},{\"input\":" + std::to_string(key_times) + ",\"output\":" + std::to_string(j0_translation) +
+                         "}";
   std::string channels =
       "{\"sampler\":0,\"target\":{\"node\":2,\"path\":\"rotation\"}},{\"sampler\":1,\"target\":{\"node\":2,"
       "\"path\":\"translation\"}}";
@@ -317,10 +321,10 @@ std::string write_chain_gltf(int joints, const Wrapper& wrapper = {}, const std:
   }
   const std::string json =
       "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0,1]}],\"nodes\":[" + nodes +
-      "],\"meshes\":[{\"primitives\":[{\"attributes\":{" + attributes + "},\"indices\":" +
-      std::to_string(indices) + "}]}],\"skins\":[{\"inverseBindMatrices\":" + std::to_string(ibm) +
-      ",\"joints\":[" + joint_list + "]}],\"animations\":[{\"name\":\"wave\",\"samplers\":[" + samplers +
-      "],\"channels\":[" + channels + "]}],\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) +
+      "],\"meshes\":[{\"primitives\":[{\"attributes\":{" + attributes + "},\"indices\":" + std::to_string(indices) +
+      "}]}],\"skins\":[{\"inverseBindMatrices\":" + std::to_string(ibm) + ",\"joints\":[" + joint_list +
+      "]}],\"animations\":[{\"name\":\"wave\",\"samplers\":[" + samplers + "],\"channels\":[" + channels +
+      "]}],\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) +
       ",\"uri\":\"data:application/octet-stream;base64," + base64(buf) + "\"}],\"bufferViews\":[" + all_views +
       "],\"accessors\":[" + accessors + "]}";
   const auto& dir = scratch_dir();
@@ -360,7 +364,7 @@ TEST_CASE("BCN_Epileptic: 54 bones, 3 meshes in file order, one clip", "[assimp]
   REQUIRE(m.clips.size() == 1);
   CHECK(m.clips[0].name == "Epileptisch");
   CHECK(m.clips[0].duration() == Approx(15840.0 / 4800.0));  // ticks / ticksPerSecond
-  CHECK(m.clips[0].fps == 30.0f);  // 4800 ticks per second is no frame rate
+  CHECK(m.clips[0].fps == 30.0f);                            // 4800 ticks per second is no frame rate
 }
 
 TEST_CASE("simple_skin: the skeleton is the two joints, the clip is unnamed in the file", "[assimp]") {
@@ -373,7 +377,8 @@ TEST_CASE("simple_skin: the skeleton is the two joints, the clip is unnamed in t
   // The positions in the file's own order (read by hand from its base64 buffer 0),
   // where its skin puts them at rest: both joints at T(0, 1, 0) by the nodes, both
   // inverse bind matrices T(-0.5, -1, 0), so every vertex moves by (-0.5, 0, 0).
-  const float expected[10][2] = {{0, 0}, {1, 0}, {0, 0.5f}, {1, 0.5f}, {0, 1}, {1, 1}, {0, 1.5f}, {1, 1.5f}, {0, 2}, {1, 2}};
+  const float expected[10][2] = {{0, 0}, {1, 0},    {0, 0.5f}, {1, 0.5f}, {0, 1},
+                                 {1, 1}, {0, 1.5f}, {1, 1.5f}, {0, 2},    {1, 2}};
   REQUIRE(m.mesh.vertex_count() == 10);
   for (int v = 0; v < 10; ++v) {
     CHECK(m.mesh.positions[static_cast<std::size_t>(v)].x == Approx(expected[v][0] - 0.5f).margin(1e-6));
@@ -393,8 +398,11 @@ TEST_CASE("the bind pose skinned by the inverse bind matrices is the file's mesh
     std::string rel;
     bool by_skin, by_node;
   };
-  const Case cases[] = {{kModels[0], true, false}, {kModels[1], false, true}, {kModels[2], true, true},
-                        {kModels[3], false, true}, {kModels[4], true, false}};
+  const Case cases[] = {{kModels[0], true, false},
+                        {kModels[1], false, true},
+                        {kModels[2], true, true},
+                        {kModels[3], false, true},
+                        {kModels[4], true, false}};
   for (const Case& c : cases) {
     const std::string& rel = c.rel;
     INFO(rel);
@@ -558,7 +566,8 @@ TEST_CASE("simple_skin's mean edge change is linear blending's, worked by hand: 
       const glm::dvec2 v(static_cast<double>(i % 2), 0.5 * static_cast<double>(i / 2));
       const double w1 = v.y / 2.0, dx = v.x - 0.5, dy = v.y - 1.0;
       const glm::dvec2 on0(v.x - 0.5, v.y);
-      const glm::dvec2 on1(std::cos(angle) * dx - std::sin(angle) * dy, std::sin(angle) * dx + std::cos(angle) * dy + 1.0);
+      const glm::dvec2 on1(std::cos(angle) * dx - std::sin(angle) * dy,
+                           std::sin(angle) * dx + std::cos(angle) * dy + 1.0);
       p.push_back((1.0 - w1) * on0 + w1 * on1);
     }
     return p;
@@ -606,7 +615,8 @@ TEST_CASE("anim_test.x: the two bones without a node are reported, not guessed",
   const auto orphans = std::count(by_nodes.begin(), by_nodes.end(), 0.0f);
   CHECK(orphans == 20);
   bool counted = false;
-  for (const std::string& w : m.import_warnings) counted = counted || w.find(std::to_string(orphans) + " vertices have no weight") == 0;
+  for (const std::string& w : m.import_warnings)
+    counted = counted || w.find(std::to_string(orphans) + " vertices have no weight") == 0;
   CHECK(counted);
 }
 

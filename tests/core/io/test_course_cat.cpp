@@ -21,7 +21,8 @@ namespace {
 std::string file(const char* name) { return tp_cat_dir() + "/" + name; }
 
 double quat_norm(const std::vector<double>& row, std::size_t at) {
-  return std::sqrt(row[at] * row[at] + row[at + 1] * row[at + 1] + row[at + 2] * row[at + 2] + row[at + 3] * row[at + 3]);
+  return std::sqrt(row[at] * row[at] + row[at + 1] * row[at + 1] + row[at + 2] * row[at + 2] +
+                   row[at + 3] * row[at + 3]);
 }
 
 // The angle in degrees of the rotation from a to b, accurate for small angles too

@@ -24,19 +24,19 @@ namespace {
 // identity rotation, so B_1 = (1, (0, 1, 0))). Four vertices, two triangles.
 const std::map<std::string, std::string> kGood = {
     {"m.obj",
-     "# two triangles\n"               // 1
-     "v 0 0 0\n"                       // 2
-     "v 1 0 0\n"                       // 3
-     "v 0 1 0\n"                       // 4
-     "v 1 1 0\n"                       // 5
-     "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n"  // 6-9
+     "# two triangles\n"                         // 1
+     "v 0 0 0\n"                                 // 2
+     "v 1 0 0\n"                                 // 3
+     "v 0 1 0\n"                                 // 4
+     "v 1 1 0\n"                                 // 5
+     "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n"          // 6-9
      "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nvn 0 0 1\n"  // 10-13
-     "sk 0 1 0 0 0 0 0 0 0 0 0 0\n"    // 14
-     "sk 0 0.5 1 0.5 0 0 0 0 0 0 0 0\n"  // 15
-     "sk 1 1 0 0 0 0 0 0 0 0 0 0\n"    // 16
-     "sk 1 2 0 0 0 0 0 0 0 0 0 0\n"    // 17: sums to 2
-     "f 1/1/1 2/2/2 3/3/3\n"           // 18
-     "f 2/2/2 4/4/4 3/3/3\n"},         // 19
+     "sk 0 1 0 0 0 0 0 0 0 0 0 0\n"              // 14
+     "sk 0 0.5 1 0.5 0 0 0 0 0 0 0 0\n"          // 15
+     "sk 1 1 0 0 0 0 0 0 0 0 0 0\n"              // 16
+     "sk 1 2 0 0 0 0 0 0 0 0 0 0\n"              // 17: sums to 2
+     "f 1/1/1 2/2/2 3/3/3\n"                     // 18
+     "f 2/2/2 4/4/4 3/3/3\n"},                   // 19
     {"m.skeleton",
      "# bind pose\n"
      "-1 0 0 0 0 0 0 1\n"
@@ -204,7 +204,7 @@ TEST_CASE("OBJ corners without normals get the triangles' normals", "[course][fo
   TempDir dir;
   std::string obj = good("m.obj");
   for (int line = 13; line >= 10; --line) obj = replace_line(obj, line, "");  // no vn
-  obj = replace_line(obj, 14, "f 1/1 2/2 3/3");  // the two faces, now lines 14 and 15
+  obj = replace_line(obj, 14, "f 1/1 2/2 3/3");                               // the two faces, now lines 14 and 15
   obj = replace_line(obj, 15, "f 2/2 4/4 3/3");
   write_set(dir, {{"m.obj", obj}});
   const Model m = load_dir(dir);
@@ -213,41 +213,88 @@ TEST_CASE("OBJ corners without normals get the triangles' normals", "[course][fo
 
 TEST_CASE("bad OBJ files are reported at their line", "[course][format][errors]") {
   const std::string& obj = good("m.obj");
-  SECTION("an sk joint beyond the skeleton") { require_error("m.obj", replace_line(obj, 16, "sk 2 1 0 0 0 0 0 0 0 0 0 0"), 16, "beyond the skeleton's 2 joints"); }
-  SECTION("a negative sk joint") { require_error("m.obj", replace_line(obj, 16, "sk -1 1 0 0 0 0 0 0 0 0 0 0"), 16, "beyond"); }
+  SECTION("an sk joint beyond the skeleton") {
+    require_error("m.obj", replace_line(obj, 16, "sk 2 1 0 0 0 0 0 0 0 0 0 0"), 16, "beyond the skeleton's 2 joints");
+  }
+  SECTION("a negative sk joint") {
+    require_error("m.obj", replace_line(obj, 16, "sk -1 1 0 0 0 0 0 0 0 0 0 0"), 16, "beyond");
+  }
   SECTION("fewer sk than v") { require_error("m.obj", replace_line(obj, 17, ""), 16, "3 sk lines for 4 v lines"); }
   SECTION("more sk than v") {
-    require_error("m.obj", replace_line(obj, 17, "sk 1 1 0 0 0 0 0 0 0 0 0 0\nsk 1 1 0 0 0 0 0 0 0 0 0 0"), 18, "5 sk lines for 4 v lines");
+    require_error("m.obj", replace_line(obj, 17, "sk 1 1 0 0 0 0 0 0 0 0 0 0\nsk 1 1 0 0 0 0 0 0 0 0 0 0"), 18,
+                  "5 sk lines for 4 v lines");
   }
-  SECTION("an sk line short of a pair") { require_error("m.obj", replace_line(obj, 14, "sk 0 1 0 0 0 0 0 0 0 0 0"), 14, "missing sk weight"); }
-  SECTION("an sk line with a seventh pair") { require_error("m.obj", replace_line(obj, 14, "sk 0 1 0 0 0 0 0 0 0 0 0 0 0 0"), 14, "six joint/weight pairs"); }
-  SECTION("a negative weight") { require_error("m.obj", replace_line(obj, 14, "sk 0 1 1 -0.5 0 0 0 0 0 0 0 0"), 14, "negative"); }
-  SECTION("weights summing to 0") { require_error("m.obj", replace_line(obj, 14, "sk 0 0 0 0 0 0 0 0 0 0 0 0"), 14, "sum to 0"); }
-  SECTION("a non-number in v") { require_error("m.obj", replace_line(obj, 3, "v 1 abc 0"), 3, "'abc' is not a number"); }
-  SECTION("a number with trailing junk") { require_error("m.obj", replace_line(obj, 3, "v 1 0x 0"), 3, "not a number"); }
+  SECTION("an sk line short of a pair") {
+    require_error("m.obj", replace_line(obj, 14, "sk 0 1 0 0 0 0 0 0 0 0 0"), 14, "missing sk weight");
+  }
+  SECTION("an sk line with a seventh pair") {
+    require_error("m.obj", replace_line(obj, 14, "sk 0 1 0 0 0 0 0 0 0 0 0 0 0 0"), 14, "six joint/weight pairs");
+  }
+  SECTION("a negative weight") {
+    require_error("m.obj", replace_line(obj, 14, "sk 0 1 1 -0.5 0 0 0 0 0 0 0 0"), 14, "negative");
+  }
+  SECTION("weights summing to 0") {
+    require_error("m.obj", replace_line(obj, 14, "sk 0 0 0 0 0 0 0 0 0 0 0 0"), 14, "sum to 0");
+  }
+  SECTION("a non-number in v") {
+    require_error("m.obj", replace_line(obj, 3, "v 1 abc 0"), 3, "'abc' is not a number");
+  }
+  SECTION("a number with trailing junk") {
+    require_error("m.obj", replace_line(obj, 3, "v 1 0x 0"), 3, "not a number");
+  }
   SECTION("NaN in v") { require_error("m.obj", replace_line(obj, 4, "v 0 nan 0"), 4, "not a finite number"); }
   SECTION("infinity in vn") { require_error("m.obj", replace_line(obj, 11, "vn 0 0 inf"), 11, "not a finite number"); }
-  SECTION("beyond float's range") { require_error("m.obj", replace_line(obj, 2, "v 1e39 0 0"), 2, "not a finite number"); }
-  SECTION("NaN in an sk weight") { require_error("m.obj", replace_line(obj, 15, "sk 0 nan 1 0.5 0 0 0 0 0 0 0 0"), 15, "not a finite number"); }
-  SECTION("a v with two numbers") { require_error("m.obj", replace_line(obj, 2, "v 0 0"), 2, "too few numbers"); }
-  SECTION("a face beyond the vertices") { require_error("m.obj", replace_line(obj, 19, "f 2/2/2 5/4/4 3/3/3"), 19, "refers to v 5 but the file has 4 v lines"); }
-  SECTION("a face index that 32 bits would wrap to 2") {
-    require_error("m.obj", replace_line(obj, 18, "f 1/1/1 4294967298/2/2 3/3/3"), 18, "v index 4294967298 is beyond the largest index an OBJ reader keeps (2147483647)");
+  SECTION("beyond float's range") {
+    require_error("m.obj", replace_line(obj, 2, "v 1e39 0 0"), 2, "not a finite number");
   }
-  SECTION("a face index just past INT_MAX") { require_error("m.obj", replace_line(obj, 19, "f 2/2/2 4/4/4 3/2147483648/3"), 19, "vt index 2147483648 is beyond"); }
-  SECTION("a relative index below -INT_MAX") { require_error("m.obj", replace_line(obj, 19, "f 2/2/2 4/4/4 3/3/-2147483648"), 19, "vn index -2147483648 is beyond"); }
+  SECTION("NaN in an sk weight") {
+    require_error("m.obj", replace_line(obj, 15, "sk 0 nan 1 0.5 0 0 0 0 0 0 0 0"), 15, "not a finite number");
+  }
+  SECTION("a v with two numbers") { require_error("m.obj", replace_line(obj, 2, "v 0 0"), 2, "too few numbers"); }
+  SECTION("a face beyond the vertices") {
+    require_error("m.obj", replace_line(obj, 19, "f 2/2/2 5/4/4 3/3/3"), 19,
+                  "refers to v 5 but the file has 4 v lines");
+  }
+  SECTION("a face index that 32 bits would wrap to 2") {
+    require_error("m.obj", replace_line(obj, 18, "f 1/1/1 4294967298/2/2 3/3/3"), 18,
+                  "v index 4294967298 is beyond the largest index an OBJ reader keeps (2147483647)");
+  }
+  SECTION("a face index just past INT_MAX") {
+    require_error("m.obj", replace_line(obj, 19, "f 2/2/2 4/4/4 3/2147483648/3"), 19, "vt index 2147483648 is beyond");
+  }
+  SECTION("a relative index below -INT_MAX") {
+    require_error("m.obj", replace_line(obj, 19, "f 2/2/2 4/4/4 3/3/-2147483648"), 19,
+                  "vn index -2147483648 is beyond");
+  }
   SECTION("a face index above the file's v lines, before any is indexed") {
     // A face ahead of the v lines it names is valid OBJ; one naming a v the file never has is not.
     require_error("m.obj", "f 1 2 7\n" + obj, 1, "corner 3 refers to v 7 but the file has 4 v lines");
   }
-  SECTION("a relative face index before the start") { require_error("m.obj", replace_line(obj, 19, "f -5 -1 -2"), 19, "relative index -5 reaches before the first v (4 so far)"); }
-  SECTION("a relative vt index before the start") { require_error("m.obj", replace_line(obj, 19, "f -1/-5/1 -2/-1/2 -3/-2/3"), 19, "before the first vt"); }
-  SECTION("a face beyond the vt") { require_error("m.obj", replace_line(obj, 18, "f 1/9/1 2/2/2 3/3/3"), 18, "refers to vt 9"); }
-  SECTION("a face beyond the vn") { require_error("m.obj", replace_line(obj, 18, "f 1/1/7 2/2/2 3/3/3"), 18, "refers to vn 7"); }
-  SECTION("a zero face index") { require_error("m.obj", replace_line(obj, 18, "f 0/1/1 2/2/2 3/3/3"), 18, "non-zero integer"); }
-  SECTION("a non-number face index") { require_error("m.obj", replace_line(obj, 18, "f 1/1/1 x/2/2 3/3/3"), 18, "non-zero integer"); }
-  SECTION("a face of two corners") { require_error("m.obj", replace_line(obj, 18, "f 1/1/1 2/2/2"), 18, "at least 3 corners"); }
-  SECTION("two uvs for one v") { require_error("m.obj", replace_line(obj, 19, "f 2/3/2 4/4/4 3/3/3"), 19, "one uv per v"); }
+  SECTION("a relative face index before the start") {
+    require_error("m.obj", replace_line(obj, 19, "f -5 -1 -2"), 19,
+                  "relative index -5 reaches before the first v (4 so far)");
+  }
+  SECTION("a relative vt index before the start") {
+    require_error("m.obj", replace_line(obj, 19, "f -1/-5/1 -2/-1/2 -3/-2/3"), 19, "before the first vt");
+  }
+  SECTION("a face beyond the vt") {
+    require_error("m.obj", replace_line(obj, 18, "f 1/9/1 2/2/2 3/3/3"), 18, "refers to vt 9");
+  }
+  SECTION("a face beyond the vn") {
+    require_error("m.obj", replace_line(obj, 18, "f 1/1/7 2/2/2 3/3/3"), 18, "refers to vn 7");
+  }
+  SECTION("a zero face index") {
+    require_error("m.obj", replace_line(obj, 18, "f 0/1/1 2/2/2 3/3/3"), 18, "non-zero integer");
+  }
+  SECTION("a non-number face index") {
+    require_error("m.obj", replace_line(obj, 18, "f 1/1/1 x/2/2 3/3/3"), 18, "non-zero integer");
+  }
+  SECTION("a face of two corners") {
+    require_error("m.obj", replace_line(obj, 18, "f 1/1/1 2/2/2"), 18, "at least 3 corners");
+  }
+  SECTION("two uvs for one v") {
+    require_error("m.obj", replace_line(obj, 19, "f 2/3/2 4/4/4 3/3/3"), 19, "one uv per v");
+  }
   SECTION("two normals for one v") {
     const std::string tilted = replace_line(obj, 13, "vn 0 1 0");
     require_error("m.obj", replace_line(tilted, 19, "f 2/2/4 4/4/4 3/3/3"), 19, "one normal per v");
@@ -271,15 +318,27 @@ TEST_CASE("bad OBJ files are reported at their line", "[course][format][errors]"
 
 TEST_CASE("bad skeleton files are reported at their line", "[course][format][errors]") {
   const std::string& s = good("m.skeleton");
-  SECTION("a parent that is the joint itself") { require_error("m.skeleton", replace_line(s, 3, "1 0 1 0 0 0 0 1"), 3, "neither -1 (a root) nor an earlier joint"); }
-  SECTION("a parent that comes later") { require_error("m.skeleton", replace_line(s, 3, "4 0 1 0 0 0 0 1"), 3, "earlier joint"); }
-  SECTION("a parent below -1") { require_error("m.skeleton", replace_line(s, 2, "-2 0 0 0 0 0 0 1"), 2, "earlier joint"); }
-  SECTION("a zero-length quaternion") { require_error("m.skeleton", replace_line(s, 3, "0 0 1 0 0 0 0 0"), 3, "zero length"); }
+  SECTION("a parent that is the joint itself") {
+    require_error("m.skeleton", replace_line(s, 3, "1 0 1 0 0 0 0 1"), 3, "neither -1 (a root) nor an earlier joint");
+  }
+  SECTION("a parent that comes later") {
+    require_error("m.skeleton", replace_line(s, 3, "4 0 1 0 0 0 0 1"), 3, "earlier joint");
+  }
+  SECTION("a parent below -1") {
+    require_error("m.skeleton", replace_line(s, 2, "-2 0 0 0 0 0 0 1"), 2, "earlier joint");
+  }
+  SECTION("a zero-length quaternion") {
+    require_error("m.skeleton", replace_line(s, 3, "0 0 1 0 0 0 0 0"), 3, "zero length");
+  }
   SECTION("a NaN") { require_error("m.skeleton", replace_line(s, 3, "0 0 nan 0 0 0 0 1"), 3, "not a finite number"); }
   SECTION("a non-number") { require_error("m.skeleton", replace_line(s, 3, "0 0 1 0 0 zero 0 1"), 3, "not a number"); }
-  SECTION("a parent that is not an integer") { require_error("m.skeleton", replace_line(s, 3, "0.5 0 1 0 0 0 0 1"), 3, "not an integer"); }
+  SECTION("a parent that is not an integer") {
+    require_error("m.skeleton", replace_line(s, 3, "0.5 0 1 0 0 0 0 1"), 3, "not an integer");
+  }
   SECTION("a line short of qw") { require_error("m.skeleton", replace_line(s, 3, "0 0 1 0 0 0 0"), 3, "missing qw"); }
-  SECTION("a line with too many numbers") { require_error("m.skeleton", replace_line(s, 3, "0 0 1 0 0 0 0 1 5"), 3, "parent x y z qx qy qz qw"); }
+  SECTION("a line with too many numbers") {
+    require_error("m.skeleton", replace_line(s, 3, "0 0 1 0 0 0 0 1 5"), 3, "parent x y z qx qy qz qw");
+  }
   SECTION("an empty file") { require_error("m.skeleton", "", 1, "empty"); }
   SECTION("only comments") { require_error("m.skeleton", "# nothing\n", 1, "no joints"); }
   SECTION("a file cut inside a line") { require_error("m.skeleton", s.substr(0, s.size() - 3), 3, "truncated"); }
@@ -299,17 +358,30 @@ TEST_CASE("a skeleton one joint short makes the OBJ's sk joints fail at their li
 
 TEST_CASE("bad animation files are reported at their line", "[course][format][errors]") {
   const std::string& a = good("m.animations");
-  SECTION("a frame short of a joint") { require_error("m.animations", replace_line(a, 3, ""), 1, "this frame has 1 lines, not one per joint (2)"); }
-  SECTION("the last frame short of a joint") { require_error("m.animations", replace_line(a, 6, ""), 4, "this frame has 1 lines"); }
-  SECTION("no headers and a line count not a multiple of the joints") {
-    require_error("m.animations", "0 0 0 0 0 0 1\n0 1 0 0 0 0 1\n0 0 0 0 0 0 1\n", 3, "3 frame lines are not a multiple of the skeleton's 2 joints");
+  SECTION("a frame short of a joint") {
+    require_error("m.animations", replace_line(a, 3, ""), 1, "this frame has 1 lines, not one per joint (2)");
   }
-  SECTION("a zero-length quaternion") { require_error("m.animations", replace_line(a, 5, "0 0 0 0 0 0 0"), 5, "zero length"); }
-  SECTION("an infinite translation") { require_error("m.animations", replace_line(a, 6, "0 -inf 0 0 0 0 1"), 6, "not a finite number"); }
-  SECTION("a non-number") { require_error("m.animations", replace_line(a, 6, "0 1 0 0 0 0.7071 one"), 6, "'one' is not a number"); }
+  SECTION("the last frame short of a joint") {
+    require_error("m.animations", replace_line(a, 6, ""), 4, "this frame has 1 lines");
+  }
+  SECTION("no headers and a line count not a multiple of the joints") {
+    require_error("m.animations", "0 0 0 0 0 0 1\n0 1 0 0 0 0 1\n0 0 0 0 0 0 1\n", 3,
+                  "3 frame lines are not a multiple of the skeleton's 2 joints");
+  }
+  SECTION("a zero-length quaternion") {
+    require_error("m.animations", replace_line(a, 5, "0 0 0 0 0 0 0"), 5, "zero length");
+  }
+  SECTION("an infinite translation") {
+    require_error("m.animations", replace_line(a, 6, "0 -inf 0 0 0 0 1"), 6, "not a finite number");
+  }
+  SECTION("a non-number") {
+    require_error("m.animations", replace_line(a, 6, "0 1 0 0 0 0.7071 one"), 6, "'one' is not a number");
+  }
   SECTION("a bad fps") { require_error("m.animations", "# fps 0\n" + a, 1, "fps must be more than 0"); }
   SECTION("an fps that is not a number") { require_error("m.animations", "# fps fast\n" + a, 1, "not a number"); }
-  SECTION("a frame header without its number") { require_error("m.animations", replace_line(a, 4, "# frame"), 4, "missing frame number"); }
+  SECTION("a frame header without its number") {
+    require_error("m.animations", replace_line(a, 4, "# frame"), 4, "missing frame number");
+  }
   SECTION("an empty file") { require_error("m.animations", "", 1, "empty"); }
   SECTION("only comments") { require_error("m.animations", "# frame 0\n", 1, "no frames"); }
   SECTION("a file cut inside a line") { require_error("m.animations", a.substr(0, a.size() - 4), 6, "truncated"); }

@@ -22,8 +22,8 @@ tinygltf::Model write_and_read(const Model& model, const std::string& path) {
   tinygltf::Model gltf;
   std::string err, warn;
   const bool binary = path.size() > 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
-  const bool ok = binary ? loader.LoadBinaryFromFile(&gltf, &err, &warn, path)
-                         : loader.LoadASCIIFromFile(&gltf, &err, &warn, path);
+  const bool ok =
+      binary ? loader.LoadBinaryFromFile(&gltf, &err, &warn, path) : loader.LoadASCIIFromFile(&gltf, &err, &warn, path);
   std::remove(path.c_str());
   INFO(path << ": " << err << warn);
   REQUIRE(ok);
@@ -36,7 +36,8 @@ const float* floats(const tinygltf::Model& g, int accessor) {
   const tinygltf::Accessor& a = g.accessors[static_cast<std::size_t>(accessor)];
   const tinygltf::BufferView& v = g.bufferViews[static_cast<std::size_t>(a.bufferView)];
   REQUIRE(a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT);
-  return reinterpret_cast<const float*>(g.buffers[static_cast<std::size_t>(v.buffer)].data.data() + v.byteOffset + a.byteOffset);
+  return reinterpret_cast<const float*>(g.buffers[static_cast<std::size_t>(v.buffer)].data.data() + v.byteOffset +
+                                        a.byteOffset);
 }
 
 }  // namespace

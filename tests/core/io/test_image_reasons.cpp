@@ -26,7 +26,7 @@ void append_chunk(std::vector<unsigned char>& png, const std::string& type, cons
 TEST_CASE("an unknown critical PNG chunk named with a newline is refused on one printable line", "[image][errors]") {
   std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   append_chunk(png, "IHDR", {0, 0, 0, 2, 0, 0, 0, 2, 8, 2, 0, 0, 0});  // 2 x 2, 8-bit RGB
-  append_chunk(png, std::string("A\n\x01Z", 4), {});  // upper-case first letter: critical
+  append_chunk(png, std::string("A\n\x01Z", 4), {});                   // upper-case first letter: critical
   try {
     decode_image(png.data(), png.size(), "t.png");
     FAIL("decoded");
@@ -48,8 +48,9 @@ TEST_CASE("a PNG chunk longer than the bytes left is refused before stb reserves
   png[idat + 1] = 0x44;
   png[idat + 2] = 0x41;
   png[idat + 3] = 0x54;
-  const std::string want = "t.png: cannot read the image (a PNG chunk of 1229209940 bytes runs past the file's end at byte " +
-                           std::to_string(png.size()) + ")";
+  const std::string want =
+      "t.png: cannot read the image (a PNG chunk of 1229209940 bytes runs past the file's end at byte " +
+      std::to_string(png.size()) + ")";
   try {
     decode_image(png.data(), png.size(), "t.png");
     FAIL("decoded");
@@ -62,8 +63,9 @@ TEST_CASE("a JPEG Huffman table of more than 256 codes is refused before stb bui
   // stb's table holds 257 code sizes; Debian's stb wrote past it (found by
   // tests/fuzz/texture as an out-of-bounds index). Counts 255 + 2 = 257 codes.
   const std::size_t length = 2 + 17 + 257;
-  std::vector<unsigned char> jpeg = {0xff, 0xd8, 0xff, 0xc4, static_cast<unsigned char>(length >> 8),
-                                     static_cast<unsigned char>(length & 0xff), 0x00};  // a DC table, id 0
+  std::vector<unsigned char> jpeg = {
+      0xff, 0xd8, 0xff, 0xc4, static_cast<unsigned char>(length >> 8), static_cast<unsigned char>(length & 0xff),
+      0x00};                                                                   // a DC table, id 0
   for (int i = 0; i < 16; ++i) jpeg.push_back(i == 0 ? 255 : i == 1 ? 2 : 0);  // the codes of each length
   for (int i = 0; i < 257; ++i) jpeg.push_back(0x01);
   jpeg.push_back(0xff);
@@ -74,7 +76,8 @@ TEST_CASE("a JPEG Huffman table of more than 256 codes is refused before stb bui
       measure_image(jpeg.data(), given, "t.jpg", "texture");
       FAIL("measured");
     } catch (const Error& e) {
-      CHECK(std::string(e.what()) == "t.jpg: cannot read the texture (a JPEG Huffman table of 257 codes, more than 256)");
+      CHECK(std::string(e.what()) ==
+            "t.jpg: cannot read the texture (a JPEG Huffman table of 257 codes, more than 256)");
     }
   }
 }

@@ -17,9 +17,7 @@ void require_vec(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f) {
 }
 
 // The angle of rotation about +x encoded by q (assumed to be about x).
-float angle_about_x_degrees(const glm::quat& q) {
-  return glm::degrees(2.0f * std::atan2(q.x, q.w));
-}
+float angle_about_x_degrees(const glm::quat& q) { return glm::degrees(2.0f * std::atan2(q.x, q.w)); }
 
 }  // namespace
 

@@ -17,12 +17,11 @@ void require_vec(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f) {
 TEST_CASE("each channel interpolates between its own keys", "[track]") {
   JointTrack t;
   t.translation = {{0.0f, 2.0f}, {{0, 0, 0}, {4, 0, -2}}};
-  t.rotation = {{0.0f, 1.0f, 3.0f},
-                {axis_angle({0, 0, 1}, 0), axis_angle({0, 0, 1}, 90), -axis_angle({0, 0, 1}, 150)}};
+  t.rotation = {{0.0f, 1.0f, 3.0f}, {axis_angle({0, 0, 1}, 0), axis_angle({0, 0, 1}, 90), -axis_angle({0, 0, 1}, 150)}};
   t.scale = {{1.0f}, {{2, 2, 2}}};
-  require_vec(sample_translation(t.translation, 0.5f), {1, 0, -0.5f});   // a quarter of the way
-  require_vec(sample_translation(t.translation, 5.0f), {4, 0, -2});      // held after the last key
-  require_vec(sample_translation(t.translation, -1.0f), {0, 0, 0});      // held before the first
+  require_vec(sample_translation(t.translation, 0.5f), {1, 0, -0.5f});  // a quarter of the way
+  require_vec(sample_translation(t.translation, 5.0f), {4, 0, -2});     // held after the last key
+  require_vec(sample_translation(t.translation, -1.0f), {0, 0, 0});     // held before the first
   // Rotation keys at 0, 1, 3 s: at 2 s half way from 90 to 150 degrees (short way despite the sign).
   REQUIRE(rotation_angle_degrees(sample_rotation(t.rotation, 2.0f)) == Approx(120.0f).epsilon(1e-4));
   REQUIRE(rotation_angle_degrees(sample_rotation(t.rotation, 0.5f)) == Approx(45.0f).epsilon(1e-4));

@@ -100,7 +100,8 @@ inline void require_every_vertex_weighted(const Mesh& mesh, const SkinWeights& w
     const auto [it, fresh] = first.try_emplace({p.x, p.y, p.z}, v);
     if (!fresh)
       for (int i = 0; i < kMaxInfluences; ++i) {
-        const std::size_t a = it->second * kMaxInfluences + static_cast<std::size_t>(i), b = v * kMaxInfluences + static_cast<std::size_t>(i);
+        const std::size_t a = it->second * kMaxInfluences + static_cast<std::size_t>(i),
+                          b = v * kMaxInfluences + static_cast<std::size_t>(i);
         if (w.joints[a] != w.joints[b] || w.weights[a] != w.weights[b]) {
           ++seams_open;
           break;

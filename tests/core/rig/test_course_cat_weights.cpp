@@ -96,8 +96,10 @@ TEST_CASE("the course's cat with a sphere inside its head, and welded by positio
   }
 }
 
-TEST_CASE("the course's cat over its clip: edge change and volume loss within 20% of the painted weights', "
-          "no vertex left at rest that they move", "[rig][weights][course_cat]") {
+TEST_CASE(
+    "the course's cat over its clip: edge change and volume loss within 20% of the painted weights', "
+    "no vertex left at rest that they move",
+    "[rig][weights][course_cat]") {
   const Model& own = course_test::cat();
   const SkinningMethod lbs[] = {SkinningMethod::linear_blend};
   const ClipComparison painted = compare_over_clip(own, 0, lbs, std::nullopt);

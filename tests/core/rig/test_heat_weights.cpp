@@ -33,13 +33,15 @@ TEST_CASE("bone heat on a two-bone bar is the 1D closed-form solution within 1e-
   for (int i = 0; i < kRings; ++i)
     for (int s = 0; s < kSides; ++s) {
       const double a = 2.0 * std::numbers::pi * s / kSides;
-      add_vertex(c.mesh, glm::vec3(static_cast<float>(kLength * i / (kRings - 1)), static_cast<float>(kRadius * std::cos(a)),
-                                   static_cast<float>(kRadius * std::sin(a))));
+      add_vertex(c.mesh,
+                 glm::vec3(static_cast<float>(kLength * i / (kRings - 1)), static_cast<float>(kRadius * std::cos(a)),
+                           static_cast<float>(kRadius * std::sin(a))));
     }
   for (int i = 0; i + 1 < kRings; ++i)
     for (int s = 0; s < kSides; ++s) {
       const auto at = [&](int ring, int side) { return static_cast<std::uint32_t>(ring * kSides + side % kSides); };
-      c.mesh.indices.insert(c.mesh.indices.end(), {at(i, s), at(i + 1, s), at(i + 1, s + 1), at(i, s), at(i + 1, s + 1), at(i, s + 1)});
+      c.mesh.indices.insert(c.mesh.indices.end(),
+                            {at(i, s), at(i + 1, s), at(i + 1, s + 1), at(i, s), at(i + 1, s + 1), at(i, s + 1)});
     }
   const ComputedWeights w = c.weights(WeightMethod::heat);
   require_every_vertex_weighted(c.mesh, w.weights, 3);
@@ -49,7 +51,8 @@ TEST_CASE("bone heat on a two-bone bar is the 1D closed-form solution within 1e-
   double worst = 0.0;
   for (std::size_t v = 0; v < c.mesh.vertex_count(); ++v) {
     const double x = c.mesh.positions[v].x;
-    const double expected = x <= kMiddle ? 1.0 - 0.5 * std::exp(-k * (kMiddle - x)) : 0.5 * std::exp(-k * (x - kMiddle));
+    const double expected =
+        x <= kMiddle ? 1.0 - 0.5 * std::exp(-k * (kMiddle - x)) : 0.5 * std::exp(-k * (x - kMiddle));
     // Where both weights are above the fade (keep_largest's kWeightFadeEnd), the row is the solution.
     if (expected < 0.06 || expected > 0.94) continue;
     worst = std::max(worst, std::fabs(weight_of(w.weights, v, 0) - expected));
@@ -79,10 +82,12 @@ TEST_CASE("bone heat on the cylinder: monotone along the axis, symmetric about i
     previous_0 = w0;
     previous_12 = w12;
     for (int k = 1; k < ring; ++k)  // about the axis: every vertex of a ring alike
-      for (int j = 0; j < 3; ++j) CHECK(weight_of(heat.weights, first + static_cast<std::size_t>(k), j) == Approx(weight_of(heat.weights, first, j)).margin(1e-5));
+      for (int j = 0; j < 3; ++j)
+        CHECK(weight_of(heat.weights, first + static_cast<std::size_t>(k), j) ==
+              Approx(weight_of(heat.weights, first, j)).margin(1e-5));
   }
-  CHECK(weight_of(heat.weights, 0, 0) > 0.99);                                      // the free end follows joint 0
-  CHECK(weight_of(heat.weights, heat.mesh.vertex_count() - 1, 0) < 0.01);          // the other joint 1's
+  CHECK(weight_of(heat.weights, 0, 0) > 0.99);                             // the free end follows joint 0
+  CHECK(weight_of(heat.weights, heat.mesh.vertex_count() - 1, 0) < 0.01);  // the other joint 1's
   // The bend at 90 degrees (the bend clip's key 3): the section at the middle joint.
   Pose pose;
   evaluate_pose(heat, heat.find_clip("bend"), 3.0, ClipEnd::clamp, pose);

@@ -151,8 +151,7 @@ TEST_CASE("a bone outside the mesh takes no vertex that a bone inside is nearer"
   }
 }
 
-TEST_CASE("the weights do not depend on the scale: x 0.001 and x 1000 give the same within 1e-6",
-          "[rig][weights]") {
+TEST_CASE("the weights do not depend on the scale: x 0.001 and x 1000 give the same within 1e-6", "[rig][weights]") {
   RigCase c = two_bones();
   add_body(c);
   add_box(c.mesh, {0.2f, -0.4f, -0.4f}, {1.0f, 0.4f, 0.4f}, 3);

@@ -148,7 +148,8 @@ TEST_CASE("the weight similarity is the paper's, by hand", "[centres_of_rotation
   CHECK(weight_similarity(one, half, 0.1) == 0.0);
 }
 
-TEST_CASE("the precomputation gives the formula summed over every triangle", "[centres_of_rotation][own_cat][course_cat]") {
+TEST_CASE("the precomputation gives the formula summed over every triangle",
+          "[centres_of_rotation][own_cat][course_cat]") {
   ModelRequest request;
   request.model = "cat";
   check_against_exact(load_model(request), 300);
@@ -163,15 +164,16 @@ TEST_CASE("on a large model the binned evaluation stays within 1e-4 of the size 
   ModelRequest request;
   request.model = "cat";
   const Model large = subdivided(load_model(request));
-  const CentresOfRotation binned = compute_centres_of_rotation(large.mesh.positions, large.weights, large.mesh,
-                                                               large.weights, kDefaultCorSigma, 2);
+  const CentresOfRotation binned =
+      compute_centres_of_rotation(large.mesh.positions, large.weights, large.mesh, large.weights, kDefaultCorSigma, 2);
   CHECK(binned.weight_grid == kCorGrid);
   check_against_exact(large, 300);
 }
 
 TEST_CASE("the sums' exp is std::exp's within 1e-9 relative", "[centres_of_rotation]") {
   double worst = 0.0;
-  for (double t = 0.0; t >= -700.0; t -= 0.0137) worst = std::max(worst, std::abs(exp_nonpositive(t) / std::exp(t) - 1.0));
+  for (double t = 0.0; t >= -700.0; t -= 0.0137)
+    worst = std::max(worst, std::abs(exp_nonpositive(t) / std::exp(t) - 1.0));
   CHECK(worst < 1e-9);
   CHECK(exp_nonpositive(0.0) == 1.0);
   CHECK(exp_nonpositive(-1e4) == exp_nonpositive(-700.0));  // clamped: far below any term that counts
@@ -337,8 +339,8 @@ TEST_CASE("the centres are computed once per rest mesh, weight set and sigma", "
   const auto wider = cache.model_centres(model, 0.3f);
   CHECK(wider != first);
   CHECK(wider->sigma == 0.3f);
-  CHECK(wider->centres == compute_centres_of_rotation(model.mesh.positions, model.weights, model.mesh,
-                                                      model.weights, 0.3f, 1).centres);
+  CHECK(wider->centres ==
+        compute_centres_of_rotation(model.mesh.positions, model.weights, model.mesh, model.weights, 0.3f, 1).centres);
   CHECK(wider->centres != first->centres);
   CHECK(cache.model_centres(model, kDefaultCorSigma) == first);  // both kept
   // The model's own vertices and weights as points: its mesh centres.
@@ -420,7 +422,8 @@ TEST_CASE("cor blends a uniform joint scale as dqs does", "[centres_of_rotation]
   for (std::size_t v = 0; v < want.size(); v += 7) REQUIRE(glm::length(got[v] - 2.5f * want[v]) < 1e-4f);
 }
 
-TEST_CASE("the weight grid skins within 1e-4 of the size of the exact centres", "[centres_of_rotation][own_cat][course_cat]") {
+TEST_CASE("the weight grid skins within 1e-4 of the size of the exact centres",
+          "[centres_of_rotation][own_cat][course_cat]") {
   // What a large model gets (kCorAutoGrid past kCorExactWork terms), tried on the
   // cats at kCorGrid and at half of it: the skinned surface in a walking pose
   // against the one the exact centres give. (The centres themselves may move more

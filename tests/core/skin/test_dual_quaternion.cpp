@@ -320,7 +320,8 @@ TEST_CASE("a joint's uniform scale rides in its dual quaternion and blends linea
   require_vec(n[0], {1, 0, 0});
 }
 
-TEST_CASE("a model whose joints carry one uniform scale skins as the unscaled one, scaled", "[dual_quaternion][skinning]") {
+TEST_CASE("a model whose joints carry one uniform scale skins as the unscaled one, scaled",
+          "[dual_quaternion][skinning]") {
   // Every S_j scaled by 2.5 about the origin, as an imported model's units would:
   // R (s x) + s t is s (R x + t), and dual quaternion blending commutes with it
   // (the translations scale, the rotations do not change), so each vertex lands

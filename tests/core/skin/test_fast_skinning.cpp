@@ -87,7 +87,8 @@ Bounds derived_bounds(const Data& d, std::size_t v) {
   glm::dvec3 P(0.0), N(0.0), n(0.0);  // magnitudes, and the exact normal in double
   for (int i = 0; i < kMaxInfluences; ++i) {
     const double w = d.weights[kMaxInfluences * v + static_cast<std::size_t>(i)];
-    const glm::dmat4 S(d.matrices[static_cast<std::size_t>(d.joints[kMaxInfluences * v + static_cast<std::size_t>(i)])]);
+    const glm::dmat4 S(
+        d.matrices[static_cast<std::size_t>(d.joints[kMaxInfluences * v + static_cast<std::size_t>(i)])]);
     for (int k = 0; k < 3; ++k) {
       double rotated_p = 0.0, rotated_n = 0.0;
       for (int l = 0; l < 3; ++l) {
@@ -153,9 +154,9 @@ TEST_CASE("fast skinning equals the reference on every vertex", "[fast_skinning]
   // Counts around the four-vertex kernel (tails of 1-3), and above the size at
   // which run() splits the range over 2, 3 and 4 parts.
   const std::size_t split = FastSkinningJob::kMinVerticesPerPart;
-  const std::size_t count = GENERATE_COPY(std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4},
-                                          std::size_t{5}, std::size_t{7}, std::size_t{1001}, 2 * split + 1,
-                                          4 * split + 6);
+  const std::size_t count =
+      GENERATE_COPY(std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}, std::size_t{5}, std::size_t{7},
+                    std::size_t{1001}, 2 * split + 1, 4 * split + 6);
   const Matrices kind = GENERATE(Matrices::rigid, Matrices::affine);
   const bool with_normals = GENERATE(true, false);
   const Data d = random_skin(count, 39, kind, 1234u + static_cast<unsigned>(count));
@@ -180,8 +181,8 @@ TEST_CASE("fast skinning: more joints than the aligned copy holds, and odd verte
   // 300 matrices: read where the caller keeps them (no 64-byte aligned copy); the
   // counts leave tails after the blocks of 64 and of 16 and of 4.
   const int joint_count = GENERATE(39, 300);
-  const std::size_t count = GENERATE(std::size_t{63}, std::size_t{64}, std::size_t{65}, std::size_t{80},
-                                     std::size_t{127}, std::size_t{130});
+  const std::size_t count =
+      GENERATE(std::size_t{63}, std::size_t{64}, std::size_t{65}, std::size_t{80}, std::size_t{127}, std::size_t{130});
   INFO(count << " vertices, " << joint_count << " joints");
   const Data d = random_skin(count, joint_count, Matrices::rigid, 77u + static_cast<unsigned>(count));
   Output got;
@@ -201,7 +202,8 @@ TEST_CASE("fast skinning: blocks of sixteen vertices using fewer than six influe
     const std::size_t used = 1 + (v / 16) % kMaxInfluences;
     float* w = &d.weights[kMaxInfluences * v];
     float sum = 0.0f;
-    for (std::size_t i = 0; i < kMaxInfluences; ++i) sum += w[i] = i < used ? 0.1f + 0.2f * static_cast<float>(i) : 0.0f;
+    for (std::size_t i = 0; i < kMaxInfluences; ++i)
+      sum += w[i] = i < used ? 0.1f + 0.2f * static_cast<float>(i) : 0.0f;
     if (v % 3 == 0 && used > 1) sum -= w[0], w[0] = 0.0f;
     for (std::size_t i = 0; i < kMaxInfluences; ++i) w[i] /= sum;
   }

@@ -48,7 +48,8 @@ void require_chunks(Calls& calls, std::size_t count, std::size_t chunk) {
 
 }  // namespace
 
-TEST_CASE("simd dispatch: the kernel for the machine's level, the portable one on request", "[simd_dispatch][fast_skinning]") {
+TEST_CASE("simd dispatch: the kernel for the machine's level, the portable one on request",
+          "[simd_dispatch][fast_skinning]") {
   const int level = x86_64_level();
   REQUIRE((level == 0 || level == 3 || level == 4));
   SimdJob job;
@@ -60,7 +61,8 @@ TEST_CASE("simd dispatch: the kernel for the machine's level, the portable one o
   REQUIRE(job.chosen(4, 3, 0) == 0);
 }
 
-TEST_CASE("simd dispatch: a run splits one part per kMinVerticesPerPart vertices, at most the pool's", "[simd_dispatch]") {
+TEST_CASE("simd dispatch: a run splits one part per kMinVerticesPerPart vertices, at most the pool's",
+          "[simd_dispatch]") {
   constexpr std::size_t kPart = SimdJob::kMinVerticesPerPart;
   ThreadPool pool(3);
   SimdJob job;

@@ -46,7 +46,7 @@ TEST_CASE("the cylinder mesh follows question 3", "[cylinder]") {
   REQUIRE(m.vertex_count() == 40 * 41);
   REQUIRE(m.triangle_count() == 39 * 40 * 2);
   require_vec(m.positions[vertex(0, 0)], {4, 0, 0});
-  require_vec(m.positions[vertex(39, 10)], {0, 4, 50});     // a quarter turn round, top ring
+  require_vec(m.positions[vertex(39, 10)], {0, 4, 50});  // a quarter turn round, top ring
   require_vec(m.positions[vertex(13, 20)], {-4, 0, 50.0f / 3.0f});
   require_vec(m.normals[vertex(5, 30)], {0, -1, 0});
   // The first triangle's winding faces outwards (its normal agrees with the vertex normals).
@@ -100,10 +100,10 @@ TEST_CASE("smooth weights blend over the band and stay rigid outside it", "[cyli
   const Mesh m = build_cylinder_mesh(4, 50, 8, 101);  // rings every 0.5
   const SkinWeights w = cylinder_weights(m, CylinderWeights::smooth, 50, 10);
   auto w1_at_ring = [&](int ring) { return w.weights[static_cast<std::size_t>(ring * 9) * kMaxInfluences + 1]; };
-  REQUIRE(w1_at_ring(40) == 0.0f);                       // z = 20: band starts at 20
-  REQUIRE(w1_at_ring(50) == Approx(0.5f));               // z = 25: the centre
-  REQUIRE(w1_at_ring(45) == Approx(0.15625f));           // s = 0.25: 3s^2 - 2s^3
-  REQUIRE(w1_at_ring(60) == 1.0f);                       // z = 30: band ends
+  REQUIRE(w1_at_ring(40) == 0.0f);              // z = 20: band starts at 20
+  REQUIRE(w1_at_ring(50) == Approx(0.5f));      // z = 25: the centre
+  REQUIRE(w1_at_ring(45) == Approx(0.15625f));  // s = 0.25: 3s^2 - 2s^3
+  REQUIRE(w1_at_ring(60) == 1.0f);              // z = 30: band ends
 }
 
 TEST_CASE("weights are normalized to sum 1", "[weights]") {

@@ -58,9 +58,10 @@ TEST_CASE("cylinder summary: the smallest tube, by hand", "[lab][cylinder_summar
 
 TEST_CASE("cylinder summary: another tessellation of the same tube is the same", "[lab][cylinder_summary]") {
   for (const auto& [around, along] : {std::pair{3, 2}, std::pair{8, 5}, std::pair{40, 40}}) {
-    const grader::Output reference = grader::cylinder_summary(lab_reference::build_cylinder(4, 50, around, along), 4, 50,
-                                                              around, along);
-    const grader::Output other = grader::cylinder_summary(other_tessellation(4, 50, around, along), 4, 50, around, along);
+    const grader::Output reference =
+        grader::cylinder_summary(lab_reference::build_cylinder(4, 50, around, along), 4, 50, around, along);
+    const grader::Output other =
+        grader::cylinder_summary(other_tessellation(4, 50, around, along), 4, 50, around, along);
     CHECK(grader::first_difference(reference, other) == -1);
   }
 }

@@ -67,7 +67,7 @@ SKINLAB_MISTAKES_OF("Q25")
 SKINLAB_MISTAKES_OF("Q28")
 
 TEST_CASE("mistakes: every question with a mistake has its test case above", "[lab][mistakes]") {
-  const std::set<std::string> tested = {"Q3", "Q8", "Q10", "Q11", "Q13", "Q15", "Q16", "Q17",
+  const std::set<std::string> tested = {"Q3",  "Q8",  "Q10", "Q11", "Q13", "Q15", "Q16", "Q17",
                                         "Q18", "Q19", "Q20", "Q21", "Q22", "Q23", "Q25", "Q28"};
   for (const grader::Question& q : grader::questions())
     if (!q.mistakes.empty()) CHECK(tested.count(q.id) == 1);

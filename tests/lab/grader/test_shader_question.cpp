@@ -36,8 +36,9 @@ TEST_CASE("shader question: a compile error fails Q28 at the file's line", "[lab
 }
 
 TEST_CASE("shader question: a shader that skins nothing fails at the first vertex that moves", "[lab][shader]") {
-  const std::string rest = "void main() {\n  tf_position = a_position;\n  tf_normal = a_normal;\n"
-                           "  gl_Position = vec4(a_position, 1.0);\n}\n";
+  const std::string rest =
+      "void main() {\n  tf_position = a_position;\n  tf_normal = a_normal;\n"
+      "  gl_Position = vec4(a_position, 1.0);\n}\n";
   const grader::QuestionResult r = grade_shader(rest, "mine/skinning.vert");
   CHECK(r.status == grader::QuestionStatus::fail);
   CHECK_THAT(r.at, Catch::Contains("tf_position"));

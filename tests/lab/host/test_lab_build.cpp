@@ -60,15 +60,16 @@ TEST_CASE("build: the build folder's lock keeps a second builder out", "[lab][bu
 TEST_CASE("build: the first error of a compiler's, a linker's, CMake's output", "[lab][build]") {
   const std::string cwd = std::filesystem::current_path().string();
   const std::string gcc = "[ 25%] Building CXX object CMakeFiles/lab.dir/skeleton.cpp.o\n" + cwd +
-                          "/lab/student/skeleton.cpp: In function 'lab::skeleton_geometry lab::inversed(...)':\n" + cwd +
-                          "/lab/student/skeleton.cpp:12:5: error: expected ';' before '}' token\n" + cwd +
+                          "/lab/student/skeleton.cpp: In function 'lab::skeleton_geometry lab::inversed(...)':\n" +
+                          cwd + "/lab/student/skeleton.cpp:12:5: error: expected ';' before '}' token\n" + cwd +
                           "/lab/student/skeleton.cpp:20:1: error: a second error\n";
   CHECK(first_build_error(gcc) == "lab/student/skeleton.cpp:12:5: error: expected ';' before '}' token");
   const std::string clang = "/elsewhere/tp/cylinder.cpp:7:12: fatal error: 'glm/nope.hpp' file not found\n";
   CHECK(first_build_error(clang) == "/elsewhere/tp/cylinder.cpp:7:12: error: 'glm/nope.hpp' file not found");
-  const std::string ld = "/usr/bin/ld: CMakeFiles/lab.dir/skinning.cpp.o: in function `lab::apply_skinning(...)':\n"
-                         "/tp/skinning.cpp:31: undefined reference to `lab::helper()'\n"
-                         "collect2: error: ld returned 1 exit status\n";
+  const std::string ld =
+      "/usr/bin/ld: CMakeFiles/lab.dir/skinning.cpp.o: in function `lab::apply_skinning(...)':\n"
+      "/tp/skinning.cpp:31: undefined reference to `lab::helper()'\n"
+      "collect2: error: ld returned 1 exit status\n";
   CHECK(first_build_error(ld) == "/tp/skinning.cpp:31: error: undefined reference to `lab::helper()'");
   const std::string cmake = "CMake Error at CMakeLists.txt:14 (message):\n  LAB_DIR=/x is not a folder\n\n";
   CHECK(first_build_error(cmake) == "CMake Error at CMakeLists.txt:14 (message):: LAB_DIR=/x is not a folder");

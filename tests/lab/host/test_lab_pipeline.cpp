@@ -55,7 +55,8 @@ TEST_CASE("the lab pipeline on the reference's table is the reference's, every f
     CHECK(states[static_cast<std::size_t>(id)].provenance == Provenance::student);
 }
 
-TEST_CASE("a student's function that throws, is not started or answers the wrong shape: named, the reference stands in") {
+TEST_CASE(
+    "a student's function that throws, is not started or answers the wrong shape: named, the reference stands in") {
   LabFunctions student = reference_functions();
   student.multiply = &throwing_multiply;
   student.inversed = &stub_inversed;
@@ -74,7 +75,8 @@ TEST_CASE("a student's function that throws, is not started or answers the wrong
                               " vertices; the reference stands in");
 }
 
-TEST_CASE("a student's binded_skeleton calling a throwing multiply and a stub inversed: each named, the reference's used") {
+TEST_CASE(
+    "a student's binded_skeleton calling a throwing multiply and a stub inversed: each named, the reference's used") {
   LabFunctions student = reference_functions();
   // The solution's binded_skeleton, through the lab's own calls (inner_calls.hpp).
   student.binded_skeleton = [](const ::lab::skeleton_geometry& t, const ::lab::skeleton_geometry& b) {

@@ -37,7 +37,8 @@ std::string listed_inputs(const std::string& text) {
 
 TEST_CASE("shader: the inputs come from the shader interface", "[lab][shader]") {
   const std::string& inputs = lab_host::lab_shader_inputs();
-  CHECK_THAT(inputs, Catch::Contains("layout(location = " + std::to_string(gpu::attribute::joints_b) + ") in ivec2 a_joints_b;"));
+  CHECK_THAT(inputs, Catch::Contains("layout(location = " + std::to_string(gpu::attribute::joints_b) +
+                                     ") in ivec2 a_joints_b;"));
   CHECK_THAT(inputs, Catch::Contains("uniform mat4 " + std::string(gpu::skinning_uniform::skinning) + "[MAX_JOINTS];"));
   CHECK_THAT(inputs, Catch::Contains("out vec3 " + std::string(gpu::kFeedbackVaryings[0]) + ";"));
 }
@@ -47,7 +48,8 @@ TEST_CASE("shader: the stub and the solution list exactly the generated inputs",
 }
 
 TEST_CASE("shader: docs/lab.md lists them as they are", "[lab][shader]") {
-  CHECK_THAT(read(SKINLAB_SOURCE_DIR "/docs/lab.md"), Catch::Contains("```glsl\n" + lab_host::lab_shader_inputs() + "```"));
+  CHECK_THAT(read(SKINLAB_SOURCE_DIR "/docs/lab.md"),
+             Catch::Contains("```glsl\n" + lab_host::lab_shader_inputs() + "```"));
 }
 
 TEST_CASE("shader: the solution lists them too", "[lab][shader][solution]") {
@@ -67,7 +69,7 @@ TEST_CASE("shader: a compile error is the file's line, a good shader links", "[l
   const std::string good = read(SKINLAB_SOURCE_DIR "/lab/student/skinning.vert");
   CHECK(lab_host::build_lab_shader(good, "student/skinning.vert", 6).valid());
   const std::string bad = "void main() {\n  tf_position = a_position;\n  tf_normal = no_such_thing;\n}\n";
-  CHECK_THROWS_WITH(lab_host::build_lab_shader(bad, "mine/skinning.vert", 6),
-                    Catch::StartsWith("mine/skinning.vert:3:") && Catch::Contains("error:") &&
-                        Catch::Contains("no_such_thing"));
+  CHECK_THROWS_WITH(
+      lab_host::build_lab_shader(bad, "mine/skinning.vert", 6),
+      Catch::StartsWith("mine/skinning.vert:3:") && Catch::Contains("error:") && Catch::Contains("no_such_thing"));
 }
