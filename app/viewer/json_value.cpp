@@ -49,7 +49,8 @@ class Parser {
           std::string key = string();
           space();
           if (!take(":")) fail("':' expected");
-          v.members.emplace_back(std::move(key), value());
+          v.keys.push_back(std::move(key));
+          v.values.push_back(value());
           space();
         } while (take(","));
         if (!take("}")) fail("'}' expected");
@@ -135,8 +136,8 @@ const JsonValue& null_value() {
 }  // namespace
 
 const JsonValue& JsonValue::operator[](std::string_view key) const {
-  for (const auto& [k, v] : members)
-    if (k == key) return v;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (keys[i] == key) return values[i];
   return null_value();
 }
 

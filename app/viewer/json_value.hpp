@@ -13,8 +13,11 @@ struct JsonValue {
   bool boolean = false;
   double number = 0.0;
   std::string string;
-  std::vector<JsonValue> items;                            // array
-  std::vector<std::pair<std::string, JsonValue>> members;  // object
+  std::vector<JsonValue> items;  // array
+  // object: keys[i] names values[i] (two vectors: a std::pair of the type being
+  // defined is ill-formed, and clang with libstdc++ refuses it)
+  std::vector<std::string> keys;
+  std::vector<JsonValue> values;
 
   // The member called `key` of an object, or a null value.
   const JsonValue& operator[](std::string_view key) const;
