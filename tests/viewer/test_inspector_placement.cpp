@@ -63,11 +63,13 @@ Coverage drawn_coverage(ViewerApp& app, glm::vec2 window, const Rect& r) {
 // Where the selected joint or vertex is in the window (one view): projected here.
 glm::vec2 selection_point(const ViewerApp& app, glm::vec2 window) {
   const Selection& s = app.selection();
-  glm::vec3 p = app.pose().global[static_cast<std::size_t>(std::max(s.index, 0))].translation;
+  glm::vec3 p(0.0f);
   if (s.kind == Selection::Kind::vertex) {
     std::vector<glm::vec3> positions, normals;
     skin(*app.model(), app.pose(), SkinningMethod::linear_blend, positions, normals);
-    p = positions[static_cast<std::size_t>(s.index)];
+    p = positions.at(static_cast<std::size_t>(s.index));
+  } else {
+    p = app.pose().global.at(static_cast<std::size_t>(std::max(s.index, 0))).translation;  // a joint's index
   }
   const glm::vec4 c = gpu::view_projection_matrix(app.camera(), window.x / window.y) * glm::vec4(p, 1.0f);
   return {(c.x / c.w + 1.0f) * 0.5f * window.x, (1.0f - c.y / c.w) * 0.5f * window.y};
