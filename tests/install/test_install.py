@@ -96,7 +96,11 @@ for program in ("bin/skinlab", "bin/skinlab-cli", "libexec/skinlab/skinlab-impor
     if course_cat:
         loaded = loaded.replace(course_cat, b"")
     for tree in trees:
-        check(tree.encode() not in loaded, f"{program} holds the path {tree}")
+        # A sanitized build names each compiled source in its globals' metadata
+        # and checks (AddressSanitizer's module names, UBSan's FILE:LINE:COL): names
+        # of sources, never read at run time. Any other path into a tree fails.
+        for found in re.findall(re.escape(tree.encode()) + rb"[\w./+-]*", loaded):
+            check(re.search(rb"\.(c|cc|cpp|h|hpp)$", found) is not None, f"{program} holds the path {found.decode(errors='replace')}")
 
 
 # --- The installed programs, run with the source and build trees out of reach.
