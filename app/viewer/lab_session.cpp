@@ -209,6 +209,27 @@ void LabSession::take_answer(const std::string& answer) {
   }
 }
 
+bool LabSession::compare(JointReport& r) const {
+  if (!pose_ || r.joint < 0) return false;
+  const auto j = static_cast<std::size_t>(r.joint);
+  const LabPose::Side& yours = pose_->student;
+  const LabPose::Side& reference = pose_->reference;
+  if (j >= yours.global.size() || j >= reference.global.size() || j >= yours.binded.size() ||
+      j >= reference.binded.size())
+    return false;
+  compare_joint(r, {lab_reference::to_core(yours.global[j]), lab_reference::to_core(reference.global[j])},
+                {lab_reference::to_core(yours.binded[j]), lab_reference::to_core(reference.binded[j])});
+  return true;
+}
+
+bool LabSession::compare(VertexReport& r) const {
+  if (!pose_) return false;
+  const std::size_t v = r.vertex;
+  if (v >= pose_->student.positions.size() || v >= pose_->reference.positions.size()) return false;
+  compare_vertex(r, {pose_->student.positions[v], pose_->reference.positions[v]});
+  return true;
+}
+
 void LabSession::regrade() {
   if (!grading()) grade_ = std::make_unique<LabGrade>(dir());
 }

@@ -16,6 +16,7 @@
 #include "app/viewer/lab_build_watch.hpp"
 #include "app/viewer/lab_grade.hpp"
 #include "app/viewer/lab_worker_client.hpp"
+#include "core/analysis/inspection.hpp"
 #include "core/model/cylinder.hpp"
 #include "core/model/model.hpp"
 #include "lab/host/lab_pipeline.hpp"
@@ -56,6 +57,11 @@ class LabSession {
   // The colour scale's top (red): the maximum rounded up to 1, 2 or 5 times a power of ten.
   float error_scale() const;
   const lab_host::FunctionStates& states() const { return states_; }
+  // The inspector's numbers of both pipelines for the report's joint or vertex
+  // (compare_joint, compare_vertex: the student's first), from the last pose; false,
+  // and the report left as it was, without one that has it.
+  bool compare(JointReport& r) const;
+  bool compare(VertexReport& r) const;
 
   // ---- The build ----
   bool building() const { return watch_.building(); }

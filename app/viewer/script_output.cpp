@@ -2,6 +2,7 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <string>
 
 namespace skinlab::viewer {
 
@@ -96,6 +97,34 @@ void report_lab_graded(int passed, int total, const std::string& others) {
   line("lab graded %d of %d%s%s", passed, total, others.empty() ? "" : ": ", others.c_str());
 }
 void report_lab_grade_failed(const std::string& why) { line("lab grade failed: %s", why.c_str()); }
+namespace {
+// "T X Y Z Q X Y Z W S X Y Z X Y Z W": one side's G_j and S_j.
+std::string frames_text(const FrameNumbers& global, const FrameNumbers& skinning) {
+  char text[256];
+  const glm::vec3& t = global.translation;
+  const glm::quat& q = global.rotation;
+  const glm::vec3& st = skinning.translation;
+  const glm::quat& sq = skinning.rotation;
+  std::snprintf(text, sizeof text, "T %.6f %.6f %.6f Q %.6f %.6f %.6f %.6f S %.6f %.6f %.6f %.6f %.6f %.6f %.6f",
+                double(t.x), double(t.y), double(t.z), double(q.x), double(q.y), double(q.z), double(q.w),
+                double(st.x), double(st.y), double(st.z), double(sq.x), double(sq.y), double(sq.z), double(sq.w));
+  return text;
+}
+}  // namespace
+
+void report_lab_inspected(const JointReport& r) {
+  line("lab inspected joint %d: yours %s reference %s", r.joint,
+       frames_text(r.compared_global[0], r.compared_skinning[0]).c_str(),
+       frames_text(r.compared_global[1], r.compared_skinning[1]).c_str());
+}
+
+void report_lab_inspected(const VertexReport& r) {
+  const glm::vec3& a = r.compared_positions[0];
+  const glm::vec3& b = r.compared_positions[1];
+  line("lab inspected vertex %zu: yours %.6f %.6f %.6f reference %.6f %.6f %.6f distance %.6g", r.vertex, double(a.x),
+       double(a.y), double(a.z), double(b.x), double(b.y), double(b.z), double(r.compared_distance));
+}
+
 void report_lab_shader_ready(const std::string& path) { line("lab shader ready %s", path.c_str()); }
 void report_lab_shader_failed(const std::string& error) { line("lab shader failed: %s", error.c_str()); }
 

@@ -67,6 +67,14 @@
 //                                               each other one with its named mistake, or its status
 //                                               (fail, not_started, crashed, timeout) when none is named
 //   skinlab: lab grade failed: WHY              ... it could not run (a build error: its first line)
+//   skinlab: lab inspected joint J: yours T X Y Z Q X Y Z W S X Y Z X Y Z W reference T ... S ...
+//                                               --lab with a joint selected: the inspector's two
+//                                               pipelines' global G_j (T: translation, Q: rotation)
+//                                               and skinning S_j (translation, rotation), %.6f,
+//                                               when they change
+//   skinlab: lab inspected vertex V: yours X Y Z reference X Y Z distance D
+//                                               ... with a vertex selected: both pipelines' CPU-skinned
+//                                               positions (%.6f) and their distance (%.6g)
 //   skinlab: lab shader ready PATH              --lab: the student's skinning.vert compiled and
 //                                               linked, the GPU path draws with it
 //   skinlab: lab shader failed: ERROR           ... it did not ("PATH:LINE: error: ..."), or was
@@ -78,6 +86,8 @@
 #include <string>
 
 #include <glm/glm.hpp>
+
+#include "core/analysis/inspection.hpp"
 
 namespace skinlab::viewer {
 
@@ -112,6 +122,8 @@ void report_lab_worker(const std::string& what);
 void report_lab_error(int key, float alpha, double max_error, int above, int vertices);
 void report_lab_graded(int passed, int total, const std::string& others);  // others: "Q18 wrong_order, ..."
 void report_lab_grade_failed(const std::string& why);
+void report_lab_inspected(const JointReport& compared);
+void report_lab_inspected(const VertexReport& compared);
 void report_lab_shader_ready(const std::string& path);
 void report_lab_shader_failed(const std::string& error);
 void report_allocations(int frames, std::uint64_t since_start, std::uint64_t last_frames_total, int last_frames);

@@ -47,6 +47,7 @@ FrameNumbers frame_numbers(const RigidFrame& f, const glm::mat4& matrix) {
 void inspect_joint(const Model& model, const Pose& pose, int joint, JointReport& r) {
   const auto k = static_cast<std::size_t>(joint);
   r.joint = joint;
+  r.compared = false;
   r.name.assign(model.skeleton.names[k]);  // assign: the report's own storage, reused
   r.parent = model.skeleton.parents[k];
   if (r.parent >= 0) r.parent_name.assign(model.skeleton.names[static_cast<std::size_t>(r.parent)]);
@@ -88,6 +89,7 @@ JointReport inspect_joint(const Model& model, const Pose& pose, int joint) {
 void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& r,
                     std::span<const glm::vec3> centres) {
   r.vertex = v;
+  r.compared = false;
   r.rest = model.mesh.positions[v];
   r.palette_valid = pose.dual_quaternions_valid;
   r.has_centre = v < centres.size();
@@ -134,6 +136,20 @@ VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v)
   return r;
 }
 
+void compare_joint(JointReport& r, const std::array<RigidFrame, 2>& global, const std::array<RigidFrame, 2>& skinning) {
+  r.compared = true;
+  for (std::size_t i = 0; i < 2; ++i) {
+    r.compared_global[i] = frame_numbers(global[i]);
+    r.compared_skinning[i] = frame_numbers(skinning[i]);
+  }
+}
+
+void compare_vertex(VertexReport& r, const std::array<glm::vec3, 2>& positions) {
+  r.compared = true;
+  r.compared_positions = positions;
+  r.compared_distance = glm::length(positions[0] - positions[1]);
+}
+
 std::string format_frame(const char* title, const FrameNumbers& f) {
   std::string out;
   const glm::quat& q = f.rotation;
@@ -160,6 +176,13 @@ std::string format_joint(const JointReport& r) {
          d.real.z, d.real.w, d.dual.x, d.dual.y, d.dual.z, d.dual.w);
   if (std::fabs(r.skinning_scale - 1.0f) > 1e-6f)
     append(out, "  uniform scale %.6g (the dual quaternion's size: |real|^2)\n", r.skinning_scale);
+  if (r.compared) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::string side = kComparedSides[i];
+      out += format_frame((side + ": global G_j").c_str(), r.compared_global[i]);
+      out += format_frame((side + ": skinning S_j").c_str(), r.compared_skinning[i]);
+    }
+  }
   return out;
 }
 
@@ -186,6 +209,10 @@ std::string format_vertex(const VertexReport& r) {
       append_vec3(out, name, "GPU drew", p.gpu);
       append(out, "%s  |GPU - CPU| %.3g\n", name, glm::length(p.gpu - p.cpu));
     }
+  }
+  if (r.compared) {
+    for (std::size_t i = 0; i < 2; ++i) append_vec3(out, kComparedSides[i], "skinned", r.compared_positions[i]);
+    append(out, "|%s - %s| %.6g\n", kComparedSides[0], kComparedSides[1], r.compared_distance);
   }
   return out;
 }

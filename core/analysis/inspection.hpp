@@ -11,6 +11,7 @@
 // G_j = G_parent L_j and S_j = G_j B_j^-1 hold of the matrices. For vertex v: p0,
 // its (joint, weight) pairs, each S_j p0, and where each skinning method puts it
 // (the linear blend sum_j w_j S_j p0 first).
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -47,6 +48,11 @@ struct JointReport {
   FrameNumbers local, global, bind, inverse_bind, skinning;
   DualQuaternion skinning_dual_quaternion;  // with_scale for a joint with a uniform scale
   float skinning_scale = 1.0f;
+  // Two pipelines' G_j and S_j for this joint side by side, where compare_joint
+  // gave them (skinlab --lab: [0] the student's, [1] the reference's); cleared by
+  // inspect_joint.
+  bool compared = false;
+  std::array<FrameNumbers, 2> compared_global, compared_skinning;
 };
 
 // `pose` evaluated for `model`; 0 <= joint < joint_count.
@@ -81,6 +87,12 @@ struct VertexReport {
   // blend's, sum_j w_j S_j p0 (skin_vertex), always; a method that needs the
   // palette or the centre where the report has it.
   PerMethod<MethodPosition> methods;
+  // Two pipelines' positions of this vertex side by side, where compare_vertex
+  // gave them (skinlab --lab: [0] the student's, [1] the reference's), and their
+  // distance; cleared by inspect_vertex.
+  bool compared = false;
+  std::array<glm::vec3, 2> compared_positions{};
+  float compared_distance = 0.0f;
 };
 
 // Where `method` puts the vertex in the report (the CPU's); linear blend where
@@ -94,6 +106,13 @@ VertexReport inspect_vertex(const Model& model, const Pose& pose, std::size_t v)
 // vertex) the positions of the methods that need them too.
 void inspect_vertex(const Model& model, const Pose& pose, std::size_t v, VertexReport& out,
                     std::span<const glm::vec3> centres = {});
+
+// The labels of a comparison's two sides, as the inspector and the text blocks show them.
+inline constexpr std::array<const char*, 2> kComparedSides = {"yours", "reference"};
+// Adds two pipelines' numbers to a report: each one's global frame and skinning
+// frame S_j for the joint, each one's skinned position for the vertex.
+void compare_joint(JointReport& r, const std::array<RigidFrame, 2>& global, const std::array<RigidFrame, 2>& skinning);
+void compare_vertex(VertexReport& r, const std::array<glm::vec3, 2>& positions);
 
 // Text blocks, one value per line, as the inspector shows them and copies them.
 std::string format_frame(const char* title, const FrameNumbers& f);

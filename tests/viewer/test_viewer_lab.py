@@ -7,7 +7,9 @@
   non-zero on exactly the vertices that move, the printed maximum equals the maximum
   over vertices of the distance between the two pipelines' positions computed here,
   independently, and the grade the panel shows names the mistake.
-- A lesson step in lab mode shows the student's result beside the reference's."""
+- A lesson step in lab mode shows the student's result beside the reference's.
+- The inspector in lab mode: the student's numbers beside the reference's, for a joint
+  (G_1 and S_1 at 60 degrees, by hand) and for a vertex (both positions, by hand)."""
 import math
 import os
 import sys
@@ -61,6 +63,29 @@ def rotate_x(p, degrees):
     """p turned about +x (right-handed: +z towards -y), as the lab's animation turns joint 1."""
     c, s = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
     return (p[0], c * p[1] - s * p[2], s * p[1] + c * p[2])
+
+
+def parse_inspected(line):
+    """'lab inspected joint J: yours T x y z Q x y z w S x y z x y z w reference ...' as
+    (J, {side: (t, q, st, sq)}), or 'lab inspected vertex V: yours x y z reference x y z
+    distance d' as (V, {side: p}, d)."""
+    head, rest = line.split(": ", 2)[1:]
+    index = int(head.split()[-1])
+    words = rest.split()
+    if head.startswith("lab inspected joint"):
+        sides = {}
+        for side in ("yours", "reference"):
+            i = words.index(side)
+            n = [float(w) for w in words[i + 1:i + 18] if w not in ("T", "Q", "S")]
+            sides[side] = (n[0:3], n[3:7], n[7:10], n[10:14])
+        return index, sides
+    yours = [float(w) for w in words[1:4]]
+    reference = [float(w) for w in words[5:8]]
+    return index, {"yours": yours, "reference": reference}, float(words[9])
+
+
+def close(a, b, tolerance=1e-4):
+    return all(abs(x - y) <= tolerance for x, y in zip(a, b)) and len(a) == len(b)
 
 
 def expected_q18_error():
@@ -135,4 +160,35 @@ with Xvfb() as x:
     check(off_zero(image) > 0.01 * W * H / 2, "the error view shows no error")
     graded = lines.get("lab graded", [""])[-1]
     check(graded.endswith("lab graded 15 of 16: Q18 wrong_order"), f"the grade does not name the mistake: {graded!r}")
+
+    # The inspector, the panel shown: joint 1 at key 2 (turned 60 degrees about x at
+    # (0, 0, L/2)). G_1 = (R, c) in both; the reference's S_1 = G_1 B_1^-1 has
+    # translation c - R c, the mistaken B_1^-1 G_1 has c + (-c) = 0 (B_1 = (1, c)).
+    _, lines = lab_run("q18-inspect-joint", mistaken, "--question", "Q19", "--select", "joint:1")
+    check("lab inspected joint" in lines, f"no 'lab inspected joint' line: {run_lines}")
+    joint, sides = parse_inspected(lines["lab inspected joint"][-1])
+    print("inspected joint:", joint, sides)
+    c = (0.0, 0.0, LENGTH / 2)
+    q60 = [math.sin(math.radians(30)), 0.0, 0.0, math.cos(math.radians(30))]
+    rc = rotate_x(c, 60)
+    for side, skinning_t in (("yours", (0.0, 0.0, 0.0)), ("reference", tuple(a - b for a, b in zip(c, rc)))):
+        t, q, st, sq = sides[side]
+        check(joint == 1, f"inspected joint {joint}")
+        check(close(t, c) and close(q, q60), f"{side}: G_1 = {t} {q}, expected {c} {q60}")
+        check(close(st, skinning_t) and close(sq, q60), f"{side}: S_1 = {st} {sq}, expected {skinning_t} {q60}")
+
+    # A vertex of the top ring (ring 39, k = 0: p = (R, 0, L)), rigid weights on joint 1:
+    # the reference's c + R (p - c), the mistake's R p.
+    vertex = (ALONG - 1) * AROUND
+    _, lines = lab_run("q18-inspect-vertex", mistaken, "--question", "Q19", "--select", f"vertex:{vertex}")
+    check("lab inspected vertex" in lines, f"no 'lab inspected vertex' line: {run_lines}")
+    index, positions, distance = parse_inspected(lines["lab inspected vertex"][-1])
+    print("inspected vertex:", index, positions, distance)
+    p = (RADIUS, 0.0, LENGTH)
+    right = tuple(ci + ri for ci, ri in zip(c, rotate_x(tuple(pi - ci for pi, ci in zip(p, c)), 60)))
+    wrong = rotate_x(p, 60)
+    check(index == vertex, f"inspected vertex {index}")
+    check(close(positions["reference"], right), f"the reference's vertex at {positions['reference']}, expected {right}")
+    check(close(positions["yours"], wrong), f"the student's vertex at {positions['yours']}, expected {wrong}")
+    check(abs(distance - math.dist(right, wrong)) <= 1e-4, f"distance {distance}, expected {math.dist(right, wrong)}")
 print("ok")

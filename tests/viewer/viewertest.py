@@ -38,7 +38,7 @@ EVENTS = ("selected joint", "selected vertex", "selected nothing", "cancelled lo
           "closed the help",
           "closed the Open window", "text field active", "text field inactive", "view", "frame", "first frame after",
           "lab built", "lab build failed", "lab fault", "lab worker", "lab error", "lab graded", "lab grade failed",
-          "lab shader ready", "lab shader failed")
+          "lab shader ready", "lab shader failed", "lab inspected joint", "lab inspected vertex")
 SELECTION_EVENTS = ("selected joint", "selected vertex", "selected nothing")
 # The events whose line ends in one PATH (a model or file as given) or model LABEL.
 PATH_EVENTS = ("cancelled loading", "loading", "loaded", "opened", "saved", "centres of rotation ready")

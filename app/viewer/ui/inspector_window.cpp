@@ -1,7 +1,9 @@
 #include "app/viewer/ui/inspector_window.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -27,6 +29,12 @@ struct InspectorState {
   JointReport joint;
   VertexReport vertex;
   std::vector<glm::vec3> positions, normals;
+  // The lab's comparison as last printed (script_output.hpp), to print it on a change only.
+  int reported_joint = -1;
+  std::array<glm::vec3, 4> reported_translations{};
+  std::array<glm::quat, 4> reported_rotations{};
+  std::size_t reported_vertex = SIZE_MAX;
+  std::array<glm::vec3, 2> reported_positions{};
 };
 
 InspectorState& state() {
@@ -144,9 +152,77 @@ void mark_vertex(const ViewerApp& app, const VertexReport& r) {
   });
 }
 
+// skinlab --lab: the student's numbers beside the reference's for the joint (G_j and
+// S_j, from the lab's last pose), printed for scripts when they change.
+void lab_compare(const ViewerApp& app, JointReport& r) {
+  if (!app.lab() || !app.lab_drawable() || !app.lab()->compare(r)) return;
+  InspectorState& s = state();
+  const std::array<glm::vec3, 4> t = {r.compared_global[0].translation, r.compared_global[1].translation,
+                                      r.compared_skinning[0].translation, r.compared_skinning[1].translation};
+  const std::array<glm::quat, 4> q = {r.compared_global[0].rotation, r.compared_global[1].rotation,
+                                      r.compared_skinning[0].rotation, r.compared_skinning[1].rotation};
+  if (s.reported_joint != r.joint || s.reported_translations != t || s.reported_rotations != q) {
+    s.reported_joint = r.joint;
+    s.reported_translations = t;
+    s.reported_rotations = q;
+    report_lab_inspected(r);
+  }
+}
+
+void lab_joint_rows(const JointReport& r) {
+  if (!r.compared) return;
+  if (!ImGui::TreeNodeEx("yours | reference (the lab's pipelines)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (begin_table("##lab joint", 5)) {
+    char label[64];
+    for (int f = 0; f < 2; ++f) {
+      const std::array<FrameNumbers, 2>& frames = f == 0 ? r.compared_global : r.compared_skinning;
+      for (std::size_t side = 0; side < 2; ++side) {
+        ImGui::TableNextRow();
+        std::snprintf(label, sizeof label, "%s %s q", kComparedSides[side], f == 0 ? "G_j" : "S_j");
+        text_cell(label);
+        const glm::quat& rq = frames[side].rotation;
+        for (const float c : {rq.x, rq.y, rq.z, rq.w}) number_cell(c);
+        std::snprintf(label, sizeof label, "%s %s t", kComparedSides[side], f == 0 ? "G_j" : "S_j");
+        vector_row(label, frames[side].translation);
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Text("|G_j t yours − reference| %.3g",
+              glm::length(r.compared_global[0].translation - r.compared_global[1].translation));
+  check_text_fits(kCut);
+  ImGui::TreePop();
+}
+
+// The same for the vertex: both pipelines' CPU-skinned positions and their distance.
+void lab_compare(const ViewerApp& app, VertexReport& r) {
+  if (!app.lab() || !app.lab_drawable() || !app.lab()->compare(r)) return;
+  InspectorState& s = state();
+  if (s.reported_vertex != r.vertex || s.reported_positions != r.compared_positions) {
+    s.reported_vertex = r.vertex;
+    s.reported_positions = r.compared_positions;
+    report_lab_inspected(r);
+  }
+}
+
+void lab_vertex_rows(const VertexReport& r) {
+  if (!r.compared) return;
+  if (begin_table("##lab vertex", 4)) {
+    char label[64];
+    for (std::size_t side = 0; side < 2; ++side) {
+      std::snprintf(label, sizeof label, "%s (the lab's)", kComparedSides[side]);
+      vector_row(label, r.compared_positions[side]);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Text("|yours − reference| %.3g", r.compared_distance);
+  check_text_fits(kCut);
+}
+
 void joint_body(ViewerApp& app, const Model& m) {
   JointReport& r = state().joint;
   inspect_joint(m, app.pose(), app.selection().index, r);
+  lab_compare(app, r);
   mark_joint(app, app.pose().global[static_cast<std::size_t>(r.joint)]);
   ImGui::Text("joint %d  %s", r.joint, r.name.c_str());
   if (r.parent >= 0)
@@ -170,6 +246,7 @@ void joint_body(ViewerApp& app, const Model& m) {
     ImGui::EndTable();
   }
   if (std::fabs(r.skinning_scale - 1.0f) > 1e-6f) ImGui::Text("uniform scale %.6g", r.skinning_scale);
+  lab_joint_rows(r);
 }
 
 void vertex_body(ViewerApp& app, const Model& m) {
@@ -198,6 +275,7 @@ void vertex_body(ViewerApp& app, const Model& m) {
       gpu_error = e.what();
     }
   }
+  lab_compare(app, r);
   mark_vertex(app, r);
   ImGui::Text("vertex %zu", v);
   if (ImGui::Button("copy to clipboard")) ImGui::SetClipboardText(format_vertex(r).c_str());
@@ -252,6 +330,7 @@ void vertex_body(ViewerApp& app, const Model& m) {
   }
   if (unavailable) ImGui::TextUnformatted("dqs, cor: not available, the joints are not rigid");
   if (!gpu_error.empty()) ImGui::TextWrapped("GPU read-back: %s", gpu_error.c_str());
+  lab_vertex_rows(r);
 }
 
 // The window's place and size as drawn, in a line for scripts when they changed

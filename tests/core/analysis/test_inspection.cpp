@@ -126,3 +126,37 @@ TEST_CASE("a vertex's report: one position per method, and its text a block per 
   CHECK(no_centres.substr(no_centres.find("LBS")) ==
         "LBS  sum w_j S_j p0 " + lbs + "\n" + "DQS  CPU " + text_of(r.methods[SkinningMethod::dual_quaternion].cpu) + "\n");
 }
+
+TEST_CASE("inspection: two pipelines' numbers side by side, and cleared by the next report", "[inspection]") {
+  const Model model = make_cylinder(CylinderParams{});
+  Pose pose;
+  evaluate_bind_pose(model, pose);
+  JointReport joint = inspect_joint(model, pose, 1);
+  REQUIRE_FALSE(joint.compared);
+  // Yours: a quarter turn about z at (1, 2, 3); the reference: the identity at (1, 2, 4).
+  const RigidFrame yours{glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1)), {1, 2, 3}};
+  const RigidFrame reference{glm::quat(1, 0, 0, 0), {1, 2, 4}};
+  compare_joint(joint, {yours, reference}, {reference, yours});
+  REQUIRE(joint.compared);
+  CHECK(joint.compared_global[0].angle_degrees == Approx(90.0f));
+  CHECK(joint.compared_global[0].axis.z == Approx(1.0f));
+  CHECK(joint.compared_global[1].translation.z == 4.0f);
+  CHECK(joint.compared_skinning[0].translation.z == 4.0f);
+  CHECK(joint.compared_skinning[1].angle_degrees == Approx(90.0f));
+  const std::string joint_text = format_joint(joint);
+  CHECK(joint_text.find("yours: global G_j\n  quaternion (x, y, z, w) (0.0000, 0.0000, 0.7071, 0.7071)") !=
+        std::string::npos);
+  CHECK(joint_text.find("reference: skinning S_j\n  quaternion (x, y, z, w) (0.0000, 0.0000, 0.7071, 0.7071)") !=
+        std::string::npos);
+  inspect_joint(model, pose, 1, joint);
+  CHECK_FALSE(joint.compared);
+
+  VertexReport vertex = inspect_vertex(model, pose, 0);
+  compare_vertex(vertex, {glm::vec3(1, 2, 3), glm::vec3(4, 6, 3)});  // 3-4-5 apart
+  CHECK(vertex.compared_distance == Approx(5.0f));
+  const std::string vertex_text = format_vertex(vertex);
+  CHECK(vertex_text.find("yours  skinned (1.0000, 2.0000, 3.0000)\nreference  skinned (4.0000, 6.0000, 3.0000)\n"
+                         "|yours - reference| 5\n") != std::string::npos);
+  inspect_vertex(model, pose, 0, vertex);
+  CHECK_FALSE(vertex.compared);
+}
