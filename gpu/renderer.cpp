@@ -174,15 +174,10 @@ void Renderer::draw_model_deformed(RenderModel& rm, const Pose& pose, std::span<
   draw(rm, pose, positions.data(), normals.data(), placement);
 }
 
-void Renderer::draw_skeleton(RenderModel& rm, const Pose& pose, const glm::mat4& placement) {
+void Renderer::draw_bones(RenderModel& rm, std::span<const glm::vec3> ends, const glm::mat4& placement) {
   Impl& m = *impl_;
-  if (!m.in_frame) throw Error("Renderer::draw_skeleton outside begin_frame/end_frame");
-  check_pose(rm, pose);
-  DisplayOptions d = m.frame.display;
-  d.skeleton = true;
-  d.joint_axes = d.bind_ghost = false;
-  m.overlay().draw(*rm.model_, pose, placement, d, 0.06f * rm.motion_bounds().diagonal(), rm.overlay_vertices_,
-                   m.scene.view_projection, m.frame.size);
+  if (!m.in_frame) throw Error("Renderer::draw_bones outside begin_frame/end_frame");
+  m.overlay().draw_bones(ends, placement, rm.overlay_vertices_, m.scene.view_projection, m.frame.size);
   glBindVertexArray(0);
 }
 

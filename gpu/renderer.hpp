@@ -140,10 +140,10 @@ class Renderer {
   // `pose` still places the skeleton overlay. Ignores display.skinning.
   void draw_model_deformed(RenderModel& model, const Pose& pose, std::span<const glm::vec3> positions,
                            std::span<const glm::vec3> normals, const glm::mat4& placement = glm::mat4(1.0f));
-  // The skeleton of `model` in `pose` alone (bones and joints, as display.skeleton
-  // draws them), over what this frame drew: a second skeleton in a view (the lab's
-  // student's over the reference's).
-  void draw_skeleton(RenderModel& model, const Pose& pose, const glm::mat4& placement = glm::mat4(1.0f));
+  // Bones given by their ends, two points each (the lab's extract_bones, Q11), drawn
+  // as display.skeleton draws bones, over what this frame drew: a second skeleton in
+  // a view (the lab's student's over the reference's).
+  void draw_bones(RenderModel& model, std::span<const glm::vec3> ends, const glm::mat4& placement = glm::mat4(1.0f));
   // Replaces `model`'s weights on the GPU (MeshBuffers::update_weights): for a
   // model drawn by draw_model_deformed alone, whose weights then only colour it
   // (the lab's error view: a value per vertex as joint 0's weight, the heat map).

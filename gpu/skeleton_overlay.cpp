@@ -20,7 +20,8 @@ class OverlayWriter {
  public:
   OverlayWriter(float* out, const glm::mat4& placement) : start_(out), out_(out), placement_(placement) {}
 
-  glm::vec3 world(const RigidFrame& f) const { return glm::vec3(placement_ * glm::vec4(f.translation, 1.0f)); }
+  glm::vec3 world(const glm::vec3& p) const { return glm::vec3(placement_ * glm::vec4(p, 1.0f)); }
+  glm::vec3 world(const RigidFrame& f) const { return world(f.translation); }
   void vertex(const glm::vec3& p, const glm::vec4& c) {
     out_[0] = p.x, out_[1] = p.y, out_[2] = p.z;
     out_[3] = c.r, out_[4] = c.g, out_[5] = c.b, out_[6] = c.a;
@@ -116,9 +117,23 @@ void SkeletonOverlay::draw(const Model& model, const Pose& pose, const glm::mat4
       if (d.bind_ghost) out.vertex(out.world(model.bind_global[j]), kBindGhostColour);
       if (d.skeleton) out.vertex(out.world(pose.global[j]), parents[j] < 0 ? kRootJointColour : kJointColour);
     }
-  const std::size_t total_floats = out.floats();
-  upload(scratch, total_floats);
+  submit(scratch, line_floats, out.floats(), view_projection, viewport);
+}
 
+void SkeletonOverlay::draw_bones(std::span<const glm::vec3> ends, const glm::mat4& placement,
+                                 std::vector<float>& scratch, const glm::mat4& view_projection, glm::ivec2 viewport) {
+  // Each pair's two line vertices and two joint points.
+  const std::size_t pairs = std::min(ends.size() / 2, scratch.size() / (4 * kOverlayFloats));
+  OverlayWriter out(scratch.data(), placement);
+  for (std::size_t i = 0; i < 2 * pairs; ++i) out.vertex(out.world(ends[i]), kBoneColour);
+  const std::size_t line_floats = out.floats();
+  for (std::size_t i = 0; i < 2 * pairs; ++i) out.vertex(out.world(ends[i]), kJointColour);
+  submit(scratch, line_floats, out.floats(), view_projection, viewport);
+}
+
+void SkeletonOverlay::submit(const std::vector<float>& scratch, std::size_t line_floats, std::size_t total_floats, const glm::mat4& view_projection,
+                             glm::ivec2 viewport) {
+  upload(scratch, total_floats);
   const float scale = std::max(1.0f, static_cast<float>(viewport.y) / 600.0f);
   glDisable(GL_DEPTH_TEST);
   glBindVertexArray(vao_.get());

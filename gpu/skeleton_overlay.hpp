@@ -5,6 +5,7 @@
 // caller's scratch array sized once per model (floats_for), so drawing allocates
 // nothing; the one vertex buffer grows only for a larger model.
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -29,9 +30,16 @@ class SkeletonOverlay {
   // placed by `placement`; axes `axis_length` long; `viewport` in pixels.
   void draw(const Model& model, const Pose& pose, const glm::mat4& placement, const DisplayOptions& display,
             float axis_length, std::vector<float>& scratch, const glm::mat4& view_projection, glm::ivec2 viewport);
+  // Bones given as their ends, two points each (the lab's extract_bones, Q11), with
+  // a joint at each end, as draw's skeleton looks; the pairs that fit `scratch`.
+  void draw_bones(std::span<const glm::vec3> ends, const glm::mat4& placement, std::vector<float>& scratch,
+                  const glm::mat4& view_projection, glm::ivec2 viewport);
 
  private:
   void upload(const std::vector<float>& scratch, std::size_t floats);
+  // The lines and the points written into `scratch`, drawn.
+  void submit(const std::vector<float>& scratch, std::size_t line_floats, std::size_t total_floats, const glm::mat4& view_projection,
+              glm::ivec2 viewport);
   ShaderProgram lines_;   // overlay.vert + overlay_line.geom + overlay_line.frag
   GLint lines_view_projection_ = -1, lines_viewport_ = -1, lines_width_ = -1;
   ShaderProgram points_;  // overlay.vert + overlay_point.frag

@@ -391,8 +391,15 @@ void ViewerApp::render(glm::ivec2 size) {
 }
 
 void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* model, int lab_side) {
-  renderer_->begin_frame(frame);
-  if (lab_side >= 0 && render_model_ && lab_drawable()) {
+  const bool lab_view = lab_side >= 0 && render_model_ && lab_drawable();
+  // Where the student's bones (their extract_bones, Q11) are not the reference's,
+  // the student's half draws theirs in place of the skeleton of its frames, and the
+  // reference's half draws them over its own.
+  const bool own_bones = lab_view && frame.display.skeleton && lab_bones_differ_;
+  gpu::FrameSettings shown = frame;
+  if (own_bones && lab_side == 0) shown.display.skeleton = false;
+  renderer_->begin_frame(shown);
+  if (lab_view) {
     const LabSide& side = lab_sides_[static_cast<std::size_t>(lab_side)];
     const lab_host::LabPose& answer = *lab_->pose();
     // The student's half on the GPU path: what the student's shader computed, when there is one.
@@ -402,9 +409,7 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* mod
     const std::vector<glm::vec3>& normals = gpu_path ? lab_gpu_normals_ : side.normals;
     const bool error_view = lab_side == 0 && settings_.lab_error_view && lab_error_model_;
     renderer_->draw_model_deformed(error_view ? *lab_error_model_ : *render_model_, side.pose, positions, normals);
-    // The student's skeleton over the reference's, where a joint is elsewhere.
-    if (lab_side == 1 && frame.display.skeleton && lab_skeletons_differ_)
-      renderer_->draw_skeleton(*render_model_, lab_sides_[0].pose);
+    if (own_bones) renderer_->draw_bones(*render_model_, answer.student.bones);
     renderer_->end_frame();
     return;
   }
@@ -525,10 +530,9 @@ void ViewerApp::take_lab_pose() {
     for (std::size_t j = 0; j < answer.global.size(); ++j) side.pose.global[j] = {answer.global[j].rotation, answer.global[j].translation};
     side.normals = compute_vertex_normals(answer.positions, m.mesh.indices);  // the sheet's fill_normal after skinning
   }
-  lab_skeletons_differ_ = false;
-  for (std::size_t j = 0; j < p.student.global.size(); ++j)
-    lab_skeletons_differ_ = lab_skeletons_differ_ || glm::length(p.student.global[j].translation -
-                                                                 p.reference.global[j].translation) > lab_->rounding();
+  lab_bones_differ_ = p.student.bones.size() != p.reference.bones.size();
+  for (std::size_t b = 0; b < p.student.bones.size() && !lab_bones_differ_; ++b)
+    lab_bones_differ_ = glm::length(p.student.bones[b] - p.reference.bones[b]) > lab_->rounding();
   // The GPU path: the student's skinning.vert over the student's mesh, with the student's S_j.
   lab_gpu_drawn_ = false;
   if (lab_program_ && lab_student_buffers_ && settings_.display.skinning == gpu::Skinning::gpu &&

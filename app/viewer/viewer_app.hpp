@@ -335,7 +335,7 @@ class ViewerApp {
   std::vector<glm::vec3> lab_gpu_positions_, lab_gpu_normals_;
   std::vector<glm::mat4> lab_matrices_;
   bool lab_gpu_drawn_ = false;  // lab_gpu_* hold the last pose's
-  bool lab_skeletons_differ_ = false;  // a joint of the student's is not where the reference's is
+  bool lab_bones_differ_ = false;  // the student's extract_bones is not the reference's (beyond rounding)
   void take_lab_shader();
   void take_lab_scene(float aspect);
   void take_lab_pose();

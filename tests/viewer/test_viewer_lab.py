@@ -8,13 +8,17 @@
   over vertices of the distance between the two pipelines' positions computed here,
   independently, and the grade the panel shows names the mistake.
 - A lesson step in lab mode shows the student's result beside the reference's.
+- The student's skeleton from their own extract_bones (Q11): with bones from the origin
+  to each joint, the student's half draws those bones and the reference's half draws
+  them over its own: both halves differ from the solution's by bone-coloured pixels only,
+  and with the solution the two halves are the same picture, skeleton and all.
 - The inspector in lab mode: the student's numbers beside the reference's, for a joint
   (G_1 and S_1 at 60 degrees, by hand) and for a vertex (both positions, by hand)."""
 import math
 import os
 import sys
 
-from viewertest import Xvfb, check, count_differing, event_of, parse_lab_error, read_png, run, tmpdir
+from viewertest import Xvfb, check, count_differing, differ, event_of, parse_lab_error, read_png, run, tmpdir
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "lab"))
 import labtest  # noqa: E402
@@ -191,4 +195,38 @@ with Xvfb() as x:
     check(close(positions["reference"], right), f"the reference's vertex at {positions['reference']}, expected {right}")
     check(close(positions["yours"], wrong), f"the student's vertex at {positions['yours']}, expected {wrong}")
     check(abs(distance - math.dist(right, wrong)) <= 1e-4, f"distance {distance}, expected {math.dist(right, wrong)}")
+
+    # The student's own bones (Q11): each bone from the origin instead of from the parent.
+    # At key 2 the bone to joint 2 is then off the bent tube's axis.
+    bones_view = ("--frame", "2", "--weights", "rigid", "--split", "--show", "mesh,skeleton")
+    solution_bones, _ = lab_run("solution-bones", labtest.SOLUTION, *bones_view)
+    left, right = halves(solution_bones)
+    # The solution's joints are a rounding (a few 1e-6) from the reference's: a pixel or two
+    # on a line's antialiased edge may flip, no more.
+    differing = count_differing(left, right)
+    check(differing <= 3, f"with the skeleton, the solution's half and the reference's differ on {differing} pixels")
+    wrong_bones = labtest.copy_lab(labtest.SOLUTION, "q11-from-origin")
+    labtest.replace_in(os.path.join(wrong_bones, "skeleton.cpp"),
+                       "bones.push_back(global[static_cast<std::size_t>(p)].translation);",
+                       "bones.push_back(glm::vec3(0.0f));")
+    image, lines = lab_run("q11-from-origin", wrong_bones, *bones_view)
+    e = parse_lab_error(lines["lab error"][-1])
+    check(e.above == 0, f"a mistake in extract_bones moved the surface: {e}")
+
+    def overlay_coloured(pixel):
+        """The overlay's colours (palette.hpp): its bone yellow (1, 0.86, 0.32) down to its dark
+        antialiased edge, its joints' white, the root's red (1, 0.45, 0.3); the clay and the
+        background are greys, blue and red within 25 of each other."""
+        r, g, b = pixel[:3]
+        return (r - b > 25 and g - b > 20) or min(r, g, b) > 200 or (r > g + 30 and r > 80)
+
+    for name, mine, theirs in (("student's", halves(image)[0], left), ("reference's", halves(image)[1], right)):
+        w, h, rows = mine
+        differing = [(x, y) for y in range(h) for x in range(w) if differ(rows[y][x], theirs[2][y][x], 8)]
+        check(len(differing) > 20, f"the {name} half does not show the student's bones ({len(differing)} pixels)")
+        # Bone pixels drawn where the solution's had none, or the solution's bone gone (the
+        # student's half): either picture's pixel there is the overlay's.
+        unexplained = [(x, y) for x, y in differing if not (overlay_coloured(rows[y][x]) or overlay_coloured(theirs[2][y][x]))]
+        check(len(unexplained) <= 0.02 * len(differing),
+              f"the {name} half differs from the solution's beyond the bones: {len(unexplained)} of {len(differing)}")
 print("ok")
