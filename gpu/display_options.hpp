@@ -16,6 +16,8 @@ enum class Colouring {
   shaded,   // lit; textured when `texture` is on and the model has a texture
   weights,  // each joint's colour (palette.hpp) blended by the vertex's weights
   heatmap,  // the weight of joint `heat_joint` alone, on the heat ramp
+  given,    // a colour per vertex in its first three weights' slots (r, g, b): for a model
+            // drawn by Renderer::draw_model_deformed alone (the lab's student's weight_colour, Q25)
 };
 
 struct DisplayOptions {

@@ -22,6 +22,7 @@ int colouring_of(const DisplayOptions& d) {
   switch (d.colouring) {
     case Colouring::weights: return colouring_mode::weights;
     case Colouring::heatmap: return colouring_mode::heatmap;
+    case Colouring::given: return colouring_mode::given;
     case Colouring::shaded: break;
   }
   return colouring_mode::shaded;

@@ -53,7 +53,7 @@ inline constexpr const char* kNames[] = {SKINLAB_OVERLAY_ATTRIBUTES(SKINLAB_NAME
 }  // namespace overlay_attribute
 
 // mesh.frag's u_colouring.
-#define SKINLAB_COLOURING_MODES(X) X(shaded) X(weights) X(heatmap) X(flat)
+#define SKINLAB_COLOURING_MODES(X) X(shaded) X(weights) X(heatmap) X(flat) X(given)
 namespace colouring_mode {
 enum : int { SKINLAB_COLOURING_MODES(SKINLAB_ENUMERATOR) };
 inline constexpr const char* kNames[] = {SKINLAB_COLOURING_MODES(SKINLAB_NAME)};

@@ -7,7 +7,7 @@ in vec2 v_uv;
 in vec3 v_weight_colour;
 in float v_heat;
 
-uniform int U_COLOURING;  // COLOURING_SHADED, _WEIGHTS, _HEATMAP, or _FLAT (U_FLAT_COLOUR)
+uniform int U_COLOURING;  // COLOURING_SHADED, _WEIGHTS, _HEATMAP, _FLAT (U_FLAT_COLOUR) or _GIVEN
 uniform int U_TEXTURED;
 uniform sampler2D U_TEXTURE;
 uniform vec4 U_FLAT_COLOUR;
@@ -43,7 +43,7 @@ void main() {
   if (dot(n, view) < 0.0) n = -n;
 
   vec3 base;
-  if (U_COLOURING == COLOURING_WEIGHTS) base = v_weight_colour;
+  if (U_COLOURING == COLOURING_WEIGHTS || U_COLOURING == COLOURING_GIVEN) base = v_weight_colour;
   else if (U_COLOURING == COLOURING_HEATMAP) base = heat_colour(v_heat);
   else if (U_TEXTURED == 1) base = texture(U_TEXTURE, v_uv).rgb * U_TEXTURE_TINT;
   else base = U_BASE_COLOUR;

@@ -20,6 +20,7 @@ layout(location = A_WEIGHTS_B) in WEIGHTS_B_TYPE a_weights_b;
 uniform mat4 U_PLACEMENT;        // model to world (rigid or uniformly scaled)
 uniform mat4 U_VIEW_PROJECTION;
 uniform int U_HEAT_JOINT;
+uniform int U_COLOURING;  // COLOURING_GIVEN: the weights' first three slots are the colour
 
 #ifdef SKINNING
 // The method's: p0 and n0 moved by the (joint, weight) pairs, the weights summing to 1.
@@ -73,7 +74,7 @@ void main() {
     colour += weights[i] * joint_colour(joints[i]);
     if (joints[i] == U_HEAT_JOINT) heat += weights[i];
   }
-  v_weight_colour = colour;
+  v_weight_colour = U_COLOURING == COLOURING_GIVEN ? vec3(weights[0], weights[1], weights[2]) : colour;
   v_heat = heat;
   v_uv = a_uv;
 

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "app/viewer/script_output.hpp"
+#include "gpu/palette.hpp"
 #include "lab/host/lab_library.hpp"
 #include "lab/host/lab_shader.hpp"
 #include "lab/reference/lab_types.hpp"
@@ -247,7 +248,8 @@ SceneRequest lab_scene_request(const CylinderParams& p) {
           .length = p.length,
           .samples_around = p.samples_around,
           .samples_along = p.samples_along,
-          .rigid_weights = p.weights == CylinderWeights::rigid};
+          .rigid_weights = p.weights == CylinderWeights::rigid,
+          .joint_colours = {gpu::joint_colour(0), gpu::joint_colour(1), gpu::joint_colour(2)}};
 }
 
 Model lab_scene_model(const LabScene& scene, const CylinderParams& params) {

@@ -128,7 +128,8 @@ class LabSession {
 };
 
 // What the lab is asked for the cylinder of `params`: its size and samples, rigid
-// weights (Q16) when they are rigid, else linear (Q20; the lab has no smooth band).
+// weights (Q16) when they are rigid, else linear (Q20; the lab has no smooth band),
+// and the weights view's joint colours (Q25's weight_colour blends them).
 lab_host::SceneRequest lab_scene_request(const CylinderParams& params);
 
 // The viewer's model for a lab scene: the project's cylinder for `params` (its

@@ -256,6 +256,7 @@ void ViewerApp::replace_current_model(int index, float aspect, const std::functi
   player_.reset();
   render_model_.reset();  // both refer to the model about to be replaced
   lab_error_model_.reset();
+  lab_colour_model_.reset();
   replace(slot);
   select(index, aspect);
   camera_ = kept;
@@ -398,6 +399,10 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* mod
   const bool own_bones = lab_view && frame.display.skeleton && lab_bones_differ_;
   gpu::FrameSettings shown = frame;
   if (own_bones && lab_side == 0) shown.display.skeleton = false;
+  // The student's weights view: the colours of their weight_colour (Q25).
+  const bool own_colours = lab_view && lab_side == 0 && frame.display.colouring == gpu::Colouring::weights &&
+                           lab_colour_model_ && !settings_.lab_error_view;
+  if (own_colours) shown.display.colouring = gpu::Colouring::given;
   renderer_->begin_frame(shown);
   if (lab_view) {
     const LabSide& side = lab_sides_[static_cast<std::size_t>(lab_side)];
@@ -408,7 +413,8 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* mod
         gpu_path ? lab_gpu_positions_ : lab_side == 0 ? answer.student.positions : answer.reference.positions;
     const std::vector<glm::vec3>& normals = gpu_path ? lab_gpu_normals_ : side.normals;
     const bool error_view = lab_side == 0 && settings_.lab_error_view && lab_error_model_;
-    renderer_->draw_model_deformed(error_view ? *lab_error_model_ : *render_model_, side.pose, positions, normals);
+    gpu::RenderModel& drawn = error_view ? *lab_error_model_ : own_colours ? *lab_colour_model_ : *render_model_;
+    renderer_->draw_model_deformed(drawn, side.pose, positions, normals);
     if (own_bones) renderer_->draw_bones(*render_model_, answer.student.bones);
     renderer_->end_frame();
     return;
@@ -495,6 +501,15 @@ void ViewerApp::take_lab_scene(float aspect) {
     }
     lab_error_model_ = renderer_->upload(render_model_->model(), ModelTextures{});
     lab_heat_.resize(render_model_->model().mesh.vertex_count());
+    lab_colour_model_.reset();
+    if (scene.student.colours.size() == render_model_->model().mesh.vertex_count()) {
+      lab_colour_model_ = renderer_->upload(render_model_->model(), ModelTextures{});
+      SkinWeights colours;
+      colours.resize(scene.student.colours.size());
+      for (std::size_t v = 0; v < scene.student.colours.size(); ++v)
+        for (int c = 0; c < 3; ++c) colours.weights[v * kMaxInfluences + static_cast<std::size_t>(c)] = scene.student.colours[v][c];
+      renderer_->replace_weights(*lab_colour_model_, colours);
+    }
   }
 }
 

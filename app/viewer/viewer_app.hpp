@@ -326,6 +326,9 @@ class ViewerApp {
   std::array<LabSide, 2> lab_sides_;  // [0] the student's, [1] the reference's
   std::optional<gpu::RenderModel> lab_error_model_;  // the model again, its weights the errors' colours
   SkinWeights lab_heat_;
+  // The model again, its weights' first three slots the student's weight_colour of
+  // each vertex (Q25; Colouring::given): the weights view of the student's half.
+  std::optional<gpu::RenderModel> lab_colour_model_;
   // The GPU path's: the student's program, the student's mesh and weights, the
   // positions and normals its transform feedback read back for the last pose.
   std::optional<gpu::ShaderProgram> lab_program_;

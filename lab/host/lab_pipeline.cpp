@@ -168,6 +168,9 @@ LabScene::Side scene_side(const LabFunctions& f, const SceneRequest& r, const ::
                 count_text(s.mesh.weights.size(), "weights", s.mesh.positions.size()) +
                     " vertices, or a joint out of 0..2"))
     s.mesh.weights = (r.rigid_weights ? ref.rigid_weights : ref.linear_weights)(s.mesh, r.length);
+  const std::vector<glm::vec3> joint_colours(r.joint_colours.begin(), r.joint_colours.end());
+  s.colours.resize(s.mesh.weights.size());
+  for (std::size_t v = 0; v < s.colours.size(); ++v) s.colours[v] = f.weight_colour(s.mesh.weights[v], joint_colours);
   return s;
 }
 
@@ -281,6 +284,7 @@ void write_side(WireWriter& out, const LabScene::Side& s) {
   out.array(s.mesh.positions);
   out.array(s.mesh.triangles);
   out.array(s.mesh.weights);
+  out.array(s.colours);
   out.array(s.bind_local);
   out.array(s.parents);
   out.array(s.animation);
@@ -290,6 +294,7 @@ void read_side(WireReader& in, LabScene::Side& s) {
   in.array(s.mesh.positions);
   in.array(s.mesh.triangles);
   in.array(s.mesh.weights);
+  in.array(s.colours);
   in.array(s.bind_local);
   in.array(s.parents);
   in.array(s.animation);

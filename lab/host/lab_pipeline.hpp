@@ -56,6 +56,8 @@ struct SceneRequest {
   float radius = 4.0f, length = 50.0f;
   std::int32_t samples_around = 40, samples_along = 40;
   bool rigid_weights = false;  // Q16's weights, else Q20's linear ones
+  // Each joint's colour for weight_colour (Q25): the viewer's palette (gpu/palette.hpp).
+  std::array<glm::vec3, 3> joint_colours{};
 };
 
 // Both pipelines' inputs. The reference runs on the student's mesh where Q3 is
@@ -63,6 +65,7 @@ struct SceneRequest {
 struct LabScene {
   struct Side {
     ::lab::mesh_skinned mesh;  // with its weights
+    std::vector<glm::vec3> colours;  // weight_colour of each vertex's weights (Q25)
     ::lab::skeleton_geometry bind_local;
     ::lab::skeleton_parent_id parents;
     ::lab::skeleton_animation animation;

@@ -12,6 +12,9 @@
   to each joint, the student's half draws those bones and the reference's half draws
   them over its own: both halves differ from the solution's by bone-coloured pixels only,
   and with the solution the two halves are the same picture, skeleton and all.
+- The weights view in lab mode colours the student's half by their weight_colour (Q25):
+  the solution's halves are the same picture; one that answers pure green paints its
+  whole half green and leaves the reference's half as the solution's.
 - The inspector in lab mode: the student's numbers beside the reference's, for a joint
   (G_1 and S_1 at 60 degrees, by hand) and for a vertex (both positions, by hand)."""
 import math
@@ -229,4 +232,26 @@ with Xvfb() as x:
         unexplained = [(x, y) for x, y in differing if not (overlay_coloured(rows[y][x]) or overlay_coloured(theirs[2][y][x]))]
         check(len(unexplained) <= 0.02 * len(differing),
               f"the {name} half differs from the solution's beyond the bones: {len(unexplained)} of {len(differing)}")
+
+    # The weights view (Q25): the student's weight_colour colours their half.
+    colours_view = ("--frame", "2", "--weights", "rigid", "--split", "--show", "mesh,weights")
+    solution_colours, _ = lab_run("solution-colours", labtest.SOLUTION, *colours_view)
+    left, right = halves(solution_colours)
+    check(count_differing(left, right) == 0, "the weights view: the solution's half and the reference's differ")
+    green = labtest.copy_lab(labtest.SOLUTION, "q25-green")
+    labtest.replace_in(os.path.join(green, "skinning.cpp"),
+                       "  glm::vec3 colour(0.0f);\n  for (const joint_weight& influence : weights.influences)\n"
+                       "    colour += influence.weight * joint_colours[static_cast<std::size_t>(influence.joint)];\n"
+                       "  return colour;",
+                       "  (void)weights;\n  (void)joint_colours;\n  return glm::vec3(0.0f, 1.0f, 0.0f);")
+    image, lines = lab_run("q25-green", green, *colours_view)
+    check("lab fault" not in lines, f"a green weight_colour faulted: {lines.get('lab fault')}")
+    mine, theirs = halves(image)
+    check(count_differing(theirs, right) == 0, "a student's weight_colour changed the reference's half")
+    background = left[2][2][0]
+    model = [p for row in mine[2] for p in row if differ(p, background, 8)]
+    greens = [p for p in model if p[1] > p[0] + 20 and p[1] > p[2] + 20]
+    print("green weight_colour:", len(greens), "green of", len(model), "model pixels")
+    check(len(model) > 0.02 * W * H / 2, "the student's half shows no model")
+    check(len(greens) >= 0.95 * len(model), f"only {len(greens)} of {len(model)} model pixels are the student's green")
 print("ok")
