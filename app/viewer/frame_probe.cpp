@@ -44,7 +44,7 @@ void FrameProbe::lap_scene(double skinning_seconds, const char* first_frame_step
 
 void FrameProbe::frame_work_done() {
   allocations_last_frame_ = allocations_() - allocations_before_;
-  if (frames_ > 0 && 2 * frame_ >= frames_) steady_allocations_ += allocations_last_frame_;
+  if (frames_ > 0 && 2 * (frame_ - counted_from_) >= frames_) steady_allocations_ += allocations_last_frame_;
 }
 
 void FrameProbe::end_frame(const gpu::OrbitCamera& camera) {

@@ -44,6 +44,12 @@ class FrameProbe {
   // After the swap: the first frame's line (--frames), the view matrix when `camera`
   // moved and the frame's line (--print-frames).
   void end_frame(const gpu::OrbitCamera& camera);
+  // The --frames N run's frames count from `frame` (the lab's first answers come some
+  // frames in: skinlab --lab), its steady half then the last N / 2 from there.
+  void count_frames_from(int frame) {
+    counted_from_ = frame;
+    steady_allocations_ = 0;
+  }
   // Whether `frame` is the last of a --frames N run.
   bool ends_run(int frame) const { return frames_ > 0 && frame + 1 >= frames_; }
   // --min-frame-ms N: sleeps until the frame begun last has lasted N ms.
@@ -54,7 +60,8 @@ class FrameProbe {
   const FrameBreakdown& breakdown() const { return breakdown_; }
   // The C++ heap allocations of the last frame's own work (the panel's developer section).
   std::uint64_t allocations_last_frame() const { return allocations_last_frame_; }
-  // Their sum over the second half of a --frames run (frames N / 2 to N - 1).
+  // Their sum over the second half of a --frames run (frames N / 2 to N - 1, from
+  // count_frames_from's).
   std::uint64_t steady_allocations() const { return steady_allocations_; }
 
  private:
@@ -64,7 +71,7 @@ class FrameProbe {
   AllocationCount allocations_;
   Clock clock_;
   FrameBreakdown breakdown_;
-  int frame_ = -1;
+  int frame_ = -1, counted_from_ = 0;
   double frame_start_ = 0.0, lap_start_ = 0.0;
   std::uint64_t allocations_before_ = 0, allocations_last_frame_ = 0, steady_allocations_ = 0;
   glm::mat4 printed_view_{0.0f};  // the last view matrix printed (none yet: no view is 0)

@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <tuple>
 
+#include <sys/inotify.h>
+#include <unistd.h>
+
 namespace fs = std::filesystem;
 
 namespace skinlab::viewer {
@@ -61,15 +64,51 @@ std::vector<std::string> LabBuildWatch::output() const {
   return output_;
 }
 
+namespace {
+
+// The folder's changes as inotify reports them: the folder is looked at again only
+// after one (listing it allocates, and the viewer's steady frames allocate nothing).
+// Without inotify, every time.
+class FolderEvents {
+ public:
+  explicit FolderEvents(const std::string& dir) : fd_(inotify_init1(IN_NONBLOCK | IN_CLOEXEC)) {
+    if (fd_ >= 0 && inotify_add_watch(fd_, dir.c_str(), IN_CLOSE_WRITE | IN_MODIFY | IN_CREATE | IN_DELETE |
+                                                            IN_MOVED_TO | IN_MOVED_FROM | IN_ATTRIB) < 0) {
+      ::close(fd_);
+      fd_ = -1;
+    }
+  }
+  ~FolderEvents() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FolderEvents(const FolderEvents&) = delete;
+  FolderEvents& operator=(const FolderEvents&) = delete;
+  // Whether something may have changed since the last call (the events read and dropped).
+  bool changed() {
+    if (fd_ < 0) return true;
+    bool any = false;
+    alignas(inotify_event) char events[4096];
+    while (::read(fd_, events, sizeof events) > 0) any = true;
+    return any;
+  }
+
+ private:
+  int fd_;
+};
+
+}  // namespace
+
 void LabBuildWatch::run() {
   Stamp built_from;
   bool first = true;
+  FolderEvents events(dir_);
   for (;;) {
     {
       std::unique_lock lock(mutex_);
       if (!first) wake_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stop_; });
       if (stop_) return;
     }
+    if (!first && !events.changed()) continue;
     Stamp now = stamp_of(dir_);
     if (!first && now == built_from) continue;
     first = false;

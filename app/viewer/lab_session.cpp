@@ -69,7 +69,7 @@ std::optional<LabSession::ShaderTrial> LabSession::take_shader_trial() {
 // shader to try, else the pose.
 void LabSession::send_next() {
   if (!worker_ || in_flight_ || worker_->ended()) return;
-  WireWriter out;
+  WireWriter out(std::move(request_));
   if (!scene_wanted_ && scene_sent_ && shader_wanted_) {
     out.pod(kShaderRequest);
     out.pod(static_cast<std::int32_t>(scene_ ? scene_->reference.parents.size() : 3));
@@ -89,9 +89,11 @@ void LabSession::send_next() {
     out.pod(PoseRequest{pose_wanted_});
     pose_sent_ = pose_wanted_;
   } else {
+    request_ = out.take();
     return;
   }
-  in_flight_ = worker_->send(out.take());
+  request_ = out.take();
+  in_flight_ = worker_->send(request_);
 }
 
 void LabSession::poll() {
@@ -128,10 +130,9 @@ void LabSession::poll() {
       report_lab_grade_failed(last_grade_error_);
   }
   if (!worker_) return;
-  std::string answer;
-  while (worker_->poll(answer)) {
+  while (worker_->poll(answer_)) {
     in_flight_ = false;
-    take_answer(answer);
+    take_answer(answer_);
   }
   if (worker_->ended() && !worker_error_.empty()) return;  // it said why: no restart
   if (worker_->ended()) {
@@ -189,10 +190,10 @@ void LabSession::take_answer(const std::string& answer) {
     for (const glm::vec3& v : p) size = std::max(size, glm::length(v));
     rounding_ = 40.0f * std::numeric_limits<float>::epsilon() * std::max(size, 1.0f);
   } else if (answer[0] == kPoseRequest) {
-    LabPose pose;
-    read_pose(in, pose);
+    read_pose(in, pose_read_);
     if (!in.ok() || !scene_) return;
-    pose_ = std::move(pose);
+    if (!pose_) pose_.emplace();
+    *pose_ = pose_read_;  // a copy into storage already its size from the second answer on
     ++pose_count_;
     const std::vector<glm::vec3>& s = pose_->student.positions;
     const std::vector<glm::vec3>& r = pose_->reference.positions;

@@ -85,6 +85,8 @@ class LabSession {
   // Whether the last build's skinning.vert is the stub (or missing): the CPU's
   // apply_skinning then stands in on the GPU path.
   bool shader_not_started() const { return shader_not_started_; }
+  // Whether the last build's shader is still to be tried or taken (take_shader_trial).
+  bool shader_pending() const { return shader_wanted_ || shader_sent_ || shader_trial_; }
 
   // ---- The grade (the panel's questions) ----
   // Grades DIR again (skinlab-cli grade, lab_grade.hpp) unless a grade is under
@@ -113,6 +115,10 @@ class LabSession {
   int pose_wanted_ = -1, pose_sent_ = -1;
   std::optional<lab_host::LabScene> scene_;
   std::optional<lab_host::LabPose> pose_;
+  // Kept across answers, so that their storage is reused: the answer's bytes, the
+  // pose read from them (copied into pose_), the request's bytes.
+  std::string answer_, request_;
+  lab_host::LabPose pose_read_;
   int scene_count_ = 0, pose_count_ = 0, builds_ = 0;
   std::vector<float> errors_;
   float max_error_ = 0.0f, rounding_ = 0.0f;

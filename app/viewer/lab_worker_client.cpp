@@ -54,18 +54,20 @@ LabWorkerClient::~LabWorkerClient() {
 
 bool LabWorkerClient::send(std::string_view request) {
   if (ended_) return false;
+  // The frame's length, then its bytes, from where they are (nothing copied: a
+  // request a frame allocates nothing).
   const auto n = static_cast<std::uint32_t>(request.size());
-  std::string frame(reinterpret_cast<const char*>(&n), sizeof n);
-  frame.append(request);
-  std::size_t sent = 0;
-  while (sent < frame.size()) {
-    const ssize_t w = ::send(fd_, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) {
-      ended_ = true;
-      return false;
+  for (const std::string_view part : {std::string_view(reinterpret_cast<const char*>(&n), sizeof n), request}) {
+    std::size_t sent = 0;
+    while (sent < part.size()) {
+      const ssize_t w = ::send(fd_, part.data() + sent, part.size() - sent, MSG_NOSIGNAL);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) {
+        ended_ = true;
+        return false;
+      }
+      sent += static_cast<std::size_t>(w);
     }
-    sent += static_cast<std::size_t>(w);
   }
   return true;
 }

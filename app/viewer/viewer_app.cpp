@@ -541,9 +541,9 @@ void ViewerApp::take_lab_pose() {
   for (int s = 0; s < 2; ++s) {
     const lab_host::LabPose::Side& answer = s == 0 ? p.student : p.reference;
     LabSide& side = lab_sides_[static_cast<std::size_t>(s)];
-    side.pose.resize(m.joint_count());
+    if (side.pose.global.size() != static_cast<std::size_t>(m.joint_count())) side.pose.resize(m.joint_count());
     for (std::size_t j = 0; j < answer.global.size(); ++j) side.pose.global[j] = {answer.global[j].rotation, answer.global[j].translation};
-    side.normals = compute_vertex_normals(answer.positions, m.mesh.indices);  // the sheet's fill_normal after skinning
+    compute_vertex_normals(answer.positions, m.mesh.indices, side.normals);  // the sheet's fill_normal after skinning
   }
   lab_bones_differ_ = p.student.bones.size() != p.reference.bones.size();
   for (std::size_t b = 0; b < p.student.bones.size() && !lab_bones_differ_; ++b)
@@ -561,7 +561,7 @@ void ViewerApp::take_lab_pose() {
       lab_gpu_drawn_ = lab_gpu_positions_.size() == p.student.positions.size();
       // Normals from the positions, as the CPU path's (the sheet's fill_normal): the
       // halves then differ only where the positions do.
-      if (lab_gpu_drawn_) lab_gpu_normals_ = compute_vertex_normals(lab_gpu_positions_, m.mesh.indices);
+      if (lab_gpu_drawn_) compute_vertex_normals(lab_gpu_positions_, m.mesh.indices, lab_gpu_normals_);
     }
   }
   if (lab_error_model_ && lab_heat_.vertex_count() == lab_->errors().size()) {

@@ -16,7 +16,14 @@ Bounds compute_bounds(const std::vector<glm::vec3>& points) {
 
 std::vector<glm::vec3> compute_vertex_normals(const std::vector<glm::vec3>& positions,
                                               const std::vector<std::uint32_t>& indices) {
-  std::vector<glm::vec3> normals(positions.size(), glm::vec3(0.0f));
+  std::vector<glm::vec3> normals;
+  compute_vertex_normals(positions, indices, normals);
+  return normals;
+}
+
+void compute_vertex_normals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                            std::vector<glm::vec3>& normals) {
+  normals.assign(positions.size(), glm::vec3(0.0f));
   for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
     const glm::vec3& a = positions[indices[i]];
     const glm::vec3& b = positions[indices[i + 1]];
@@ -30,7 +37,6 @@ std::vector<glm::vec3> compute_vertex_normals(const std::vector<glm::vec3>& posi
     const float len = glm::length(n);
     n = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
   }
-  return normals;
 }
 
 }  // namespace skinlab

@@ -29,5 +29,8 @@ Bounds compute_bounds(const std::vector<glm::vec3>& points);
 // Area-weighted vertex normals of the triangles (for meshes that come without).
 std::vector<glm::vec3> compute_vertex_normals(const std::vector<glm::vec3>& positions,
                                               const std::vector<std::uint32_t>& indices);
+// The same into `normals`, reusing its storage (the viewer's lab mode, every answer).
+void compute_vertex_normals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                            std::vector<glm::vec3>& normals);
 
 }  // namespace skinlab

@@ -17,6 +17,9 @@ namespace skinlab::lab_host {
 
 class WireWriter {
  public:
+  WireWriter() = default;
+  // Writes into `storage`, emptied, its capacity kept (take() gives it back).
+  explicit WireWriter(std::string&& storage) : out_(std::move(storage)) { out_.clear(); }
   template <class T>
   void pod(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);

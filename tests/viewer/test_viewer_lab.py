@@ -15,13 +15,16 @@
 - The weights view in lab mode colours the student's half by their weight_colour (Q25):
   the solution's halves are the same picture; one that answers pure green paints its
   whole half green and leaves the reference's half as the solution's.
+- Steady frames in lab mode allocate nothing, the clip playing (a pose answer nearly
+  every frame), the panel and the split view shown.
 - The inspector in lab mode: the student's numbers beside the reference's, for a joint
   (G_1 and S_1 at 60 degrees, by hand) and for a vertex (both positions, by hand)."""
 import math
 import os
 import sys
 
-from viewertest import Xvfb, check, count_differing, differ, event_of, parse_lab_error, read_png, run, tmpdir
+from viewertest import (Xvfb, check, count_differing, differ, event_of, parse_lab_error, read_png, run,
+                        steady_allocations, tmpdir)
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "lab"))
 import labtest  # noqa: E402
@@ -232,6 +235,15 @@ with Xvfb() as x:
         unexplained = [(x, y) for x, y in differing if not (overlay_coloured(rows[y][x]) or overlay_coloured(theirs[2][y][x]))]
         check(len(unexplained) <= 0.02 * len(differing),
               f"the {name} half differs from the solution's beyond the bones: {len(unexplained)} of {len(differing)}")
+
+    # Steady frames allocate nothing: the answers' bytes, the poses read from them, the
+    # normals and the requests reuse their storage (and the folder is watched by inotify).
+    path = os.path.join(out_dir, "steady.png")
+    out, _ = run(["--lab", labtest.SOLUTION, "--size", f"{W}x{H}", "--frames", "60", "--fps", "30", "--show",
+                  "mesh,panel,split", "--screenshot", path], env)
+    poses = sum(1 for line in out.splitlines() if event_of(line) == "lab error")
+    check(poses >= 2, f"the clip did not play: {poses} pose answers")
+    check(steady_allocations(out) == 0, f"allocations in lab mode's steady frames: {out}")
 
     # The weights view (Q25): the student's weight_colour colours their half.
     colours_view = ("--frame", "2", "--weights", "rigid", "--split", "--show", "mesh,weights")

@@ -215,8 +215,11 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
     }
     probe.frame_work_done();
     if (const LabSession* lab = app.lab();
-        lab && (!app.lab_drawable() || lab->grading()) && lab->build_error().empty() && lab->worker_error().empty())
+        lab && (!app.lab_drawable() || lab->grading() || lab->shader_pending()) && lab->build_error().empty() &&
+        lab->worker_error().empty()) {
       frames_before_lab = frame + 1;
+      probe.count_frames_from(frames_before_lab);
+    }
     const bool last = glfwWindowShouldClose(window.window()) || probe.ends_run(frame - frames_before_lab);
     if (!screenshots.take(keys.screenshot, size, last, status)) return 2;
     probe.lap(FramePart::other);
