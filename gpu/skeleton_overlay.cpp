@@ -14,7 +14,6 @@ namespace {
 // Overlay vertex: position xyz, colour rgba.
 constexpr int kOverlayFloats = 7;
 
-
 // Writes the overlay's vertices, lines first, then points.
 class OverlayWriter {
  public:
@@ -103,9 +102,9 @@ void SkeletonOverlay::upload(const std::vector<float>& scratch, std::size_t floa
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void SkeletonOverlay::draw(const Model& model, const Pose& pose, const glm::mat4& placement,
-                           const DisplayOptions& d, float axis_length, std::vector<float>& scratch,
-                           const glm::mat4& view_projection, glm::ivec2 viewport) {
+void SkeletonOverlay::draw(const Model& model, const Pose& pose, const glm::mat4& placement, const DisplayOptions& d,
+                           float axis_length, std::vector<float>& scratch, const glm::mat4& view_projection,
+                           glm::ivec2 viewport) {
   const std::vector<int>& parents = model.skeleton.parents;
   OverlayWriter out(scratch.data(), placement);
   if (d.bind_ghost) out.bones(model.bind_global, parents, kBindGhostColour);
@@ -131,8 +130,8 @@ void SkeletonOverlay::draw_bones(std::span<const glm::vec3> ends, const glm::mat
   submit(scratch, line_floats, out.floats(), view_projection, viewport);
 }
 
-void SkeletonOverlay::submit(const std::vector<float>& scratch, std::size_t line_floats, std::size_t total_floats, const glm::mat4& view_projection,
-                             glm::ivec2 viewport) {
+void SkeletonOverlay::submit(const std::vector<float>& scratch, std::size_t line_floats, std::size_t total_floats,
+                             const glm::mat4& view_projection, glm::ivec2 viewport) {
   upload(scratch, total_floats);
   const float scale = std::max(1.0f, static_cast<float>(viewport.y) / 600.0f);
   glDisable(GL_DEPTH_TEST);
@@ -140,7 +139,8 @@ void SkeletonOverlay::submit(const std::vector<float>& scratch, std::size_t line
   if (line_floats > 0) {
     lines_.use();
     glUniformMatrix4fv(lines_view_projection_, 1, GL_FALSE, glm::value_ptr(view_projection));
-    glUniform2f(lines_viewport_, static_cast<float>(std::max(viewport.x, 1)), static_cast<float>(std::max(viewport.y, 1)));
+    glUniform2f(lines_viewport_, static_cast<float>(std::max(viewport.x, 1)),
+                static_cast<float>(std::max(viewport.y, 1)));
     glUniform1f(lines_width_, 2.5f * scale);
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(line_floats / kOverlayFloats));
   }

@@ -38,9 +38,9 @@ class SkeletonOverlay {
  private:
   void upload(const std::vector<float>& scratch, std::size_t floats);
   // The lines and the points written into `scratch`, drawn.
-  void submit(const std::vector<float>& scratch, std::size_t line_floats, std::size_t total_floats, const glm::mat4& view_projection,
-              glm::ivec2 viewport);
-  ShaderProgram lines_;   // overlay.vert + overlay_line.geom + overlay_line.frag
+  void submit(const std::vector<float>& scratch, std::size_t line_floats, std::size_t total_floats,
+              const glm::mat4& view_projection, glm::ivec2 viewport);
+  ShaderProgram lines_;  // overlay.vert + overlay_line.geom + overlay_line.frag
   GLint lines_view_projection_ = -1, lines_viewport_ = -1, lines_width_ = -1;
   ShaderProgram points_;  // overlay.vert + overlay_point.frag
   GLint points_view_projection_ = -1, points_size_ = -1;

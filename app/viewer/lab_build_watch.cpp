@@ -72,8 +72,9 @@ namespace {
 class FolderEvents {
  public:
   explicit FolderEvents(const std::string& dir) : fd_(inotify_init1(IN_NONBLOCK | IN_CLOEXEC)) {
-    if (fd_ >= 0 && inotify_add_watch(fd_, dir.c_str(), IN_CLOSE_WRITE | IN_MODIFY | IN_CREATE | IN_DELETE |
-                                                            IN_MOVED_TO | IN_MOVED_FROM | IN_ATTRIB) < 0) {
+    if (fd_ >= 0 && inotify_add_watch(fd_, dir.c_str(),
+                                      IN_CLOSE_WRITE | IN_MODIFY | IN_CREATE | IN_DELETE | IN_MOVED_TO | IN_MOVED_FROM |
+                                          IN_ATTRIB) < 0) {
       ::close(fd_);
       fd_ = -1;
     }

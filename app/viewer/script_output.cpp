@@ -87,7 +87,9 @@ void report_allocations(int frames, std::uint64_t since_start, std::uint64_t las
 
 void report_lab_built(const std::string& dir, double seconds) { line("lab built %s in %.1f s", dir.c_str(), seconds); }
 void report_lab_build_failed(const std::string& first_error) { line("lab build failed: %s", first_error.c_str()); }
-void report_lab_fault(const char* function, const std::string& what) { line("lab fault %s: %s", function, what.c_str()); }
+void report_lab_fault(const char* function, const std::string& what) {
+  line("lab fault %s: %s", function, what.c_str());
+}
 void report_lab_worker(const std::string& what) { line("lab worker %s", what.c_str()); }
 void report_lab_error(int key, float alpha, double max_error, int above, int vertices) {
   line("lab error at key %d alpha %.3f: max %.6g on %d of %d vertices", key, static_cast<double>(alpha), max_error,
@@ -106,8 +108,8 @@ std::string frames_text(const FrameNumbers& global, const FrameNumbers& skinning
   const glm::vec3& st = skinning.translation;
   const glm::quat& sq = skinning.rotation;
   std::snprintf(text, sizeof text, "T %.6f %.6f %.6f Q %.6f %.6f %.6f %.6f S %.6f %.6f %.6f %.6f %.6f %.6f %.6f",
-                double(t.x), double(t.y), double(t.z), double(q.x), double(q.y), double(q.z), double(q.w),
-                double(st.x), double(st.y), double(st.z), double(sq.x), double(sq.y), double(sq.z), double(sq.w));
+                double(t.x), double(t.y), double(t.z), double(q.x), double(q.y), double(q.z), double(q.w), double(st.x),
+                double(st.y), double(st.z), double(sq.x), double(sq.y), double(sq.z), double(sq.w));
   return text;
 }
 }  // namespace

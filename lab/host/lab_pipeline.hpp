@@ -64,7 +64,7 @@ struct SceneRequest {
 // done (its own weights on it), on its own cylinder where it is not.
 struct LabScene {
   struct Side {
-    ::lab::mesh_skinned mesh;  // with its weights
+    ::lab::mesh_skinned mesh;        // with its weights
     std::vector<glm::vec3> colours;  // weight_colour of each vertex's weights (Q25)
     ::lab::skeleton_geometry bind_local;
     ::lab::skeleton_parent_id parents;
@@ -84,10 +84,10 @@ struct LabPose {
   struct Side {
     std::int32_t key = 0;
     float alpha = 0.0f;
-    ::lab::skeleton_geometry global;     // pose_at: T_j
-    ::lab::skeleton_geometry binded;     // binded_skeleton: S_j = T_j B_j^-1 (the shader's matrices)
-    std::vector<glm::vec3> bones;         // extract_bones
-    std::vector<glm::vec3> positions;     // apply_skinning(binded_skeleton(T, B))
+    ::lab::skeleton_geometry global;   // pose_at: T_j
+    ::lab::skeleton_geometry binded;   // binded_skeleton: S_j = T_j B_j^-1 (the shader's matrices)
+    std::vector<glm::vec3> bones;      // extract_bones
+    std::vector<glm::vec3> positions;  // apply_skinning(binded_skeleton(T, B))
   };
   std::int32_t elapsed_ms = 0;
   Side student, reference;
