@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "app/viewer/script_output.hpp"
+#include "gpu/palette.hpp"
 #include "lab/host/lab_library.hpp"
 #include "lab/host/lab_shader.hpp"
 #include "lab/reference/lab_types.hpp"
@@ -68,7 +69,7 @@ std::optional<LabSession::ShaderTrial> LabSession::take_shader_trial() {
 // shader to try, else the pose.
 void LabSession::send_next() {
   if (!worker_ || in_flight_ || worker_->ended()) return;
-  WireWriter out;
+  WireWriter out(std::move(request_));
   if (!scene_wanted_ && scene_sent_ && shader_wanted_) {
     out.pod(kShaderRequest);
     out.pod(static_cast<std::int32_t>(scene_ ? scene_->reference.parents.size() : 3));
@@ -88,9 +89,11 @@ void LabSession::send_next() {
     out.pod(PoseRequest{pose_wanted_});
     pose_sent_ = pose_wanted_;
   } else {
+    request_ = out.take();
     return;
   }
-  in_flight_ = worker_->send(out.take());
+  request_ = out.take();
+  in_flight_ = worker_->send(request_);
 }
 
 void LabSession::poll() {
@@ -125,10 +128,9 @@ void LabSession::poll() {
     } else report_lab_grade_failed(last_grade_error_);
   }
   if (!worker_) return;
-  std::string answer;
-  while (worker_->poll(answer)) {
+  while (worker_->poll(answer_)) {
     in_flight_ = false;
-    take_answer(answer);
+    take_answer(answer_);
   }
   if (worker_->ended() && !worker_error_.empty()) return;  // it said why: no restart
   if (worker_->ended()) {
@@ -186,10 +188,10 @@ void LabSession::take_answer(const std::string& answer) {
     for (const glm::vec3& v : p) size = std::max(size, glm::length(v));
     rounding_ = 40.0f * std::numeric_limits<float>::epsilon() * std::max(size, 1.0f);
   } else if (answer[0] == kPoseRequest) {
-    LabPose pose;
-    read_pose(in, pose);
+    read_pose(in, pose_read_);
     if (!in.ok() || !scene_) return;
-    pose_ = std::move(pose);
+    if (!pose_) pose_.emplace();
+    *pose_ = pose_read_;  // a copy into storage already its size from the second answer on
     ++pose_count_;
     const std::vector<glm::vec3>& s = pose_->student.positions;
     const std::vector<glm::vec3>& r = pose_->reference.positions;
@@ -205,6 +207,27 @@ void LabSession::take_answer(const std::string& answer) {
     report_lab_error(pose_->student.key, pose_->student.alpha, max_error_, vertices_off_,
                      static_cast<int>(errors_.size()));
   }
+}
+
+bool LabSession::compare(JointReport& r) const {
+  if (!pose_ || r.joint < 0) return false;
+  const auto j = static_cast<std::size_t>(r.joint);
+  const LabPose::Side& yours = pose_->student;
+  const LabPose::Side& reference = pose_->reference;
+  if (j >= yours.global.size() || j >= reference.global.size() || j >= yours.binded.size() ||
+      j >= reference.binded.size())
+    return false;
+  compare_joint(r, {lab_reference::to_core(yours.global[j]), lab_reference::to_core(reference.global[j])},
+                {lab_reference::to_core(yours.binded[j]), lab_reference::to_core(reference.binded[j])});
+  return true;
+}
+
+bool LabSession::compare(VertexReport& r) const {
+  if (!pose_) return false;
+  const std::size_t v = r.vertex;
+  if (v >= pose_->student.positions.size() || v >= pose_->reference.positions.size()) return false;
+  compare_vertex(r, {pose_->student.positions[v], pose_->reference.positions[v]});
+  return true;
 }
 
 void LabSession::regrade() {
@@ -224,7 +247,8 @@ SceneRequest lab_scene_request(const CylinderParams& p) {
           .length = p.length,
           .samples_around = p.samples_around,
           .samples_along = p.samples_along,
-          .rigid_weights = p.weights == CylinderWeights::rigid};
+          .rigid_weights = p.weights == CylinderWeights::rigid,
+          .joint_colours = {gpu::joint_colour(0), gpu::joint_colour(1), gpu::joint_colour(2)}};
 }
 
 Model lab_scene_model(const LabScene& scene, const CylinderParams& params) {

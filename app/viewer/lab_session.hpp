@@ -16,6 +16,7 @@
 #include "app/viewer/lab_build_watch.hpp"
 #include "app/viewer/lab_grade.hpp"
 #include "app/viewer/lab_worker_client.hpp"
+#include "core/analysis/inspection.hpp"
 #include "core/model/cylinder.hpp"
 #include "core/model/model.hpp"
 #include "lab/host/lab_pipeline.hpp"
@@ -56,6 +57,11 @@ class LabSession {
   // The colour scale's top (red): the maximum rounded up to 1, 2 or 5 times a power of ten.
   float error_scale() const;
   const lab_host::FunctionStates& states() const { return states_; }
+  // The inspector's numbers of both pipelines for the report's joint or vertex
+  // (compare_joint, compare_vertex: the student's first), from the last pose; false,
+  // and the report left as it was, without one that has it.
+  bool compare(JointReport& r) const;
+  bool compare(VertexReport& r) const;
 
   // ---- The build ----
   bool building() const { return watch_.building(); }
@@ -79,6 +85,8 @@ class LabSession {
   // Whether the last build's skinning.vert is the stub (or missing): the CPU's
   // apply_skinning then stands in on the GPU path.
   bool shader_not_started() const { return shader_not_started_; }
+  // Whether the last build's shader is still to be tried or taken (take_shader_trial).
+  bool shader_pending() const { return shader_wanted_ || shader_sent_ || shader_trial_; }
 
   // ---- The grade (the panel's questions) ----
   // Grades DIR again (skinlab-cli grade, lab_grade.hpp) unless a grade is under
@@ -107,6 +115,10 @@ class LabSession {
   int pose_wanted_ = -1, pose_sent_ = -1;
   std::optional<lab_host::LabScene> scene_;
   std::optional<lab_host::LabPose> pose_;
+  // Kept across answers, so that their storage is reused: the answer's bytes, the
+  // pose read from them (copied into pose_), the request's bytes.
+  std::string answer_, request_;
+  lab_host::LabPose pose_read_;
   int scene_count_ = 0, pose_count_ = 0, builds_ = 0;
   std::vector<float> errors_;
   float max_error_ = 0.0f, rounding_ = 0.0f;
@@ -122,7 +134,8 @@ class LabSession {
 };
 
 // What the lab is asked for the cylinder of `params`: its size and samples, rigid
-// weights (Q16) when they are rigid, else linear (Q20; the lab has no smooth band).
+// weights (Q16) when they are rigid, else linear (Q20; the lab has no smooth band),
+// and the weights view's joint colours (Q25's weight_colour blends them).
 lab_host::SceneRequest lab_scene_request(const CylinderParams& params);
 
 // The viewer's model for a lab scene: the project's cylinder for `params` (its

@@ -256,6 +256,7 @@ void ViewerApp::replace_current_model(int index, float aspect, const std::functi
   player_.reset();
   render_model_.reset();  // both refer to the model about to be replaced
   lab_error_model_.reset();
+  lab_colour_model_.reset();
   replace(slot);
   select(index, aspect);
   camera_ = kept;
@@ -389,8 +390,19 @@ void ViewerApp::render(glm::ivec2 size) {
 }
 
 void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* model, int lab_side) {
-  renderer_->begin_frame(frame);
-  if (lab_side >= 0 && render_model_ && lab_drawable()) {
+  const bool lab_view = lab_side >= 0 && render_model_ && lab_drawable();
+  // Where the student's bones (their extract_bones, Q11) are not the reference's,
+  // the student's half draws theirs in place of the skeleton of its frames, and the
+  // reference's half draws them over its own.
+  const bool own_bones = lab_view && frame.display.skeleton && lab_bones_differ_;
+  gpu::FrameSettings shown = frame;
+  if (own_bones && lab_side == 0) shown.display.skeleton = false;
+  // The student's weights view: the colours of their weight_colour (Q25).
+  const bool own_colours = lab_view && lab_side == 0 && frame.display.colouring == gpu::Colouring::weights &&
+                           lab_colour_model_ && !settings_.lab_error_view;
+  if (own_colours) shown.display.colouring = gpu::Colouring::given;
+  renderer_->begin_frame(shown);
+  if (lab_view) {
     const LabSide& side = lab_sides_[static_cast<std::size_t>(lab_side)];
     const lab_host::LabPose& answer = *lab_->pose();
     // The student's half on the GPU path: what the student's shader computed, when there is one.
@@ -400,10 +412,9 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* mod
                                                               : answer.reference.positions;
     const std::vector<glm::vec3>& normals = gpu_path ? lab_gpu_normals_ : side.normals;
     const bool error_view = lab_side == 0 && settings_.lab_error_view && lab_error_model_;
-    renderer_->draw_model_deformed(error_view ? *lab_error_model_ : *render_model_, side.pose, positions, normals);
-    // The student's skeleton over the reference's, where a joint is elsewhere.
-    if (lab_side == 1 && frame.display.skeleton && lab_skeletons_differ_)
-      renderer_->draw_skeleton(*render_model_, lab_sides_[0].pose);
+    gpu::RenderModel& drawn = error_view ? *lab_error_model_ : own_colours ? *lab_colour_model_ : *render_model_;
+    renderer_->draw_model_deformed(drawn, side.pose, positions, normals);
+    if (own_bones) renderer_->draw_bones(*render_model_, answer.student.bones);
     renderer_->end_frame();
     return;
   }
@@ -489,6 +500,16 @@ void ViewerApp::take_lab_scene(float aspect) {
     }
     lab_error_model_ = renderer_->upload(render_model_->model(), ModelTextures{});
     lab_heat_.resize(render_model_->model().mesh.vertex_count());
+    lab_colour_model_.reset();
+    if (scene.student.colours.size() == render_model_->model().mesh.vertex_count()) {
+      lab_colour_model_ = renderer_->upload(render_model_->model(), ModelTextures{});
+      SkinWeights colours;
+      colours.resize(scene.student.colours.size());
+      for (std::size_t v = 0; v < scene.student.colours.size(); ++v)
+        for (int c = 0; c < 3; ++c)
+          colours.weights[v * kMaxInfluences + static_cast<std::size_t>(c)] = scene.student.colours[v][c];
+      renderer_->replace_weights(*lab_colour_model_, colours);
+    }
   }
 }
 
@@ -520,15 +541,14 @@ void ViewerApp::take_lab_pose() {
   for (int s = 0; s < 2; ++s) {
     const lab_host::LabPose::Side& answer = s == 0 ? p.student : p.reference;
     LabSide& side = lab_sides_[static_cast<std::size_t>(s)];
-    side.pose.resize(m.joint_count());
+    if (side.pose.global.size() != static_cast<std::size_t>(m.joint_count())) side.pose.resize(m.joint_count());
     for (std::size_t j = 0; j < answer.global.size(); ++j)
       side.pose.global[j] = {answer.global[j].rotation, answer.global[j].translation};
-    side.normals = compute_vertex_normals(answer.positions, m.mesh.indices);  // the sheet's fill_normal after skinning
+    compute_vertex_normals(answer.positions, m.mesh.indices, side.normals);  // the sheet's fill_normal after skinning
   }
-  lab_skeletons_differ_ = false;
-  for (std::size_t j = 0; j < p.student.global.size(); ++j)
-    lab_skeletons_differ_ = lab_skeletons_differ_ || glm::length(p.student.global[j].translation -
-                                                                 p.reference.global[j].translation) > lab_->rounding();
+  lab_bones_differ_ = p.student.bones.size() != p.reference.bones.size();
+  for (std::size_t b = 0; b < p.student.bones.size() && !lab_bones_differ_; ++b)
+    lab_bones_differ_ = glm::length(p.student.bones[b] - p.reference.bones[b]) > lab_->rounding();
   // The GPU path: the student's skinning.vert over the student's mesh, with the student's S_j.
   lab_gpu_drawn_ = false;
   if (lab_program_ && lab_student_buffers_ && settings_.display.skinning == gpu::Skinning::gpu &&
@@ -542,7 +562,7 @@ void ViewerApp::take_lab_pose() {
       lab_gpu_drawn_ = lab_gpu_positions_.size() == p.student.positions.size();
       // Normals from the positions, as the CPU path's (the sheet's fill_normal): the
       // halves then differ only where the positions do.
-      if (lab_gpu_drawn_) lab_gpu_normals_ = compute_vertex_normals(lab_gpu_positions_, m.mesh.indices);
+      if (lab_gpu_drawn_) compute_vertex_normals(lab_gpu_positions_, m.mesh.indices, lab_gpu_normals_);
     }
   }
   if (lab_error_model_ && lab_heat_.vertex_count() == lab_->errors().size()) {

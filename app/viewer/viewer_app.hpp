@@ -326,6 +326,9 @@ class ViewerApp {
   std::array<LabSide, 2> lab_sides_;                 // [0] the student's, [1] the reference's
   std::optional<gpu::RenderModel> lab_error_model_;  // the model again, its weights the errors' colours
   SkinWeights lab_heat_;
+  // The model again, its weights' first three slots the student's weight_colour of
+  // each vertex (Q25; Colouring::given): the weights view of the student's half.
+  std::optional<gpu::RenderModel> lab_colour_model_;
   // The GPU path's: the student's program, the student's mesh and weights, the
   // positions and normals its transform feedback read back for the last pose.
   std::optional<gpu::ShaderProgram> lab_program_;
@@ -334,8 +337,8 @@ class ViewerApp {
   gpu::FeedbackBuffers lab_feedback_;
   std::vector<glm::vec3> lab_gpu_positions_, lab_gpu_normals_;
   std::vector<glm::mat4> lab_matrices_;
-  bool lab_gpu_drawn_ = false;         // lab_gpu_* hold the last pose's
-  bool lab_skeletons_differ_ = false;  // a joint of the student's is not where the reference's is
+  bool lab_gpu_drawn_ = false;     // lab_gpu_* hold the last pose's
+  bool lab_bones_differ_ = false;  // the student's extract_bones is not the reference's (beyond rounding)
   void take_lab_shader();
   void take_lab_scene(float aspect);
   void take_lab_pose();
