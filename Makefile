@@ -36,10 +36,11 @@ LAB ?= lab/student
 grade: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target skinlab-cli
 	@$(BUILD)/bin/skinlab-cli grade --lab $(LAB)
-# The viewer on the lab's code (docs/lab.md): rebuilt as its files are saved.
+# The viewer on the lab's code (docs/lab.md): rebuilt as its files are saved. MODEL=PATH: on a
+# model (the course's cat, Q24-25) rather than the cylinder.
 lab-run: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target skinlab skinlab-cli
-	$(BUILD)/bin/skinlab --lab $(LAB)
+	$(BUILD)/bin/skinlab --lab $(LAB) $(MODEL)
 
 clean:
 	rm -rf $(BUILD)

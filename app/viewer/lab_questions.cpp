@@ -14,6 +14,7 @@ struct QuestionScene {
   double frame;  // one key a second: frame 2 is key 2, 60°
   bool playing, bind;
   bool skeleton, wireframe, weight_colours, error_view;
+  bool on_model = false;  // the cat's (Q24-25): the first listed model that is not the cylinder, when there is one
 };
 
 // In the sheet's order. The skinning questions open on the error view: where the
@@ -34,7 +35,8 @@ constexpr QuestionScene kScenes[] = {
     {"Q21", CylinderWeights::linear, 1.5, false, false, true, false, false, true},
     {"Q22", CylinderWeights::linear, 1.5, false, false, true, false, false, true},
     {"Q23", CylinderWeights::linear, 0.0, true, false, true, false, false, true},
-    {"Q25", CylinderWeights::linear, 2.0, false, false, false, false, true, false},
+    {"Q24", CylinderWeights::linear, 0.0, true, false, true, false, false, true, true},
+    {"Q25", CylinderWeights::linear, 2.0, false, false, false, false, true, false, true},
     {"Q28", CylinderWeights::linear, 2.0, false, false, false, false, false, false},
 };
 
@@ -45,6 +47,11 @@ bool apply_lab_question(ViewerApp& app, const std::string& id, float aspect) {
       std::find_if(std::begin(kScenes), std::end(kScenes), [&](const QuestionScene& q) { return id == q.id; });
   if (s == std::end(kScenes) || !app.lab()) return false;
   app.lab()->selected_question = id;
+  // The question's subject: the cylinder, or the cat (a model listed with --lab).
+  int subject = -1;
+  for (int i = 0; i < app.slot_count() && subject < 0; ++i)
+    if (app.slot(i).is_cylinder() != s->on_model) subject = i;
+  if (subject >= 0 && subject != app.current()) app.select(subject, aspect);
   CylinderParams params = app.cylinder_params();
   if (params.weights != s->weights) {
     params.weights = s->weights;

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "app/viewer/script_output.hpp"
+#include "core/model/skeleton.hpp"
 #include "gpu/palette.hpp"
 #include "lab/host/lab_library.hpp"
 #include "lab/host/lab_shader.hpp"
@@ -21,13 +22,24 @@ LabSession::LabSession(std::string dir, LabBuildSettings settings)
 
 LabSession::~LabSession() = default;
 
-void LabSession::want_scene(const SceneRequest& request) {
+void LabSession::want_scene(SceneRequest request) {
+  request.serial = ++serial_;
   scene_wanted_ = request;
+  model_wanted_.reset();
   send_next();
 }
 
-void LabSession::want_pose(int elapsed_ms) {
-  pose_wanted_ = elapsed_ms;
+void LabSession::want_scene(ModelSceneRequest request) {
+  request.serial = ++serial_;
+  model_wanted_ = std::move(request);
+  scene_wanted_.reset();
+  send_next();
+}
+
+int LabSession::scene_joints() const { return model_request_ ? static_cast<int>(model_request_->parents.size()) : 3; }
+
+void LabSession::want_pose(int elapsed_ms, bool bind_pose) {
+  pose_wanted_ = bind_pose ? kBindPose : elapsed_ms;
   send_next();
 }
 
@@ -70,23 +82,36 @@ std::optional<LabSession::ShaderTrial> LabSession::take_shader_trial() {
 void LabSession::send_next() {
   if (!worker_ || in_flight_ || worker_->ended()) return;
   WireWriter out(std::move(request_));
-  if (!scene_wanted_ && scene_sent_ && shader_wanted_) {
+  const bool scene_due = scene_wanted_ || model_wanted_ || (!scene_sent_ && serial_ > 0);
+  if (!scene_due && scene_sent_ && shader_wanted_) {
+    shader_wanted_->joints = scene_joints();  // the shader's uniform array fits the scene's skeleton
     out.pod(kShaderRequest);
-    out.pod(static_cast<std::int32_t>(scene_ ? scene_->reference.parents.size() : 3));
+    out.pod(static_cast<std::int32_t>(shader_wanted_->joints));
     out.string(shader_wanted_->path);
     out.string(shader_wanted_->text);
     shader_sent_ = std::move(shader_wanted_);
     shader_wanted_.reset();
-  } else if (scene_wanted_ || !scene_sent_) {
-    if (scene_wanted_) scene_request_ = *scene_wanted_;
+  } else if (scene_due) {
+    if (model_wanted_) {
+      model_request_ = std::move(model_wanted_);
+    } else if (scene_wanted_) {
+      scene_request_ = *scene_wanted_;
+      model_request_.reset();
+    }
     scene_wanted_.reset();
-    out.pod(kSceneRequest);
-    out.pod(scene_request_);
+    model_wanted_.reset();
+    if (model_request_) {
+      out.pod(kModelSceneRequest);
+      write_model_request(out, *model_request_);
+    } else {
+      out.pod(kSceneRequest);
+      out.pod(scene_request_);
+    }
     scene_sent_ = true;
     pose_sent_ = -1;  // a new scene: the pose again
-  } else if (pose_wanted_ >= 0 && pose_wanted_ != pose_sent_) {
+  } else if (scene_sent_ && pose_wanted_ != -1 && pose_wanted_ != pose_sent_) {
     out.pod(kPoseRequest);
-    out.pod(PoseRequest{pose_wanted_});
+    out.pod(pose_wanted_ == kBindPose ? PoseRequest{0, true} : PoseRequest{pose_wanted_, false});
     pose_sent_ = pose_wanted_;
   } else {
     request_ = out.take();
@@ -162,11 +187,10 @@ void LabSession::take_answer(const std::string& answer) {
     if (in.ok()) shader_trial_ = std::move(trial);
     return;
   }
-  FunctionStates states;
-  read_states(in, states);
+  read_states(in, states_read_);
   if (!in.ok()) return;
   // The faults first: the pose line after them is the pose with the reference standing in.
-  states_ = std::move(states);
+  states_ = states_read_;  // a copy into the fault texts' storage: no allocation once they fit
   for (int i = 0; i < kLabFunctionCount; ++i) {
     const FunctionState& f = states_[static_cast<std::size_t>(i)];
     std::string& said = faults_reported_[static_cast<std::size_t>(i)];
@@ -178,8 +202,12 @@ void LabSession::take_answer(const std::string& answer) {
   if (answer[0] == kSceneRequest) {
     LabScene scene;
     read_scene(in, scene);
-    if (!in.ok()) return;
+    if (!in.ok() || scene.serial != serial_) return;  // torn, or for a scene no longer wanted
+    const bool joints_changed = !scene_ || scene_->reference.parents.size() != scene.reference.parents.size();
     scene_ = std::move(scene);
+    worker_error_.clear();
+    // A shader tried (or being tried) for another skeleton's size: tried again for this one.
+    if (joints_changed && built_ && !shader_not_started_ && !shader_wanted_) want_shader();
     ++scene_count_;
     pose_.reset();
     errors_.clear();
@@ -249,6 +277,43 @@ SceneRequest lab_scene_request(const CylinderParams& p) {
           .samples_along = p.samples_along,
           .rigid_weights = p.weights == CylinderWeights::rigid,
           .joint_colours = {gpu::joint_colour(0), gpu::joint_colour(1), gpu::joint_colour(2)}};
+}
+
+LabModelRequest lab_model_request(const Model& model, int clip) {
+  LabModelRequest out;
+  const int joints = model.joint_count();
+  if (joints == 0) out.refusal = "it has no skeleton";
+  else if (clip < 0 || clip >= static_cast<int>(model.clips.size())) out.refusal = "it has no animation";
+  else if (model.has_scale)
+    out.refusal = "its joints carry scale, which the lab's frames (a rotation and a translation) do not";
+  if (!out.refusal.empty()) {
+    out.refusal = "the lab cannot run on " + model.name + ": " + out.refusal;
+    return out;
+  }
+  ModelSceneRequest& r = out.request.emplace();
+  r.mesh = lab_reference::to_lab(model.mesh);
+  r.mesh.weights = lab_reference::to_lab(model.weights);
+  r.parents = model.skeleton.parents;
+  std::vector<RigidFrame> local(static_cast<std::size_t>(joints));
+  global_to_local(model.skeleton.parents, model.bind_global, local);
+  r.bind_local = lab_reference::to_lab(local);
+  // The keys as the sheet's animation holds them: a keyed clip's own, a tracked clip's
+  // sampled at its frame rate.
+  const Clip& c = model.clips[static_cast<std::size_t>(clip)];
+  const int keys = c.tracked() ? loop_frame_count(c) : c.key_count();
+  r.animation.resize(static_cast<std::size_t>(keys));
+  for (int k = 0; k < keys; ++k) {
+    if (c.tracked()) {
+      sample(c, k, ClipEnd::clamp, local);
+      r.animation[static_cast<std::size_t>(k)] = lab_reference::to_lab(local);
+    } else {
+      r.animation[static_cast<std::size_t>(k)] = lab_reference::to_lab(c.key(k));
+    }
+  }
+  r.key_ms = std::max(1, static_cast<int>(std::lround(1000.0 / std::max(c.fps, 1e-3f))));
+  r.joint_colours.resize(static_cast<std::size_t>(joints));
+  for (int j = 0; j < joints; ++j) r.joint_colours[static_cast<std::size_t>(j)] = gpu::joint_colour(j);
+  return out;
 }
 
 Model lab_scene_model(const LabScene& scene, const CylinderParams& params) {

@@ -34,10 +34,15 @@ class LabSession {
   // answers arrived, requests sent. Prints the script output's lab lines.
   void poll();
 
-  // What to show: the cylinder (its sliders) and the time (the player's frame, at
-  // one key a second). Sent when the worker is free, the latest one only.
-  void want_scene(const lab_host::SceneRequest& request);
-  void want_pose(int elapsed_ms);
+  // What to show: the cylinder (its sliders) or a loaded model (lab_model_request),
+  // and the time (the player's frame times the scene's key_ms). Sent when the
+  // worker is free, the latest one only; a scene answered for an earlier request
+  // than the latest is dropped (their serials, which these set).
+  void want_scene(lab_host::SceneRequest request);
+  void want_scene(lab_host::ModelSceneRequest request);
+  void want_pose(int elapsed_ms, bool bind_pose);
+  // The latest scene request's serial: scene()->serial once it is answered.
+  int scene_serial() const { return serial_; }
 
   // ---- The answers ----
   // The last scene answered, and how many have been (a new one: a new model).
@@ -80,6 +85,7 @@ class LabSession {
     bool ok = false;
     std::string message;  // !ok: "PATH:LINE:COL: error: ...", or "PATH: refused: timed out ..."
     std::string path, text;
+    int joints = 3;  // MAX_JOINTS it was tried with: the scene's joint count
   };
   std::optional<ShaderTrial> take_shader_trial();
   // Whether the last build's skinning.vert is the stub (or missing): the CPU's
@@ -109,9 +115,16 @@ class LabSession {
   std::unique_ptr<LabWorkerClient> worker_;
   bool in_flight_ = false;
   int restarts_ = 0;
+  // The scene wanted and not sent yet (one of the two), and the last one sent (sent
+  // again to a new worker): the model's when model_request_ holds one.
   std::optional<lab_host::SceneRequest> scene_wanted_;
+  std::optional<lab_host::ModelSceneRequest> model_wanted_, model_request_;
   lab_host::SceneRequest scene_request_;
   bool scene_sent_ = false;
+  int serial_ = 0;
+  int scene_joints() const;  // of the last scene sent
+  // The pose wanted and the one sent: elapsed milliseconds, kBindPose, or -1 for none.
+  static constexpr int kBindPose = -2;
   int pose_wanted_ = -1, pose_sent_ = -1;
   std::optional<lab_host::LabScene> scene_;
   std::optional<lab_host::LabPose> pose_;
@@ -119,6 +132,7 @@ class LabSession {
   // pose read from them (copied into pose_), the request's bytes.
   std::string answer_, request_;
   lab_host::LabPose pose_read_;
+  lab_host::FunctionStates states_read_;
   int scene_count_ = 0, pose_count_ = 0, builds_ = 0;
   std::vector<float> errors_;
   float max_error_ = 0.0f, rounding_ = 0.0f;
@@ -137,6 +151,17 @@ class LabSession {
 // weights (Q16) when they are rigid, else linear (Q20; the lab has no smooth band),
 // and the weights view's joint colours (Q25's weight_colour blends them).
 lab_host::SceneRequest lab_scene_request(const CylinderParams& params);
+
+// What the lab is asked for a loaded model and its clip `clip` (Q24-25: the
+// course's cat): its rest mesh and weights, its bind pose local to the parents, the
+// clip's keys (a tracked clip sampled at its frame rate) each round(1000 / fps) ms,
+// and the joint colours; or why it cannot be (a model without a skeleton or clip,
+// or with scaled joints, which the lab's rigid frames cannot carry).
+struct LabModelRequest {
+  std::optional<lab_host::ModelSceneRequest> request;
+  std::string refusal;
+};
+LabModelRequest lab_model_request(const Model& model, int clip);
 
 // The viewer's model for a lab scene: the project's cylinder for `params` (its
 // skeleton, clips and names) with the student's mesh and the reference's

@@ -469,9 +469,9 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   app.settings().split_right = s.split_right;
   app.settings().split_outlines = s.split_outlines;
   app.settings().split_weights = s.split_weights;
-  // --lab: a cylinder step without a comparison of its own shows the student's result
-  // for it beside the reference's.
-  if (app.lab() && s.subject == Subject::cylinder && !s.split) {
+  // --lab: a step without a comparison of its own shows the student's result for it
+  // beside the reference's (the cat's too: the lab follows the model shown).
+  if (app.lab() && !s.split) {
     app.settings().split = true;
     app.settings().split_differs = SplitSetting::lab;
   }

@@ -56,7 +56,7 @@
 //                                               the reference stands in for it until the next build
 //   skinlab: lab worker WHAT                    the worker process itself ended (WHAT: "crashed
 //                                               (signal 11)") and was started again
-//   skinlab: lab error at key K alpha A: max E on N of V vertices
+//   skinlab: lab error at key K alpha A: max E on N of V vertices  (K -1: the bind pose)
 //                                               a pose answer: K and A (%.3f) the student's key and
 //                                               alpha; E (%.6g) the largest distance between the
 //                                               student's and the reference's CPU-skinned positions;

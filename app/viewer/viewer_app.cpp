@@ -125,6 +125,11 @@ void ViewerApp::select(int index, float aspect) {
   render_model_.reset();  // both refer to the old slot's model
   blink_rig_ = BlinkRig{};
   blink_rig_.why_empty = "no model";
+  lab_error_model_.reset();  // the lab's copies of the old model: its next scene makes them again
+  lab_colour_model_.reset();
+  lab_student_buffers_.reset();
+  lab_gpu_drawn_ = false;
+  ++selections_;
   current_ = index;
   if (index < 0) return;
   ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
@@ -241,7 +246,7 @@ void ViewerApp::rebuild_cylinder(const CylinderParams& params, float aspect) {
     }
     replace_current_model(i, aspect, [](ModelSlot& s) { load(s); });
   }
-  if (lab_) lab_->want_scene(lab_scene_request(cylinder_params_));
+  lab_scene_stale_ = true;
 }
 
 void ViewerApp::replace_current_model(int index, float aspect, const std::function<void(ModelSlot&)>& replace) {
@@ -436,13 +441,39 @@ void ViewerApp::draw_view(const gpu::FrameSettings& frame, gpu::RenderModel* mod
 
 void ViewerApp::start_lab(std::string dir, lab_host::LabBuildSettings settings) {
   lab_ = std::make_unique<LabSession>(std::move(dir), std::move(settings));
-  lab_->want_scene(lab_scene_request(cylinder_params_));
+  want_lab_scene();
+}
+
+void ViewerApp::want_lab_scene() {
+  const int clip = player_ ? player_->clip() : -1;
+  if (!lab_scene_stale_ && lab_asked_slot_ == current_ && lab_asked_clip_ == clip &&
+      lab_asked_selection_ == selections_)
+    return;
+  lab_scene_stale_ = false;
+  lab_asked_slot_ = current_;
+  lab_asked_clip_ = clip;
+  lab_asked_selection_ = selections_;
+  lab_refusal_.clear();
+  if (current_ < 0) return;
+  if (slots_[static_cast<std::size_t>(current_)]->is_cylinder()) {
+    lab_->want_scene(lab_scene_request(cylinder_params_));
+    return;
+  }
+  if (!render_model_) return;  // still loading: its select() asks again
+  LabModelRequest r = lab_model_request(render_model_->model(), clip);
+  if (r.request) {
+    lab_->want_scene(std::move(*r.request));
+  } else {
+    lab_refusal_ = std::move(r.refusal);
+    std::fprintf(stderr, "skinlab: %s\n", lab_refusal_.c_str());
+  }
 }
 
 int ViewerApp::lab_elapsed_ms() const {
   if (!player_) return -1;
-  const double frame = settings_.bind_pose ? 0.0 : player_->frame();  // the clip's one key a second
-  return static_cast<int>(std::lround(std::max(0.0, frame) * lab_host::kLabKeyMilliseconds));
+  const double frame = settings_.bind_pose ? 0.0 : player_->frame();
+  const int key_ms = lab_->scene() ? lab_->scene()->key_ms : lab_host::kLabKeyMilliseconds;
+  return static_cast<int>(std::lround(std::max(0.0, frame) * key_ms));
 }
 
 bool ViewerApp::lab_drawable() const {
@@ -456,36 +487,43 @@ bool ViewerApp::lab_drawable() const {
 
 void ViewerApp::poll_lab(float aspect) {
   if (!lab_) return;
+  want_lab_scene();
   lab_->poll();
   if (lab_->scene() && lab_->scene_count() != lab_scene_shown_) take_lab_scene(aspect);
   take_lab_shader();
   const bool gpu_wanted = lab_program_ && settings_.display.skinning == gpu::Skinning::gpu && !lab_gpu_drawn_;
   if (lab_->pose() && (lab_->pose_count() != lab_pose_shown_ || (gpu_wanted && lab_drawable()))) take_lab_pose();
-  if (const int ms = lab_elapsed_ms(); ms >= 0) lab_->want_pose(ms);
+  if (const int ms = lab_elapsed_ms(); ms >= 0 && lab_refusal_.empty()) lab_->want_pose(ms, settings_.bind_pose);
 }
 
 void ViewerApp::take_lab_scene(float aspect) {
   lab_scene_shown_ = lab_->scene_count();
-  int index = -1;
-  for (int i = 0; i < slot_count(); ++i)
-    if (slots_[static_cast<std::size_t>(i)]->is_cylinder()) index = i;
-  if (index < 0) return;
   const lab_host::LabScene& scene = *lab_->scene();
-  ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
-  Model model = lab_scene_model(scene, cylinder_params_);
-  if (const auto why = validate(model)) {
-    std::fprintf(stderr, "skinlab: the lab's scene: %s\n", why->c_str());
-    return;
-  }
-  const auto put = [&model](ModelSlot& s) {
-    s.model = std::move(model);
-    s.error.clear();
-    s.tried = true;
-  };
-  if (index == current_) {
-    replace_current_model(index, aspect, put);
+  if (scene.from_model) {
+    // The model shown stays as it is: the scene is made of it (want_lab_scene).
+    if (!render_model_ || render_model_->model().mesh.vertex_count() != scene.student.mesh.positions.size()) return;
   } else {
-    put(slot);
+    int index = -1;
+    for (int i = 0; i < slot_count(); ++i)
+      if (slots_[static_cast<std::size_t>(i)]->is_cylinder()) index = i;
+    if (index < 0) return;
+    ModelSlot& slot = *slots_[static_cast<std::size_t>(index)];
+    Model model = lab_scene_model(scene, cylinder_params_);
+    if (const auto why = validate(model)) {
+      std::fprintf(stderr, "skinlab: the lab's scene: %s\n", why->c_str());
+      return;
+    }
+    const auto put = [&model](ModelSlot& s) {
+      s.model = std::move(model);
+      s.error.clear();
+      s.tried = true;
+    };
+    if (index != current_) {
+      put(slot);  // shown when selected (which asks for its scene again)
+      return;
+    }
+    replace_current_model(index, aspect, put);
+    lab_asked_selection_ = selections_;  // the scene's own model put in place: not to be asked again
   }
   lab_sides_ = {};
   lab_gpu_drawn_ = false;
@@ -521,9 +559,10 @@ void ViewerApp::take_lab_shader() {
     report_lab_shader_failed(lab_shader_error_);
     return;
   }
-  const int joints = lab_->scene() ? static_cast<int>(lab_->scene()->student.parents.size()) : 3;
+  const int joints = trial->joints;
   try {
     lab_program_ = lab_host::build_lab_shader(trial->text, trial->path, joints);
+    lab_program_joints_ = joints;
     lab_shader_error_.clear();
     report_lab_shader_ready(trial->path);
     lab_pose_shown_ = -1;  // the last pose again, through it
@@ -552,7 +591,8 @@ void ViewerApp::take_lab_pose() {
   // The GPU path: the student's skinning.vert over the student's mesh, with the student's S_j.
   lab_gpu_drawn_ = false;
   if (lab_program_ && lab_student_buffers_ && settings_.display.skinning == gpu::Skinning::gpu &&
-      lab_student_buffers_->vertex_count() == p.student.positions.size()) {
+      lab_student_buffers_->vertex_count() == p.student.positions.size() &&
+      static_cast<std::size_t>(lab_program_joints_) == p.student.binded.size()) {
     lab_matrices_.assign(p.student.binded.size(), glm::mat4(1.0f));
     for (std::size_t j = 0; j < p.student.binded.size(); ++j)
       lab_matrices_[j] = to_mat4(lab_reference::to_core(p.student.binded[j]));

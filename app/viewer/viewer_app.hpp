@@ -228,17 +228,24 @@ class ViewerApp {
   int lesson_left_at() const { return lesson_left_at_; }
 
   // ---- The lab (skinlab --lab DIR) ----
-  // Starts the lab mode on `dir` (lab_session.hpp): the cylinder's views then
-  // draw the student's pipeline (and, split, the reference's beside it).
+  // Starts the lab mode on `dir` (lab_session.hpp): the views of the model shown
+  // (the cylinder, or a loaded model such as the course's cat) then draw the
+  // student's pipeline (and, split, the reference's beside it).
   void start_lab(std::string dir, lab_host::LabBuildSettings settings);
   LabSession* lab() { return lab_.get(); }
   const LabSession* lab() const { return lab_.get(); }
-  // Once a frame: the lab's answers; a new scene replaces the cylinder's model,
-  // keeping the camera, the clip, the frame and the playback; the time shown is asked.
+  // Once a frame: the lab's scene asked again when the model shown or its clip
+  // changed (the cylinder's, or the model's: lab_model_request), its answers; a
+  // new cylinder scene replaces the cylinder's model, keeping the camera, the
+  // clip, the frame and the playback; the time shown is asked.
   void poll_lab(float aspect);
   // The milliseconds since the animation's start that the lab is asked for (the
-  // player's frame at one key a second), or -1 without a player.
+  // player's frame times the scene's key_ms: one key a second for the cylinder),
+  // or -1 without a player.
   int lab_elapsed_ms() const;
+  // Why the lab cannot run on the model shown (no skeleton, no clip, scaled
+  // joints), or "": the model is then drawn as without --lab.
+  const std::string& lab_refusal() const { return lab_refusal_; }
   // Whether the view drawing the student's (or the reference's) side has a lab
   // answer to draw this frame.
   bool lab_drawable() const;
@@ -318,6 +325,14 @@ class ViewerApp {
   void replace_current_model(int index, float aspect, const std::function<void(ModelSlot&)>& replace);
   std::unique_ptr<LabSession> lab_;
   int lab_scene_shown_ = 0, lab_pose_shown_ = 0;
+  // What the lab's scene was last asked for: the slot shown, its clip, and the
+  // selection (select() counts them: a model put in place again is asked again).
+  int lab_asked_slot_ = -1, lab_asked_clip_ = -1;
+  std::uint64_t lab_asked_selection_ = 0, selections_ = 0;
+  bool lab_scene_stale_ = true;  // the cylinder changed: ask again
+  std::string lab_refusal_;
+  int lab_program_joints_ = 0;  // the MAX_JOINTS lab_program_ was built with
+  void want_lab_scene();
   // Each side's pose for the skeleton overlay and its normals, from the last answer.
   struct LabSide {
     Pose pose;

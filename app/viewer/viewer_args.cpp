@@ -153,8 +153,8 @@ std::vector<OptionUse> viewer_options() {
                      lesson_step(lesson_step_count() - 1).name + ", " + std::to_string(lesson_step_count()) +
                      " steps: docs/viewer.md), or at its step N (from 1)";
     use_in(u, "--lab").meaning =
-        "the lab mode: the cylinder drawn by the student's own functions in DIR beside the reference's, "
-        "rebuilt as its files are saved (docs/lab.md)";
+        "the lab mode: the cylinder (or the first MODEL, such as the course's cat) drawn by the student's own "
+        "functions in DIR beside the reference's, rebuilt as its files are saved (docs/lab.md)";
     use_in(u, "--question").meaning = "with --lab: start on question Q's scene (Q3 to Q28) and its diagnosis";
     use_in(u, "--fps").meaning =
         "a fixed time step: each frame moves the animation on by 1/N s (without it: the clock)";
@@ -194,10 +194,13 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
   for (const ViewerOption& o : kViewerOptions)
     if (options.has(o.name)) o.apply(options.get(o.name), a);
   if (!a.lab_question.empty() && a.lab.empty()) throw UsageError("--question needs --lab DIR");
-  if (!a.lab.empty()) {  // the lab's scene is the cylinder
-    if (!a.models.empty()) throw UsageError("--lab DIR shows the lab's cylinder: no MODEL with it");
-    a.models.emplace_back().model = "cylinder";
-    a.models.back().cylinder = a.cylinder;
+  if (!a.lab.empty()) {
+    // The lab's scene: the model shown, the first MODEL (the course's cat, Q24-25;
+    // the cylinder is listed after it), else the cylinder rather than the default cat.
+    if (a.models.empty()) {
+      a.models.emplace_back().model = "cylinder";
+      a.models.back().cylinder = a.cylinder;
+    }
     a.view.lab = true;
     // The split view: yours | reference, unless its halves were given another difference.
     if (!options.has("--split-methods") && !options.has("--split-weights")) a.view.split_differs = SplitSetting::lab;

@@ -1,5 +1,6 @@
 #include "lab/host/lab_pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -131,9 +132,15 @@ bool animation_fits(const ::lab::skeleton_animation& a, std::size_t joints) {
 
 constexpr std::size_t kCylinderJoints = 3;
 
-// One side's scene with table `f` (the guarded student's, or the reference's).
-LabScene::Side scene_side(const LabFunctions& f, const SceneRequest& r, const ::lab::mesh_skinned* on_mesh,
-                          ShapeCheck check) {
+// Q25's colours of a side's weights, with table `f`: the step every scene ends with.
+void colour_side(const LabFunctions& f, LabScene::Side& s, const std::vector<glm::vec3>& joint_colours) {
+  s.colours.resize(s.mesh.weights.size());
+  for (std::size_t v = 0; v < s.colours.size(); ++v) s.colours[v] = f.weight_colour(s.mesh.weights[v], joint_colours);
+}
+
+// One side's cylinder scene with table `f` (the guarded student's, or the reference's).
+LabScene::Side cylinder_side(const LabFunctions& f, const SceneRequest& r, const ::lab::mesh_skinned* on_mesh,
+                             ShapeCheck check) {
   const LabFunctions& ref = reference_functions();
   LabScene::Side s;
   if (on_mesh) {
@@ -166,30 +173,49 @@ LabScene::Side scene_side(const LabFunctions& f, const SceneRequest& r, const ::
           weights_id, weights_fit(s.mesh.weights, s.mesh.positions.size(), kCylinderJoints),
           count_text(s.mesh.weights.size(), "weights", s.mesh.positions.size()) + " vertices, or a joint out of 0..2"))
     s.mesh.weights = (r.rigid_weights ? ref.rigid_weights : ref.linear_weights)(s.mesh, r.length);
-  const std::vector<glm::vec3> joint_colours(r.joint_colours.begin(), r.joint_colours.end());
-  s.colours.resize(s.mesh.weights.size());
-  for (std::size_t v = 0; v < s.colours.size(); ++v) s.colours[v] = f.weight_colour(s.mesh.weights[v], joint_colours);
+  colour_side(f, s, std::vector<glm::vec3>(r.joint_colours.begin(), r.joint_colours.end()));
+  return s;
+}
+
+// One side's scene of a loaded model with table `f`: the model as it is, coloured.
+LabScene::Side model_side(const LabFunctions& f, const ModelSceneRequest& r) {
+  LabScene::Side s;
+  s.mesh = r.mesh;
+  s.bind_local = r.bind_local;
+  s.parents = r.parents;
+  s.animation = r.animation;
+  colour_side(f, s, r.joint_colours);
   return s;
 }
 
 // One side's pose with table `f`.
-LabPose::Side pose_side(const LabFunctions& f, const LabScene::Side& s, const PoseRequest& r, ShapeCheck check) {
+// Each key is `key_ms` long.
+LabPose::Side pose_side(const LabFunctions& f, const LabScene::Side& s, const PoseRequest& r, int key_ms,
+                        ShapeCheck check) {
   const LabFunctions& ref = reference_functions();
   const int keys = static_cast<int>(s.animation.size());
-  LabPose::Side p;
-  p.key = f.current_key(r.elapsed_ms, kLabKeyMilliseconds, keys);
-  if (!check.ok(LabFunctionId::current_key, p.key >= 0 && p.key < keys,
-                "returned key " + std::to_string(p.key) + " of " + std::to_string(keys)))
-    p.key = ref.current_key(r.elapsed_ms, kLabKeyMilliseconds, keys);
-  p.alpha = static_cast<float>(r.elapsed_ms % kLabKeyMilliseconds) / static_cast<float>(kLabKeyMilliseconds);
   const std::size_t joints = s.parents.size();
-  p.global = f.pose_at(s.animation, s.parents, p.key, p.alpha);
-  if (!check.ok(LabFunctionId::pose_at, p.global.size() == joints, count_text(p.global.size(), "frames", joints)))
-    p.global = ref.pose_at(s.animation, s.parents, p.key, p.alpha);
+  LabPose::Side p;
+  // Two ends for each joint with a parent: a bone.
+  const auto bone_ends =
+      2 * static_cast<std::size_t>(std::count_if(s.parents.begin(), s.parents.end(), [](int q) { return q >= 0; }));
   ::lab::skeleton_geometry bind_global = f.local_to_global(s.bind_local, s.parents);
   if (!check.ok(LabFunctionId::local_to_global, bind_global.size() == joints,
                 count_text(bind_global.size(), "frames", joints)))
     bind_global = ref.local_to_global(s.bind_local, s.parents);
+  if (r.bind) {
+    p.key = -1;
+    p.global = bind_global;
+  } else {
+    p.key = f.current_key(r.elapsed_ms, key_ms, keys);
+    if (!check.ok(LabFunctionId::current_key, p.key >= 0 && p.key < keys,
+                  "returned key " + std::to_string(p.key) + " of " + std::to_string(keys)))
+      p.key = ref.current_key(r.elapsed_ms, key_ms, keys);
+    p.alpha = static_cast<float>(r.elapsed_ms % key_ms) / static_cast<float>(key_ms);
+    p.global = f.pose_at(s.animation, s.parents, p.key, p.alpha);
+    if (!check.ok(LabFunctionId::pose_at, p.global.size() == joints, count_text(p.global.size(), "frames", joints)))
+      p.global = ref.pose_at(s.animation, s.parents, p.key, p.alpha);
+  }
   p.binded = f.binded_skeleton(p.global, bind_global);
   if (!check.ok(LabFunctionId::binded_skeleton, p.binded.size() == joints,
                 count_text(p.binded.size(), "frames", joints)))
@@ -200,8 +226,8 @@ LabPose::Side pose_side(const LabFunctions& f, const LabScene::Side& s, const Po
                 count_text(p.positions.size(), "positions", s.mesh.positions.size()) + " vertices"))
     p.positions = ref.apply_skinning(s.mesh, binded);
   p.bones = f.extract_bones(p.global, s.parents);
-  if (!check.ok(LabFunctionId::extract_bones, p.bones.size() == 2 * (joints - 1),
-                count_text(p.bones.size(), "points", 2 * (joints - 1)) + " bone ends"))
+  if (!check.ok(LabFunctionId::extract_bones, p.bones.size() == bone_ends,
+                count_text(p.bones.size(), "points", bone_ends) + " bone ends"))
     p.bones = ref.extract_bones(p.global, s.parents);
   return p;
 }
@@ -237,109 +263,142 @@ LabPipeline::~LabPipeline() {
 LabScene LabPipeline::scene(const SceneRequest& request) {
   LabScene s;
   s.length = request.length;
-  s.student = scene_side(g_guarded, request, nullptr, ShapeCheck(g_the_guard.states));
+  s.serial = request.serial;
+  s.student = cylinder_side(g_guarded, request, nullptr, ShapeCheck(g_the_guard.states));
   const bool own_mesh =
       (*g_the_guard.states)[static_cast<int>(LabFunctionId::build_cylinder)].provenance == Provenance::student;
   s.reference = reference_scene(request, own_mesh ? &s.student.mesh : nullptr);
   return s;
 }
 
+LabScene LabPipeline::scene(const ModelSceneRequest& request) {
+  LabScene s;
+  s.from_model = true;
+  s.key_ms = std::max(request.key_ms, 1);
+  s.serial = request.serial;
+  s.student = model_side(g_guarded, request);
+  s.reference = reference_scene(request);
+  return s;
+}
+
 LabPose LabPipeline::pose(const LabScene& scene, const PoseRequest& request) {
   LabPose p;
   p.elapsed_ms = request.elapsed_ms;
-  p.student = pose_side(g_guarded, scene.student, request, ShapeCheck(g_the_guard.states));
-  p.reference = reference_pose(scene.reference, request);
+  p.student = pose_side(g_guarded, scene.student, request, scene.key_ms, ShapeCheck(g_the_guard.states));
+  p.reference = reference_pose(scene.reference, request, scene.key_ms);
   return p;
 }
 
 LabScene::Side reference_scene(const SceneRequest& request, const ::lab::mesh_skinned* on_mesh) {
-  return scene_side(reference_functions(), request, on_mesh, ShapeCheck(nullptr));
+  return cylinder_side(reference_functions(), request, on_mesh, ShapeCheck(nullptr));
 }
 
-LabPose::Side reference_pose(const LabScene::Side& scene, const PoseRequest& request) {
-  return pose_side(reference_functions(), scene, request, ShapeCheck(nullptr));
+std::string unfit(const ModelSceneRequest& r) {
+  const std::size_t joints = r.parents.size();
+  if (joints == 0) return "a model without joints";
+  for (std::size_t j = 0; j < joints; ++j)
+    if (r.parents[j] < -1 || r.parents[j] >= static_cast<int>(j))
+      return "joint " + std::to_string(j) + "'s parent " + std::to_string(r.parents[j]) + " is not an earlier joint";
+  if (r.bind_local.size() != joints)
+    return std::to_string(r.bind_local.size()) + " bind frames for " + std::to_string(joints) + " joints";
+  if (!animation_fits(r.animation, joints)) return "an animation without keys, or a key of another size";
+  if (!triangles_fit(r.mesh)) return "a mesh without vertices or triangles, or a triangle past its vertices";
+  if (!weights_fit(r.mesh.weights, r.mesh.positions.size(), joints)) return "weights that do not fit the mesh";
+  if (r.joint_colours.size() != joints)
+    return std::to_string(r.joint_colours.size()) + " joint colours for " + std::to_string(joints) + " joints";
+  return "";
+}
+
+LabScene::Side reference_scene(const ModelSceneRequest& request) { return model_side(reference_functions(), request); }
+
+LabPose::Side reference_pose(const LabScene::Side& scene, const PoseRequest& request, int key_ms) {
+  return pose_side(reference_functions(), scene, request, std::max(key_ms, 1), ShapeCheck(nullptr));
 }
 
 // ---- Bytes ----
-
-void write_states(WireWriter& out, const FunctionStates& states) {
-  for (const FunctionState& s : states) {
-    out.pod(s.provenance);
-    out.string(s.fault);
-  }
-}
-
-void read_states(WireReader& in, FunctionStates& states) {
-  for (FunctionState& s : states) {
-    s.provenance = in.pod<Provenance>();
-    s.fault = in.string();
-  }
-}
+// Each type's fields listed once, for the writer (a const value) and the reader
+// alike: both have pod(field), array(field) and string(field).
 
 namespace {
 
-void write_side(WireWriter& out, const LabScene::Side& s) {
-  out.array(s.mesh.positions);
-  out.array(s.mesh.triangles);
-  out.array(s.mesh.weights);
-  out.array(s.colours);
-  out.array(s.bind_local);
-  out.array(s.parents);
-  out.array(s.animation);
+template <class Wire, class State>
+void state_fields(Wire& w, State& s) {
+  w.pod(s.provenance);
+  w.string(s.fault);
 }
 
-void read_side(WireReader& in, LabScene::Side& s) {
-  in.array(s.mesh.positions);
-  in.array(s.mesh.triangles);
-  in.array(s.mesh.weights);
-  in.array(s.colours);
-  in.array(s.bind_local);
-  in.array(s.parents);
-  in.array(s.animation);
+template <class Wire, class Side>
+void scene_side_fields(Wire& w, Side& s) {
+  w.array(s.mesh.positions);
+  w.array(s.mesh.triangles);
+  w.array(s.mesh.weights);
+  w.array(s.colours);
+  w.array(s.bind_local);
+  w.array(s.parents);
+  w.array(s.animation);
 }
 
-void write_side(WireWriter& out, const LabPose::Side& p) {
-  out.pod(p.key);
-  out.pod(p.alpha);
-  out.array(p.global);
-  out.array(p.binded);
-  out.array(p.bones);
-  out.array(p.positions);
+template <class Wire, class Side>
+void pose_side_fields(Wire& w, Side& p) {
+  w.pod(p.key);
+  w.pod(p.alpha);
+  w.array(p.global);
+  w.array(p.binded);
+  w.array(p.bones);
+  w.array(p.positions);
 }
 
-void read_side(WireReader& in, LabPose::Side& p) {
-  p.key = in.pod<std::int32_t>();
-  p.alpha = in.pod<float>();
-  in.array(p.global);
-  in.array(p.binded);
-  in.array(p.bones);
-  in.array(p.positions);
+template <class Wire, class Scene>
+void scene_fields(Wire& w, Scene& scene) {
+  w.pod(scene.length);
+  w.pod(scene.from_model);
+  w.pod(scene.key_ms);
+  w.pod(scene.serial);
+  scene_side_fields(w, scene.student);
+  scene_side_fields(w, scene.reference);
+}
+
+template <class Wire, class Request>
+void model_request_fields(Wire& w, Request& r) {
+  w.array(r.mesh.positions);
+  w.array(r.mesh.triangles);
+  w.array(r.mesh.weights);
+  w.array(r.bind_local);
+  w.array(r.parents);
+  w.array(r.animation);
+  w.pod(r.key_ms);
+  w.array(r.joint_colours);
+  w.pod(r.serial);
+}
+
+template <class Wire, class Pose>
+void pose_fields(Wire& w, Pose& pose) {
+  w.pod(pose.elapsed_ms);
+  pose_side_fields(w, pose.student);
+  pose_side_fields(w, pose.reference);
 }
 
 }  // namespace
 
-void write_scene(WireWriter& out, const LabScene& scene) {
-  out.pod(scene.length);
-  write_side(out, scene.student);
-  write_side(out, scene.reference);
+void write_states(WireWriter& out, const FunctionStates& states) {
+  for (const FunctionState& s : states) state_fields(out, s);
 }
+
+void read_states(WireReader& in, FunctionStates& states) {
+  for (FunctionState& s : states) state_fields(in, s);
+}
+
+void write_scene(WireWriter& out, const LabScene& scene) { scene_fields(out, scene); }
 
 void read_scene(WireReader& in, LabScene& scene) {
-  scene.length = in.pod<float>();
-  read_side(in, scene.student);
-  read_side(in, scene.reference);
+  scene_fields(in, scene);
+  scene.key_ms = std::max(scene.key_ms, 1);
 }
 
-void write_pose(WireWriter& out, const LabPose& pose) {
-  out.pod(pose.elapsed_ms);
-  write_side(out, pose.student);
-  write_side(out, pose.reference);
-}
+void write_model_request(WireWriter& out, const ModelSceneRequest& request) { model_request_fields(out, request); }
+void read_model_request(WireReader& in, ModelSceneRequest& request) { model_request_fields(in, request); }
 
-void read_pose(WireReader& in, LabPose& pose) {
-  pose.elapsed_ms = in.pod<std::int32_t>();
-  read_side(in, pose.student);
-  read_side(in, pose.reference);
-}
+void write_pose(WireWriter& out, const LabPose& pose) { pose_fields(out, pose); }
+void read_pose(WireReader& in, LabPose& pose) { pose_fields(in, pose); }
 
 }  // namespace skinlab::lab_host

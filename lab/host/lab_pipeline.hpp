@@ -58,7 +58,31 @@ struct SceneRequest {
   bool rigid_weights = false;  // Q16's weights, else Q20's linear ones
   // Each joint's colour for weight_colour (Q25): the viewer's palette (gpu/palette.hpp).
   std::array<glm::vec3, 3> joint_colours{};
+  std::int32_t serial = 0;  // given back in the scene (LabScene::serial)
 };
+
+// The time shown is the key counter's input (Q15): each of the cylinder's keys 1000 ms.
+inline constexpr int kLabKeyMilliseconds = 1000;
+
+// A loaded model's scene (the course's cat, Q24-25): its rest mesh with its
+// weights, its bind pose as frames local to the parents, a keyed clip's keys each
+// key_ms long, and each joint's colour. Both sides take it as it is: what differs
+// is whose functions run on it (local_to_global, pose_at, binded_skeleton,
+// apply_skinning, extract_bones, weight_colour); the cylinder's own (Q3, Q8, Q13,
+// Q16, Q20) are not called.
+struct ModelSceneRequest {
+  ::lab::mesh_skinned mesh;
+  ::lab::skeleton_geometry bind_local;
+  ::lab::skeleton_parent_id parents;
+  ::lab::skeleton_animation animation;
+  std::int32_t key_ms = kLabKeyMilliseconds;
+  std::vector<glm::vec3> joint_colours;
+  std::int32_t serial = 0;
+};
+// Why `request`'s parts do not fit together (a parent that is not an earlier joint,
+// a key or bind pose of another size, a weight's joint or a triangle's vertex out of
+// range, a colour missing), or "" when they do: the worker refuses one that does not.
+std::string unfit(const ModelSceneRequest& request);
 
 // Both pipelines' inputs. The reference runs on the student's mesh where Q3 is
 // done (its own weights on it), on its own cylinder where it is not.
@@ -71,18 +95,23 @@ struct LabScene {
     ::lab::skeleton_animation animation;
   };
   Side student, reference;
-  float length = 50.0f;
+  float length = 50.0f;     // the cylinder's
+  bool from_model = false;  // a ModelSceneRequest's, else the cylinder's
+  std::int32_t key_ms = kLabKeyMilliseconds;
+  std::int32_t serial = 0;  // the request's
 };
 
-// The time shown: the key counter's input (Q15), each key 1000 ms.
+// The time shown, in milliseconds from key 0; or the bind pose (the sheet's
+// skeleton at rest, Q24's first steps): the bind frames' own local_to_global, the
+// key -1.
 struct PoseRequest {
   std::int32_t elapsed_ms = 0;
+  bool bind = false;
 };
-inline constexpr int kLabKeyMilliseconds = 1000;
 
 struct LabPose {
   struct Side {
-    std::int32_t key = 0;
+    std::int32_t key = 0;  // -1: the bind pose
     float alpha = 0.0f;
     ::lab::skeleton_geometry global;   // pose_at: T_j
     ::lab::skeleton_geometry binded;   // binded_skeleton: S_j = T_j B_j^-1 (the shader's matrices)
@@ -105,12 +134,14 @@ class LabPipeline {
   LabPipeline& operator=(const LabPipeline&) = delete;
 
   LabScene scene(const SceneRequest& request);
+  LabScene scene(const ModelSceneRequest& request);
   LabPose pose(const LabScene& scene, const PoseRequest& request);
 };
 
 // The reference's half alone (no student code: safe anywhere).
 LabScene::Side reference_scene(const SceneRequest& request, const ::lab::mesh_skinned* on_mesh);
-LabPose::Side reference_pose(const LabScene::Side& scene, const PoseRequest& request);
+LabScene::Side reference_scene(const ModelSceneRequest& request);
+LabPose::Side reference_pose(const LabScene::Side& scene, const PoseRequest& request, int key_ms = kLabKeyMilliseconds);
 
 // Bytes for the pipe, and back (lab_wire.hpp); a reader given bytes that are not
 // one ends !ok().
@@ -118,6 +149,8 @@ void write_states(WireWriter& out, const FunctionStates& states);
 void read_states(WireReader& in, FunctionStates& states);
 void write_scene(WireWriter& out, const LabScene& scene);
 void read_scene(WireReader& in, LabScene& scene);
+void write_model_request(WireWriter& out, const ModelSceneRequest& request);
+void read_model_request(WireReader& in, ModelSceneRequest& request);
 void write_pose(WireWriter& out, const LabPose& pose);
 void read_pose(WireReader& in, LabPose& pose);
 

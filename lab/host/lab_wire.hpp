@@ -49,6 +49,11 @@ class WireReader {
   explicit WireReader(std::string_view bytes) : bytes_(bytes) {}
   bool ok() const { return ok_; }
 
+  // Reads into `v` (the writer's pod(v) read back: one field list serves both).
+  template <class T>
+  void pod(T& v) {
+    v = pod<T>();
+  }
   template <class T>
   T pod() {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -81,6 +86,17 @@ class WireReader {
       v.resize(static_cast<std::size_t>(n));
       for (T& x : v) array(x);
     }
+  }
+  // Into `s`, its capacity kept (a fault's text read on every answer allocates once).
+  void string(std::string& s) {
+    const auto n = pod<std::uint64_t>();
+    if (!ok_ || n > bytes_.size() - pos_) {
+      ok_ = false;
+      s.clear();
+      return;
+    }
+    s.assign(bytes_.data() + pos_, static_cast<std::size_t>(n));
+    pos_ += s.size();
   }
   std::string string() {
     const auto n = pod<std::uint64_t>();

@@ -2,6 +2,7 @@
 // What the viewer and its lab worker (lab/worker/main.cpp) say on their pipes:
 // frames of a 32-bit length (native order) then that many bytes, the first a kind.
 //   viewer -> worker: 'S' SceneRequest      'P' PoseRequest      (lab_pipeline.hpp)
+//                     'M' ModelSceneRequest (write_model_request), answered as 'S'
 //                     'V' max_joints (int32) path text          (skinning.vert to try)
 //   worker -> viewer: 'S' states scene      'P' states pose      'E' message
 //                     'V' ok (bool) message  (the shader's first error, or why it was refused)
@@ -11,7 +12,8 @@
 
 namespace skinlab::lab_host {
 
-inline constexpr char kSceneRequest = 'S', kPoseRequest = 'P', kShaderRequest = 'V', kErrorAnswer = 'E';
+inline constexpr char kSceneRequest = 'S', kModelSceneRequest = 'M', kPoseRequest = 'P', kShaderRequest = 'V',
+                      kErrorAnswer = 'E';
 
 // All of `bytes` to `fd` (blocking, through EINTR); false when it cannot be written.
 bool write_all(int fd, std::string_view bytes);

@@ -43,18 +43,24 @@ std::string tagged(char kind, std::string_view rest) {
 std::string answer(const LabFunctions& student, FunctionStates& states, LabScene& scene, char kind, WireReader& request,
                    const ChildLimits& limits) {
   SceneRequest scene_request;
+  ModelSceneRequest model_request;
   PoseRequest pose_request;
   if (kind == kSceneRequest) scene_request = request.pod<SceneRequest>();
+  if (kind == kModelSceneRequest) read_model_request(request, model_request);
   if (kind == kPoseRequest) pose_request = request.pod<PoseRequest>();
-  if (!request.ok() || (kind != kSceneRequest && kind != kPoseRequest))
+  if (!request.ok() || (kind != kSceneRequest && kind != kModelSceneRequest && kind != kPoseRequest))
     return tagged(kErrorAnswer, "a request the worker does not know");
+  if (kind == kModelSceneRequest)
+    if (const std::string why = unfit(model_request); !why.empty())
+      return tagged(kErrorAnswer, "the model for the lab: " + why);
+  const bool scene_wanted = kind != kPoseRequest;
   for (int attempt = 0; attempt <= kLabFunctionCount; ++attempt) {
     const ChildOutcome outcome = run_in_child(
         [&](ChildChannel& channel) {
           LabPipeline pipeline(student, states, &channel);
           WireWriter out;
-          if (kind == kSceneRequest) {
-            const LabScene s = pipeline.scene(scene_request);
+          if (scene_wanted) {
+            const LabScene s = kind == kSceneRequest ? pipeline.scene(scene_request) : pipeline.scene(model_request);
             write_states(out, states);
             write_scene(out, s);
           } else {
@@ -68,8 +74,8 @@ std::string answer(const LabFunctions& student, FunctionStates& states, LabScene
     if (outcome.end == ChildEnd::replied) {
       WireReader in(outcome.payload);
       read_states(in, states);
-      if (kind == kSceneRequest) read_scene(in, scene);
-      return tagged(kind, outcome.payload);
+      if (scene_wanted) read_scene(in, scene);
+      return tagged(scene_wanted ? kSceneRequest : kind, outcome.payload);
     }
     const int id = lab_function_id(outcome.function);
     if (id < 0 || states[static_cast<std::size_t>(id)].provenance == Provenance::fault)

@@ -137,3 +137,16 @@ TEST_CASE("the viewer's command line: --weights and --split-weights", "[weights]
   CHECK(message({"--split-weights", "heat,heat"}).find("--split-weights") != std::string::npos);
   CHECK(message({"--split-methods", "lbs,dqs", "--split-weights", "own,heat"}).find("give one") != std::string::npos);
 }
+
+TEST_CASE("the lab mode shows the cylinder, or the MODEL given with --lab DIR (the cylinder listed after it)") {
+  ViewerArgs a = parse_viewer_args({"--lab", "lab/student"});
+  REQUIRE(a.models.size() == 1);
+  CHECK(a.models[0].model == "cylinder");
+  CHECK(a.view.lab);
+  CHECK(a.view.split_differs == SplitSetting::lab);
+  a = parse_viewer_args({"--lab", "lab/student", "cat", "--question", "Q24"});
+  REQUIRE(a.models.size() == 1);  // make_slots lists the cylinder after it
+  CHECK(a.models[0].model == "cat");
+  CHECK(a.lab_question == "Q24");
+  CHECK(message({"cat", "--question", "Q24"}).find("--question needs --lab DIR") != std::string::npos);
+}

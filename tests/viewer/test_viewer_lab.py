@@ -23,8 +23,8 @@ import math
 import os
 import sys
 
-from viewertest import (Xvfb, check, count_differing, differ, event_of, parse_lab_error, read_png, run,
-                        steady_allocations, tmpdir)
+from viewertest import (Xvfb, check, count_differing, differ, event_of, halves, lab_lines, off_zero, parse_lab_error,
+                        read_png, run, steady_allocations, tmpdir)
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "lab"))
 import labtest  # noqa: E402
@@ -45,28 +45,9 @@ def lab_run(name, lab, *args):
     path = os.path.join(out_dir, name + ".png")
     out, _ = run(["--lab", lab, "--size", f"{W}x{H}", "--frames", "2", "--screenshot", path, *args], env)
     run_lines[:] = out.splitlines()
-    lines = {}
-    for line in out.splitlines():
-        event = event_of(line)
-        if event and event.startswith("lab"):
-            lines.setdefault(event, []).append(line)
+    lines = lab_lines(out)
     check("lab built" in lines, f"{name}: no 'lab built' line in {out}")
     return read_png(path), lines
-
-
-def halves(image):
-    """The picture's left and right halves as two images of the same size."""
-    w, h, rows = image
-    half = w // 2
-    return (half, h, [r[:half] for r in rows]), (half, h, [r[half:2 * half] for r in rows])
-
-
-def off_zero(image):
-    """Pixels of the error view's left half that are not the heat ramp's zero (dark blue,
-    however lit): green or red above blue."""
-    w, h, rows = image
-    return sum(1 for y in range(h) for x in range(w // 2)
-               if max(rows[y][x][0], rows[y][x][1]) > rows[y][x][2] + 12)
 
 
 def rotate_x(p, degrees):

@@ -127,6 +127,31 @@ def parse_lab_error(line):
     return LabError(int(m[1]), float(m[2]), float(m[3]), int(m[4]), int(m[5]))
 
 
+def lab_lines(out):
+    """A --lab run's stdout lines of the lab's events, by event: {"lab error": [line, ...], ...}."""
+    lines = {}
+    for line in out.splitlines():
+        event = event_of(line)
+        if event and event.startswith("lab"):
+            lines.setdefault(event, []).append(line)
+    return lines
+
+
+def halves(image):
+    """The picture's left and right halves (the split view's) as two images of the same size."""
+    w, h, rows = image
+    half = w // 2
+    return (half, h, [r[:half] for r in rows]), (half, h, [r[half:2 * half] for r in rows])
+
+
+def off_zero(image):
+    """Pixels of the lab's error view (the picture's left half) that are not the heat
+    ramp's zero (dark blue, however lit): green or red above blue."""
+    w, h, rows = image
+    return sum(1 for y in range(h) for x in range(w // 2)
+               if max(rows[y][x][0], rows[y][x][1]) > rows[y][x][2] + 12)
+
+
 def parse_lesson_step(line):
     """A `skinlab: lesson step N of M NAME: TITLE` line as a LessonStep."""
     m = re.match(r"skinlab: lesson step (\d+) of (\d+) ([a-z0-9-]+): (.*)$", line.strip())

@@ -53,6 +53,26 @@ void build_lines(const LabSession& lab) {
   }
 }
 
+// What the lab's pipeline runs on: the cylinder, which the student's Q3-Q20 make,
+// or the model shown, as its files give it (Q24-25).
+void scene_line(const ViewerApp& app) {
+  if (!app.lab_refusal().empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::TextWrapped("%s", app.lab_refusal().c_str());
+    ImGui::PopStyleColor();
+    return;
+  }
+  const lab_host::LabScene* scene = app.lab()->scene();
+  if (!scene) return;
+  if (!scene->from_model) {
+    ImGui::TextWrapped("on the cylinder: yours from Q3 on");
+    return;
+  }
+  ImGui::TextWrapped("on %s (Q24-25): its mesh, weights, %zu joints and %zu keys as its files give them",
+                     app.current() >= 0 ? app.slot(app.current()).label.c_str() : "the model",
+                     scene->student.parents.size(), scene->student.animation.size());
+}
+
 // Q28: which program the GPU path's student half draws with.
 void shader_line(const ViewerApp& app) {
   ImGui::Text("Q28  skinning.vert:");
@@ -175,6 +195,7 @@ void lab_section(ViewerApp& app, float aspect) {
   if (!app.lab()) return;
   if (!ImGui::CollapsingHeader("lab", ImGuiTreeNodeFlags_DefaultOpen)) return;
   build_lines(*app.lab());
+  scene_line(app);
   view_controls(app, aspect);
   function_rows(app);
   if (ImGui::TreeNodeEx("questions", ImGuiTreeNodeFlags_DefaultOpen)) {

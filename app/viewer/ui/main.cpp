@@ -214,7 +214,8 @@ int run_frames(ViewerApp& app, gpu::GlfwContext& window, const ViewerArgs& args)
     }
     probe.frame_work_done();
     if (const LabSession* lab = app.lab(); lab && (!app.lab_drawable() || lab->grading() || lab->shader_pending()) &&
-                                           lab->build_error().empty() && lab->worker_error().empty()) {
+                                           lab->build_error().empty() && lab->worker_error().empty() &&
+                                           app.lab_refusal().empty()) {
       frames_before_lab = frame + 1;
       probe.count_frames_from(frames_before_lab);
     }

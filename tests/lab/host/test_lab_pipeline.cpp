@@ -7,6 +7,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 #include "lab/host/lab_pipeline.hpp"
 #include "lab/reference/lab_reference.hpp"
 
@@ -124,5 +127,167 @@ TEST_CASE("the lab's scene, pose and states read back as written") {
   read_states(cut, states_back);
   read_scene(cut, scene_back);
   read_pose(cut, pose_back);
+  CHECK_FALSE(cut.ok());
+}
+
+namespace {
+
+const glm::quat kIdentity(1.0f, 0.0f, 0.0f, 0.0f);
+
+// A loaded model's scene, small enough to skin by hand: joint 0 at the origin, joint 1
+// at (10, 0, 0) (local to joint 0, no turn); key 0 the bind pose, key 1 joint 1 turned
+// 90 degrees about +z, each key 100 ms. Vertex 0 at (5, 0, 0) on joint 0, vertex 1 at
+// (20, 0, 0) on joint 1, vertex 2 at (10, 1, 0) half on each.
+ModelSceneRequest two_bones() {
+  ModelSceneRequest r;
+  r.parents = {-1, 0};
+  r.bind_local = {{glm::vec3(0.0f), kIdentity}, {glm::vec3(10.0f, 0.0f, 0.0f), kIdentity}};
+  const glm::quat quarter = glm::angleAxis(glm::half_pi<float>(), glm::vec3(0.0f, 0.0f, 1.0f));
+  r.animation = {r.bind_local, {{glm::vec3(0.0f), kIdentity}, {glm::vec3(10.0f, 0.0f, 0.0f), quarter}}};
+  r.mesh.positions = {{5.0f, 0.0f, 0.0f}, {20.0f, 0.0f, 0.0f}, {10.0f, 1.0f, 0.0f}};
+  r.mesh.triangles = {{0u, 1u, 2u}};
+  r.mesh.weights.resize(3);
+  r.mesh.weights[0].influences[0] = {0, 1.0f};
+  r.mesh.weights[1].influences[0] = {1, 1.0f};
+  r.mesh.weights[2].influences[0] = {0, 0.5f};
+  r.mesh.weights[2].influences[1] = {1, 0.5f};
+  r.key_ms = 100;
+  r.joint_colours = {{1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+  return r;
+}
+
+bool near(const glm::vec3& a, const glm::vec3& b) { return glm::length(a - b) < 1e-5f; }
+
+// Four bone ends, where a skeleton of two roots has no bone.
+std::vector<glm::vec3> four_points(const ::lab::skeleton_geometry&, const ::lab::skeleton_parent_id&) {
+  return std::vector<glm::vec3>(4, glm::vec3(0.0f));
+}
+::lab::skeleton_geometry three_frames(const ::lab::skeleton_geometry&, const ::lab::skeleton_parent_id&) {
+  return ::lab::skeleton_geometry(3);
+}
+
+}  // namespace
+
+TEST_CASE("a loaded model's scene: the student's functions on its mesh, skeleton and keys, by hand") {
+  FunctionStates states;
+  LabPipeline pipeline(reference_functions(), states, nullptr);
+  ModelSceneRequest request = two_bones();
+  request.serial = 7;
+  const LabScene scene = pipeline.scene(request);
+  CHECK(scene.from_model);
+  CHECK(scene.key_ms == 100);
+  CHECK(scene.serial == 7);
+  CHECK(scene.student.mesh.positions == request.mesh.positions);
+  CHECK(scene.reference.parents == request.parents);
+  // Q25: vertex 2's colour is half red, half blue.
+  REQUIRE(scene.student.colours.size() == 3);
+  CHECK(near(scene.student.colours[2], {0.5f, 0.0f, 0.5f}));
+
+  // 100 ms: key 1, joint 1 turned 90 degrees about its own place (10, 0, 0):
+  // S_1 x = R (x - (10, 0, 0)) + (10, 0, 0).
+  const LabPose key1 = pipeline.pose(scene, {100, false});
+  CHECK(key1.student.key == 1);
+  CHECK(key1.student.alpha == 0.0f);
+  REQUIRE(key1.student.positions.size() == 3);
+  CHECK(near(key1.student.positions[0], {5.0f, 0.0f, 0.0f}));
+  CHECK(near(key1.student.positions[1], {10.0f, 10.0f, 0.0f}));
+  CHECK(near(key1.student.positions[2], {9.5f, 0.5f, 0.0f}));  // ((10, 1, 0) + (9, 0, 0)) / 2
+  CHECK(key1.student.bones == std::vector<glm::vec3>{glm::vec3(0.0f), glm::vec3(10.0f, 0.0f, 0.0f)});
+  // 150 ms: half way from key 1 back to key 0 (the clip loops): 45 degrees.
+  const LabPose half = pipeline.pose(scene, {150, false});
+  CHECK(half.student.key == 1);
+  CHECK(half.student.alpha == 0.5f);
+  const float r = 10.0f * std::sqrt(0.5f);
+  CHECK(near(half.student.positions[1], {10.0f + r, r, 0.0f}));
+  // The bind pose: every S_j the identity, the rest mesh; key -1.
+  const LabPose bind = pipeline.pose(scene, {0, true});
+  CHECK(bind.student.key == -1);
+  for (std::size_t v = 0; v < 3; ++v) CHECK(near(bind.student.positions[v], request.mesh.positions[v]));
+  CHECK(largest_distance(half.student.positions, half.reference.positions) == 0.0f);
+
+  // The cylinder's own functions are not called on a model.
+  for (const LabFunctionId id :
+       {LabFunctionId::build_cylinder, LabFunctionId::cylinder_bind_pose, LabFunctionId::cylinder_parent_id,
+        LabFunctionId::cylinder_animation, LabFunctionId::rigid_weights, LabFunctionId::linear_weights})
+    CHECK(states[static_cast<std::size_t>(id)].provenance == Provenance::unused);
+  for (const LabFunctionId id : {LabFunctionId::local_to_global, LabFunctionId::pose_at, LabFunctionId::current_key,
+                                 LabFunctionId::binded_skeleton, LabFunctionId::apply_skinning,
+                                 LabFunctionId::extract_bones, LabFunctionId::weight_colour})
+    CHECK(states[static_cast<std::size_t>(id)].provenance == Provenance::student);
+}
+
+TEST_CASE("a model's shape checks count its own joints and bones, not the cylinder's") {
+  SECTION("local_to_global answering 3 frames for 2 joints") {
+    LabFunctions student = reference_functions();
+    student.local_to_global = &three_frames;
+    FunctionStates states;
+    LabPipeline pipeline(student, states, nullptr);
+    const LabScene scene = pipeline.scene(two_bones());
+    const LabPose pose = pipeline.pose(scene, {100, false});
+    const FunctionState& f = states[static_cast<std::size_t>(LabFunctionId::local_to_global)];
+    CHECK(f.provenance == Provenance::fault);
+    CHECK(f.fault == "local_to_global returned 3 frames for 2; the reference stands in");
+    CHECK(largest_distance(pose.student.positions, pose.reference.positions) == 0.0f);
+  }
+  SECTION("two roots: a bone for each joint with a parent") {
+    ModelSceneRequest r = two_bones();
+    r.parents = {-1, -1};  // joint 1 a root of its own: no bone
+    r.bind_local[1].translation = {10.0f, 0.0f, 0.0f};
+    FunctionStates reference_states;
+    {
+      LabPipeline pipeline(reference_functions(), reference_states, nullptr);
+      CHECK(pipeline.pose(pipeline.scene(r), {100, false}).student.bones.empty());
+    }
+    CHECK(reference_states[static_cast<std::size_t>(LabFunctionId::extract_bones)].provenance == Provenance::student);
+    LabFunctions student = reference_functions();
+    student.extract_bones = &four_points;
+    FunctionStates states;
+    LabPipeline pipeline(student, states, nullptr);
+    pipeline.pose(pipeline.scene(r), {100, false});
+    const FunctionState& f = states[static_cast<std::size_t>(LabFunctionId::extract_bones)];
+    CHECK(f.provenance == Provenance::fault);
+    CHECK(f.fault == "extract_bones returned 4 points for 0 bone ends; the reference stands in");
+  }
+}
+
+TEST_CASE("a model's scene that does not fit together is named, and one that does reads back as written") {
+  CHECK(unfit(two_bones()).empty());
+  ModelSceneRequest r = two_bones();
+  r.parents = {-1, 1};
+  CHECK(unfit(r) == "joint 1's parent 1 is not an earlier joint");
+  r = two_bones();
+  r.animation[1].pop_back();
+  CHECK(unfit(r) == "an animation without keys, or a key of another size");
+  r = two_bones();
+  r.mesh.weights[2].influences[1].joint = 2;
+  CHECK(unfit(r) == "weights that do not fit the mesh");
+  r = two_bones();
+  r.mesh.triangles[0].z = 3;
+  CHECK(unfit(r) == "a mesh without vertices or triangles, or a triangle past its vertices");
+  r = two_bones();
+  r.joint_colours.pop_back();
+  CHECK(unfit(r) == "1 joint colours for 2 joints");
+  r = two_bones();
+  r.bind_local.pop_back();
+  CHECK(unfit(r) == "1 bind frames for 2 joints");
+
+  r = two_bones();
+  r.serial = 12;
+  WireWriter out;
+  write_model_request(out, r);
+  const std::string bytes = out.take();
+  WireReader in(bytes);
+  ModelSceneRequest back;
+  read_model_request(in, back);
+  REQUIRE(in.ok());
+  CHECK(back.mesh.positions == r.mesh.positions);
+  CHECK(back.parents == r.parents);
+  CHECK(back.animation.size() == 2);
+  CHECK(back.animation[1][1].rotation == r.animation[1][1].rotation);
+  CHECK(back.key_ms == 100);
+  CHECK(back.joint_colours == r.joint_colours);
+  CHECK(back.serial == 12);
+  WireReader cut(std::string_view(bytes).substr(0, bytes.size() - 1));
+  read_model_request(cut, back);
   CHECK_FALSE(cut.ok());
 }
