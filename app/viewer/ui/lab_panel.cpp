@@ -32,7 +32,8 @@ void build_lines(const LabSession& lab) {
   if (lab.building()) {
     ImGui::TextColored(kGrey, "building...");
   } else if (!lab.build_error().empty()) {
-    ImGui::TextColored(kRed, "build failed, the last good code runs:");
+    ImGui::TextColored(kRed, lab.builds() > 0 ? "build failed, the last good code runs:"
+                                              : "build failed, none of your code runs yet:");
     ImGui::PushStyleColor(ImGuiCol_Text, kRed);
     ImGui::TextWrapped("%s", plain_quotes(lab.build_error()).c_str());
     ImGui::PopStyleColor();
