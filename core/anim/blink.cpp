@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/anim/additive.hpp"
+#include "core/model/clip.hpp"
 
 namespace skinlab {
 
@@ -12,16 +13,29 @@ namespace {
 constexpr float kMovedDegrees = 0.01f;  // below this a clip's joint counts as still
 constexpr float kMovedUnits = 1e-5f;
 
+// Key k's local frames: a keyed clip's own, a tracked clip's (an imported file's)
+// sampled at frame k, where its keys are none of `keys`.
+void key_frames(const Clip& clip, int k, std::vector<RigidFrame>& out) {
+  out.resize(static_cast<std::size_t>(clip.joint_count));
+  if (clip.tracked()) {
+    sample(clip, k, ClipEnd::clamp, out);
+  } else {
+    const std::span<const RigidFrame> key = clip.key(k);
+    std::copy(key.begin(), key.end(), out.begin());
+  }
+}
+
 BlinkRig from_clip(const Model& model, const Clip& clip) {
   BlinkRig rig;
   rig.closed.assign(static_cast<std::size_t>(model.joint_count()), RigidFrame{});
-  const std::span<const RigidFrame> first = clip.key(0);
+  std::vector<RigidFrame> first, key;
+  key_frames(clip, 0, first);
   // The most-closed key: the one whose joints have turned (and moved) furthest
   // from the first key, summed over the joints.
   int best = 0;
   float best_score = 0.0f;
   for (int k = 1; k < clip.key_count(); ++k) {
-    const std::span<const RigidFrame> key = clip.key(k);
+    key_frames(clip, k, key);
     float score = 0.0f;
     for (std::size_t j = 0; j < key.size(); ++j) {
       const RigidFrame d = additive_delta(first[j], key[j]);
@@ -36,8 +50,8 @@ BlinkRig from_clip(const Model& model, const Clip& clip) {
     rig.why_empty = "clip '" + clip.name + "' does not move any joint";
     return rig;
   }
-  const std::span<const RigidFrame> key = clip.key(best);
-  for (std::size_t j = 0; j < key.size(); ++j) {
+  key_frames(clip, best, key);
+  for (std::size_t j = 0; j < key.size() && j < rig.closed.size(); ++j) {
     const RigidFrame d = additive_delta(first[j], key[j]);
     if (rotation_angle_degrees(d.rotation) < kMovedDegrees && glm::length(d.translation) < kMovedUnits) continue;
     rig.joints.push_back(static_cast<int>(j));

@@ -151,6 +151,40 @@ TEST_CASE("a model's blink clip gives the closure of its most-closed key", "[bli
   CHECK(pose[1].rotation == key0[1].rotation);
 }
 
+TEST_CASE("a blink clip of an imported file (tracked: keys of its own times) gives the same closure", "[blink]") {
+  // The previous test's clip as an importer gives it: one track per joint, keys at
+  // k / 30 s (a glTF of it: skinlab-cli convert). It read the keyed clip's empty key
+  // array before, past its end.
+  Model m = make_cylinder(CylinderParams{});
+  Clip blink;
+  blink.name = "blink";
+  blink.fps = 30.0f;
+  blink.joint_count = 3;
+  blink.tracks.resize(3);
+  std::vector<RigidFrame> key0 = cylinder_bind_pose(50.0f);
+  key0[1].rotation = axis_angle({0, 1, 0}, 10.0f);
+  const float degrees[] = {0.0f, 20.0f, 40.0f, 15.0f};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 3; ++j) {
+      JointTrack& t = blink.tracks[static_cast<std::size_t>(j)];
+      const float at = static_cast<float>(k) / 30.0f;
+      glm::quat q = key0[static_cast<std::size_t>(j)].rotation;
+      if (j == 2) q = q * axis_angle({1, 0, 0}, degrees[k]);
+      t.rotation.times.push_back(at);
+      t.rotation.values.push_back(q);
+      t.translation.times.push_back(at);
+      t.translation.values.push_back(key0[static_cast<std::size_t>(j)].translation);
+    }
+  blink.track_duration = 3.0f / 30.0f;
+  REQUIRE(blink.key_count() == 4);
+  m.clips.push_back(blink);
+  const BlinkRig rig = make_blink_rig(m);
+  REQUIRE(rig.joints == std::vector<int>{2});
+  CHECK(rig.source.find("key 2") != std::string::npos);
+  CHECK(rotation_angle_degrees(rig.closed[2].rotation) == Approx(40.0f).margin(1e-3));
+  CHECK(glm::length(glm::cross(glm::axis(rig.closed[2].rotation), glm::vec3(1, 0, 0))) < 1e-4f);
+}
+
 TEST_CASE("a model without eyelids or a blink clip cannot blink, and says why", "[blink]") {
   const Model m = make_cylinder(CylinderParams{});
   const BlinkRig rig = make_blink_rig(m);
