@@ -36,6 +36,18 @@ void LabSession::want_scene(ModelSceneRequest request) {
   send_next();
 }
 
+void LabSession::forget_scene() {
+  ++serial_;
+  scene_wanted_.reset();
+  model_wanted_.reset();
+  scene_.reset();
+  pose_.reset();
+  pose_wanted_ = -1;
+  errors_.clear();
+  max_error_ = 0.0f;
+  vertices_off_ = 0;
+}
+
 int LabSession::scene_joints() const { return model_request_ ? static_cast<int>(model_request_->parents.size()) : 3; }
 
 void LabSession::want_pose(int elapsed_ms, bool bind_pose) {

@@ -41,6 +41,9 @@ class LabSession {
   void want_scene(lab_host::SceneRequest request);
   void want_scene(lab_host::ModelSceneRequest request);
   void want_pose(int elapsed_ms, bool bind_pose);
+  // No scene (the model shown is one the lab cannot run on): the last answers go,
+  // and any still to come for an earlier request are dropped.
+  void forget_scene();
   // The latest scene request's serial: scene()->serial once it is answered.
   int scene_serial() const { return serial_; }
 

@@ -454,17 +454,24 @@ void ViewerApp::want_lab_scene() {
   lab_asked_clip_ = clip;
   lab_asked_selection_ = selections_;
   lab_refusal_.clear();
-  if (current_ < 0) return;
+  if (current_ < 0) {
+    lab_->forget_scene();
+    return;
+  }
   if (slots_[static_cast<std::size_t>(current_)]->is_cylinder()) {
     lab_->want_scene(lab_scene_request(cylinder_params_));
     return;
   }
-  if (!render_model_) return;  // still loading: its select() asks again
-  LabModelRequest r = lab_model_request(render_model_->model(), clip);
+  const ModelSlot& slot = *slots_[static_cast<std::size_t>(current_)];
+  LabModelRequest r;
+  if (render_model_) r = lab_model_request(render_model_->model(), clip);
+  else if (!slot.tried || loading_) return;  // still loading: its select() asks again
+  else r.refusal = "the lab cannot run on " + slot.label + ": it did not load";
   if (r.request) {
     lab_->want_scene(std::move(*r.request));
   } else {
     lab_refusal_ = std::move(r.refusal);
+    lab_->forget_scene();
     std::fprintf(stderr, "skinlab: %s\n", lab_refusal_.c_str());
   }
 }

@@ -16,6 +16,7 @@ the build found it, the course's.
   is tried again for three joints)."""
 import math
 import os
+import shutil
 import sys
 
 from viewertest import (Viewer, Xvfb, check, count_differing, event_of, halves, lab_lines, off_zero, parse_lab_error,
@@ -218,6 +219,18 @@ with Xvfb() as x:
     print("the cylinder after the cat:", e)
     check(e.key == 2 and e.alpha == 0.0 and e.vertices == 40 * 40, f"Q19 did not show the cylinder at key 2: {e}")
     check(e.max < 1e-4 and e.above == 0, f"the solution's cylinder differs from the reference: {e}")
+
+    # A model the lab cannot run on (the project's cat without its clips): the panel and
+    # stderr say why, the model is drawn as it is, and the run ends as asked.
+    still = os.path.join(out_dir, "cat-without-clips")
+    os.makedirs(still, exist_ok=True)
+    for f in ("cat.obj", "cat.skeleton", "cat.png"):
+        shutil.copy(os.path.join(SOURCE, "assets", "cat", f), still)
+    path = os.path.join(out_dir, "cat-without-clips.png")
+    out, err = run(["--lab", labtest.SOLUTION, still, "--size", f"{W}x{H}", "--frames", "2", "--screenshot", path],
+                   env)
+    check(f"skinlab: the lab cannot run on {still}: it has no animation" in err, f"no refusal on stderr: {err}")
+    check("lab error" not in lab_lines(out), f"a pose answered for a model the lab refused: {out}")
 
     # The lesson in lab mode, live: its cat-rest step shows the cat's bind pose through the
     # student's functions (key -1); PageUp goes back to a cylinder step, whose scene
