@@ -40,6 +40,8 @@ void LabSession::forget_scene() {
   ++serial_;
   scene_wanted_.reset();
   model_wanted_.reset();
+  model_request_.reset();
+  have_request_ = false;
   scene_.reset();
   pose_.reset();
   pose_wanted_ = -1;
@@ -59,6 +61,7 @@ void LabSession::start_worker() {
   worker_.reset();
   in_flight_ = false;
   scene_sent_ = false;
+  scene_in_flight_ = false;
   pose_sent_ = -1;
   if (shader_sent_ && !shader_wanted_) shader_wanted_ = std::move(shader_sent_);  // asked of the old worker: again
   shader_sent_.reset();
@@ -80,7 +83,9 @@ void LabSession::want_shader() {
   }
   shader_not_started_ = text.skinning_vert.empty() || lab_host::shader_not_started(text.skinning_vert);
   shader_wanted_.reset();
-  if (!shader_not_started_) shader_wanted_ = ShaderTrial{false, "", text.skinning_vert_path, text.skinning_vert};
+  built_shader_.reset();
+  if (!shader_not_started_) built_shader_ = ShaderTrial{false, "", text.skinning_vert_path, text.skinning_vert};
+  shader_wanted_ = built_shader_;
 }
 
 std::optional<LabSession::ShaderTrial> LabSession::take_shader_trial() {
@@ -94,7 +99,7 @@ std::optional<LabSession::ShaderTrial> LabSession::take_shader_trial() {
 void LabSession::send_next() {
   if (!worker_ || in_flight_ || worker_->ended()) return;
   WireWriter out(std::move(request_));
-  const bool scene_due = scene_wanted_ || model_wanted_ || (!scene_sent_ && serial_ > 0);
+  const bool scene_due = scene_wanted_ || model_wanted_ || (!scene_sent_ && have_request_);
   if (!scene_due && scene_sent_ && shader_wanted_) {
     shader_wanted_->joints = scene_joints();  // the shader's uniform array fits the scene's skeleton
     out.pod(kShaderRequest);
@@ -112,6 +117,7 @@ void LabSession::send_next() {
     }
     scene_wanted_.reset();
     model_wanted_.reset();
+    have_request_ = true;
     if (model_request_) {
       out.pod(kModelSceneRequest);
       write_model_request(out, *model_request_);
@@ -120,8 +126,9 @@ void LabSession::send_next() {
       out.pod(scene_request_);
     }
     scene_sent_ = true;
+    scene_in_flight_ = true;
     pose_sent_ = -1;  // a new scene: the pose again
-  } else if (scene_sent_ && pose_wanted_ != -1 && pose_wanted_ != pose_sent_) {
+  } else if (scene_sent_ && scene_ && pose_wanted_ != -1 && pose_wanted_ != pose_sent_) {
     out.pod(kPoseRequest);
     out.pod(pose_wanted_ == kBindPose ? PoseRequest{0, true} : PoseRequest{pose_wanted_, false});
     pose_sent_ = pose_wanted_;
@@ -168,6 +175,7 @@ void LabSession::poll() {
   while (worker_->poll(answer_)) {
     in_flight_ = false;
     take_answer(answer_);
+    scene_in_flight_ = false;
   }
   if (worker_->ended() && !worker_error_.empty()) return;  // it said why: no restart
   if (worker_->ended()) {
@@ -189,6 +197,11 @@ void LabSession::take_answer(const std::string& answer) {
   if (answer[0] == kErrorAnswer) {
     worker_error_ = answer.substr(1);
     report_lab_worker(worker_error_);
+    if (scene_in_flight_) {  // the scene refused: none shown, no pose asked until one is answered
+      scene_.reset();
+      pose_.reset();
+      errors_.clear();
+    }
     return;
   }
   if (answer[0] == kShaderRequest) {
@@ -218,8 +231,10 @@ void LabSession::take_answer(const std::string& answer) {
     const bool joints_changed = !scene_ || scene_->reference.parents.size() != scene.reference.parents.size();
     scene_ = std::move(scene);
     worker_error_.clear();
-    // A shader tried (or being tried) for another skeleton's size: tried again for this one.
-    if (joints_changed && built_ && !shader_not_started_ && !shader_wanted_) want_shader();
+    // A shader tried (or being tried) for another skeleton's size: the last build's tried
+    // again for this one.
+    if (joints_changed && built_shader_ && !shader_wanted_) shader_wanted_ = built_shader_;
+    pose_wanted_ = -1;  // asked again after this answer, at the new scene's key_ms
     ++scene_count_;
     pose_.reset();
     errors_.clear();
@@ -310,9 +325,10 @@ LabModelRequest lab_model_request(const Model& model, int clip) {
   global_to_local(model.skeleton.parents, model.bind_global, local);
   r.bind_local = lab_reference::to_lab(local);
   // The keys as the sheet's animation holds them: a keyed clip's own, a tracked clip's
-  // sampled at its frame rate.
+  // sampled at each frame of its rate, the last at its end (the player's frames then
+  // fall between two of them, as the lab interpolates).
   const Clip& c = model.clips[static_cast<std::size_t>(clip)];
-  const int keys = c.tracked() ? loop_frame_count(c) : c.key_count();
+  const int keys = c.key_count();
   r.animation.resize(static_cast<std::size_t>(keys));
   for (int k = 0; k < keys; ++k) {
     if (c.tracked()) {

@@ -60,7 +60,8 @@ class LabSession {
   float max_error() const { return max_error_; }
   int vertices_off() const { return vertices_off_; }
   // What counts as equal: 40 float epsilons (40 operations' rounding, each of the
-  // pipeline's steps being a few) times the scene's size, its length plus radius.
+  // pipeline's steps being a few) times the scene's size: its rest mesh's largest
+  // distance from the origin.
   float rounding() const { return rounding_; }
   // The colour scale's top (red): the maximum rounded up to 1, 2 or 5 times a power of ten.
   float error_scale() const;
@@ -123,7 +124,9 @@ class LabSession {
   std::optional<lab_host::SceneRequest> scene_wanted_;
   std::optional<lab_host::ModelSceneRequest> model_wanted_, model_request_;
   lab_host::SceneRequest scene_request_;
+  bool have_request_ = false;  // scene_request_ or model_request_ holds one (forget_scene: neither)
   bool scene_sent_ = false;
+  bool scene_in_flight_ = false;  // the request awaiting its answer is a scene's
   int serial_ = 0;
   int scene_joints() const;  // of the last scene sent
   // The pose wanted and the one sent: elapsed milliseconds, kBindPose, or -1 for none.
@@ -144,6 +147,7 @@ class LabSession {
   std::vector<std::string> faults_reported_;  // per function, the fault last printed
   std::string build_error_, worker_error_;
   std::optional<ShaderTrial> shader_wanted_, shader_sent_, shader_trial_;
+  std::optional<ShaderTrial> built_shader_;  // the last build's, tried again for another skeleton's size
   bool shader_not_started_ = true;
   std::unique_ptr<LabGrade> grade_;
   std::optional<LabGradeReport> last_grade_;

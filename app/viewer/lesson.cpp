@@ -470,8 +470,9 @@ void apply_lesson_step(ViewerApp& app, int index, float aspect) {
   app.settings().split_outlines = s.split_outlines;
   app.settings().split_weights = s.split_weights;
   // --lab: a step without a comparison of its own shows the student's result for it
-  // beside the reference's (the cat's too: the lab follows the model shown).
-  if (app.lab() && !s.split) {
+  // beside the reference's (the cat's too: the lab follows the model shown); not the
+  // blink's (Q27), which no lab function makes: the lab's poses have none.
+  if (app.lab() && !s.split && s.blink == 0.0f) {
     app.settings().split = true;
     app.settings().split_differs = SplitSetting::lab;
   }

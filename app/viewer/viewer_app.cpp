@@ -483,8 +483,17 @@ int ViewerApp::lab_elapsed_ms() const {
   return static_cast<int>(std::lround(std::max(0.0, frame) * key_ms));
 }
 
+bool ViewerApp::lab_scene_current() const {
+  if (!lab_ || !lab_->scene() || current_ < 0) return false;
+  // The latest scene asked; or, while a new cylinder's is computed, the last one (its
+  // answers stay on screen as the sliders move). Never another model's.
+  const bool cylinder = slots_[static_cast<std::size_t>(current_)]->is_cylinder();
+  return lab_->scene()->serial == lab_->scene_serial() || (cylinder && !lab_->scene()->from_model);
+}
+
 bool ViewerApp::lab_drawable() const {
-  if (!lab_ || !lab_->pose() || !render_model_ || lab_pose_shown_ != lab_->pose_count()) return false;
+  if (!lab_ || !lab_->pose() || !render_model_ || lab_pose_shown_ != lab_->pose_count() || !lab_scene_current())
+    return false;
   const std::size_t n = render_model_->model().mesh.vertex_count();
   const lab_host::LabPose& p = *lab_->pose();
   const auto joints = static_cast<std::size_t>(render_model_->joint_count());

@@ -249,6 +249,8 @@ class ViewerApp {
   // Whether the view drawing the student's (or the reference's) side has a lab
   // answer to draw this frame.
   bool lab_drawable() const;
+  // Whether the lab's last scene is the model shown's (not one left from before a switch).
+  bool lab_scene_current() const;
   // The student's skinning.vert on this context (Q28): whether the GPU path draws
   // with it, and its last error (the last good program drawing on), or "".
   bool lab_shader_in_use() const { return lab_program_.has_value(); }

@@ -51,8 +51,10 @@ std::string answer(const LabFunctions& student, FunctionStates& states, LabScene
   if (!request.ok() || (kind != kSceneRequest && kind != kModelSceneRequest && kind != kPoseRequest))
     return tagged(kErrorAnswer, "a request the worker does not know");
   if (kind == kModelSceneRequest)
-    if (const std::string why = unfit(model_request); !why.empty())
+    if (const std::string why = unfit(model_request); !why.empty()) {
+      scene = LabScene{};  // no pose on the scene before it
       return tagged(kErrorAnswer, "the model for the lab: " + why);
+    }
   const bool scene_wanted = kind != kPoseRequest;
   for (int attempt = 0; attempt <= kLabFunctionCount; ++attempt) {
     const ChildOutcome outcome = run_in_child(

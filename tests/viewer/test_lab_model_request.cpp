@@ -57,6 +57,41 @@ TEST_CASE("the lab's request for a loaded model is the model's own, its bind pos
   CHECK(q.joint_colours[2] == gpu::joint_colour(2));
 }
 
+TEST_CASE("the lab's keys of an imported file's clip (tracked) are the clip sampled at each frame") {
+  // The cylinder's keyed clip as an importer gives it: one track per joint, a key at
+  // k / fps s for each of its keys, the rotations of the keyed clip's.
+  Model m = make_cylinder(CylinderParams{});
+  const Clip keyed = m.clips[0];
+  Clip tracked;
+  tracked.name = keyed.name;
+  tracked.fps = 30.0f;
+  tracked.joint_count = keyed.joint_count;
+  tracked.tracks.resize(static_cast<std::size_t>(keyed.joint_count));
+  for (int k = 0; k < keyed.key_count(); ++k)
+    for (int j = 0; j < keyed.joint_count; ++j) {
+      JointTrack& t = tracked.tracks[static_cast<std::size_t>(j)];
+      const RigidFrame& f = keyed.key(k)[static_cast<std::size_t>(j)];
+      t.rotation.times.push_back(static_cast<float>(k) / 30.0f);
+      t.rotation.values.push_back(f.rotation);
+      t.translation.times.push_back(static_cast<float>(k) / 30.0f);
+      t.translation.values.push_back(f.translation);
+    }
+  tracked.track_duration = static_cast<float>(keyed.key_count() - 1) / 30.0f;
+  m.clips = {tracked};
+  const LabModelRequest r = lab_model_request(m, 0);
+  REQUIRE(r.request);
+  // A key at each frame 0 .. duration * fps, the last at the clip's end.
+  REQUIRE(r.request->animation.size() == static_cast<std::size_t>(keyed.key_count()));
+  for (int k = 0; k < keyed.key_count(); ++k)
+    for (int j = 0; j < keyed.joint_count; ++j) {
+      const RigidFrame& f = keyed.key(k)[static_cast<std::size_t>(j)];
+      const ::lab::joint_frame& got = r.request->animation[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)];
+      CHECK(std::abs(glm::dot(got.rotation, f.rotation)) > 1.0f - 1e-6f);
+      CHECK(glm::length(got.translation - f.translation) < 1e-5f);
+    }
+  CHECK(r.request->key_ms == 33);
+}
+
 TEST_CASE("the lab refuses a model without a skeleton, without a clip, or with scaled joints, saying why") {
   Model m = make_cylinder(CylinderParams{});
   m.name = "tube";

@@ -220,8 +220,8 @@ with Xvfb() as x:
     check(e.key == 2 and e.alpha == 0.0 and e.vertices == 40 * 40, f"Q19 did not show the cylinder at key 2: {e}")
     check(e.max < 1e-4 and e.above == 0, f"the solution's cylinder differs from the reference: {e}")
 
-    # A model the lab cannot run on (the project's cat without its clips): the panel and
-    # stderr say why, the model is drawn as it is, and the run ends as asked.
+    # A model the lab cannot run on (the project's cat without its clips): stderr says why
+    # (the panel shows the same line), no pose is answered, and the run ends as asked.
     still = os.path.join(out_dir, "cat-without-clips")
     os.makedirs(still, exist_ok=True)
     for f in ("cat.obj", "cat.skeleton", "cat.png"):

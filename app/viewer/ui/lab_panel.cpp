@@ -64,7 +64,7 @@ void scene_line(const ViewerApp& app) {
     return;
   }
   const lab_host::LabScene* scene = app.lab()->scene();
-  if (!scene) return;
+  if (!scene || !app.lab_scene_current()) return;
   if (!scene->from_model) {
     ImGui::TextWrapped("on the cylinder: yours from Q3 on");
     return;
@@ -123,7 +123,7 @@ void view_controls(ViewerApp& app, float aspect) {
   ImGui::SameLine();
   ImGui::Checkbox("error view", &v.lab_error_view);
   const LabSession& lab = *app.lab();
-  if (!lab.pose()) return;
+  if (!lab.pose() || !app.lab_scene_current()) return;
   ImGui::Text("max error %.4g on %d of %zu vertices", static_cast<double>(lab.max_error()), lab.vertices_off(),
               lab.errors().size());
   if (!v.lab_error_view) return;

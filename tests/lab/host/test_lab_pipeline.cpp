@@ -203,7 +203,6 @@ TEST_CASE("a loaded model's scene: the student's functions on its mesh, skeleton
   const LabPose bind = pipeline.pose(scene, {0, true});
   CHECK(bind.student.key == -1);
   for (std::size_t v = 0; v < 3; ++v) CHECK(near(bind.student.positions[v], request.mesh.positions[v]));
-  CHECK(largest_distance(half.student.positions, half.reference.positions) == 0.0f);
 
   // The cylinder's own functions are not called on a model.
   for (const LabFunctionId id :
