@@ -10,7 +10,8 @@ the build found it, the course's.
   maximum over vertices of the distance between the two pipelines' positions,
   computed here independently from the cat's files (S_j = T_j B_j^-1 against the
   mistake's B_j^-1 T_j, each vertex blended by its normalized weights), on the
-  vertices this computation finds apart; the error view (Q24's scene) shows it.
+  vertices this computation finds apart; the error view shows it, and Q24's scene (the
+  model's clip played) is the model's, the error there too.
 - The cylinder is listed after the cat: --question Q19 goes to it, and the solution's
   cylinder is again the reference's (the scene follows the model shown, and the shader
   is tried again for three joints)."""
@@ -210,8 +211,13 @@ with Xvfb() as x:
         graded = lines.get("lab graded", [""])[-1]
         check(graded.endswith("lab graded 15 of 16: Q18 wrong_order"), f"{name}: the grade: {graded!r}")
 
-        error_view, lines = lab_run(f"{name}-q18-error", mistaken, model, "--question", "Q24", "--show", "mesh")
-        check(off_zero(error_view) > 0.01 * W * H / 2, f"{name}: Q24's error view shows no error")
+        # The error view at that key (a fixed pose: the colours' spread over the scale
+        # depends on it), and Q24's scene: the model's clip played in the error view.
+        error_view, _ = lab_run(f"{name}-q18-error", mistaken, model, *key_view, "--show", "mesh,error")
+        check(off_zero(error_view) > 0.01 * W * H / 2, f"{name}: the error view shows no error")
+        _, lines = lab_run(f"{name}-q18-q24", mistaken, model, "--question", "Q24", "--show", "mesh")
+        e = parse_lab_error(lines["lab error"][-1])
+        check(e.vertices == count and e.above > 0, f"{name}: Q24's scene is not the model's, or shows no error: {e}")
 
     # The cylinder after the cat: Q19 goes to it.
     _, lines = lab_run("cat-then-cylinder", labtest.SOLUTION, "cat", "--question", "Q19", "--show", "mesh")

@@ -146,10 +146,17 @@ def halves(image):
 
 def off_zero(image):
     """Pixels of the lab's error view (the picture's left half) that are not the heat
-    ramp's zero (dark blue, however lit): green or red above blue."""
+    ramp's zero (gpu/palette.cpp: (0.05, 0.08, 0.40), dark blue, however lit). Lit, a
+    ramp colour is scaled and a highlight adds grey, neither of which changes green minus
+    red against blue: 0.07 of blue at zero, 0.39 at the ramp's first quarter (light blue),
+    more towards green; yellow and red have red above blue."""
     w, h, rows = image
-    return sum(1 for y in range(h) for x in range(w // 2)
-               if max(rows[y][x][0], rows[y][x][1]) > rows[y][x][2] + 12)
+
+    def off(p):
+        r, g, b = p[:3]
+        return g - r > 0.15 * b + 12 or r > b + 12
+
+    return sum(1 for y in range(h) for x in range(w // 2) if off(rows[y][x]))
 
 
 def parse_lesson_step(line):
