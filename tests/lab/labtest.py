@@ -73,6 +73,16 @@ def replace_in(path, old, new):
         f.write(text.replace(old, new))
 
 
+def reverse_product(lab):
+    """Q18's mistake in the lab folder `lab` (a copy of the solution): multiply's product
+    in the wrong order, b_j a_j instead of a_j b_j (the grader names it wrong_order)."""
+    replace_in(os.path.join(lab, "skeleton.cpp"),
+               "product[j].rotation = a[j].rotation * b[j].rotation;\n"
+               "    product[j].translation = a[j].translation + a[j].rotation * b[j].translation;",
+               "product[j].rotation = b[j].rotation * a[j].rotation;\n"
+               "    product[j].translation = b[j].translation + b[j].rotation * a[j].translation;")
+
+
 def line_of(path, text):
     """The 1-based line of the file where `text` first appears."""
     with open(path) as f:

@@ -7,7 +7,8 @@ Then the same copy with a syntax error: exit 2 and the compiler's first error at
 file and line, nothing graded; then fixed again, rebuilt incrementally."""
 import os
 
-from labtest import QUESTIONS, SOLUTION, check, copy_lab, grade, grade_json, line_of, replace_in, require_solution
+from labtest import (QUESTIONS, SOLUTION, check, copy_lab, grade, grade_json, line_of, replace_in, require_solution,
+                     reverse_product)
 
 require_solution()
 lab = copy_lab(SOLUTION, "mixed")
@@ -15,10 +16,7 @@ skeleton = os.path.join(lab, "skeleton.cpp")
 interpolation = os.path.join(lab, "interpolation.cpp")
 skinning = os.path.join(lab, "skinning.cpp")
 
-replace_in(skeleton, "product[j].rotation = a[j].rotation * b[j].rotation;\n"
-                     "    product[j].translation = a[j].translation + a[j].rotation * b[j].translation;",
-           "product[j].rotation = b[j].rotation * a[j].rotation;\n"
-           "    product[j].translation = b[j].translation + b[j].rotation * a[j].translation;")
+reverse_product(lab)
 replace_in(interpolation, "return (1.0f - alpha) * p1 + alpha * p2;", "return alpha * p1 + (1.0f - alpha) * p2;")
 replace_in(skinning, "const glm::vec3& p0 = rest.positions[v];",
            "const glm::vec3& p0 = *static_cast<const glm::vec3*>(nullptr);  // crash")

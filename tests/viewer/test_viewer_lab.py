@@ -135,11 +135,7 @@ with Xvfb() as x:
 
     # One mistake: Q18's product in the wrong order.
     mistaken = labtest.copy_lab(labtest.SOLUTION, "q18-wrong-order")
-    labtest.replace_in(os.path.join(mistaken, "skeleton.cpp"),
-                       "product[j].rotation = a[j].rotation * b[j].rotation;\n"
-                       "    product[j].translation = a[j].translation + a[j].rotation * b[j].translation;",
-                       "product[j].rotation = b[j].rotation * a[j].rotation;\n"
-                       "    product[j].translation = b[j].translation + b[j].rotation * a[j].translation;")
+    labtest.reverse_product(mistaken)
     image, lines = lab_run("q18-wrong-order", mistaken, "--question", "Q19", "--show", "mesh")
     e = parse_lab_error(lines["lab error"][-1])
     largest, moved, count = expected_q18_error()

@@ -169,11 +169,7 @@ else:
     print(f"(the course's cat is not there{' at ' + tp_cat if tp_cat else ''}: the project's cat only)")
 
 mistaken = labtest.copy_lab(labtest.SOLUTION, "q18-wrong-order-cat")
-labtest.replace_in(os.path.join(mistaken, "skeleton.cpp"),
-                   "product[j].rotation = a[j].rotation * b[j].rotation;\n"
-                   "    product[j].translation = a[j].translation + a[j].rotation * b[j].translation;",
-                   "product[j].rotation = b[j].rotation * a[j].rotation;\n"
-                   "    product[j].translation = b[j].translation + b[j].rotation * a[j].translation;")
+labtest.reverse_product(mistaken)
 
 with Xvfb() as x:
     env = {**x.env(), "SKINLAB_LAB_FRAME_SECONDS": "5"}

@@ -41,11 +41,7 @@ with Xvfb() as x, Viewer(["--lab", lab, "--question", "Q19", "--size", "800x400"
         viewer.lines_so_far()
 
         # A mistake saved: rebuilt, in use, nothing else changed.
-        labtest.replace_in(skeleton,
-                           "product[j].rotation = a[j].rotation * b[j].rotation;\n"
-                           "    product[j].translation = a[j].translation + a[j].rotation * b[j].translation;",
-                           "product[j].rotation = b[j].rotation * a[j].rotation;\n"
-                           "    product[j].translation = b[j].translation + b[j].rotation * a[j].translation;")
+        labtest.reverse_product(lab)
         lines = lines_until(viewer, "lab built", "the rebuild after saving skeleton.cpp")
         lines += lines_until(viewer, "lab error", "the new code's pose")
         print("after the edit:", lines)
