@@ -123,24 +123,48 @@ TEST_CASE("a blink closes in 80 ms and opens again by 200 ms", "[blink]") {
   }
 }
 
+namespace {
+
+// A blink clip on the cylinder: four keys turning joint 2 about its own x by these
+// angles, the most closed key 2 at 40 degrees; joint 1 turned 10 degrees about y in
+// every key (the first key need not be the bind pose).
+constexpr float kBlinkDegrees[] = {0.0f, 20.0f, 40.0f, 15.0f};
+
+std::vector<RigidFrame> blink_first_key() {
+  std::vector<RigidFrame> key0 = cylinder_bind_pose(50.0f);
+  key0[1].rotation = axis_angle({0, 1, 0}, 10.0f);
+  return key0;
+}
+
+// Joint 2's rotation in key k.
+glm::quat blink_rotation(const std::vector<RigidFrame>& key0, int k) {
+  return key0[2].rotation * axis_angle({1, 0, 0}, kBlinkDegrees[k]);
+}
+
+// The rig of that clip, however it is stored: joint 2 alone, closed by 40 degrees about x.
+void check_closes_joint_2(const BlinkRig& rig) {
+  REQUIRE(rig.joints == std::vector<int>{2});
+  CHECK(rig.source.find("key 2") != std::string::npos);
+  CHECK(rotation_angle_degrees(rig.closed[2].rotation) == Approx(40.0f).margin(1e-3));
+  CHECK(glm::length(glm::cross(glm::axis(rig.closed[2].rotation), glm::vec3(1, 0, 0))) < 1e-4f);
+}
+
+}  // namespace
+
 TEST_CASE("a model's blink clip gives the closure of its most-closed key", "[blink]") {
   Model m = make_cylinder(CylinderParams{});
   Clip blink;
   blink.name = "blink";
   blink.joint_count = 3;
-  std::vector<RigidFrame> key0 = cylinder_bind_pose(50.0f);
-  key0[1].rotation = axis_angle({0, 1, 0}, 10.0f);  // the first key need not be the bind pose
-  for (const float degrees : {0.0f, 20.0f, 40.0f, 15.0f}) {
+  const std::vector<RigidFrame> key0 = blink_first_key();
+  for (int k = 0; k < 4; ++k) {
     std::vector<RigidFrame> key = key0;
-    key[2].rotation = key0[2].rotation * axis_angle({1, 0, 0}, degrees);
+    key[2].rotation = blink_rotation(key0, k);
     blink.keys.insert(blink.keys.end(), key.begin(), key.end());
   }
   m.clips.push_back(blink);
   const BlinkRig rig = make_blink_rig(m);
-  REQUIRE(rig.joints == std::vector<int>{2});
-  CHECK(rig.source.find("key 2") != std::string::npos);
-  CHECK(rotation_angle_degrees(rig.closed[2].rotation) == Approx(40.0f).margin(1e-3));
-  CHECK(glm::length(glm::cross(glm::axis(rig.closed[2].rotation), glm::vec3(1, 0, 0))) < 1e-4f);
+  check_closes_joint_2(rig);
   CHECK(rig.closed[0].rotation == glm::quat(1, 0, 0, 0));
   // Half a blink on top of another pose turns joint 2 by 20 degrees about its own x.
   std::vector<RigidFrame> pose = key0;
@@ -161,28 +185,20 @@ TEST_CASE("a blink clip of an imported file (tracked: keys of its own times) giv
   blink.fps = 30.0f;
   blink.joint_count = 3;
   blink.tracks.resize(3);
-  std::vector<RigidFrame> key0 = cylinder_bind_pose(50.0f);
-  key0[1].rotation = axis_angle({0, 1, 0}, 10.0f);
-  const float degrees[] = {0.0f, 20.0f, 40.0f, 15.0f};
+  const std::vector<RigidFrame> key0 = blink_first_key();
   for (int k = 0; k < 4; ++k)
     for (int j = 0; j < 3; ++j) {
       JointTrack& t = blink.tracks[static_cast<std::size_t>(j)];
       const float at = static_cast<float>(k) / 30.0f;
-      glm::quat q = key0[static_cast<std::size_t>(j)].rotation;
-      if (j == 2) q = q * axis_angle({1, 0, 0}, degrees[k]);
       t.rotation.times.push_back(at);
-      t.rotation.values.push_back(q);
+      t.rotation.values.push_back(j == 2 ? blink_rotation(key0, k) : key0[static_cast<std::size_t>(j)].rotation);
       t.translation.times.push_back(at);
       t.translation.values.push_back(key0[static_cast<std::size_t>(j)].translation);
     }
   blink.track_duration = 3.0f / 30.0f;
   REQUIRE(blink.key_count() == 4);
   m.clips.push_back(blink);
-  const BlinkRig rig = make_blink_rig(m);
-  REQUIRE(rig.joints == std::vector<int>{2});
-  CHECK(rig.source.find("key 2") != std::string::npos);
-  CHECK(rotation_angle_degrees(rig.closed[2].rotation) == Approx(40.0f).margin(1e-3));
-  CHECK(glm::length(glm::cross(glm::axis(rig.closed[2].rotation), glm::vec3(1, 0, 0))) < 1e-4f);
+  check_closes_joint_2(make_blink_rig(m));
 }
 
 TEST_CASE("a model without eyelids or a blink clip cannot blink, and says why", "[blink]") {
