@@ -43,14 +43,20 @@ void LabSession::forget_scene() {
   model_request_.reset();
   have_request_ = false;
   scene_.reset();
-  pose_.reset();
+  drop_pose();
   pose_wanted_ = -1;
+}
+
+void LabSession::drop_pose() {
+  pose_.reset();
   errors_.clear();
   max_error_ = 0.0f;
   vertices_off_ = 0;
 }
 
-int LabSession::scene_joints() const { return model_request_ ? static_cast<int>(model_request_->parents.size()) : 3; }
+int LabSession::scene_joints() const {
+  return model_request_ ? static_cast<int>(model_request_->parents.size()) : kLabCylinderJoints;
+}
 
 void LabSession::want_pose(int elapsed_ms, bool bind_pose) {
   pose_wanted_ = bind_pose ? kBindPose : elapsed_ms;
@@ -199,8 +205,7 @@ void LabSession::take_answer(const std::string& answer) {
     report_lab_worker(worker_error_);
     if (scene_in_flight_) {  // the scene refused: none shown, no pose asked until one is answered
       scene_.reset();
-      pose_.reset();
-      errors_.clear();
+      drop_pose();
     }
     return;
   }
@@ -236,8 +241,7 @@ void LabSession::take_answer(const std::string& answer) {
     if (joints_changed && built_shader_ && !shader_wanted_) shader_wanted_ = built_shader_;
     pose_wanted_ = -1;  // asked again after this answer, at the new scene's key_ms
     ++scene_count_;
-    pose_.reset();
-    errors_.clear();
+    drop_pose();
     const auto& p = scene_->reference.mesh.positions;
     float size = 0.0f;
     for (const glm::vec3& v : p) size = std::max(size, glm::length(v));
@@ -306,6 +310,10 @@ SceneRequest lab_scene_request(const CylinderParams& p) {
           .joint_colours = {gpu::joint_colour(0), gpu::joint_colour(1), gpu::joint_colour(2)}};
 }
 
+std::string lab_refusal_text(const std::string& model, const std::string& why) {
+  return "the lab cannot run on " + model + ": " + why;
+}
+
 LabModelRequest lab_model_request(const Model& model, int clip) {
   LabModelRequest out;
   const int joints = model.joint_count();
@@ -314,7 +322,7 @@ LabModelRequest lab_model_request(const Model& model, int clip) {
   else if (model.has_scale)
     out.refusal = "its joints carry scale, which the lab's frames (a rotation and a translation) do not";
   if (!out.refusal.empty()) {
-    out.refusal = "the lab cannot run on " + model.name + ": " + out.refusal;
+    out.refusal = lab_refusal_text(model.name, out.refusal);
     return out;
   }
   ModelSceneRequest& r = out.request.emplace();

@@ -89,7 +89,7 @@ class LabSession {
     bool ok = false;
     std::string message;  // !ok: "PATH:LINE:COL: error: ...", or "PATH: refused: timed out ..."
     std::string path, text;
-    int joints = 3;  // MAX_JOINTS it was tried with: the scene's joint count
+    int joints = lab_host::kLabCylinderJoints;  // MAX_JOINTS it was tried with: the scene's joint count
   };
   std::optional<ShaderTrial> take_shader_trial();
   // Whether the last build's skinning.vert is the stub (or missing): the CPU's
@@ -114,6 +114,7 @@ class LabSession {
   void take_answer(const std::string& answer);
   void send_next();
   void want_shader();  // the built skinning.vert, to be tried
+  void drop_pose();    // the last pose and its errors gone (a new scene, or none)
   LabBuildWatch watch_;
   std::optional<lab_host::BuiltLab> built_;
   std::unique_ptr<LabWorkerClient> worker_;
@@ -169,6 +170,8 @@ struct LabModelRequest {
   std::string refusal;
 };
 LabModelRequest lab_model_request(const Model& model, int clip);
+// The panel's and stderr's line for a model the lab cannot run on, and `why`.
+std::string lab_refusal_text(const std::string& model, const std::string& why);
 
 // The viewer's model for a lab scene: the project's cylinder for `params` (its
 // skeleton, clips and names) with the student's mesh and the reference's

@@ -466,7 +466,7 @@ void ViewerApp::want_lab_scene() {
   LabModelRequest r;
   if (render_model_) r = lab_model_request(render_model_->model(), clip);
   else if (!slot.tried || loading_) return;  // still loading: its select() asks again
-  else r.refusal = "the lab cannot run on " + slot.label + ": it did not load";
+  else r.refusal = lab_refusal_text(slot.label, "it did not load");
   if (r.request) {
     lab_->want_scene(std::move(*r.request));
   } else {

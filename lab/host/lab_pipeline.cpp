@@ -130,7 +130,7 @@ bool animation_fits(const ::lab::skeleton_animation& a, std::size_t joints) {
   return true;
 }
 
-constexpr std::size_t kCylinderJoints = 3;
+constexpr auto kCylinderJoints = static_cast<std::size_t>(kLabCylinderJoints);
 
 // Q25's colours of a side's weights, with table `f`: the step every scene ends with.
 void colour_side(const LabFunctions& f, LabScene::Side& s, const std::vector<glm::vec3>& joint_colours) {

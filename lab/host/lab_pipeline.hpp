@@ -51,13 +51,16 @@ struct FunctionState {
 };
 using FunctionStates = std::array<FunctionState, kLabFunctionCount>;
 
+// The sheet's cylinder has three joints (cylinder_parent_id: -1, 0, 1).
+inline constexpr int kLabCylinderJoints = 3;
+
 // The cylinder the viewer shows (its panel's sliders) and its weights.
 struct SceneRequest {
   float radius = 4.0f, length = 50.0f;
   std::int32_t samples_around = 40, samples_along = 40;
   bool rigid_weights = false;  // Q16's weights, else Q20's linear ones
   // Each joint's colour for weight_colour (Q25): the viewer's palette (gpu/palette.hpp).
-  std::array<glm::vec3, 3> joint_colours{};
+  std::array<glm::vec3, kLabCylinderJoints> joint_colours{};
   std::int32_t serial = 0;  // given back in the scene (LabScene::serial)
 };
 
